@@ -1,0 +1,15 @@
+# The command-line tool `lps` (build/bin/lps) and the image comparison used by the regression tests.
+add_executable(lps
+  Cxx/lps.cxx
+  Cxx/lpsMeshIO.cxx
+  Cxx/lpsRender.cxx)
+target_link_libraries(lps PRIVATE
+  LaplacianPyramid::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::IOImage
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
+  VTK::InteractionStyle)
+target_compile_definitions(lps PRIVATE LPS_VERSION="${PROJECT_VERSION}")
+vtk_module_autoinit(TARGETS lps MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+install(TARGETS lps RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

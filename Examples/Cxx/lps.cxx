@@ -1,0 +1,288 @@
+// lps: the command-line face of the LaplacianPyramid filters. Every step is a filter of the module; this file
+// only parses arguments, reads, runs the pipeline and writes.
+#include "lpsMeshIO.h"
+#include "lpsRender.h"
+
+#include "vtkLaplacianPyramidSignature.h"
+
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+const char* const Usage = R"(usage:
+  lps signature IN -o OUT.vtp [--levels 30] [--sigma-factor 1.0] [--sigma S]
+                [--normalize none|edge|area] [--gaussian fixed|updated]
+                [--laplacian updated|fixed] [--delta] [--png OUT.png [--png-level K]]
+  lps render IN.vtp -o OUT.png [--array LPS] [--level K] [--size WxH]
+  lps --version | --help
+
+IN: .off .ply .obj .stl .vtk .vtp. The signature is the point array LPS (one component per level).
+Options common to all commands: --threads N (default: all cores).
+)";
+
+struct UsageError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/// Splits argv into positionals and --options (flags take no value, the rest exactly one).
+struct Arguments
+{
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> options;
+
+  Arguments(int argc, char** argv, int first, const std::vector<std::string>& valued,
+    const std::vector<std::string>& flags)
+  {
+    for (int i = first; i < argc; ++i)
+    {
+      const std::string arg = argv[i];
+      if (arg.size() > 1 && arg[0] == '-' && !(arg.size() > 1 && (std::isdigit(arg[1]) || arg[1] == '.')))
+      {
+        const std::string name = arg == "-o" ? "--output" : arg;
+        if (std::find(flags.begin(), flags.end(), name) != flags.end())
+        {
+          this->options[name] = "1";
+        }
+        else if (std::find(valued.begin(), valued.end(), name) != valued.end())
+        {
+          if (i + 1 >= argc)
+          {
+            throw UsageError(arg + " needs a value");
+          }
+          this->options[name] = argv[++i];
+        }
+        else
+        {
+          throw UsageError("unknown option " + arg);
+        }
+      }
+      else
+      {
+        this->positional.push_back(arg);
+      }
+    }
+  }
+
+  std::optional<std::string> get(const std::string& name) const
+  {
+    const auto it = this->options.find(name);
+    return it == this->options.end() ? std::nullopt : std::optional<std::string>(it->second);
+  }
+
+  bool flag(const std::string& name) const { return this->options.count(name) > 0; }
+
+  double number(const std::string& name, double fallback) const
+  {
+    const auto value = this->get(name);
+    if (!value)
+    {
+      return fallback;
+    }
+    std::size_t used = 0;
+    double x = 0.0;
+    try
+    {
+      x = std::stod(*value, &used);
+    }
+    catch (const std::exception&)
+    {
+      used = 0;
+    }
+    if (used == 0 || used != value->size())
+    {
+      throw UsageError(name + " expects a number, got '" + *value + "'");
+    }
+    return x;
+  }
+
+  int integer(const std::string& name, int fallback) const
+  {
+    const double x = this->number(name, fallback);
+    if (x != static_cast<double>(static_cast<int>(x)))
+    {
+      throw UsageError(name + " expects an integer, got '" + *this->get(name) + "'");
+    }
+    return static_cast<int>(x);
+  }
+
+  int choice(const std::string& name, const std::map<std::string, int>& choices, int fallback) const
+  {
+    const auto value = this->get(name);
+    if (!value)
+    {
+      return fallback;
+    }
+    const auto it = choices.find(*value);
+    if (it == choices.end())
+    {
+      std::string known;
+      for (const auto& [key, unused] : choices)
+      {
+        known += (known.empty() ? "" : "|") + key;
+      }
+      throw UsageError(name + " expects " + known + ", got '" + *value + "'");
+    }
+    return it->second;
+  }
+};
+
+void setUpThreads(const Arguments& args)
+{
+  vtkSMPTools::SetBackend("STDThread");
+  const int threads = args.integer("--threads", 0);
+  if (threads < 0)
+  {
+    throw UsageError("--threads expects a count ≥ 1");
+  }
+  vtkSMPTools::Initialize(threads);
+}
+
+int runSignature(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2,
+    { "--output", "--levels", "--sigma-factor", "--sigma", "--normalize", "--gaussian", "--laplacian", "--png",
+      "--png-level", "--threads" },
+    { "--delta" });
+  if (args.positional.size() != 1 || !args.get("--output"))
+  {
+    throw UsageError("signature needs one input mesh and -o OUT.vtp");
+  }
+  setUpThreads(args);
+  auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->SetNumberOfLevels(args.integer("--levels", 30));
+  filter->SetSigmaFactor(args.number("--sigma-factor", 1.0));
+  filter->SetSigma(args.number("--sigma", 0.0));
+  filter->SetScaleNormalization(args.choice("--normalize",
+    { { "none", vtkLaplacianPyramidSignature::NORMALIZATION_NONE },
+      { "edge", vtkLaplacianPyramidSignature::NORMALIZATION_MEAN_EDGE_LENGTH },
+      { "area", vtkLaplacianPyramidSignature::NORMALIZATION_SQRT_AREA } },
+    vtkLaplacianPyramidSignature::NORMALIZATION_NONE));
+  filter->SetGaussianWeights(args.choice("--gaussian",
+    { { "fixed", vtkLaplacianPyramidSignature::GAUSSIAN_FIXED },
+      { "updated", vtkLaplacianPyramidSignature::GAUSSIAN_UPDATED } },
+    vtkLaplacianPyramidSignature::GAUSSIAN_FIXED));
+  filter->SetLaplacianWeights(args.choice("--laplacian",
+    { { "updated", vtkLaplacianPyramidSignature::LAPLACIAN_UPDATED },
+      { "fixed", vtkLaplacianPyramidSignature::LAPLACIAN_FIXED } },
+    vtkLaplacianPyramidSignature::LAPLACIAN_UPDATED));
+  filter->SetOutputDeltaCoordinates(args.flag("--delta"));
+  const int pngLevel = args.integer("--png-level", 1);
+  if (args.get("--png") && (pngLevel < 1 || pngLevel > filter->GetNumberOfLevels()))
+  {
+    throw UsageError("--png-level must be in 1.." + std::to_string(filter->GetNumberOfLevels()));
+  }
+
+  vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
+  if (!mesh)
+  {
+    return EXIT_FAILURE;
+  }
+  filter->SetInputData(mesh);
+  if (!lps::cli::updateReportingErrors(filter))
+  {
+    std::cerr << "lps: error: the signature of '" << args.positional[0] << "' failed\n";
+    return EXIT_FAILURE;
+  }
+  vtkPolyData* output = filter->GetOutput();
+  if (output->GetNumberOfPoints() == 0)
+  {
+    std::cerr << "lps: error: '" << args.positional[0] << "' gave no signature (no triangles?)\n";
+    return EXIT_FAILURE;
+  }
+  if (!lps::cli::writePolyData(output, *args.get("--output")))
+  {
+    return EXIT_FAILURE;
+  }
+  if (const auto png = args.get("--png"))
+  {
+    lps::cli::RenderOptions render;
+    render.component = pngLevel - 1;
+    if (!lps::cli::renderColorMap(output, render, *png))
+    {
+      return EXIT_FAILURE;
+    }
+  }
+  return EXIT_SUCCESS;
+}
+
+int runRender(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, { "--output", "--array", "--level", "--size", "--threads" }, {});
+  if (args.positional.size() != 1 || !args.get("--output"))
+  {
+    throw UsageError("render needs one input mesh and -o OUT.png");
+  }
+  lps::cli::RenderOptions render;
+  render.arrayName = args.get("--array").value_or("LPS");
+  render.component = args.integer("--level", 1) - 1;
+  if (const auto size = args.get("--size"))
+  {
+    if (std::sscanf(size->c_str(), "%dx%d", &render.width, &render.height) != 2 || render.width < 16 ||
+      render.height < 16 || render.width > 8192 || render.height > 8192)
+    {
+      throw UsageError("--size expects WxH between 16 and 8192, got '" + *size + "'");
+    }
+  }
+  vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
+  if (!mesh)
+  {
+    return EXIT_FAILURE;
+  }
+  return lps::cli::renderColorMap(mesh, render, *args.get("--output")) ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc < 2)
+  {
+    std::cerr << Usage;
+    return 2;
+  }
+  const std::string command = argv[1];
+  try
+  {
+    if (command == "--version")
+    {
+      std::cout << "lps " << LPS_VERSION << "\n";
+      return EXIT_SUCCESS;
+    }
+    if (command == "--help" || command == "-h" || command == "help")
+    {
+      std::cout << Usage;
+      return EXIT_SUCCESS;
+    }
+    if (command == "signature")
+    {
+      return runSignature(argc, argv);
+    }
+    if (command == "render")
+    {
+      return runRender(argc, argv);
+    }
+    throw UsageError("unknown command '" + command + "'");
+  }
+  catch (const UsageError& e)
+  {
+    std::cerr << "lps: error: " << e.what() << "\n\n" << Usage;
+    return 2;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "lps: error: " << e.what() << "\n";
+    return EXIT_FAILURE;
+  }
+}

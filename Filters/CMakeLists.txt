@@ -1,0 +1,10 @@
+# The VTK module: thin vtkPolyDataAlgorithm adapters over Filters/Core, and the OFF reader.
+vtk_module_add_module(LaplacianPyramid::Filters
+  CLASSES
+    vtkLaplacianPyramidSignature
+    vtkOFFMeshReader
+  SOURCES
+    lpsVTKMeshConversion.cxx
+  PRIVATE_HEADERS
+    lpsVTKMeshConversion.h)
+vtk_module_link(LaplacianPyramid::Filters PRIVATE LaplacianPyramid::Core)

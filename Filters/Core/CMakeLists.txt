@@ -1,0 +1,20 @@
+# The algorithms in plain C++17 + Eigen (namespace lps): no VTK types, unit-tested on their own.
+add_library(LaplacianPyramidCore STATIC
+  CotangentLaplacian.cpp
+  GaussianOperator.cpp
+  LaplacianPyramidSignature.cpp
+  MeshTopology.cpp
+  OffFormat.cpp
+  PolygonTriangulation.cpp)
+add_library(LaplacianPyramid::Core ALIAS LaplacianPyramidCore)
+target_include_directories(LaplacianPyramidCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+target_link_libraries(LaplacianPyramidCore PUBLIC Eigen3::Eigen)
+target_compile_features(LaplacianPyramidCore PUBLIC cxx_std_17)
+set_target_properties(LaplacianPyramidCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(LaplacianPyramidCore PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

@@ -1,0 +1,76 @@
+// The 3D Laplacian Pyramid Signature (3DLPS), as fixed by issue 2.
+//
+//   σ = SigmaFactor × mean edge length of the input (or an absolute Sigma > 0, which overrides)
+//   G built once on the input positions V (GaussianOperator.h)
+//   C ← V
+//   for k = 1..m:
+//     C   ← G·C                                   (Gaussian smoothing)
+//     δ_k ← L·C, cotangent weights on the current C (CotangentLaplacian.h)
+//     S_k ← |δ_k|                                  (the signature, one value per vertex and level)
+//     C   ← C − δ_k                                (the lowpass band (I − L)·C goes on)
+//
+// Options (not the default reading):
+//  - GaussianWeights::Updated rebuilds G on the current C at every level (the literal paper reading, σ kept):
+//    this is blurring mean shift; on the Princeton cup (model 21) it collapses vertices into clusters.
+//  - LaplacianWeights::Fixed computes the cotangent weights once, on the input positions V.
+//  - ScaleNormalization divides S (and δ) by the input's mean edge length or by √(surface area).
+#pragma once
+
+#include "Types.h"
+
+namespace lps
+{
+
+enum class GaussianWeights
+{
+  Fixed,
+  Updated
+};
+
+enum class LaplacianWeights
+{
+  Updated,
+  Fixed
+};
+
+enum class ScaleNormalization
+{
+  None,
+  MeanEdgeLength,
+  SqrtArea
+};
+
+struct SignatureOptions
+{
+  int numberOfLevels = 30;           ///< m ≥ 1
+  double sigmaFactor = 1.0;          ///< σ = sigmaFactor × mean edge length, when sigma ≤ 0
+  double sigma = 0.0;                ///< absolute σ; used when > 0
+  GaussianWeights gaussianWeights = GaussianWeights::Fixed;
+  LaplacianWeights laplacianWeights = LaplacianWeights::Updated;
+  ScaleNormalization normalization = ScaleNormalization::None;
+  bool keepDelta = false;            ///< also return the δ_k vectors
+  std::size_t maxGaussianEntries = std::size_t(1) << 30; ///< refuse larger G (about 12 GiB)
+};
+
+struct SignatureResult
+{
+  double sigma = 0.0;             ///< the σ used
+  double scale = 1.0;             ///< the length S and δ were divided by (1 without normalization)
+  std::size_t levels = 0;         ///< m
+  std::vector<double> signature;  ///< n×m row-major: signature[i*m + (k-1)] = S_k(i)
+  std::vector<double> delta;      ///< n×3m row-major (δ_k of vertex i at [i*3m + 3(k-1)]), when keepDelta
+};
+
+/// Computes the 3DLPS of a triangle mesh.
+/// Inputs:  positions  n×3 finite vertex positions
+///          triangles  f×3 corner indices (f ≥ 1)
+///          options    see SignatureOptions
+///          parallelFor, progress  runner for the per-vertex loops; progress callback (may be empty)
+/// Output:  SignatureResult
+/// Throws std::invalid_argument on bad parameters or input (the message says which), lps::Cancelled when progress
+/// returned false, std::length_error when G would exceed options.maxGaussianEntries.
+SignatureResult computeLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
+  const SignatureOptions& options, const ParallelFor& parallelFor = serialFor,
+  const ProgressCallback& progress = {});
+
+} // namespace lps

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+add_executable(lpsCoreTests
+  CotangentLaplacianTest.cpp
+  GaussianOperatorTest.cpp
+  LaplacianPyramidSignatureTest.cpp
+  MeshTopologyTest.cpp
+  OffFormatTest.cpp
+  PolygonTriangulationTest.cpp
+  TestMeshes.cpp)
+target_link_libraries(lpsCoreTests PRIVATE LaplacianPyramid::Core GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(lpsCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+add_executable(lpsFilterTests
+  TestLaplacianPyramidSignatureFilter.cxx
+  TestOFFMeshReader.cxx)
+target_link_libraries(lpsFilterTests PRIVATE
+  LaplacianPyramid::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::FiltersCore
+  GTest::gtest_main)
+target_compile_definitions(lpsFilterTests PRIVATE
+  LPS_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data"
+  LPS_TEST_TEMP="${CMAKE_BINARY_DIR}/Testing/Temporary")
+include(GoogleTest)
+gtest_discover_tests(lpsFilterTests TEST_PREFIX "filters." DISCOVERY_TIMEOUT 60)

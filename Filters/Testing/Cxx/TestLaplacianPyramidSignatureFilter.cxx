@@ -1,0 +1,272 @@
+#include "vtkLaplacianPyramidSignature.h"
+#include "vtkOFFMeshReader.h"
+
+#include "lpsTestMessages.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkPlaneSource.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace
+{
+
+vtkSmartPointer<vtkPolyData> readBundled(const std::string& name)
+{
+  auto reader = vtkSmartPointer<vtkOFFMeshReader>::New();
+  reader->SetFileName((std::string(LPS_TEST_DATA) + "/" + name).c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(reader->GetOutput());
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> run(vtkLaplacianPyramidSignature* filter, vtkPolyData* input)
+{
+  filter->SetInputData(input);
+  filter->Update();
+  return filter->GetOutput();
+}
+
+/// A bumpy plane of quads (vtkPlaneSource) and the same surface with each quad fanned into (0,1,2), (0,2,3).
+std::pair<vtkSmartPointer<vtkPolyData>, vtkSmartPointer<vtkPolyData>> bumpyQuadsAndTriangles()
+{
+  auto plane = vtkSmartPointer<vtkPlaneSource>::New();
+  plane->SetResolution(12, 12);
+  plane->Update();
+  auto quads = vtkSmartPointer<vtkPolyData>::New();
+  quads->DeepCopy(plane->GetOutput());
+  for (vtkIdType i = 0; i < quads->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    quads->GetPoint(i, p);
+    p[2] = 0.1 * std::sin(7 * p[0]) * std::cos(5 * p[1]);
+    quads->GetPoints()->SetPoint(i, p);
+  }
+  auto triangles = vtkSmartPointer<vtkCellArray>::New();
+  vtkIdType size;
+  const vtkIdType* ids;
+  for (quads->GetPolys()->InitTraversal(); quads->GetPolys()->GetNextCell(size, ids);)
+  {
+    const vtkIdType a[3] = { ids[0], ids[1], ids[2] };
+    const vtkIdType b[3] = { ids[0], ids[2], ids[3] };
+    triangles->InsertNextCell(3, a);
+    triangles->InsertNextCell(3, b);
+  }
+  auto fanned = vtkSmartPointer<vtkPolyData>::New();
+  fanned->SetPoints(quads->GetPoints());
+  fanned->SetPolys(triangles);
+  return { quads, fanned };
+}
+
+TEST(vtkLaplacianPyramidSignature, OutputArraysHaveTheRightNamesAndSizes)
+{
+  vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
+  auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->SetNumberOfLevels(7);
+  filter->OutputDeltaCoordinatesOn();
+  vtkPolyData* out = run(filter, bunny);
+  vtkDataArray* lps = out->GetPointData()->GetArray("LPS");
+  ASSERT_NE(lps, nullptr);
+  EXPECT_TRUE(lps->IsA("vtkDoubleArray"));
+  EXPECT_EQ(lps->GetNumberOfComponents(), 7);
+  EXPECT_EQ(lps->GetNumberOfTuples(), 1839);
+  EXPECT_STREQ(lps->GetComponentName(0), "S1");
+  vtkDataArray* delta = out->GetPointData()->GetArray("LPSDelta");
+  ASSERT_NE(delta, nullptr);
+  EXPECT_EQ(delta->GetNumberOfComponents(), 21);
+  for (vtkIdType i = 0; i < 1839; i += 97)
+  {
+    const double d[3] = { delta->GetComponent(i, 9), delta->GetComponent(i, 10), delta->GetComponent(i, 11) };
+    EXPECT_NEAR(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), lps->GetComponent(i, 3), 1e-15);
+  }
+  vtkDataArray* sigma = out->GetFieldData()->GetArray("LPSSigma");
+  ASSERT_NE(sigma, nullptr);
+  const double sigma1 = sigma->GetTuple1(0);
+  EXPECT_GT(sigma1, 0.0);
+  EXPECT_EQ(out->GetNumberOfCells(), bunny->GetNumberOfCells());
+
+  filter->SetSigmaFactor(2.0);
+  filter->OutputDeltaCoordinatesOff();
+  vtkPolyData* twice = run(filter, bunny);
+  EXPECT_NEAR(twice->GetFieldData()->GetArray("LPSSigma")->GetTuple1(0), 2.0 * sigma1, 1e-15);
+  EXPECT_EQ(twice->GetPointData()->GetArray("LPSDelta"), nullptr);
+}
+
+TEST(vtkLaplacianPyramidSignature, PassesInputArraysThroughAndNeverModifiesTheInput)
+{
+  vtkSmartPointer<vtkPolyData> mesh = readBundled("teapot_npm.off");
+  auto temperature = vtkSmartPointer<vtkDoubleArray>::New();
+  temperature->SetName("Temperature");
+  temperature->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  temperature->Fill(3.5);
+  mesh->GetPointData()->AddArray(temperature);
+  auto material = vtkSmartPointer<vtkIntArray>::New();
+  material->SetName("Material");
+  material->SetNumberOfTuples(mesh->GetNumberOfCells());
+  material->Fill(2);
+  mesh->GetCellData()->AddArray(material);
+  const vtkMTimeType before = mesh->GetMTime();
+  double firstPoint[3];
+  mesh->GetPoint(0, firstPoint);
+
+  auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->SetNumberOfLevels(4);
+  vtkPolyData* out = run(filter, mesh);
+  EXPECT_NE(out->GetPointData()->GetArray("Temperature"), nullptr);
+  EXPECT_NE(out->GetCellData()->GetArray("Material"), nullptr);
+  EXPECT_NE(out->GetPointData()->GetArray("LPS"), nullptr);
+  EXPECT_EQ(mesh->GetPointData()->GetArray("LPS"), nullptr);
+  EXPECT_EQ(mesh->GetFieldData()->GetArray("LPSSigma"), nullptr);
+  EXPECT_EQ(mesh->GetMTime(), before);
+  double after[3];
+  mesh->GetPoint(0, after);
+  EXPECT_EQ(after[0], firstPoint[0]);
+  EXPECT_EQ(mesh->GetPointData()->GetNumberOfArrays(), 1);
+}
+
+TEST(vtkLaplacianPyramidSignature, QuadsAreFannedIntoTrianglesAndKeptInTheOutput)
+{
+  auto [quads, fanned] = bumpyQuadsAndTriangles();
+  auto a = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  auto b = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  a->SetNumberOfLevels(5);
+  b->SetNumberOfLevels(5);
+  vtkPolyData* fromQuads = run(a, quads);
+  vtkPolyData* fromTriangles = run(b, fanned);
+  EXPECT_EQ(fromQuads->GetNumberOfCells(), 144);
+  EXPECT_EQ(fromQuads->GetCellType(0), VTK_QUAD);
+  vtkDataArray* s1 = fromQuads->GetPointData()->GetArray("LPS");
+  vtkDataArray* s2 = fromTriangles->GetPointData()->GetArray("LPS");
+  double largest = 0.0;
+  for (vtkIdType i = 0; i < s1->GetNumberOfTuples(); ++i)
+  {
+    for (int k = 0; k < 5; ++k)
+    {
+      EXPECT_EQ(s1->GetComponent(i, k), s2->GetComponent(i, k));
+      largest = std::max(largest, s1->GetComponent(i, k));
+    }
+  }
+  EXPECT_GT(largest, 0.0);
+}
+
+TEST(vtkLaplacianPyramidSignature, EmptyAndLineOnlyInputsGiveEmptyOutputWithAWarning)
+{
+  auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  MessageCatcher messages(filter);
+  vtkPolyData* out = run(filter, vtkSmartPointer<vtkPolyData>::New());
+  EXPECT_EQ(out->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(messages.warningContains("0 points and 0 cells"));
+
+  auto lines = vtkSmartPointer<vtkPolyData>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  lines->SetPoints(points);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType segment[2] = { 0, 1 };
+  cells->InsertNextCell(2, segment);
+  lines->SetLines(cells);
+  out = run(filter, lines);
+  EXPECT_EQ(out->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(messages.warningContains("Ignoring 1 line"));
+  EXPECT_TRUE(messages.warningContains("no polygons"));
+  EXPECT_TRUE(messages.Errors.empty());
+}
+
+TEST(vtkLaplacianPyramidSignature, LinesBesideTrianglesAreIgnoredWithAWarning)
+{
+  vtkSmartPointer<vtkPolyData> mesh = readBundled("sphere.off");
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType segment[2] = { 0, 1 };
+  cells->InsertNextCell(2, segment);
+  mesh->SetLines(cells);
+  auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  MessageCatcher messages(filter);
+  vtkPolyData* out = run(filter, mesh);
+  EXPECT_TRUE(messages.warningContains("Ignoring 1 line"));
+  EXPECT_EQ(out->GetNumberOfLines(), 1);
+  ASSERT_NE(out->GetPointData()->GetArray("LPS"), nullptr);
+}
+
+TEST(vtkLaplacianPyramidSignature, BadParametersAndNaNGiveClearErrors)
+{
+  vtkSmartPointer<vtkPolyData> mesh = readBundled("sphere.off");
+  struct Case
+  {
+    void (*set)(vtkLaplacianPyramidSignature*);
+    const char* message;
+  };
+  const Case cases[] = {
+    { [](vtkLaplacianPyramidSignature* f) { f->SetNumberOfLevels(0); }, "NumberOfLevels is 0" },
+    { [](vtkLaplacianPyramidSignature* f) { f->SetSigmaFactor(-1.0); }, "SigmaFactor is -1" },
+    { [](vtkLaplacianPyramidSignature* f) { f->SetSigma(std::nan("")); }, "Sigma is nan" },
+    { [](vtkLaplacianPyramidSignature* f) { f->SetGaussianWeights(5); }, "GaussianWeights is 5" },
+    { [](vtkLaplacianPyramidSignature* f) { f->SetLaplacianWeights(-1); }, "LaplacianWeights is -1" },
+    { [](vtkLaplacianPyramidSignature* f) { f->SetScaleNormalization(9); }, "ScaleNormalization is 9" },
+  };
+  for (const Case& c : cases)
+  {
+    auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+    MessageCatcher messages(filter);
+    c.set(filter);
+    vtkPolyData* out = run(filter, mesh);
+    EXPECT_TRUE(messages.errorContains(c.message)) << c.message;
+    EXPECT_EQ(out->GetNumberOfPoints(), 0);
+  }
+  auto withNan = vtkSmartPointer<vtkPolyData>::New();
+  withNan->DeepCopy(mesh);
+  withNan->GetPoints()->SetPoint(5, std::nan(""), 0, 0);
+  auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  MessageCatcher messages(filter);
+  EXPECT_EQ(run(filter, withNan)->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(messages.errorContains("NaN"));
+}
+
+TEST(vtkLaplacianPyramidSignature, ThreadedAndSequentialRunsAgreeExactly)
+{
+  vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
+  auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->SetNumberOfLevels(6);
+  vtkSMPTools::SetBackend("Sequential");
+  auto sequential = vtkSmartPointer<vtkDoubleArray>::New();
+  sequential->DeepCopy(run(filter, bunny)->GetPointData()->GetArray("LPS"));
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::Initialize(2);
+  filter->Modified();
+  vtkDataArray* threaded = run(filter, bunny)->GetPointData()->GetArray("LPS");
+  for (vtkIdType i = 0; i < sequential->GetNumberOfValues(); ++i)
+  {
+    ASSERT_EQ(sequential->GetValue(i), threaded->GetComponent(i / 6, i % 6));
+  }
+  vtkSMPTools::SetBackend("Sequential");
+}
+
+TEST(vtkLaplacianPyramidSignature, AbortLeavesAnEmptyOutput)
+{
+  vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
+  auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  auto abort = vtkSmartPointer<vtkCallbackCommand>::New();
+  abort->SetCallback([](vtkObject* caller, unsigned long, void*, void* progress) {
+    if (*static_cast<double*>(progress) > 0.3)
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  });
+  filter->AddObserver(vtkCommand::ProgressEvent, abort);
+  EXPECT_EQ(run(filter, bunny)->GetNumberOfPoints(), 0);
+}
+
+} // namespace

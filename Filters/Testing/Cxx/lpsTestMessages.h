@@ -1,0 +1,47 @@
+// Captures the errors and warnings a VTK object raises, so that tests can assert on them (and keep the log clean).
+#pragma once
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkObject.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class MessageCatcher
+{
+public:
+  explicit MessageCatcher(vtkObject* watched)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject*, unsigned long event, void* self, void* text) {
+      auto* catcher = static_cast<MessageCatcher*>(self);
+      (event == vtkCommand::ErrorEvent ? catcher->Errors : catcher->Warnings)
+        .emplace_back(text ? static_cast<const char*>(text) : "");
+    });
+    watched->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    watched->AddObserver(vtkCommand::WarningEvent, this->Callback);
+  }
+
+  bool errorContains(const std::string& part) const { return contains(this->Errors, part); }
+  bool warningContains(const std::string& part) const { return contains(this->Warnings, part); }
+
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+
+private:
+  static bool contains(const std::vector<std::string>& messages, const std::string& part)
+  {
+    for (const std::string& m : messages)
+    {
+      if (m.find(part) != std::string::npos)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  vtkSmartPointer<vtkCallbackCommand> Callback = vtkSmartPointer<vtkCallbackCommand>::New();
+};

@@ -1,0 +1,99 @@
+#include "lpsVTKMeshConversion.h"
+
+#include "PolygonTriangulation.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkDataArrayRange.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+
+#include <limits>
+
+namespace lps
+{
+namespace vtk
+{
+
+TriangleMeshView toTriangleMesh(vtkPolyData* input)
+{
+  TriangleMeshView mesh;
+  const vtkIdType n = input->GetNumberOfPoints();
+  if (n > std::numeric_limits<std::int32_t>::max())
+  {
+    throw std::invalid_argument("the mesh has more than 2^31-1 points");
+  }
+  mesh.positions.resize(n, 3);
+  if (n > 0)
+  {
+    const auto range = ::vtk::DataArrayTupleRange<3>(input->GetPoints()->GetData());
+    vtkIdType i = 0;
+    for (const auto tuple : range)
+    {
+      mesh.positions(i, 0) = tuple[0];
+      mesh.positions(i, 1) = tuple[1];
+      mesh.positions(i, 2) = tuple[2];
+      ++i;
+    }
+  }
+
+  std::vector<std::int64_t> offsets{ 0 };
+  std::vector<std::int64_t> connectivity;
+  vtkCellArray* polys = input->GetPolys();
+  if (polys && polys->GetNumberOfCells() > 0)
+  {
+    offsets.reserve(polys->GetNumberOfCells() + 1);
+    connectivity.reserve(polys->GetNumberOfConnectivityIds());
+    auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(polys->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      it->GetCurrentCell(size, ids);
+      mesh.triangulatedPolygons += size > 3;
+      connectivity.insert(connectivity.end(), ids, ids + size);
+      offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+    }
+  }
+  vtkCellArray* strips = input->GetStrips();
+  if (strips && strips->GetNumberOfCells() > 0)
+  {
+    auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(strips->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      it->GetCurrentCell(size, ids);
+      ++mesh.triangulatedPolygons;
+      for (vtkIdType k = 0; k + 2 < size; ++k)
+      {
+        connectivity.insert(connectivity.end(), { ids[k], ids[k + 1], ids[k + 2] });
+        offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+      }
+    }
+  }
+  for (const std::int64_t id : connectivity)
+  {
+    if (id < 0 || id >= n)
+    {
+      throw std::invalid_argument(
+        "a cell refers to point " + std::to_string(id) + ", outside [0, " + std::to_string(n) + ")");
+    }
+  }
+  mesh.triangles = fanTriangulate(offsets, connectivity);
+  mesh.skippedLinesAndVertices = input->GetNumberOfLines() + input->GetNumberOfVerts();
+  return mesh;
+}
+
+ParallelFor smpParallelFor()
+{
+  return [](std::size_t n, const RangeBody& body) {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&body](vtkIdType begin, vtkIdType end) {
+      body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
+    });
+  };
+}
+
+} // namespace vtk
+} // namespace lps

@@ -1,0 +1,185 @@
+#include "vtkLaplacianPyramidSignature.h"
+
+#include "LaplacianPyramidSignature.h"
+#include "lpsVTKMeshConversion.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+vtkStandardNewMacro(vtkLaplacianPyramidSignature);
+
+vtkLaplacianPyramidSignature::vtkLaplacianPyramidSignature() = default;
+
+namespace
+{
+vtkSmartPointer<vtkDoubleArray> makeArray(const char* name, int components, vtkIdType tuples,
+  const std::vector<double>& values)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  return array;
+}
+
+void addFieldValue(vtkPolyData* output, const char* name, double value)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->InsertNextValue(value);
+  output->GetFieldData()->AddArray(array);
+}
+} // namespace
+
+int vtkLaplacianPyramidSignature::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Input or output is not a vtkPolyData.");
+    return 0;
+  }
+
+  lps::SignatureOptions options;
+  options.numberOfLevels = this->NumberOfLevels;
+  options.sigmaFactor = this->SigmaFactor;
+  options.sigma = this->Sigma;
+  options.keepDelta = this->OutputDeltaCoordinates;
+  if (this->NumberOfLevels < 1)
+  {
+    vtkErrorMacro("NumberOfLevels is " << this->NumberOfLevels << "; set it to 1 or more (default 30).");
+    return 0;
+  }
+  if (!(this->Sigma >= 0.0) || !std::isfinite(this->Sigma))
+  {
+    vtkErrorMacro("Sigma is " << this->Sigma << "; set an absolute σ > 0, or 0 to use SigmaFactor.");
+    return 0;
+  }
+  if (this->Sigma == 0.0 && (!(this->SigmaFactor > 0.0) || !std::isfinite(this->SigmaFactor)))
+  {
+    vtkErrorMacro("SigmaFactor is " << this->SigmaFactor << "; set it > 0 (default 1), or set Sigma > 0.");
+    return 0;
+  }
+  switch (this->GaussianWeights)
+  {
+    case GAUSSIAN_FIXED: options.gaussianWeights = lps::GaussianWeights::Fixed; break;
+    case GAUSSIAN_UPDATED: options.gaussianWeights = lps::GaussianWeights::Updated; break;
+    default:
+      vtkErrorMacro("GaussianWeights is " << this->GaussianWeights << "; use 0 (Fixed) or 1 (Updated).");
+      return 0;
+  }
+  switch (this->LaplacianWeights)
+  {
+    case LAPLACIAN_UPDATED: options.laplacianWeights = lps::LaplacianWeights::Updated; break;
+    case LAPLACIAN_FIXED: options.laplacianWeights = lps::LaplacianWeights::Fixed; break;
+    default:
+      vtkErrorMacro("LaplacianWeights is " << this->LaplacianWeights << "; use 0 (Updated) or 1 (Fixed).");
+      return 0;
+  }
+  switch (this->ScaleNormalization)
+  {
+    case NORMALIZATION_NONE: options.normalization = lps::ScaleNormalization::None; break;
+    case NORMALIZATION_MEAN_EDGE_LENGTH: options.normalization = lps::ScaleNormalization::MeanEdgeLength; break;
+    case NORMALIZATION_SQRT_AREA: options.normalization = lps::ScaleNormalization::SqrtArea; break;
+    default:
+      vtkErrorMacro("ScaleNormalization is " << this->ScaleNormalization
+                                             << "; use 0 (None), 1 (MeanEdgeLength) or 2 (SqrtArea).");
+      return 0;
+  }
+
+  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  {
+    vtkWarningMacro("The input has " << input->GetNumberOfPoints() << " points and " << input->GetNumberOfCells()
+                                     << " cells; the signature needs a triangle mesh. The output is empty.");
+    return 1;
+  }
+
+  lps::vtk::TriangleMeshView mesh;
+  try
+  {
+    mesh = lps::vtk::toTriangleMesh(input);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Cannot read the input mesh: " << e.what());
+    return 0;
+  }
+  if (mesh.skippedLinesAndVertices > 0)
+  {
+    vtkWarningMacro("Ignoring " << mesh.skippedLinesAndVertices
+                                << " line and vertex cells: the signature uses the surface's triangles only.");
+  }
+  if (mesh.triangles.rows() == 0)
+  {
+    vtkWarningMacro("The input has no polygons or triangle strips; the output is empty.");
+    return 1;
+  }
+
+  lps::SignatureResult result;
+  try
+  {
+    result = lps::computeLaplacianPyramidSignature(
+      mesh.positions, mesh.triangles, options, lps::vtk::smpParallelFor(), [this](double fraction) {
+        this->UpdateProgress(fraction);
+        return !this->GetAbortExecute();
+      });
+  }
+  catch (const lps::Cancelled&)
+  {
+    return 1; // aborted on request: empty output
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("3DLPS failed: " << e.what());
+    return 0;
+  }
+
+  output->ShallowCopy(input);
+  const vtkIdType n = input->GetNumberOfPoints();
+  const int m = this->NumberOfLevels;
+  vtkSmartPointer<vtkDoubleArray> signature = makeArray("LPS", m, n, result.signature);
+  for (int k = 0; k < m; ++k)
+  {
+    signature->SetComponentName(k, ("S" + std::to_string(k + 1)).c_str());
+  }
+  output->GetPointData()->AddArray(signature);
+  if (this->OutputDeltaCoordinates)
+  {
+    vtkSmartPointer<vtkDoubleArray> delta = makeArray("LPSDelta", 3 * m, n, result.delta);
+    for (int k = 0; k < m; ++k)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        delta->SetComponentName(3 * k + a, ("delta" + std::to_string(k + 1) + "XYZ"[a]).c_str());
+      }
+    }
+    output->GetPointData()->AddArray(delta);
+  }
+  addFieldValue(output, "LPSSigma", result.sigma);
+  addFieldValue(output, "LPSScale", result.scale);
+  return 1;
+}
+
+void vtkLaplacianPyramidSignature::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
+  os << indent << "SigmaFactor: " << this->SigmaFactor << "\n";
+  os << indent << "Sigma: " << this->Sigma << "\n";
+  os << indent << "GaussianWeights: " << (this->GaussianWeights == GAUSSIAN_FIXED ? "Fixed" : "Updated") << "\n";
+  os << indent << "LaplacianWeights: " << (this->LaplacianWeights == LAPLACIAN_FIXED ? "Fixed" : "Updated") << "\n";
+  os << indent << "ScaleNormalization: " << this->ScaleNormalization << "\n";
+  os << indent << "OutputDeltaCoordinates: " << this->OutputDeltaCoordinates << "\n";
+}

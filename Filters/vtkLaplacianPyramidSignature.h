@@ -1,0 +1,117 @@
+/**
+ * @class   vtkLaplacianPyramidSignature
+ * @brief   Per-vertex 3D Laplacian Pyramid Signature (3DLPS) of a triangle mesh.
+ *
+ * For k = 1..NumberOfLevels: C ← G·C (Gaussian smoothing over a Euclidean 3σ ball, G built once on the input);
+ * δ_k = C − Σ w_ij C_j / Σ w_ij with cotangent weights on the current C; S_k = |δ_k|; C ← C − δ_k.
+ * σ = SigmaFactor × the input's mean edge length, or Sigma when Sigma > 0.
+ *
+ * Output: the input mesh with all its arrays, plus the point array "LPS" (NumberOfLevels components, double),
+ * optionally "LPSDelta" (3 × NumberOfLevels components: δ_1x, δ_1y, δ_1z, δ_2x, ...), and the field data
+ * "LPSSigma" (σ used) and "LPSScale" (the length S was divided by; 1 without ScaleNormalization).
+ * Polygons with more than 3 corners and triangle strips are split into triangles for the computation (the output
+ * keeps the input's cells); lines and vertices are ignored with a warning. The algorithm lives in
+ * Filters/Core/LaplacianPyramidSignature.h.
+ */
+#ifndef vtkLaplacianPyramidSignature_h
+#define vtkLaplacianPyramidSignature_h
+
+#include "vtkLaplacianPyramidFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkLaplacianPyramidSignature : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkLaplacianPyramidSignature* New();
+  vtkTypeMacro(vtkLaplacianPyramidSignature, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum GaussianWeightsModes
+  {
+    GAUSSIAN_FIXED = 0,  ///< G built once on the input positions (default)
+    GAUSSIAN_UPDATED = 1 ///< G rebuilt on the current positions at every level (blurring mean shift)
+  };
+
+  enum LaplacianWeightsModes
+  {
+    LAPLACIAN_UPDATED = 0, ///< cotangent weights on the current positions of each level (default)
+    LAPLACIAN_FIXED = 1    ///< cotangent weights once, on the input positions
+  };
+
+  enum ScaleNormalizations
+  {
+    NORMALIZATION_NONE = 0,
+    NORMALIZATION_MEAN_EDGE_LENGTH = 1,
+    NORMALIZATION_SQRT_AREA = 2
+  };
+
+  ///@{
+  /// Number of pyramid levels m (≥ 1, default 30).
+  vtkSetMacro(NumberOfLevels, int);
+  vtkGetMacro(NumberOfLevels, int);
+  ///@}
+
+  ///@{
+  /// σ = SigmaFactor × mean edge length of the input (> 0, default 1), unless Sigma > 0.
+  vtkSetMacro(SigmaFactor, double);
+  vtkGetMacro(SigmaFactor, double);
+  ///@}
+
+  ///@{
+  /// Absolute σ in the mesh's units; 0 (default) means "use SigmaFactor".
+  vtkSetMacro(Sigma, double);
+  vtkGetMacro(Sigma, double);
+  ///@}
+
+  ///@{
+  /// GAUSSIAN_FIXED (default) or GAUSSIAN_UPDATED.
+  vtkSetMacro(GaussianWeights, int);
+  vtkGetMacro(GaussianWeights, int);
+  void SetGaussianWeightsToFixed() { this->SetGaussianWeights(GAUSSIAN_FIXED); }
+  void SetGaussianWeightsToUpdated() { this->SetGaussianWeights(GAUSSIAN_UPDATED); }
+  ///@}
+
+  ///@{
+  /// LAPLACIAN_UPDATED (default) or LAPLACIAN_FIXED.
+  vtkSetMacro(LaplacianWeights, int);
+  vtkGetMacro(LaplacianWeights, int);
+  void SetLaplacianWeightsToUpdated() { this->SetLaplacianWeights(LAPLACIAN_UPDATED); }
+  void SetLaplacianWeightsToFixed() { this->SetLaplacianWeights(LAPLACIAN_FIXED); }
+  ///@}
+
+  ///@{
+  /// Divide S (and δ) by the input's mean edge length or √(surface area); NORMALIZATION_NONE by default.
+  vtkSetMacro(ScaleNormalization, int);
+  vtkGetMacro(ScaleNormalization, int);
+  void SetScaleNormalizationToNone() { this->SetScaleNormalization(NORMALIZATION_NONE); }
+  void SetScaleNormalizationToMeanEdgeLength() { this->SetScaleNormalization(NORMALIZATION_MEAN_EDGE_LENGTH); }
+  void SetScaleNormalizationToSqrtArea() { this->SetScaleNormalization(NORMALIZATION_SQRT_AREA); }
+  ///@}
+
+  ///@{
+  /// Also output the δ_k vectors as "LPSDelta" (off by default).
+  vtkSetMacro(OutputDeltaCoordinates, bool);
+  vtkGetMacro(OutputDeltaCoordinates, bool);
+  vtkBooleanMacro(OutputDeltaCoordinates, bool);
+  ///@}
+
+protected:
+  vtkLaplacianPyramidSignature();
+  ~vtkLaplacianPyramidSignature() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfLevels = 30;
+  double SigmaFactor = 1.0;
+  double Sigma = 0.0;
+  int GaussianWeights = GAUSSIAN_FIXED;
+  int LaplacianWeights = LAPLACIAN_UPDATED;
+  int ScaleNormalization = NORMALIZATION_NONE;
+  bool OutputDeltaCoordinates = false;
+
+private:
+  vtkLaplacianPyramidSignature(const vtkLaplacianPyramidSignature&) = delete;
+  void operator=(const vtkLaplacianPyramidSignature&) = delete;
+};
+
+#endif

@@ -1,0 +1,32 @@
+# Thin wrapper: set-up (apt packages when missing), configure, build, run. See README.md.
+BUILD ?= build
+JOBS  ?= $(shell nproc)
+CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=Release
+
+.PHONY: all setup configure build demo test clean
+
+all: build
+
+setup:
+	@bash scripts/setup.sh
+
+$(BUILD)/CMakeCache.txt:
+	@cmake -S . -B $(BUILD) $(CMAKE_ARGS) > $(BUILD).configure.log 2>&1 || { cat $(BUILD).configure.log; exit 1; }
+
+configure: setup $(BUILD)/CMakeCache.txt
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS) -- --no-print-directory -s > $(BUILD).build.log 2>&1 || { tail -50 $(BUILD).build.log; exit 1; }
+
+# The main job on a bundled mesh: the signature as .vtp and a picture of level 1's colour map.
+demo: build
+	@mkdir -p demo-output
+	@xvfb-run -a $(BUILD)/bin/lps signature Testing/Data/bunny_npm.off -o demo-output/bunny_lps.vtp \
+	  --png demo-output/bunny_lps_level1.png --png-level 1
+	@echo "demo: wrote demo-output/bunny_lps.vtp (point array LPS, 30 levels) and demo-output/bunny_lps_level1.png"
+
+test: build
+	@cd $(BUILD) && xvfb-run -a ctest --output-on-failure -j $(JOBS)
+
+clean:
+	@rm -rf $(BUILD) $(BUILD).configure.log $(BUILD).build.log demo-output

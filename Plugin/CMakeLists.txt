@@ -1,0 +1,4 @@
+paraview_add_plugin(LaplacianPyramid
+  VERSION            "${PROJECT_VERSION}"
+  MODULES            LaplacianPyramid::Filters
+  SERVER_MANAGER_XML LaplacianPyramid.xml)
