@@ -11,12 +11,13 @@ setup:
 	@bash scripts/setup.sh
 
 $(BUILD)/CMakeCache.txt:
-	@cmake -S . -B $(BUILD) $(CMAKE_ARGS) > $(BUILD).configure.log 2>&1 || { cat $(BUILD).configure.log; exit 1; }
+	@mkdir -p $(BUILD)
+	@cmake -S . -B $(BUILD) $(CMAKE_ARGS) > $(BUILD)/configure.log 2>&1 || { cat $(BUILD)/configure.log; exit 1; }
 
 configure: setup $(BUILD)/CMakeCache.txt
 
 build: configure
-	@cmake --build $(BUILD) -j $(JOBS) -- --no-print-directory -s > $(BUILD).build.log 2>&1 || { tail -50 $(BUILD).build.log; exit 1; }
+	@cmake --build $(BUILD) -j $(JOBS) > $(BUILD)/build.log 2>&1 || { grep -B2 -A8 -m5 'error' $(BUILD)/build.log || tail -50 $(BUILD)/build.log; exit 1; }
 
 # The main job on a bundled mesh: the signature as .vtp and a picture of level 1's colour map.
 demo: build
@@ -29,4 +30,4 @@ test: build
 	@cd $(BUILD) && xvfb-run -a ctest --output-on-failure -j $(JOBS)
 
 clean:
-	@rm -rf $(BUILD) $(BUILD).configure.log $(BUILD).build.log demo-output
+	@rm -rf $(BUILD) demo-output

@@ -2,11 +2,12 @@
 add_executable(lps
   Cxx/lps.cxx
   Cxx/lpsMeshIO.cxx
+  Cxx/lpsMessages.cxx
   Cxx/lpsRender.cxx)
 target_link_libraries(lps PRIVATE
   LaplacianPyramid::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::IOImage
+  VTK::FiltersCore VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
   VTK::InteractionStyle)
 target_compile_definitions(lps PRIVATE LPS_VERSION="${PROJECT_VERSION}")

@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="LaplacianPyramidSignature" class="vtkLaplacianPyramidSignature"
-                 label="Laplacian Pyramid Signature (3DLPS)">
+                 label="Laplacian Pyramid Signature">
       <Documentation
         long_help="Per-vertex 3D Laplacian Pyramid Signature of a triangle mesh: point array LPS with one component per level."
         short_help="3D Laplacian Pyramid Signature.">

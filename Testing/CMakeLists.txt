@@ -1,2 +1,31 @@
 # The whole suite: core unit tests, VTK filter tests, Python, ParaView and image-regression tests.
 add_subdirectory("${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx" "${CMAKE_BINARY_DIR}/Filters/Testing/Cxx")
+
+set(lps_python_path "${CMAKE_BINARY_DIR}/${LPS_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+set(lps_test_env
+  "PYTHONPATH=${lps_python_path}"
+  "LPS_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/Data"
+  "LPS_TEST_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Baseline"
+  "LPS_TEST_TEMP=${CMAKE_BINARY_DIR}/Testing/Temporary"
+  "LPS_BINARY=$<TARGET_FILE:lps>")
+
+# Python tests run in Debian's /usr/bin/python3 (the python3 first on PATH may lack vtkmodules).
+set(LPS_SYSTEM_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python interpreter with vtkmodules")
+if (LPS_PYTHON_ENABLED)
+  add_test(NAME python.lps_package_cli_and_reference
+    COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_lps_python.py")
+  set_tests_properties(python.lps_package_cli_and_reference PROPERTIES ENVIRONMENT "${lps_test_env}" TIMEOUT 600)
+endif ()
+
+# Offscreen image regression: lps renders level 5 of the bunny's signature; compared with the committed baseline.
+add_test(NAME render.image_regression_bunny_level5
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_image_regression.py")
+set_tests_properties(render.image_regression_bunny_level5 PROPERTIES ENVIRONMENT "${lps_test_env}" TIMEOUT 300)
+
+if (LPS_WITH_PARAVIEW)
+  find_program(LPS_PVBATCH NAMES pvbatch REQUIRED)
+  add_test(NAME paraview.plugin_in_pvbatch
+    COMMAND "${LPS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_paraview_plugin.py")
+  set_tests_properties(paraview.plugin_in_pvbatch PROPERTIES
+    ENVIRONMENT "${lps_test_env};LPS_PLUGIN=${LPS_PLUGIN_FILE}" TIMEOUT 300)
+endif ()

@@ -1,6 +1,7 @@
 // lps: the command-line face of the LaplacianPyramid filters. Every step is a filter of the module; this file
 // only parses arguments, reads, runs the pipeline and writes.
 #include "lpsMeshIO.h"
+#include "lpsMessages.h"
 #include "lpsRender.h"
 
 #include "vtkLaplacianPyramidSignature.h"
@@ -253,6 +254,7 @@ int main(int argc, char** argv)
     return 2;
   }
   const std::string command = argv[1];
+  lps::cli::installCommandLineOutputWindow();
   try
   {
     if (command == "--version")

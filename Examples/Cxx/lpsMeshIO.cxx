@@ -1,5 +1,7 @@
 #include "lpsMeshIO.h"
 
+#include "lpsMessages.h"
+
 #include "vtkOFFMeshReader.h"
 
 #include <vtkAlgorithm.h>
@@ -29,22 +31,6 @@ struct ErrorLog
 {
   bool failed = false;
 };
-
-/// VTK's message text is "ERROR: In file, line N\nclass (0x...): message"; keep the message.
-std::string shortMessage(const char* text)
-{
-  std::string message = text ? text : "";
-  const std::size_t cut = message.find("): ");
-  if (cut != std::string::npos)
-  {
-    message = message.substr(cut + 3);
-  }
-  while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
-  {
-    message.pop_back();
-  }
-  return message;
-}
 
 void onMessage(vtkObject*, unsigned long event, void* clientData, void* callData)
 {
@@ -163,7 +149,7 @@ bool writePolyData(vtkPolyData* mesh, const std::string& path)
   writer->SetInputData(mesh);
   // Inline binary (base64): raw appended data does not read back in this ParaView 5.11 (Debian's expat).
   writer->SetDataModeToBinary();
-  if (!writer->Write())
+  if (!writer->Write() || writer->GetErrorCode() != 0)
   {
     std::cerr << "lps: error: cannot write '" << path << "'\n";
     return false;

@@ -7,6 +7,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -16,6 +17,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <iostream>
 #include <vector>
@@ -51,6 +53,13 @@ vtkSmartPointer<vtkColorTransferFunction> viridis(double lo, double hi)
 
 bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::string& pngPath)
 {
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    // This VTK renders offscreen through GLX, which still needs an X server.
+    std::cerr << "lps: error: rendering needs an X display; run the command under `xvfb-run -a`\n";
+    return false;
+  }
   vtkDataArray* array = mesh->GetPointData()->GetArray(options.arrayName.c_str());
   if (!array)
   {
@@ -80,8 +89,12 @@ bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::
     hi = lo + 1.0;
   }
 
+  auto normals = vtkSmartPointer<vtkPolyDataNormals>::New(); // smooth shading
+  normals->SetInputData(mesh);
+  normals->SplittingOff();
+  normals->Update();
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(mesh);
+  mapper->SetInputConnection(normals->GetOutputPort());
   mapper->SetScalarModeToUsePointFieldData();
   mapper->SelectColorArray(options.arrayName.c_str());
   mapper->SetArrayComponent(options.component);
