@@ -21,7 +21,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(lps_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMisc
   IOXML IOLegacy IOPLY IOGeometry FiltersCore FiltersSources
-  RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle TestingRendering)
+  IOImage RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle)
 if (LPS_WITH_PARAVIEW)
   find_package(ParaView 5.10 REQUIRED)
   # ParaView's VTK: its vtk_module_* functions and VTK:: targets come with ParaView's package.

@@ -29,3 +29,26 @@ if (LPS_WITH_PARAVIEW)
   set_tests_properties(paraview.plugin_in_pvbatch PROPERTIES
     ENVIRONMENT "${lps_test_env};LPS_PLUGIN=${LPS_PLUGIN_FILE}" TIMEOUT 300)
 endif ()
+
+# The example scripts stay working: each runs on a bundled mesh.
+if (LPS_PYTHON_ENABLED)
+  add_test(NAME examples.python_signature_script
+    COMMAND "${LPS_SYSTEM_PYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/signature.py"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Data/teapot_npm.off" "${CMAKE_BINARY_DIR}/Testing/Temporary/teapot_lps.vtp"
+            --levels 8)
+  set_tests_properties(examples.python_signature_script PROPERTIES
+    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "792 vertices.*wrote" TIMEOUT 120)
+endif ()
+if (LPS_WITH_PARAVIEW)
+  add_test(NAME examples.pvbatch_signature_script
+    COMMAND "${LPS_PVBATCH}" "${PROJECT_SOURCE_DIR}/Examples/Python/paraview_signature.py" "${LPS_PLUGIN_FILE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Data/sphere.off" "${CMAKE_BINARY_DIR}/Testing/Temporary/sphere_pv.png")
+  set_tests_properties(examples.pvbatch_signature_script PROPERTIES
+    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "wrote .*sphere_pv.png" TIMEOUT 300)
+  find_program(LPS_PVPYTHON NAMES pvpython REQUIRED)
+  add_test(NAME python.import_lps_in_pvpython
+    COMMAND "${LPS_PVPYTHON}" -c
+      "from lps import vtkLaplacianPyramidSignature as F; import paraview.simple; f = F(); print('levels', f.GetNumberOfLevels())")
+  set_tests_properties(python.import_lps_in_pvpython PROPERTIES
+    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "levels 30" TIMEOUT 120)
+endif ()
