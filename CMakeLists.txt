@@ -77,6 +77,7 @@ if (LPS_WITH_PARAVIEW)
 endif ()
 
 add_subdirectory(Examples)
+add_subdirectory(Testing/Benchmark)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()

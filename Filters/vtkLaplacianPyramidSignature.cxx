@@ -1,5 +1,6 @@
 #include "vtkLaplacianPyramidSignature.h"
 
+#include "LargePageAllocator.h"
 #include "LaplacianPyramidSignature.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -21,14 +22,16 @@ vtkLaplacianPyramidSignature::vtkLaplacianPyramidSignature() = default;
 
 namespace
 {
-vtkSmartPointer<vtkDoubleArray> makeArray(const char* name, int components, vtkIdType tuples,
-  const std::vector<double>& values)
+/// A double array of tuples × components whose storage is advised as huge pages (see LargePageAllocator.h):
+/// at a million vertices and 30 levels the array is 240 MB, and 4 KiB page faults would cost about 0.4 s.
+vtkSmartPointer<vtkDoubleArray> newLargeArray(const char* name, int components, vtkIdType tuples)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(tuples);
-  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  const vtkIdType values = tuples * components;
+  double* storage = lps::LargePageAllocator<double>().allocate(static_cast<std::size_t>(values));
+  array->SetArray(storage, values, /*save=*/0, vtkDoubleArray::VTK_DATA_ARRAY_FREE);
   return array;
 }
 
@@ -127,11 +130,33 @@ int vtkLaplacianPyramidSignature::RequestData(
     return 1;
   }
 
+  // The core writes straight into the output arrays.
+  const vtkIdType n = input->GetNumberOfPoints();
+  const int m = this->NumberOfLevels;
+  vtkSmartPointer<vtkDoubleArray> signature = newLargeArray("LPS", m, n);
+  for (int k = 0; k < m; ++k)
+  {
+    signature->SetComponentName(k, ("S" + std::to_string(k + 1)).c_str());
+  }
+  vtkSmartPointer<vtkDoubleArray> delta;
+  if (this->OutputDeltaCoordinates)
+  {
+    delta = newLargeArray("LPSDelta", 3 * m, n);
+    for (int k = 0; k < m; ++k)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        delta->SetComponentName(3 * k + a, ("delta" + std::to_string(k + 1) + "XYZ"[a]).c_str());
+      }
+    }
+  }
+
   lps::SignatureResult result;
   try
   {
-    result = lps::computeLaplacianPyramidSignature(
-      mesh.positions, mesh.triangles, options, lps::vtk::smpParallelFor(), [this](double fraction) {
+    result = lps::computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, options,
+      lps::SignatureOutput{ signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr },
+      lps::vtk::smpParallelFor(), [this](double fraction) {
         this->UpdateProgress(fraction);
         return !this->GetAbortExecute();
       });
@@ -146,25 +171,12 @@ int vtkLaplacianPyramidSignature::RequestData(
     return 0;
   }
 
+  this->OperatorBuildSeconds = result.operatorSeconds;
+  this->LevelsSeconds = result.levelSeconds;
   output->ShallowCopy(input);
-  const vtkIdType n = input->GetNumberOfPoints();
-  const int m = this->NumberOfLevels;
-  vtkSmartPointer<vtkDoubleArray> signature = makeArray("LPS", m, n, result.signature);
-  for (int k = 0; k < m; ++k)
-  {
-    signature->SetComponentName(k, ("S" + std::to_string(k + 1)).c_str());
-  }
   output->GetPointData()->AddArray(signature);
-  if (this->OutputDeltaCoordinates)
+  if (delta)
   {
-    vtkSmartPointer<vtkDoubleArray> delta = makeArray("LPSDelta", 3 * m, n, result.delta);
-    for (int k = 0; k < m; ++k)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        delta->SetComponentName(3 * k + a, ("delta" + std::to_string(k + 1) + "XYZ"[a]).c_str());
-      }
-    }
     output->GetPointData()->AddArray(delta);
   }
   addFieldValue(output, "LPSSigma", result.sigma);

@@ -95,6 +95,12 @@ public:
   vtkBooleanMacro(OutputDeltaCoordinates, bool);
   ///@}
 
+  ///@{
+  /// Wall times of the last run: topology and Gaussian operator build, and the levels (seconds).
+  vtkGetMacro(OperatorBuildSeconds, double);
+  vtkGetMacro(LevelsSeconds, double);
+  ///@}
+
 protected:
   vtkLaplacianPyramidSignature();
   ~vtkLaplacianPyramidSignature() override = default;
@@ -108,6 +114,8 @@ protected:
   int LaplacianWeights = LAPLACIAN_UPDATED;
   int ScaleNormalization = NORMALIZATION_NONE;
   bool OutputDeltaCoordinates = false;
+  double OperatorBuildSeconds = 0.0;
+  double LevelsSeconds = 0.0;
 
 private:
   vtkLaplacianPyramidSignature(const vtkLaplacianPyramidSignature&) = delete;

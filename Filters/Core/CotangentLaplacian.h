@@ -28,6 +28,69 @@ constexpr double DegenerateTriangleTolerance = 1e-12;
 void cornerCotangents(const Points& positions, const Triangles& triangles, std::vector<double>& cotangents,
   const ParallelFor& parallelFor = serialFor);
 
+/// Calls sink(i, δ_i) for every vertex i (possibly concurrently for different i), δ = L·C with the weights given
+/// by cornerCotangents: the one implementation of the rules above, shared by cotangentHighpass and the pyramid.
+template <typename Sink>
+void forEachHighpass(const Points& positions, const Triangles& triangles, const MeshTopology& topology,
+  const std::vector<double>& cotangents, const ParallelFor& parallelFor, Sink&& sink)
+{
+  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  const SparseRows& vt = topology.vertexTriangles;
+  const double* p = positions.data();
+  const std::int32_t* corner = triangles.data();
+  parallelFor(n, [&](std::size_t begin, std::size_t end) {
+    std::vector<std::int32_t> ring; // only for the rare uniform fallback
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      double wx = 0.0, wy = 0.0, wz = 0.0, weightSum = 0.0;
+      for (std::int64_t k = vt.rowStart[i]; k < vt.rowStart[i + 1]; ++k)
+      {
+        const std::size_t t = static_cast<std::size_t>(vt.column[k]);
+        const std::int32_t* tri = corner + 3 * t;
+        // The corner of t at i. A triangle with i at several corners is degenerate (cotangents 0): it adds nothing.
+        const int c = static_cast<std::size_t>(tri[0]) == i ? 0 : (static_cast<std::size_t>(tri[1]) == i ? 1 : 2);
+        const int next = c == 2 ? 0 : c + 1;
+        const int prev = c == 0 ? 2 : c - 1;
+        // Edge (i, next) is opposite corner prev; edge (i, prev) is opposite corner next.
+        const double wNext = cotangents[3 * t + prev];
+        const double wPrev = cotangents[3 * t + next];
+        const double* a = p + 3 * static_cast<std::size_t>(tri[next]);
+        const double* b = p + 3 * static_cast<std::size_t>(tri[prev]);
+        wx += wNext * a[0] + wPrev * b[0];
+        wy += wNext * a[1] + wPrev * b[1];
+        wz += wNext * a[2] + wPrev * b[2];
+        weightSum += wNext + wPrev;
+      }
+      const double* ci = p + 3 * i;
+      double delta[3] = { 0.0, 0.0, 0.0 };
+      if (weightSum > 0.0)
+      {
+        const double inverse = 1.0 / weightSum;
+        delta[0] = ci[0] - wx * inverse;
+        delta[1] = ci[1] - wy * inverse;
+        delta[2] = ci[2] - wz * inverse;
+      }
+      else if (gatherOneRing(i, triangles, topology, ring), !ring.empty())
+      {
+        double mean[3] = { 0.0, 0.0, 0.0 };
+        for (const std::int32_t j : ring)
+        {
+          const double* q = p + 3 * static_cast<std::size_t>(j);
+          mean[0] += q[0];
+          mean[1] += q[1];
+          mean[2] += q[2];
+        }
+        const double count = static_cast<double>(ring.size());
+        for (int a = 0; a < 3; ++a)
+        {
+          delta[a] = ci[a] - mean[a] / count;
+        }
+      }
+      sink(i, delta);
+    }
+  });
+}
+
 /// The highpass band δ = L·C with the weights given by cornerCotangents.
 /// Inputs:  positions   n×3 current positions C
 ///          triangles   f×3 corners

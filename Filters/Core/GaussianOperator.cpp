@@ -11,18 +11,54 @@ namespace lps
 namespace
 {
 
-/// Uniform grid of cubic cells of side ≥ 3σ: the 3σ ball of a point lies in its cell's 3×3×3 block.
-class NeighbourGrid
+/// The indices 0..n-1 ordered by keys[i] (ties by index): LSD radix sort on the bits below keyLimit.
+std::vector<std::int32_t> sortByKey(const std::vector<std::uint64_t>& keys, std::uint64_t keyLimit)
+{
+  const std::size_t n = keys.size();
+  std::vector<std::int32_t> order(n), scratch(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    order[i] = static_cast<std::int32_t>(i);
+  }
+  constexpr int digitBits = 11;
+  constexpr std::size_t buckets = std::size_t(1) << digitBits;
+  std::vector<std::size_t> count(buckets);
+  for (int shift = 0; shift < 64 && (keyLimit - 1) >> shift; shift += digitBits)
+  {
+    std::fill(count.begin(), count.end(), 0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      ++count[(keys[i] >> shift) & (buckets - 1)];
+    }
+    std::size_t sum = 0;
+    for (std::size_t& c : count)
+    {
+      const std::size_t here = c;
+      c = sum;
+      sum += here;
+    }
+    for (const std::int32_t i : order) // stable: keeps the order of the previous digits
+    {
+      scratch[count[(keys[i] >> shift) & (buckets - 1)]++] = i;
+    }
+    order.swap(scratch);
+  }
+  return order;
+}
+
+/// Points bucketed into a uniform grid of cubic cells of side ≥ 3σ, so that a point's 3σ ball lies in the 3×3×3
+/// block of cells around its own. Points are stored sorted by cell (row-major keys: x fastest), with their
+/// coordinates copied contiguously, so a block is scanned as at most 9 contiguous runs.
+class CellGrid
 {
 public:
-  NeighbourGrid(const Points& positions, double radius)
-    : Positions(positions)
+  CellGrid(const Points& positions, double radius)
   {
     const Eigen::RowVector3d lo = positions.colwise().minCoeff();
     const Eigen::RowVector3d hi = positions.colwise().maxCoeff();
     this->Origin = lo;
     const double extent = (hi - lo).maxCoeff();
-    // Cap the cell count per axis at 2^20 so that linear keys fit 64 bits; larger cells stay correct.
+    // Cap the cell count per axis at 2^20 so that keys fit 64 bits; larger cells only add candidates.
     this->CellSize = std::max(radius, extent / double(1 << 20));
     if (!(this->CellSize > 0.0))
     {
@@ -32,65 +68,75 @@ public:
     {
       this->Dims[a] = static_cast<std::int64_t>(std::floor((hi[a] - lo[a]) / this->CellSize)) + 1;
     }
+
     const std::size_t n = static_cast<std::size_t>(positions.rows());
-    this->Order.resize(n);
-    std::iota(this->Order.begin(), this->Order.end(), 0);
     std::vector<std::uint64_t> keys(n);
     for (std::size_t i = 0; i < n; ++i)
     {
-      keys[i] = this->key(this->cellOf(i));
+      keys[i] = this->key(this->cellOf(positions.row(i)));
     }
-    std::sort(this->Order.begin(), this->Order.end(), [&](std::int32_t a, std::int32_t b) {
-      return keys[a] < keys[b] || (keys[a] == keys[b] && a < b);
-    });
-    this->SortedKeys.resize(n);
+    const std::uint64_t cellCount = static_cast<std::uint64_t>(this->Dims[0] * this->Dims[1] * this->Dims[2]);
+    this->Order = sortByKey(keys, cellCount);
+    this->Sorted.resize(3 * n);
     for (std::size_t k = 0; k < n; ++k)
     {
-      this->SortedKeys[k] = keys[this->Order[k]];
+      const std::int32_t i = this->Order[k];
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Sorted[3 * k + a] = positions(i, a);
+      }
+      if (k == 0 || keys[i] != keys[this->Order[k - 1]])
+      {
+        this->CellKeys.push_back(keys[i]);
+        this->CellStart.push_back(static_cast<std::int64_t>(k));
+      }
     }
+    this->CellStart.push_back(static_cast<std::int64_t>(n));
   }
 
-  /// Calls visit(j) for every point j in the 27 cells around point i (a superset of its radius ball).
-  template <typename Visit>
-  void forCandidates(std::size_t i, Visit&& visit) const
+  std::size_t occupiedCells() const { return this->CellKeys.size(); }
+
+  /// The sorted-position ranges [first, last) of the points in the 3×3×3 block around occupied cell c.
+  void blockRuns(std::size_t c, std::vector<std::array<std::int64_t, 2>>& runs) const
   {
-    const std::array<std::int64_t, 3> c = this->cellOf(i);
+    runs.clear();
+    const std::uint64_t k = this->CellKeys[c];
+    const std::int64_t x = static_cast<std::int64_t>(k % this->Dims[0]);
+    const std::int64_t y = static_cast<std::int64_t>((k / this->Dims[0]) % this->Dims[1]);
+    const std::int64_t z = static_cast<std::int64_t>(k / (this->Dims[0] * this->Dims[1]));
     for (std::int64_t dz = -1; dz <= 1; ++dz)
     {
-      const std::int64_t z = c[2] + dz;
-      if (z < 0 || z >= this->Dims[2])
-      {
-        continue;
-      }
       for (std::int64_t dy = -1; dy <= 1; ++dy)
       {
-        const std::int64_t y = c[1] + dy;
-        if (y < 0 || y >= this->Dims[1])
+        if (z + dz < 0 || z + dz >= this->Dims[2] || y + dy < 0 || y + dy >= this->Dims[1])
         {
           continue;
         }
-        // Cells x-1..x+1 of one row are consecutive keys: one contiguous run of the sorted order.
-        const std::uint64_t first = this->key({ std::max<std::int64_t>(c[0] - 1, 0), y, z });
-        const std::uint64_t last = this->key({ std::min<std::int64_t>(c[0] + 1, this->Dims[0] - 1), y, z });
-        auto begin = std::lower_bound(this->SortedKeys.begin(), this->SortedKeys.end(), first);
-        auto end = std::upper_bound(begin, this->SortedKeys.end(), last);
-        for (auto it = begin; it != end; ++it)
+        const std::uint64_t first = this->key({ std::max<std::int64_t>(x - 1, 0), y + dy, z + dz });
+        const std::uint64_t last = this->key({ std::min<std::int64_t>(x + 1, this->Dims[0] - 1), y + dy, z + dz });
+        const auto begin = std::lower_bound(this->CellKeys.begin(), this->CellKeys.end(), first);
+        const auto end = std::upper_bound(begin, this->CellKeys.end(), last);
+        if (begin != end)
         {
-          visit(static_cast<std::size_t>(this->Order[it - this->SortedKeys.begin()]));
+          runs.push_back({ this->CellStart[begin - this->CellKeys.begin()], this->CellStart[end - this->CellKeys.begin()] });
         }
       }
     }
   }
 
+  std::int64_t cellBegin(std::size_t c) const { return this->CellStart[c]; }
+  std::int64_t cellEnd(std::size_t c) const { return this->CellStart[c + 1]; }
+  const double* sortedPoint(std::int64_t k) const { return &this->Sorted[3 * k]; }
+  std::int32_t original(std::int64_t k) const { return this->Order[k]; }
+
 private:
-  std::array<std::int64_t, 3> cellOf(std::size_t i) const
+  std::array<std::int64_t, 3> cellOf(const Eigen::RowVector3d& p) const
   {
     std::array<std::int64_t, 3> c;
     for (int a = 0; a < 3; ++a)
     {
       c[a] = std::clamp<std::int64_t>(
-        static_cast<std::int64_t>(std::floor((this->Positions(i, a) - this->Origin[a]) / this->CellSize)), 0,
-        this->Dims[a] - 1);
+        static_cast<std::int64_t>(std::floor((p[a] - this->Origin[a]) / this->CellSize)), 0, this->Dims[a] - 1);
     }
     return c;
   }
@@ -100,13 +146,20 @@ private:
     return static_cast<std::uint64_t>((c[2] * this->Dims[1] + c[1]) * this->Dims[0] + c[0]);
   }
 
-  const Points& Positions;
   Eigen::RowVector3d Origin;
   double CellSize = 1.0;
   std::int64_t Dims[3] = { 1, 1, 1 };
-  std::vector<std::int32_t> Order;
-  std::vector<std::uint64_t> SortedKeys;
+  std::vector<std::int32_t> Order;    // sorted position → original index
+  std::vector<double> Sorted;         // coordinates in sorted order
+  std::vector<std::uint64_t> CellKeys; // occupied cells, ascending
+  std::vector<std::int64_t> CellStart; // sorted positions of each occupied cell, plus the end
 };
+
+inline double squaredDistance(const double* a, const double* b)
+{
+  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz;
+}
 
 } // namespace
 
@@ -118,8 +171,7 @@ SparseRows buildGaussianOperator(
     throw std::invalid_argument("the Gaussian sigma must be a finite number > 0, got " + std::to_string(sigma));
   }
   const std::size_t n = static_cast<std::size_t>(positions.rows());
-  const double radius = 3.0 * sigma;
-  const double radius2 = radius * radius;
+  const double radius2 = 9.0 * sigma * sigma;
   const double inverseTwoSigma2 = 1.0 / (2.0 * sigma * sigma);
 
   SparseRows G;
@@ -128,16 +180,28 @@ SparseRows buildGaussianOperator(
   {
     return G;
   }
-  const NeighbourGrid grid(positions, radius);
+  const CellGrid grid(positions, 3.0 * sigma);
+  const std::size_t cells = grid.occupiedCells();
 
-  // Pass 1: row sizes, so that the rows are filled in place without per-row allocation.
-  parallelFor(n, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
+  // Pass 1: row sizes, so that the rows are filled in place, without per-row allocation.
+  parallelFor(cells, [&](std::size_t begin, std::size_t end) {
+    std::vector<std::array<std::int64_t, 2>> runs;
+    for (std::size_t c = begin; c < end; ++c)
     {
-      std::int64_t count = 0;
-      const Eigen::RowVector3d p = positions.row(i);
-      grid.forCandidates(i, [&](std::size_t j) { count += (positions.row(j) - p).squaredNorm() < radius2; });
-      G.rowStart[i + 1] = count;
+      grid.blockRuns(c, runs);
+      for (std::int64_t p = grid.cellBegin(c); p < grid.cellEnd(c); ++p)
+      {
+        const double* x = grid.sortedPoint(p);
+        std::int64_t count = 0;
+        for (const auto& run : runs)
+        {
+          for (std::int64_t q = run[0]; q < run[1]; ++q)
+          {
+            count += squaredDistance(x, grid.sortedPoint(q)) < radius2;
+          }
+        }
+        G.rowStart[grid.original(p) + 1] = count;
+      }
     }
   });
   std::partial_sum(G.rowStart.begin(), G.rowStart.end(), G.rowStart.begin());
@@ -145,37 +209,39 @@ SparseRows buildGaussianOperator(
   if (entries > maxEntries)
   {
     throw std::length_error("the Gaussian operator would hold " + std::to_string(entries) + " entries (" +
-      std::to_string(entries / std::max<std::size_t>(n, 1)) +
-      " neighbours per vertex), more than the limit of " + std::to_string(maxEntries) +
-      "; use a smaller SigmaFactor or Sigma");
+      std::to_string(entries / n) + " neighbours per vertex), more than the limit of " +
+      std::to_string(maxEntries) + "; use a smaller SigmaFactor or Sigma");
   }
   G.column.resize(entries);
   G.value.resize(entries);
 
-  // Pass 2: weights, sorted by column, normalised by the row sum.
-  parallelFor(n, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
+  // Pass 2: the weights, normalised by their row sum. Columns come in sorted-cell order.
+  parallelFor(cells, [&](std::size_t begin, std::size_t end) {
+    std::vector<std::array<std::int64_t, 2>> runs;
+    for (std::size_t c = begin; c < end; ++c)
     {
-      const std::int64_t start = G.rowStart[i];
-      std::int64_t k = start;
-      const Eigen::RowVector3d p = positions.row(i);
-      grid.forCandidates(i, [&](std::size_t j) {
-        if ((positions.row(j) - p).squaredNorm() < radius2)
+      grid.blockRuns(c, runs);
+      for (std::int64_t p = grid.cellBegin(c); p < grid.cellEnd(c); ++p)
+      {
+        const double* x = grid.sortedPoint(p);
+        const std::int64_t start = G.rowStart[grid.original(p)];
+        std::int64_t k = start;
+        for (const auto& run : runs)
         {
-          G.column[k++] = static_cast<std::int32_t>(j);
+          for (std::int64_t q = run[0]; q < run[1]; ++q)
+          {
+            const double d2 = squaredDistance(x, grid.sortedPoint(q));
+            if (d2 < radius2)
+            {
+              G.column[k] = grid.original(q);
+              G.value[k++] = d2;
+            }
+          }
         }
-      });
-      std::sort(G.column.begin() + start, G.column.begin() + k);
-      double sum = 0.0;
-      for (std::int64_t e = start; e < k; ++e)
-      {
-        const double w = std::exp(-(positions.row(G.column[e]) - p).squaredNorm() * inverseTwoSigma2);
-        G.value[e] = w;
-        sum += w;
-      }
-      for (std::int64_t e = start; e < k; ++e)
-      {
-        G.value[e] /= sum;
+        // Eigen's vectorised exp (within an ulp or two of std::exp) on the row's squared distances.
+        Eigen::Map<Eigen::ArrayXd> row(G.value.data() + start, k - start);
+        row = (row * -inverseTwoSigma2).exp();
+        row *= 1.0 / row.sum();
       }
     }
   });
@@ -186,15 +252,26 @@ void applyRows(const SparseRows& G, const Points& in, Points& out, const Paralle
 {
   const std::size_t n = G.rows();
   out.resize(static_cast<Eigen::Index>(n), 3);
+  const double* source = in.data();
+  double* target = out.data();
+  const std::int64_t* rowStart = G.rowStart.data();
+  const std::int32_t* column = G.column.data();
+  const double* value = G.value.data();
   parallelFor(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
-      Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
-      for (std::int64_t e = G.rowStart[i]; e < G.rowStart[i + 1]; ++e)
+      double x = 0.0, y = 0.0, z = 0.0;
+      for (std::int64_t e = rowStart[i]; e < rowStart[i + 1]; ++e)
       {
-        sum += G.value[e] * in.row(G.column[e]);
+        const double w = value[e];
+        const double* p = source + 3 * static_cast<std::size_t>(column[e]);
+        x += w * p[0];
+        y += w * p[1];
+        z += w * p[2];
       }
-      out.row(static_cast<Eigen::Index>(i)) = sum;
+      target[3 * i] = x;
+      target[3 * i + 1] = y;
+      target[3 * i + 2] = z;
     }
   });
 }

@@ -16,7 +16,7 @@ namespace lps
 ///          sigma       σ > 0
 ///          maxEntries  refuse (std::length_error) to build an operator with more stored entries than this
 ///          parallelFor runner for the per-vertex loops
-/// Output:  G, n rows, columns ascending within a row.
+/// Output:  G, n rows (the order of the columns within a row is unspecified).
 /// Throws std::invalid_argument for σ ≤ 0 or non-finite σ.
 SparseRows buildGaussianOperator(const Points& positions, double sigma, std::size_t maxEntries,
   const ParallelFor& parallelFor = serialFor);

@@ -4,19 +4,19 @@
 #include "GaussianOperator.h"
 #include "MeshTopology.h"
 
+#include <chrono>
 #include <cmath>
 #include <string>
 
 namespace lps
 {
-
-SignatureResult computeLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
-  const SignatureOptions& options, const ParallelFor& parallelFor, const ProgressCallback& progress)
+namespace
 {
-  const int m = options.numberOfLevels;
-  if (m < 1)
+void validate(const Points& positions, const Triangles& triangles, const SignatureOptions& options)
+{
+  if (options.numberOfLevels < 1)
   {
-    throw std::invalid_argument("the number of levels must be ≥ 1, got " + std::to_string(m));
+    throw std::invalid_argument("the number of levels must be ≥ 1, got " + std::to_string(options.numberOfLevels));
   }
   if (options.sigma <= 0.0 && !(options.sigmaFactor > 0.0 && std::isfinite(options.sigmaFactor)))
   {
@@ -35,16 +35,53 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
   {
     throw std::invalid_argument("the mesh has NaN or infinite point coordinates");
   }
+}
+
+/// out[i*width + k*stride + a] = levelMajor[(k*n + i)*stride + a]: from one block per level to one row per vertex.
+void interleaveLevels(const LargeVector<double>& levelMajor, std::size_t n, int levels, int stride, double* out,
+  const ParallelFor& parallelFor)
+{
+  const std::size_t width = static_cast<std::size_t>(levels) * stride;
+  parallelFor(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      for (int k = 0; k < levels; ++k)
+      {
+        for (int a = 0; a < stride; ++a)
+        {
+          out[i * width + k * stride + a] = levelMajor[(k * n + i) * stride + a];
+        }
+      }
+    }
+  });
+}
+} // namespace
+
+SignatureResult computeLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
+  const SignatureOptions& options, const SignatureOutput& out, const ParallelFor& parallelFor,
+  const ProgressCallback& progress)
+{
+  validate(positions, triangles, options);
+  if (!out.signature || (options.keepDelta && !out.delta))
+  {
+    throw std::invalid_argument("no output buffer for the signature (or for δ)");
+  }
   const auto report = [&](double fraction) {
     if (progress && !progress(fraction))
     {
       throw Cancelled();
     }
   };
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
+  };
+  const Clock::time_point start = Clock::now();
 
+  const int m = options.numberOfLevels;
   const std::size_t n = static_cast<std::size_t>(positions.rows());
-  const MeshTopology topology = buildMeshTopology(n, triangles);
-  const double edge = meanEdgeLength(positions, topology);
+  const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
+  const double edge = meanEdgeLength(positions, triangles, topology, parallelFor);
 
   SignatureResult result;
   result.levels = static_cast<std::size_t>(m);
@@ -78,25 +115,24 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
   {
     G = buildGaussianOperator(positions, result.sigma, options.maxGaussianEntries, parallelFor);
   }
-  // Progress: building G once is about as costly as a few levels; give it 10%.
-  const double levelsStart = rebuildGaussian ? 0.0 : 0.1;
-  report(levelsStart);
-
   std::vector<double> cotangents;
   if (options.laplacianWeights == LaplacianWeights::Fixed)
   {
     cornerCotangents(positions, triangles, cotangents, parallelFor);
   }
+  result.operatorSeconds = seconds(start);
+  const Clock::time_point levelsStart = Clock::now();
+  // Progress: building G once costs about as much as a few levels; give it 10%.
+  const double levelsProgress = rebuildGaussian ? 0.0 : 0.1;
+  report(levelsProgress);
 
-  result.signature.assign(n * m, 0.0);
-  if (options.keepDelta)
-  {
-    result.delta.assign(n * 3 * m, 0.0);
-  }
+  // Level-major scratch (one contiguous block per level), interleaved per vertex at the end: writing the n×m
+  // layout directly would touch a new cache line for every vertex at every level.
+  LargeVector<double> levelSignature(n * m);
+  LargeVector<double> levelDelta(options.keepDelta ? 3 * n * m : 0);
   const double inverseScale = 1.0 / result.scale;
   Points current = positions;
   Points smoothed;
-  Points delta;
   for (int k = 0; k < m; ++k)
   {
     if (rebuildGaussian)
@@ -108,23 +144,44 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
     {
       cornerCotangents(smoothed, triangles, cotangents, parallelFor);
     }
-    cotangentHighpass(smoothed, triangles, topology, cotangents, delta, parallelFor);
-    parallelFor(n, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
+    double* levelS = levelSignature.data() + k * n;
+    double* levelD = options.keepDelta ? levelDelta.data() + 3 * k * n : nullptr;
+    double* next = current.data();
+    const double* c = smoothed.data();
+    forEachHighpass(smoothed, triangles, topology, cotangents, parallelFor, [&](std::size_t i, const double* d) {
+      levelS[i] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * inverseScale;
+      for (int a = 0; a < 3; ++a)
       {
-        result.signature[i * m + k] = delta.row(i).norm() * inverseScale;
-        if (options.keepDelta)
+        next[3 * i + a] = c[3 * i + a] - d[a]; // the lowpass band goes on
+        if (levelD)
         {
-          for (int a = 0; a < 3; ++a)
-          {
-            result.delta[i * 3 * m + 3 * k + a] = delta(i, a) * inverseScale;
-          }
+          levelD[3 * i + a] = d[a] * inverseScale;
         }
       }
     });
-    current = smoothed - delta;
-    report(levelsStart + (1.0 - levelsStart) * (k + 1) / m);
+    report(levelsProgress + (1.0 - levelsProgress) * (k + 1) / m);
   }
+  interleaveLevels(levelSignature, n, m, 1, out.signature, parallelFor);
+  if (options.keepDelta)
+  {
+    interleaveLevels(levelDelta, n, m, 3, out.delta, parallelFor);
+  }
+  result.levelSeconds = seconds(levelsStart);
+  return result;
+}
+
+SignatureResult computeLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
+  const SignatureOptions& options, const ParallelFor& parallelFor, const ProgressCallback& progress)
+{
+  validate(positions, triangles, options);
+  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  const std::size_t m = static_cast<std::size_t>(options.numberOfLevels);
+  std::vector<double> signature(n * m);
+  std::vector<double> delta(options.keepDelta ? 3 * n * m : 0);
+  SignatureResult result = computeLaplacianPyramidSignature(positions, triangles, options,
+    SignatureOutput{ signature.data(), options.keepDelta ? delta.data() : nullptr }, parallelFor, progress);
+  result.signature = std::move(signature);
+  result.delta = std::move(delta);
   return result;
 }
 

@@ -57,9 +57,23 @@ struct SignatureResult
   double sigma = 0.0;             ///< the σ used
   double scale = 1.0;             ///< the length S and δ were divided by (1 without normalization)
   std::size_t levels = 0;         ///< m
-  std::vector<double> signature;  ///< n×m row-major: signature[i*m + (k-1)] = S_k(i)
+  std::vector<double> signature;  ///< n×m row-major: signature[i*m + (k-1)] = S_k(i) (the vector overload only)
   std::vector<double> delta;      ///< n×3m row-major (δ_k of vertex i at [i*3m + 3(k-1)]), when keepDelta
+  double operatorSeconds = 0.0;   ///< wall time of the topology and G builds
+  double levelSeconds = 0.0;      ///< wall time of the m levels
 };
+
+/// Where the signature goes: caller-owned buffers, so that a VTK array can be filled without a copy.
+struct SignatureOutput
+{
+  double* signature = nullptr; ///< n×m row-major, required
+  double* delta = nullptr;     ///< n×3m row-major, written when options.keepDelta
+};
+
+/// Computes the 3DLPS of a triangle mesh into out (result.signature and result.delta stay empty).
+SignatureResult computeLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
+  const SignatureOptions& options, const SignatureOutput& out, const ParallelFor& parallelFor = serialFor,
+  const ProgressCallback& progress = {});
 
 /// Computes the 3DLPS of a triangle mesh.
 /// Inputs:  positions  n×3 finite vertex positions

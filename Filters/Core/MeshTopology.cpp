@@ -1,95 +1,132 @@
 #include "MeshTopology.h"
 
 #include <algorithm>
+#include <numeric>
 #include <string>
 
 namespace lps
 {
 
-MeshTopology buildMeshTopology(std::size_t vertexCount, const Triangles& triangles)
+void gatherOneRing(
+  std::size_t v, const Triangles& triangles, const MeshTopology& topology, std::vector<std::int32_t>& ring)
 {
-  const std::size_t f = static_cast<std::size_t>(triangles.rows());
-  for (std::size_t t = 0; t < f; ++t)
+  const SparseRows& vt = topology.vertexTriangles;
+  ring.clear();
+  for (std::int64_t k = vt.rowStart[v]; k < vt.rowStart[v + 1]; ++k)
   {
+    const std::int32_t t = vt.column[k];
     for (int c = 0; c < 3; ++c)
     {
-      const std::int64_t v = triangles(t, c);
-      if (v < 0 || static_cast<std::size_t>(v) >= vertexCount)
+      const std::int32_t u = triangles(t, c);
+      if (static_cast<std::size_t>(u) != v)
       {
-        throw std::invalid_argument("triangle " + std::to_string(t) + " refers to vertex " + std::to_string(v) +
-          ", outside [0, " + std::to_string(vertexCount) + ")");
+        ring.push_back(u);
       }
+    }
+  }
+  std::sort(ring.begin(), ring.end());
+  ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+}
+
+MeshTopology buildMeshTopology(std::size_t vertexCount, const Triangles& triangles, const ParallelFor&)
+{
+  const std::size_t f = static_cast<std::size_t>(triangles.rows());
+  const std::int32_t* corner = triangles.data();
+  for (std::size_t k = 0; k < 3 * f; ++k)
+  {
+    if (corner[k] < 0 || static_cast<std::size_t>(corner[k]) >= vertexCount)
+    {
+      throw std::invalid_argument("triangle " + std::to_string(k / 3) + " refers to vertex " +
+        std::to_string(corner[k]) + ", outside [0, " + std::to_string(vertexCount) + ")");
     }
   }
 
   MeshTopology topology;
   SparseRows& vt = topology.vertexTriangles;
   vt.rowStart.assign(vertexCount + 1, 0);
-  for (std::size_t t = 0; t < f; ++t)
+  for (std::size_t k = 0; k < 3 * f; ++k)
   {
-    for (int c = 0; c < 3; ++c)
-    {
-      ++vt.rowStart[triangles(t, c) + 1];
-    }
+    ++vt.rowStart[corner[k] + 1];
   }
-  for (std::size_t v = 0; v < vertexCount; ++v)
-  {
-    vt.rowStart[v + 1] += vt.rowStart[v];
-  }
+  std::partial_sum(vt.rowStart.begin(), vt.rowStart.end(), vt.rowStart.begin());
   vt.column.resize(3 * f);
   std::vector<std::int64_t> fill(vt.rowStart.begin(), vt.rowStart.end() - 1);
-  for (std::size_t t = 0; t < f; ++t)
+  for (std::size_t k = 0; k < 3 * f; ++k)
   {
-    for (int c = 0; c < 3; ++c)
-    {
-      vt.column[fill[triangles(t, c)]++] = static_cast<std::int32_t>(t);
-    }
-  }
-
-  // 1-ring: the other corners of the incident triangles, deduplicated per vertex.
-  SparseRows& ring = topology.oneRing;
-  ring.rowStart.assign(vertexCount + 1, 0);
-  ring.column.reserve(6 * vertexCount);
-  std::vector<std::int32_t> scratch;
-  for (std::size_t v = 0; v < vertexCount; ++v)
-  {
-    scratch.clear();
-    for (std::int64_t k = vt.rowStart[v]; k < vt.rowStart[v + 1]; ++k)
-    {
-      const std::int32_t t = vt.column[k];
-      for (int c = 0; c < 3; ++c)
-      {
-        const std::int32_t u = triangles(t, c);
-        if (static_cast<std::size_t>(u) != v)
-        {
-          scratch.push_back(u);
-        }
-      }
-    }
-    std::sort(scratch.begin(), scratch.end());
-    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
-    ring.column.insert(ring.column.end(), scratch.begin(), scratch.end());
-    ring.rowStart[v + 1] = static_cast<std::int64_t>(ring.column.size());
+    vt.column[fill[corner[k]]++] = static_cast<std::int32_t>(k / 3);
   }
   return topology;
 }
 
-double meanEdgeLength(const Points& positions, const MeshTopology& topology)
+SparseRows buildOneRings(const Triangles& triangles, const MeshTopology& topology, const ParallelFor& parallelFor)
 {
-  const SparseRows& ring = topology.oneRing;
-  double total = 0.0;
-  std::size_t count = 0;
-  for (std::size_t v = 0; v < ring.rows(); ++v)
-  {
-    for (std::int64_t k = ring.rowStart[v]; k < ring.rowStart[v + 1]; ++k)
+  const std::size_t n = topology.vertexTriangles.rows();
+  SparseRows ring;
+  ring.rowStart.assign(n + 1, 0);
+  // Two passes (sizes, then rows), so that no row is allocated on its own.
+  parallelFor(n, [&](std::size_t begin, std::size_t end) {
+    std::vector<std::int32_t> scratch;
+    for (std::size_t v = begin; v < end; ++v)
     {
-      const std::size_t u = static_cast<std::size_t>(ring.column[k]);
-      if (u > v) // each undirected edge once
+      gatherOneRing(v, triangles, topology, scratch);
+      ring.rowStart[v + 1] = static_cast<std::int64_t>(scratch.size());
+    }
+  });
+  std::partial_sum(ring.rowStart.begin(), ring.rowStart.end(), ring.rowStart.begin());
+  ring.column.resize(static_cast<std::size_t>(ring.rowStart[n]));
+  parallelFor(n, [&](std::size_t begin, std::size_t end) {
+    std::vector<std::int32_t> scratch;
+    for (std::size_t v = begin; v < end; ++v)
+    {
+      gatherOneRing(v, triangles, topology, scratch);
+      std::copy(scratch.begin(), scratch.end(), ring.column.begin() + ring.rowStart[v]);
+    }
+  });
+  return ring;
+}
+
+double meanEdgeLength(
+  const Points& positions, const Triangles& triangles, const MeshTopology& topology, const ParallelFor& parallelFor)
+{
+  const std::size_t f = static_cast<std::size_t>(triangles.rows());
+  const SparseRows& vt = topology.vertexTriangles;
+  const auto hasCorner = [&](std::int32_t t, std::int32_t v) {
+    return triangles(t, 0) == v || triangles(t, 1) == v || triangles(t, 2) == v;
+  };
+  // An edge is counted at its first occurrence, in (triangle, corner) order; per-triangle partial sums are added
+  // in triangle order, so that the result does not depend on the thread count.
+  std::vector<double> partial(f, 0.0);
+  std::vector<std::uint8_t> counts(f, 0);
+  parallelFor(f, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t)
+    {
+      for (int c = 0; c < 3; ++c)
       {
-        total += (positions.row(u) - positions.row(v)).norm();
-        ++count;
+        const std::int32_t a = triangles(t, c), b = triangles(t, (c + 1) % 3);
+        bool first = a != b;
+        for (int e = 0; first && e < c; ++e) // the same edge earlier in this (degenerate) triangle
+        {
+          const std::int32_t x = triangles(t, e), y = triangles(t, (e + 1) % 3);
+          first = !((x == a && y == b) || (x == b && y == a));
+        }
+        for (std::int64_t k = vt.rowStart[a]; first && k < vt.rowStart[a + 1]; ++k)
+        {
+          const std::int32_t other = vt.column[k];
+          first = !(static_cast<std::size_t>(other) < t && hasCorner(other, b));
+        }
+        if (first)
+        {
+          partial[t] += (positions.row(a) - positions.row(b)).norm();
+          ++counts[t];
+        }
       }
     }
+  });
+  const double total = std::accumulate(partial.begin(), partial.end(), 0.0);
+  std::size_t count = 0;
+  for (const std::uint8_t c : counts)
+  {
+    count += c;
   }
   return count > 0 ? total / static_cast<double>(count) : 0.0;
 }

@@ -6,25 +6,34 @@
 namespace lps
 {
 
-/// Vertex-to-triangle incidence and the 1-ring of a triangle mesh.
+/// Vertex-to-triangle incidence of a triangle mesh.
 struct MeshTopology
 {
-  /// Row v lists (as value-less SparseRows columns) the triangles with a corner at v, once per such corner.
+  /// Row v lists the triangles with a corner at v (as the columns of value-less sparse rows), once per such
+  /// corner; a vertex used by no triangle (an isolated vertex) has an empty row.
   SparseRows vertexTriangles;
-  /// Row v lists the distinct vertices sharing an edge with v (v itself excluded), ascending.
-  SparseRows oneRing;
 };
 
-/// Builds the topology tables.
+/// Builds the incidence table.
 /// Inputs:  vertexCount  number of vertices (rows of the position matrix)
 ///          triangles    f×3 corner indices, each in [0, vertexCount)
-/// Output:  the tables; a vertex used by no triangle has empty rows (an isolated vertex).
 /// Throws std::invalid_argument when an index is out of range.
-MeshTopology buildMeshTopology(std::size_t vertexCount, const Triangles& triangles);
+MeshTopology buildMeshTopology(
+  std::size_t vertexCount, const Triangles& triangles, const ParallelFor& parallelFor = serialFor);
 
-/// Mean length of the distinct undirected edges of the triangles (edges joining a vertex to itself excluded),
-/// measured on positions. Returns 0 when there is no such edge.
-double meanEdgeLength(const Points& positions, const MeshTopology& topology);
+/// The 1-ring of v: the distinct vertices sharing a triangle edge with v (v itself excluded), ascending.
+void gatherOneRing(
+  std::size_t v, const Triangles& triangles, const MeshTopology& topology, std::vector<std::int32_t>& ring);
+
+/// Every vertex's 1-ring as sparse rows (value-less), rows as gatherOneRing gives them.
+SparseRows buildOneRings(const Triangles& triangles, const MeshTopology& topology,
+  const ParallelFor& parallelFor = serialFor);
+
+/// Mean length of the distinct undirected edges of the triangles (an edge shared by several triangles counts once;
+/// edges joining a vertex to itself are excluded), measured on positions. 0 when there is no such edge.
+/// The result does not depend on the thread count.
+double meanEdgeLength(const Points& positions, const Triangles& triangles, const MeshTopology& topology,
+  const ParallelFor& parallelFor = serialFor);
 
 /// Total area of the triangles, measured on positions.
 double surfaceArea(const Points& positions, const Triangles& triangles);

@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "LargePageAllocator.h"
+
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -22,9 +24,9 @@ using Triangles = Eigen::Matrix<std::int32_t, Eigen::Dynamic, 3, Eigen::RowMajor
 /// Compressed sparse rows: row i holds entries [rowStart[i], rowStart[i+1]) of column/value.
 struct SparseRows
 {
-  std::vector<std::int64_t> rowStart; // size rows+1
-  std::vector<std::int32_t> column;
-  std::vector<double> value;
+  LargeVector<std::int64_t> rowStart; // size rows+1
+  LargeVector<std::int32_t> column;
+  LargeVector<double> value;
 
   std::size_t rows() const { return rowStart.empty() ? 0 : rowStart.size() - 1; }
   std::size_t entries() const { return column.size(); }

@@ -55,9 +55,9 @@ TEST(GaussianOperator, MatchesTheBruteForceDefinitionAndRowsSumToOne)
         rowSum += G.value[e];
         hasSelf = hasSelf || G.column[e] == i;
         EXPECT_NEAR(G.value[e], bruteForceEntry(p, sigma, i, G.column[e]), 1e-14);
-        if (e > G.rowStart[i])
+        for (std::int64_t f = G.rowStart[i]; f < e; ++f)
         {
-          EXPECT_LT(G.column[e - 1], G.column[e]);
+          EXPECT_NE(G.column[f], G.column[e]); // each neighbour once
         }
       }
       EXPECT_NEAR(rowSum, 1.0, 1e-14);

@@ -69,7 +69,7 @@ TEST(LaplacianPyramidSignature, SphereIsNearlyConstantAndScalesWithRadius)
   options.keepDelta = true;
   const SignatureResult r1 = computeLaplacianPyramidSignature(unit.positions, unit.triangles, options);
   const std::size_t n = static_cast<std::size_t>(unit.positions.rows());
-  const MeshTopology topology = buildMeshTopology(n, unit.triangles);
+  const SparseRows ring = buildOneRings(unit.triangles, buildMeshTopology(n, unit.triangles));
   // On a sphere of radius r, (C_i − C_j)·n_i = |e_ij|²/2r, so δ_i is radial with |δ_i| ≈ h_i²/2r (h_i² the mean
   // squared 1-ring edge length). The icosphere's edge lengths vary by ~20%, so |δ| itself varies ~10% (measured).
   double mean = 0.0, meanSquare = 0.0, ratioMean = 0.0, ratioSquare = 0.0, worstSine = 0.0;
@@ -79,7 +79,6 @@ TEST(LaplacianPyramidSignature, SphereIsNearlyConstantAndScalesWithRadius)
     mean += s / n;
     meanSquare += s * s / n;
     double h2 = 0.0;
-    const auto& ring = topology.oneRing;
     for (std::int64_t k = ring.rowStart[v]; k < ring.rowStart[v + 1]; ++k)
     {
       h2 += (unit.positions.row(ring.column[k]) - unit.positions.row(v)).squaredNorm();

@@ -1,0 +1,191 @@
+// lps-benchmark: wall times of the product's filters on generated and given meshes, one printed line per figure.
+//
+//   build/bin/lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] [--repeat R]
+//                           [--spectral-limit 200000] [MESH ...]
+#include "GeneratedMeshes.h"
+
+#include "vtkLaplacianPyramidSignature.h"
+#include "vtkOFFMeshReader.h"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double peakRssMegabytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+vtkSmartPointer<vtkPolyData> toPolyData(const lps::bench::GeneratedMesh& mesh)
+{
+  auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(mesh.positions.rows());
+  std::copy(mesh.positions.data(), mesh.positions.data() + mesh.positions.size(), coordinates->GetPointer(0));
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coordinates);
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  const vtkIdType f = mesh.triangles.rows();
+  offsets->SetNumberOfValues(f + 1);
+  connectivity->SetNumberOfValues(3 * f);
+  for (vtkIdType t = 0; t <= f; ++t)
+  {
+    offsets->SetValue(t, 3 * t);
+  }
+  for (vtkIdType k = 0; k < 3 * f; ++k)
+  {
+    connectivity->SetValue(k, mesh.triangles.data()[k]);
+  }
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  polyData->SetPoints(points);
+  polyData->SetPolys(cells);
+  return polyData;
+}
+
+struct Options
+{
+  std::vector<std::size_t> sizes{ 10000, 100000, 1000000 };
+  int levels = 30;
+  int repeat = 3;
+  std::vector<std::string> meshes;
+};
+
+void benchmark(const std::string& name, vtkPolyData* mesh, const Options& options)
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  std::printf("mesh %s: %lld vertices, %lld triangles\n", name.c_str(), static_cast<long long>(n),
+    static_cast<long long>(mesh->GetNumberOfCells()));
+  auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->SetNumberOfLevels(options.levels);
+  filter->SetInputData(mesh);
+  double best = 1e300, bestOperator = 0.0, bestLevels = 0.0, first = 0.0;
+  for (int r = 0; r < options.repeat; ++r)
+  {
+    filter->Modified();
+    const Clock::time_point start = Clock::now();
+    filter->Update();
+    const double total = since(start);
+    first = r == 0 ? total : first;
+    if (total < best)
+    {
+      best = total;
+      bestOperator = filter->GetOperatorBuildSeconds();
+      bestLevels = filter->GetLevelsSeconds();
+    }
+  }
+  std::printf("  3DLPS %d levels, polydata in to arrays out: %.3f s (best of %d; first run %.3f s)\n",
+    options.levels, best, options.repeat, first);
+  std::printf("  3DLPS operator build (topology + G): %.3f s\n", bestOperator);
+  std::printf("  3DLPS levels: %.3f s, %.1f ms per level\n", bestLevels, 1e3 * bestLevels / options.levels);
+  std::printf("  3DLPS per vertex: %.3f us\n", 1e6 * best / static_cast<double>(n));
+  std::printf("  peak RSS so far: %.0f MB\n", peakRssMegabytes());
+  std::fflush(stdout);
+}
+
+std::vector<std::size_t> parseSizes(const char* text)
+{
+  std::vector<std::size_t> sizes;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ','))
+  {
+    sizes.push_back(std::stoul(item));
+  }
+  return sizes;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options options;
+  int threads = 0;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    const bool hasValue = i + 1 < argc;
+    if (arg == "--sizes" && hasValue)
+    {
+      options.sizes = parseSizes(argv[++i]);
+    }
+    else if (arg == "--threads" && hasValue)
+    {
+      threads = std::atoi(argv[++i]);
+    }
+    else if (arg == "--levels" && hasValue)
+    {
+      options.levels = std::atoi(argv[++i]);
+    }
+    else if (arg == "--repeat" && hasValue)
+    {
+      options.repeat = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--help" || arg == "-h")
+    {
+      std::printf("usage: lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] "
+                  "[--repeat 3] [MESH.off ...]\n");
+      return 0;
+    }
+    else if (!arg.empty() && arg[0] == '-')
+    {
+      std::fprintf(stderr, "lps-benchmark: unknown option %s\n", arg.c_str());
+      return 2;
+    }
+    else
+    {
+      options.meshes.push_back(arg);
+    }
+  }
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::Initialize(threads);
+  std::printf("threads: %d (vtkSMPTools %s backend)\n", vtkSMPTools::GetEstimatedNumberOfThreads(),
+    vtkSMPTools::GetBackend());
+
+  for (const std::size_t size : options.sizes)
+  {
+    const int frequency = lps::bench::frequencyForVertexCount(size);
+    const lps::bench::GeneratedMesh generated = lps::bench::bumpyGeodesicSphere(frequency);
+    benchmark("sphere-f" + std::to_string(frequency), toPolyData(generated), options);
+  }
+  for (const std::string& path : options.meshes)
+  {
+    auto reader = vtkSmartPointer<vtkOFFMeshReader>::New();
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    if (reader->GetOutput()->GetNumberOfPoints() == 0)
+    {
+      std::fprintf(stderr, "lps-benchmark: cannot read %s\n", path.c_str());
+      return 1;
+    }
+    benchmark(path, reader->GetOutput(), options);
+  }
+  return 0;
+}
