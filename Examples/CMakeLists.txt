@@ -3,7 +3,8 @@ add_executable(lps
   Cxx/lps.cxx
   Cxx/lpsMeshIO.cxx
   Cxx/lpsMessages.cxx
-  Cxx/lpsRender.cxx)
+  Cxx/lpsRender.cxx
+  Cxx/lpsVTPWriter.cxx)
 target_link_libraries(lps PRIVATE
   LaplacianPyramid::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel

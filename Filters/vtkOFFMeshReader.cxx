@@ -17,7 +17,16 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string_view>
 #include <system_error>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#endif
 
 vtkStandardNewMacro(vtkOFFMeshReader);
 
@@ -28,6 +37,72 @@ vtkOFFMeshReader::vtkOFFMeshReader()
 
 namespace
 {
+/// The file's bytes: memory-mapped where POSIX allows (no copy of a 100 MB text), read into memory otherwise.
+class MappedFile
+{
+public:
+  explicit MappedFile(const std::string& path)
+  {
+#if defined(__unix__) || defined(__APPLE__)
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0)
+    {
+      return;
+    }
+    struct stat info;
+    if (::fstat(fd, &info) == 0 && S_ISREG(info.st_mode))
+    {
+      this->Size = static_cast<std::size_t>(info.st_size);
+      this->Ok = true;
+      if (this->Size > 0)
+      {
+        void* view = ::mmap(nullptr, this->Size, PROT_READ, MAP_PRIVATE, fd, 0);
+        if (view != MAP_FAILED)
+        {
+          this->Mapped = static_cast<const char*>(view);
+        }
+      }
+    }
+    ::close(fd);
+    if (this->Mapped || !this->Ok || this->Size == 0)
+    {
+      return;
+    }
+#endif
+    std::ifstream in(path, std::ios::binary);
+    if (in)
+    {
+      this->Buffer.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+      this->Ok = !in.bad();
+    }
+  }
+
+  ~MappedFile()
+  {
+#if defined(__unix__) || defined(__APPLE__)
+    if (this->Mapped)
+    {
+      ::munmap(const_cast<char*>(this->Mapped), this->Size);
+    }
+#endif
+  }
+
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+
+  bool ok() const { return this->Ok; }
+  std::string_view text() const
+  {
+    return this->Mapped ? std::string_view(this->Mapped, this->Size) : std::string_view(this->Buffer);
+  }
+
+private:
+  bool Ok = false;
+  const char* Mapped = nullptr;
+  std::size_t Size = 0;
+  std::string Buffer;
+};
+
 vtkSmartPointer<vtkUnsignedCharArray> makeColors(const std::vector<float>& values, int components)
 {
   const bool unitRange = std::all_of(values.begin(), values.end(), [](float v) { return v <= 1.0f; });
@@ -70,18 +145,17 @@ int vtkOFFMeshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkIn
     vtkErrorMacro("'" << this->FileName << "' is a directory, not an OFF file.");
     return 0;
   }
-  std::ifstream in(this->FileName, std::ios::binary);
-  if (!in)
+  MappedFile file(this->FileName);
+  if (!file.ok())
   {
     vtkErrorMacro("Cannot open '" << this->FileName << "': check that it exists and is readable.");
     return 0;
   }
-  const auto size = std::filesystem::file_size(this->FileName, ec);
 
   lps::OffMesh mesh;
   try
   {
-    mesh = lps::parseOff(in, ec ? 0 : static_cast<std::uint64_t>(size));
+    mesh = lps::parseOff(file.text());
   }
   catch (const std::exception& e)
   {

@@ -10,6 +10,7 @@
 #include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -24,7 +25,7 @@ namespace
 const char* const Usage = R"(usage:
   lps signature IN -o OUT.vtp [--levels 30] [--sigma-factor 1.0] [--sigma S]
                 [--normalize none|edge|area] [--gaussian fixed|updated]
-                [--laplacian updated|fixed] [--delta] [--png OUT.png [--png-level K]]
+                [--laplacian updated|fixed] [--delta] [--png OUT.png [--png-level K]] [--timing]
   lps render IN.vtp -o OUT.png [--array LPS] [--level K] [--size WxH]
   lps --version | --help
 
@@ -139,6 +140,49 @@ struct Arguments
   }
 };
 
+/// --timing: the wall time of each stage, on stderr.
+class StageTimer
+{
+public:
+  explicit StageTimer(bool enabled)
+    : Enabled(enabled)
+  {
+  }
+
+  void stage(const char* name, const std::vector<std::pair<const char*, double>>& parts = {})
+  {
+    const auto now = Clock::now();
+    if (this->Enabled)
+    {
+      std::cerr << "lps: timing: " << name << " " << seconds(this->Last, now) << " s";
+      for (const auto& [part, value] : parts)
+      {
+        std::cerr << " (" << part << " " << value << " s)";
+      }
+      std::cerr << "\n";
+    }
+    this->Last = now;
+  }
+
+  void total() const
+  {
+    if (this->Enabled)
+    {
+      std::cerr << "lps: timing: total " << seconds(this->Start, Clock::now()) << " s\n";
+    }
+  }
+
+private:
+  using Clock = std::chrono::steady_clock;
+  static double seconds(Clock::time_point from, Clock::time_point to)
+  {
+    return std::chrono::duration<double>(to - from).count();
+  }
+  bool Enabled;
+  Clock::time_point Start = Clock::now();
+  Clock::time_point Last = Start;
+};
+
 void setUpThreads(const Arguments& args)
 {
   vtkSMPTools::SetBackend("STDThread");
@@ -155,7 +199,7 @@ int runSignature(int argc, char** argv)
   const Arguments args(argc, argv, 2,
     { "--output", "--levels", "--sigma-factor", "--sigma", "--normalize", "--gaussian", "--laplacian", "--png",
       "--png-level", "--threads" },
-    { "--delta" });
+    { "--delta", "--timing" });
   if (args.positional.size() != 1 || !args.get("--output"))
   {
     throw UsageError("signature needs one input mesh and -o OUT.vtp");
@@ -185,17 +229,21 @@ int runSignature(int argc, char** argv)
     throw UsageError("--png-level must be in 1.." + std::to_string(filter->GetNumberOfLevels()));
   }
 
+  StageTimer timer(args.flag("--timing"));
   vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
   if (!mesh)
   {
     return EXIT_FAILURE;
   }
+  timer.stage("read");
   filter->SetInputData(mesh);
   if (!lps::cli::updateReportingErrors(filter))
   {
     std::cerr << "lps: error: the signature of '" << args.positional[0] << "' failed\n";
     return EXIT_FAILURE;
   }
+  timer.stage("signature", { { "operator build", filter->GetOperatorBuildSeconds() },
+                             { "levels", filter->GetLevelsSeconds() } });
   vtkPolyData* output = filter->GetOutput();
   if (output->GetNumberOfPoints() == 0)
   {
@@ -206,6 +254,7 @@ int runSignature(int argc, char** argv)
   {
     return EXIT_FAILURE;
   }
+  timer.stage("write");
   if (const auto png = args.get("--png"))
   {
     lps::cli::RenderOptions render;
@@ -214,7 +263,9 @@ int runSignature(int argc, char** argv)
     {
       return EXIT_FAILURE;
     }
+    timer.stage("render");
   }
+  timer.total();
   return EXIT_SUCCESS;
 }
 

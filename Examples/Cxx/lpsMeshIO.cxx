@@ -1,6 +1,7 @@
 #include "lpsMeshIO.h"
 
 #include "lpsMessages.h"
+#include "lpsVTPWriter.h"
 
 #include "vtkOFFMeshReader.h"
 
@@ -144,11 +145,26 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
 
 bool writePolyData(vtkPolyData* mesh, const std::string& path)
 {
+  std::string error;
+  switch (writeVTPFast(mesh, path, error))
+  {
+    case FastWrite::Written:
+      return true;
+    case FastWrite::Failed:
+      std::cerr << "lps: error: cannot write '" << path << "': " << error << "\n";
+      return false;
+    case FastWrite::Unsupported:
+      break; // e.g. a string array: VTK's own writer below
+  }
   auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   writer->SetFileName(path.c_str());
   writer->SetInputData(mesh);
-  // Inline binary (base64): raw appended data does not read back in this ParaView 5.11 (Debian's expat).
-  writer->SetDataModeToBinary();
+  // Appended data, base64-encoded, LZ4-compressed. Raw appended data (ParaView's usual layout) does not read back
+  // in this ParaView 5.11 (Debian's expat); zlib took 14.6 s for a 1M-vertex, 30-level signature where LZ4 takes
+  // 2.7 s (file 332 vs 389 MB).
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOn();
+  writer->SetCompressorTypeToLZ4();
   if (!writer->Write() || writer->GetErrorCode() != 0)
   {
     std::cerr << "lps: error: cannot write '" << path << "'\n";

@@ -6,7 +6,7 @@ namespace lps
 {
 
 void cornerCotangents(
-  const Points& positions, const Triangles& triangles, std::vector<double>& cotangents, const ParallelFor& parallelFor)
+  const Points& positions, const Triangles& triangles, LargeVector<double>& cotangents, const ParallelFor& parallelFor)
 {
   const std::size_t f = static_cast<std::size_t>(triangles.rows());
   cotangents.resize(3 * f);
@@ -42,7 +42,7 @@ void cornerCotangents(
 }
 
 void cotangentHighpass(const Points& positions, const Triangles& triangles, const MeshTopology& topology,
-  const std::vector<double>& cotangents, Points& delta, const ParallelFor& parallelFor)
+  const LargeVector<double>& cotangents, Points& delta, const ParallelFor& parallelFor)
 {
   delta.resize(positions.rows(), 3);
   forEachHighpass(positions, triangles, topology, cotangents, parallelFor, [&delta](std::size_t i, const double* d) {

@@ -25,14 +25,14 @@ constexpr double DegenerateTriangleTolerance = 1e-12;
 ///          triangles  f×3 corners
 /// Output:  cotangents, 3f values: cotangents[3t + c] = cot of the angle at corner c of triangle t
 ///          (all three 0 for a degenerate triangle).
-void cornerCotangents(const Points& positions, const Triangles& triangles, std::vector<double>& cotangents,
+void cornerCotangents(const Points& positions, const Triangles& triangles, LargeVector<double>& cotangents,
   const ParallelFor& parallelFor = serialFor);
 
 /// Calls sink(i, δ_i) for every vertex i (possibly concurrently for different i), δ = L·C with the weights given
 /// by cornerCotangents: the one implementation of the rules above, shared by cotangentHighpass and the pyramid.
 template <typename Sink>
 void forEachHighpass(const Points& positions, const Triangles& triangles, const MeshTopology& topology,
-  const std::vector<double>& cotangents, const ParallelFor& parallelFor, Sink&& sink)
+  const LargeVector<double>& cotangents, const ParallelFor& parallelFor, Sink&& sink)
 {
   const std::size_t n = static_cast<std::size_t>(positions.rows());
   const SparseRows& vt = topology.vertexTriangles;
@@ -98,6 +98,6 @@ void forEachHighpass(const Points& positions, const Triangles& triangles, const 
 ///          cotangents  3f corner cotangents (they may come from other positions: the Fixed weight mode)
 /// Output:  delta       n×3
 void cotangentHighpass(const Points& positions, const Triangles& triangles, const MeshTopology& topology,
-  const std::vector<double>& cotangents, Points& delta, const ParallelFor& parallelFor = serialFor);
+  const LargeVector<double>& cotangents, Points& delta, const ParallelFor& parallelFor = serialFor);
 
 } // namespace lps

@@ -4,6 +4,7 @@
 #include "GaussianOperator.h"
 #include "MeshTopology.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -37,19 +38,20 @@ void validate(const Points& positions, const Triangles& triangles, const Signatu
   }
 }
 
-/// out[i*width + k*stride + a] = levelMajor[(k*n + i)*stride + a]: from one block per level to one row per vertex.
-void interleaveLevels(const LargeVector<double>& levelMajor, std::size_t n, int levels, int stride, double* out,
-  const ParallelFor& parallelFor)
+/// Copies levels [first, first + count) from a level-major block (block[(j*n + i)*stride + a] for level
+/// first + j) into the per-vertex rows of out (out[i*width + k*stride + a], width = levels × stride).
+void flushLevels(const LargeVector<double>& block, std::size_t n, int first, int count, int levels, int stride,
+  double* out, const ParallelFor& parallelFor)
 {
   const std::size_t width = static_cast<std::size_t>(levels) * stride;
   parallelFor(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
-      for (int k = 0; k < levels; ++k)
+      for (int j = 0; j < count; ++j)
       {
         for (int a = 0; a < stride; ++a)
         {
-          out[i * width + k * stride + a] = levelMajor[(k * n + i) * stride + a];
+          out[i * width + (first + j) * stride + a] = block[(j * n + i) * stride + a];
         }
       }
     }
@@ -115,7 +117,7 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
   {
     G = buildGaussianOperator(positions, result.sigma, options.maxGaussianEntries, parallelFor);
   }
-  std::vector<double> cotangents;
+  LargeVector<double> cotangents;
   if (options.laplacianWeights == LaplacianWeights::Fixed)
   {
     cornerCotangents(positions, triangles, cotangents, parallelFor);
@@ -126,10 +128,13 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
   const double levelsProgress = rebuildGaussian ? 0.0 : 0.1;
   report(levelsProgress);
 
-  // Level-major scratch (one contiguous block per level), interleaved per vertex at the end: writing the n×m
-  // layout directly would touch a new cache line for every vertex at every level.
-  LargeVector<double> levelSignature(n * m);
-  LargeVector<double> levelDelta(options.keepDelta ? 3 * n * m : 0);
+  // Levels are buffered level-major, a block of LevelsPerFlush at a time, then copied into the per-vertex rows:
+  // writing the n×m rows directly would touch a cache line per vertex per level, and a level-major buffer of all
+  // m levels would double the memory (measured at 1M vertices: fresh memory costs ~2.6 ns a byte on this VM).
+  constexpr int LevelsPerFlush = 8;
+  const int blockLevels = std::min(m, LevelsPerFlush);
+  LargeVector<double> blockSignature(n * blockLevels);
+  LargeVector<double> blockDelta(options.keepDelta ? 3 * n * blockLevels : 0);
   const double inverseScale = 1.0 / result.scale;
   Points current = positions;
   Points smoothed;
@@ -144,8 +149,9 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
     {
       cornerCotangents(smoothed, triangles, cotangents, parallelFor);
     }
-    double* levelS = levelSignature.data() + k * n;
-    double* levelD = options.keepDelta ? levelDelta.data() + 3 * k * n : nullptr;
+    const int slot = k % blockLevels;
+    double* levelS = blockSignature.data() + slot * n;
+    double* levelD = options.keepDelta ? blockDelta.data() + 3 * slot * n : nullptr;
     double* next = current.data();
     const double* c = smoothed.data();
     forEachHighpass(smoothed, triangles, topology, cotangents, parallelFor, [&](std::size_t i, const double* d) {
@@ -159,12 +165,16 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
         }
       }
     });
+    if (slot == blockLevels - 1 || k == m - 1)
+    {
+      const int first = k - slot;
+      flushLevels(blockSignature, n, first, slot + 1, m, 1, out.signature, parallelFor);
+      if (options.keepDelta)
+      {
+        flushLevels(blockDelta, n, first, slot + 1, m, 3, out.delta, parallelFor);
+      }
+    }
     report(levelsProgress + (1.0 - levelsProgress) * (k + 1) / m);
-  }
-  interleaveLevels(levelSignature, n, m, 1, out.signature, parallelFor);
-  if (options.keepDelta)
-  {
-    interleaveLevels(levelDelta, n, m, 3, out.delta, parallelFor);
   }
   result.levelSeconds = seconds(levelsStart);
   return result;

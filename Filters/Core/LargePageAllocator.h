@@ -38,7 +38,7 @@ struct LargePageAllocator
       block = std::aligned_alloc(hugePage, (bytes + hugePage - 1) / hugePage * hugePage);
       if (block)
       {
-        madvise(block, bytes, MADV_HUGEPAGE); // advice only: ignored where THP is off
+        if (!std::getenv("LPS_NO_HUGEPAGES")) madvise(block, bytes, MADV_HUGEPAGE); // advice only: ignored where THP is off
       }
     }
 #endif

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstring>
 #include <limits>
+#include <sstream>
 #include <string_view>
 
 namespace lps
@@ -11,21 +12,27 @@ namespace lps
 namespace
 {
 
+/// Lines of an in-memory text: comments ('#' to the end of the line), surrounding blanks and CR stripped, empty
+/// lines skipped. Reading the whole file first and scanning it with memchr is several times faster than getline.
 class LineReader
 {
 public:
-  explicit LineReader(std::istream& in)
-    : In(in)
+  explicit LineReader(std::string_view text)
+    : Rest(text)
   {
   }
 
-  /// Next line with content, comments and CR stripped; false at end of input.
+  /// Next line with content; false at the end of the text.
   bool next(std::string_view& line)
   {
-    while (std::getline(this->In, this->Buffer))
+    while (!this->Rest.empty())
     {
+      const char* begin = this->Rest.data();
+      const void* newline = std::memchr(begin, '\n', this->Rest.size());
+      const std::size_t length = newline ? static_cast<const char*>(newline) - begin : this->Rest.size();
+      std::string_view view(begin, length);
+      this->Rest.remove_prefix(newline ? length + 1 : length);
       ++this->Number;
-      std::string_view view(this->Buffer);
       const std::size_t hash = view.find('#');
       if (hash != std::string_view::npos)
       {
@@ -43,18 +50,20 @@ public:
     return false;
   }
 
-  std::size_t lineNumber() const { return this->Number; }
-
   [[noreturn]] void fail(const std::string& what) const
   {
     throw OffFormatError("OFF line " + std::to_string(this->Number) + ": " + what);
   }
 
 private:
-  std::istream& In;
-  std::string Buffer;
+  std::string_view Rest;
   std::size_t Number = 0;
 };
+
+inline bool isBlank(char c)
+{
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 void splitTokens(std::string_view line, std::vector<std::string_view>& tokens)
 {
@@ -62,12 +71,12 @@ void splitTokens(std::string_view line, std::vector<std::string_view>& tokens)
   std::size_t i = 0;
   while (i < line.size())
   {
-    while (i < line.size() && std::strchr(" \t\r\f\v", line[i]) != nullptr)
+    while (i < line.size() && isBlank(line[i]))
     {
       ++i;
     }
     const std::size_t start = i;
-    while (i < line.size() && std::strchr(" \t\r\f\v", line[i]) == nullptr)
+    while (i < line.size() && !isBlank(line[i]))
     {
       ++i;
     }
@@ -130,9 +139,17 @@ bool parseKeyword(std::string_view word, Header& header)
 
 } // namespace
 
-OffMesh parseOff(std::istream& in, std::uint64_t sizeHint)
+OffMesh parseOff(std::istream& in)
 {
-  LineReader reader(in);
+  std::ostringstream all;
+  all << in.rdbuf();
+  return parseOff(std::string_view(all.str()));
+}
+
+OffMesh parseOff(std::string_view text)
+{
+  const std::uint64_t size = text.size();
+  LineReader reader(text);
   std::string_view line;
   std::vector<std::string_view> tokens;
   if (!reader.next(line))
@@ -174,17 +191,15 @@ OffMesh parseOff(std::istream& in, std::uint64_t sizeHint)
       " faces are negative or exceed 2^31-1");
   }
   // Each vertex line takes at least 6 bytes ("0 0 0\n"), each face line at least 8 ("3 0 1 2\n").
-  if (sizeHint > 0 && static_cast<std::uint64_t>(vertexCount) * 6 + static_cast<std::uint64_t>(faceCount) * 8 >
-      sizeHint)
+  if (static_cast<std::uint64_t>(vertexCount) * 6 + static_cast<std::uint64_t>(faceCount) * 8 > size)
   {
     reader.fail("the header declares " + std::to_string(vertexCount) + " vertices and " +
-      std::to_string(faceCount) + " faces, more than a file of " + std::to_string(sizeHint) + " bytes can hold");
+      std::to_string(faceCount) + " faces, more than a file of " + std::to_string(size) + " bytes can hold");
   }
 
-  // Reserve no more than the data seen could need: counts are only a promise.
-  const std::size_t reserveCap = sizeHint > 0 ? static_cast<std::size_t>(sizeHint / 6) : std::size_t(1) << 20;
-  const std::size_t vertexReserve = std::min(static_cast<std::size_t>(vertexCount), reserveCap);
-  const std::size_t faceReserve = std::min(static_cast<std::size_t>(faceCount), reserveCap);
+  // The counts passed the size check, so reserving for them is bounded by the text's size.
+  const std::size_t vertexReserve = static_cast<std::size_t>(vertexCount);
+  const std::size_t faceReserve = static_cast<std::size_t>(faceCount);
   OffMesh mesh;
   mesh.points.reserve(3 * vertexReserve);
   const std::size_t skipped = (header.normal ? 3 : 0);

@@ -11,6 +11,7 @@
 #include <istream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace lps
@@ -33,8 +34,12 @@ struct OffFormatError : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
-/// Parses an OFF stream. sizeHint (bytes, 0 if unknown) bounds the memory reserved from the declared counts, so a
-/// file that lies about its counts cannot make the parser allocate more than the file could hold.
-OffMesh parseOff(std::istream& in, std::uint64_t sizeHint = 0);
+/// Parses OFF text held in memory (e.g. a memory-mapped file). Declared counts that the text's size could not hold
+/// are rejected before anything is allocated, so a file that lies about its counts cannot make the parser
+/// allocate more than its own size allows.
+OffMesh parseOff(std::string_view text);
+
+/// Parses an OFF stream (read whole, then parsed as text).
+OffMesh parseOff(std::istream& in);
 
 } // namespace lps

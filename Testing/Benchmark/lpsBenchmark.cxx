@@ -1,7 +1,7 @@
 // lps-benchmark: wall times of the product's filters on generated and given meshes, one printed line per figure.
 //
 //   build/bin/lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] [--repeat R]
-//                           [--spectral-limit 200000] [MESH ...]
+//                           [--write-meshes DIR] [MESH ...]
 #include "GeneratedMeshes.h"
 
 #include "vtkLaplacianPyramidSignature.h"
@@ -71,12 +71,34 @@ vtkSmartPointer<vtkPolyData> toPolyData(const lps::bench::GeneratedMesh& mesh)
   return polyData;
 }
 
+/// Writes the mesh as OFF (for timing the command line on the same meshes).
+bool writeOff(const lps::bench::GeneratedMesh& mesh, const std::string& path)
+{
+  FILE* out = std::fopen(path.c_str(), "w");
+  if (!out)
+  {
+    return false;
+  }
+  std::fprintf(out, "OFF\n%lld %lld 0\n", static_cast<long long>(mesh.positions.rows()),
+    static_cast<long long>(mesh.triangles.rows()));
+  for (Eigen::Index i = 0; i < mesh.positions.rows(); ++i)
+  {
+    std::fprintf(out, "%.17g %.17g %.17g\n", mesh.positions(i, 0), mesh.positions(i, 1), mesh.positions(i, 2));
+  }
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+  {
+    std::fprintf(out, "3 %d %d %d\n", mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2));
+  }
+  return std::fclose(out) == 0;
+}
+
 struct Options
 {
   std::vector<std::size_t> sizes{ 10000, 100000, 1000000 };
   int levels = 30;
   int repeat = 3;
   std::vector<std::string> meshes;
+  std::string writeDirectory; ///< when set, the generated meshes are also written there as OFF
 };
 
 void benchmark(const std::string& name, vtkPolyData* mesh, const Options& options)
@@ -148,10 +170,14 @@ int main(int argc, char** argv)
     {
       options.repeat = std::max(1, std::atoi(argv[++i]));
     }
+    else if (arg == "--write-meshes" && hasValue)
+    {
+      options.writeDirectory = argv[++i];
+    }
     else if (arg == "--help" || arg == "-h")
     {
       std::printf("usage: lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] "
-                  "[--repeat 3] [MESH.off ...]\n");
+                  "[--repeat 3] [--write-meshes DIR] [MESH.off ...]\n");
       return 0;
     }
     else if (!arg.empty() && arg[0] == '-')
@@ -173,7 +199,18 @@ int main(int argc, char** argv)
   {
     const int frequency = lps::bench::frequencyForVertexCount(size);
     const lps::bench::GeneratedMesh generated = lps::bench::bumpyGeodesicSphere(frequency);
-    benchmark("sphere-f" + std::to_string(frequency), toPolyData(generated), options);
+    const std::string name = "sphere-f" + std::to_string(frequency);
+    if (!options.writeDirectory.empty())
+    {
+      const std::string path = options.writeDirectory + "/" + name + ".off";
+      if (!writeOff(generated, path))
+      {
+        std::fprintf(stderr, "lps-benchmark: cannot write %s\n", path.c_str());
+        return 1;
+      }
+      std::printf("wrote %s\n", path.c_str());
+    }
+    benchmark(name, toPolyData(generated), options);
   }
   for (const std::string& path : options.meshes)
   {

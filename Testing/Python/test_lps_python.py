@@ -86,8 +86,8 @@ class CommandLine(unittest.TestCase):
         r = self.run_lps("signature", os.path.join(DATA, "bunny_npm.off"), "-o", out, "--levels", "12", "--delta")
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(out, "rb") as f:
-            head = f.read(4096)
-        self.assertNotIn(b'encoding="raw"', head)  # raw appended data does not read back in this ParaView
+            content = f.read()
+        self.assertNotIn(b'encoding="raw"', content)  # raw appended data does not read back in this ParaView
         reader = vtkXMLPolyDataReader()
         reader.SetFileName(out)
         reader.Update()

@@ -18,7 +18,7 @@ struct Case
 Points highpass(const Case& c)
 {
   const MeshTopology topology = buildMeshTopology(static_cast<std::size_t>(c.positions.rows()), c.triangles);
-  std::vector<double> cot;
+  LargeVector<double> cot;
   cornerCotangents(c.positions, c.triangles, cot);
   Points delta;
   cotangentHighpass(c.positions, c.triangles, topology, cot, delta);
@@ -41,7 +41,7 @@ TEST(CornerCotangents, EquilateralRightAndObtuseTriangles)
     0, 0, 0, 2, 0, 0, 1, 0.3, 0;                               // obtuse at corner 2
   c.triangles.resize(3, 3);
   c.triangles << 0, 1, 2, 3, 4, 5, 6, 7, 8;
-  std::vector<double> cot;
+  LargeVector<double> cot;
   cornerCotangents(c.positions, c.triangles, cot);
   for (int k = 0; k < 3; ++k)
   {
@@ -126,9 +126,9 @@ TEST(CotangentHighpass, DegenerateTrianglesFallBackToUniformAndIsolatedVerticesT
   c.positions << 0, 0, 0, 1, 0, 0, 2, 0, 0, 5, 5, 5; // collinear triangle, and an isolated vertex 3
   c.triangles.resize(1, 3);
   c.triangles << 0, 1, 2;
-  std::vector<double> cot;
+  LargeVector<double> cot;
   cornerCotangents(c.positions, c.triangles, cot);
-  EXPECT_EQ(cot, std::vector<double>(3, 0.0));
+  EXPECT_EQ(std::vector<double>(cot.begin(), cot.end()), std::vector<double>(3, 0.0));
   const Points delta = highpass(c);
   EXPECT_NEAR(delta(0, 0), -1.5, 1e-14); // uniform: C0 − mean(C1, C2)
   EXPECT_NEAR(delta(1, 0), 0.0, 1e-14);

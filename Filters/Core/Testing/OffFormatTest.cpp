@@ -9,17 +9,17 @@ namespace lps
 namespace
 {
 
-OffMesh parse(const std::string& text, std::uint64_t sizeHint = 0)
+OffMesh parse(const std::string& text)
 {
   std::istringstream in(text);
-  return parseOff(in, sizeHint);
+  return parseOff(in);
 }
 
-std::string errorOf(const std::string& text, std::uint64_t sizeHint = 0)
+std::string errorOf(const std::string& text)
 {
   try
   {
-    parse(text, sizeHint);
+    parse(text);
   }
   catch (const OffFormatError& e)
   {
@@ -74,8 +74,10 @@ TEST(OffFormat, RejectsTruncatedAndLyingFiles)
 {
   EXPECT_NE(errorOf("").find("empty"), std::string::npos);
   EXPECT_NE(errorOf("OFF\n").find("counts"), std::string::npos);
-  EXPECT_NE(errorOf("OFF\n4 2 0\n0 0 0\n1 0 0\n").find("after 2 of 4 vertices"), std::string::npos);
-  EXPECT_NE(errorOf("OFF\n4 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n").find("after 2 of 3 faces"),
+  EXPECT_NE(errorOf("OFF\n# long enough for the size check: 4 * 6 + 2 * 8 bytes\n4 2 0\n0 0 0\n1 0 0\n")
+              .find("after 2 of 4 vertices"),
+    std::string::npos);
+  EXPECT_NE(errorOf("OFF\n4 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n# padding\n").find("after 2 of 3 faces"),
     std::string::npos);
   EXPECT_NE(errorOf("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n").find("vertex 7"), std::string::npos);
   EXPECT_NE(errorOf("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n").find("vertex -1"), std::string::npos);
@@ -83,7 +85,7 @@ TEST(OffFormat, RejectsTruncatedAndLyingFiles)
   EXPECT_NE(errorOf("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n").find("corners"), std::string::npos);
   EXPECT_NE(errorOf("OFF\n-3 1 0\n").find("negative"), std::string::npos);
   EXPECT_NE(errorOf("OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n").find("'x' is not a number"), std::string::npos);
-  EXPECT_NE(errorOf("OFF\n3 1 0\n0 0\n").find("3 coordinates"), std::string::npos);
+  EXPECT_NE(errorOf("OFF\n3 1 0\n0 0\n# padding for the size check\n").find("3 coordinates"), std::string::npos);
   EXPECT_NE(errorOf("4OFF\n3 1 0\n").find("not supported"), std::string::npos);
   EXPECT_NE(errorOf("PLY\n3 1 0\n").find("header keyword"), std::string::npos);
   EXPECT_NE(errorOf("\x7f\x45\x4c\x46\x02\x01\x01\n").find("header keyword"), std::string::npos);
@@ -91,11 +93,10 @@ TEST(OffFormat, RejectsTruncatedAndLyingFiles)
 
 TEST(OffFormat, HugeDeclaredCountsFailFastWithoutAllocating)
 {
-  const std::string text = "OFF\n2147483647 2147483647 0\n0 0 0\n";
-  EXPECT_NE(errorOf(text, text.size()).find("more than a file"), std::string::npos);
+  EXPECT_NE(errorOf("OFF\n2147483647 2147483647 0\n0 0 0\n").find("more than a file"), std::string::npos);
+  EXPECT_NE(errorOf("OFF\n100 0 0\n0 0 0\n").find("more than a file of"), std::string::npos);
   EXPECT_NE(errorOf("OFF\n2147483648 1 0\n").find("exceed"), std::string::npos);
-  // Without a size hint the parser still only grows as lines arrive: it fails at the end of the data.
-  EXPECT_NE(errorOf(text).find("after 1 of 2147483647 vertices"), std::string::npos);
+  EXPECT_NE(parseOff(std::string_view("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")).faceIndices.size(), 0u);
 }
 
 } // namespace

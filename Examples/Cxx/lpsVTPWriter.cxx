@@ -1,0 +1,312 @@
+#include "lpsVTPWriter.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkType.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+namespace lps
+{
+namespace cli
+{
+namespace
+{
+
+const char* xmlTypeName(int vtkType)
+{
+  switch (vtkType)
+  {
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR: return "Int8";
+    case VTK_UNSIGNED_CHAR: return "UInt8";
+    case VTK_SHORT: return "Int16";
+    case VTK_UNSIGNED_SHORT: return "UInt16";
+    case VTK_INT: return "Int32";
+    case VTK_UNSIGNED_INT: return "UInt32";
+    case VTK_LONG: return sizeof(long) == 8 ? "Int64" : "Int32";
+    case VTK_UNSIGNED_LONG: return sizeof(unsigned long) == 8 ? "UInt64" : "UInt32";
+    case VTK_LONG_LONG: return "Int64";
+    case VTK_ID_TYPE: return sizeof(vtkIdType) == 8 ? "Int64" : "Int32";
+    case VTK_UNSIGNED_LONG_LONG: return "UInt64";
+    case VTK_FLOAT: return "Float32";
+    case VTK_DOUBLE: return "Float64";
+    default: return nullptr;
+  }
+}
+
+std::string escaped(const char* text)
+{
+  std::string out;
+  for (const char* c = text ? text : ""; *c; ++c)
+  {
+    switch (*c)
+    {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += *c;
+    }
+  }
+  return out;
+}
+
+/// One appended block: the UInt64 byte count followed by the array's bytes, base64-encoded as one stream.
+struct Block
+{
+  const unsigned char* data = nullptr;
+  std::uint64_t bytes = 0;
+  std::uint64_t encodedLength() const { return 4 * ((8 + this->bytes + 2) / 3); }
+};
+
+class Base64File
+{
+public:
+  explicit Base64File(FILE* file)
+    : File(file)
+  {
+  }
+
+  bool write(const Block& block)
+  {
+    // The 8-byte header plus the first data byte make 9 bytes (a multiple of 3), so the rest of the data can be
+    // encoded straight from the array.
+    unsigned char head[9];
+    std::memcpy(head, &block.bytes, 8);
+    const std::uint64_t lead = block.bytes > 0 ? 1 : 0;
+    if (lead)
+    {
+      head[8] = block.data[0];
+    }
+    this->encode(head, 8 + lead, block.bytes == 0);
+    if (block.bytes > lead)
+    {
+      this->encode(block.data + lead, block.bytes - lead, true);
+    }
+    return this->flush();
+  }
+
+  bool flush()
+  {
+    const bool ok = std::fwrite(this->Buffer.data(), 1, this->Used, this->File) == this->Used;
+    this->Used = 0;
+    return ok;
+  }
+
+private:
+  /// Encodes bytes; only the last call of a block may end with a partial triple (padded with '=').
+  void encode(const unsigned char* in, std::uint64_t count, bool last)
+  {
+    static const char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::uint64_t i = 0;
+    while (i + 3 <= count)
+    {
+      if (this->Used + 4 > this->Buffer.size())
+      {
+        this->flush();
+      }
+      // Encode as many whole triples as fit in the buffer in one tight loop.
+      const std::uint64_t room = (this->Buffer.size() - this->Used) / 4;
+      const std::uint64_t triples = std::min<std::uint64_t>(room, (count - i) / 3);
+      char* out = this->Buffer.data() + this->Used;
+      for (std::uint64_t t = 0; t < triples; ++t, i += 3, out += 4)
+      {
+        const std::uint32_t v = (std::uint32_t(in[i]) << 16) | (std::uint32_t(in[i + 1]) << 8) | in[i + 2];
+        out[0] = alphabet[(v >> 18) & 63];
+        out[1] = alphabet[(v >> 12) & 63];
+        out[2] = alphabet[(v >> 6) & 63];
+        out[3] = alphabet[v & 63];
+      }
+      this->Used += 4 * triples;
+    }
+    if (i < count && last)
+    {
+      if (this->Used + 4 > this->Buffer.size())
+      {
+        this->flush();
+      }
+      const std::uint32_t b0 = in[i], b1 = i + 1 < count ? in[i + 1] : 0;
+      char* out = this->Buffer.data() + this->Used;
+      out[0] = alphabet[b0 >> 2];
+      out[1] = alphabet[((b0 & 3) << 4) | (b1 >> 4)];
+      out[2] = i + 1 < count ? alphabet[(b1 & 15) << 2] : '=';
+      out[3] = '=';
+      this->Used += 4;
+    }
+  }
+
+  FILE* File;
+  std::vector<char> Buffer = std::vector<char>(std::size_t(4) << 20);
+  std::size_t Used = 0;
+};
+
+struct ArrayEntry
+{
+  vtkDataArray* array;
+  std::string name;
+  Block block;
+};
+
+/// Adds a DataArray element and its block; false when the array is not a plain numeric one in standard layout.
+bool describe(vtkAbstractArray* abstract, const char* forcedName, bool withTuples, std::uint64_t& offset,
+  std::ostringstream& xml, const char* indent, std::vector<ArrayEntry>& entries)
+{
+  vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+  if (!array || !array->HasStandardMemoryLayout() || !xmlTypeName(array->GetDataType()))
+  {
+    return false;
+  }
+  const std::string name = forcedName ? forcedName : (array->GetName() ? array->GetName() : "");
+  Block block;
+  block.data = static_cast<const unsigned char*>(array->GetVoidPointer(0));
+  block.bytes = static_cast<std::uint64_t>(array->GetNumberOfValues()) * array->GetDataTypeSize();
+  xml << indent << "<DataArray type=\"" << xmlTypeName(array->GetDataType()) << "\" Name=\"" << escaped(name.c_str())
+      << "\" NumberOfComponents=\"" << array->GetNumberOfComponents() << "\"";
+  if (withTuples)
+  {
+    xml << " NumberOfTuples=\"" << array->GetNumberOfTuples() << "\"";
+  }
+  for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+  {
+    if (const char* component = array->GetComponentName(c))
+    {
+      xml << " ComponentName" << c << "=\"" << escaped(component) << "\"";
+    }
+  }
+  xml << " format=\"appended\" offset=\"" << offset << "\"/>\n";
+  offset += block.encodedLength();
+  entries.push_back({ array, name, block });
+  return true;
+}
+
+bool describeAttributes(vtkDataSetAttributes* attributes, const char* element, std::uint64_t& offset,
+  std::ostringstream& xml, std::vector<ArrayEntry>& entries)
+{
+  xml << "      <" << element;
+  const struct
+  {
+    int type;
+    const char* attribute;
+  } active[] = { { vtkDataSetAttributes::SCALARS, "Scalars" }, { vtkDataSetAttributes::VECTORS, "Vectors" },
+    { vtkDataSetAttributes::NORMALS, "Normals" }, { vtkDataSetAttributes::TCOORDS, "TCoords" } };
+  for (const auto& a : active)
+  {
+    vtkAbstractArray* array = attributes->GetAbstractAttribute(a.type);
+    if (array && array->GetName())
+    {
+      xml << " " << a.attribute << "=\"" << escaped(array->GetName()) << "\"";
+    }
+  }
+  xml << ">\n";
+  for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
+  {
+    if (!describe(attributes->GetAbstractArray(i), nullptr, false, offset, xml, "        ", entries))
+    {
+      return false;
+    }
+  }
+  xml << "      </" << element << ">\n";
+  return true;
+}
+} // namespace
+
+FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& error)
+{
+  const std::uint16_t probe = 1;
+  if (*reinterpret_cast<const unsigned char*>(&probe) != 1)
+  {
+    return FastWrite::Unsupported; // the header below says LittleEndian
+  }
+  std::ostringstream xml;
+  std::vector<ArrayEntry> entries;
+  std::uint64_t offset = 0;
+  xml << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      << "  <PolyData>\n";
+  vtkFieldData* field = mesh->GetFieldData();
+  if (field && field->GetNumberOfArrays() > 0)
+  {
+    xml << "    <FieldData>\n";
+    for (int i = 0; i < field->GetNumberOfArrays(); ++i)
+    {
+      if (!describe(field->GetAbstractArray(i), nullptr, true, offset, xml, "      ", entries))
+      {
+        return FastWrite::Unsupported;
+      }
+    }
+    xml << "    </FieldData>\n";
+  }
+  xml << "    <Piece NumberOfPoints=\"" << mesh->GetNumberOfPoints() << "\" NumberOfVerts=\""
+      << mesh->GetNumberOfVerts() << "\" NumberOfLines=\"" << mesh->GetNumberOfLines() << "\" NumberOfStrips=\""
+      << mesh->GetNumberOfStrips() << "\" NumberOfPolys=\"" << mesh->GetNumberOfPolys() << "\">\n";
+  if (!describeAttributes(mesh->GetPointData(), "PointData", offset, xml, entries) ||
+    !describeAttributes(mesh->GetCellData(), "CellData", offset, xml, entries))
+  {
+    return FastWrite::Unsupported;
+  }
+  xml << "      <Points>\n";
+  if (mesh->GetPoints() &&
+    !describe(mesh->GetPoints()->GetData(), "Points", false, offset, xml, "        ", entries))
+  {
+    return FastWrite::Unsupported;
+  }
+  xml << "      </Points>\n";
+  const struct
+  {
+    const char* element;
+    vtkCellArray* cells;
+  } cellArrays[] = { { "Verts", mesh->GetVerts() }, { "Lines", mesh->GetLines() }, { "Strips", mesh->GetStrips() },
+    { "Polys", mesh->GetPolys() } };
+  for (const auto& c : cellArrays)
+  {
+    xml << "      <" << c.element << ">\n";
+    if (c.cells && c.cells->GetNumberOfCells() > 0 &&
+      (!describe(c.cells->GetConnectivityArray(), "connectivity", false, offset, xml, "        ", entries) ||
+        !describe(c.cells->GetOffsetsArray(), "offsets", false, offset, xml, "        ", entries)))
+    {
+      return FastWrite::Unsupported;
+    }
+    xml << "      </" << c.element << ">\n";
+  }
+  xml << "    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"base64\">\n   _";
+
+  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
+  if (!file)
+  {
+    error = std::string("cannot open for writing: ") + std::strerror(errno);
+    return FastWrite::Failed;
+  }
+  const std::string header = xml.str();
+  bool ok = std::fwrite(header.data(), 1, header.size(), file.get()) == header.size();
+  Base64File encoder(file.get());
+  for (const ArrayEntry& entry : entries)
+  {
+    ok = ok && encoder.write(entry.block);
+  }
+  const char* const tail = "\n  </AppendedData>\n</VTKFile>\n";
+  ok = ok && std::fwrite(tail, 1, std::strlen(tail), file.get()) == std::strlen(tail);
+  ok = (std::fclose(file.release()) == 0) && ok;
+  if (!ok)
+  {
+    error = std::string("write failed: ") + std::strerror(errno);
+    return FastWrite::Failed;
+  }
+  return FastWrite::Written;
+}
+
+} // namespace cli
+} // namespace lps

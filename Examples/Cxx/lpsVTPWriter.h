@@ -1,0 +1,29 @@
+// A fast writer of standard .vtp files (appended data, base64, uncompressed, UInt64 headers) for the command line.
+//
+// vtkXMLPolyDataWriter spends most of its time in its byte-at-a-time base64 stream: 2.7 s (LZ4) to 14.6 s (zlib)
+// for a 1M-vertex, 30-level signature. This writer encodes whole blocks with a table and writes them in large
+// chunks. It handles polydata whose arrays are all numeric vtkDataArrays in VTK's standard memory layout; for
+// anything else (string arrays, say) it declines and the caller uses vtkXMLPolyDataWriter. Raw (unencoded)
+// appended data is avoided on purpose: this ParaView 5.11's expat rejects it on reading.
+#pragma once
+
+#include <string>
+
+class vtkPolyData;
+
+namespace lps
+{
+namespace cli
+{
+
+enum class FastWrite
+{
+  Written,
+  Unsupported, ///< the mesh holds an array this writer does not handle; nothing was written
+  Failed       ///< the file could not be written; error says why
+};
+
+FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& error);
+
+} // namespace cli
+} // namespace lps
