@@ -1,8 +1,11 @@
 # The VTK module: thin vtkPolyDataAlgorithm adapters over Filters/Core, and the OFF reader.
 vtk_module_add_module(LaplacianPyramid::Filters
   CLASSES
+    vtkHeatKernelSignature
     vtkLaplacianPyramidSignature
     vtkOFFMeshReader
+    vtkSpectralSignatureFilter
+    vtkWaveKernelSignature
   SOURCES
     lpsVTKMeshConversion.cxx
   PRIVATE_HEADERS

@@ -81,6 +81,70 @@
         <ShowInMenu category="Laplacian Pyramid"/>
       </Hints>
     </SourceProxy>
+
+    <SourceProxy name="HeatKernelSignature" class="vtkHeatKernelSignature" label="Heat Kernel Signature">
+      <Documentation
+        long_help="Heat kernel signature: point array HKS with one component per time, from the smallest eigenpairs of the cotangent Laplace-Beltrami operator."
+        short_help="Heat kernel signature (HKS).">
+        A spectral baseline for the Laplacian Pyramid Signature: computes the NumberOfEigenpairs smallest eigenpairs of
+        L phi = lambda M phi (cotangent stiffness L, lumped mass M) by shift-invert Lanczos, then the HKS at
+        NumberOfSamples times. Times are log-spaced over [4 ln10 / lambda_max, 4 ln10 / lambda_1]; each time is scaled by the sum of exp(-t lambda_k). Field data: HKS sample values and LaplacianEigenvalues.
+        Much slower than the pyramid on large meshes (an eigendecomposition).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A triangle surface mesh without isolated vertices.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfEigenpairs" command="SetNumberOfEigenpairs" number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="2" max="500"/>
+        <Documentation>K, the number of smallest eigenpairs (fewer than the number of vertices). The cost grows with K.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfSamples" command="SetNumberOfSamples" number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Number of times: the components of the HKS array.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplacian Pyramid"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="WaveKernelSignature" class="vtkWaveKernelSignature" label="Wave Kernel Signature">
+      <Documentation
+        long_help="Wave kernel signature: point array WKS with one component per energie, from the smallest eigenpairs of the cotangent Laplace-Beltrami operator."
+        short_help="Wave kernel signature (WKS).">
+        A spectral baseline for the Laplacian Pyramid Signature: computes the NumberOfEigenpairs smallest eigenpairs of
+        L phi = lambda M phi (cotangent stiffness L, lumped mass M) by shift-invert Lanczos, then the WKS at
+        NumberOfSamples energies. Log-energies evenly spaced over [log lambda_1 + 2s, log lambda_max - 2s], s = 7 (log lambda_max - log lambda_1) / 100, normalised per energy. Field data: WKS sample values and LaplacianEigenvalues.
+        Much slower than the pyramid on large meshes (an eigendecomposition).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A triangle surface mesh without isolated vertices.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfEigenpairs" command="SetNumberOfEigenpairs" number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="2" max="500"/>
+        <Documentation>K, the number of smallest eigenpairs (fewer than the number of vertices). The cost grows with K.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfSamples" command="SetNumberOfSamples" number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Number of energies: the components of the WKS array.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplacian Pyramid"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="sources">

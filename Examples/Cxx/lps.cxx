@@ -4,7 +4,9 @@
 #include "lpsMessages.h"
 #include "lpsRender.h"
 
+#include "vtkHeatKernelSignature.h"
 #include "vtkLaplacianPyramidSignature.h"
+#include "vtkWaveKernelSignature.h"
 
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
@@ -26,6 +28,8 @@ const char* const Usage = R"(usage:
   lps signature IN -o OUT.vtp [--levels 30] [--sigma-factor 1.0] [--sigma S]
                 [--normalize none|edge|area] [--gaussian fixed|updated]
                 [--laplacian updated|fixed] [--delta] [--png OUT.png [--png-level K]] [--timing]
+  lps hks IN -o OUT.vtp [--eigenpairs 100] [--times 100]
+  lps wks IN -o OUT.vtp [--eigenpairs 100] [--energies 100]
   lps render IN.vtp -o OUT.png [--array LPS] [--level K] [--size WxH]
   lps --version | --help
 
@@ -269,6 +273,40 @@ int runSignature(int argc, char** argv)
   return EXIT_SUCCESS;
 }
 
+/// lps hks / lps wks: the spectral baselines, with the same input and output handling as signature.
+int runSpectral(int argc, char** argv, vtkSpectralSignatureFilter* filter, const char* samplesOption)
+{
+  const Arguments args(argc, argv, 2, { "--output", "--eigenpairs", samplesOption, "--threads" }, { "--timing" });
+  if (args.positional.size() != 1 || !args.get("--output"))
+  {
+    throw UsageError(std::string(argv[1]) + " needs one input mesh and -o OUT.vtp");
+  }
+  setUpThreads(args);
+  filter->SetNumberOfEigenpairs(args.integer("--eigenpairs", 100));
+  filter->SetNumberOfSamples(args.integer(samplesOption, 100));
+  StageTimer timer(args.flag("--timing"));
+  vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
+  if (!mesh)
+  {
+    return EXIT_FAILURE;
+  }
+  timer.stage("read");
+  filter->SetInputData(mesh);
+  if (!lps::cli::updateReportingErrors(filter) || filter->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    std::cerr << "lps: error: " << argv[1] << " of '" << args.positional[0] << "' failed\n";
+    return EXIT_FAILURE;
+  }
+  timer.stage(argv[1]);
+  if (!lps::cli::writePolyData(filter->GetOutput(), *args.get("--output")))
+  {
+    return EXIT_FAILURE;
+  }
+  timer.stage("write");
+  timer.total();
+  return EXIT_SUCCESS;
+}
+
 int runRender(int argc, char** argv)
 {
   const Arguments args(argc, argv, 2, { "--output", "--array", "--level", "--size", "--threads" }, {});
@@ -325,6 +363,14 @@ int main(int argc, char** argv)
     if (command == "render")
     {
       return runRender(argc, argv);
+    }
+    if (command == "hks")
+    {
+      return runSpectral(argc, argv, vtkSmartPointer<vtkHeatKernelSignature>::New(), "--times");
+    }
+    if (command == "wks")
+    {
+      return runSpectral(argc, argv, vtkSmartPointer<vtkWaveKernelSignature>::New(), "--energies");
     }
     throw UsageError("unknown command '" + command + "'");
   }

@@ -2,14 +2,17 @@
 add_library(LaplacianPyramidCore STATIC
   CotangentLaplacian.cpp
   GaussianOperator.cpp
+  LaplaceBeltrami.cpp
   LaplacianPyramidSignature.cpp
   MeshTopology.cpp
   OffFormat.cpp
-  PolygonTriangulation.cpp)
+  PolygonTriangulation.cpp
+  SpectralSignatures.cpp)
 add_library(LaplacianPyramid::Core ALIAS LaplacianPyramidCore)
 target_include_directories(LaplacianPyramidCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
-target_link_libraries(LaplacianPyramidCore PUBLIC Eigen3::Eigen)
+find_package(Spectra 1.0 REQUIRED) # header-only; Debian libspectra-dev
+target_link_libraries(LaplacianPyramidCore PUBLIC Eigen3::Eigen PRIVATE Spectra::Spectra)
 target_compile_features(LaplacianPyramidCore PUBLIC cxx_std_17)
 set_target_properties(LaplacianPyramidCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(LaplacianPyramidCore PRIVATE

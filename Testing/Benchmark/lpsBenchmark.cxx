@@ -1,10 +1,12 @@
 // lps-benchmark: wall times of the product's filters on generated and given meshes, one printed line per figure.
 //
 //   build/bin/lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] [--repeat R]
-//                           [--write-meshes DIR] [MESH ...]
+//                           [--spectral-limit 200000] [--eigenpairs 100] [--write-meshes DIR] [MESH ...]
 #include "GeneratedMeshes.h"
 
+#include "vtkHeatKernelSignature.h"
 #include "vtkLaplacianPyramidSignature.h"
+#include "vtkWaveKernelSignature.h"
 #include "vtkOFFMeshReader.h"
 
 #include <vtkCellArray.h>
@@ -94,6 +96,8 @@ bool writeOff(const lps::bench::GeneratedMesh& mesh, const std::string& path)
 
 struct Options
 {
+  std::size_t spectralLimit = 200000; ///< HKS/WKS are skipped on larger meshes
+  int eigenpairs = 100;
   std::vector<std::size_t> sizes{ 10000, 100000, 1000000 };
   int levels = 30;
   int repeat = 3;
@@ -101,7 +105,26 @@ struct Options
   std::string writeDirectory; ///< when set, the generated meshes are also written there as OFF
 };
 
-void benchmark(const std::string& name, vtkPolyData* mesh, const Options& options)
+/// Seconds of one Update of a fresh filter on mesh.
+template <typename Filter>
+double timeSpectral(vtkPolyData* mesh, int eigenpairs)
+{
+  auto filter = vtkSmartPointer<Filter>::New();
+  filter->SetNumberOfEigenpairs(eigenpairs);
+  filter->SetInputData(mesh);
+  const Clock::time_point start = Clock::now();
+  filter->Update();
+  return since(start);
+}
+
+struct Figures
+{
+  vtkIdType vertices = 0;
+  double signature = 0.0;
+  double hks = 0.0; ///< 0 when skipped
+};
+
+Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& options)
 {
   const vtkIdType n = mesh->GetNumberOfPoints();
   std::printf("mesh %s: %lld vertices, %lld triangles\n", name.c_str(), static_cast<long long>(n),
@@ -129,8 +152,21 @@ void benchmark(const std::string& name, vtkPolyData* mesh, const Options& option
   std::printf("  3DLPS operator build (topology + G): %.3f s\n", bestOperator);
   std::printf("  3DLPS levels: %.3f s, %.1f ms per level\n", bestLevels, 1e3 * bestLevels / options.levels);
   std::printf("  3DLPS per vertex: %.3f us\n", 1e6 * best / static_cast<double>(n));
+  Figures figures{ n, best, 0.0 };
+  if (static_cast<std::size_t>(n) <= options.spectralLimit && options.eigenpairs < n)
+  {
+    figures.hks = timeSpectral<vtkHeatKernelSignature>(mesh, options.eigenpairs);
+    std::printf("  HKS (K = %d eigenpairs, 100 times): %.3f s\n", options.eigenpairs, figures.hks);
+    std::printf("  WKS (K = %d eigenpairs, 100 energies): %.3f s\n", options.eigenpairs,
+      timeSpectral<vtkWaveKernelSignature>(mesh, options.eigenpairs));
+  }
+  else
+  {
+    std::printf("  HKS, WKS: skipped above %zu vertices (--spectral-limit)\n", options.spectralLimit);
+  }
   std::printf("  peak RSS so far: %.0f MB\n", peakRssMegabytes());
   std::fflush(stdout);
+  return figures;
 }
 
 std::vector<std::size_t> parseSizes(const char* text)
@@ -170,6 +206,14 @@ int main(int argc, char** argv)
     {
       options.repeat = std::max(1, std::atoi(argv[++i]));
     }
+    else if (arg == "--spectral-limit" && hasValue)
+    {
+      options.spectralLimit = std::stoul(argv[++i]);
+    }
+    else if (arg == "--eigenpairs" && hasValue)
+    {
+      options.eigenpairs = std::atoi(argv[++i]);
+    }
     else if (arg == "--write-meshes" && hasValue)
     {
       options.writeDirectory = argv[++i];
@@ -177,7 +221,7 @@ int main(int argc, char** argv)
     else if (arg == "--help" || arg == "-h")
     {
       std::printf("usage: lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] "
-                  "[--repeat 3] [--write-meshes DIR] [MESH.off ...]\n");
+                  "[--repeat 3] [--spectral-limit 200000] [--eigenpairs 100] [--write-meshes DIR] [MESH.off ...]\n");
       return 0;
     }
     else if (!arg.empty() && arg[0] == '-')
@@ -195,6 +239,7 @@ int main(int argc, char** argv)
   std::printf("threads: %d (vtkSMPTools %s backend)\n", vtkSMPTools::GetEstimatedNumberOfThreads(),
     vtkSMPTools::GetBackend());
 
+  std::vector<Figures> all;
   for (const std::size_t size : options.sizes)
   {
     const int frequency = lps::bench::frequencyForVertexCount(size);
@@ -210,7 +255,7 @@ int main(int argc, char** argv)
       }
       std::printf("wrote %s\n", path.c_str());
     }
-    benchmark(name, toPolyData(generated), options);
+    all.push_back(benchmark(name, toPolyData(generated), options));
   }
   for (const std::string& path : options.meshes)
   {
@@ -222,7 +267,21 @@ int main(int argc, char** argv)
       std::fprintf(stderr, "lps-benchmark: cannot read %s\n", path.c_str());
       return 1;
     }
-    benchmark(path, reader->GetOutput(), options);
+    all.push_back(benchmark(path, reader->GetOutput(), options));
+  }
+  // The speed-up on the largest mesh that ran both.
+  const Figures* largest = nullptr;
+  for (const Figures& f : all)
+  {
+    if (f.hks > 0.0 && (!largest || f.vertices > largest->vertices))
+    {
+      largest = &f;
+    }
+  }
+  if (largest)
+  {
+    std::printf("3DLPS vs HKS speed-up on %lld vertices: %.1f\n", static_cast<long long>(largest->vertices),
+      largest->hks / largest->signature);
   }
   return 0;
 }

@@ -6,6 +6,7 @@ add_executable(lpsCoreTests
   MeshTopologyTest.cpp
   OffFormatTest.cpp
   PolygonTriangulationTest.cpp
+  SpectralSignaturesTest.cpp
   TestMeshes.cpp)
 target_link_libraries(lpsCoreTests PRIVATE LaplacianPyramid::Core GTest::gtest_main)
 include(GoogleTest)

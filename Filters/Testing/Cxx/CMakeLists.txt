@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 add_executable(lpsFilterTests
   TestLaplacianPyramidSignatureFilter.cxx
-  TestOFFMeshReader.cxx)
+  TestOFFMeshReader.cxx
+  TestSpectralSignatureFilters.cxx)
 target_link_libraries(lpsFilterTests PRIVATE
   LaplacianPyramid::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::FiltersCore
   GTest::gtest_main)

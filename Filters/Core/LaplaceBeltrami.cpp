@@ -1,0 +1,154 @@
+#include "LaplaceBeltrami.h"
+
+#include "CotangentLaplacian.h"
+
+#include <Eigen/SparseCholesky>
+#include <Spectra/SymEigsShiftSolver.h>
+
+#include <cmath>
+#include <string>
+
+namespace lps
+{
+namespace
+{
+/// Spectra's shift-solve operation y = (A − σI)^{-1} x, by one sparse LDLᵀ factorisation.
+class ShiftSolve
+{
+public:
+  using Scalar = double;
+
+  explicit ShiftSolve(const SparseMatrix& a)
+    : A(a)
+  {
+  }
+
+  Eigen::Index rows() const { return this->A.rows(); }
+  Eigen::Index cols() const { return this->A.cols(); }
+
+  void set_shift(double sigma)
+  {
+    SparseMatrix shifted = this->A;
+    for (Eigen::Index i = 0; i < shifted.rows(); ++i)
+    {
+      shifted.coeffRef(i, i) -= sigma;
+    }
+    this->Factor.compute(shifted);
+    if (this->Factor.info() != Eigen::Success)
+    {
+      throw std::runtime_error("the sparse LDLT factorisation of the shifted Laplacian failed");
+    }
+  }
+
+  void perform_op(const double* in, double* out) const
+  {
+    Eigen::Map<Eigen::VectorXd>(out, this->A.rows()) =
+      this->Factor.solve(Eigen::Map<const Eigen::VectorXd>(in, this->A.rows()));
+  }
+
+private:
+  const SparseMatrix& A;
+  Eigen::SimplicialLDLT<SparseMatrix> Factor;
+};
+} // namespace
+
+SparseMatrix cotangentStiffness(const Points& positions, const Triangles& triangles)
+{
+  LargeVector<double> cot;
+  cornerCotangents(positions, triangles, cot);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(triangles.rows()) * 12);
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      // The cotangent at corner c weighs the opposite edge (c+1, c+2).
+      const int i = triangles(t, (c + 1) % 3), j = triangles(t, (c + 2) % 3);
+      const double w = 0.5 * cot[3 * t + c];
+      if (i == j || w == 0.0)
+      {
+        continue;
+      }
+      entries.emplace_back(i, j, -w);
+      entries.emplace_back(j, i, -w);
+      entries.emplace_back(i, i, w);
+      entries.emplace_back(j, j, w);
+    }
+  }
+  SparseMatrix L(positions.rows(), positions.rows());
+  L.setFromTriplets(entries.begin(), entries.end());
+  return L;
+}
+
+Eigen::VectorXd lumpedMass(const Points& positions, const Triangles& triangles)
+{
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(positions.rows());
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    const Eigen::RowVector3d a = positions.row(triangles(t, 0));
+    const Eigen::RowVector3d e1 = positions.row(triangles(t, 1)) - a;
+    const Eigen::RowVector3d e2 = positions.row(triangles(t, 2)) - a;
+    const double third = e1.cross(e2).norm() / 6.0;
+    const double longest2 = std::max({ e1.squaredNorm(), e2.squaredNorm(), (e2 - e1).squaredNorm() });
+    if (!(2.0 * 3.0 * third > DegenerateTriangleTolerance * longest2))
+    {
+      continue; // degenerate: no mass, as it has no stiffness
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      mass[triangles(t, c)] += third;
+    }
+  }
+  return mass;
+}
+
+Eigenpairs smallestEigenpairs(
+  const Points& positions, const Triangles& triangles, int K, const ProgressCallback& progress)
+{
+  const Eigen::Index n = positions.rows();
+  if (K < 1 || K >= n)
+  {
+    throw std::invalid_argument("the number of eigenpairs must be in [1, " + std::to_string(n - 1) +
+      "] for a mesh of " + std::to_string(n) + " vertices, got " + std::to_string(K));
+  }
+  const Eigen::VectorXd mass = lumpedMass(positions, triangles);
+  Eigen::Index massless = 0;
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    massless += !(mass[i] > 0.0);
+  }
+  if (massless > 0)
+  {
+    throw std::invalid_argument(std::to_string(massless) + " vertices have no area (isolated, or only in "
+      "degenerate triangles); remove them (e.g. Clean) before a spectral signature");
+  }
+  if (progress && !progress(0.05))
+  {
+    throw Cancelled();
+  }
+  // The symmetric standard form A = M^{-1/2} L M^{-1/2}: eigenvectors y of A give φ = M^{-1/2} y.
+  const Eigen::VectorXd inverseRoot = mass.cwiseSqrt().cwiseInverse();
+  const SparseMatrix A = inverseRoot.asDiagonal() * cotangentStiffness(positions, triangles) * inverseRoot.asDiagonal();
+  // σ below 0, so that A − σI is positive definite; small against the spectrum (mean diagonal ≈ λ_max / 8).
+  const double sigma = -1e-6 * A.diagonal().mean();
+  ShiftSolve op(A);
+  // A Krylov space of 3K: with 2K + 1, a 9-fold eigenvalue of the sphere lost a copy (K = 26, 2562 vertices).
+  const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max<Eigen::Index>(3 * K, 40));
+  Spectra::SymEigsShiftSolver<ShiftSolve> solver(op, K, ncv, sigma);
+  if (progress && !progress(0.3))
+  {
+    throw Cancelled();
+  }
+  solver.init();
+  solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10, Spectra::SortRule::SmallestAlge);
+  if (solver.info() != Spectra::CompInfo::Successful)
+  {
+    throw std::runtime_error("the eigensolver did not converge on " + std::to_string(K) + " eigenpairs");
+  }
+  Eigenpairs result;
+  result.values = solver.eigenvalues();
+  result.vectors = inverseRoot.asDiagonal() * solver.eigenvectors();
+  return result;
+}
+
+} // namespace lps

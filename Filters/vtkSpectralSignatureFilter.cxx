@@ -1,0 +1,131 @@
+#include "vtkSpectralSignatureFilter.h"
+
+#include "LaplaceBeltrami.h"
+#include "lpsVTKMeshConversion.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+
+vtkSpectralSignatureFilter::vtkSpectralSignatureFilter() = default;
+
+namespace
+{
+vtkSmartPointer<vtkDoubleArray> fieldArray(const char* name, const double* values, vtkIdType count)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(count);
+  std::copy(values, values + count, array->GetPointer(0));
+  return array;
+}
+} // namespace
+
+int vtkSpectralSignatureFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Input or output is not a vtkPolyData.");
+    return 0;
+  }
+  if (this->NumberOfEigenpairs < 2)
+  {
+    vtkErrorMacro("NumberOfEigenpairs is " << this->NumberOfEigenpairs << "; set it to 2 or more (default 100).");
+    return 0;
+  }
+  if (this->NumberOfSamples < 1)
+  {
+    vtkErrorMacro("NumberOfSamples is " << this->NumberOfSamples << "; set it to 1 or more (default 100).");
+    return 0;
+  }
+  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  {
+    vtkWarningMacro("The input has " << input->GetNumberOfPoints() << " points and " << input->GetNumberOfCells()
+                                     << " cells; a spectral signature needs a triangle mesh. The output is empty.");
+    return 1;
+  }
+  lps::vtk::TriangleMeshView mesh;
+  try
+  {
+    mesh = lps::vtk::toTriangleMesh(input);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Cannot read the input mesh: " << e.what());
+    return 0;
+  }
+  if (mesh.skippedLinesAndVertices > 0)
+  {
+    vtkWarningMacro("Ignoring " << mesh.skippedLinesAndVertices
+                                << " line and vertex cells: the signature uses the surface's triangles only.");
+  }
+  if (mesh.triangles.rows() == 0)
+  {
+    vtkWarningMacro("The input has no polygons or triangle strips; the output is empty.");
+    return 1;
+  }
+  if (!mesh.positions.allFinite())
+  {
+    vtkErrorMacro("The mesh has NaN or infinite point coordinates; remove or fix those points first.");
+    return 0;
+  }
+  if (this->NumberOfEigenpairs >= input->GetNumberOfPoints())
+  {
+    vtkErrorMacro("NumberOfEigenpairs is " << this->NumberOfEigenpairs << " but the mesh has only "
+                                           << input->GetNumberOfPoints() << " points; use fewer eigenpairs.");
+    return 0;
+  }
+
+  std::vector<double> values, samples;
+  lps::Eigenpairs pairs;
+  try
+  {
+    pairs = lps::smallestEigenpairs(mesh.positions, mesh.triangles, this->NumberOfEigenpairs, [this](double f) {
+      this->UpdateProgress(0.9 * f);
+      return !this->GetAbortExecute();
+    });
+    if (this->GetAbortExecute())
+    {
+      return 1;
+    }
+    values = this->ComputeSignature(pairs, samples);
+  }
+  catch (const lps::Cancelled&)
+  {
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< this->GetSignatureName() << " failed: " << e.what());
+    return 0;
+  }
+
+  output->ShallowCopy(input);
+  auto signature = vtkSmartPointer<vtkDoubleArray>::New();
+  signature->SetName(this->GetSignatureName());
+  signature->SetNumberOfComponents(this->NumberOfSamples);
+  signature->SetNumberOfTuples(input->GetNumberOfPoints());
+  std::copy(values.begin(), values.end(), signature->GetPointer(0));
+  output->GetPointData()->AddArray(signature);
+  output->GetFieldData()->AddArray(
+    fieldArray(this->GetSampleName(), samples.data(), static_cast<vtkIdType>(samples.size())));
+  output->GetFieldData()->AddArray(
+    fieldArray("LaplacianEigenvalues", pairs.values.data(), static_cast<vtkIdType>(pairs.values.size())));
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkSpectralSignatureFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfEigenpairs: " << this->NumberOfEigenpairs << "\n";
+  os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
+}

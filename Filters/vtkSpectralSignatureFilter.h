@@ -1,0 +1,61 @@
+/**
+ * @class   vtkSpectralSignatureFilter
+ * @brief   Base of the spectral baselines (vtkHeatKernelSignature, vtkWaveKernelSignature).
+ *
+ * Computes the NumberOfEigenpairs smallest eigenpairs of the cotangent Laplace–Beltrami operator with lumped mass
+ * (Filters/Core/LaplaceBeltrami.h) and hands them to the subclass's signature. Output: the input mesh with all
+ * its arrays, plus the subclass's point array, its samples (times or energies) as field data, and the field data
+ * "LaplacianEigenvalues". Polygons are fan-triangulated for the computation; lines and vertices are ignored.
+ */
+#ifndef vtkSpectralSignatureFilter_h
+#define vtkSpectralSignatureFilter_h
+
+#include "vtkLaplacianPyramidFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string>
+#include <vector>
+
+namespace lps
+{
+struct Eigenpairs;
+}
+
+class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkSpectralSignatureFilter : public vtkPolyDataAlgorithm
+{
+public:
+  vtkTypeMacro(vtkSpectralSignatureFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// K, the number of smallest eigenpairs used (default 100; at least 2 and fewer than the vertex count).
+  vtkSetMacro(NumberOfEigenpairs, int);
+  vtkGetMacro(NumberOfEigenpairs, int);
+  ///@}
+
+  ///@{
+  /// Number of samples (times for HKS, energies for WKS): the output array's components (default 100).
+  vtkSetMacro(NumberOfSamples, int);
+  vtkGetMacro(NumberOfSamples, int);
+  ///@}
+
+protected:
+  vtkSpectralSignatureFilter();
+  ~vtkSpectralSignatureFilter() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// The signature (n × NumberOfSamples, row-major) and its sample values; throws std::exception on failure.
+  virtual std::vector<double> ComputeSignature(const lps::Eigenpairs& pairs, std::vector<double>& samples) = 0;
+  virtual const char* GetSignatureName() const = 0; ///< point array name, e.g. "HKS"
+  virtual const char* GetSampleName() const = 0;    ///< field data name of the samples, e.g. "HKSTimes"
+
+  int NumberOfEigenpairs = 100;
+  int NumberOfSamples = 100;
+
+private:
+  vtkSpectralSignatureFilter(const vtkSpectralSignatureFilter&) = delete;
+  void operator=(const vtkSpectralSignatureFilter&) = delete;
+};
+
+#endif
