@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all setup configure build demo test clean
+.PHONY: all setup configure build demo test bench clean
 
 all: build
 
@@ -28,6 +28,10 @@ demo: build
 
 test: build
 	@cd $(BUILD) && xvfb-run -a ctest --output-on-failure -j $(JOBS)
+
+# The speed figures of the README: generated 10k/100k/1M-vertex meshes (and any MESHES="a.off b.off").
+bench: build
+	@$(BUILD)/bin/lps-benchmark $(MESHES)
 
 clean:
 	@rm -rf $(BUILD) demo-output

@@ -60,3 +60,9 @@ if (LPS_WITH_PARAVIEW)
   set_tests_properties(paraview.plugin_in_pvbatch examples.pvbatch_signature_script PROPERTIES
     RESOURCE_LOCK x_display)
 endif ()
+
+# A smoke run of the benchmark (small sizes, one repeat): it runs and prints its figures; speeds are not asserted.
+add_test(NAME benchmark.smoke
+  COMMAND lps-benchmark --sizes 2000,5000 --repeat 1 --eigenpairs 20 "${CMAKE_CURRENT_SOURCE_DIR}/Data/bunny_npm.off")
+set_tests_properties(benchmark.smoke PROPERTIES
+  PASS_REGULAR_EXPRESSION "3DLPS vs HKS speed-up on [0-9]+ vertices" TIMEOUT 300)

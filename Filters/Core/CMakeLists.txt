@@ -1,5 +1,7 @@
 # The algorithms in plain C++17 + Eigen (namespace lps): no VTK types, unit-tested on their own.
 add_library(LaplacianPyramidCore STATIC
+  ChiSquareMatching.cpp
+  ContextSignature.cpp
   CotangentLaplacian.cpp
   GaussianOperator.cpp
   LaplaceBeltrami.cpp

@@ -2,7 +2,10 @@
 //
 //   build/bin/lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] [--repeat R]
 //                           [--spectral-limit 200000] [--eigenpairs 100] [--write-meshes DIR] [MESH ...]
+#include "ChiSquareMatching.h"
+#include "ContextSignature.h"
 #include "GeneratedMeshes.h"
+#include "MeshTopology.h"
 
 #include "vtkHeatKernelSignature.h"
 #include "vtkLaplacianPyramidSignature.h"
@@ -12,6 +15,7 @@
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
@@ -94,6 +98,30 @@ bool writeOff(const lps::bench::GeneratedMesh& mesh, const std::string& path)
   return std::fclose(out) == 0;
 }
 
+/// The triangles of a triangle-only polydata (the benchmark's meshes).
+lps::Triangles trianglesOf(vtkPolyData* mesh)
+{
+  lps::Triangles triangles(mesh->GetNumberOfPolys(), 3);
+  vtkIdType size;
+  const vtkIdType* ids;
+  Eigen::Index t = 0;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(size, ids);)
+  {
+    for (vtkIdType c = 1; c + 1 < size; ++c) // fan, should a file hold polygons
+    {
+      if (t >= triangles.rows())
+      {
+        triangles.conservativeResize(triangles.rows() + 1024, 3);
+      }
+      triangles.row(t++) << static_cast<std::int32_t>(ids[0]), static_cast<std::int32_t>(ids[c]),
+        static_cast<std::int32_t>(ids[c + 1]);
+    }
+  }
+  triangles.conservativeResize(t, 3);
+  return triangles;
+}
+
 struct Options
 {
   std::size_t spectralLimit = 200000; ///< HKS/WKS are skipped on larger meshes
@@ -152,6 +180,51 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
   std::printf("  3DLPS operator build (topology + G): %.3f s\n", bestOperator);
   std::printf("  3DLPS levels: %.3f s, %.1f ms per level\n", bestLevels, 1e3 * bestLevels / options.levels);
   std::printf("  3DLPS per vertex: %.3f us\n", 1e6 * best / static_cast<double>(n));
+  // Context 3DLPS (nr = 10) and one χ² query, on the signature just computed (core functions; the output is a
+  // fresh n × m·11 array, allocated inside the timing as a filter would).
+  {
+    const lps::Triangles triangles = trianglesOf(mesh);
+    lps::Points positions(n, 3);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      mesh->GetPoint(i, &positions(i, 0));
+    }
+    const lps::ParallelFor parallel = [](std::size_t count, const lps::RangeBody& body) {
+      vtkSMPTools::For(0, static_cast<vtkIdType>(count),
+        [&body](vtkIdType b, vtkIdType e) { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
+    };
+    const double* signature = vtkDoubleArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("LPS"))
+                                ->GetPointer(0);
+    const int rings = 10;
+    const std::size_t width = static_cast<std::size_t>(options.levels) * (rings + 1);
+    lps::LargeVector<double> context;
+    double bestContext = 1e300, firstContext = 0.0;
+    for (int r = 0; r < options.repeat; ++r)
+    {
+      lps::LargeVector<double>().swap(context); // free the last run's output first
+      const Clock::time_point start = Clock::now();
+      const lps::SparseRows oneRings =
+        lps::buildOneRings(triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), triangles), parallel);
+      context.resize(static_cast<std::size_t>(n) * width);
+      lps::contextSignature(oneRings, &positions, signature, options.levels, rings, context.data(), parallel);
+      const double seconds = since(start);
+      firstContext = r == 0 ? seconds : firstContext;
+      bestContext = std::min(bestContext, seconds);
+    }
+    std::printf("  Context 3DLPS (nr = %d, %zu values per vertex): %.3f s (best of %d; first run %.3f s)\n", rings,
+      width, bestContext, options.repeat, firstContext);
+    std::vector<double> distances(static_cast<std::size_t>(n));
+    double bestQuery = 1e300;
+    for (int r = 0; r < options.repeat; ++r)
+    {
+      const Clock::time_point start = Clock::now();
+      lps::chiSquareDistances(context.data(), static_cast<std::size_t>(n), width,
+        context.data() + static_cast<std::size_t>(n / 2) * width, distances.data(), parallel);
+      bestQuery = std::min(bestQuery, since(start));
+    }
+    std::printf("  chi-square query against all %lld vertices: %.3f s (best of %d)\n", static_cast<long long>(n),
+      bestQuery, options.repeat);
+  }
   Figures figures{ n, best, 0.0 };
   if (static_cast<std::size_t>(n) <= options.spectralLimit && options.eigenpairs < n)
   {

@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 add_executable(lpsCoreTests
+  ContextSignatureTest.cpp
   CotangentLaplacianTest.cpp
   GaussianOperatorTest.cpp
   LaplacianPyramidSignatureTest.cpp

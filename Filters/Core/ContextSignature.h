@@ -1,0 +1,26 @@
+// Context 3DLPS (issue 4): a per-vertex signature averaged over the edge-hop rings around each vertex.
+//
+//   ring_i(v) = the vertices exactly i edge hops from v (ring_0 = {v}), i = 0..nr
+//   S̄_i(v)    = mean of the signature over ring_i(v); an empty ring (a small component) repeats the last
+//               non-empty mean
+//   context   = (S̄_0, ..., S̄_nr): m·(nr+1) values per vertex, ring-major (value i·m + k is ring i, level k+1)
+#pragma once
+
+#include "MeshTopology.h"
+
+namespace lps
+{
+
+/// Computes the context signature. Sources are processed 64 at a time by one bit-parallel breadth-first search;
+/// positions (optional) only group them into compact patches, which makes that search cheaper.
+/// Inputs:  rings        1-rings of the mesh (buildOneRings)
+///          positions    n×3 vertex positions, or nullptr
+///          signature    n×m row-major per-vertex signature (3DLPS, HKS, WKS, ...)
+///          m, nr        m ≥ 1, nr ≥ 0
+/// Output:  context      n×m(nr+1) row-major (caller-allocated)
+/// Throws std::invalid_argument for m < 1 or nr < 0.
+void contextSignature(const SparseRows& rings, const Points* positions, const double* signature, int m,
+  int numberOfRings, double* context, const ParallelFor& parallelFor = serialFor,
+  const ProgressCallback& progress = {});
+
+} // namespace lps
