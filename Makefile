@@ -2,6 +2,9 @@
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=Release
+# -noreset: by default Xvfb resets when its last client leaves and refuses connections meanwhile, which made a
+# test that started right after another fail with "bad X server connection".
+XVFB := xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"
 
 .PHONY: all setup configure build demo test bench clean
 
@@ -22,12 +25,12 @@ build: configure
 # The main job on a bundled mesh: the signature as .vtp and a picture of level 1's colour map.
 demo: build
 	@mkdir -p demo-output
-	@xvfb-run -a $(BUILD)/bin/lps signature Testing/Data/bunny_npm.off -o demo-output/bunny_lps.vtp \
+	@$(XVFB) $(BUILD)/bin/lps signature Testing/Data/bunny_npm.off -o demo-output/bunny_lps.vtp \
 	  --png demo-output/bunny_lps_level1.png --png-level 1
 	@echo "demo: wrote demo-output/bunny_lps.vtp (point array LPS, 30 levels) and demo-output/bunny_lps_level1.png"
 
 test: build
-	@cd $(BUILD) && xvfb-run -a ctest --output-on-failure -j $(JOBS)
+	@cd $(BUILD) && $(XVFB) ctest --output-on-failure -j $(JOBS)
 
 # The speed figures of the README: generated 10k/100k/1M-vertex meshes (and any MESHES="a.off b.off").
 bench: build

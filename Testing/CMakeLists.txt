@@ -53,8 +53,8 @@ if (LPS_WITH_PARAVIEW)
     ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "levels 30" TIMEOUT 120)
 endif ()
 
-# The tests that open the X display run one at a time: with three GL clients starting at once on one Xvfb,
-# one was refused ("bad X server connection", 1 run in 4 under ctest -j4).
+# The tests that open the X display run one at a time (with Xvfb's default reset between clients, one was refused:
+# "bad X server connection"; the Makefile also starts Xvfb with -noreset).
 set_tests_properties(render.image_regression_bunny_level5 PROPERTIES RESOURCE_LOCK x_display)
 if (LPS_WITH_PARAVIEW)
   set_tests_properties(paraview.plugin_in_pvbatch examples.pvbatch_signature_script PROPERTIES

@@ -180,6 +180,7 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
   std::printf("  3DLPS operator build (topology + G): %.3f s\n", bestOperator);
   std::printf("  3DLPS levels: %.3f s, %.1f ms per level\n", bestLevels, 1e3 * bestLevels / options.levels);
   std::printf("  3DLPS per vertex: %.3f us\n", 1e6 * best / static_cast<double>(n));
+  std::printf("  peak RSS after 3DLPS (the mesh, its polydata and the filter): %.0f MB\n", peakRssMegabytes());
   // Context 3DLPS (nr = 10) and one χ² query, on the signature just computed (core functions; the output is a
   // fresh n × m·11 array, allocated inside the timing as a filter would).
   {

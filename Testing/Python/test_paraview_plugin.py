@@ -31,6 +31,14 @@ data = servermanager.Fetch(signature)
 values = data.GetPointData().GetArray("LPS")
 assert values.GetNumberOfTuples() == 1839
 
+# The spectral baselines are proxies of the same plugin.
+for proxy, array in (("HeatKernelSignature", "HKS"), ("WaveKernelSignature", "WKS")):
+    spectral = globals()[proxy](Input=reader)
+    spectral.NumberOfEigenpairs = 20
+    spectral.NumberOfSamples = 8
+    spectral.UpdatePipeline()
+    assert spectral.PointData[array].GetNumberOfComponents() == 8, proxy
+
 view = GetActiveViewOrCreate("RenderView")
 display = Show(signature, view)
 ColorBy(display, ("POINTS", "LPS", "S1"))
