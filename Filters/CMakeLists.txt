@@ -1,9 +1,11 @@
 # The VTK module: thin vtkPolyDataAlgorithm adapters over Filters/Core, and the OFF reader.
 vtk_module_add_module(LaplacianPyramid::Filters
   CLASSES
+    vtkContextSignature
     vtkHeatKernelSignature
     vtkLaplacianPyramidSignature
     vtkOFFMeshReader
+    vtkSignatureMatcher
     vtkSpectralSignatureFilter
     vtkWaveKernelSignature
   SOURCES

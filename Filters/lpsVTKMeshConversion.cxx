@@ -1,10 +1,12 @@
 #include "lpsVTKMeshConversion.h"
 
+#include "LargePageAllocator.h"
 #include "PolygonTriangulation.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArrayRange.h>
+#include <vtkDoubleArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
@@ -93,6 +95,28 @@ ParallelFor smpParallelFor()
       body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
     });
   };
+}
+
+vtkSmartPointer<vtkDoubleArray> newLargeDoubleArray(const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  const vtkIdType values = tuples * components;
+  double* storage = LargePageAllocator<double>().allocate(static_cast<std::size_t>(values));
+  array->SetArray(storage, values, /*save=*/0, vtkDoubleArray::VTK_DATA_ARRAY_FREE);
+  return array;
+}
+
+const double* contiguousDoubles(vtkDataArray* array, std::vector<double>& copy)
+{
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(array))
+  {
+    return doubles->GetPointer(0);
+  }
+  const auto values = ::vtk::DataArrayValueRange(array);
+  copy.assign(values.begin(), values.end());
+  return copy.data();
 }
 
 } // namespace vtk

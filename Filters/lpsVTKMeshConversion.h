@@ -3,9 +3,15 @@
 
 #include "Types.h"
 
+#include <vtkType.h>
+
 #include <string>
 
+class vtkDataArray;
+class vtkDoubleArray;
 class vtkPolyData;
+template <class T>
+class vtkSmartPointer;
 
 namespace lps
 {
@@ -26,6 +32,14 @@ TriangleMeshView toTriangleMesh(vtkPolyData* input);
 
 /// A ParallelFor that runs its ranges through vtkSMPTools (the backend VTK was told to use).
 ParallelFor smpParallelFor();
+
+/// A double array of tuples × components whose storage is advised as huge pages (see LargePageAllocator.h):
+/// at a million vertices a 30-level signature is 240 MB, and 4 KiB page faults would cost about 0.4 s.
+vtkSmartPointer<vtkDoubleArray> newLargeDoubleArray(const char* name, int components, vtkIdType tuples);
+
+/// The array's values as contiguous doubles: the array's own memory when it is a vtkDoubleArray, else a copy in
+/// `copy`.
+const double* contiguousDoubles(vtkDataArray* array, std::vector<double>& copy);
 
 } // namespace vtk
 } // namespace lps

@@ -1,6 +1,5 @@
 #include "vtkLaplacianPyramidSignature.h"
 
-#include "LargePageAllocator.h"
 #include "LaplacianPyramidSignature.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -22,19 +21,6 @@ vtkLaplacianPyramidSignature::vtkLaplacianPyramidSignature() = default;
 
 namespace
 {
-/// A double array of tuples × components whose storage is advised as huge pages (see LargePageAllocator.h):
-/// at a million vertices and 30 levels the array is 240 MB, and 4 KiB page faults would cost about 0.4 s.
-vtkSmartPointer<vtkDoubleArray> newLargeArray(const char* name, int components, vtkIdType tuples)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  const vtkIdType values = tuples * components;
-  double* storage = lps::LargePageAllocator<double>().allocate(static_cast<std::size_t>(values));
-  array->SetArray(storage, values, /*save=*/0, vtkDoubleArray::VTK_DATA_ARRAY_FREE);
-  return array;
-}
-
 void addFieldValue(vtkPolyData* output, const char* name, double value)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
@@ -133,7 +119,7 @@ int vtkLaplacianPyramidSignature::RequestData(
   // The core writes straight into the output arrays.
   const vtkIdType n = input->GetNumberOfPoints();
   const int m = this->NumberOfLevels;
-  vtkSmartPointer<vtkDoubleArray> signature = newLargeArray("LPS", m, n);
+  vtkSmartPointer<vtkDoubleArray> signature = lps::vtk::newLargeDoubleArray("LPS", m, n);
   for (int k = 0; k < m; ++k)
   {
     signature->SetComponentName(k, ("S" + std::to_string(k + 1)).c_str());
@@ -141,7 +127,7 @@ int vtkLaplacianPyramidSignature::RequestData(
   vtkSmartPointer<vtkDoubleArray> delta;
   if (this->OutputDeltaCoordinates)
   {
-    delta = newLargeArray("LPSDelta", 3 * m, n);
+    delta = lps::vtk::newLargeDoubleArray("LPSDelta", 3 * m, n);
     for (int k = 0; k < m; ++k)
     {
       for (int a = 0; a < 3; ++a)
@@ -175,6 +161,7 @@ int vtkLaplacianPyramidSignature::RequestData(
   this->LevelsSeconds = result.levelSeconds;
   output->ShallowCopy(input);
   output->GetPointData()->AddArray(signature);
+  output->GetPointData()->SetActiveScalars("LPS"); // the array users colour by; Context picks it by default
   if (delta)
   {
     output->GetPointData()->AddArray(delta);

@@ -115,6 +115,7 @@ int vtkSpectralSignatureFilter::RequestData(
   signature->SetNumberOfTuples(input->GetNumberOfPoints());
   std::copy(values.begin(), values.end(), signature->GetPointer(0));
   output->GetPointData()->AddArray(signature);
+  output->GetPointData()->SetActiveScalars(this->GetSignatureName());
   output->GetFieldData()->AddArray(
     fieldArray(this->GetSampleName(), samples.data(), static_cast<vtkIdType>(samples.size())));
   output->GetFieldData()->AddArray(

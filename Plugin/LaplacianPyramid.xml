@@ -145,6 +145,113 @@
         <ShowInMenu category="Laplacian Pyramid"/>
       </Hints>
     </SourceProxy>
+
+    <SourceProxy name="ContextSignature" class="vtkContextSignature" label="Context Signature">
+      <Documentation
+        long_help="Context 3DLPS: a point signature averaged over the edge-hop rings 0..NumberOfRings around each vertex."
+        short_help="Ring-averaged (context) signature.">
+        For each vertex v, ring i holds the vertices exactly i edge hops away (ring 0 = v); the output array
+        Context&lt;name&gt; (e.g. ContextLPS) holds the mean signature of rings 0..nr, m (nr + 1) components,
+        ring-major. An empty ring (small component) repeats the last non-empty mean. Works on LPS, HKS or WKS.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"/>
+        <Documentation>A triangle mesh carrying a point signature (apply Laplacian Pyramid Signature first).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputArray" label="Signature" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point signature to average: LPS (the active scalars of the signature filters, so the default), HKS or WKS.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="NumberOfRings" command="SetNumberOfRings" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="0" max="50"/>
+        <Documentation>nr, the outermost ring: the output has m (nr + 1) components.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplacian Pyramid"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="SignatureMatcher" class="vtkSignatureMatcher" label="Signature Matcher">
+      <Documentation
+        long_help="Point-correspondence candidates by the chi-square distance of context signatures, on the same or another mesh."
+        short_help="Chi-square correspondence candidates.">
+        Colours the target by the chi-square distance sum (h1 - h2)^2 / (h1 + h2) from the source point's
+        signature (point array ChiSquareDistance) and outputs the best NumberOfCandidates points on port 1
+        (arrays PointId, ChiSquareDistance, Rank, SourcePointId), merging candidates closer than
+        MergeDistanceFactor x the target's mean edge length. Without a Source, the target is its own source and the
+        source point is excluded unless IncludeSource is on. Type the point id (Find Data or hovering shows it).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"/>
+        <Documentation>The target mesh, with a context signature (apply Context Signature first).</Documentation>
+      </InputProperty>
+      <InputProperty name="Source" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: the mesh the source point lies on. Leave empty to match within the target.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputArray" label="Signature" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point signature compared (default ContextLPS), on both meshes.</Documentation>
+      </StringVectorProperty>
+      <IdTypeVectorProperty name="SourcePointId" command="SetSourcePointId" number_of_elements="1" default_values="0">
+        <Documentation>The source point's id (used when Source Point Ids is empty).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="SourcePointIds" command="AddSourcePointId" clean_command="RemoveAllSourcePointIds"
+                            repeat_command="1" number_of_elements_per_command="1" number_of_elements="0"
+                            panel_visibility="advanced">
+        <Documentation>Several source points at once (a landmark set); ChiSquareDistance gets one component each.</Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="NumberOfCandidates" command="SetNumberOfCandidates" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="1" max="100"/>
+        <Documentation>k, the candidates kept per source point.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MergeDistanceFactor" command="SetMergeDistanceFactor" number_of_elements="1" default_values="10">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Candidates closer than this many mean edge lengths (Euclidean) to a better one are dropped.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="IncludeSource" command="SetIncludeSource" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Matching within one mesh: may the source point be its own candidate?</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Target" index="0"/>
+      <OutputPort name="Candidates" index="1"/>
+      <Hints>
+        <ShowInMenu category="Laplacian Pyramid"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="sources">

@@ -4,16 +4,22 @@
 #include "lpsMessages.h"
 #include "lpsRender.h"
 
+#include "vtkContextSignature.h"
 #include "vtkHeatKernelSignature.h"
+#include "vtkSignatureMatcher.h"
 #include "vtkLaplacianPyramidSignature.h"
 #include "vtkWaveKernelSignature.h"
 
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -28,6 +34,9 @@ const char* const Usage = R"(usage:
   lps signature IN -o OUT.vtp [--levels 30] [--sigma-factor 1.0] [--sigma S]
                 [--normalize none|edge|area] [--gaussian fixed|updated]
                 [--laplacian updated|fixed] [--delta] [--png OUT.png [--png-level K]] [--timing]
+  lps context IN -o OUT.vtp [--rings 10] [signature options, used when IN has no LPS array]
+  lps match TARGET [--source SOURCE] --point ID [-k 3] [--merge-factor 10] [--include-source]
+                -o OUT.vtp [--candidates OUT.csv] [--rings 10] [signature options]
   lps hks IN -o OUT.vtp [--eigenpairs 100] [--times 100]
   lps wks IN -o OUT.vtp [--eigenpairs 100] [--energies 100]
   lps render IN.vtp -o OUT.png [--array LPS] [--level K] [--size WxH]
@@ -198,17 +207,18 @@ void setUpThreads(const Arguments& args)
   vtkSMPTools::Initialize(threads);
 }
 
-int runSignature(int argc, char** argv)
+const std::vector<std::string> SignatureOptions = { "--levels", "--sigma-factor", "--sigma", "--normalize",
+  "--gaussian", "--laplacian" };
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b)
 {
-  const Arguments args(argc, argv, 2,
-    { "--output", "--levels", "--sigma-factor", "--sigma", "--normalize", "--gaussian", "--laplacian", "--png",
-      "--png-level", "--threads" },
-    { "--delta", "--timing" });
-  if (args.positional.size() != 1 || !args.get("--output"))
-  {
-    throw UsageError("signature needs one input mesh and -o OUT.vtp");
-  }
-  setUpThreads(args);
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+/// A vtkLaplacianPyramidSignature set from the signature options.
+vtkSmartPointer<vtkLaplacianPyramidSignature> signatureFilter(const Arguments& args)
+{
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
   filter->SetNumberOfLevels(args.integer("--levels", 30));
   filter->SetSigmaFactor(args.number("--sigma-factor", 1.0));
@@ -226,6 +236,49 @@ int runSignature(int argc, char** argv)
     { { "updated", vtkLaplacianPyramidSignature::LAPLACIAN_UPDATED },
       { "fixed", vtkLaplacianPyramidSignature::LAPLACIAN_FIXED } },
     vtkLaplacianPyramidSignature::LAPLACIAN_UPDATED));
+  return filter;
+}
+
+/// The mesh with its context signature: LPS computed first when the mesh has none (with the signature options).
+vtkSmartPointer<vtkPolyData> withContext(vtkPolyData* mesh, const Arguments& args, const std::string& name)
+{
+  vtkSmartPointer<vtkPolyData> current = mesh;
+  if (!mesh->GetPointData()->GetArray("LPS"))
+  {
+    vtkSmartPointer<vtkLaplacianPyramidSignature> signature = signatureFilter(args);
+    signature->SetInputData(mesh);
+    if (!lps::cli::updateReportingErrors(signature) || signature->GetOutput()->GetNumberOfPoints() == 0)
+    {
+      std::cerr << "lps: error: the signature of '" << name << "' failed\n";
+      return nullptr;
+    }
+    current = signature->GetOutput();
+  }
+  if (mesh->GetPointData()->GetArray("ContextLPS") && current == mesh && !args.get("--rings"))
+  {
+    return current; // already there, and no other ring count asked for
+  }
+  auto context = vtkSmartPointer<vtkContextSignature>::New();
+  context->SetNumberOfRings(args.integer("--rings", 10));
+  context->SetInputData(current);
+  if (!lps::cli::updateReportingErrors(context) || context->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    std::cerr << "lps: error: the context signature of '" << name << "' failed\n";
+    return nullptr;
+  }
+  return context->GetOutput();
+}
+
+int runSignature(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2,
+    with({ "--output", "--png", "--png-level", "--threads" }, SignatureOptions), { "--delta", "--timing" });
+  if (args.positional.size() != 1 || !args.get("--output"))
+  {
+    throw UsageError("signature needs one input mesh and -o OUT.vtp");
+  }
+  setUpThreads(args);
+  vtkSmartPointer<vtkLaplacianPyramidSignature> filter = signatureFilter(args);
   filter->SetOutputDeltaCoordinates(args.flag("--delta"));
   const int pngLevel = args.integer("--png-level", 1);
   if (args.get("--png") && (pngLevel < 1 || pngLevel > filter->GetNumberOfLevels()))
@@ -307,6 +360,89 @@ int runSpectral(int argc, char** argv, vtkSpectralSignatureFilter* filter, const
   return EXIT_SUCCESS;
 }
 
+int runContext(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, with({ "--output", "--rings", "--threads" }, SignatureOptions), {});
+  if (args.positional.size() != 1 || !args.get("--output"))
+  {
+    throw UsageError("context needs one input mesh and -o OUT.vtp");
+  }
+  setUpThreads(args);
+  vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
+  if (!mesh)
+  {
+    return EXIT_FAILURE;
+  }
+  vtkSmartPointer<vtkPolyData> result = withContext(mesh, args, args.positional[0]);
+  return result && lps::cli::writePolyData(result, *args.get("--output")) ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+int runMatch(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2,
+    with({ "--output", "--source", "--point", "-k", "--merge-factor", "--candidates", "--rings", "--threads" },
+      SignatureOptions),
+    { "--include-source" });
+  if (args.positional.size() != 1 || !args.get("--output") || !args.get("--point"))
+  {
+    throw UsageError("match needs one target mesh, --point ID and -o OUT.vtp");
+  }
+  setUpThreads(args);
+  vtkSmartPointer<vtkPolyData> target = lps::cli::readMesh(args.positional[0]);
+  if (!target || !(target = withContext(target, args, args.positional[0])))
+  {
+    return EXIT_FAILURE;
+  }
+  auto matcher = vtkSmartPointer<vtkSignatureMatcher>::New();
+  matcher->SetInputData(target);
+  if (const auto sourcePath = args.get("--source"))
+  {
+    vtkSmartPointer<vtkPolyData> source = lps::cli::readMesh(*sourcePath);
+    if (!source || !(source = withContext(source, args, *sourcePath)))
+    {
+      return EXIT_FAILURE;
+    }
+    matcher->SetSourceData(source);
+  }
+  matcher->SetSourcePointId(args.integer("--point", 0));
+  matcher->SetNumberOfCandidates(args.integer("-k", 3));
+  matcher->SetMergeDistanceFactor(args.number("--merge-factor", 10.0));
+  matcher->SetIncludeSource(args.flag("--include-source"));
+  if (!lps::cli::updateReportingErrors(matcher) || matcher->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    std::cerr << "lps: error: matching failed\n";
+    return EXIT_FAILURE;
+  }
+  if (!lps::cli::writePolyData(matcher->GetOutput(0), *args.get("--output")))
+  {
+    return EXIT_FAILURE;
+  }
+  vtkPolyData* candidates = matcher->GetOutput(1);
+  std::ostringstream table;
+  table << "rank,point_id,chi_square,x,y,z\n";
+  for (vtkIdType i = 0; i < candidates->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    candidates->GetPoint(i, p);
+    table << candidates->GetPointData()->GetArray("Rank")->GetTuple1(i) << ","
+          << static_cast<long long>(candidates->GetPointData()->GetArray("PointId")->GetTuple1(i)) << ","
+          << std::setprecision(10) << candidates->GetPointData()->GetArray("ChiSquareDistance")->GetTuple1(i) << ","
+          << p[0] << "," << p[1] << "," << p[2] << "\n";
+  }
+  std::cout << table.str();
+  if (const auto csv = args.get("--candidates"))
+  {
+    std::ofstream out(*csv);
+    out << table.str();
+    if (!out)
+    {
+      std::cerr << "lps: error: cannot write '" << *csv << "'\n";
+      return EXIT_FAILURE;
+    }
+  }
+  return EXIT_SUCCESS;
+}
+
 int runRender(int argc, char** argv)
 {
   const Arguments args(argc, argv, 2, { "--output", "--array", "--level", "--size", "--threads" }, {});
@@ -363,6 +499,14 @@ int main(int argc, char** argv)
     if (command == "render")
     {
       return runRender(argc, argv);
+    }
+    if (command == "context")
+    {
+      return runContext(argc, argv);
+    }
+    if (command == "match")
+    {
+      return runMatch(argc, argv);
     }
     if (command == "hks")
     {

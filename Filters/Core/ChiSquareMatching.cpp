@@ -1,5 +1,8 @@
 #include "ChiSquareMatching.h"
 
+#include <algorithm>
+#include <numeric>
+
 namespace lps
 {
 
@@ -27,6 +30,48 @@ void chiSquareDistances(const double* signatures, std::size_t n, std::size_t wid
       distances[i] = chiSquareDistance(query, signatures + i * width, width);
     }
   });
+}
+
+std::vector<Candidate> selectCandidates(const std::vector<double>& distances, const Points& positions, int k,
+  double mergeDistance, std::int64_t excluded)
+{
+  std::vector<Candidate> chosen;
+  if (k < 1)
+  {
+    return chosen;
+  }
+  std::vector<std::int32_t> order(distances.size());
+  std::iota(order.begin(), order.end(), 0);
+  // Candidates are found among the best few; sort more only when merging discards too many.
+  std::size_t sorted = 0;
+  const auto less = [&](std::int32_t a, std::int32_t b) {
+    return distances[a] < distances[b] || (distances[a] == distances[b] && a < b);
+  };
+  const double merge2 = mergeDistance * mergeDistance;
+  for (std::size_t next = 0; next < order.size() && static_cast<int>(chosen.size()) < k; ++next)
+  {
+    if (next == sorted)
+    {
+      const std::size_t more = std::min(order.size(), std::max<std::size_t>(2 * sorted, 64));
+      std::partial_sort(order.begin() + sorted, order.begin() + more, order.end(), less);
+      sorted = more;
+    }
+    const std::int32_t v = order[next];
+    if (v == excluded)
+    {
+      continue;
+    }
+    bool far = true;
+    for (const Candidate& c : chosen)
+    {
+      far = far && (positions.row(v) - positions.row(c.pointId)).squaredNorm() >= merge2;
+    }
+    if (far)
+    {
+      chosen.push_back({ v, distances[v] });
+    }
+  }
+  return chosen;
 }
 
 } // namespace lps

@@ -15,4 +15,18 @@ double chiSquareDistance(const double* a, const double* b, std::size_t length);
 void chiSquareDistances(const double* signatures, std::size_t n, std::size_t width, const double* query,
   double* distances, const ParallelFor& parallelFor = serialFor);
 
+struct Candidate
+{
+  std::int32_t pointId;
+  double distance;
+};
+
+/// The best k candidates after merging (issue 4): walk the vertices in increasing distance (ties by id) and keep a
+/// vertex unless it lies closer than mergeDistance (Euclidean) to one already kept; `excluded` (e.g. the source
+/// point on its own mesh, −1 for none) is never kept.
+/// Inputs:  distances  n χ² distances; positions n×3 target positions; k ≥ 1; mergeDistance ≥ 0
+/// Output:  up to k candidates, best first (fewer when the mesh runs out)
+std::vector<Candidate> selectCandidates(const std::vector<double>& distances, const Points& positions, int k,
+  double mergeDistance, std::int64_t excluded = -1);
+
 } // namespace lps

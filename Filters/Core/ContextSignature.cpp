@@ -1,6 +1,7 @@
 #include "ContextSignature.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -158,7 +159,8 @@ std::vector<std::int32_t> spatialOrder(const Points& positions)
     std::uint64_t c = 0;
     for (int a = 0; a < 3; ++a)
     {
-      const double t = (positions(i, a) - lo[a]) / extent;
+      const double raw = (positions(i, a) - lo[a]) / extent;
+      const double t = std::isfinite(raw) ? raw : 0.0; // NaN positions only lose locality
       c |= spread(static_cast<std::uint64_t>(std::clamp(t, 0.0, 1.0) * 2097151.0)) << a;
     }
     code[i] = c;

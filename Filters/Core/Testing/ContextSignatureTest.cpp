@@ -163,3 +163,30 @@ TEST(ChiSquare, ZeroOnIdenticalSymmetricNonNegativeAndZeroDenominators)
 
 } // namespace
 } // namespace lps
+
+namespace lps
+{
+namespace
+{
+TEST(ChiSquare, CandidatesMergeNearbyVerticesAndSkipTheSource)
+{
+  // Five points on a line, 1 apart; distances make 0, 1, 2 the best three, but 1 is within 1.5 of 0.
+  Points p(5, 3);
+  p << 0, 0, 0, 1, 0, 0, 2, 0, 0, 3, 0, 0, 10, 0, 0;
+  const std::vector<double> d = { 0.1, 0.2, 0.3, 0.4, 0.5 };
+  std::vector<Candidate> c = selectCandidates(d, p, 3, 1.5);
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0].pointId, 0);
+  EXPECT_EQ(c[1].pointId, 2); // 1 merged into 0
+  EXPECT_EQ(c[2].pointId, 4); // 3 merged into 2
+  EXPECT_EQ(c[1].distance, 0.3);
+  c = selectCandidates(d, p, 2, 0.0, 0); // no merging, source 0 excluded
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].pointId, 1);
+  EXPECT_EQ(c[1].pointId, 2);
+  EXPECT_EQ(selectCandidates(d, p, 10, 100.0).size(), 1u); // everything merges into the best
+  const std::vector<double> ties = { 0.5, 0.5, 0.5, 0.5, 0.5 };
+  EXPECT_EQ(selectCandidates(ties, p, 1, 0.0)[0].pointId, 0); // ties go to the smaller id
+}
+} // namespace
+} // namespace lps

@@ -1,0 +1,222 @@
+#include "vtkSignatureMatcher.h"
+
+#include "ChiSquareMatching.h"
+#include "MeshTopology.h"
+#include "lpsVTKMeshConversion.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCellArray.h>
+#include <vtkDataObject.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <string>
+
+vtkStandardNewMacro(vtkSignatureMatcher);
+
+vtkSignatureMatcher::vtkSignatureMatcher()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "ContextLPS");
+}
+
+void vtkSignatureMatcher::AddSourcePointId(vtkIdType id)
+{
+  this->SourcePointIds.push_back(id);
+  this->Modified();
+}
+
+void vtkSignatureMatcher::RemoveAllSourcePointIds()
+{
+  if (!this->SourcePointIds.empty())
+  {
+    this->SourcePointIds.clear();
+    this->Modified();
+  }
+}
+
+int vtkSignatureMatcher::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkSignatureMatcher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* target = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* source = inputVector[1]->GetNumberOfInformationObjects() > 0
+    ? vtkPolyData::GetData(inputVector[1], 0)
+    : nullptr;
+  const bool sameMesh = source == nullptr;
+  if (sameMesh)
+  {
+    source = target;
+  }
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* candidatesOut = vtkPolyData::GetData(outputVector, 1);
+  if (!target || !output || !candidatesOut)
+  {
+    vtkErrorMacro("Input or output is not a vtkPolyData.");
+    return 0;
+  }
+  if (this->NumberOfCandidates < 1)
+  {
+    vtkErrorMacro("NumberOfCandidates is " << this->NumberOfCandidates << "; set it to 1 or more (default 3).");
+    return 0;
+  }
+  if (!(this->MergeDistanceFactor >= 0.0) || !std::isfinite(this->MergeDistanceFactor))
+  {
+    vtkErrorMacro("MergeDistanceFactor is " << this->MergeDistanceFactor << "; set it to 0 or more (default 10).");
+    return 0;
+  }
+  if (target->GetNumberOfPoints() == 0)
+  {
+    vtkWarningMacro("The target mesh is empty; the output is empty.");
+    return 1;
+  }
+  // No (or an empty) array selection means the default, ContextLPS.
+  vtkDataArray* targetSignature = this->GetInputArrayToProcess(0, target);
+  targetSignature = targetSignature ? targetSignature : target->GetPointData()->GetArray("ContextLPS");
+  vtkDataArray* sourceSignature = this->GetInputArrayToProcess(0, source);
+  sourceSignature = sourceSignature ? sourceSignature : source->GetPointData()->GetArray("ContextLPS");
+  if (!targetSignature || !sourceSignature)
+  {
+    vtkErrorMacro("The " << (!targetSignature ? "target" : "source")
+                         << " mesh has no signature array to match (default ContextLPS): apply Context Signature "
+                            "first, or choose the array with SetInputArrayToProcess.");
+    return 0;
+  }
+  if (targetSignature->GetNumberOfComponents() != sourceSignature->GetNumberOfComponents())
+  {
+    vtkErrorMacro("The source signature has " << sourceSignature->GetNumberOfComponents()
+                                              << " components and the target's " << targetSignature->GetNumberOfComponents()
+                                              << ": compute both with the same levels and rings.");
+    return 0;
+  }
+  if (targetSignature->GetNumberOfTuples() != target->GetNumberOfPoints() ||
+    sourceSignature->GetNumberOfTuples() != source->GetNumberOfPoints())
+  {
+    vtkErrorMacro("The signature array must be a point array (one tuple per point).");
+    return 0;
+  }
+  std::vector<vtkIdType> sources = this->SourcePointIds;
+  if (sources.empty())
+  {
+    sources.push_back(this->SourcePointId);
+  }
+  for (const vtkIdType id : sources)
+  {
+    if (id < 0 || id >= source->GetNumberOfPoints())
+    {
+      vtkErrorMacro("Source point " << id << " is out of range: the source mesh has " << source->GetNumberOfPoints()
+                                    << " points (ids 0.." << source->GetNumberOfPoints() - 1 << ").");
+      return 0;
+    }
+  }
+
+  lps::vtk::TriangleMeshView mesh;
+  try
+  {
+    mesh = lps::vtk::toTriangleMesh(target);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Cannot read the target mesh: " << e.what());
+    return 0;
+  }
+  const double edge = mesh.triangles.rows() > 0
+    ? lps::meanEdgeLength(mesh.positions, mesh.triangles,
+        lps::buildMeshTopology(static_cast<std::size_t>(mesh.positions.rows()), mesh.triangles))
+    : 0.0;
+  const double mergeDistance = this->MergeDistanceFactor * edge;
+
+  const std::size_t n = static_cast<std::size_t>(target->GetNumberOfPoints());
+  const std::size_t width = static_cast<std::size_t>(targetSignature->GetNumberOfComponents());
+  std::vector<double> targetCopy, sourceCopy;
+  const double* targetValues = lps::vtk::contiguousDoubles(targetSignature, targetCopy);
+  const double* sourceValues = sameMesh ? targetValues : lps::vtk::contiguousDoubles(sourceSignature, sourceCopy);
+
+  auto distanceArray = vtkSmartPointer<vtkDoubleArray>::New();
+  distanceArray->SetName("ChiSquareDistance");
+  distanceArray->SetNumberOfComponents(static_cast<int>(sources.size()));
+  distanceArray->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto pointIds = vtkSmartPointer<vtkIdTypeArray>::New();
+  pointIds->SetName("PointId");
+  auto candidateDistances = vtkSmartPointer<vtkDoubleArray>::New();
+  candidateDistances->SetName("ChiSquareDistance");
+  auto ranks = vtkSmartPointer<vtkIntArray>::New();
+  ranks->SetName("Rank");
+  auto sourceIds = vtkSmartPointer<vtkIdTypeArray>::New();
+  sourceIds->SetName("SourcePointId");
+
+  std::vector<double> distances(n);
+  const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
+  for (std::size_t s = 0; s < sources.size(); ++s)
+  {
+    lps::chiSquareDistances(targetValues, n, width, sourceValues + static_cast<std::size_t>(sources[s]) * width,
+      distances.data(), parallel);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      distanceArray->SetComponent(static_cast<vtkIdType>(i), static_cast<int>(s), distances[i]);
+    }
+    const std::int64_t excluded = sameMesh && !this->IncludeSource ? sources[s] : -1;
+    const std::vector<lps::Candidate> best =
+      lps::selectCandidates(distances, mesh.positions, this->NumberOfCandidates, mergeDistance, excluded);
+    for (std::size_t r = 0; r < best.size(); ++r)
+    {
+      points->InsertNextPoint(target->GetPoint(best[r].pointId));
+      pointIds->InsertNextValue(best[r].pointId);
+      candidateDistances->InsertNextValue(best[r].distance);
+      ranks->InsertNextValue(static_cast<int>(r + 1));
+      sourceIds->InsertNextValue(sources[s]);
+    }
+    this->UpdateProgress(static_cast<double>(s + 1) / sources.size());
+    if (this->GetAbortExecute())
+    {
+      return 1;
+    }
+  }
+
+  output->ShallowCopy(target);
+  output->GetPointData()->AddArray(distanceArray);
+  output->GetPointData()->SetActiveScalars("ChiSquareDistance");
+
+  candidatesOut->SetPoints(points);
+  auto vertices = vtkSmartPointer<vtkCellArray>::New();
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    vertices->InsertNextCell(1, &i);
+  }
+  candidatesOut->SetVerts(vertices);
+  candidatesOut->GetPointData()->AddArray(pointIds);
+  candidatesOut->GetPointData()->AddArray(candidateDistances);
+  candidatesOut->GetPointData()->AddArray(ranks);
+  candidatesOut->GetPointData()->AddArray(sourceIds);
+  return 1;
+}
+
+void vtkSignatureMatcher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SourcePointId: " << this->SourcePointId << "\n";
+  os << indent << "SourcePointIds: " << this->SourcePointIds.size() << "\n";
+  os << indent << "NumberOfCandidates: " << this->NumberOfCandidates << "\n";
+  os << indent << "MergeDistanceFactor: " << this->MergeDistanceFactor << "\n";
+  os << indent << "IncludeSource: " << this->IncludeSource << "\n";
+}

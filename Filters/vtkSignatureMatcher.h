@@ -1,0 +1,86 @@
+/**
+ * @class   vtkSignatureMatcher
+ * @brief   Point-correspondence candidates by the χ² distance of (context) signatures.
+ *
+ * Input port 0: the target mesh; input port 1 (optional): the source mesh (without it the source is the target).
+ * For each source point (SourcePointIds, or SourcePointId when that list is empty) the χ² distance
+ * Σ (h1 − h2)² / (h1 + h2) (a 0/0 term counts 0) from its signature to every target vertex is computed, then the
+ * best NumberOfCandidates after merging: vertices are walked in increasing distance and any vertex closer than
+ * MergeDistanceFactor × the target's mean edge length to a kept candidate is dropped. On the same mesh the source
+ * point itself is excluded unless IncludeSource is on.
+ *
+ * Output port 0: the target mesh with the point array "ChiSquareDistance" (one component per source point).
+ * Output port 1: the candidates as points (with vertex cells) with the arrays "PointId", "ChiSquareDistance",
+ * "Rank" (1 = best) and "SourcePointId". The signature is chosen with SetInputArrayToProcess (default
+ * "ContextLPS", on both inputs).
+ */
+#ifndef vtkSignatureMatcher_h
+#define vtkSignatureMatcher_h
+
+#include "vtkLaplacianPyramidFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <vector>
+
+class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkSignatureMatcher : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSignatureMatcher* New();
+  vtkTypeMacro(vtkSignatureMatcher, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The source mesh (input port 1); without it the target is its own source.
+  void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetSourceData(vtkDataObject* source) { this->SetInputData(1, source); }
+
+  ///@{
+  /// The source point, used when SourcePointIds is empty (default 0).
+  vtkSetMacro(SourcePointId, vtkIdType);
+  vtkGetMacro(SourcePointId, vtkIdType);
+  ///@}
+
+  ///@{
+  /// Several source points at once (landmark sets).
+  void AddSourcePointId(vtkIdType id);
+  void RemoveAllSourcePointIds();
+  int GetNumberOfSourcePointIds() const { return static_cast<int>(this->SourcePointIds.size()); }
+  ///@}
+
+  ///@{
+  /// k, candidates per source point (≥ 1, default 3).
+  vtkSetMacro(NumberOfCandidates, int);
+  vtkGetMacro(NumberOfCandidates, int);
+  ///@}
+
+  ///@{
+  /// ε = MergeDistanceFactor × mean edge length of the target (≥ 0, default 10).
+  vtkSetMacro(MergeDistanceFactor, double);
+  vtkGetMacro(MergeDistanceFactor, double);
+  ///@}
+
+  ///@{
+  /// On the same mesh, may the source point be its own candidate (default off)?
+  vtkSetMacro(IncludeSource, bool);
+  vtkGetMacro(IncludeSource, bool);
+  vtkBooleanMacro(IncludeSource, bool);
+  ///@}
+
+protected:
+  vtkSignatureMatcher();
+  ~vtkSignatureMatcher() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkIdType SourcePointId = 0;
+  std::vector<vtkIdType> SourcePointIds;
+  int NumberOfCandidates = 3;
+  double MergeDistanceFactor = 10.0;
+  bool IncludeSource = false;
+
+private:
+  vtkSignatureMatcher(const vtkSignatureMatcher&) = delete;
+  void operator=(const vtkSignatureMatcher&) = delete;
+};
+
+#endif
