@@ -9,7 +9,7 @@ PACKAGES=(
   libgl2ps-dev libfreetype-dev libexpat1-dev libxml2-dev liblz4-dev liblzma-dev libjpeg-dev libpng-dev libtiff-dev
   libtheora-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libboost-dev python3-dev python3-mpi4py
   libcgns-dev libjsoncpp-dev libprotobuf-dev libgl-dev libx11-dev libxt-dev zlib1g-dev libgdal-dev
-  libgtest-dev python3-numpy libspectra-dev
+  libgtest-dev python3-numpy python3-scipy libspectra-dev
 )
 
 missing=()

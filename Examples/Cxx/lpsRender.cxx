@@ -113,9 +113,16 @@ bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::
 
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
   bar->SetLookupTable(lut);
-  const std::string title = options.title.empty()
-    ? options.arrayName + " S" + std::to_string(options.component + 1)
-    : options.title;
+  std::string title = options.title;
+  if (title.empty())
+  {
+    title = options.arrayName;
+    if (array->GetNumberOfComponents() > 1)
+    {
+      const char* component = array->GetComponentName(options.component);
+      title += " " + (component ? std::string(component) : std::to_string(options.component + 1));
+    }
+  }
   bar->SetTitle(title.c_str());
   bar->SetNumberOfLabels(5);
   bar->SetLabelFormat("%.2e");

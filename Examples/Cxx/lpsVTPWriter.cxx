@@ -162,8 +162,10 @@ struct ArrayEntry
 };
 
 /// Adds a DataArray element and its block; false when the array is not a plain numeric one in standard layout.
+/// skipFirst drops the first value: vtkCellArray's offsets start with a 0 that the file format leaves out (its
+/// offsets are the cells' end positions).
 bool describe(vtkAbstractArray* abstract, const char* forcedName, bool withTuples, std::uint64_t& offset,
-  std::ostringstream& xml, const char* indent, std::vector<ArrayEntry>& entries)
+  std::ostringstream& xml, const char* indent, std::vector<ArrayEntry>& entries, bool skipFirst = false)
 {
   vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
   if (!array || !array->HasStandardMemoryLayout() || !xmlTypeName(array->GetDataType()))
@@ -171,14 +173,19 @@ bool describe(vtkAbstractArray* abstract, const char* forcedName, bool withTuple
     return false;
   }
   const std::string name = forcedName ? forcedName : (array->GetName() ? array->GetName() : "");
+  if (skipFirst && (array->GetNumberOfComponents() != 1 || array->GetNumberOfValues() < 1))
+  {
+    return false;
+  }
+  const vtkIdType skipped = skipFirst ? 1 : 0;
   Block block;
-  block.data = static_cast<const unsigned char*>(array->GetVoidPointer(0));
-  block.bytes = static_cast<std::uint64_t>(array->GetNumberOfValues()) * array->GetDataTypeSize();
+  block.data = static_cast<const unsigned char*>(array->GetVoidPointer(skipped));
+  block.bytes = static_cast<std::uint64_t>(array->GetNumberOfValues() - skipped) * array->GetDataTypeSize();
   xml << indent << "<DataArray type=\"" << xmlTypeName(array->GetDataType()) << "\" Name=\"" << escaped(name.c_str())
       << "\" NumberOfComponents=\"" << array->GetNumberOfComponents() << "\"";
   if (withTuples)
   {
-    xml << " NumberOfTuples=\"" << array->GetNumberOfTuples() << "\"";
+    xml << " NumberOfTuples=\"" << array->GetNumberOfTuples() - skipped << "\"";
   }
   for (int c = 0; c < array->GetNumberOfComponents(); ++c)
   {
@@ -276,7 +283,7 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
     xml << "      <" << c.element << ">\n";
     if (c.cells && c.cells->GetNumberOfCells() > 0 &&
       (!describe(c.cells->GetConnectivityArray(), "connectivity", false, offset, xml, "        ", entries) ||
-        !describe(c.cells->GetOffsetsArray(), "offsets", false, offset, xml, "        ", entries)))
+        !describe(c.cells->GetOffsetsArray(), "offsets", false, offset, xml, "        ", entries, true)))
     {
       return FastWrite::Unsupported;
     }

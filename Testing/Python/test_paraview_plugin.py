@@ -3,8 +3,8 @@ paraview.simple, check its arrays, and save a screenshot coloured by level 1."""
 import os
 
 from paraview import servermanager
-from paraview.simple import (ColorBy, GetActiveViewOrCreate, LoadPlugin, OpenDataFile, ResetCamera, SaveScreenshot,
-                             Show)
+from paraview.simple import (ColorBy, GetActiveViewOrCreate, Hide, LoadPlugin, OpenDataFile, ResetCamera,
+                             SaveScreenshot, Show)
 
 plugin = os.environ["LPS_PLUGIN"]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -39,7 +39,22 @@ for proxy, array in (("HeatKernelSignature", "HKS"), ("WaveKernelSignature", "WK
     spectral.UpdatePipeline()
     assert spectral.PointData[array].GetNumberOfComponents() == 8, proxy
 
+# Correspondence: pick a source point by id, match within the mesh, colour by the chi-square distance.
+context = ContextSignature(Input=signature)  # noqa: F821
+matcher = SignatureMatcher(Input=context)  # noqa: F821
+matcher.SourcePointId = 100
+matcher.UpdatePipeline()
+assert "ChiSquareDistance" in matcher.PointData.keys(), matcher.PointData.keys()
+assert matcher.GetDataInformation(1).GetNumberOfPoints() == 3
+
 view = GetActiveViewOrCreate("RenderView")
+chi = Show(matcher, view)
+ColorBy(chi, ("POINTS", "ChiSquareDistance"))
+ResetCamera(view)
+os.makedirs(os.environ["LPS_TEST_TEMP"], exist_ok=True)
+SaveScreenshot(os.path.join(os.environ["LPS_TEST_TEMP"], "paraview_bunny_chi_square.png"), view, ImageResolution=[480, 360])
+Hide(chi, view)
+
 display = Show(signature, view)
 ColorBy(display, ("POINTS", "LPS", "S1"))
 ResetCamera(view)
