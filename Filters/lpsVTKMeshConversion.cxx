@@ -3,6 +3,7 @@
 #include "LargePageAllocator.h"
 #include "PolygonTriangulation.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArrayRange.h>
@@ -86,6 +87,37 @@ TriangleMeshView toTriangleMesh(vtkPolyData* input)
   mesh.triangles = fanTriangulate(offsets, connectivity);
   mesh.skippedLinesAndVertices = input->GetNumberOfLines() + input->GetNumberOfVerts();
   return mesh;
+}
+
+SurfaceInput readSurface(vtkAlgorithm* filter, vtkPolyData* input, const char* result, TriangleMeshView& mesh)
+{
+  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  {
+    vtkWarningWithObjectMacro(filter, "The input has " << input->GetNumberOfPoints() << " points and "
+                                                       << input->GetNumberOfCells() << " cells; " << result
+                                                       << " needs a triangle mesh. The output is empty.");
+    return SurfaceInput::Empty;
+  }
+  try
+  {
+    mesh = toTriangleMesh(input);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(filter, "Cannot read the input mesh: " << e.what());
+    return SurfaceInput::Invalid;
+  }
+  if (mesh.skippedLinesAndVertices > 0)
+  {
+    vtkWarningWithObjectMacro(filter, "Ignoring " << mesh.skippedLinesAndVertices << " line and vertex cells: "
+                                                  << result << " uses the surface's triangles only.");
+  }
+  if (mesh.triangles.rows() == 0)
+  {
+    vtkWarningWithObjectMacro(filter, "The input has no polygons or triangle strips; the output is empty.");
+    return SurfaceInput::Empty;
+  }
+  return SurfaceInput::Ready;
 }
 
 ParallelFor smpParallelFor()

@@ -7,6 +7,7 @@
 
 #include <string>
 
+class vtkAlgorithm;
 class vtkDataArray;
 class vtkDoubleArray;
 class vtkPolyData;
@@ -29,6 +30,17 @@ struct TriangleMeshView
 
 /// Converts; throws std::invalid_argument when the mesh cannot be represented (e.g. more than 2^31-1 points).
 TriangleMeshView toTriangleMesh(vtkPolyData* input);
+
+enum class SurfaceInput
+{
+  Ready,  ///< mesh holds the triangles
+  Empty,  ///< no points, no cells or no polygons: warned; the filter leaves its output empty and succeeds
+  Invalid ///< the mesh cannot be converted: reported as an error; the filter fails
+};
+
+/// The first steps the module's surface filters share: the checks above, through filter's warning and error
+/// events, and a warning for ignored lines and vertices. `result` names the output in messages ("the signature").
+SurfaceInput readSurface(vtkAlgorithm* filter, vtkPolyData* input, const char* result, TriangleMeshView& mesh);
 
 /// A ParallelFor that runs its ranges through vtkSMPTools (the backend VTK was told to use).
 ParallelFor smpParallelFor();

@@ -36,11 +36,12 @@ int vtkContextSignature::RequestData(
     vtkErrorMacro("NumberOfRings is " << this->NumberOfRings << "; set it to 0 or more (default 10).");
     return 0;
   }
-  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  lps::vtk::TriangleMeshView mesh;
+  switch (lps::vtk::readSurface(this, input, "the context", mesh))
   {
-    vtkWarningMacro("The input has " << input->GetNumberOfPoints() << " points and " << input->GetNumberOfCells()
-                                     << " cells; the context needs a triangle mesh. The output is empty.");
-    return 1;
+    case lps::vtk::SurfaceInput::Empty: return 1;
+    case lps::vtk::SurfaceInput::Invalid: return 0;
+    case lps::vtk::SurfaceInput::Ready: break;
   }
   vtkDataArray* signature = this->GetInputArrayToProcess(0, inputVector);
   if (!signature)
@@ -59,22 +60,6 @@ int vtkContextSignature::RequestData(
                                 << signature->GetNumberOfTuples() << " tuples for " << input->GetNumberOfPoints()
                                 << " points; choose a point array.");
     return 0;
-  }
-
-  lps::vtk::TriangleMeshView mesh;
-  try
-  {
-    mesh = lps::vtk::toTriangleMesh(input);
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("Cannot read the input mesh: " << e.what());
-    return 0;
-  }
-  if (mesh.skippedLinesAndVertices > 0)
-  {
-    vtkWarningMacro("Ignoring " << mesh.skippedLinesAndVertices
-                                << " line and vertex cells: rings follow the surface's triangle edges only.");
   }
 
   const int m = signature->GetNumberOfComponents();

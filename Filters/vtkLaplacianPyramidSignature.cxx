@@ -88,32 +88,12 @@ int vtkLaplacianPyramidSignature::RequestData(
       return 0;
   }
 
-  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
-  {
-    vtkWarningMacro("The input has " << input->GetNumberOfPoints() << " points and " << input->GetNumberOfCells()
-                                     << " cells; the signature needs a triangle mesh. The output is empty.");
-    return 1;
-  }
-
   lps::vtk::TriangleMeshView mesh;
-  try
+  switch (lps::vtk::readSurface(this, input, "the signature", mesh))
   {
-    mesh = lps::vtk::toTriangleMesh(input);
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("Cannot read the input mesh: " << e.what());
-    return 0;
-  }
-  if (mesh.skippedLinesAndVertices > 0)
-  {
-    vtkWarningMacro("Ignoring " << mesh.skippedLinesAndVertices
-                                << " line and vertex cells: the signature uses the surface's triangles only.");
-  }
-  if (mesh.triangles.rows() == 0)
-  {
-    vtkWarningMacro("The input has no polygons or triangle strips; the output is empty.");
-    return 1;
+    case lps::vtk::SurfaceInput::Empty: return 1;
+    case lps::vtk::SurfaceInput::Invalid: return 0;
+    case lps::vtk::SurfaceInput::Ready: break;
   }
 
   // The core writes straight into the output arrays.

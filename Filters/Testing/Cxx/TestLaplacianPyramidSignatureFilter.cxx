@@ -1,7 +1,7 @@
 #include "vtkLaplacianPyramidSignature.h"
 #include "vtkOFFMeshReader.h"
 
-#include "lpsTestMessages.h"
+#include "lpsTestHelpers.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -22,16 +22,6 @@
 
 namespace
 {
-
-vtkSmartPointer<vtkPolyData> readBundled(const std::string& name)
-{
-  auto reader = vtkSmartPointer<vtkOFFMeshReader>::New();
-  reader->SetFileName((std::string(LPS_TEST_DATA) + "/" + name).c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->DeepCopy(reader->GetOutput());
-  return mesh;
-}
 
 vtkSmartPointer<vtkPolyData> run(vtkLaplacianPyramidSignature* filter, vtkPolyData* input)
 {

@@ -1,6 +1,6 @@
 #include "vtkOFFMeshReader.h"
 
-#include "lpsTestMessages.h"
+#include "lpsTestHelpers.h"
 
 #include <vtkCellData.h>
 #include <vtkPointData.h>

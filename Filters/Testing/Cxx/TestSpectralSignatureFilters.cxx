@@ -2,7 +2,7 @@
 #include "vtkOFFMeshReader.h"
 #include "vtkWaveKernelSignature.h"
 
-#include "lpsTestMessages.h"
+#include "lpsTestHelpers.h"
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -16,16 +16,6 @@
 
 namespace
 {
-
-vtkSmartPointer<vtkPolyData> readBundled(const std::string& name)
-{
-  auto reader = vtkSmartPointer<vtkOFFMeshReader>::New();
-  reader->SetFileName((std::string(LPS_TEST_DATA) + "/" + name).c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->DeepCopy(reader->GetOutput());
-  return mesh;
-}
 
 template <typename Filter>
 void checkArrays(const char* arrayName, const char* sampleName)

@@ -1,5 +1,9 @@
-// Captures the errors and warnings a VTK object raises, so that tests can assert on them (and keep the log clean).
+// Helpers of the filter tests: capturing VTK's messages, reading the bundled meshes.
 #pragma once
+
+#include "vtkOFFMeshReader.h"
+
+#include <vtkPolyData.h>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -9,6 +13,18 @@
 #include <string>
 #include <vector>
 
+/// A bundled mesh of Testing/Data, read with the OFF reader (a deep copy: the reader can go).
+inline vtkSmartPointer<vtkPolyData> readBundled(const std::string& name)
+{
+  auto reader = vtkSmartPointer<vtkOFFMeshReader>::New();
+  reader->SetFileName((std::string(LPS_TEST_DATA) + "/" + name).c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(reader->GetOutput());
+  return mesh;
+}
+
+/// Captures the errors and warnings a VTK object raises, so that tests can assert on them (and keep the log clean).
 class MessageCatcher
 {
 public:
