@@ -3,6 +3,7 @@ vtk_module_add_module(LaplacianPyramid::Filters
   CLASSES
     vtkContextSignature
     vtkHeatKernelSignature
+    vtkLabelSwopSegmentation
     vtkLaplacianPyramidSignature
     vtkOFFMeshReader
     vtkSignatureMatcher

@@ -4,6 +4,7 @@ add_library(LaplacianPyramidCore STATIC
   ContextSignature.cpp
   CotangentLaplacian.cpp
   GaussianOperator.cpp
+  LabelSwopSegmentation.cpp
   LaplaceBeltrami.cpp
   LaplacianPyramidSignature.cpp
   MeshTopology.cpp

@@ -3,6 +3,7 @@ add_executable(lpsCoreTests
   ContextSignatureTest.cpp
   CotangentLaplacianTest.cpp
   GaussianOperatorTest.cpp
+  LabelSwopSegmentationTest.cpp
   LaplacianPyramidSignatureTest.cpp
   MeshTopologyTest.cpp
   OffFormatTest.cpp

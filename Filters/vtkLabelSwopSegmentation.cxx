@@ -1,0 +1,157 @@
+#include "vtkLabelSwopSegmentation.h"
+
+#include "LabelSwopSegmentation.h"
+#include "lpsVTKMeshConversion.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkDataObject.h>
+#include <vtkDoubleArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkLabelSwopSegmentation);
+
+vtkLabelSwopSegmentation::vtkLabelSwopSegmentation()
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "LPS");
+}
+
+namespace
+{
+vtkSmartPointer<vtkDoubleArray> pointValues(const char* name, const std::vector<double>& values)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  return array;
+}
+} // namespace
+
+int vtkLabelSwopSegmentation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Input or output is not a vtkPolyData.");
+    return 0;
+  }
+  if (this->NumberOfSegments < 1 || this->NumberOfRings < 0 || !(this->Sigma >= 0.0) || !std::isfinite(this->Sigma))
+  {
+    vtkErrorMacro("NumberOfSegments is " << this->NumberOfSegments << ", NumberOfRings " << this->NumberOfRings
+                                         << ", Sigma " << this->Sigma
+                                         << "; use ≥ 1 segments, ≥ 0 rings and Sigma ≥ 0 (0: mean edge length).");
+    return 0;
+  }
+  lps::vtk::TriangleMeshView mesh;
+  switch (lps::vtk::readSurface(this, input, "the segmentation", mesh))
+  {
+    case lps::vtk::SurfaceInput::Empty: return 1;
+    case lps::vtk::SurfaceInput::Invalid: return 0;
+    case lps::vtk::SurfaceInput::Ready: break;
+  }
+  vtkDataArray* signature = this->GetInputArrayToProcess(0, inputVector);
+  signature = signature ? signature : input->GetPointData()->GetArray("LPS");
+  if (!signature || signature->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    vtkErrorMacro("The input has no point signature (default LPS): apply Laplacian Pyramid Signature first.");
+    return 0;
+  }
+  if (this->Level < 1 || this->Level > signature->GetNumberOfComponents())
+  {
+    vtkErrorMacro("Level is " << this->Level << " but the signature has levels 1.."
+                              << signature->GetNumberOfComponents() << "; choose one of those.");
+    return 0;
+  }
+  if (this->NumberOfSegments > input->GetNumberOfPoints())
+  {
+    vtkErrorMacro("NumberOfSegments is " << this->NumberOfSegments << " but the mesh has only "
+                                         << input->GetNumberOfPoints() << " points.");
+    return 0;
+  }
+
+  const vtkIdType n = input->GetNumberOfPoints();
+  std::vector<double> level(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    level[static_cast<std::size_t>(i)] = signature->GetComponent(i, this->Level - 1);
+  }
+  lps::SegmentationOptions options;
+  options.numberOfSegments = this->NumberOfSegments;
+  options.numberOfRings = this->NumberOfRings;
+  options.mode = this->ExemplarMode == EXEMPLARS_AT_MINIMA ? lps::ExemplarMode::Minima : lps::ExemplarMode::Maxima;
+  lps::SegmentationResult result;
+  try
+  {
+    options.sigma = this->Sigma > 0.0 ? this->Sigma
+                                      : lps::meanEdgeLength(mesh.positions, mesh.triangles,
+                                          lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles));
+    result = lps::labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, lps::vtk::smpParallelFor());
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Segmentation failed: " << e.what());
+    return 0;
+  }
+  if (result.segments > this->NumberOfSegments)
+  {
+    vtkWarningMacro("The mesh has " << result.segments << " connected parts, more than the " << this->NumberOfSegments
+                                    << " segments asked for: each part keeps at least one segment.");
+  }
+
+  // Cell labels, in vtkPolyData's cell order (verts, lines, polys, strips).
+  std::vector<std::int64_t> offsets{ 0 }, connectivity;
+  for (vtkCellArray* cells : { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
+  {
+    if (!cells)
+    {
+      continue;
+    }
+    auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      it->GetCurrentCell(size, ids);
+      connectivity.insert(connectivity.end(), ids, ids + size);
+      offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+    }
+  }
+  const std::vector<std::int32_t> faceLabels = lps::majorityFaceLabels(offsets, connectivity, result.vertexLabel);
+
+  output->ShallowCopy(input);
+  auto pointLabels = vtkSmartPointer<vtkIntArray>::New();
+  pointLabels->SetName("SegmentId");
+  pointLabels->SetNumberOfTuples(n);
+  std::copy(result.vertexLabel.begin(), result.vertexLabel.end(), pointLabels->GetPointer(0));
+  auto cellLabels = vtkSmartPointer<vtkIntArray>::New();
+  cellLabels->SetName("SegmentId");
+  cellLabels->SetNumberOfTuples(static_cast<vtkIdType>(faceLabels.size()));
+  std::copy(faceLabels.begin(), faceLabels.end(), cellLabels->GetPointer(0));
+  output->GetPointData()->AddArray(pointLabels);
+  output->GetPointData()->AddArray(pointValues("LocalVariation", result.variation));
+  output->GetPointData()->AddArray(pointValues("Density", result.density));
+  output->GetCellData()->AddArray(cellLabels);
+  output->GetCellData()->SetActiveScalars("SegmentId");
+  return 1;
+}
+
+void vtkLabelSwopSegmentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
+  os << indent << "Level: " << this->Level << "\n";
+  os << indent << "NumberOfRings: " << this->NumberOfRings << "\n";
+  os << indent << "Sigma: " << this->Sigma << "\n";
+  os << indent << "ExemplarMode: " << (this->ExemplarMode == EXEMPLARS_AT_MINIMA ? "Minima" : "Maxima") << "\n";
+}
