@@ -17,6 +17,11 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 include(CTest)
 
 option(LPS_WITH_PARAVIEW "Build the ParaView plugin against the ParaView SDK (else: plain VTK, no plugin)" ON)
+option(LPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (make test-sanitize)" OFF)
+if (LPS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(lps_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMisc
@@ -78,6 +83,10 @@ endif ()
 
 add_subdirectory(Examples)
 add_subdirectory(Testing/Benchmark)
+option(LPS_FUZZ "Build the libFuzzer targets (clang only; make fuzz)" OFF)
+if (LPS_FUZZ)
+  add_subdirectory(Testing/Fuzz)
+endif ()
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()

@@ -6,7 +6,7 @@ CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=Release
 # test that started right after another fail with "bad X server connection".
 XVFB := xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"
 
-.PHONY: all setup configure build demo test bench clean
+.PHONY: all setup configure build demo test test-sanitize fuzz bench clean
 
 all: build
 
@@ -37,6 +37,26 @@ demo: build
 
 test: build
 	@cd $(BUILD) && $(XVFB) ctest --output-on-failure -j $(JOBS)
+
+# The core and filter tests built with AddressSanitizer + UndefinedBehaviorSanitizer, in build-sanitize/.
+test-sanitize: setup
+	@mkdir -p build-sanitize
+	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLPS_SANITIZE=ON > build-sanitize/configure.log 2>&1 \
+	  || { cat build-sanitize/configure.log; exit 1; }
+	@cmake --build build-sanitize -j $(JOBS) --target lpsCoreTests lpsFilterTests > build-sanitize/build.log 2>&1 \
+	  || { grep -B2 -A8 -m5 'error' build-sanitize/build.log || tail -50 build-sanitize/build.log; exit 1; }
+	@cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -R '^(core|filters)\.'
+
+# libFuzzer on the OFF parser for FUZZ_SECONDS (default 600), seeded from Testing/Fuzz/corpus.
+FUZZ_SECONDS ?= 600
+fuzz: setup
+	@mkdir -p build-fuzz/corpus
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DLPS_FUZZ=ON -DBUILD_TESTING=OFF > build-fuzz/configure.log 2>&1 \
+	  || { cat build-fuzz/configure.log; exit 1; }
+	@cmake --build build-fuzz --target lps-fuzz-off > build-fuzz/build.log 2>&1 || { tail -30 build-fuzz/build.log; exit 1; }
+	@build-fuzz/bin/lps-fuzz-off -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+	  build-fuzz/corpus Testing/Fuzz/corpus
 
 # The speed figures of the README: generated 10k/100k/1M-vertex meshes (and any MESHES="a.off b.off").
 bench: build

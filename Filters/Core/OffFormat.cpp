@@ -226,8 +226,10 @@ OffMesh parseOff(std::string_view text)
     }
     if (header.color)
     {
-      const std::size_t available = tokens.size() - std::min(tokens.size(), 3 + skipped) -
-        (header.texture ? 2 : 0);
+      // Columns after x y z [normal]: the colour, then [s t] for ST files. (Fuzzing found the unsigned underflow
+      // of this count on a short STCOFF line.)
+      std::size_t available = tokens.size() > 3 + skipped ? tokens.size() - 3 - skipped : 0;
+      available = header.texture ? (available >= 2 ? available - 2 : 0) : available;
       const int components = available >= 4 ? 4 : (available == 3 ? 3 : 0);
       if (v == 0)
       {

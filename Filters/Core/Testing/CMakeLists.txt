@@ -11,5 +11,6 @@ add_executable(lpsCoreTests
   SpectralSignaturesTest.cpp
   TestMeshes.cpp)
 target_link_libraries(lpsCoreTests PRIVATE LaplacianPyramid::Core GTest::gtest_main)
+target_compile_definitions(lpsCoreTests PRIVATE LPS_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions")
 include(GoogleTest)
 gtest_discover_tests(lpsCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace lps
@@ -97,6 +99,28 @@ TEST(OffFormat, HugeDeclaredCountsFailFastWithoutAllocating)
   EXPECT_NE(errorOf("OFF\n100 0 0\n0 0 0\n").find("more than a file of"), std::string::npos);
   EXPECT_NE(errorOf("OFF\n2147483648 1 0\n").find("exceed"), std::string::npos);
   EXPECT_NE(parseOff(std::string_view("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")).faceIndices.size(), 0u);
+}
+
+TEST(OffFormat, FuzzerFindingsStayFixed)
+{
+  // Every input the fuzzer crashed on (Testing/Fuzz/regressions) now parses or is rejected cleanly.
+  const std::filesystem::path dir = std::filesystem::path(LPS_FUZZ_REGRESSIONS);
+  int inputs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+  {
+    std::ifstream in(entry.path(), std::ios::binary);
+    try
+    {
+      parseOff(in);
+    }
+    catch (const OffFormatError&)
+    {
+    }
+    ++inputs;
+  }
+  EXPECT_GE(inputs, 1);
+  // The first finding: a short STCOFF vertex line made the colour column count wrap around.
+  EXPECT_NE(errorOf("STCOFF 1 0\n0 0 0 3\n").find("colour"), std::string::npos);
 }
 
 } // namespace
