@@ -16,6 +16,9 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSelection.h>
+#include <vtkSelectionNode.h>
+#include <vtkVariant.h>
 
 #include <cmath>
 #include <string>
@@ -24,7 +27,7 @@ vtkStandardNewMacro(vtkSignatureMatcher);
 
 vtkSignatureMatcher::vtkSignatureMatcher()
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(2);
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "ContextLPS");
 }
@@ -46,13 +49,35 @@ void vtkSignatureMatcher::RemoveAllSourcePointIds()
 
 int vtkSignatureMatcher::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  if (port == 1)
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 2 ? "vtkSelection" : "vtkPolyData");
+  if (port > 0)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
   return 1;
 }
+
+namespace
+{
+/// The point ids of a selection's index nodes (point field); false when it holds another kind of selection.
+bool selectedPointIds(vtkSelection* selection, std::vector<vtkIdType>& ids)
+{
+  for (unsigned int k = 0; k < selection->GetNumberOfNodes(); ++k)
+  {
+    vtkSelectionNode* node = selection->GetNode(k);
+    if (node->GetContentType() != vtkSelectionNode::INDICES || node->GetFieldType() != vtkSelectionNode::POINT)
+    {
+      return false;
+    }
+    vtkAbstractArray* list = node->GetSelectionList();
+    for (vtkIdType i = 0; list && i < list->GetNumberOfValues(); ++i)
+    {
+      ids.push_back(list->GetVariantValue(i).ToLongLong());
+    }
+  }
+  return true;
+}
+} // namespace
 
 int vtkSignatureMatcher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -114,6 +139,22 @@ int vtkSignatureMatcher::RequestData(
     return 0;
   }
   std::vector<vtkIdType> sources = this->SourcePointIds;
+  if (inputVector[2]->GetNumberOfInformationObjects() > 0)
+  {
+    sources.clear();
+    vtkSelection* selection = vtkSelection::GetData(inputVector[2], 0);
+    if (!selection || !selectedPointIds(selection, sources))
+    {
+      vtkErrorMacro("The selection must pick points by id (ParaView: Select Points On, or an ID selection of "
+                    "points); cell or frustum selections are not supported.");
+      return 0;
+    }
+    if (sources.empty())
+    {
+      vtkWarningMacro("The selection holds no points; the output is empty.");
+      return 1;
+    }
+  }
   if (sources.empty())
   {
     sources.push_back(this->SourcePointId);

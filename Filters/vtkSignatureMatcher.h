@@ -2,7 +2,9 @@
  * @class   vtkSignatureMatcher
  * @brief   Point-correspondence candidates by the χ² distance of (context) signatures.
  *
- * Input port 0: the target mesh; input port 1 (optional): the source mesh (without it the source is the target).
+ * Input port 0: the target mesh; input port 1 (optional): the source mesh (without it the source is the target);
+ * input port 2 (optional): a vtkSelection of source points (index selections of points, as ParaView's point
+ * picking makes), which then replaces SourcePointId(s).
  * For each source point (SourcePointIds, or SourcePointId when that list is empty) the χ² distance
  * Σ (h1 − h2)² / (h1 + h2) (a 0/0 term counts 0) from its signature to every target vertex is computed, then the
  * best NumberOfCandidates after merging: vertices are walked in increasing distance and any vertex closer than
@@ -32,6 +34,9 @@ public:
   /// The source mesh (input port 1); without it the target is its own source.
   void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetSourceData(vtkDataObject* source) { this->SetInputData(1, source); }
+
+  /// Source points as a selection (input port 2), e.g. ParaView's picked points.
+  void SetSelectionConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
 
   ///@{
   /// The source point, used when SourcePointIds is empty (default 0).

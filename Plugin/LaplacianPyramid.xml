@@ -191,7 +191,8 @@
         signature (point array ChiSquareDistance) and outputs the best NumberOfCandidates points on port 1
         (arrays PointId, ChiSquareDistance, Rank, SourcePointId), merging candidates closer than
         MergeDistanceFactor x the target's mean edge length. Without a Source, the target is its own source and the
-        source point is excluded unless IncludeSource is on. Type the point id (Find Data or hovering shows it).
+        source point is excluded unless IncludeSource is on. Pick the source points (Select Points On, then Copy
+        Active Selection on the Selection input) or type their ids.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
@@ -216,6 +217,17 @@
           <Optional/>
         </Hints>
         <Documentation>Optional: the mesh the source point lies on. Leave empty to match within the target.</Documentation>
+      </InputProperty>
+      <InputProperty name="Selection" command="SetInputConnection" port_index="2">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkSelection"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+          <SelectionInput/>
+        </Hints>
+        <Documentation>Optional: picked source points (Select Points On, then Copy Active Selection); they replace
+          Source Point Id(s). Ids refer to the source mesh (the target when there is no Source).</Documentation>
       </InputProperty>
       <StringVectorProperty name="SelectInputArray" label="Signature" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2">

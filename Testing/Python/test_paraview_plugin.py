@@ -3,8 +3,8 @@ paraview.simple, check its arrays, and save a screenshot coloured by level 1."""
 import os
 
 from paraview import servermanager
-from paraview.simple import (ColorBy, GetActiveViewOrCreate, Hide, LoadPlugin, OpenDataFile, ResetCamera,
-                             SaveScreenshot, Show)
+from paraview.simple import (ColorBy, GetActiveViewOrCreate, Hide, IDSelectionSource, LoadPlugin, OpenDataFile,
+                             ResetCamera, SaveScreenshot, Show)
 
 plugin = os.environ["LPS_PLUGIN"]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -46,6 +46,12 @@ matcher.SourcePointId = 100
 matcher.UpdatePipeline()
 assert "ChiSquareDistance" in matcher.PointData.keys(), matcher.PointData.keys()
 assert matcher.GetDataInformation(1).GetNumberOfPoints() == 3
+# Source points picked as a selection (what Select Points On + Copy Active Selection hands the filter).
+picked = IDSelectionSource(IDs=[0, 100, 0, 200], FieldType="POINT")
+by_selection = SignatureMatcher(Input=context, Selection=picked)  # noqa: F821
+by_selection.UpdatePipeline()
+assert by_selection.PointData["ChiSquareDistance"].GetNumberOfComponents() == 2
+assert by_selection.GetDataInformation(1).GetNumberOfPoints() == 6
 
 view = GetActiveViewOrCreate("RenderView")
 chi = Show(matcher, view)
