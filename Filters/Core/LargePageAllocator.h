@@ -38,7 +38,11 @@ struct LargePageAllocator
       block = std::aligned_alloc(hugePage, (bytes + hugePage - 1) / hugePage * hugePage);
       if (block)
       {
-        if (!std::getenv("LPS_NO_HUGEPAGES")) madvise(block, bytes, MADV_HUGEPAGE); // advice only: ignored where THP is off
+        // Advice only (ignored where transparent huge pages are off); LPS_NO_HUGEPAGES=1 skips it, to measure.
+        if (!std::getenv("LPS_NO_HUGEPAGES"))
+        {
+          madvise(block, bytes, MADV_HUGEPAGE);
+        }
       }
     }
 #endif
