@@ -140,6 +140,15 @@ vtkSmartPointer<vtkDoubleArray> newLargeDoubleArray(const char* name, int compon
   return array;
 }
 
+vtkSmartPointer<vtkDoubleArray> newDoubleArray(const char* name, const double* values, vtkIdType count)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(count);
+  std::copy(values, values + count, array->GetPointer(0));
+  return array;
+}
+
 const double* contiguousDoubles(vtkDataArray* array, std::vector<double>& copy)
 {
   if (auto* doubles = vtkDoubleArray::SafeDownCast(array))

@@ -49,6 +49,9 @@ ParallelFor smpParallelFor();
 /// at a million vertices a 30-level signature is 240 MB, and 4 KiB page faults would cost about 0.4 s.
 vtkSmartPointer<vtkDoubleArray> newLargeDoubleArray(const char* name, int components, vtkIdType tuples);
 
+/// A one-component double array named `name` holding values[0 .. count).
+vtkSmartPointer<vtkDoubleArray> newDoubleArray(const char* name, const double* values, vtkIdType count);
+
 /// The array's values as contiguous doubles: the array's own memory when it is a vtkDoubleArray, else a copy in
 /// `copy`.
 const double* contiguousDoubles(vtkDataArray* array, std::vector<double>& copy);

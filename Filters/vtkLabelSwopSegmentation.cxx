@@ -24,18 +24,6 @@ vtkLabelSwopSegmentation::vtkLabelSwopSegmentation()
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "LPS");
 }
 
-namespace
-{
-vtkSmartPointer<vtkDoubleArray> pointValues(const char* name, const std::vector<double>& values)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), array->GetPointer(0));
-  return array;
-}
-} // namespace
-
 int vtkLabelSwopSegmentation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -139,8 +127,8 @@ int vtkLabelSwopSegmentation::RequestData(
   cellLabels->SetNumberOfTuples(static_cast<vtkIdType>(faceLabels.size()));
   std::copy(faceLabels.begin(), faceLabels.end(), cellLabels->GetPointer(0));
   output->GetPointData()->AddArray(pointLabels);
-  output->GetPointData()->AddArray(pointValues("LocalVariation", result.variation));
-  output->GetPointData()->AddArray(pointValues("Density", result.density));
+  output->GetPointData()->AddArray(lps::vtk::newDoubleArray("LocalVariation", result.variation.data(), n));
+  output->GetPointData()->AddArray(lps::vtk::newDoubleArray("Density", result.density.data(), n));
   output->GetCellData()->AddArray(cellLabels);
   output->GetCellData()->SetActiveScalars("SegmentId");
   return 1;

@@ -19,17 +19,6 @@ vtkStandardNewMacro(vtkLaplacianPyramidSignature);
 
 vtkLaplacianPyramidSignature::vtkLaplacianPyramidSignature() = default;
 
-namespace
-{
-void addFieldValue(vtkPolyData* output, const char* name, double value)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->InsertNextValue(value);
-  output->GetFieldData()->AddArray(array);
-}
-} // namespace
-
 int vtkLaplacianPyramidSignature::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -146,8 +135,8 @@ int vtkLaplacianPyramidSignature::RequestData(
   {
     output->GetPointData()->AddArray(delta);
   }
-  addFieldValue(output, "LPSSigma", result.sigma);
-  addFieldValue(output, "LPSScale", result.scale);
+  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSSigma", &result.sigma, 1));
+  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSScale", &result.scale, 1));
   return 1;
 }
 

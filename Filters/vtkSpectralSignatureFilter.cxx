@@ -14,18 +14,6 @@
 
 vtkSpectralSignatureFilter::vtkSpectralSignatureFilter() = default;
 
-namespace
-{
-vtkSmartPointer<vtkDoubleArray> fieldArray(const char* name, const double* values, vtkIdType count)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfTuples(count);
-  std::copy(values, values + count, array->GetPointer(0));
-  return array;
-}
-} // namespace
-
 int vtkSpectralSignatureFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -98,9 +86,9 @@ int vtkSpectralSignatureFilter::RequestData(
   output->GetPointData()->AddArray(signature);
   output->GetPointData()->SetActiveScalars(this->GetSignatureName());
   output->GetFieldData()->AddArray(
-    fieldArray(this->GetSampleName(), samples.data(), static_cast<vtkIdType>(samples.size())));
+    lps::vtk::newDoubleArray(this->GetSampleName(), samples.data(), static_cast<vtkIdType>(samples.size())));
   output->GetFieldData()->AddArray(
-    fieldArray("LaplacianEigenvalues", pairs.values.data(), static_cast<vtkIdType>(pairs.values.size())));
+    lps::vtk::newDoubleArray("LaplacianEigenvalues", pairs.values.data(), static_cast<vtkIdType>(pairs.values.size())));
   this->UpdateProgress(1.0);
   return 1;
 }
