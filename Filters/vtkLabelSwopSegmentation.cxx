@@ -8,6 +8,7 @@
 #include <vtkCellData.h>
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
@@ -78,12 +79,27 @@ int vtkLabelSwopSegmentation::RequestData(
   options.numberOfSegments = this->NumberOfSegments;
   options.numberOfRings = this->NumberOfRings;
   options.mode = this->ExemplarMode == EXEMPLARS_AT_MINIMA ? lps::ExemplarMode::Minima : lps::ExemplarMode::Maxima;
+  options.merge = this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? lps::MergeCriterion::BoundaryDensity
+                                                                     : lps::MergeCriterion::SignatureWard;
+  vtkDataArray* signatureSigma = input->GetFieldData()->GetArray("LPSSigma");
   lps::SegmentationResult result;
   try
   {
-    options.sigma = this->Sigma > 0.0 ? this->Sigma
-                                      : lps::meanEdgeLength(mesh.positions, mesh.triangles,
-                                          lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles));
+    if (this->Sigma > 0.0)
+    {
+      options.sigma = this->Sigma;
+    }
+    else if (signatureSigma && signatureSigma->GetNumberOfTuples() == 1 && signatureSigma->GetTuple1(0) > 0.0 &&
+      std::isfinite(signatureSigma->GetTuple1(0)))
+    {
+      options.sigma = signatureSigma->GetTuple1(0);
+    }
+    else
+    {
+      options.sigma = lps::meanEdgeLength(
+        mesh.positions, mesh.triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles));
+    }
+    this->UpdateProgress(0.1);
     result = lps::labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, lps::vtk::smpParallelFor());
   }
   catch (const std::exception& e)
@@ -142,4 +158,6 @@ void vtkLabelSwopSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfRings: " << this->NumberOfRings << "\n";
   os << indent << "Sigma: " << this->Sigma << "\n";
   os << indent << "ExemplarMode: " << (this->ExemplarMode == EXEMPLARS_AT_MINIMA ? "Minima" : "Maxima") << "\n";
+  os << indent << "MergeCriterion: "
+     << (this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? "BoundaryDensity" : "SignatureWard") << "\n";
 }

@@ -3,9 +3,10 @@
  * @brief   Label-swop mesh segmentation from one level of the 3D Laplacian Pyramid Signature.
  *
  * M(v) = S_Level(v); N(v) = max |M(v) − M(u)| over the NumberOfRings-ball around v; D(v) = Σ N(u) exp(−|v−u|²/2σ²)
- * over the same ball; every vertex climbs to its exemplar (a local maximum of D, or of −D in Minima mode); adjacent
- * segments merge, strongest weakest-boundary first, until NumberOfSegments remain. See
- * Filters/Core/LabelSwopSegmentation.h. Output: the input mesh with the point and cell arrays "SegmentId" (labels
+ * over the same ball; every vertex climbs to its exemplar (a local minimum of D by default, or a local maximum in
+ * the paper's literal Maxima reading); adjacent segments merge until NumberOfSegments remain, by the least Ward cost
+ * of their mean M (default) or by the paper's boundary density rule. See Filters/Core/LabelSwopSegmentation.h and the
+ * README for the measured comparison. Output: the input mesh with the point and cell arrays "SegmentId" (labels
  * 0..n−1 by decreasing size; a cell takes the majority label of its points, ties to the smaller label) and the
  * point arrays "LocalVariation" (N) and "Density" (D). The signature array is chosen with SetInputArrayToProcess
  * (default "LPS").
@@ -29,6 +30,12 @@ public:
     EXEMPLARS_AT_MINIMA = 1  ///< its mirror: exemplars in part interiors, weakest boundaries merge first
   };
 
+  enum MergeCriteria
+  {
+    MERGE_BY_SIGNATURE_WARD = 0,  ///< the pair whose union least increases the within-segment variance of M
+    MERGE_BY_BOUNDARY_DENSITY = 1 ///< the paper's step 4: the pair with the strongest weakest-boundary vertex
+  };
+
   ///@{
   /// n, the segments wanted (≥ 1, default 4).
   vtkSetMacro(NumberOfSegments, int);
@@ -48,15 +55,22 @@ public:
   ///@}
 
   ///@{
-  /// σ of the density kernel; 0 (default) uses the input's mean edge length (the signature's default σ).
+  /// σ of the density kernel; 0 (default) uses the signature's σ (the input's field data LPSSigma), or the mean
+  /// edge length when that is absent (the signature's default σ).
   vtkSetMacro(Sigma, double);
   vtkGetMacro(Sigma, double);
   ///@}
 
   ///@{
-  /// EXEMPLARS_AT_MAXIMA or EXEMPLARS_AT_MINIMA.
-  vtkSetMacro(ExemplarMode, int);
+  /// EXEMPLARS_AT_MINIMA (default) or EXEMPLARS_AT_MAXIMA.
+  vtkSetClampMacro(ExemplarMode, int, EXEMPLARS_AT_MAXIMA, EXEMPLARS_AT_MINIMA);
   vtkGetMacro(ExemplarMode, int);
+  ///@}
+
+  ///@{
+  /// MERGE_BY_SIGNATURE_WARD (default) or MERGE_BY_BOUNDARY_DENSITY.
+  vtkSetClampMacro(MergeCriterion, int, MERGE_BY_SIGNATURE_WARD, MERGE_BY_BOUNDARY_DENSITY);
+  vtkGetMacro(MergeCriterion, int);
   ///@}
 
 protected:
@@ -69,7 +83,8 @@ protected:
   int Level = 15;
   int NumberOfRings = 3;
   double Sigma = 0.0;
-  int ExemplarMode = EXEMPLARS_AT_MAXIMA;
+  int ExemplarMode = EXEMPLARS_AT_MINIMA;
+  int MergeCriterion = MERGE_BY_SIGNATURE_WARD;
 
 private:
   vtkLabelSwopSegmentation(const vtkLabelSwopSegmentation&) = delete;

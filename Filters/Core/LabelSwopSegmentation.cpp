@@ -161,8 +161,8 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
     }
   }
 
-  // Step 4: merge adjacent segments, strongest weakest-boundary first. A boundary's strength is the least height
-  // among the vertices on its common edges; joining two segments takes, per neighbour, the lesser strength.
+  // Step 4: merge adjacent segments. adjacency[a][b] holds the BoundaryDensity strength of their common boundary
+  // (the least height among the vertices on its common edges); joining two segments takes, per neighbour, the lesser.
   std::vector<std::unordered_map<std::int32_t, double>> adjacency(n);
   for (std::size_t v = 0; v < n; ++v)
   {
@@ -183,21 +183,34 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
     }
   }
   int count = 0;
+  std::vector<double> members(n, 0.0), levelSum(n, 0.0); // per exemplar: vertex count and Σ M
   for (std::size_t v = 0; v < n; ++v)
   {
     count += label[v] == static_cast<std::int32_t>(v);
+    members[label[v]] += 1.0;
+    levelSum[label[v]] += level[v];
   }
   result.exemplars = count;
+  const bool ward = options.merge == MergeCriterion::SignatureWard;
+  // The queue is a max-heap on priority: the boundary strength, or minus the Ward cost.
+  const auto priority = [&](std::int32_t a, std::int32_t b, double strength) {
+    if (!ward)
+    {
+      return strength;
+    }
+    const double difference = levelSum[a] / members[a] - levelSum[b] / members[b];
+    return -members[a] * members[b] / (members[a] + members[b]) * difference * difference;
+  };
   struct Entry
   {
-    double strength;
+    double priority;
     std::int32_t a, b;
     std::uint32_t versionA, versionB;
-    bool operator<(const Entry& other) const // max-heap on strength; ties: smaller ids first
+    bool operator<(const Entry& other) const // ties: smaller ids first
     {
-      if (this->strength != other.strength)
+      if (this->priority != other.priority)
       {
-        return this->strength < other.strength;
+        return this->priority < other.priority;
       }
       return std::make_pair(this->a, this->b) > std::make_pair(other.a, other.b);
     }
@@ -210,7 +223,7 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
     {
       if (static_cast<std::int32_t>(a) < b)
       {
-        queue.push({ strength, static_cast<std::int32_t>(a), b, 0, 0 });
+        queue.push({ priority(static_cast<std::int32_t>(a), b, strength), static_cast<std::int32_t>(a), b, 0, 0 });
       }
     }
   }
@@ -230,6 +243,8 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
       std::swap(keep, gone);
     }
     sets.parent[gone] = keep;
+    members[keep] += members[gone];
+    levelSum[keep] += levelSum[gone];
     adjacency[keep].erase(gone);
     for (const auto& [k, strength] : adjacency[gone])
     {
@@ -244,11 +259,7 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
       }
       auto& back = adjacency[k];
       back.erase(gone);
-      auto [jt, added] = back.emplace(keep, it->second);
-      if (!added)
-      {
-        jt->second = it->second;
-      }
+      back[keep] = it->second;
     }
     adjacency[gone].clear();
     ++version[keep];
@@ -256,7 +267,7 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
     for (const auto& [k, strength] : adjacency[keep])
     {
       const std::int32_t lo = std::min(keep, k), hi = std::max(keep, k);
-      queue.push({ strength, lo, hi, version[lo], version[hi] });
+      queue.push({ priority(lo, hi, strength), lo, hi, version[lo], version[hi] });
     }
     --count;
   }

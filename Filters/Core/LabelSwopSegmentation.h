@@ -6,12 +6,20 @@
 //   B(v, nr) = the vertices within nr edge hops of v, v included
 //   climb: each vertex follows its 1-ring neighbour of largest D while that D is larger; the local maximum reached
 //          is its exemplar and its first label (ties between neighbours: the smaller id)
-//   merge: while more than n labels remain, join the adjacent pair whose weakest common-boundary vertex (least D
-//          over the vertices of either segment on their common edges) has the largest D
+//   merge: while more than n labels remain, join one adjacent pair of segments, chosen by the MergeCriterion:
+//     BoundaryDensity (the paper's step 4): the pair whose weakest common-boundary vertex (least height over the
+//                     vertices of either segment on their common edges) has the largest height
+//     SignatureWard:  the pair whose union least increases Σ (M − segment mean)², i.e. the least Ward cost
+//                     n_a n_b / (n_a + n_b) · (μ_a − μ_b)² with n = vertex count, μ = mean M over the segment
 //
-// ExemplarMode::Maxima is that literal reading. ExemplarMode::Minima is its mirror: exemplars at local minima of D
-// (part interiors) and the pair whose boundary's strongest vertex is weakest merges first — the same algorithm run on
-// −D. Labels come out 0..segments−1 by decreasing segment size (ties: the smaller first vertex).
+// height = D in ExemplarMode::Maxima (the literal reading) and −D in ExemplarMode::Minima (its mirror: exemplars at
+// local minima of D, i.e. part interiors, and the pair whose boundary's strongest vertex is weakest merges first).
+// Why Ward exists: on the Princeton benchmark neither BoundaryDensity reading separates parts whose boundary D is
+// no higher than tessellation noise in D (the cup's handle); the climb's basins do follow the parts, and merging them
+// by their mean signature does (README, "Segmentation", has the measured table). Vertex counts, not areas, weight
+// the means: a few huge triangles carry outsized S_h (δ grows with h²) and area weights let them dominate.
+// Each merge is a lazy priority-queue step over the segment adjacency graph: O(E log E) in all, no rescans.
+// Labels come out 0..segments−1 by decreasing segment size (ties: the smaller first vertex).
 #pragma once
 
 #include "MeshTopology.h"
@@ -25,12 +33,19 @@ enum class ExemplarMode
   Minima
 };
 
+enum class MergeCriterion
+{
+  BoundaryDensity,
+  SignatureWard
+};
+
 struct SegmentationOptions
 {
   int numberOfSegments = 2; ///< n ≥ 1
   int numberOfRings = 3;    ///< nr ≥ 0
   double sigma = 0.0;       ///< density kernel σ (> 0)
-  ExemplarMode mode = ExemplarMode::Maxima;
+  ExemplarMode mode = ExemplarMode::Minima;
+  MergeCriterion merge = MergeCriterion::SignatureWard;
 };
 
 struct SegmentationResult
