@@ -6,7 +6,7 @@ CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=Release
 # test that started right after another fail with "bad X server connection".
 XVFB := xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"
 
-.PHONY: all setup configure build demo test test-sanitize fuzz bench clean
+.PHONY: all setup configure build demo test test-sanitize fuzz bench evaluate-segmentation compare-cgal clean
 
 all: build
 
@@ -34,6 +34,27 @@ demo: build
 	@$(XVFB) $(BUILD)/bin/lps render demo-output/bunny_match.vtp --array ChiSquareDistance \
 	  -o demo-output/bunny_chi_square.png
 	@echo "demo: wrote demo-output/bunny_match.vtp, bunny_candidates.csv and bunny_chi_square.png"
+	@echo "demo: label-swop segmentation of the bundled Princeton cup (model 21) into 2 segments:"
+	@$(XVFB) $(BUILD)/bin/lps segment Testing/Data/psb_cup_21.off -n 2 -o demo-output/cup_segments.vtp \
+	  --seg demo-output/cup_segments.seg --png demo-output/cup_segments.png
+	@$(BUILD)/bin/lps evaluate-segmentation Testing/Data/psb_cup_21.off demo-output/cup_segments.seg \
+	  Testing/Data/psb_cup_21_0.seg | sed 's/^/demo:   vs the human segmentation 21_0: /'
+	@echo "demo: wrote demo-output/cup_segments.vtp (SegmentId), cup_segments.seg and cup_segments.png"
+
+# The Princeton Segmentation Benchmark subset in ../shared/data/psb (when present): all readings, the baselines,
+# and CGAL's SDF segmentation when `make compare-cgal` has built it.
+PSB ?= ../shared/data/psb
+evaluate-segmentation: build
+	@test -d $(PSB)/off || { echo "no benchmark data under $(PSB) (set PSB=...)"; exit 1; }
+	@/usr/bin/python3 Examples/evaluate_psb_segmentation.py $(PSB) --lps $(BUILD)/bin/lps --out psb-output \
+	  --baselines $$(test -x build-cgal/cgal-sdf-segment && echo --cgal build-cgal/cgal-sdf-segment)
+
+# The optional CGAL peer (never a dependency of the product): needs libcgal-dev.
+compare-cgal:
+	@test -f /usr/include/CGAL/mesh_segmentation.h || { echo "compare-cgal needs CGAL: apt-get install libcgal-dev"; exit 1; }
+	@cmake -S Testing/Comparison/CGAL -B build-cgal -DCMAKE_BUILD_TYPE=Release > /dev/null
+	@cmake --build build-cgal -j $(JOBS) > /dev/null
+	@echo "built build-cgal/cgal-sdf-segment; run make evaluate-segmentation to compare"
 
 test: build
 	@cd $(BUILD) && $(XVFB) ctest --output-on-failure -j $(JOBS)

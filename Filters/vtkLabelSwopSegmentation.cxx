@@ -39,7 +39,7 @@ int vtkLabelSwopSegmentation::RequestData(
   {
     vtkErrorMacro("NumberOfSegments is " << this->NumberOfSegments << ", NumberOfRings " << this->NumberOfRings
                                          << ", Sigma " << this->Sigma
-                                         << "; use ≥ 1 segments, ≥ 0 rings and Sigma ≥ 0 (0: mean edge length).");
+                                         << "; use ≥ 1 segments, ≥ 0 rings and Sigma ≥ 0 (0: the signature's σ).");
     return 0;
   }
   lps::vtk::TriangleMeshView mesh;
@@ -74,6 +74,16 @@ int vtkLabelSwopSegmentation::RequestData(
   for (vtkIdType i = 0; i < n; ++i)
   {
     level[static_cast<std::size_t>(i)] = signature->GetComponent(i, this->Level - 1);
+    if (!std::isfinite(level[static_cast<std::size_t>(i)]))
+    {
+      vtkErrorMacro("The signature level " << this->Level << " is not finite at point " << i
+                                           << ": recompute the signature on a mesh without NaN or Inf coordinates.");
+      return 0;
+    }
+  }
+  if (this->GetAbortExecute())
+  {
+    return 1;
   }
   lps::SegmentationOptions options;
   options.numberOfSegments = this->NumberOfSegments;
@@ -101,6 +111,7 @@ int vtkLabelSwopSegmentation::RequestData(
     }
     this->UpdateProgress(0.1);
     result = lps::labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, lps::vtk::smpParallelFor());
+    this->UpdateProgress(0.9);
   }
   catch (const std::exception& e)
   {
@@ -147,6 +158,10 @@ int vtkLabelSwopSegmentation::RequestData(
   output->GetPointData()->AddArray(lps::vtk::newDoubleArray("Density", result.density.data(), n));
   output->GetCellData()->AddArray(cellLabels);
   output->GetCellData()->SetActiveScalars("SegmentId");
+  // ParaView colours by the active point scalars first: clear them so that a new view shows the segments.
+  output->GetPointData()->SetActiveAttribute(-1, vtkDataSetAttributes::SCALARS);
+  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("SegmentationSigma", &options.sigma, 1));
+  this->UpdateProgress(1.0);
   return 1;
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <queue>
 #include <set>
 
@@ -14,22 +15,15 @@ namespace lps
 namespace
 {
 
-/// An icosphere pinched into two bulbs joined by a thin neck (x in [−2, 2], neck radius 0.12 at x = 0).
+/// Two spheres of radius 0.3 centred at x = ±0.7, joined by a tube of radius 0.1 along x, edges about 0.02.
 test::Mesh dumbbell()
 {
-  test::Mesh mesh = test::icosphere(4);
-  for (Eigen::Index i = 0; i < mesh.positions.rows(); ++i)
-  {
-    const double x = mesh.positions(i, 0);
-    const double bulb = std::sqrt(std::max(0.0, 0.25 - (std::abs(x) - 0.5) * (std::abs(x) - 0.5))) * 2.0;
-    const double profile = std::max(bulb, 0.12);
-    const double around = std::sqrt(std::max(1e-12, 1.0 - x * x));
-    const double scale = std::min(profile / around, 4.0);
-    mesh.positions(i, 1) *= scale;
-    mesh.positions(i, 2) *= scale;
-    mesh.positions(i, 0) = 2.0 * x;
-  }
-  return mesh;
+  return test::surfaceOfRevolution(
+    [](double x) {
+      const double d = std::abs(x) - 0.7;
+      return std::max(std::sqrt(std::max(0.0, 0.09 - d * d)), std::abs(x) < 0.7 ? 0.1 : 0.0);
+    },
+    -1.0, 1.0, 0.02);
 }
 
 std::vector<double> levelOf(const test::Mesh& mesh, int level, double* sigma)
@@ -88,7 +82,10 @@ TEST(LabelSwopSegmentation, LabelsAreContiguousConnectedAndOrderedBySize)
   const test::Mesh mesh = dumbbell();
   double sigma = 0.0;
   const std::vector<double> level = levelOf(mesh, 15, &sigma);
-  for (const ExemplarMode mode : { ExemplarMode::Maxima, ExemplarMode::Minima })
+  for (const auto& [mode, merge] : { std::pair{ ExemplarMode::Maxima, MergeCriterion::BoundaryDensity },
+         std::pair{ ExemplarMode::Minima, MergeCriterion::BoundaryDensity },
+         std::pair{ ExemplarMode::Maxima, MergeCriterion::SignatureWard },
+         std::pair{ ExemplarMode::Minima, MergeCriterion::SignatureWard } })
   {
     for (const int n : { 1, 2, 5 })
     {
@@ -96,6 +93,7 @@ TEST(LabelSwopSegmentation, LabelsAreContiguousConnectedAndOrderedBySize)
       options.numberOfSegments = n;
       options.sigma = sigma;
       options.mode = mode;
+      options.merge = merge;
       const SegmentationResult r = labelSwopSegmentation(mesh.positions, mesh.triangles, level, options);
       ASSERT_EQ(r.segments, n);
       EXPECT_GE(r.exemplars, n);
@@ -111,6 +109,83 @@ TEST(LabelSwopSegmentation, LabelsAreContiguousConnectedAndOrderedBySize)
         EXPECT_GE(sizes[k - 1], sizes[k]); // label 0 is the largest
       }
       EXPECT_TRUE(segmentsAreConnected(mesh, r.vertexLabel, n));
+    }
+  }
+}
+
+TEST(LabelSwopSegmentation, TheDumbbellIsClosedAndConsistentlyOriented)
+{
+  const test::Mesh mesh = dumbbell();
+  std::map<std::pair<std::int32_t, std::int32_t>, int> directed;
+  for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ++directed[{ mesh.triangles(f, k), mesh.triangles(f, (k + 1) % 3) }];
+    }
+  }
+  for (const auto& [edge, count] : directed)
+  {
+    ASSERT_EQ(count, 1);
+    ASSERT_EQ(directed.count({ edge.second, edge.first }), 1u);
+  }
+  EXPECT_EQ(mesh.positions.rows() - static_cast<Eigen::Index>(directed.size() / 2) + mesh.triangles.rows(), 2);
+}
+
+TEST(LabelSwopSegmentation, DefaultsSeparateTheTwoBulbsOfADumbbell)
+{
+  const test::Mesh mesh = dumbbell();
+  double sigma = 0.0;
+  const std::vector<double> level = levelOf(mesh, 15, &sigma);
+  SegmentationOptions options; // Minima exemplars, Ward merge
+  options.numberOfSegments = 2;
+  options.sigma = sigma;
+  const SegmentationResult r = labelSwopSegmentation(mesh.positions, mesh.triangles, level, options);
+  ASSERT_EQ(r.segments, 2);
+  // Each sphere (|x| > 0.55, away from the tube) lies in one segment, and the two spheres in different ones.
+  int votes[2][2] = { { 0, 0 }, { 0, 0 } };
+  for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v)
+  {
+    const double x = mesh.positions(v, 0);
+    if (std::abs(x) > 0.55)
+    {
+      ++votes[x > 0][r.vertexLabel[static_cast<std::size_t>(v)]];
+    }
+  }
+  const int left = votes[0][0] > votes[0][1] ? 0 : 1;
+  EXPECT_EQ(votes[0][1 - left], 0) << "left sphere split";
+  EXPECT_EQ(votes[1][left], 0) << "right sphere shares the left sphere's label";
+  EXPECT_GT(votes[1][1 - left], 0);
+}
+
+TEST(LabelSwopSegmentation, WardMergesTheBasinsWhoseMeansAreClosest)
+{
+  // A square of 4 bands along x with M = 0, 0.1, 5, 5.2; D from the steps gives the climb's basins. Ward joins the
+  // two low bands and the two high bands before the big step, whatever the boundary densities say.
+  const test::Mesh mesh = test::planarGrid(40);
+  std::vector<double> level(static_cast<std::size_t>(mesh.positions.rows()));
+  const double bands[4] = { 0.0, 0.1, 5.0, 5.2 };
+  double xmax = mesh.positions.col(0).maxCoeff(), xmin = mesh.positions.col(0).minCoeff();
+  for (std::size_t v = 0; v < level.size(); ++v)
+  {
+    const double t = (mesh.positions(static_cast<Eigen::Index>(v), 0) - xmin) / (xmax - xmin);
+    level[v] = bands[std::min(3, static_cast<int>(t * 4.0))];
+  }
+  SegmentationOptions options;
+  options.numberOfSegments = 2;
+  options.numberOfRings = 1;
+  options.sigma = 1.0;
+  const SegmentationResult r = labelSwopSegmentation(mesh.positions, mesh.triangles, level, options);
+  ASSERT_EQ(r.segments, 2);
+  for (std::size_t v = 0; v < level.size(); ++v)
+  {
+    for (std::size_t u = 0; u < level.size(); u += 7)
+    {
+      // same segment exactly when on the same side of the big step (allowing the step's own vertices)
+      if (std::abs(level[v] - 2.5) > 2.0 && std::abs(level[u] - 2.5) > 2.0)
+      {
+        EXPECT_EQ(r.vertexLabel[v] == r.vertexLabel[u], (level[v] > 2.5) == (level[u] > 2.5));
+      }
     }
   }
 }

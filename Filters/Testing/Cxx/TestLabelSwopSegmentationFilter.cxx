@@ -1,0 +1,253 @@
+#include "vtkLabelSwopSegmentation.h"
+#include "vtkLaplacianPyramidSignature.h"
+
+#include "lpsTestHelpers.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+/// The bundled cup (PSB model 21) with its signature; computed once for all tests.
+vtkPolyData* cupWithSignature()
+{
+  static vtkSmartPointer<vtkPolyData> cup = [] {
+    auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+    signature->SetInputData(readBundled("psb_cup_21.off"));
+    signature->Update();
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(signature->GetOutput());
+    return copy;
+  }();
+  return cup;
+}
+
+std::vector<int> readSeg(const std::string& name)
+{
+  std::ifstream in(std::string(LPS_TEST_DATA) + "/" + name);
+  std::vector<int> labels;
+  for (int label; in >> label;)
+  {
+    labels.push_back(label);
+  }
+  return labels;
+}
+
+TEST(vtkLabelSwopSegmentation, TheCupsHandleComesApartFromItsBody)
+{
+  vtkPolyData* cup = cupWithSignature();
+  const vtkMTimeType inputTime = cup->GetMTime();
+  const int inputArrays = cup->GetPointData()->GetNumberOfArrays();
+  auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+  segmentation->SetInputData(cup);
+  segmentation->SetNumberOfSegments(2); // defaults: level 15, 3 rings, Minima exemplars, Ward merge
+  segmentation->Update();
+  vtkPolyData* out = segmentation->GetOutput();
+  vtkDataArray* faces = out->GetCellData()->GetArray("SegmentId");
+  ASSERT_NE(faces, nullptr);
+  ASSERT_EQ(faces->GetNumberOfTuples(), 30396);
+  // The human segmentation 21_0: body and handle. Each of ours must sit inside one of its segments.
+  const std::vector<int> human = readSeg("psb_cup_21_0.seg");
+  ASSERT_EQ(human.size(), 30396u);
+  std::map<std::pair<int, int>, int> overlap;
+  std::map<int, int> humanSize;
+  for (vtkIdType f = 0; f < faces->GetNumberOfTuples(); ++f)
+  {
+    ++overlap[{ static_cast<int>(faces->GetTuple1(f)), human[f] }];
+    ++humanSize[human[f]];
+  }
+  const int handle = humanSize.begin()->second < humanSize.rbegin()->second ? humanSize.begin()->first
+                                                                            : humanSize.rbegin()->first;
+  // Label 1 is our smaller segment; at least 85% of the human handle must be in it, and 85% of it in the handle.
+  const int handleInOurs = overlap[{ 1, handle }];
+  int ours = 0;
+  for (const auto& [key, count] : overlap)
+  {
+    ours += key.first == 1 ? count : 0;
+  }
+  EXPECT_GT(handleInOurs, 0.85 * humanSize[handle]) << handleInOurs << " of " << humanSize[handle];
+  EXPECT_GT(handleInOurs, 0.85 * ours) << handleInOurs << " of " << ours;
+  // Input untouched, its arrays passed through, the σ used reported.
+  EXPECT_EQ(cup->GetMTime(), inputTime);
+  EXPECT_EQ(cup->GetPointData()->GetNumberOfArrays(), inputArrays);
+  EXPECT_NE(out->GetPointData()->GetArray("LPS"), nullptr);
+  EXPECT_NE(out->GetPointData()->GetArray("SegmentId"), nullptr);
+  EXPECT_NE(out->GetPointData()->GetArray("LocalVariation"), nullptr);
+  EXPECT_NE(out->GetPointData()->GetArray("Density"), nullptr);
+  ASSERT_NE(out->GetFieldData()->GetArray("SegmentationSigma"), nullptr);
+  EXPECT_EQ(out->GetFieldData()->GetArray("SegmentationSigma")->GetTuple1(0),
+    cup->GetFieldData()->GetArray("LPSSigma")->GetTuple1(0));
+  EXPECT_STREQ(out->GetCellData()->GetScalars()->GetName(), "SegmentId");
+}
+
+TEST(vtkLabelSwopSegmentation, BothReadingsAndBothMergesGiveNContiguousLabels)
+{
+  vtkPolyData* cup = cupWithSignature();
+  for (const int exemplars : { vtkLabelSwopSegmentation::EXEMPLARS_AT_MAXIMA,
+         vtkLabelSwopSegmentation::EXEMPLARS_AT_MINIMA })
+  {
+    for (const int merge : { vtkLabelSwopSegmentation::MERGE_BY_BOUNDARY_DENSITY,
+           vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD })
+    {
+      auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+      segmentation->SetInputData(cup);
+      segmentation->SetNumberOfSegments(5);
+      segmentation->SetExemplarMode(exemplars);
+      segmentation->SetMergeCriterion(merge);
+      segmentation->Update();
+      vtkDataArray* points = segmentation->GetOutput()->GetPointData()->GetArray("SegmentId");
+      ASSERT_NE(points, nullptr);
+      std::vector<int> sizes(5, 0);
+      for (vtkIdType i = 0; i < points->GetNumberOfTuples(); ++i)
+      {
+        const int label = static_cast<int>(points->GetTuple1(i));
+        ASSERT_GE(label, 0);
+        ASSERT_LT(label, 5);
+        ++sizes[label];
+      }
+      for (int k = 1; k < 5; ++k)
+      {
+        EXPECT_GE(sizes[k - 1], sizes[k]) << "labels ordered by size";
+        EXPECT_GT(sizes[k], 0);
+      }
+    }
+  }
+}
+
+TEST(vtkLabelSwopSegmentation, SigmaZeroTakesTheSignaturesSigma)
+{
+  vtkPolyData* cup = cupWithSignature();
+  auto byDefault = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+  byDefault->SetInputData(cup);
+  byDefault->Update();
+  auto explicitSigma = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+  explicitSigma->SetInputData(cup);
+  explicitSigma->SetSigma(cup->GetFieldData()->GetArray("LPSSigma")->GetTuple1(0));
+  explicitSigma->Update();
+  vtkDataArray* a = byDefault->GetOutput()->GetPointData()->GetArray("Density");
+  vtkDataArray* b = explicitSigma->GetOutput()->GetPointData()->GetArray("Density");
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); i += 101)
+  {
+    ASSERT_EQ(a->GetTuple1(i), b->GetTuple1(i));
+  }
+  explicitSigma->SetSigma(3.0 * cup->GetFieldData()->GetArray("LPSSigma")->GetTuple1(0));
+  explicitSigma->Update();
+  b = explicitSigma->GetOutput()->GetPointData()->GetArray("Density");
+  EXPECT_NE(a->GetTuple1(100), b->GetTuple1(100)); // and the property does re-execute
+}
+
+TEST(vtkLabelSwopSegmentation, ThreadedAndSequentialRunsAgreeExactly)
+{
+  vtkPolyData* cup = cupWithSignature();
+  std::vector<std::vector<double>> runs;
+  for (const char* backend : { "Sequential", "STDThread" })
+  {
+    vtkSMPTools::SetBackend(backend);
+    vtkSMPTools::Initialize(2);
+    auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+    segmentation->SetInputData(cup);
+    segmentation->SetNumberOfSegments(4);
+    segmentation->Update();
+    vtkDataArray* density = segmentation->GetOutput()->GetPointData()->GetArray("Density");
+    vtkDataArray* labels = segmentation->GetOutput()->GetCellData()->GetArray("SegmentId");
+    runs.emplace_back();
+    for (vtkIdType i = 0; i < density->GetNumberOfTuples(); ++i)
+    {
+      runs.back().push_back(density->GetTuple1(i));
+    }
+    for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
+    {
+      runs.back().push_back(labels->GetTuple1(i));
+    }
+  }
+  vtkSMPTools::SetBackend("Sequential");
+  EXPECT_EQ(runs[0], runs[1]);
+}
+
+TEST(vtkLabelSwopSegmentation, BadInputsAndParametersFailWithAClearMessage)
+{
+  vtkPolyData* cup = cupWithSignature();
+  auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+  MessageCatcher messages(segmentation);
+  segmentation->SetInputData(readBundled("sphere.off")); // no LPS
+  segmentation->Update();
+  EXPECT_TRUE(messages.errorContains("apply Laplacian Pyramid Signature first"));
+  EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
+
+  segmentation->SetInputData(cup);
+  for (const int level : { 0, 31 })
+  {
+    segmentation->SetLevel(level);
+    segmentation->Update();
+    EXPECT_TRUE(messages.errorContains("Level is " + std::to_string(level)));
+    EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  segmentation->SetLevel(15);
+  for (const int segments : { 0, -3 })
+  {
+    segmentation->SetNumberOfSegments(segments);
+    segmentation->Update();
+    EXPECT_TRUE(messages.errorContains("NumberOfSegments is " + std::to_string(segments)));
+  }
+  segmentation->SetNumberOfSegments(2);
+  segmentation->SetNumberOfRings(-1);
+  segmentation->Update();
+  EXPECT_TRUE(messages.errorContains("NumberOfRings -1"));
+  segmentation->SetNumberOfRings(3);
+  segmentation->SetSigma(std::nan(""));
+  segmentation->Update();
+  EXPECT_TRUE(messages.errorContains("Sigma nan"));
+  segmentation->SetSigma(0.0);
+
+  // More segments than points.
+  auto small = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  small->SetInputData(readBundled("cube.off"));
+  small->Update();
+  segmentation->SetInputData(small->GetOutput());
+  segmentation->SetNumberOfSegments(9);
+  segmentation->Update();
+  EXPECT_TRUE(messages.errorContains("only 8 points"));
+  EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
+
+  // NaN in the chosen level.
+  auto poisoned = vtkSmartPointer<vtkPolyData>::New();
+  poisoned->DeepCopy(cup);
+  poisoned->GetPointData()->GetArray("LPS")->SetComponent(7, 14, std::nan(""));
+  segmentation->SetInputData(poisoned);
+  segmentation->SetNumberOfSegments(2);
+  segmentation->Update();
+  EXPECT_TRUE(messages.errorContains("not finite at point 7"));
+
+  // A wrong-sized signature array.
+  auto truncated = vtkSmartPointer<vtkPolyData>::New();
+  truncated->DeepCopy(cup);
+  truncated->GetPointData()->GetArray("LPS")->SetNumberOfTuples(100);
+  segmentation->SetInputData(truncated);
+  segmentation->Update();
+  EXPECT_TRUE(messages.errorContains("apply Laplacian Pyramid Signature first"));
+
+  // Empty input: a warning and an empty output, not an error.
+  const std::size_t errors = messages.Errors.size();
+  segmentation->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  segmentation->Update();
+  EXPECT_EQ(messages.Errors.size(), errors);
+  EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+} // namespace
