@@ -64,6 +64,8 @@ def main():
                         help="a named set of lps segment options, e.g. 'h10=--level 10'")
     parser.add_argument("--baselines", action="store_true", help="also score one segment / every face")
     parser.add_argument("--cgal", help="the cgal-sdf-segment tool, to score CGAL's SDF segmentation too")
+    parser.add_argument("--cgal-lambda", default=["0.26"], nargs="+",
+                        help="CGAL smoothing lambdas to score ('auto': per model, the one whose count is closest to n)")
     parser.add_argument("--markdown", action="store_true", help="print the tables as markdown")
     parser.add_argument("--jobs", type=int, default=1, help="parallel lps runs (timings need 1)")
     args = parser.parse_args()
@@ -84,13 +86,13 @@ def main():
             return model, scores, wall, cpu, faces
         with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
             tables[name] = list(pool.map(run, models))
-    if args.cgal:
-        def run_cgal(model):
+    for lam in (args.cgal_lambda if args.cgal else []):
+        def run_cgal(model, lam=lam):
             mesh = args.data / "off" / f"{model}.off"
-            seg = args.out / f"{model}_cgal.seg"
+            seg = args.out / f"{model}_cgal_{lam}.seg"
             before = resource.getrusage(resource.RUSAGE_CHILDREN)
             start = time.perf_counter()
-            subprocess.run([args.cgal, str(mesh), str(counts[int(model) - 1]), str(seg)], check=True,
+            subprocess.run([args.cgal, str(mesh), str(counts[int(model) - 1]), str(seg), lam], check=True,
                            capture_output=True)
             wall = time.perf_counter() - start
             after = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -98,8 +100,8 @@ def main():
             cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
             return model, scores, wall, cpu, sum(1 for _ in open(seg))
         with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-            tables["cgal-sdf"] = list(pool.map(run_cgal, models))
-        configs["cgal-sdf"] = "CGAL 5.5 sdf_values + segmentation_from_sdf_values, K = n"
+            tables[f"cgal-sdf-{lam}"] = list(pool.map(run_cgal, models))
+        configs[f"cgal-sdf-{lam}"] = f"CGAL 5.5 sdf_values + segmentation_from_sdf_values, K = n, lambda {lam}"
     if args.baselines:
         for baseline in ("one", "faces"):
             def run_baseline(model, baseline=baseline):
@@ -131,7 +133,7 @@ def main():
             faces = sum(r[4] for r in rows)
             wall = sum(r[2] for r in rows)
             cpu = sum(r[3] for r in rows)
-            tool = "cgal-sdf-segment" if name == "cgal-sdf" else "lps segment"
+            tool = "cgal-sdf-segment" if name.startswith("cgal-sdf") else "lps segment"
             print(f"{bar} {tool} on {len(rows)} models, {faces} faces: {wall:.2f} s wall, {cpu:.2f} CPU-s, "
                   f"{10000 * wall / faces:.3f} s wall per 10k faces ({args.jobs} job(s))")
     print("\nLower is better for every metric; CD means skip undefined (nan) entries.")

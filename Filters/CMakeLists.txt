@@ -1,6 +1,7 @@
 # The VTK module: thin vtkPolyDataAlgorithm adapters over Filters/Core, and the OFF reader.
 vtk_module_add_module(LaplacianPyramid::Filters
   CLASSES
+    vtkBestViewSelector
     vtkContextSignature
     vtkHeatKernelSignature
     vtkLabelSwopSegmentation

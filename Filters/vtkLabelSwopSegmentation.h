@@ -7,7 +7,7 @@
  * the paper's literal Maxima reading); adjacent segments merge until NumberOfSegments remain, by the least Ward cost
  * of their mean M (default) or by the paper's boundary density rule. See Filters/Core/LabelSwopSegmentation.h and the
  * README for the measured comparison. Output: the input mesh with the point and cell arrays "SegmentId" (labels
- * 0..n−1 by decreasing size; a cell takes the majority label of its points, ties to the smaller label) and the
+ * 0..n−1 by decreasing vertex count; a cell takes the majority label of its points, ties to the smaller label) and the
  * point arrays "LocalVariation" (N) and "Density" (D). The signature array is chosen with SetInputArrayToProcess
  * (default "LPS").
  */

@@ -183,6 +183,84 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="LabelSwopSegmentation" class="vtkLabelSwopSegmentation" label="Label Swop Segmentation">
+      <Documentation
+        long_help="Segments a mesh into NumberOfSegments parts from one level of its Laplacian Pyramid Signature (the paper's label-swop algorithm)."
+        short_help="Signature-based mesh segmentation.">
+        M = the signature's level h; N(v) = the largest |M(v) - M(u)| over the NumberOfRings-ring around v (local
+        variation); D(v) = the Gaussian-weighted sum of N over that ring (density). Every vertex climbs through its
+        1-ring to a local extremum of D (its exemplar); adjacent segments then merge until NumberOfSegments remain.
+        Output: the point and cell arrays SegmentId (0 = the largest segment; a cell takes the majority label of its
+        points), the point arrays LocalVariation and Density, and field data SegmentationSigma. The defaults
+        (exemplars at minima of D, Ward merge of the mean signature) were chosen by measurement on the Princeton
+        Segmentation Benchmark; the paper's literal reading is Exemplars = Maxima with Merge = Boundary Density.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"/>
+        <Documentation>A triangle mesh with a point signature (apply Laplacian Pyramid Signature first).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputArray" label="Signature" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The multi-level point signature whose level M is taken (default LPS).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="NumberOfSegments" command="SetNumberOfSegments" number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="1" max="50"/>
+        <Documentation>n, the segments wanted. A mesh with more connected parts than n keeps one segment per part (with a warning).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="15">
+        <IntRangeDomain name="range" min="1" max="30"/>
+        <Documentation>h, the signature level used, 1-based like the paper's delta index (the signature must have at least h levels).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfRings" command="SetNumberOfRings" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="0" max="20"/>
+        <Documentation>nr, the ring radius (edge hops) of the local-variation and density neighbourhoods.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Sigma" command="SetSigma" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Sigma of the density kernel, in mesh units. 0 (default): the signature's sigma (field data LPSSigma), else the mean edge length.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ExemplarMode" command="SetExemplarMode" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Maxima"/>
+          <Entry value="1" text="Minima"/>
+        </EnumerationDomain>
+        <Documentation>Minima (default): exemplars at local minima of D, i.e. part interiors. Maxima: at local maxima of D, the paper's literal reading (high D marks boundaries, so its segments grow around them).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MergeCriterion" command="SetMergeCriterion" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Signature Ward"/>
+          <Entry value="1" text="Boundary Density"/>
+        </EnumerationDomain>
+        <Documentation>Signature Ward (default): join the adjacent pair whose union least increases the spread of M (Ward's criterion on vertex counts). Boundary Density: the paper's rule, join the pair whose weakest common-boundary vertex has the largest D (mirrored in Minima mode).</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Segmentation">
+        <Property name="NumberOfSegments"/>
+        <Property name="Level"/>
+        <Property name="NumberOfRings"/>
+      </PropertyGroup>
+      <PropertyGroup label="Reading of the paper">
+        <Property name="ExemplarMode"/>
+        <Property name="MergeCriterion"/>
+        <Property name="Sigma"/>
+        <Property name="SelectInputArray"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Laplacian Pyramid"/>
+      </Hints>
+    </SourceProxy>
+
     <SourceProxy name="SignatureMatcher" class="vtkSignatureMatcher" label="Signature Matcher">
       <Documentation
         long_help="Point-correspondence candidates by the chi-square distance of context signatures, on the same or another mesh."
@@ -260,6 +338,85 @@
       </IntVectorProperty>
       <OutputPort name="Target" index="0"/>
       <OutputPort name="Candidates" index="1"/>
+      <Hints>
+        <ShowInMenu category="Laplacian Pyramid"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="BestViewSelector" class="vtkBestViewSelector" label="Best View Selector">
+      <Documentation
+        long_help="Best-view selection: the viewpoint on a sphere around the mesh that sees the largest sum U of a per-vertex function f."
+        short_help="Best view by the sum of f over the visible vertices.">
+        U(P) is the sum of f(v) over the vertices visible from P; f is a level of LPS, the rank sum of all levels
+        (the paper's Eq. 9) or any point array. The camera sits at c + D d (c, r: centre and half-diagonal of the
+        bounding box, D = r / sin(ViewAngle / 2)), looking at c. Visibility is rendered offscreen (an ID buffer of
+        ImageSize pixels): a vertex is visible when one of its triangles shows at its pixel or one of the 8 around
+        it. The search scores NumberOfCandidateViews evenly spread views, then refines the best 3 by a pattern
+        search until its step is under SearchTolerance degrees. Port 0: the mesh with point arrays Visible and
+        ViewFunction (f) and field data BestViewPosition, BestViewFocalPoint, BestViewUp, BestViewAngle,
+        BestViewScore. Port 1: every evaluated viewpoint with its ViewScore. To look through the best view, copy
+        these into the render view's camera (Examples/Python/paraview_bestview.py does).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"/>
+        <Documentation>A triangle mesh with the point array LPS (apply Laplacian Pyramid Signature first), or any point array for View Function = Array.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="ViewFunction" command="SetViewFunction" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Level"/>
+          <Entry value="1" text="Rank Sum"/>
+          <Entry value="2" text="Array"/>
+        </EnumerationDomain>
+        <Documentation>f(v): Level = level Level of LPS; Rank Sum = the sum over the levels of the vertex's 0-based rank when all vertices are sorted by that level (ties share their mean rank); Array = the point array chosen below.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="200"/>
+        <Documentation>h, the 1-based level of LPS that View Function = Level sums (at most the signature's Number Of Levels).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="SelectInputArray" label="Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point scalar array that View Function = Array sums (e.g. a curvature); ignored otherwise.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ArrayComponent" command="SetArrayComponent" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>The 0-based component of the array used by View Function = Array (for Python and multi-component arrays set through it).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfCandidateViews" command="SetNumberOfCandidateViews" number_of_elements="1" default_values="42">
+        <IntRangeDomain name="range" min="1" max="2562"/>
+        <Documentation>The evenly spread starting views (a subdivided icosahedron for 12, 42, 162, 642, 2562; else a Fibonacci set).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Exhaustive" command="SetExhaustive" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Score 2562 evenly spread views and no refinement: the reference, about 10 times slower than the default search (8 to 15 times on the bundled meshes).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ImageSize" command="SetImageSize" number_of_elements="1" default_values="512" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="16" max="4096"/>
+        <Documentation>The side of the square offscreen ID-buffer image, in pixels. Vertices smaller than a pixel may be missed.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ViewAngle" command="SetViewAngle" number_of_elements="1" default_values="30" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="170"/>
+        <Documentation>The camera's view angle, in degrees; it also sets the camera distance D = r / sin(ViewAngle / 2).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SearchTolerance" command="SetSearchTolerance" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="90"/>
+        <Documentation>The refinement stops when its step, an angle on the sphere of views, is under this many degrees.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ReferenceUp" command="SetReferenceUp" number_of_elements="3" default_values="0 1 0" panel_visibility="advanced">
+        <Documentation>The up vector is the principal axis of the vertices most aligned with this direction (the next one when looking along it). (0, 0, 1) for Z-up data.</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Mesh" index="0"/>
+      <OutputPort name="Views" index="1"/>
       <Hints>
         <ShowInMenu category="Laplacian Pyramid"/>
       </Hints>

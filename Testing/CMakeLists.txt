@@ -53,6 +53,33 @@ if (LPS_WITH_PARAVIEW)
     ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "levels 30" TIMEOUT 120)
 endif ()
 
+# Segmentation through the CLI: .seg face order, metrics, both readings, bad input (renders the picture, hence X).
+add_test(NAME cli.segment_and_evaluate
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_segment_cli.py")
+set_tests_properties(cli.segment_and_evaluate PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "segment CLI ok" TIMEOUT 120 RESOURCE_LOCK x_display)
+
+# Best-view selection (vtkBestViewSelector through lps bestview): offscreen image regression of the chosen view of
+# the bunny for f = level 1, level 30 and the rank sum, and the --json output of the CLI.
+foreach (lps_case level1 level30 ranksum)
+  add_test(NAME render.bestview_bunny_${lps_case}
+    COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_bestview.py" image ${lps_case})
+  set_tests_properties(render.bestview_bunny_${lps_case} PROPERTIES
+    ENVIRONMENT "${lps_test_env}" TIMEOUT 120 RESOURCE_LOCK x_display)
+endforeach ()
+add_test(NAME cli.bestview_json
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_bestview.py" cli)
+set_tests_properties(cli.bestview_json PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "bestview CLI ok" TIMEOUT 120 RESOURCE_LOCK x_display)
+if (LPS_WITH_PARAVIEW)
+  add_test(NAME examples.pvbatch_bestview_script
+    COMMAND "${LPS_PVBATCH}" "${PROJECT_SOURCE_DIR}/Examples/Python/paraview_bestview.py" "${LPS_PLUGIN_FILE}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Data/bunny_npm.off" "${CMAKE_BINARY_DIR}/Testing/Temporary/bunny_bestview_pv.png")
+  set_tests_properties(examples.pvbatch_bestview_script PROPERTIES
+    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "best view from .*wrote .*bunny_bestview_pv.png"
+    TIMEOUT 300 RESOURCE_LOCK x_display)
+endif ()
+
 # The tests that open the X display run one at a time (with Xvfb's default reset between clients, one was refused:
 # "bad X server connection"; the Makefile also starts Xvfb with -noreset).
 set_tests_properties(render.image_regression_bunny_level5 PROPERTIES RESOURCE_LOCK x_display)
@@ -66,3 +93,5 @@ add_test(NAME benchmark.smoke
   COMMAND lps-benchmark --sizes 2000,5000 --repeat 1 --eigenpairs 20 "${CMAKE_CURRENT_SOURCE_DIR}/Data/bunny_npm.off")
 set_tests_properties(benchmark.smoke PROPERTIES
   PASS_REGULAR_EXPRESSION "3DLPS vs HKS speed-up on [0-9]+ vertices" TIMEOUT 300)
+# It renders best views when there is a display (make test runs under Xvfb): one X client at a time.
+set_tests_properties(benchmark.smoke PROPERTIES RESOURCE_LOCK x_display)

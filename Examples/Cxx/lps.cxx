@@ -1,15 +1,21 @@
 // lps: the command-line face of the LaplacianPyramid filters. Every step is a filter of the module; this file
 // only parses arguments, reads, runs the pipeline and writes.
+#include "lpsArguments.h"
+#include "lpsBestViewCommand.h"
+#include "lpsEvaluateSegmentationCommand.h"
 #include "lpsMeshIO.h"
 #include "lpsMessages.h"
 #include "lpsRender.h"
 
 #include "vtkContextSignature.h"
 #include "vtkHeatKernelSignature.h"
+#include "vtkLabelSwopSegmentation.h"
 #include "vtkSignatureMatcher.h"
 #include "vtkLaplacianPyramidSignature.h"
 #include "vtkWaveKernelSignature.h"
 
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
@@ -39,205 +45,30 @@ const char* const Usage = R"(usage:
                 -o OUT.vtp [--candidates OUT.csv] [--rings 10] [signature options]
   lps hks IN -o OUT.vtp [--eigenpairs 100] [--times 100]
   lps wks IN -o OUT.vtp [--eigenpairs 100] [--energies 100]
+  lps segment IN -o OUT.vtp -n N [--level 15] [--rings 3] [--density-sigma S]
+                [--exemplars minima|maxima] [--merge ward|boundary] [--seg OUT.seg]
+                [--png OUT.png] [--timing] [signature options]
+  lps bestview IN -o OUT.png [--function level|ranksum|array] [--level 1] [--array NAME]
+                [--component 0] [--views 42] [--exhaustive] [--size 512] [--view-angle 30]
+                [--tolerance 0.5] [--json OUT.json] [--vtp OUT.vtp] [--views-vtp OUT.vtp]
+                [--timing] [signature options, used when IN has no LPS array]
   lps render IN.vtp -o OUT.png [--array LPS] [--level K] [--size WxH]
+  lps evaluate-segmentation MESH PRED.seg|--baseline one|faces TRUTH.seg [TRUTH2.seg ...]
+                [--csv] [--csv-header]
   lps --version | --help
 
 IN: .off .ply .obj .stl .vtk .vtp. The signature is the point array LPS (one component per level).
 Options common to all commands: --threads N (default: all cores).
 )";
 
-struct UsageError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
-
-/// Splits argv into positionals and --options (flags take no value, the rest exactly one).
-struct Arguments
-{
-  std::vector<std::string> positional;
-  std::map<std::string, std::string> options;
-
-  Arguments(int argc, char** argv, int first, const std::vector<std::string>& valued,
-    const std::vector<std::string>& flags)
-  {
-    for (int i = first; i < argc; ++i)
-    {
-      const std::string arg = argv[i];
-      if (arg.size() > 1 && arg[0] == '-' && !(arg.size() > 1 && (std::isdigit(arg[1]) || arg[1] == '.')))
-      {
-        const std::string name = arg == "-o" ? "--output" : arg;
-        if (std::find(flags.begin(), flags.end(), name) != flags.end())
-        {
-          this->options[name] = "1";
-        }
-        else if (std::find(valued.begin(), valued.end(), name) != valued.end())
-        {
-          if (i + 1 >= argc)
-          {
-            throw UsageError(arg + " needs a value");
-          }
-          this->options[name] = argv[++i];
-        }
-        else
-        {
-          throw UsageError("unknown option " + arg);
-        }
-      }
-      else
-      {
-        this->positional.push_back(arg);
-      }
-    }
-  }
-
-  std::optional<std::string> get(const std::string& name) const
-  {
-    const auto it = this->options.find(name);
-    return it == this->options.end() ? std::nullopt : std::optional<std::string>(it->second);
-  }
-
-  bool flag(const std::string& name) const { return this->options.count(name) > 0; }
-
-  double number(const std::string& name, double fallback) const
-  {
-    const auto value = this->get(name);
-    if (!value)
-    {
-      return fallback;
-    }
-    std::size_t used = 0;
-    double x = 0.0;
-    try
-    {
-      x = std::stod(*value, &used);
-    }
-    catch (const std::exception&)
-    {
-      used = 0;
-    }
-    if (used == 0 || used != value->size())
-    {
-      throw UsageError(name + " expects a number, got '" + *value + "'");
-    }
-    return x;
-  }
-
-  int integer(const std::string& name, int fallback) const
-  {
-    const double x = this->number(name, fallback);
-    if (x != static_cast<double>(static_cast<int>(x)))
-    {
-      throw UsageError(name + " expects an integer, got '" + *this->get(name) + "'");
-    }
-    return static_cast<int>(x);
-  }
-
-  int choice(const std::string& name, const std::map<std::string, int>& choices, int fallback) const
-  {
-    const auto value = this->get(name);
-    if (!value)
-    {
-      return fallback;
-    }
-    const auto it = choices.find(*value);
-    if (it == choices.end())
-    {
-      std::string known;
-      for (const auto& [key, unused] : choices)
-      {
-        known += (known.empty() ? "" : "|") + key;
-      }
-      throw UsageError(name + " expects " + known + ", got '" + *value + "'");
-    }
-    return it->second;
-  }
-};
-
-/// --timing: the wall time of each stage, on stderr.
-class StageTimer
-{
-public:
-  explicit StageTimer(bool enabled)
-    : Enabled(enabled)
-  {
-  }
-
-  void stage(const char* name, const std::vector<std::pair<const char*, double>>& parts = {})
-  {
-    const auto now = Clock::now();
-    if (this->Enabled)
-    {
-      std::cerr << "lps: timing: " << name << " " << seconds(this->Last, now) << " s";
-      for (const auto& [part, value] : parts)
-      {
-        std::cerr << " (" << part << " " << value << " s)";
-      }
-      std::cerr << "\n";
-    }
-    this->Last = now;
-  }
-
-  void total() const
-  {
-    if (this->Enabled)
-    {
-      std::cerr << "lps: timing: total " << seconds(this->Start, Clock::now()) << " s\n";
-    }
-  }
-
-private:
-  using Clock = std::chrono::steady_clock;
-  static double seconds(Clock::time_point from, Clock::time_point to)
-  {
-    return std::chrono::duration<double>(to - from).count();
-  }
-  bool Enabled;
-  Clock::time_point Start = Clock::now();
-  Clock::time_point Last = Start;
-};
-
-void setUpThreads(const Arguments& args)
-{
-  vtkSMPTools::SetBackend("STDThread");
-  const int threads = args.integer("--threads", 0);
-  if (threads < 0)
-  {
-    throw UsageError("--threads expects a count ≥ 1");
-  }
-  vtkSMPTools::Initialize(threads);
-}
-
-const std::vector<std::string> SignatureOptions = { "--levels", "--sigma-factor", "--sigma", "--normalize",
-  "--gaussian", "--laplacian" };
-
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b)
-{
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-/// A vtkLaplacianPyramidSignature set from the signature options.
-vtkSmartPointer<vtkLaplacianPyramidSignature> signatureFilter(const Arguments& args)
-{
-  auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
-  filter->SetNumberOfLevels(args.integer("--levels", 30));
-  filter->SetSigmaFactor(args.number("--sigma-factor", 1.0));
-  filter->SetSigma(args.number("--sigma", 0.0));
-  filter->SetScaleNormalization(args.choice("--normalize",
-    { { "none", vtkLaplacianPyramidSignature::NORMALIZATION_NONE },
-      { "edge", vtkLaplacianPyramidSignature::NORMALIZATION_MEAN_EDGE_LENGTH },
-      { "area", vtkLaplacianPyramidSignature::NORMALIZATION_SQRT_AREA } },
-    vtkLaplacianPyramidSignature::NORMALIZATION_NONE));
-  filter->SetGaussianWeights(args.choice("--gaussian",
-    { { "fixed", vtkLaplacianPyramidSignature::GAUSSIAN_FIXED },
-      { "updated", vtkLaplacianPyramidSignature::GAUSSIAN_UPDATED } },
-    vtkLaplacianPyramidSignature::GAUSSIAN_FIXED));
-  filter->SetLaplacianWeights(args.choice("--laplacian",
-    { { "updated", vtkLaplacianPyramidSignature::LAPLACIAN_UPDATED },
-      { "fixed", vtkLaplacianPyramidSignature::LAPLACIAN_FIXED } },
-    vtkLaplacianPyramidSignature::LAPLACIAN_UPDATED));
-  return filter;
-}
+// Shared with the commands in their own files (lpsArguments.h).
+using lps::cli::Arguments;
+using lps::cli::SignatureOptions;
+using lps::cli::StageTimer;
+using lps::cli::UsageError;
+using lps::cli::setUpThreads;
+using lps::cli::signatureFilter;
+using lps::cli::with;
 
 /// The mesh with its context signature: LPS computed first when the mesh has none (with the signature options).
 vtkSmartPointer<vtkPolyData> withContext(vtkPolyData* mesh, const Arguments& args, const std::string& name)
@@ -377,6 +208,112 @@ int runContext(int argc, char** argv)
   return result && lps::cli::writePolyData(result, *args.get("--output")) ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 
+/// lps segment: label-swop segmentation; the .seg file lists one segment id per face, in the file's face order.
+int runSegment(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2,
+    with({ "--output", "-n", "--level", "--rings", "--density-sigma", "--exemplars", "--merge", "--seg", "--png",
+           "--threads" },
+      SignatureOptions),
+    { "--timing" });
+  if (args.positional.size() != 1 || !args.get("--output") || !args.get("-n"))
+  {
+    throw UsageError("segment needs one input mesh, -n SEGMENTS and -o OUT.vtp");
+  }
+  setUpThreads(args);
+  auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+  segmentation->SetNumberOfSegments(args.integer("-n", 2));
+  segmentation->SetLevel(args.integer("--level", 15));
+  segmentation->SetNumberOfRings(args.integer("--rings", 3));
+  segmentation->SetSigma(args.number("--density-sigma", 0.0));
+  segmentation->SetExemplarMode(args.choice("--exemplars",
+    { { "minima", vtkLabelSwopSegmentation::EXEMPLARS_AT_MINIMA },
+      { "maxima", vtkLabelSwopSegmentation::EXEMPLARS_AT_MAXIMA } },
+    vtkLabelSwopSegmentation::EXEMPLARS_AT_MINIMA));
+  segmentation->SetMergeCriterion(args.choice("--merge",
+    { { "ward", vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD },
+      { "boundary", vtkLabelSwopSegmentation::MERGE_BY_BOUNDARY_DENSITY } },
+    vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD));
+
+  StageTimer timer(args.flag("--timing"));
+  vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
+  if (!mesh)
+  {
+    return EXIT_FAILURE;
+  }
+  timer.stage("read");
+  vtkSmartPointer<vtkPolyData> current = mesh;
+  if (!mesh->GetPointData()->GetArray("LPS"))
+  {
+    vtkSmartPointer<vtkLaplacianPyramidSignature> signature = signatureFilter(args);
+    signature->SetInputData(mesh);
+    if (!lps::cli::updateReportingErrors(signature) || signature->GetOutput()->GetNumberOfPoints() == 0)
+    {
+      std::cerr << "lps: error: the signature of '" << args.positional[0] << "' failed\n";
+      return EXIT_FAILURE;
+    }
+    current = signature->GetOutput();
+    timer.stage("signature");
+  }
+  segmentation->SetInputData(current);
+  if (!lps::cli::updateReportingErrors(segmentation) || segmentation->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    std::cerr << "lps: error: the segmentation of '" << args.positional[0] << "' failed\n";
+    return EXIT_FAILURE;
+  }
+  timer.stage("segmentation");
+  vtkPolyData* output = segmentation->GetOutput();
+  vtkDataArray* faceLabels = output->GetCellData()->GetArray("SegmentId");
+  if (!lps::cli::writePolyData(output, *args.get("--output")))
+  {
+    return EXIT_FAILURE;
+  }
+  if (const auto segPath = args.get("--seg"))
+  {
+    // Polygons only (vtkPolyData orders its cells verts, lines, polys, strips), in the file's order.
+    std::ofstream out(*segPath);
+    const vtkIdType first = output->GetNumberOfVerts() + output->GetNumberOfLines();
+    for (vtkIdType f = first; f < first + output->GetNumberOfPolys(); ++f)
+    {
+      out << static_cast<long long>(faceLabels->GetTuple1(f)) << "\n";
+    }
+    if (output->GetNumberOfStrips() > 0)
+    {
+      std::cerr << "lps: warning: the .seg file lists the polygons only, not the " << output->GetNumberOfStrips()
+                << " triangle strips\n";
+    }
+    if (!out)
+    {
+      std::cerr << "lps: error: cannot write '" << *segPath << "'\n";
+      return EXIT_FAILURE;
+    }
+  }
+  timer.stage("write");
+  std::vector<long long> faces;
+  for (vtkIdType f = 0; f < faceLabels->GetNumberOfTuples(); ++f)
+  {
+    const auto label = static_cast<std::size_t>(faceLabels->GetTuple1(f));
+    faces.resize(std::max(faces.size(), label + 1), 0);
+    ++faces[label];
+  }
+  std::cout << "segments " << faces.size() << " (faces per segment:";
+  for (const long long count : faces)
+  {
+    std::cout << " " << count;
+  }
+  std::cout << ")\n";
+  if (const auto png = args.get("--png"))
+  {
+    if (!lps::cli::renderCellCategories(output, "SegmentId", 800, 600, *png))
+    {
+      return EXIT_FAILURE;
+    }
+    timer.stage("render");
+  }
+  timer.total();
+  return EXIT_SUCCESS;
+}
+
 int runMatch(int argc, char** argv)
 {
   const Arguments args(argc, argv, 2,
@@ -496,6 +433,10 @@ int main(int argc, char** argv)
     {
       return runSignature(argc, argv);
     }
+    if (command == "bestview")
+    {
+      return lps::cli::runBestView(argc, argv);
+    }
     if (command == "render")
     {
       return runRender(argc, argv);
@@ -507,6 +448,14 @@ int main(int argc, char** argv)
     if (command == "match")
     {
       return runMatch(argc, argv);
+    }
+    if (command == "segment")
+    {
+      return runSegment(argc, argv);
+    }
+    if (command == "evaluate-segmentation")
+    {
+      return lps::cli::runEvaluateSegmentation(argc, argv);
     }
     if (command == "hks")
     {

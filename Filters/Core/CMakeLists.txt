@@ -10,7 +10,11 @@ add_library(LaplacianPyramidCore STATIC
   MeshTopology.cpp
   OffFormat.cpp
   PolygonTriangulation.cpp
-  SpectralSignatures.cpp)
+  SegFormat.cpp
+  SegmentationMetrics.cpp
+  RayVisibility.cpp
+  SpectralSignatures.cpp
+  ViewSphere.cpp)
 add_library(LaplacianPyramid::Core ALIAS LaplacianPyramidCore)
 target_include_directories(LaplacianPyramidCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

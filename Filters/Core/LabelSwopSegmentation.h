@@ -19,7 +19,7 @@
 // by their mean signature does (README, "Segmentation", has the measured table). Vertex counts, not areas, weight
 // the means: a few huge triangles carry outsized S_h (δ grows with h²) and area weights let them dominate.
 // Each merge is a lazy priority-queue step over the segment adjacency graph: O(E log E) in all, no rescans.
-// Labels come out 0..segments−1 by decreasing segment size (ties: the smaller first vertex).
+// Labels come out 0..segments−1 by decreasing vertex count (ties: the segment whose first vertex comes first).
 #pragma once
 
 #include "MeshTopology.h"

@@ -1,18 +1,26 @@
 // lps-benchmark: wall times of the product's filters on generated and given meshes, one printed line per figure.
 //
 //   build/bin/lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] [--repeat R]
-//                           [--spectral-limit 200000] [--eigenpairs 100] [--write-meshes DIR] [MESH ...]
+//                           [--spectral-limit 200000] [--bestview-limit 200000] [--eigenpairs 100]
+//                           [--write-meshes DIR] [MESH ...]
+//                           [--psb DIR --lps build/bin/lps [--cgal build-cgal/cgal-sdf-segment]]
+//
+// --psb: `lps segment` (process start, reading, signature, segmentation, writing) on every benchmark model, against
+// CGAL's SDF segmentation: the 1.1 s per 10k faces, and the measured figure when --cgal names the tool.
 #include "ChiSquareMatching.h"
 #include "ContextSignature.h"
 #include "GeneratedMeshes.h"
 #include "MeshTopology.h"
 
+#include "vtkBestViewSelector.h"
 #include "vtkHeatKernelSignature.h"
+#include "vtkLabelSwopSegmentation.h"
 #include "vtkLaplacianPyramidSignature.h"
 #include "vtkWaveKernelSignature.h"
 #include "vtkOFFMeshReader.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
@@ -28,6 +36,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -125,12 +134,16 @@ lps::Triangles trianglesOf(vtkPolyData* mesh)
 struct Options
 {
   std::size_t spectralLimit = 200000; ///< HKS/WKS are skipped on larger meshes
+  std::size_t bestViewLimit = 200000; ///< best-view selection is skipped on larger meshes
   int eigenpairs = 100;
   std::vector<std::size_t> sizes{ 10000, 100000, 1000000 };
   int levels = 30;
   int repeat = 3;
   std::vector<std::string> meshes;
   std::string writeDirectory; ///< when set, the generated meshes are also written there as OFF
+  std::string psbDirectory;   ///< --psb: the benchmark data (off/, util_parameters/nSeg-ByModel.txt)
+  std::string lpsCommand = "build/bin/lps";
+  std::string cgalCommand;    ///< --cgal: the optional cgal-sdf-segment tool
 };
 
 /// Seconds of one Update of a fresh filter on mesh.
@@ -181,6 +194,49 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
   std::printf("  3DLPS levels: %.3f s, %.1f ms per level\n", bestLevels, 1e3 * bestLevels / options.levels);
   std::printf("  3DLPS per vertex: %.3f us\n", 1e6 * best / static_cast<double>(n));
   std::printf("  peak RSS after 3DLPS (the mesh, its polydata and the filter): %.0f MB\n", peakRssMegabytes());
+  if (options.levels >= 15)
+  {
+    auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+    segmentation->SetInputData(filter->GetOutput());
+    segmentation->SetNumberOfSegments(8);
+    double bestSegmentation = 1e300;
+    for (int r = 0; r < options.repeat; ++r)
+    {
+      segmentation->Modified();
+      const Clock::time_point start = Clock::now();
+      segmentation->Update();
+      bestSegmentation = std::min(bestSegmentation, since(start));
+    }
+    const double faces = static_cast<double>(mesh->GetNumberOfCells());
+    std::printf("  label-swop segmentation (n = 8, h = 15, nr = 3) on the signature: %.3f s (best of %d), "
+                "%.3f s per 100k faces\n",
+      bestSegmentation, options.repeat, bestSegmentation * 1e5 / faces);
+  }
+  // Best-view selection (f = level 1, the default search, 512² ID buffer): it renders, so it needs a display.
+  const char* display = std::getenv("DISPLAY");
+  if (display && *display && static_cast<std::size_t>(n) <= options.bestViewLimit)
+  {
+    auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
+    selector->SetInputConnection(filter->GetOutputPort());
+    double bestSeconds = 1e300, firstSeconds = 0.0;
+    for (int r = 0; r < options.repeat; ++r)
+    {
+      selector->Modified();
+      const Clock::time_point start = Clock::now();
+      selector->Update();
+      const double seconds = since(start);
+      firstSeconds = r == 0 ? seconds : firstSeconds;
+      bestSeconds = std::min(bestSeconds, seconds);
+    }
+    const int views = selector->GetViewsEvaluated();
+    std::printf("  best view (level 1, 42 candidates + refinement, 512^2): %d views in %.3f s (best of %d; first run "
+                "%.3f s), %.1f views/s\n",
+      views, bestSeconds, options.repeat, firstSeconds, views / bestSeconds);
+  }
+  else
+  {
+    std::printf("  best view: skipped (%s)\n", display && *display ? "above --bestview-limit" : "no DISPLAY");
+  }
   // Context 3DLPS (nr = 10) and one χ² query, on the signature just computed (core functions; the output is a
   // fresh n × m·11 array, allocated inside the timing as a filter would).
   {
@@ -243,6 +299,78 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
   return figures;
 }
 
+double wallSecondsOf(const std::string& command)
+{
+  const Clock::time_point start = Clock::now();
+  const int status = std::system(command.c_str());
+  const double seconds = since(start);
+  return status == 0 ? seconds : -1.0;
+}
+
+/// `lps segment` on every PSB model (n from nSeg-ByModel.txt), one process each, against CGAL's SDF segmentation.
+int benchmarkSegmentCommand(const Options& options)
+{
+  std::ifstream counts(options.psbDirectory + "/util_parameters/nSeg-ByModel.txt");
+  std::vector<int> segments;
+  for (int n; counts >> n;)
+  {
+    segments.push_back(n);
+  }
+  if (segments.empty())
+  {
+    std::fprintf(stderr, "lps-benchmark: no util_parameters/nSeg-ByModel.txt under %s\n", options.psbDirectory.c_str());
+    return 1;
+  }
+  double lpsSeconds = 0.0, cgalSeconds = 0.0, faces = 0.0;
+  int models = 0;
+  for (std::size_t id = 1; id <= segments.size(); ++id)
+  {
+    const std::string mesh = options.psbDirectory + "/off/" + std::to_string(id) + ".off";
+    std::ifstream header(mesh);
+    std::string magic;
+    long long v = 0, f = 0;
+    if (!(header >> magic >> v >> f))
+    {
+      continue; // not in this subset
+    }
+    const std::string n = std::to_string(segments[id - 1]);
+    const double seconds = wallSecondsOf(options.lpsCommand + " segment " + mesh + " -n " + n +
+      " -o /tmp/lps-benchmark-segment.vtp --seg /tmp/lps-benchmark-segment.seg > /dev/null");
+    if (seconds < 0.0)
+    {
+      std::fprintf(stderr, "lps-benchmark: lps segment failed on %s\n", mesh.c_str());
+      return 1;
+    }
+    double cgal = 0.0;
+    if (!options.cgalCommand.empty())
+    {
+      cgal = wallSecondsOf(options.cgalCommand + " " + mesh + " " + n + " /tmp/lps-benchmark-cgal.seg > /dev/null");
+      if (cgal < 0.0)
+      {
+        std::fprintf(stderr, "lps-benchmark: %s failed on %s\n", options.cgalCommand.c_str(), mesh.c_str());
+        return 1;
+      }
+      cgalSeconds += cgal;
+    }
+    std::printf("  PSB model %zu: %lld faces, lps segment -n %s: %.3f s%s\n", id, f, n.c_str(), seconds,
+      options.cgalCommand.empty() ? "" : (", CGAL SDF: " + std::to_string(cgal) + " s").c_str());
+    lpsSeconds += seconds;
+    faces += static_cast<double>(f);
+    ++models;
+  }
+  const double perTenThousand = lpsSeconds * 1e4 / faces;
+  std::printf("lps segment (signature + segmentation, process start and file I/O included) on %d PSB models, %.0f "
+              "faces: %.2f s, %.3f s per 10k faces\n",
+    models, faces, lpsSeconds, perTenThousand);
+  std::printf("speed-up vs CGAL SDF at the issue's 1.1 s per 10k faces: %.1f\n", 1.1 / perTenThousand);
+  if (!options.cgalCommand.empty())
+  {
+    std::printf("CGAL SDF segmentation measured on the same models: %.2f s, %.3f s per 10k faces; speed-up %.1f\n",
+      cgalSeconds, cgalSeconds * 1e4 / faces, cgalSeconds / lpsSeconds);
+  }
+  return 0;
+}
+
 std::vector<std::size_t> parseSizes(const char* text)
 {
   std::vector<std::size_t> sizes;
@@ -284,6 +412,10 @@ int main(int argc, char** argv)
     {
       options.spectralLimit = std::stoul(argv[++i]);
     }
+    else if (arg == "--bestview-limit" && hasValue)
+    {
+      options.bestViewLimit = std::stoul(argv[++i]);
+    }
     else if (arg == "--eigenpairs" && hasValue)
     {
       options.eigenpairs = std::atoi(argv[++i]);
@@ -292,10 +424,23 @@ int main(int argc, char** argv)
     {
       options.writeDirectory = argv[++i];
     }
+    else if (arg == "--psb" && hasValue)
+    {
+      options.psbDirectory = argv[++i];
+    }
+    else if (arg == "--lps" && hasValue)
+    {
+      options.lpsCommand = argv[++i];
+    }
+    else if (arg == "--cgal" && hasValue)
+    {
+      options.cgalCommand = argv[++i];
+    }
     else if (arg == "--help" || arg == "-h")
     {
       std::printf("usage: lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] "
-                  "[--repeat 3] [--spectral-limit 200000] [--eigenpairs 100] [--write-meshes DIR] [MESH.off ...]\n");
+                  "[--repeat 3] [--spectral-limit 200000] [--bestview-limit 200000] [--eigenpairs 100] [--write-meshes DIR] [MESH.off ...] [--psb DIR [--lps build/bin/lps] "
+                  "[--cgal build-cgal/cgal-sdf-segment]]\n");
       return 0;
     }
     else if (!arg.empty() && arg[0] == '-')
@@ -342,6 +487,10 @@ int main(int argc, char** argv)
       return 1;
     }
     all.push_back(benchmark(path, reader->GetOutput(), options));
+  }
+  if (!options.psbDirectory.empty() && benchmarkSegmentCommand(options) != 0)
+  {
+    return 1;
   }
   // The speed-up on the largest mesh that ran both.
   const Figures* largest = nullptr;

@@ -53,6 +53,18 @@ by_selection.UpdatePipeline()
 assert by_selection.PointData["ChiSquareDistance"].GetNumberOfComponents() == 2
 assert by_selection.GetDataInformation(1).GetNumberOfPoints() == 6
 
+# Segmentation: cell and point SegmentId, coloured by segment (categorical) when shown.
+segmentation = LabelSwopSegmentation(Input=signature)  # noqa: F821
+segmentation.NumberOfSegments = 4
+segmentation.Level = 10  # the signature above has 10 levels
+segmentation.UpdatePipeline()
+assert "SegmentId" in segmentation.CellData.keys(), segmentation.CellData.keys()
+assert segmentation.CellData["SegmentId"].GetRange(0) == (0.0, 3.0), segmentation.CellData["SegmentId"].GetRange(0)
+assert segmentation.ExemplarMode == "Minima" and segmentation.MergeCriterion == "Signature Ward"
+segments = Show(segmentation, GetActiveViewOrCreate("RenderView"))
+assert list(segments.ColorArrayName) == ["CELLS", "SegmentId"], segments.ColorArrayName  # the default view
+Hide(segments)
+
 view = GetActiveViewOrCreate("RenderView")
 chi = Show(matcher, view)
 ColorBy(chi, ("POINTS", "ChiSquareDistance"))

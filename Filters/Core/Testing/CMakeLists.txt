@@ -8,8 +8,12 @@ add_executable(lpsCoreTests
   MeshTopologyTest.cpp
   OffFormatTest.cpp
   PolygonTriangulationTest.cpp
+  SegFormatTest.cpp
+  SegmentationMetricsTest.cpp
+  RayVisibilityTest.cpp
   SpectralSignaturesTest.cpp
-  TestMeshes.cpp)
+  TestMeshes.cpp
+  ViewSphereTest.cpp)
 target_link_libraries(lpsCoreTests PRIVATE LaplacianPyramid::Core GTest::gtest_main)
 target_compile_definitions(lpsCoreTests PRIVATE LPS_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions")
 include(GoogleTest)

@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 add_executable(lpsFilterTests
+  TestLabelSwopSegmentationFilter.cxx
   TestLaplacianPyramidSignatureFilter.cxx
   TestOFFMeshReader.cxx
   TestSpectralSignatureFilters.cxx)
@@ -11,3 +12,12 @@ target_compile_definitions(lpsFilterTests PRIVATE
   LPS_TEST_TEMP="${CMAKE_BINARY_DIR}/Testing/Temporary")
 include(GoogleTest)
 gtest_discover_tests(lpsFilterTests TEST_PREFIX "filters." DISCOVERY_TIMEOUT 60)
+
+# vtkBestViewSelector renders offscreen: its tests need the X display, one at a time with the other X tests.
+add_executable(lpsBestViewTests TestBestViewSelector.cxx)
+target_link_libraries(lpsBestViewTests PRIVATE
+  LaplacianPyramid::Filters LaplacianPyramid::Core VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources
+  VTK::FiltersCore GTest::gtest_main)
+target_compile_definitions(lpsBestViewTests PRIVATE LPS_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
+gtest_discover_tests(lpsBestViewTests TEST_PREFIX "filters." DISCOVERY_TIMEOUT 60
+  PROPERTIES RESOURCE_LOCK x_display TIMEOUT 300)

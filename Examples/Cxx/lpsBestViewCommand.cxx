@@ -1,0 +1,169 @@
+// lps bestview IN -o OUT.png [--function level|ranksum|array] [--level 1] [--array NAME] [--component 0]
+//              [--views 42] [--exhaustive] [--size 512] [--view-angle 30] [--tolerance 0.5] [--json OUT.json]
+//              [--vtp OUT.vtp] [--views-vtp OUT.vtp] [signature options]
+//
+// Computes the signature first (the options of lps signature) when IN has no LPS array and the function needs
+// one, runs vtkBestViewSelector and renders its best view, coloured by f, with the filter's camera.
+#include "lpsBestViewCommand.h"
+
+#include "lpsArguments.h"
+#include "lpsMeshIO.h"
+#include "lpsRender.h"
+
+#include "vtkBestViewSelector.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace lps
+{
+namespace cli
+{
+
+namespace
+{
+void triple(std::ostream& out, vtkFieldData* data, const char* name, double* values)
+{
+  data->GetArray(name)->GetTuple(0, values);
+  out << "[" << values[0] << ", " << values[1] << ", " << values[2] << "]";
+}
+} // namespace
+
+int runBestView(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2,
+    with({ "--output", "--function", "--level", "--array", "--component", "--views", "--size", "--view-angle",
+           "--tolerance", "--json", "--vtp", "--views-vtp", "--threads" },
+      SignatureOptions),
+    { "--exhaustive", "--timing" });
+  if (args.positional.size() != 1 || !args.get("--output"))
+  {
+    throw UsageError("bestview needs one input mesh and -o OUT.png");
+  }
+  const int function = args.choice("--function",
+    { { "level", vtkBestViewSelector::VIEW_FUNCTION_LEVEL }, { "ranksum", vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM },
+      { "array", vtkBestViewSelector::VIEW_FUNCTION_ARRAY } },
+    vtkBestViewSelector::VIEW_FUNCTION_LEVEL);
+  if (function == vtkBestViewSelector::VIEW_FUNCTION_ARRAY && !args.get("--array"))
+  {
+    throw UsageError("--function array needs --array NAME");
+  }
+  setUpThreads(args);
+  auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
+  selector->SetViewFunction(function);
+  selector->SetLevel(args.integer("--level", 1));
+  selector->SetArrayComponent(args.integer("--component", 0));
+  selector->SetNumberOfCandidateViews(args.integer("--views", 42));
+  selector->SetExhaustive(args.flag("--exhaustive"));
+  selector->SetImageSize(args.integer("--size", 512));
+  selector->SetViewAngle(args.number("--view-angle", 30.0));
+  selector->SetSearchTolerance(args.number("--tolerance", 0.5));
+  if (const auto name = args.get("--array"))
+  {
+    selector->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name->c_str());
+  }
+
+  StageTimer timer(args.flag("--timing"));
+  vtkSmartPointer<vtkPolyData> mesh = readMesh(args.positional[0]);
+  if (!mesh)
+  {
+    return EXIT_FAILURE;
+  }
+  timer.stage("read");
+  if (function != vtkBestViewSelector::VIEW_FUNCTION_ARRAY && !mesh->GetPointData()->GetArray("LPS"))
+  {
+    vtkSmartPointer<vtkLaplacianPyramidSignature> signature = signatureFilter(args);
+    signature->SetInputData(mesh);
+    if (!updateReportingErrors(signature) || signature->GetOutput()->GetNumberOfPoints() == 0)
+    {
+      std::cerr << "lps: error: the signature of '" << args.positional[0] << "' failed\n";
+      return EXIT_FAILURE;
+    }
+    mesh = signature->GetOutput();
+    timer.stage("signature");
+  }
+  selector->SetInputData(mesh);
+  if (!updateReportingErrors(selector) || selector->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    std::cerr << "lps: error: best-view selection on '" << args.positional[0] << "' failed\n";
+    return EXIT_FAILURE;
+  }
+  timer.stage("best view");
+  vtkPolyData* output = selector->GetOutput(0);
+  vtkFieldData* field = output->GetFieldData();
+  const double score = field->GetArray("BestViewScore")->GetTuple1(0);
+  const double angle = field->GetArray("BestViewAngle")->GetTuple1(0);
+  const int views = selector->GetViewsEvaluated();
+  const double seconds = selector->GetSearchSeconds();
+
+  RenderOptions render;
+  render.arrayName = "ViewFunction";
+  render.height = selector->GetImageSize();
+  render.width = 3 * render.height / 2; // room for the scalar bar beside the mesh (the view angle is vertical)
+  render.title = function == vtkBestViewSelector::VIEW_FUNCTION_LEVEL
+    ? "LPS level " + std::to_string(selector->GetLevel())
+    : function == vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM ? std::string("LPS rank sum") : *args.get("--array");
+  render.useCamera = true;
+  field->GetArray("BestViewPosition")->GetTuple(0, render.cameraPosition);
+  field->GetArray("BestViewFocalPoint")->GetTuple(0, render.cameraFocalPoint);
+  field->GetArray("BestViewUp")->GetTuple(0, render.cameraViewUp);
+  render.cameraViewAngle = angle;
+  if (!renderColorMap(output, render, *args.get("--output")))
+  {
+    return EXIT_FAILURE;
+  }
+  timer.stage("render");
+
+  double p[3];
+  std::ostringstream camera;
+  camera << std::setprecision(10);
+  camera << "\"position\": ";
+  triple(camera, field, "BestViewPosition", p);
+  camera << ", \"focal_point\": ";
+  triple(camera, field, "BestViewFocalPoint", p);
+  camera << ", \"up\": ";
+  triple(camera, field, "BestViewUp", p);
+  std::cout << std::setprecision(10) << "best view: {" << camera.str() << "}, view angle " << angle << " deg\n"
+            << "U = " << score << " (" << views << " views in " << std::setprecision(3) << seconds << " s, "
+            << views / std::max(seconds, 1e-9) << " views/s); wrote " << *args.get("--output") << "\n";
+  if (const auto json = args.get("--json"))
+  {
+    std::ofstream out(*json);
+    out << std::setprecision(12) << "{" << camera.str() << ", \"view_angle\": " << angle << ", \"score\": " << score
+        << ", \"views_evaluated\": " << views << ", \"seconds\": " << seconds << "}\n";
+    if (!out)
+    {
+      std::cerr << "lps: error: cannot write '" << *json << "'\n";
+      return EXIT_FAILURE;
+    }
+  }
+  if (const auto vtp = args.get("--vtp"))
+  {
+    if (!writePolyData(output, *vtp))
+    {
+      return EXIT_FAILURE;
+    }
+  }
+  if (const auto vtp = args.get("--views-vtp"))
+  {
+    if (!writePolyData(selector->GetOutput(1), *vtp))
+    {
+      return EXIT_FAILURE;
+    }
+  }
+  timer.total();
+  return EXIT_SUCCESS;
+}
+
+} // namespace cli
+} // namespace lps

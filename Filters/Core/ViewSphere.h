@@ -1,0 +1,98 @@
+// Best-view selection (the paper's second application, issue 6): viewpoints on a sphere around the mesh, the fixed
+// camera model, the upright, the per-vertex function f(v) and the search for the view of largest
+//
+//   U(P) = Σ_{v ∈ F(P)} f(v)          F(P): the vertices visible from viewpoint P
+//
+// with f(v) = a level of the 3DLPS, the rank sum of the paper's Eq. 9, or any point scalar. Visibility itself is
+// not computed here (the VTK filter renders it; RayVisibility.h is the exact reference): the search only sees a
+// score callback of the view direction.
+#pragma once
+
+#include "Types.h"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <vector>
+
+namespace lps
+{
+
+/// Unit directions of the icosahedron subdivided `levels` times (1→4 midpoint split, projected on the sphere):
+/// 10·4^levels + 2 directions (12, 42, 162, 642, 2562 for levels 0..4), nearly evenly spread.
+std::vector<Eigen::Vector3d> icosahedronDirections(int levels);
+
+/// `count` unit directions on the Fibonacci (golden-angle) spiral, for counts that are no icosahedron size.
+std::vector<Eigen::Vector3d> fibonacciDirections(int count);
+
+/// The subdivided icosahedron when `count` is one of its sizes (12, 42, 162, ...), else the Fibonacci set.
+/// Throws std::invalid_argument for count < 1.
+std::vector<Eigen::Vector3d> evenDirections(int count);
+
+/// The fixed camera model, so that answers compare (it is what vtkRenderer::ResetCamera does):
+/// centre c and radius r are the centre and half-diagonal of the bounding box; for a unit direction d the camera
+/// sits at c + D·d with D = r / sin(θ/2) and looks at c (perspective, view angle θ, square image), so the bounding
+/// sphere just fits the view cone.
+struct CameraModel
+{
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 1.0;
+  double viewAngleDegrees = 30.0;
+  /// The mesh's principal axes (unit columns, any order) and the reference up used to pick the upright.
+  Eigen::Matrix3d principalAxes = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d referenceUp = Eigen::Vector3d::UnitY();
+
+  double distance() const;
+  Eigen::Vector3d position(const Eigen::Vector3d& direction) const;
+
+  /// The view up for direction d: the principal axis most aligned with referenceUp (signed towards it); when that
+  /// axis is within 15° of d (looking along it), the next most aligned one. Made orthogonal to d, unit length.
+  Eigen::Vector3d up(const Eigen::Vector3d& direction) const;
+};
+
+/// The camera model of a mesh: bounding box centre and half-diagonal, principal axes of the vertex covariance.
+/// Throws std::invalid_argument for an empty point set or a view angle outside (0, 180).
+CameraModel cameraModelOf(const Points& positions, double viewAngleDegrees,
+  const Eigen::Vector3d& referenceUp = Eigen::Vector3d::UnitY());
+
+/// f(v) = Σ_i rank(v, i) (the paper's Eq. 9): rank(v, i) is v's 0-based position when all vertices are sorted by
+/// column i ascending; tied vertices share the mean of their ranks.
+/// Inputs: values n×m row-major (e.g. the 3DLPS), m ≥ 1.  Output: n rank sums.
+std::vector<double> rankSum(const double* values, std::size_t n, int m);
+
+/// The score of a view direction (unit vector from the centre to the camera): U of that view.
+using ViewScore = std::function<double(const Eigen::Vector3d& direction)>;
+
+struct ViewSearchOptions
+{
+  int candidates = 42;            ///< evenly spread starting views (evenDirections)
+  bool exhaustive = false;        ///< only score exhaustiveViews evenly spread views, no refinement
+  int exhaustiveViews = 2562;     ///< the dense reference set (subdivided icosahedron, 4 subdivisions)
+  int refineFrom = 3;             ///< local refinement starts from this many best candidates
+  double toleranceDegrees = 0.5;  ///< refinement stops when its step falls under this angle
+};
+
+struct EvaluatedView
+{
+  Eigen::Vector3d direction;
+  double score = 0.0;
+  bool candidate = false; ///< one of the evenly spread starting views (else visited by refinement)
+};
+
+struct ViewSearchResult
+{
+  Eigen::Vector3d bestDirection = Eigen::Vector3d::UnitZ();
+  double bestScore = 0.0;
+  std::vector<EvaluatedView> views; ///< every view scored, in order
+};
+
+/// Maximises score over the sphere. Candidates first; then from each of the refineFrom best a gradient-free
+/// pattern search (a compass search on the sphere, after Lee et al. 2005's descent heuristic): try the four moves
+/// of the current step along two orthogonal tangent directions, go to the best improving one, else halve the
+/// step; stop when the step is under toleranceDegrees. The first step is half the candidates' mean spacing.
+/// Ties keep the earlier view. Throws std::invalid_argument for bad options, lps::Cancelled when progress
+/// returns false.
+ViewSearchResult searchBestView(
+  const ViewScore& score, const ViewSearchOptions& options, const ProgressCallback& progress = {});
+
+} // namespace lps

@@ -1,0 +1,142 @@
+/**
+ * @class   vtkBestViewSelector
+ * @brief   Best-view selection (the paper's second application): the viewpoint that sees the most of f.
+ *
+ * U(P) = Σ_{v ∈ F(P)} f(v), F(P) = the vertices visible from P; the filter finds the P of largest U over a sphere
+ * of viewpoints. f(v) is chosen by ViewFunction: a level of the point array "LPS" (Level, 1-based), the paper's
+ * rank sum (Eq. 9: Σ_i rank(v, i), 0-based ranks, ties share their mean rank), or any point scalar array chosen
+ * with SetInputArrayToProcess (component ArrayComponent), e.g. HKS or a curvature.
+ *
+ * Camera model (fixed, so that answers compare; it is what vtkRenderer::ResetCamera does): c and r = centre and
+ * half-diagonal of the input's bounding box; for a unit direction d the camera sits at c + D·d, D = r / sin(θ/2),
+ * looks at c, perspective, θ = ViewAngle, square image of ImageSize pixels. The up vector is the principal axis
+ * of the vertices most aligned with ReferenceUp (default +Y, VTK's default view up; set (0, 0, 1) for Z-up data),
+ * signed towards it; when the view looks within 15° along that axis, the next most aligned axis.
+ *
+ * Visibility rule (rendered, offscreen, one render window and GL context per RequestData, reused for every view):
+ * the triangles are drawn with unique flat colours (an ID buffer: no lighting, no anti-aliasing, depth test on);
+ * vertex v is visible when one of the triangles with v as a corner is what the image shows at v's projected
+ * pixel or at one of its 8 neighbours; vertices at exactly the same position (patch seams) count as one. So a
+ * vertex hidden behind another surface, or whose triangles all lie under pixels won by others (seen edge-on or
+ * smaller than a pixel), is not seen. The agreement with an exact ray cast (Filters/Core/RayVisibility.h)
+ * is measured in the tests and the README.
+ *
+ * Search: NumberOfCandidateViews evenly spread directions (a subdivided icosahedron for 12, 42, 162, 642, 2562,
+ * else a Fibonacci set), then a pattern search on the sphere from the 3 best, halving its step until it is under
+ * SearchTolerance degrees (Filters/Core/ViewSphere.h). Exhaustive: only 2562 icosahedron directions, the
+ * reference. Top views are often near-ties (within 1 %), so compare scores rather than directions.
+ *
+ * Output port 0: the input with all its arrays, plus point arrays "Visible" (unsigned char, 1 for the vertices
+ * seen from the best view) and "ViewFunction" (f), and field data BestViewPosition, BestViewFocalPoint,
+ * BestViewUp (3 components each), BestViewAngle (degrees), BestViewScore (U) and ViewsEvaluated.
+ * Output port 1: every evaluated viewpoint (camera positions c + D·d, one vertex cell each) with point arrays
+ * "ViewScore" (U) and "Candidate" (1 for the evenly spread starting views, 0 for refinement steps).
+ *
+ * Rendering needs an OpenGL context: under X, run with a display (e.g. `xvfb-run -a`).
+ */
+#ifndef vtkBestViewSelector_h
+#define vtkBestViewSelector_h
+
+#include "vtkLaplacianPyramidFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkBestViewSelector : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkBestViewSelector* New();
+  vtkTypeMacro(vtkBestViewSelector, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ViewFunctionType
+  {
+    VIEW_FUNCTION_LEVEL = 0,    ///< f = level Level of the point array LPS
+    VIEW_FUNCTION_RANK_SUM = 1, ///< f = Σ_i rank(v, i) over the levels of LPS (Eq. 9)
+    VIEW_FUNCTION_ARRAY = 2     ///< f = component ArrayComponent of the array chosen with SetInputArrayToProcess
+  };
+
+  ///@{
+  /// Which f(v) the view score sums (default VIEW_FUNCTION_LEVEL).
+  vtkSetClampMacro(ViewFunction, int, VIEW_FUNCTION_LEVEL, VIEW_FUNCTION_ARRAY);
+  vtkGetMacro(ViewFunction, int);
+  ///@}
+
+  ///@{
+  /// h, the 1-based level of LPS used by VIEW_FUNCTION_LEVEL (default 1).
+  vtkSetMacro(Level, int);
+  vtkGetMacro(Level, int);
+  ///@}
+
+  ///@{
+  /// The 0-based component of the chosen array used by VIEW_FUNCTION_ARRAY (default 0).
+  vtkSetMacro(ArrayComponent, int);
+  vtkGetMacro(ArrayComponent, int);
+  ///@}
+
+  ///@{
+  /// The evenly spread starting views, 1..100000 (default 42).
+  vtkSetMacro(NumberOfCandidateViews, int);
+  vtkGetMacro(NumberOfCandidateViews, int);
+  ///@}
+
+  ///@{
+  /// Score 2562 evenly spread views and no refinement (default off): the reference the search is measured against.
+  vtkSetMacro(Exhaustive, bool);
+  vtkGetMacro(Exhaustive, bool);
+  vtkBooleanMacro(Exhaustive, bool);
+  ///@}
+
+  ///@{
+  /// The side of the square offscreen image, in pixels, 16..4096 (default 512).
+  vtkSetMacro(ImageSize, int);
+  vtkGetMacro(ImageSize, int);
+  ///@}
+
+  ///@{
+  /// θ, the camera's view angle in degrees, in (0, 180) (default 30, VTK's default).
+  vtkSetMacro(ViewAngle, double);
+  vtkGetMacro(ViewAngle, double);
+  ///@}
+
+  ///@{
+  /// The refinement stops when its step (an angle on the sphere of views) is under this many degrees, > 0
+  /// (default 0.5).
+  vtkSetMacro(SearchTolerance, double);
+  vtkGetMacro(SearchTolerance, double);
+  ///@}
+
+  ///@{
+  /// The direction the up vector leans to (see the class comment; default (0, 1, 0)).
+  vtkSetVector3Macro(ReferenceUp, double);
+  vtkGetVector3Macro(ReferenceUp, double);
+  ///@}
+
+  ///@{
+  /// Figures of the last run: the views scored and the wall time of the search, in seconds (rendering included).
+  vtkGetMacro(ViewsEvaluated, int);
+  vtkGetMacro(SearchSeconds, double);
+  ///@}
+
+protected:
+  vtkBestViewSelector();
+  ~vtkBestViewSelector() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int ViewFunction = VIEW_FUNCTION_LEVEL;
+  int Level = 1;
+  int ArrayComponent = 0;
+  int NumberOfCandidateViews = 42;
+  bool Exhaustive = false;
+  int ImageSize = 512;
+  double ViewAngle = 30.0;
+  double SearchTolerance = 0.5;
+  double ReferenceUp[3] = { 0.0, 1.0, 0.0 };
+  int ViewsEvaluated = 0;
+  double SearchSeconds = 0.0;
+
+private:
+  vtkBestViewSelector(const vtkBestViewSelector&) = delete;
+  void operator=(const vtkBestViewSelector&) = delete;
+};
+
+#endif
