@@ -34,6 +34,10 @@ demo: build
 	@$(XVFB) $(BUILD)/bin/lps render demo-output/bunny_match.vtp --array ChiSquareDistance \
 	  -o demo-output/bunny_chi_square.png
 	@echo "demo: wrote demo-output/bunny_match.vtp, bunny_candidates.csv and bunny_chi_square.png"
+	@echo "demo: best view of the bunny for f = LPS level 1 (vtkBestViewSelector):"
+	@$(XVFB) $(BUILD)/bin/lps bestview demo-output/bunny_lps.vtp -o demo-output/bunny_bestview_level1.png \
+	  --function level --level 1 --json demo-output/bunny_bestview.json
+	@echo "demo: wrote demo-output/bunny_bestview_level1.png and bunny_bestview.json"
 	@echo "demo: label-swop segmentation of the bundled Princeton cup (model 21) into 2 segments:"
 	@$(XVFB) $(BUILD)/bin/lps segment Testing/Data/psb_cup_21.off -n 2 -o demo-output/cup_segments.vtp \
 	  --seg demo-output/cup_segments.seg --png demo-output/cup_segments.png
