@@ -47,7 +47,7 @@ const char* const Usage = R"(usage:
   lps wks IN -o OUT.vtp [--eigenpairs 100] [--energies 100]
   lps segment IN -o OUT.vtp -n N [--level 15] [--rings 3] [--density-sigma S]
                 [--exemplars minima|maxima] [--merge ward|boundary] [--seg OUT.seg]
-                [--png OUT.png] [--timing] [signature options]
+                [--png OUT.png] [--timing] [signature options; --levels defaults to h here]
   lps bestview IN -o OUT.png [--function level|ranksum|array] [--level 1] [--array NAME]
                 [--component 0] [--views 42] [--exhaustive] [--size 512] [--view-angle 30]
                 [--tolerance 0.5] [--json OUT.json] [--vtp OUT.vtp] [--views-vtp OUT.vtp]
@@ -246,6 +246,11 @@ int runSegment(int argc, char** argv)
   if (!mesh->GetPointData()->GetArray("LPS"))
   {
     vtkSmartPointer<vtkLaplacianPyramidSignature> signature = signatureFilter(args);
+    if (!args.get("--levels"))
+    {
+      // Levels above h do not enter the segmentation: computing 1..h only halves the default run's time.
+      signature->SetNumberOfLevels(std::max(1, segmentation->GetLevel()));
+    }
     signature->SetInputData(mesh);
     if (!lps::cli::updateReportingErrors(signature) || signature->GetOutput()->GetNumberOfPoints() == 0)
     {
