@@ -12,6 +12,7 @@
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace lps
@@ -117,7 +118,49 @@ SurfaceInput readSurface(vtkAlgorithm* filter, vtkPolyData* input, const char* r
     vtkWarningWithObjectMacro(filter, "The input has no polygons or triangle strips; the output is empty.");
     return SurfaceInput::Empty;
   }
+  // One NaN or Inf position poisons σ, G, the bounding box or the mass matrix: refused for every filter alike.
+  const Eigen::Index rows = mesh.positions.rows();
+  Eigen::Index bad = 0, first = -1;
+  for (Eigen::Index i = 0; i < rows; ++i)
+  {
+    if (!mesh.positions.row(i).allFinite())
+    {
+      first = bad++ == 0 ? i : first;
+    }
+  }
+  if (bad > 0)
+  {
+    vtkErrorWithObjectMacro(filter, "The mesh has NaN or infinite point coordinates at point "
+                              << first << " (" << bad << (bad == 1 ? " point" : " points") << " in all); "
+                              << result << " needs finite positions: remove or fix those points first.");
+    return SurfaceInput::Invalid;
+  }
   return SurfaceInput::Ready;
+}
+
+namespace
+{
+/// The last change to a cell array: vtkCellArray's own MTime misses edits made through its offsets or
+/// connectivity arrays.
+vtkMTimeType cellsMTime(vtkCellArray* cells)
+{
+  if (!cells)
+  {
+    return 0;
+  }
+  return std::max({ cells->GetMTime(), cells->GetOffsetsArray()->GetMTime(),
+    cells->GetConnectivityArray()->GetMTime() });
+}
+} // namespace
+
+GeometryKey::GeometryKey(vtkPolyData* input)
+  : points(input->GetPoints() ? input->GetPoints()->GetMTime() : 0)
+  , polys(cellsMTime(input->GetPolys()))
+  , strips(cellsMTime(input->GetStrips()))
+  , pointCount(input->GetNumberOfPoints())
+  , polyCount(input->GetNumberOfPolys())
+  , stripCount(input->GetNumberOfStrips())
+{
 }
 
 ParallelFor smpParallelFor()

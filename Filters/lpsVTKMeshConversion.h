@@ -35,12 +35,28 @@ enum class SurfaceInput
 {
   Ready,  ///< mesh holds the triangles
   Empty,  ///< no points, no cells or no polygons: warned; the filter leaves its output empty and succeeds
-  Invalid ///< the mesh cannot be converted: reported as an error; the filter fails
+  Invalid ///< the mesh cannot be converted or has NaN/Inf coordinates: reported as an error; the filter fails
 };
 
 /// The first steps the module's surface filters share: the checks above, through filter's warning and error
 /// events, and a warning for ignored lines and vertices. `result` names the output in messages ("the signature").
 SurfaceInput readSurface(vtkAlgorithm* filter, vtkPolyData* input, const char* result, TriangleMeshView& mesh);
+
+/// The geometry of a vtkPolyData as the operators built on it see it: the modification times and sizes of its
+/// points, polygons and strips. Operators kept between runs (G, eigenpairs) are reused while it compares equal;
+/// MTimes are unique across objects, so another mesh never matches.
+struct GeometryKey
+{
+  vtkMTimeType points = 0, polys = 0, strips = 0;
+  vtkIdType pointCount = -1, polyCount = -1, stripCount = -1;
+
+  explicit GeometryKey(vtkPolyData* input);
+  bool operator==(const GeometryKey& o) const
+  {
+    return points == o.points && polys == o.polys && strips == o.strips && pointCount == o.pointCount &&
+      polyCount == o.polyCount && stripCount == o.stripCount;
+  }
+};
 
 /// A ParallelFor that runs its ranges through vtkSMPTools (the backend VTK was told to use).
 ParallelFor smpParallelFor();

@@ -12,6 +12,8 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 vtkStandardNewMacro(vtkContextSignature);
@@ -67,14 +69,27 @@ int vtkContextSignature::RequestData(
   const std::string name = std::string("Context") + (signature->GetName() ? signature->GetName() : "Signature");
   vtkSmartPointer<vtkDoubleArray> context = lps::vtk::newLargeDoubleArray(name.c_str(), m * (this->NumberOfRings + 1), n);
   std::vector<double> copy;
+  const double* values = lps::vtk::contiguousDoubles(signature, copy);
+  // A NaN would spread to every vertex whose rings reach it.
+  if (!std::all_of(values, values + n * m, [](double v) { return std::isfinite(v); }))
+  {
+    vtkErrorMacro("The array '" << (signature->GetName() ? signature->GetName() : "")
+                                << "' has NaN or infinite values: recompute it on a mesh without NaN or Inf "
+                                   "coordinates.");
+    return 0;
+  }
   try
   {
     const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
     const lps::SparseRows rings = lps::buildOneRings(
       mesh.triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles, parallel), parallel);
     this->UpdateProgress(0.1);
-    lps::contextSignature(rings, &mesh.positions, lps::vtk::contiguousDoubles(signature, copy), m,
-      this->NumberOfRings, context->GetPointer(0), parallel, [this](double f) {
+    if (this->GetAbortExecute())
+    {
+      return 1;
+    }
+    lps::contextSignature(rings, &mesh.positions, values, m, this->NumberOfRings, context->GetPointer(0), parallel,
+      [this](double f) {
         this->UpdateProgress(0.1 + 0.9 * f);
         return !this->GetAbortExecute();
       });

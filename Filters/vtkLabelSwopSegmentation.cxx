@@ -110,7 +110,16 @@ int vtkLabelSwopSegmentation::RequestData(
         mesh.positions, mesh.triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles));
     }
     this->UpdateProgress(0.1);
+    if (this->GetAbortExecute())
+    {
+      return 1;
+    }
+    // The core takes no progress callback: the abort is checked before and after it.
     result = lps::labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, lps::vtk::smpParallelFor());
+    if (this->GetAbortExecute())
+    {
+      return 1;
+    }
     this->UpdateProgress(0.9);
   }
   catch (const std::exception& e)

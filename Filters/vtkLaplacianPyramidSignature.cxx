@@ -17,7 +17,22 @@
 
 vtkStandardNewMacro(vtkLaplacianPyramidSignature);
 
+/// The operators of the last run and the geometry they were built on; σ and the Gaussian mode are checked by
+/// lps::SignatureOperators::matches.
+struct vtkLaplacianPyramidSignature::OperatorCache
+{
+  lps::vtk::GeometryKey key;
+  lps::SignatureOperators operators;
+};
+
 vtkLaplacianPyramidSignature::vtkLaplacianPyramidSignature() = default;
+
+vtkLaplacianPyramidSignature::~vtkLaplacianPyramidSignature() = default;
+
+void vtkLaplacianPyramidSignature::ReleaseOperatorCache()
+{
+  this->Cache.reset();
+}
 
 int vtkLaplacianPyramidSignature::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -107,12 +122,33 @@ int vtkLaplacianPyramidSignature::RequestData(
   }
 
   lps::SignatureResult result;
+  double buildSeconds = 0.0;
   try
   {
-    result = lps::computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, options,
-      lps::SignatureOutput{ signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr },
-      lps::vtk::smpParallelFor(), [this](double fraction) {
-        this->UpdateProgress(fraction);
+    const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
+    const lps::vtk::GeometryKey key(input);
+    const std::size_t count = static_cast<std::size_t>(n);
+    this->ReusedOperators = this->Cache && this->Cache->key == key && this->Cache->operators.matches(count, options);
+    // Building G costs about as much as a few levels: 10% of the progress when it is built.
+    double levelsProgress = 0.0;
+    if (!this->ReusedOperators)
+    {
+      this->Cache.reset(); // G can be large: free the old one before building the new one
+      this->UpdateProgress(0.0);
+      if (this->GetAbortExecute())
+      {
+        return 1;
+      }
+      auto cache = std::unique_ptr<OperatorCache>(
+        new OperatorCache{ key, lps::buildSignatureOperators(mesh.positions, mesh.triangles, options, parallel) });
+      buildSeconds = cache->operators.seconds;
+      this->Cache = std::move(cache);
+      levelsProgress = options.gaussianWeights == lps::GaussianWeights::Fixed ? 0.1 : 0.0;
+    }
+    result = lps::computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, this->Cache->operators, options,
+      lps::SignatureOutput{ signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr }, parallel,
+      [this, levelsProgress](double fraction) {
+        this->UpdateProgress(levelsProgress + (1.0 - levelsProgress) * fraction);
         return !this->GetAbortExecute();
       });
   }
@@ -126,7 +162,7 @@ int vtkLaplacianPyramidSignature::RequestData(
     return 0;
   }
 
-  this->OperatorBuildSeconds = result.operatorSeconds;
+  this->OperatorBuildSeconds = buildSeconds + result.operatorSeconds;
   this->LevelsSeconds = result.levelSeconds;
   output->ShallowCopy(input);
   output->GetPointData()->AddArray(signature);

@@ -12,12 +12,19 @@
  * Polygons with more than 3 corners and triangle strips are split into triangles for the computation (the output
  * keeps the input's cells); lines and vertices are ignored with a warning. The algorithm lives in
  * Filters/Core/LaplacianPyramidSignature.h.
+ *
+ * The topology, the mean edge length and G are kept between runs and reused while the input's points and cells
+ * (their MTimes and sizes), σ and GaussianWeights stay the same: changing NumberOfLevels, LaplacianWeights,
+ * ScaleNormalization or OutputDeltaCoordinates re-runs only the levels. G holds about 8·n·(neighbours in 3σ) bytes
+ * of 12 bytes each; ReleaseOperatorCache() frees it.
  */
 #ifndef vtkLaplacianPyramidSignature_h
 #define vtkLaplacianPyramidSignature_h
 
 #include "vtkLaplacianPyramidFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
+
+#include <memory>
 
 class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkLaplacianPyramidSignature : public vtkPolyDataAlgorithm
 {
@@ -101,9 +108,16 @@ public:
   vtkGetMacro(LevelsSeconds, double);
   ///@}
 
+  /// Did the last run reuse the operators of an earlier run (OperatorBuildSeconds then counts only the fixed
+  /// cotangents, if any)?
+  vtkGetMacro(ReusedOperators, bool);
+
+  /// Frees the kept operators; the next run rebuilds them.
+  void ReleaseOperatorCache();
+
 protected:
   vtkLaplacianPyramidSignature();
-  ~vtkLaplacianPyramidSignature() override = default;
+  ~vtkLaplacianPyramidSignature() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -116,8 +130,12 @@ protected:
   bool OutputDeltaCoordinates = false;
   double OperatorBuildSeconds = 0.0;
   double LevelsSeconds = 0.0;
+  bool ReusedOperators = false;
 
 private:
+  struct OperatorCache;
+  std::unique_ptr<OperatorCache> Cache;
+
   vtkLaplacianPyramidSignature(const vtkLaplacianPyramidSignature&) = delete;
   void operator=(const vtkLaplacianPyramidSignature&) = delete;
 };

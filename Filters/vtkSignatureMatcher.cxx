@@ -20,8 +20,10 @@
 #include <vtkSelectionNode.h>
 #include <vtkVariant.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 vtkStandardNewMacro(vtkSignatureMatcher);
 
@@ -179,6 +181,12 @@ int vtkSignatureMatcher::RequestData(
     vtkErrorMacro("Cannot read the target mesh: " << e.what());
     return 0;
   }
+  // A NaN position makes the mean edge length, hence the merge distance, NaN: merging would silently stop.
+  if (!mesh.positions.allFinite())
+  {
+    vtkErrorMacro("The target mesh has NaN or infinite point coordinates; remove or fix those points first.");
+    return 0;
+  }
   const double edge = mesh.triangles.rows() > 0
     ? lps::meanEdgeLength(mesh.positions, mesh.triangles,
         lps::buildMeshTopology(static_cast<std::size_t>(mesh.positions.rows()), mesh.triangles))
@@ -205,6 +213,18 @@ int vtkSignatureMatcher::RequestData(
   ranks->SetName("Rank");
   auto sourceIds = vtkSmartPointer<vtkIdTypeArray>::New();
   sourceIds->SetName("SourcePointId");
+
+  // One NaN in the source's signature would make every distance NaN; one in the target's, that vertex's.
+  for (const auto& [values, count, which] : { std::make_tuple(targetValues, n * width, "target"),
+         std::make_tuple(sourceValues, static_cast<std::size_t>(source->GetNumberOfPoints()) * width, "source") })
+  {
+    if (!std::all_of(values, values + count, [](double v) { return std::isfinite(v); }))
+    {
+      vtkErrorMacro("The " << which << " signature has NaN or infinite values: recompute it on a mesh without "
+                                      "NaN or Inf coordinates.");
+      return 0;
+    }
+  }
 
   std::vector<double> distances(n);
   const lps::ParallelFor parallel = lps::vtk::smpParallelFor();

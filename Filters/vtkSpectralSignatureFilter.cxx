@@ -11,8 +11,24 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <chrono>
+
+/// The eigenpairs of the last run and what they were computed from.
+struct vtkSpectralSignatureFilter::EigenpairCache
+{
+  lps::vtk::GeometryKey key;
+  int numberOfEigenpairs;
+  lps::Eigenpairs pairs;
+};
 
 vtkSpectralSignatureFilter::vtkSpectralSignatureFilter() = default;
+
+vtkSpectralSignatureFilter::~vtkSpectralSignatureFilter() = default;
+
+void vtkSpectralSignatureFilter::ReleaseEigenpairCache()
+{
+  this->Cache.reset();
+}
 
 int vtkSpectralSignatureFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -41,11 +57,6 @@ int vtkSpectralSignatureFilter::RequestData(
     case lps::vtk::SurfaceInput::Invalid: return 0;
     case lps::vtk::SurfaceInput::Ready: break;
   }
-  if (!mesh.positions.allFinite())
-  {
-    vtkErrorMacro("The mesh has NaN or infinite point coordinates; remove or fix those points first.");
-    return 0;
-  }
   if (this->NumberOfEigenpairs >= input->GetNumberOfPoints())
   {
     vtkErrorMacro("NumberOfEigenpairs is " << this->NumberOfEigenpairs << " but the mesh has only "
@@ -54,18 +65,34 @@ int vtkSpectralSignatureFilter::RequestData(
   }
 
   std::vector<double> values, samples;
-  lps::Eigenpairs pairs;
   try
   {
-    pairs = lps::smallestEigenpairs(mesh.positions, mesh.triangles, this->NumberOfEigenpairs, [this](double f) {
-      this->UpdateProgress(0.9 * f);
-      return !this->GetAbortExecute();
-    });
+    const lps::vtk::GeometryKey key(input);
+    this->ReusedEigenpairs =
+      this->Cache && this->Cache->key == key && this->Cache->numberOfEigenpairs == this->NumberOfEigenpairs;
+    this->EigenpairSeconds = 0.0;
+    if (!this->ReusedEigenpairs)
+    {
+      this->Cache.reset(); // K eigenvectors of n doubles: free the old ones before computing new ones
+      const auto start = std::chrono::steady_clock::now();
+      lps::Eigenpairs pairs =
+        lps::smallestEigenpairs(mesh.positions, mesh.triangles, this->NumberOfEigenpairs, [this](double f) {
+          this->UpdateProgress(0.9 * f);
+          return !this->GetAbortExecute();
+        });
+      if (this->GetAbortExecute())
+      {
+        return 1;
+      }
+      this->EigenpairSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      this->Cache.reset(new EigenpairCache{ key, this->NumberOfEigenpairs, std::move(pairs) });
+    }
+    this->UpdateProgress(0.9);
     if (this->GetAbortExecute())
     {
       return 1;
     }
-    values = this->ComputeSignature(pairs, samples);
+    values = this->ComputeSignature(this->Cache->pairs, samples);
   }
   catch (const lps::Cancelled&)
   {
@@ -88,7 +115,8 @@ int vtkSpectralSignatureFilter::RequestData(
   output->GetFieldData()->AddArray(
     lps::vtk::newDoubleArray(this->GetSampleName(), samples.data(), static_cast<vtkIdType>(samples.size())));
   output->GetFieldData()->AddArray(
-    lps::vtk::newDoubleArray("LaplacianEigenvalues", pairs.values.data(), static_cast<vtkIdType>(pairs.values.size())));
+    lps::vtk::newDoubleArray("LaplacianEigenvalues", this->Cache->pairs.values.data(),
+      static_cast<vtkIdType>(this->Cache->pairs.values.size())));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -6,6 +6,9 @@
  * (Filters/Core/LaplaceBeltrami.h) and hands them to the subclass's signature. Output: the input mesh with all
  * its arrays, plus the subclass's point array, its samples (times or energies) as field data, and the field data
  * "LaplacianEigenvalues". Polygons are fan-triangulated for the computation; lines and vertices are ignored.
+ *
+ * The eigenpairs are kept between runs and reused while the input's points and cells (their MTimes and sizes) and
+ * NumberOfEigenpairs stay the same: changing only NumberOfSamples recomputes only the signature.
  */
 #ifndef vtkSpectralSignatureFilter_h
 #define vtkSpectralSignatureFilter_h
@@ -13,6 +16,7 @@
 #include "vtkLaplacianPyramidFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,9 +43,19 @@ public:
   vtkGetMacro(NumberOfSamples, int);
   ///@}
 
+  ///@{
+  /// The last run: did it reuse the eigenpairs of an earlier run, and how long did computing them take (0 when
+  /// reused; seconds)?
+  vtkGetMacro(ReusedEigenpairs, bool);
+  vtkGetMacro(EigenpairSeconds, double);
+  ///@}
+
+  /// Frees the kept eigenpairs; the next run recomputes them.
+  void ReleaseEigenpairCache();
+
 protected:
   vtkSpectralSignatureFilter();
-  ~vtkSpectralSignatureFilter() override = default;
+  ~vtkSpectralSignatureFilter() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -52,8 +66,13 @@ protected:
 
   int NumberOfEigenpairs = 100;
   int NumberOfSamples = 100;
+  bool ReusedEigenpairs = false;
+  double EigenpairSeconds = 0.0;
 
 private:
+  struct EigenpairCache;
+  std::unique_ptr<EigenpairCache> Cache;
+
   vtkSpectralSignatureFilter(const vtkSpectralSignatureFilter&) = delete;
   void operator=(const vtkSpectralSignatureFilter&) = delete;
 };

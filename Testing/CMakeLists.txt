@@ -59,6 +59,13 @@ add_test(NAME cli.segment_and_evaluate
 set_tests_properties(cli.segment_and_evaluate PROPERTIES
   ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "segment CLI ok" TIMEOUT 120 RESOURCE_LOCK x_display)
 
+# Issue 7: every command on broken files, unusable meshes and bad options exits non-zero with an lps: error: line
+# (render and bestview open the X display when the input is good).
+add_test(NAME cli.bad_inputs
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli_bad_inputs.py")
+set_tests_properties(cli.bad_inputs PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "cli bad inputs ok" TIMEOUT 300 RESOURCE_LOCK x_display)
+
 # Best-view selection (vtkBestViewSelector through lps bestview): offscreen image regression of the chosen view of
 # the bunny for f = level 1, level 30 and the rank sum, and the --json output of the CLI.
 foreach (lps_case level1 level30 ranksum)

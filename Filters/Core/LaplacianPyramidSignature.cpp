@@ -57,13 +57,62 @@ void flushLevels(const LargeVector<double>& block, std::size_t n, int first, int
     }
   });
 }
+
+/// σ as the options ask for it, given the input's mean edge length.
+double resolvedSigma(const SignatureOptions& options, double meanEdge)
+{
+  return options.sigma > 0.0 ? options.sigma : options.sigmaFactor * meanEdge;
+}
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point since)
+{
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
 } // namespace
 
-SignatureResult computeLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
-  const SignatureOptions& options, const SignatureOutput& out, const ParallelFor& parallelFor,
-  const ProgressCallback& progress)
+bool SignatureOperators::matches(std::size_t n, const SignatureOptions& options) const
+{
+  return this->vertexCount == n && this->topology.vertexTriangles.rows() == n &&
+    this->gaussianWeights == options.gaussianWeights && this->sigma == resolvedSigma(options, this->meanEdgeLength) &&
+    (this->gaussianWeights == GaussianWeights::Updated || this->G.rows() == n);
+}
+
+SignatureOperators buildSignatureOperators(const Points& positions, const Triangles& triangles,
+  const SignatureOptions& options, const ParallelFor& parallelFor)
 {
   validate(positions, triangles, options);
+  const Clock::time_point start = Clock::now();
+  SignatureOperators operators;
+  operators.vertexCount = static_cast<std::size_t>(positions.rows());
+  operators.topology = buildMeshTopology(operators.vertexCount, triangles, parallelFor);
+  operators.meanEdgeLength = meanEdgeLength(positions, triangles, operators.topology, parallelFor);
+  operators.sigma = resolvedSigma(options, operators.meanEdgeLength);
+  operators.gaussianWeights = options.gaussianWeights;
+  if (!(operators.sigma > 0.0) || !std::isfinite(operators.sigma))
+  {
+    throw std::invalid_argument("the mean edge length is 0 (all triangles collapse to points), so σ = "
+                                "SigmaFactor × mean edge length is 0; set an absolute Sigma > 0");
+  }
+  if (options.gaussianWeights == GaussianWeights::Fixed)
+  {
+    operators.G = buildGaussianOperator(positions, operators.sigma, options.maxGaussianEntries, parallelFor);
+  }
+  operators.seconds = secondsSince(start);
+  return operators;
+}
+
+SignatureResult computeLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
+  const SignatureOperators& operators, const SignatureOptions& options, const SignatureOutput& out,
+  const ParallelFor& parallelFor, const ProgressCallback& progress)
+{
+  validate(positions, triangles, options);
+  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  if (!operators.matches(n, options))
+  {
+    throw std::invalid_argument("the prebuilt operators belong to another mesh, σ or Gaussian-weights mode");
+  }
   if (!out.signature || (options.keepDelta && !out.delta))
   {
     throw std::invalid_argument("no output buffer for the signature (or for δ)");
@@ -74,32 +123,20 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
       throw Cancelled();
     }
   };
-  using Clock = std::chrono::steady_clock;
-  const auto seconds = [](Clock::time_point since) {
-    return std::chrono::duration<double>(Clock::now() - since).count();
-  };
   const Clock::time_point start = Clock::now();
-
   const int m = options.numberOfLevels;
-  const std::size_t n = static_cast<std::size_t>(positions.rows());
-  const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
-  const double edge = meanEdgeLength(positions, triangles, topology, parallelFor);
+  const MeshTopology& topology = operators.topology;
 
   SignatureResult result;
   result.levels = static_cast<std::size_t>(m);
-  result.sigma = options.sigma > 0.0 ? options.sigma : options.sigmaFactor * edge;
-  if (!(result.sigma > 0.0))
-  {
-    throw std::invalid_argument("the mean edge length is 0 (all triangles collapse to points), so σ = "
-                                "SigmaFactor × mean edge length is 0; set an absolute Sigma > 0");
-  }
+  result.sigma = operators.sigma;
   switch (options.normalization)
   {
     case ScaleNormalization::None:
       result.scale = 1.0;
       break;
     case ScaleNormalization::MeanEdgeLength:
-      result.scale = edge;
+      result.scale = operators.meanEdgeLength;
       break;
     case ScaleNormalization::SqrtArea:
       result.scale = std::sqrt(surfaceArea(positions, triangles));
@@ -112,21 +149,15 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
   report(0.0);
 
   const bool rebuildGaussian = options.gaussianWeights == GaussianWeights::Updated;
-  SparseRows G;
-  if (!rebuildGaussian)
-  {
-    G = buildGaussianOperator(positions, result.sigma, options.maxGaussianEntries, parallelFor);
-  }
+  SparseRows rebuilt; // G of the current level, GaussianWeights::Updated only
+  const SparseRows& G = rebuildGaussian ? rebuilt : operators.G;
   LargeVector<double> cotangents;
   if (options.laplacianWeights == LaplacianWeights::Fixed)
   {
     cornerCotangents(positions, triangles, cotangents, parallelFor);
   }
-  result.operatorSeconds = seconds(start);
+  result.operatorSeconds = secondsSince(start);
   const Clock::time_point levelsStart = Clock::now();
-  // Progress: building G once costs about as much as a few levels; give it 10%.
-  const double levelsProgress = rebuildGaussian ? 0.0 : 0.1;
-  report(levelsProgress);
 
   // Levels are buffered level-major, a block of LevelsPerFlush at a time, then copied into the per-vertex rows:
   // writing the n×m rows directly would touch a cache line per vertex per level, and a level-major buffer of all
@@ -142,7 +173,7 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
   {
     if (rebuildGaussian)
     {
-      G = buildGaussianOperator(current, result.sigma, options.maxGaussianEntries, parallelFor);
+      rebuilt = buildGaussianOperator(current, result.sigma, options.maxGaussianEntries, parallelFor);
     }
     applyRows(G, current, smoothed, parallelFor);
     if (options.laplacianWeights == LaplacianWeights::Updated)
@@ -174,9 +205,32 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
         flushLevels(blockDelta, n, first, slot + 1, m, 3, out.delta, parallelFor);
       }
     }
-    report(levelsProgress + (1.0 - levelsProgress) * (k + 1) / m);
+    report(static_cast<double>(k + 1) / m);
   }
-  result.levelSeconds = seconds(levelsStart);
+  result.levelSeconds = secondsSince(levelsStart);
+  return result;
+}
+
+SignatureResult computeLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
+  const SignatureOptions& options, const SignatureOutput& out, const ParallelFor& parallelFor,
+  const ProgressCallback& progress)
+{
+  validate(positions, triangles, options);
+  if (progress && !progress(0.0))
+  {
+    throw Cancelled();
+  }
+  const SignatureOperators operators = buildSignatureOperators(positions, triangles, options, parallelFor);
+  // Progress: building G once costs about as much as a few levels; give it 10%.
+  const double levelsProgress = options.gaussianWeights == GaussianWeights::Updated ? 0.0 : 0.1;
+  ProgressCallback levels;
+  if (progress)
+  {
+    levels = [&](double fraction) { return progress(levelsProgress + (1.0 - levelsProgress) * fraction); };
+  }
+  SignatureResult result =
+    computeLaplacianPyramidSignature(positions, triangles, operators, options, out, parallelFor, levels);
+  result.operatorSeconds += operators.seconds;
   return result;
 }
 

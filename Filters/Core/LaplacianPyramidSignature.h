@@ -14,8 +14,13 @@
 //    this is blurring mean shift; on the Princeton cup (model 21) it collapses vertices into clusters.
 //  - LaplacianWeights::Fixed computes the cotangent weights once, on the input positions V.
 //  - ScaleNormalization divides S (and δ) by the input's mean edge length or by √(surface area).
+//
+// The topology, the mean edge length and G depend only on the input mesh and σ: buildSignatureOperators makes them
+// once, and the overload taking SignatureOperators reuses them for any number of runs that change only the levels,
+// the Laplacian weights, the normalization or keepDelta (geometry-central style: build the operator, then apply).
 #pragma once
 
+#include "MeshTopology.h"
 #include "Types.h"
 
 namespace lps
@@ -69,6 +74,34 @@ struct SignatureOutput
   double* signature = nullptr; ///< n×m row-major, required
   double* delta = nullptr;     ///< n×3m row-major, written when options.keepDelta
 };
+
+/// What the pyramid needs of the input mesh and σ, whatever the levels, Laplacian weights and normalization.
+struct SignatureOperators
+{
+  std::size_t vertexCount = 0;
+  MeshTopology topology;
+  double meanEdgeLength = 0.0;
+  double sigma = 0.0; ///< the σ G was built with (resolved from SignatureOptions sigma / sigmaFactor)
+  GaussianWeights gaussianWeights = GaussianWeights::Fixed;
+  SparseRows G;         ///< built on the input positions; empty with GaussianWeights::Updated (rebuilt per level)
+  double seconds = 0.0; ///< wall time of the build
+
+  /// True when these operators are the ones buildSignatureOperators would make for n vertices and options.
+  bool matches(std::size_t n, const SignatureOptions& options) const;
+};
+
+/// Builds the topology, the mean edge length and (GaussianWeights::Fixed) G.
+/// Inputs:  positions, triangles, options, parallelFor  as for computeLaplacianPyramidSignature
+/// Throws as computeLaplacianPyramidSignature does for bad parameters or input.
+SignatureOperators buildSignatureOperators(const Points& positions, const Triangles& triangles,
+  const SignatureOptions& options, const ParallelFor& parallelFor = serialFor);
+
+/// Computes the 3DLPS with operators built earlier on the same positions and triangles (their build time is not
+/// counted in result.operatorSeconds; progress runs from 0 to 1 over the levels). Throws std::invalid_argument
+/// when !operators.matches(positions.rows(), options), else as the overloads below.
+SignatureResult computeLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
+  const SignatureOperators& operators, const SignatureOptions& options, const SignatureOutput& out,
+  const ParallelFor& parallelFor = serialFor, const ProgressCallback& progress = {});
 
 /// Computes the 3DLPS of a triangle mesh into out (result.signature and result.delta stay empty).
 SignatureResult computeLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,

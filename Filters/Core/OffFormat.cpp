@@ -11,6 +11,27 @@ namespace lps
 {
 namespace
 {
+/// A token as it may appear in a message: bytes outside printable ASCII as \xNN (a NUL would end the message
+/// early, raw binary garbles a terminal), at most 32 bytes.
+std::string quoted(std::string_view token)
+{
+  static const char* const hex = "0123456789abcdef";
+  std::string text;
+  for (std::size_t i = 0; i < token.size() && i < 32; ++i)
+  {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    if (c >= 0x20 && c < 0x7f)
+    {
+      text += static_cast<char>(c);
+    }
+    else
+    {
+      text += {'\\', 'x', hex[c >> 4], hex[c & 15]};
+    }
+  }
+  return token.size() > 32 ? text + "..." : text;
+}
+
 
 /// Lines of an in-memory text: comments ('#' to the end of the line), surrounding blanks and CR stripped, empty
 /// lines skipped. Reading the whole file first and scanning it with memchr is several times faster than getline.
@@ -131,7 +152,7 @@ bool parseKeyword(std::string_view word, Header& header)
   }
   if (!prefix.empty())
   {
-    throw OffFormatError("OFF header '" + std::string(word) +
+    throw OffFormatError("OFF header '" + quoted(word) +
       "' is not supported (only 3D [ST][C][N]OFF; 4OFF and nOFF are not meshes in 3D)");
   }
   return true;
@@ -166,7 +187,7 @@ OffMesh parseOff(std::string_view text)
   else if (std::int64_t probe; !parseNumber(tokens[0], probe))
   {
     reader.fail("expected the OFF header keyword or the vertex and face counts, found '" +
-      std::string(tokens[0]) + "'");
+      quoted(tokens[0]) + "'");
   }
   if (countsAt == tokens.size())
   {
@@ -220,7 +241,7 @@ OffMesh parseOff(std::string_view text)
       double x = 0.0;
       if (!parseNumber(tokens[a], x))
       {
-        reader.fail("'" + std::string(tokens[a]) + "' is not a number (vertex " + std::to_string(v) + ")");
+        reader.fail("'" + quoted(tokens[a]) + "' is not a number (vertex " + std::to_string(v) + ")");
       }
       mesh.points.push_back(x);
     }
@@ -245,7 +266,7 @@ OffMesh parseOff(std::string_view text)
         float value = 0.0f;
         if (!parseNumber(tokens[3 + skipped + c], value))
         {
-          reader.fail("'" + std::string(tokens[3 + skipped + c]) + "' is not a colour value");
+          reader.fail("'" + quoted(tokens[3 + skipped + c]) + "' is not a colour value");
         }
         mesh.vertexColors.push_back(value);
       }
@@ -268,7 +289,7 @@ OffMesh parseOff(std::string_view text)
     std::int64_t corners = 0;
     if (!parseNumber(tokens[0], corners))
     {
-      reader.fail("'" + std::string(tokens[0]) + "' is not a corner count (face " + std::to_string(f) + ")");
+      reader.fail("'" + quoted(tokens[0]) + "' is not a corner count (face " + std::to_string(f) + ")");
     }
     if (corners < 3)
     {
@@ -284,7 +305,7 @@ OffMesh parseOff(std::string_view text)
       std::int64_t index = 0;
       if (!parseNumber(tokens[c], index))
       {
-        reader.fail("'" + std::string(tokens[c]) + "' is not a vertex index (face " + std::to_string(f) + ")");
+        reader.fail("'" + quoted(tokens[c]) + "' is not a vertex index (face " + std::to_string(f) + ")");
       }
       if (index < 0 || index >= vertexCount)
       {

@@ -176,6 +176,7 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
   double best = 1e300, bestOperator = 0.0, bestLevels = 0.0, first = 0.0;
   for (int r = 0; r < options.repeat; ++r)
   {
+    filter->ReleaseOperatorCache(); // every run builds G: the figure is the whole filter, not a cache hit
     filter->Modified();
     const Clock::time_point start = Clock::now();
     filter->Update();

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <tuple>
 
 namespace lps
 {
@@ -222,6 +223,51 @@ TEST(LaplacianPyramidSignature, WeightModesDifferWhereTheyShould)
   EXPECT_EQ(level1, 0.0); // level 1: both modes build G on the input
   EXPECT_GT(level2, 1e-6);
   EXPECT_GT(fixedDiff, 1e-6); // weights on V instead of G·V
+}
+
+TEST(LaplacianPyramidSignature, PrebuiltOperatorsGiveTheSameResultBitForBit)
+{
+  const test::Mesh mesh = test::icosphere(2);
+  SignatureOptions options = levels(6);
+  const SignatureOperators operators = buildSignatureOperators(mesh.positions, mesh.triangles, options);
+  EXPECT_TRUE(operators.matches(static_cast<std::size_t>(mesh.positions.rows()), options));
+  // One build, several runs that differ only in what the levels do.
+  for (const auto& [m, laplacian, normalization, delta] :
+    { std::make_tuple(6, LaplacianWeights::Updated, ScaleNormalization::None, false),
+      std::make_tuple(2, LaplacianWeights::Fixed, ScaleNormalization::SqrtArea, true),
+      std::make_tuple(9, LaplacianWeights::Updated, ScaleNormalization::MeanEdgeLength, true) })
+  {
+    options.numberOfLevels = m;
+    options.laplacianWeights = laplacian;
+    options.normalization = normalization;
+    options.keepDelta = delta;
+    const SignatureResult fresh = computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, options);
+    const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
+    std::vector<double> signature(n * m), deltas(delta ? 3 * n * m : 0);
+    const SignatureResult reused = computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators,
+      options, SignatureOutput{ signature.data(), delta ? deltas.data() : nullptr });
+    EXPECT_EQ(signature, fresh.signature) << m;
+    EXPECT_EQ(deltas, fresh.delta) << m;
+    EXPECT_EQ(reused.sigma, fresh.sigma);
+    EXPECT_EQ(reused.scale, fresh.scale);
+  }
+  // Operators of another σ, mode or mesh are refused.
+  std::vector<double> out(mesh.positions.rows() * 2);
+  SignatureOptions other = levels(2);
+  other.sigmaFactor = 2.0;
+  EXPECT_FALSE(operators.matches(static_cast<std::size_t>(mesh.positions.rows()), other));
+  EXPECT_THROW(computeLaplacianPyramidSignature(
+                 mesh.positions, mesh.triangles, operators, other, SignatureOutput{ out.data(), nullptr }),
+    std::invalid_argument);
+  other = levels(2);
+  other.gaussianWeights = GaussianWeights::Updated;
+  EXPECT_THROW(computeLaplacianPyramidSignature(
+                 mesh.positions, mesh.triangles, operators, other, SignatureOutput{ out.data(), nullptr }),
+    std::invalid_argument);
+  const test::Mesh smaller = test::icosphere(1);
+  EXPECT_THROW(computeLaplacianPyramidSignature(
+                 smaller.positions, smaller.triangles, operators, levels(2), SignatureOutput{ out.data(), nullptr }),
+    std::invalid_argument);
 }
 
 TEST(LaplacianPyramidSignature, ReportsProgressAndStopsWhenAsked)

@@ -18,6 +18,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <iostream>
 #include <string>
 
 namespace
@@ -235,13 +237,130 @@ TEST(vtkLaplacianPyramidSignature, ThreadedAndSequentialRunsAgreeExactly)
   sequential->DeepCopy(run(filter, bunny)->GetPointData()->GetArray("LPS"));
   vtkSMPTools::SetBackend("STDThread");
   vtkSMPTools::Initialize(2);
-  filter->Modified();
-  vtkDataArray* threaded = run(filter, bunny)->GetPointData()->GetArray("LPS");
+  // A new filter: the first one would reuse its G, built on one thread.
+  auto threadedFilter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  threadedFilter->SetNumberOfLevels(6);
+  vtkDataArray* threaded = run(threadedFilter, bunny)->GetPointData()->GetArray("LPS");
+  EXPECT_FALSE(threadedFilter->GetReusedOperators());
   for (vtkIdType i = 0; i < sequential->GetNumberOfValues(); ++i)
   {
     ASSERT_EQ(sequential->GetValue(i), threaded->GetComponent(i / 6, i % 6));
   }
   vtkSMPTools::SetBackend("Sequential");
+}
+
+/// Every value of the named point array of a fresh filter's output, set up by `set`.
+std::vector<double> freshValues(vtkPolyData* input, const char* name,
+  const std::function<void(vtkLaplacianPyramidSignature*)>& set)
+{
+  auto fresh = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  set(fresh);
+  vtkDataArray* array = run(fresh, input)->GetPointData()->GetArray(name);
+  std::vector<double> values(static_cast<std::size_t>(array->GetNumberOfValues()));
+  for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
+  {
+    values[i] = array->GetComponent(i / array->GetNumberOfComponents(), i % array->GetNumberOfComponents());
+  }
+  return values;
+}
+
+TEST(vtkLaplacianPyramidSignature, KeepsItsOperatorsWhenOnlyLevelOptionsChange)
+{
+  vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
+  auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->SetNumberOfLevels(10);
+  run(filter, bunny);
+  EXPECT_FALSE(filter->GetReusedOperators());
+  const double firstBuild = filter->GetOperatorBuildSeconds();
+  EXPECT_GT(firstBuild, 0.0);
+
+  // Each change re-executes the filter (MTime) and reuses G; the result is a fresh filter's, bit for bit.
+  const std::vector<std::pair<const char*, std::function<void(vtkLaplacianPyramidSignature*)>>> changes = {
+    { "levels 6", [](vtkLaplacianPyramidSignature* f) { f->SetNumberOfLevels(6); } },
+    { "normalization", [](vtkLaplacianPyramidSignature* f) { f->SetScaleNormalizationToSqrtArea(); } },
+    { "delta", [](vtkLaplacianPyramidSignature* f) { f->OutputDeltaCoordinatesOn(); } },
+    { "fixed Laplacian", [](vtkLaplacianPyramidSignature* f) { f->SetLaplacianWeightsToFixed(); } },
+  };
+  std::vector<std::function<void(vtkLaplacianPyramidSignature*)>> applied;
+  for (const auto& [what, change] : changes)
+  {
+    const vtkMTimeType before = filter->GetOutput()->GetMTime();
+    change(filter);
+    applied.push_back(change);
+    vtkPolyData* out = run(filter, bunny);
+    EXPECT_GT(out->GetMTime(), before) << what << ": not re-executed";
+    EXPECT_TRUE(filter->GetReusedOperators()) << what;
+    // What is left is the per-run set-up (the area, the fixed cotangents): microseconds against G's milliseconds.
+    // Not asserted: a wall time under a loaded machine (make test -j, sanitizers) is no test; the flag is.
+    std::cout << what << ": set-up " << filter->GetOperatorBuildSeconds() << " s, first build " << firstBuild
+              << " s\n";
+    const std::vector<double> expected = freshValues(bunny, "LPS", [&](vtkLaplacianPyramidSignature* f) {
+      for (const auto& c : applied)
+      {
+        c(f);
+      }
+    });
+    vtkDataArray* lps = out->GetPointData()->GetArray("LPS");
+    ASSERT_EQ(static_cast<std::size_t>(lps->GetNumberOfValues()), expected.size()) << what;
+    for (vtkIdType i = 0; i < lps->GetNumberOfValues(); ++i)
+    {
+      ASSERT_EQ(lps->GetComponent(i / lps->GetNumberOfComponents(), i % lps->GetNumberOfComponents()), expected[i])
+        << what << " value " << i;
+    }
+  }
+  // An Update with nothing changed does not execute at all.
+  const vtkMTimeType before = filter->GetOutput()->GetMTime();
+  run(filter, bunny);
+  EXPECT_EQ(filter->GetOutput()->GetMTime(), before);
+}
+
+TEST(vtkLaplacianPyramidSignature, RebuildsItsOperatorsWhenGeometryOrSigmaChange)
+{
+  vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
+  auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->SetNumberOfLevels(3);
+  run(filter, bunny);
+  const std::vector<std::pair<const char*, std::function<void()>>> changes = {
+    { "points modified", [&] { bunny->GetPoints()->Modified(); } },
+    { "a point moved",
+      [&] {
+        double p[3];
+        bunny->GetPoint(0, p);
+        bunny->GetPoints()->SetPoint(0, p[0] + 1e-3, p[1], p[2]);
+        bunny->GetPoints()->Modified();
+      } },
+    { "point array edited in place", [&] { bunny->GetPoints()->GetData()->Modified(); } },
+    { "cells modified", [&] { bunny->GetPolys()->Modified(); } },
+    { "connectivity edited in place", [&] { bunny->GetPolys()->GetConnectivityArray()->Modified(); } },
+    { "Sigma", [&] { filter->SetSigma(0.01); } },
+    { "SigmaFactor", [&] { filter->SetSigma(0.0), filter->SetSigmaFactor(1.5); } },
+    { "Gaussian updated", [&] { filter->SetGaussianWeightsToUpdated(); } },
+    { "another mesh", [&] { filter->SetInputData(readBundled("bunny_npm.off")); } },
+  };
+  for (const auto& [what, change] : changes)
+  {
+    change();
+    filter->Update();
+    EXPECT_FALSE(filter->GetReusedOperators()) << what;
+    ASSERT_NE(filter->GetOutput()->GetPointData()->GetArray("LPS"), nullptr) << what;
+  }
+  // The point moved: the result is a fresh filter's on the moved mesh.
+  filter->SetInputData(bunny);
+  filter->SetGaussianWeightsToFixed();
+  filter->Update();
+  const std::vector<double> expected = freshValues(bunny, "LPS", [](vtkLaplacianPyramidSignature* f) {
+    f->SetNumberOfLevels(3);
+    f->SetSigmaFactor(1.5);
+  });
+  vtkDataArray* lps = filter->GetOutput()->GetPointData()->GetArray("LPS");
+  for (vtkIdType i = 0; i < lps->GetNumberOfValues(); ++i)
+  {
+    ASSERT_EQ(lps->GetComponent(i / 3, i % 3), expected[i]) << i;
+  }
+  filter->ReleaseOperatorCache();
+  filter->SetNumberOfLevels(2);
+  filter->Update();
+  EXPECT_FALSE(filter->GetReusedOperators());
 }
 
 TEST(vtkLaplacianPyramidSignature, AbortLeavesAnEmptyOutput)

@@ -7,6 +7,7 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
@@ -79,6 +80,60 @@ TEST(vtkHeatKernelSignature, BadParametersAndEmptyInputs)
   filter->SetInputData(vtkSmartPointer<vtkPolyData>::New());
   filter->Update();
   EXPECT_TRUE(messages.warningContains("0 points and 0 cells"));
+}
+
+template <typename Filter>
+void checkEigenpairsAreKept(const char* arrayName)
+{
+  vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
+  auto filter = vtkSmartPointer<Filter>::New();
+  filter->SetNumberOfEigenpairs(30);
+  filter->SetNumberOfSamples(8);
+  filter->SetInputData(bunny);
+  filter->Update();
+  EXPECT_FALSE(filter->GetReusedEigenpairs());
+  EXPECT_GT(filter->GetEigenpairSeconds(), 0.0);
+
+  // Only the samples change: the eigenpairs are reused, the result is a fresh filter's bit for bit.
+  filter->SetNumberOfSamples(12);
+  filter->Update();
+  EXPECT_TRUE(filter->GetReusedEigenpairs());
+  EXPECT_EQ(filter->GetEigenpairSeconds(), 0.0);
+  auto fresh = vtkSmartPointer<Filter>::New();
+  fresh->SetNumberOfEigenpairs(30);
+  fresh->SetNumberOfSamples(12);
+  fresh->SetInputData(bunny);
+  fresh->Update();
+  vtkDataArray* kept = filter->GetOutput()->GetPointData()->GetArray(arrayName);
+  vtkDataArray* expected = fresh->GetOutput()->GetPointData()->GetArray(arrayName);
+  ASSERT_EQ(kept->GetNumberOfComponents(), 12);
+  for (vtkIdType i = 0; i < kept->GetNumberOfValues(); ++i)
+  {
+    ASSERT_EQ(kept->GetComponent(i / 12, i % 12), expected->GetComponent(i / 12, i % 12)) << i;
+  }
+
+  // The geometry or K changes: recomputed.
+  bunny->GetPoints()->Modified();
+  filter->Update();
+  EXPECT_FALSE(filter->GetReusedEigenpairs());
+  filter->SetNumberOfEigenpairs(20);
+  filter->Update();
+  EXPECT_FALSE(filter->GetReusedEigenpairs());
+  EXPECT_EQ(filter->GetOutput()->GetFieldData()->GetArray("LaplacianEigenvalues")->GetNumberOfTuples(), 20);
+  filter->ReleaseEigenpairCache();
+  filter->SetNumberOfSamples(3);
+  filter->Update();
+  EXPECT_FALSE(filter->GetReusedEigenpairs());
+}
+
+TEST(vtkHeatKernelSignature, KeepsItsEigenpairsWhenOnlyTheTimesChange)
+{
+  checkEigenpairsAreKept<vtkHeatKernelSignature>("HKS");
+}
+
+TEST(vtkWaveKernelSignature, KeepsItsEigenpairsWhenOnlyTheEnergiesChange)
+{
+  checkEigenpairsAreKept<vtkWaveKernelSignature>("WKS");
 }
 
 } // namespace
