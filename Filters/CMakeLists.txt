@@ -7,11 +7,14 @@ vtk_module_add_module(LaplacianPyramid::Filters
     vtkLabelSwopSegmentation
     vtkLaplacianPyramidSignature
     vtkOFFMeshReader
+    vtkSignatureCurves
     vtkSignatureMatcher
     vtkSpectralSignatureFilter
     vtkWaveKernelSignature
   SOURCES
     lpsVTKMeshConversion.cxx
+    lpsVTKSelection.cxx
   PRIVATE_HEADERS
-    lpsVTKMeshConversion.h)
+    lpsVTKMeshConversion.h
+    lpsVTKSelection.h)
 vtk_module_link(LaplacianPyramid::Filters PRIVATE LaplacianPyramid::Core)

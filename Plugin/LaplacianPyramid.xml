@@ -109,6 +109,10 @@
         <IntRangeDomain name="range" min="1" max="1000"/>
         <Documentation>Number of times: the components of the HKS array.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Spectrum">
+        <Property name="NumberOfEigenpairs"/>
+        <Property name="NumberOfSamples"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Laplacian Pyramid"/>
       </Hints>
@@ -116,7 +120,7 @@
 
     <SourceProxy name="WaveKernelSignature" class="vtkWaveKernelSignature" label="Wave Kernel Signature">
       <Documentation
-        long_help="Wave kernel signature: point array WKS with one component per energie, from the smallest eigenpairs of the cotangent Laplace-Beltrami operator."
+        long_help="Wave kernel signature: point array WKS with one component per energy, from the smallest eigenpairs of the cotangent Laplace-Beltrami operator."
         short_help="Wave kernel signature (WKS).">
         A spectral baseline for the Laplacian Pyramid Signature: computes the NumberOfEigenpairs smallest eigenpairs of
         L phi = lambda M phi (cotangent stiffness L, lumped mass M) by shift-invert Lanczos, then the WKS at
@@ -141,6 +145,10 @@
         <IntRangeDomain name="range" min="1" max="1000"/>
         <Documentation>Number of energies: the components of the WKS array.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Spectrum">
+        <Property name="NumberOfEigenpairs"/>
+        <Property name="NumberOfSamples"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Laplacian Pyramid"/>
       </Hints>
@@ -178,6 +186,10 @@
         <IntRangeDomain name="range" min="0" max="50"/>
         <Documentation>nr, the outermost ring: the output has m (nr + 1) components.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Context">
+        <Property name="SelectInputArray"/>
+        <Property name="NumberOfRings"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Laplacian Pyramid"/>
       </Hints>
@@ -336,12 +348,80 @@
         <BooleanDomain name="bool"/>
         <Documentation>Matching within one mesh: may the source point be its own candidate?</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Source points">
+        <Property name="SelectInputArray"/>
+        <Property name="SourcePointId"/>
+        <Property name="SourcePointIds"/>
+      </PropertyGroup>
+      <PropertyGroup label="Candidates">
+        <Property name="NumberOfCandidates"/>
+        <Property name="MergeDistanceFactor"/>
+        <Property name="IncludeSource"/>
+      </PropertyGroup>
       <OutputPort name="Target" index="0"/>
       <OutputPort name="Candidates" index="1"/>
       <Hints>
         <ShowInMenu category="Laplacian Pyramid"/>
       </Hints>
     </SourceProxy>
+
+    <SourceProxy name="SignatureCurves" class="vtkSignatureCurves" label="Signature Curves">
+      <Documentation
+        long_help="The signature of picked points as curves over the levels: a table with the column Level (1..m) and one column per point, shown in a line chart."
+        short_help="Signature of points over the levels (line chart).">
+        Compares points the way the paper's Figs. 3 and 4 do: for each point, S_k over the levels k = 1..m of its
+        signature. Output: a table of m rows with the int column Level (1..m) and one column "Point &lt;id&gt;" per
+        point (a repeated id gives one column), shown in a Line Chart View. Pick the points in a render view (Select
+        Points On, then Copy Active Selection on the Selection input) or type their ids in Point Ids. Works on LPS
+        (default), HKS and WKS (their samples instead of levels) or any multi-component point array. The chart plots
+        against the row index (level - 1) until you choose X Array Name = Level and untick Use Index For X Axis in
+        the chart's display properties; Examples/ParaView/gui_tour.py shows how from Python.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"/>
+        <Documentation>A mesh carrying a point signature (apply Laplacian Pyramid Signature first).</Documentation>
+      </InputProperty>
+      <InputProperty name="Selection" command="SetInputConnection" port_index="1">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkSelection"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+          <SelectionInput/>
+        </Hints>
+        <Documentation>Optional: picked points (Select Points On, then Copy Active Selection); they replace Point Ids.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputArray" label="Signature" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point signature whose components become the curves: LPS (the default), HKS, WKS or a context signature.</Documentation>
+      </StringVectorProperty>
+      <IdTypeVectorProperty name="PointIds" command="AddPointId" clean_command="RemoveAllPointIds"
+                            repeat_command="1" number_of_elements_per_command="1" number_of_elements="0">
+        <Documentation>The points whose curves are output, one column each (used when the Selection input is empty).</Documentation>
+      </IdTypeVectorProperty>
+      <PropertyGroup label="Points">
+        <Property name="SelectInputArray"/>
+        <Property name="PointIds"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Laplacian Pyramid"/>
+        <View type="XYChartView"/>
+        <Plotable/>
+      </Hints>
+    </SourceProxy>
+
     <SourceProxy name="BestViewSelector" class="vtkBestViewSelector" label="Best View Selector">
       <Documentation
         long_help="Best-view selection: the viewpoint on a sphere around the mesh that sees the largest sum U of a per-vertex function f."
@@ -364,7 +444,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="point"/>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1"/>
         <Documentation>A triangle mesh with the point array LPS (apply Laplacian Pyramid Signature first), or any point array for View Function = Array.</Documentation>
       </InputProperty>
       <IntVectorProperty name="ViewFunction" command="SetViewFunction" number_of_elements="1" default_values="0">
@@ -377,6 +457,9 @@
       </IntVectorProperty>
       <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="200"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ViewFunction" value="0"/>
+        </Hints>
         <Documentation>h, the 1-based level of LPS that View Function = Level sums (at most the signature's Number Of Levels).</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="SelectInputArray" label="Array" command="SetInputArrayToProcess"
@@ -386,7 +469,10 @@
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>The point scalar array that View Function = Array sums (e.g. a curvature); ignored otherwise.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ViewFunction" value="2"/>
+        </Hints>
+        <Documentation>The one-component point array that View Function = Array sums (e.g. a curvature); ignored otherwise. Multi-component arrays are not listed: set them from Python with Array Component.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="ArrayComponent" command="SetArrayComponent" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
@@ -396,7 +482,7 @@
         <IntRangeDomain name="range" min="1" max="2562"/>
         <Documentation>The evenly spread starting views (a subdivided icosahedron for 12, 42, 162, 642, 2562; else a Fibonacci set).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Exhaustive" command="SetExhaustive" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Exhaustive" command="SetExhaustive" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Score 2562 evenly spread views and no refinement: the reference, about 10 times slower than the default search (8 to 15 times on the bundled meshes).</Documentation>
       </IntVectorProperty>
@@ -415,6 +501,22 @@
       <DoubleVectorProperty name="ReferenceUp" command="SetReferenceUp" number_of_elements="3" default_values="0 1 0" panel_visibility="advanced">
         <Documentation>The up vector is the principal axis of the vertices most aligned with this direction (the next one when looking along it). (0, 0, 1) for Z-up data.</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="View function">
+        <Property name="ViewFunction"/>
+        <Property name="Level"/>
+        <Property name="SelectInputArray"/>
+        <Property name="ArrayComponent"/>
+      </PropertyGroup>
+      <PropertyGroup label="Search">
+        <Property name="NumberOfCandidateViews"/>
+        <Property name="Exhaustive"/>
+        <Property name="SearchTolerance"/>
+      </PropertyGroup>
+      <PropertyGroup label="Camera and visibility">
+        <Property name="ViewAngle"/>
+        <Property name="ReferenceUp"/>
+        <Property name="ImageSize"/>
+      </PropertyGroup>
       <OutputPort name="Mesh" index="0"/>
       <OutputPort name="Views" index="1"/>
       <Hints>

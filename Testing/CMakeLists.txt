@@ -87,6 +87,30 @@ if (LPS_WITH_PARAVIEW)
     TIMEOUT 300 RESOURCE_LOCK x_display)
 endif ()
 
+# ParaView GUI touches: every proxy documented, grouped and in the menu (plain Python over the XML, and the help
+# pages ParaView generated from it); Signature Curves in a line chart; a Python trace replayed in a fresh pvpython;
+# the example state file Examples/ParaView/lps_overview.pvsm against its baseline screenshot.
+add_test(NAME paraview.plugin_xml_documented
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_xml.py")
+set_tests_properties(paraview.plugin_xml_documented PROPERTIES
+  ENVIRONMENT "LPS_PLUGIN_HELP=${CMAKE_BINARY_DIR}/Plugin/paraview_help" PASS_REGULAR_EXPRESSION "plugin XML ok"
+  TIMEOUT 60)
+if (LPS_WITH_PARAVIEW)
+  add_test(NAME paraview.signature_curves_chart
+    COMMAND "${LPS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_paraview_curves.py")
+  add_test(NAME paraview.trace_replays_in_pvpython
+    COMMAND "${LPS_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_paraview_trace.py")
+  add_test(NAME paraview.state_overview_image
+    COMMAND "${LPS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_paraview_state.py")
+  set_tests_properties(paraview.signature_curves_chart paraview.trace_replays_in_pvpython
+    paraview.state_overview_image PROPERTIES
+    ENVIRONMENT "${lps_test_env};LPS_PLUGIN=${LPS_PLUGIN_FILE};LPS_PVPYTHON=${LPS_PVPYTHON}" TIMEOUT 120
+    RESOURCE_LOCK x_display)
+  set_tests_properties(paraview.signature_curves_chart PROPERTIES PASS_REGULAR_EXPRESSION "signature curves ok")
+  set_tests_properties(paraview.trace_replays_in_pvpython PROPERTIES PASS_REGULAR_EXPRESSION "trace ok")
+  set_tests_properties(paraview.state_overview_image PROPERTIES PASS_REGULAR_EXPRESSION "state ok")
+endif ()
+
 # The tests that open the X display run one at a time (with Xvfb's default reset between clients, one was refused:
 # "bad X server connection"; the Makefile also starts Xvfb with -noreset).
 set_tests_properties(render.image_regression_bunny_level5 PROPERTIES RESOURCE_LOCK x_display)

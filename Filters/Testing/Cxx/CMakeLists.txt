@@ -5,6 +5,7 @@ add_executable(lpsFilterTests
   TestLabelSwopSegmentationFilter.cxx
   TestLaplacianPyramidSignatureFilter.cxx
   TestOFFMeshReader.cxx
+  TestSignatureCurves.cxx
   TestSpectralSignatureFilters.cxx)
 target_link_libraries(lpsFilterTests PRIVATE
   LaplacianPyramid::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::FiltersCore

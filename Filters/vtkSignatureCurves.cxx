@@ -1,0 +1,148 @@
+#include "vtkSignatureCurves.h"
+
+#include "lpsVTKSelection.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkDataArray.h>
+#include <vtkDataObject.h>
+#include <vtkDataSet.h>
+#include <vtkDoubleArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkSelection.h>
+#include <vtkSmartPointer.h>
+#include <vtkTable.h>
+
+#include <algorithm>
+#include <string>
+
+vtkStandardNewMacro(vtkSignatureCurves);
+
+vtkSignatureCurves::vtkSignatureCurves()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "LPS");
+}
+
+void vtkSignatureCurves::AddPointId(vtkIdType id)
+{
+  this->PointIds.push_back(id);
+  this->Modified();
+}
+
+void vtkSignatureCurves::RemoveAllPointIds()
+{
+  if (!this->PointIds.empty())
+  {
+    this->PointIds.clear();
+    this->Modified();
+  }
+}
+
+int vtkSignatureCurves::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+    return 1;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkSelection");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+int vtkSignatureCurves::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  vtkTable* output = vtkTable::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("The input is not a vtkDataSet or the output not a vtkTable.");
+    return 0;
+  }
+  vtkDataArray* signature = this->GetInputArrayToProcess(0, inputVector);
+  if (!signature)
+  {
+    signature = input->GetPointData()->GetArray("LPS"); // no (or an empty) array selection: the default
+  }
+  if (!signature)
+  {
+    vtkErrorMacro("The input has no point signature array (default LPS): apply Laplacian Pyramid Signature (or "
+                  "HKS/WKS) first, or choose the array with SetInputArrayToProcess.");
+    return 0;
+  }
+  if (signature->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    vtkErrorMacro("The array '" << (signature->GetName() ? signature->GetName() : "") << "' has "
+                                << signature->GetNumberOfTuples() << " tuples for " << input->GetNumberOfPoints()
+                                << " points; choose a point array.");
+    return 0;
+  }
+
+  std::vector<vtkIdType> ids = this->PointIds;
+  if (inputVector[1]->GetNumberOfInformationObjects() > 0)
+  {
+    ids.clear();
+    vtkSelection* selection = vtkSelection::GetData(inputVector[1], 0);
+    if (!selection || !lps::vtk::selectedPointIds(selection, ids))
+    {
+      vtkErrorMacro("The selection must pick points by id (ParaView: Select Points On, or an ID selection of "
+                    "points); cell or frustum selections are not supported.");
+      return 0;
+    }
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  for (const vtkIdType id : ids)
+  {
+    if (id < 0 || id >= n)
+    {
+      vtkErrorMacro("Point " << id << " is out of range: the input has " << n << " points (ids 0.." << n - 1
+                             << ").");
+      return 0;
+    }
+  }
+
+  const int m = signature->GetNumberOfComponents();
+  auto level = vtkSmartPointer<vtkIntArray>::New();
+  level->SetName("Level");
+  level->SetNumberOfTuples(m);
+  for (int k = 0; k < m; ++k)
+  {
+    level->SetValue(k, k + 1);
+  }
+  output->AddColumn(level);
+
+  std::vector<vtkIdType> written;
+  for (const vtkIdType id : ids)
+  {
+    if (std::find(written.begin(), written.end(), id) != written.end())
+    {
+      continue;
+    }
+    written.push_back(id);
+    auto curve = vtkSmartPointer<vtkDoubleArray>::New();
+    curve->SetName(("Point " + std::to_string(id)).c_str());
+    curve->SetNumberOfTuples(m);
+    for (int k = 0; k < m; ++k)
+    {
+      curve->SetValue(k, signature->GetComponent(id, k));
+    }
+    output->AddColumn(curve);
+  }
+  if (written.empty())
+  {
+    vtkWarningMacro("No points: set Point Ids, or pick points (Select Points On) and copy the selection into the "
+                    "Selection input. The table holds only the Level column.");
+  }
+  return 1;
+}
+
+void vtkSignatureCurves::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PointIds: " << this->PointIds.size() << "\n";
+}
