@@ -51,8 +51,9 @@ vtk_module_build(
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/LaplacianPyramid"
   VERSION             "${PROJECT_VERSION}")
 
-# Python: the package `lps`, importable next to vtkmodules (PYTHONPATH=build/lib/python3/dist-packages).
-set(LPS_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+# Python: the package `lps`, importable next to vtkmodules (PYTHONPATH=build/lib/python3/dist-packages). Not under
+# the multiarch libdir: with the prefix /usr this is Debian's site directory of /usr/bin/python3.
+set(LPS_PYTHON_DESTINATION "lib/python3/dist-packages" CACHE STRING "Python package directory, relative to the prefix")
 if (LPS_PYTHON_ENABLED)
   find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
   vtk_module_wrap_python(
@@ -60,6 +61,7 @@ if (LPS_PYTHON_ENABLED)
     TARGET            LaplacianPyramid::PythonModules
     PYTHON_PACKAGE    lps
     MODULE_DESTINATION "${LPS_PYTHON_DESTINATION}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}" # an rpath from lps/ to the installed library
     CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LaplacianPyramid"
     INSTALL_HEADERS   OFF
     BUILD_STATIC      OFF)
@@ -77,11 +79,14 @@ if (LPS_WITH_PARAVIEW)
     RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
     LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
     LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+    PLUGINS_FILE_NAME    "LaplacianPyramid.plugins.xml" # PV_PLUGIN_CONFIG_FILE=...: listed and loaded at start
+    AUTOLOAD             LaplacianPyramid
     PLUGINS              ${lps_plugins})
   set(LPS_PLUGIN_FILE "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/LaplacianPyramid/LaplacianPyramid.so")
 endif ()
 
 add_subdirectory(Examples)
+include(cmake/LaplacianPyramidInstall.cmake) # find_package(LaplacianPyramid) and the Debian package (cpack -G DEB)
 add_subdirectory(Testing/Benchmark)
 option(LPS_FUZZ "Build the libFuzzer targets (clang only; make fuzz)" OFF)
 if (LPS_FUZZ)

@@ -6,7 +6,7 @@ CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=Release
 # test that started right after another fail with "bad X server connection".
 XVFB := xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"
 
-.PHONY: all setup configure build demo test test-sanitize fuzz bench evaluate-segmentation compare-cgal clean
+.PHONY: all setup configure build demo test test-sanitize fuzz bench evaluate-segmentation compare-cgal deb clean
 
 all: build
 
@@ -86,6 +86,12 @@ fuzz: setup
 # The speed figures of the README: generated 10k/100k/1M-vertex meshes (and any MESHES="a.off b.off").
 bench: build
 	@$(BUILD)/bin/lps-benchmark $(MESHES)
+
+# The Debian package of the build: $(BUILD)/laplacianpyramid_<version>-1_<arch>.deb. For ParaView's own plugin
+# directory (/usr/lib/<multiarch>/paraview-5.11/plugins): CMAKE_ARGS="-DCMAKE_INSTALL_PREFIX=/usr" BUILD=build-deb.
+deb: build
+	@cd $(BUILD) && cpack -G DEB > cpack.log 2>&1 || { tail -30 cpack.log; exit 1; }
+	@ls $(BUILD)/*.deb
 
 clean:
 	@rm -rf $(BUILD) demo-output

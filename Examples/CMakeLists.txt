@@ -17,4 +17,8 @@ target_link_libraries(lps PRIVATE
 target_compile_definitions(lps PRIVATE LPS_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS lps MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
-install(TARGETS lps RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# The installed lps finds libvtkLaplacianPyramidFilters relative to itself, under any prefix (the plugin and the
+# Python module get theirs from ParaView's and VTK's CMake functions; VTK's libraries are in the default path).
+file(RELATIVE_PATH lps_bin_to_lib "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(lps PROPERTIES INSTALL_RPATH "$ORIGIN/${lps_bin_to_lib}")
+install(TARGETS lps RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)

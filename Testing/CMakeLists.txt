@@ -119,6 +119,9 @@ if (LPS_WITH_PARAVIEW)
     RESOURCE_LOCK x_display)
 endif ()
 
+# cmake --install into a scratch prefix and a downstream find_package(LaplacianPyramid) project; the .deb.
+add_subdirectory(Install)
+
 # A smoke run of the benchmark (small sizes, one repeat): it runs and prints its figures; speeds are not asserted.
 add_test(NAME benchmark.smoke
   COMMAND lps-benchmark --sizes 2000,5000 --repeat 1 --eigenpairs 20 "${CMAKE_CURRENT_SOURCE_DIR}/Data/bunny_npm.off")

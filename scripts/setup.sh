@@ -10,6 +10,7 @@ PACKAGES=(
   libtheora-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libboost-dev python3-dev python3-mpi4py
   libcgns-dev libjsoncpp-dev libprotobuf-dev libgl-dev libx11-dev libxt-dev zlib1g-dev libgdal-dev
   libgtest-dev python3-numpy python3-scipy libspectra-dev
+  dpkg-dev file # cpack -G DEB and dpkg-shlibdeps (the install.debian_package test)
 )
 
 missing=()
