@@ -3,6 +3,7 @@
 #include "ChiSquareMatching.h"
 #include "MeshTopology.h"
 #include "lpsVTKMeshConversion.h"
+#include "lpsVTKSelection.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
@@ -58,28 +59,6 @@ int vtkSignatureMatcher::FillInputPortInformation(int port, vtkInformation* info
   }
   return 1;
 }
-
-namespace
-{
-/// The point ids of a selection's index nodes (point field); false when it holds another kind of selection.
-bool selectedPointIds(vtkSelection* selection, std::vector<vtkIdType>& ids)
-{
-  for (unsigned int k = 0; k < selection->GetNumberOfNodes(); ++k)
-  {
-    vtkSelectionNode* node = selection->GetNode(k);
-    if (node->GetContentType() != vtkSelectionNode::INDICES || node->GetFieldType() != vtkSelectionNode::POINT)
-    {
-      return false;
-    }
-    vtkAbstractArray* list = node->GetSelectionList();
-    for (vtkIdType i = 0; list && i < list->GetNumberOfValues(); ++i)
-    {
-      ids.push_back(list->GetVariantValue(i).ToLongLong());
-    }
-  }
-  return true;
-}
-} // namespace
 
 int vtkSignatureMatcher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -145,7 +124,7 @@ int vtkSignatureMatcher::RequestData(
   {
     sources.clear();
     vtkSelection* selection = vtkSelection::GetData(inputVector[2], 0);
-    if (!selection || !selectedPointIds(selection, sources))
+    if (!selection || !lps::vtk::selectedPointIds(selection, sources))
     {
       vtkErrorMacro("The selection must pick points by id (ParaView: Select Points On, or an ID selection of "
                     "points); cell or frustum selections are not supported.");
