@@ -13,7 +13,7 @@ namespace
 
 using namespace badinputs;
 
-vtkSmartPointer<vtkAlgorithm> smallSearch()
+vtkSmartPointer<vtkBestViewSelector> smallSearch()
 {
   auto f = vtkSmartPointer<vtkBestViewSelector>::New();
   f->SetNumberOfCandidateViews(12);
@@ -84,8 +84,10 @@ TEST(vtkBestViewSelector, OutOfRangeParametersGiveClearErrors)
   {
     Mesh input = sphere();
     addArrays(input, "LPS");
-    vtkSmartPointer<vtkAlgorithm> filter = smallSearch();
-    c.set(vtkBestViewSelector::SafeDownCast(filter));
+    // The selector itself, not a SafeDownCast of a vtkAlgorithm pointer: with Debian's VTK 9.1 the setter lambda
+    // crashed on the cast pointer (gdb, Testing/check-plain-vtk.sh); with this, all 9 best-view tests pass there.
+    vtkSmartPointer<vtkBestViewSelector> filter = smallSearch();
+    c.set(filter);
     const RunResult run = runAndCheck(filter, input, "Visible", c.what);
     EXPECT_EQ(run.outcome, Outcome::Error) << c.what;
     EXPECT_NE(run.message.find(c.message), std::string::npos) << c.what << ": " << run.message;
