@@ -1,5 +1,6 @@
 #include "vtkBestViewSelector.h"
 
+#include "RayVisibility.h"
 #include "ViewSphere.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -43,6 +44,62 @@ vtkStandardNewMacro(vtkBestViewSelector);
 
 namespace
 {
+/// Extra starting views for the search. U can peak in a needle a few degrees wide (the bundled teapot's inside
+/// bottom pole, seen only through its opening, scores 200 against 123–135 four degrees away), which no climb from 42
+/// spread views finds. Such needles are made by the heaviest vertices, so the exact ray visibility of the 256
+/// largest f (no rendering) is summed over the 2562 dense directions and the `count` best directions, 10° apart at
+/// least, are proposed; the ID buffer then scores them like any view.
+std::vector<Eigen::Vector3d> heavyVertexSeeds(const lps::vtk::TriangleMeshView& mesh, const lps::CameraModel& model,
+  const std::vector<double>& f, std::size_t count, const lps::ParallelFor& parallel)
+{
+  if (count == 0)
+  {
+    return {};
+  }
+  const std::size_t n = f.size();
+  std::vector<std::int32_t> heavy(n);
+  std::iota(heavy.begin(), heavy.end(), 0);
+  const std::size_t k = std::min<std::size_t>(256, n);
+  std::partial_sort(heavy.begin(), heavy.begin() + static_cast<std::ptrdiff_t>(k), heavy.end(),
+    [&](std::int32_t a, std::int32_t b) { return f[a] != f[b] ? f[a] > f[b] : a < b; });
+  heavy.resize(k);
+  const lps::RayVisibility rays(mesh.positions, mesh.triangles);
+  const std::vector<Eigen::Vector3d> dense = lps::icosahedronDirections(4);
+  std::vector<double> partial(dense.size(), 0.0);
+  parallel(dense.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t d = begin; d < end; ++d)
+    {
+      const Eigen::Vector3d eye = model.position(dense[d]);
+      for (const std::int32_t v : heavy)
+      {
+        partial[d] += rays.occluded(eye, v) ? 0.0 : f[static_cast<std::size_t>(v)];
+      }
+    }
+  });
+  std::vector<std::size_t> order(dense.size());
+  std::iota(order.begin(), order.end(), std::size_t{ 0 });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return partial[a] > partial[b]; });
+  std::vector<Eigen::Vector3d> seeds;
+  const double apart = std::cos(10.0 * 3.14159265358979323846 / 180.0);
+  for (const std::size_t d : order)
+  {
+    if (seeds.size() == count)
+    {
+      break;
+    }
+    bool far = true;
+    for (const Eigen::Vector3d& s : seeds)
+    {
+      far = far && s.dot(dense[d]) < apart;
+    }
+    if (far)
+    {
+      seeds.push_back(dense[d]);
+    }
+  }
+  return seeds;
+}
+
 /// 24-bit colours: ids 1 .. 2^24-1 (0 is the background).
 constexpr std::int64_t MaximumTriangles = (std::int64_t{ 1 } << 24) - 2;
 
@@ -283,6 +340,11 @@ int vtkBestViewSelector::RequestData(
                                                << "; set it to 1..100000 (default 42).");
     return 0;
   }
+  if (this->NumberOfSeedViews < 0 || this->NumberOfSeedViews > 20)
+  {
+    vtkErrorMacro("NumberOfSeedViews is " << this->NumberOfSeedViews << "; set it to 0..20 (default 5, 0: none).");
+    return 0;
+  }
   if (!(this->SearchTolerance > 0.0 && this->SearchTolerance <= 90.0))
   {
     vtkErrorMacro("SearchTolerance is " << this->SearchTolerance << "; set it in (0, 90] degrees (default 0.5).");
@@ -409,6 +471,10 @@ int vtkBestViewSelector::RequestData(
     lps::ViewSearchOptions options;
     options.candidates = this->NumberOfCandidateViews;
     options.exhaustive = this->Exhaustive;
+    if (!this->Exhaustive)
+    {
+      options.seeds = heavyVertexSeeds(mesh, model, f, static_cast<std::size_t>(this->NumberOfSeedViews), parallel);
+    }
     options.toleranceDegrees = this->SearchTolerance;
     result = lps::searchBestView(score, options, [this](double fraction) {
       this->UpdateProgress(0.05 + 0.9 * fraction);
@@ -478,6 +544,7 @@ void vtkBestViewSelector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Level: " << this->Level << "\n";
   os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
   os << indent << "NumberOfCandidateViews: " << this->NumberOfCandidateViews << "\n";
+  os << indent << "NumberOfSeedViews: " << this->NumberOfSeedViews << "\n";
   os << indent << "Exhaustive: " << this->Exhaustive << "\n";
   os << indent << "ImageSize: " << this->ImageSize << "\n";
   os << indent << "ViewAngle: " << this->ViewAngle << "\n";

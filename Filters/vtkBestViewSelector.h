@@ -22,7 +22,8 @@
  * is measured in the tests and the README.
  *
  * Search: NumberOfCandidateViews evenly spread directions (a subdivided icosahedron for 12, 42, 162, 642, 2562,
- * else a Fibonacci set), then a pattern search on the sphere from the 3 best, halving its step until it is under
+ * else a Fibonacci set) and NumberOfSeedViews directions from which the largest f are most visible (an exact ray
+ * cast, no rendering), then a pattern search on the sphere from the 3 best, halving its step until it is under
  * SearchTolerance degrees (Filters/Core/ViewSphere.h). Exhaustive: only 2562 icosahedron directions, the
  * reference. Top views are often near-ties (within 1 %), so compare scores rather than directions.
  *
@@ -79,6 +80,15 @@ public:
   ///@}
 
   ///@{
+  /// Extra starting views guessed from the data, 0..20 (default 5): the directions of the 2562 dense ones from which
+  /// the 256 largest f are most visible by an exact ray cast (no rendering), at least 10° apart. They catch needles
+  /// of U a few degrees wide that no climb from the spread views finds (the bundled teapot: 0.947 of the exhaustive
+  /// maximum without them, 1.000 with them). Unused when Exhaustive.
+  vtkSetMacro(NumberOfSeedViews, int);
+  vtkGetMacro(NumberOfSeedViews, int);
+  ///@}
+
+  ///@{
   /// Score 2562 evenly spread views and no refinement (default off): the reference the search is measured against.
   vtkSetMacro(Exhaustive, bool);
   vtkGetMacro(Exhaustive, bool);
@@ -126,6 +136,7 @@ protected:
   int Level = 1;
   int ArrayComponent = 0;
   int NumberOfCandidateViews = 42;
+  int NumberOfSeedViews = 5;
   bool Exhaustive = false;
   int ImageSize = 512;
   double ViewAngle = 30.0;

@@ -494,6 +494,10 @@
         <DoubleRangeDomain name="range" min="1" max="170"/>
         <Documentation>The camera's view angle, in degrees; it also sets the camera distance D = r / sin(ViewAngle / 2).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfSeedViews" command="SetNumberOfSeedViews" number_of_elements="1" default_values="5" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="20"/>
+        <Documentation>Extra starting views guessed from the data: the directions from which the 256 largest f are most visible by an exact ray cast, at least 10 degrees apart. They catch narrow peaks of U that the evenly spread views miss. 0: none.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="SearchTolerance" command="SetSearchTolerance" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="90"/>
         <Documentation>The refinement stops when its step, an angle on the sphere of views, is under this many degrees.</Documentation>
@@ -510,6 +514,7 @@
       <PropertyGroup label="Search">
         <Property name="NumberOfCandidateViews"/>
         <Property name="Exhaustive"/>
+        <Property name="NumberOfSeedViews"/>
         <Property name="SearchTolerance"/>
       </PropertyGroup>
       <PropertyGroup label="Camera and visibility">

@@ -227,7 +227,17 @@ ViewSearchResult searchBestView(
   };
 
   const int count = options.exhaustive ? options.exhaustiveViews : options.candidates;
-  const std::vector<Eigen::Vector3d> start = evenDirections(count);
+  std::vector<Eigen::Vector3d> start = evenDirections(count);
+  if (!options.exhaustive)
+  {
+    for (const Eigen::Vector3d& seed : options.seeds)
+    {
+      if (seed.allFinite() && seed.norm() > 0.0)
+      {
+        start.push_back(seed);
+      }
+    }
+  }
   // Progress: the candidates take the first 40 % (all of it when exhaustive); refinement is open-ended.
   const double candidateShare = options.exhaustive || options.refineFrom == 0 ? 1.0 : 0.4;
   for (std::size_t i = 0; i < start.size(); ++i)
@@ -239,7 +249,7 @@ ViewSearchResult searchBestView(
     return result;
   }
 
-  const double spacing = std::sqrt(4.0 * Pi / static_cast<double>(start.size())); // mean spacing, radians
+  const double spacing = std::sqrt(4.0 * Pi / static_cast<double>(count)); // mean spacing of the candidates, radians
   // The starts: the best candidates that are local maxima of the candidate set (no better candidate within 1.5
   // spacings), so that the climbs explore different hills rather than three sides of one; then the best others.
   std::vector<std::size_t> order(start.size());

@@ -70,6 +70,9 @@ struct ViewSearchOptions
   int exhaustiveViews = 2562;     ///< the dense reference set (subdivided icosahedron, 4 subdivisions)
   int refineFrom = 3;             ///< local refinement starts from this many best candidates
   double toleranceDegrees = 0.5;  ///< refinement stops when its step falls under this angle
+  /// Extra starting views (e.g. guessed from the data), scored after the candidates and, like them, eligible as
+  /// refinement starts; unused when exhaustive.
+  std::vector<Eigen::Vector3d> seeds;
 };
 
 struct EvaluatedView

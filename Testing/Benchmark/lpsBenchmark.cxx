@@ -230,7 +230,7 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
       bestSeconds = std::min(bestSeconds, seconds);
     }
     const int views = selector->GetViewsEvaluated();
-    std::printf("  best view (level 1, 42 candidates + refinement, 512^2): %d views in %.3f s (best of %d; first run "
+    std::printf("  best view (level 1, 42 candidates + 5 seeds + refinement, 512^2): %d views in %.3f s (best of %d; first run "
                 "%.3f s), %.1f views/s\n",
       views, bestSeconds, options.repeat, firstSeconds, views / bestSeconds);
   }

@@ -28,7 +28,7 @@ ADVANCED = {
     "LabelSwopSegmentation": {"SelectInputArray", "Sigma", "ExemplarMode", "MergeCriterion"},
     "SignatureMatcher": {"SourcePointIds", "IncludeSource"},
     "SignatureCurves": set(),
-    "BestViewSelector": {"ArrayComponent", "Exhaustive", "ImageSize", "ViewAngle", "SearchTolerance",
+    "BestViewSelector": {"ArrayComponent", "Exhaustive", "NumberOfSeedViews", "ImageSize", "ViewAngle", "SearchTolerance",
                          "ReferenceUp"},
     "OFFMeshReader": set(),
 }

@@ -74,6 +74,8 @@ TEST(vtkBestViewSelector, OutOfRangeParametersGiveClearErrors)
   } cases[] = {
     { "0 views", [](vtkBestViewSelector* f) { f->SetNumberOfCandidateViews(0); }, "NumberOfCandidateViews is 0" },
     { "-5 views", [](vtkBestViewSelector* f) { f->SetNumberOfCandidateViews(-5); }, "NumberOfCandidateViews is -5" },
+    { "-1 seed views", [](vtkBestViewSelector* f) { f->SetNumberOfSeedViews(-1); }, "NumberOfSeedViews is -1" },
+    { "21 seed views", [](vtkBestViewSelector* f) { f->SetNumberOfSeedViews(21); }, "NumberOfSeedViews is 21" },
     { "image 8 px", [](vtkBestViewSelector* f) { f->SetImageSize(8); }, "ImageSize is 8" },
     { "view angle 180", [](vtkBestViewSelector* f) { f->SetViewAngle(180.0); }, "ViewAngle is 180" },
     { "tolerance 0", [](vtkBestViewSelector* f) { f->SetSearchTolerance(0.0); }, "SearchTolerance is 0" },

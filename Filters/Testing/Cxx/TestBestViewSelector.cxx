@@ -270,6 +270,7 @@ TEST(vtkBestViewSelector, RenderedVisibilityAgreesWithTheRayCast)
     {
       auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
       selector->SetNumberOfCandidateViews(1);
+      selector->SetNumberOfSeedViews(0);
       selector->SetSearchTolerance(90.0); // above the first refinement step (45°): no refinement
       const Eigen::Matrix3d r = Eigen::Quaterniond::FromTwoVectors(d, Eigen::Vector3d::UnitX()).toRotationMatrix();
       vtkSmartPointer<vtkPolyData> turned = rotated(mesh, r);
@@ -301,19 +302,22 @@ TEST(vtkBestViewSelector, RenderedVisibilityAgreesWithTheRayCast)
 TEST(vtkBestViewSelector, SearchIsWithinOnePercentOfExhaustive)
 {
   REQUIRE_DISPLAY();
-  // The default search (42 candidates + refinement) against 2562 evenly spread views, at 256² pixels to keep the
-  // test short (the README's table, at the default 512², has level 30 too). Not the bundled teapot: its level-1 f is dominated by
-  // the poles of 16 coincident vertices, seen from narrow cones only, and the search misses that needle (0.947).
-  vtkSmartPointer<vtkPolyData> mesh = withSignature("bunny_npm.off");
+  // The default search (42 candidates + 5 seed views + refinement) against 2562 evenly spread views, at 256² pixels
+  // to keep the test short (the README's table, at the default 512², has level 30 and more meshes too). The teapot's
+  // level-1 f is dominated by poles of 16 coincident vertices seen from narrow cones only: without the seed views
+  // the search missed that needle (0.947 at 512²).
   struct Case
   {
+    const char* mesh;
     const char* name;
     int function;
     int level;
   };
-  for (const Case c : { Case{ "level 1", vtkBestViewSelector::VIEW_FUNCTION_LEVEL, 1 },
-         Case{ "rank sum", vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM, 1 } })
+  for (const Case c : { Case{ "bunny_npm.off", "level 1", vtkBestViewSelector::VIEW_FUNCTION_LEVEL, 1 },
+         Case{ "bunny_npm.off", "rank sum", vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM, 1 },
+         Case{ "teapot_npm.off", "level 1", vtkBestViewSelector::VIEW_FUNCTION_LEVEL, 1 } })
   {
+    vtkSmartPointer<vtkPolyData> mesh = withSignature(c.mesh);
     auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
     selector->SetInputData(mesh);
     selector->SetViewFunction(c.function);
@@ -327,9 +331,9 @@ TEST(vtkBestViewSelector, SearchIsWithinOnePercentOfExhaustive)
     selector->Update();
     const double exhaustive = fieldScalar(selector->GetOutput(), "BestViewScore");
     EXPECT_EQ(selector->GetViewsEvaluated(), 2562);
-    std::printf("bunny %s, 256²: U_best/U_exhaustive = %.4f, %d views in %.2f s (exhaustive: %.2f s)\n", c.name,
-      best / exhaustive, views, seconds, selector->GetSearchSeconds());
-    EXPECT_GE(best, 0.99 * exhaustive) << c.name;
+    std::printf("%s %s, 256²: U_best/U_exhaustive = %.4f, %d views in %.2f s (exhaustive: %.2f s)\n", c.mesh,
+      c.name, best / exhaustive, views, seconds, selector->GetSearchSeconds());
+    EXPECT_GE(best, 0.99 * exhaustive) << c.mesh << " " << c.name;
   }
 }
 
