@@ -146,6 +146,35 @@ TEST(ViewSphere, SearchFindsAUniqueSmoothOptimum)
   EXPECT_GE(result.bestScore, dense.bestScore); // refinement beats the dense grid on a smooth function
 }
 
+TEST(ViewSphere, ASeedNearANeedleFindsIt)
+{
+  // A broad hill plus a needle 3° wide elsewhere, higher than the hill: the spread candidates and their climbs stay
+  // on the hill; a seed 1° off the needle starts a climb that reaches its top.
+  const Eigen::Vector3d hill = Eigen::Vector3d(0.0, 0.0, 1.0);
+  const Eigen::Vector3d needle = Eigen::Vector3d(0.7, -0.2, -0.5).normalized();
+  const lps::ViewScore score = [&](const Eigen::Vector3d& d) {
+    const double off = angleDegrees(d, needle);
+    return std::exp(d.dot(hill)) + (off < 3.0 ? 10.0 * (1.0 - off / 3.0) : 0.0);
+  };
+  lps::ViewSearchOptions options;
+  const lps::ViewSearchResult plain = lps::searchBestView(score, options);
+  EXPECT_GT(angleDegrees(plain.bestDirection, needle), 3.0);
+  const Eigen::Vector3d tangent = needle.cross(Eigen::Vector3d::UnitY()).normalized();
+  const double oneDegree = std::acos(-1.0) / 180.0;
+  options.seeds = { (needle * std::cos(oneDegree) + tangent * std::sin(oneDegree)).normalized() };
+  const lps::ViewSearchResult seeded = lps::searchBestView(score, options);
+  EXPECT_LT(angleDegrees(seeded.bestDirection, needle), 0.5);
+  EXPECT_GT(seeded.bestScore, 9.0); // the hill tops out at e = 2.72, the needle at 10.57
+  int candidates = 0;
+  for (const lps::EvaluatedView& v : seeded.views)
+  {
+    candidates += v.candidate ? 1 : 0;
+  }
+  EXPECT_EQ(candidates, 43); // the seed counts as a starting view
+  options.exhaustive = true;
+  EXPECT_EQ(lps::searchBestView(score, options).views.size(), 2562u); // seeds unused when exhaustive
+}
+
 TEST(ViewSphere, SearchCancelsAndRejectsBadOptions)
 {
   const lps::ViewScore score = [](const Eigen::Vector3d& d) { return d.z(); };
