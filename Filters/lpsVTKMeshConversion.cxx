@@ -9,6 +9,7 @@
 #include <vtkDataArrayRange.h>
 #include <vtkDoubleArray.h>
 #include <vtkPoints.h>
+#include <vtkDataSet.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
 
@@ -136,6 +137,18 @@ SurfaceInput readSurface(vtkAlgorithm* filter, vtkPolyData* input, const char* r
     return SurfaceInput::Invalid;
   }
   return SurfaceInput::Ready;
+}
+
+bool isPointArrayOf(vtkAlgorithm* filter, vtkDataArray* array, vtkDataSet* input)
+{
+  if (array->GetNumberOfTuples() == input->GetNumberOfPoints())
+  {
+    return true;
+  }
+  vtkErrorWithObjectMacro(filter, "The array '" << (array->GetName() ? array->GetName() : "") << "' has "
+                                                << array->GetNumberOfTuples() << " tuples for "
+                                                << input->GetNumberOfPoints() << " points; choose a point array.");
+  return false;
 }
 
 namespace

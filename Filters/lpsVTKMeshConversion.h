@@ -9,6 +9,7 @@
 
 class vtkAlgorithm;
 class vtkDataArray;
+class vtkDataSet;
 class vtkDoubleArray;
 class vtkPolyData;
 template <class T>
@@ -41,6 +42,10 @@ enum class SurfaceInput
 /// The first steps the module's surface filters share: the checks above, through filter's warning and error
 /// events, and a warning for ignored lines and vertices. `result` names the output in messages ("the signature").
 SurfaceInput readSurface(vtkAlgorithm* filter, vtkPolyData* input, const char* result, TriangleMeshView& mesh);
+
+/// True when array holds one tuple per point of input; otherwise reports "The array '<name>' has N tuples for M
+/// points; choose a point array." through filter's error event and returns false.
+bool isPointArrayOf(vtkAlgorithm* filter, vtkDataArray* array, vtkDataSet* input);
 
 /// The geometry of a vtkPolyData as the operators built on it see it: the modification times and sizes of its
 /// points, polygons and strips. Operators kept between runs (G, eigenpairs) are reused while it compares equal;

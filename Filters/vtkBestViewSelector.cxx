@@ -378,11 +378,8 @@ int vtkBestViewSelector::RequestData(
                     "(e.g. HKS or a curvature).");
       return 0;
     }
-    if (array->GetNumberOfTuples() != n)
+    if (!lps::vtk::isPointArrayOf(this, array, input))
     {
-      vtkErrorMacro("The array '" << (array->GetName() ? array->GetName() : "") << "' has "
-                                  << array->GetNumberOfTuples() << " tuples for " << n
-                                  << " points; choose a point array.");
       return 0;
     }
     if (this->ArrayComponent < 0 || this->ArrayComponent >= array->GetNumberOfComponents())

@@ -56,11 +56,8 @@ int vtkContextSignature::RequestData(
                   "Signature (or HKS/WKS) first, or choose the array with SetInputArrayToProcess.");
     return 0;
   }
-  if (signature->GetNumberOfTuples() != input->GetNumberOfPoints())
+  if (!lps::vtk::isPointArrayOf(this, signature, input))
   {
-    vtkErrorMacro("The array '" << (signature->GetName() ? signature->GetName() : "") << "' has "
-                                << signature->GetNumberOfTuples() << " tuples for " << input->GetNumberOfPoints()
-                                << " points; choose a point array.");
     return 0;
   }
 

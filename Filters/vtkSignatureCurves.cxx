@@ -1,5 +1,6 @@
 #include "vtkSignatureCurves.h"
 
+#include "lpsVTKMeshConversion.h"
 #include "lpsVTKSelection.h"
 
 #include <vtkAlgorithm.h>
@@ -75,11 +76,8 @@ int vtkSignatureCurves::RequestData(
                   "HKS/WKS) first, or choose the array with SetInputArrayToProcess.");
     return 0;
   }
-  if (signature->GetNumberOfTuples() != input->GetNumberOfPoints())
+  if (!lps::vtk::isPointArrayOf(this, signature, input))
   {
-    vtkErrorMacro("The array '" << (signature->GetName() ? signature->GetName() : "") << "' has "
-                                << signature->GetNumberOfTuples() << " tuples for " << input->GetNumberOfPoints()
-                                << " points; choose a point array.");
     return 0;
   }
 
