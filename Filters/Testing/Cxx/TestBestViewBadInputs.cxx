@@ -107,31 +107,11 @@ TEST(vtkBestViewSelector, AnAbortFromAProgressObserverStopsPromptlyWithAnEmptyOu
   addArrays(input, "LPS");
   vtkSmartPointer<vtkAlgorithm> filter = smallSearch();
   MessageCatcher messages(filter);
-  struct State
-  {
-    int eventsAfterAbort = 0;
-    bool aborted = false;
-  } state;
-  auto observer = vtkSmartPointer<vtkCallbackCommand>::New();
-  observer->SetClientData(&state);
-  observer->SetCallback([](vtkObject* caller, unsigned long, void* client, void* progress) {
-    auto* s = static_cast<State*>(client);
-    const double fraction = *static_cast<double*>(progress);
-    if (s->aborted)
-    {
-      s->eventsAfterAbort += fraction < 1.0; // the executive's closing report of 1 aside
-    }
-    else if (fraction > 0.05) // inside the search
-    {
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-      s->aborted = true;
-    }
-  });
-  filter->AddObserver(vtkCommand::ProgressEvent, observer);
+  const AbortOnProgress probe(filter, 0.05); // inside the search
   filter->SetInputDataObject(input);
   filter->Update();
-  EXPECT_TRUE(state.aborted);
-  EXPECT_EQ(state.eventsAfterAbort, 0);
+  EXPECT_TRUE(probe.Aborted);
+  EXPECT_EQ(probe.EventsAfterAbort, 0);
   EXPECT_EQ(vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0))->GetNumberOfPoints(), 0);
   EXPECT_TRUE(messages.Errors.empty());
 }

@@ -166,31 +166,11 @@ TEST(FilterPipeline, AnAbortFromAProgressObserverStopsPromptlyWithAnEmptyOutput)
   {
     vtkSmartPointer<vtkAlgorithm> filter = c.make();
     MessageCatcher messages(filter);
-    struct State
-    {
-      int eventsAfterAbort = 0;
-      bool aborted = false;
-    } state;
-    auto observer = vtkSmartPointer<vtkCallbackCommand>::New();
-    observer->SetClientData(&state);
-    observer->SetCallback([](vtkObject* caller, unsigned long, void* client, void* progress) {
-      auto* s = static_cast<State*>(client);
-      if (s->aborted)
-      {
-        // The executive closes every execution with a report of 1; anything else is the filter going on.
-        s->eventsAfterAbort += *static_cast<double*>(progress) < 1.0;
-      }
-      else if (*static_cast<double*>(progress) > 0.0) // the first report from inside RequestData
-      {
-        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-        s->aborted = true;
-      }
-    });
-    filter->AddObserver(vtkCommand::ProgressEvent, observer);
+    const AbortOnProgress probe(filter, 0.0); // the first report from inside RequestData
     filter->SetInputDataObject(0, bunnyWithSignatures());
     filter->Update();
-    EXPECT_TRUE(state.aborted) << c.name << ": no progress reported";
-    EXPECT_EQ(state.eventsAfterAbort, 0) << c.name << ": went on after the abort";
+    EXPECT_TRUE(probe.Aborted) << c.name << ": no progress reported";
+    EXPECT_EQ(probe.EventsAfterAbort, 0) << c.name << ": went on after the abort";
     EXPECT_EQ(vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0))->GetNumberOfPoints(), 0) << c.name;
     EXPECT_TRUE(messages.Errors.empty()) << c.name << ": an abort is not an error";
   }

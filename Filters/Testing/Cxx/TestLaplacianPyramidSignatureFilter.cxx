@@ -367,15 +367,9 @@ TEST(vtkLaplacianPyramidSignature, AbortLeavesAnEmptyOutput)
 {
   vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
-  auto abort = vtkSmartPointer<vtkCallbackCommand>::New();
-  abort->SetCallback([](vtkObject* caller, unsigned long, void*, void* progress) {
-    if (*static_cast<double*>(progress) > 0.3)
-    {
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-    }
-  });
-  filter->AddObserver(vtkCommand::ProgressEvent, abort);
+  const AbortOnProgress probe(filter, 0.3);
   EXPECT_EQ(run(filter, bunny)->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(probe.Aborted);
 }
 
 } // namespace

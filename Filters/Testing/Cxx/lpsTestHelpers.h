@@ -5,6 +5,7 @@
 
 #include <vtkPolyData.h>
 
+#include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkObject.h>
@@ -59,5 +60,40 @@ private:
     return false;
   }
 
+  vtkSmartPointer<vtkCallbackCommand> Callback = vtkSmartPointer<vtkCallbackCommand>::New();
+};
+
+/// Sets the filter's AbortExecute at its first progress report above `after` and counts the reports that follow,
+/// the executive's closing report of 1 aside: a filter that stops promptly leaves EventsAfterAbort at 0.
+class AbortOnProgress
+{
+public:
+  AbortOnProgress(vtkAlgorithm* filter, double after)
+    : After(after)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject* caller, unsigned long, void* self, void* progress) {
+      auto* probe = static_cast<AbortOnProgress*>(self);
+      const double fraction = *static_cast<double*>(progress);
+      if (probe->Aborted)
+      {
+        probe->EventsAfterAbort += fraction < 1.0;
+      }
+      else if (fraction > probe->After)
+      {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+        probe->Aborted = true;
+      }
+    });
+    filter->AddObserver(vtkCommand::ProgressEvent, this->Callback);
+  }
+  AbortOnProgress(const AbortOnProgress&) = delete;
+  AbortOnProgress& operator=(const AbortOnProgress&) = delete;
+
+  bool Aborted = false;
+  int EventsAfterAbort = 0;
+
+private:
+  double After;
   vtkSmartPointer<vtkCallbackCommand> Callback = vtkSmartPointer<vtkCallbackCommand>::New();
 };
