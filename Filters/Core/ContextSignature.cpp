@@ -171,7 +171,8 @@ std::vector<std::int32_t> spatialOrder(const Points& positions)
 } // namespace
 
 void contextSignature(const SparseRows& rings, const Points* positions, const double* signature, int m,
-  int numberOfRings, double* context, const ParallelFor& parallelFor, const ProgressCallback& progress)
+  int numberOfRings, double* context, const ParallelFor& parallelFor, const ProgressCallback& progress,
+  std::size_t sourceCount)
 {
   if (m < 1 || numberOfRings < 0)
   {
@@ -196,7 +197,14 @@ void contextSignature(const SparseRows& rings, const Points* positions, const do
       order[i] = static_cast<std::int32_t>(i);
     }
   }
-  const std::size_t blocks = (n + BlockSize - 1) / BlockSize;
+  if (sourceCount < n)
+  {
+    order.erase(std::remove_if(order.begin(), order.end(),
+                  [sourceCount](std::int32_t v) { return static_cast<std::size_t>(v) >= sourceCount; }),
+      order.end());
+  }
+  const std::size_t sources = order.size();
+  const std::size_t blocks = (sources + BlockSize - 1) / BlockSize;
   // Progress (and cancellation) from the calling thread only, between slices of blocks.
   const std::size_t slices = progress ? 20 : 1;
   for (std::size_t slice = 0; slice < slices; ++slice)
@@ -216,7 +224,7 @@ void contextSignature(const SparseRows& rings, const Points* positions, const do
       for (std::size_t b = sliceBegin + begin; b < sliceBegin + end; ++b)
       {
         const std::size_t first = b * BlockSize;
-        const int count = static_cast<int>(std::min<std::size_t>(BlockSize, n - first));
+        const int count = static_cast<int>(std::min<std::size_t>(BlockSize, sources - first));
         contextOfBlock(rings, signature, m, numberOfRings, order.data() + first, count, context, scratch, sums, counts);
       }
     });

@@ -17,10 +17,12 @@ namespace lps
 ///          positions    n×3 vertex positions, or nullptr
 ///          signature    n×m row-major per-vertex signature (3DLPS, HKS, WKS, ...)
 ///          m, nr        m ≥ 1, nr ≥ 0
-/// Output:  context      n×m(nr+1) row-major (caller-allocated)
+///          sourceCount  the rows to compute: vertices [0, sourceCount) (a process's owned vertices, whose nr-ring
+///                       balls the piece holds with their 1-rings; SIZE_MAX: all)
+/// Output:  context      rows × m(nr+1) row-major (caller-allocated), rows = min(n, sourceCount)
 /// Throws std::invalid_argument for m < 1 or nr < 0.
 void contextSignature(const SparseRows& rings, const Points* positions, const double* signature, int m,
   int numberOfRings, double* context, const ParallelFor& parallelFor = serialFor,
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, std::size_t sourceCount = SIZE_MAX);
 
 } // namespace lps

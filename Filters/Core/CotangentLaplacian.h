@@ -14,6 +14,8 @@
 
 #include "MeshTopology.h"
 
+#include <algorithm>
+
 namespace lps
 {
 
@@ -28,13 +30,15 @@ constexpr double DegenerateTriangleTolerance = 1e-12;
 void cornerCotangents(const Points& positions, const Triangles& triangles, LargeVector<double>& cotangents,
   const ParallelFor& parallelFor = serialFor);
 
-/// Calls sink(i, δ_i) for every vertex i (possibly concurrently for different i), δ = L·C with the weights given
-/// by cornerCotangents: the one implementation of the rules above, shared by cotangentHighpass and the pyramid.
+/// Calls sink(i, δ_i) for every vertex i < rowCount (possibly concurrently for different i), δ = L·C with the
+/// weights given by cornerCotangents: the one implementation of the rules above, shared by cotangentHighpass and
+/// the pyramid. rowCount < n serves a process's owned vertices, whose 1-rings are complete, and not its halo.
 template <typename Sink>
 void forEachHighpass(const Points& positions, const Triangles& triangles, const MeshTopology& topology,
-  const LargeVector<double>& cotangents, const ParallelFor& parallelFor, Sink&& sink)
+  const LargeVector<double>& cotangents, const ParallelFor& parallelFor, Sink&& sink,
+  std::size_t rowCount = SIZE_MAX)
 {
-  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  const std::size_t n = std::min(static_cast<std::size_t>(positions.rows()), rowCount);
   const SparseRows& vt = topology.vertexTriangles;
   const double* p = positions.data();
   const std::int32_t* corner = triangles.data();

@@ -163,8 +163,8 @@ inline double squaredDistance(const double* a, const double* b)
 
 } // namespace
 
-SparseRows buildGaussianOperator(
-  const Points& positions, double sigma, std::size_t maxEntries, const ParallelFor& parallelFor)
+SparseRows buildGaussianOperator(const Points& positions, double sigma, std::size_t maxEntries,
+  const ParallelFor& parallelFor, std::size_t rowCount)
 {
   if (!(sigma > 0.0) || !std::isfinite(sigma))
   {
@@ -191,6 +191,10 @@ SparseRows buildGaussianOperator(
       grid.blockRuns(c, runs);
       for (std::int64_t p = grid.cellBegin(c); p < grid.cellEnd(c); ++p)
       {
+        if (static_cast<std::size_t>(grid.original(p)) >= rowCount)
+        {
+          continue; // a halo vertex: its row stays empty
+        }
         const double* x = grid.sortedPoint(p);
         std::int64_t count = 0;
         for (const auto& run : runs)
@@ -209,7 +213,7 @@ SparseRows buildGaussianOperator(
   if (entries > maxEntries)
   {
     throw std::length_error("the Gaussian operator would hold " + std::to_string(entries) + " entries (" +
-      std::to_string(entries / n) + " neighbours per vertex), more than the limit of " +
+      std::to_string(entries / std::max<std::size_t>(std::min(n, rowCount), 1)) + " neighbours per vertex), more than the limit of " +
       std::to_string(maxEntries) + "; use a smaller SigmaFactor or Sigma");
   }
   G.column.resize(entries);
@@ -223,6 +227,10 @@ SparseRows buildGaussianOperator(
       grid.blockRuns(c, runs);
       for (std::int64_t p = grid.cellBegin(c); p < grid.cellEnd(c); ++p)
       {
+        if (static_cast<std::size_t>(grid.original(p)) >= rowCount)
+        {
+          continue;
+        }
         const double* x = grid.sortedPoint(p);
         const std::int64_t start = G.rowStart[grid.original(p)];
         std::int64_t k = start;

@@ -16,10 +16,12 @@ namespace lps
 ///          sigma       σ > 0
 ///          maxEntries  refuse (std::length_error) to build an operator with more stored entries than this
 ///          parallelFor runner for the per-vertex loops
+///          rowCount    rows to fill: vertices [0, rowCount) get their weights over all n vertices, the others an
+///                      empty row (a process's owned vertices before its halo copies; SIZE_MAX: all)
 /// Output:  G, n rows (the order of the columns within a row is unspecified).
 /// Throws std::invalid_argument for σ ≤ 0 or non-finite σ.
 SparseRows buildGaussianOperator(const Points& positions, double sigma, std::size_t maxEntries,
-  const ParallelFor& parallelFor = serialFor);
+  const ParallelFor& parallelFor = serialFor, std::size_t rowCount = SIZE_MAX);
 
 /// out = G·in (rows of in are vertices). out must not alias in.
 void applyRows(const SparseRows& G, const Points& in, Points& out, const ParallelFor& parallelFor = serialFor);

@@ -1,6 +1,7 @@
 #include "LaplacianPyramidSignature.h"
 
 #include "CotangentLaplacian.h"
+#include "DistributedLaplacianPyramid.h"
 #include "GaussianOperator.h"
 #include "MeshTopology.h"
 
@@ -13,7 +14,7 @@ namespace lps
 {
 namespace
 {
-void validate(const Points& positions, const Triangles& triangles, const SignatureOptions& options)
+void validateOptions(const SignatureOptions& options)
 {
   if (options.numberOfLevels < 1)
   {
@@ -28,6 +29,11 @@ void validate(const Points& positions, const Triangles& triangles, const Signatu
   {
     throw std::invalid_argument("Sigma must be finite");
   }
+}
+
+void validate(const Points& positions, const Triangles& triangles, const SignatureOptions& options)
+{
+  validateOptions(options);
   if (triangles.rows() == 0)
   {
     throw std::invalid_argument("the mesh has no triangles");
@@ -62,6 +68,85 @@ void flushLevels(const LargeVector<double>& block, std::size_t n, int first, int
 double resolvedSigma(const SignatureOptions& options, double meanEdge)
 {
   return options.sigma > 0.0 ? options.sigma : options.sigmaFactor * meanEdge;
+}
+
+/// The m levels over the n rows of positions, of which rows [0, owned) are computed and written to out (all n in
+/// a serial run). A distributed run passes its owned vertices first, a G with rows for those only, and exchange,
+/// which refreshes the halo rows [owned, n) from the processes owning them before each level reads them.
+void runLevels(const Points& positions, const Triangles& triangles, const MeshTopology& topology,
+  const SparseRows& fixedG, std::size_t owned, const HaloExchange* exchange, const SignatureResult& result,
+  const SignatureOptions& options, const SignatureOutput& out, const ParallelFor& parallelFor,
+  const std::function<void(double)>& report)
+{
+  const int m = options.numberOfLevels;
+  const bool rebuildGaussian = options.gaussianWeights == GaussianWeights::Updated;
+  SparseRows rebuilt; // G of the current level, GaussianWeights::Updated only
+  const SparseRows& G = rebuildGaussian ? rebuilt : fixedG;
+  LargeVector<double> cotangents;
+  if (options.laplacianWeights == LaplacianWeights::Fixed)
+  {
+    cornerCotangents(positions, triangles, cotangents, parallelFor);
+  }
+
+  // Levels are buffered level-major, a block of LevelsPerFlush at a time, then copied into the per-vertex rows:
+  // writing the n×m rows directly would touch a cache line per vertex per level, and a level-major buffer of all
+  // m levels would double the memory (measured at 1M vertices: fresh memory costs ~2.6 ns a byte on this VM).
+  constexpr int LevelsPerFlush = 8;
+  const int blockLevels = std::min(m, LevelsPerFlush);
+  LargeVector<double> blockSignature(owned * blockLevels);
+  LargeVector<double> blockDelta(options.keepDelta ? 3 * owned * blockLevels : 0);
+  const double inverseScale = 1.0 / result.scale;
+  Points current = positions;
+  Points smoothed;
+  for (int k = 0; k < m; ++k)
+  {
+    if (exchange && k > 0)
+    {
+      (*exchange)(current.data(), 3); // the halo's lowpass band from its owners
+    }
+    if (rebuildGaussian)
+    {
+      rebuilt = buildGaussianOperator(current, result.sigma, options.maxGaussianEntries, parallelFor, owned);
+    }
+    applyRows(G, current, smoothed, parallelFor);
+    if (exchange)
+    {
+      (*exchange)(smoothed.data(), 3); // the owned vertices' 1-rings reach into the halo
+    }
+    if (options.laplacianWeights == LaplacianWeights::Updated)
+    {
+      cornerCotangents(smoothed, triangles, cotangents, parallelFor);
+    }
+    const int slot = k % blockLevels;
+    double* levelS = blockSignature.data() + slot * owned;
+    double* levelD = options.keepDelta ? blockDelta.data() + 3 * slot * owned : nullptr;
+    double* next = current.data();
+    const double* c = smoothed.data();
+    forEachHighpass(
+      smoothed, triangles, topology, cotangents, parallelFor,
+      [&](std::size_t i, const double* d) {
+        levelS[i] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * inverseScale;
+        for (int a = 0; a < 3; ++a)
+        {
+          next[3 * i + a] = c[3 * i + a] - d[a]; // the lowpass band goes on
+          if (levelD)
+          {
+            levelD[3 * i + a] = d[a] * inverseScale;
+          }
+        }
+      },
+      owned);
+    if (slot == blockLevels - 1 || k == m - 1)
+    {
+      const int first = k - slot;
+      flushLevels(blockSignature, owned, first, slot + 1, m, 1, out.signature, parallelFor);
+      if (options.keepDelta)
+      {
+        flushLevels(blockDelta, owned, first, slot + 1, m, 3, out.delta, parallelFor);
+      }
+    }
+    report(static_cast<double>(k + 1) / m);
+  }
 }
 
 using Clock = std::chrono::steady_clock;
@@ -124,11 +209,8 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
     }
   };
   const Clock::time_point start = Clock::now();
-  const int m = options.numberOfLevels;
-  const MeshTopology& topology = operators.topology;
-
   SignatureResult result;
-  result.levels = static_cast<std::size_t>(m);
+  result.levels = static_cast<std::size_t>(options.numberOfLevels);
   result.sigma = operators.sigma;
   switch (options.normalization)
   {
@@ -147,66 +229,10 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
     throw std::invalid_argument("the normalization length is 0 (degenerate mesh); use ScaleNormalization None");
   }
   report(0.0);
-
-  const bool rebuildGaussian = options.gaussianWeights == GaussianWeights::Updated;
-  SparseRows rebuilt; // G of the current level, GaussianWeights::Updated only
-  const SparseRows& G = rebuildGaussian ? rebuilt : operators.G;
-  LargeVector<double> cotangents;
-  if (options.laplacianWeights == LaplacianWeights::Fixed)
-  {
-    cornerCotangents(positions, triangles, cotangents, parallelFor);
-  }
   result.operatorSeconds = secondsSince(start);
   const Clock::time_point levelsStart = Clock::now();
-
-  // Levels are buffered level-major, a block of LevelsPerFlush at a time, then copied into the per-vertex rows:
-  // writing the n×m rows directly would touch a cache line per vertex per level, and a level-major buffer of all
-  // m levels would double the memory (measured at 1M vertices: fresh memory costs ~2.6 ns a byte on this VM).
-  constexpr int LevelsPerFlush = 8;
-  const int blockLevels = std::min(m, LevelsPerFlush);
-  LargeVector<double> blockSignature(n * blockLevels);
-  LargeVector<double> blockDelta(options.keepDelta ? 3 * n * blockLevels : 0);
-  const double inverseScale = 1.0 / result.scale;
-  Points current = positions;
-  Points smoothed;
-  for (int k = 0; k < m; ++k)
-  {
-    if (rebuildGaussian)
-    {
-      rebuilt = buildGaussianOperator(current, result.sigma, options.maxGaussianEntries, parallelFor);
-    }
-    applyRows(G, current, smoothed, parallelFor);
-    if (options.laplacianWeights == LaplacianWeights::Updated)
-    {
-      cornerCotangents(smoothed, triangles, cotangents, parallelFor);
-    }
-    const int slot = k % blockLevels;
-    double* levelS = blockSignature.data() + slot * n;
-    double* levelD = options.keepDelta ? blockDelta.data() + 3 * slot * n : nullptr;
-    double* next = current.data();
-    const double* c = smoothed.data();
-    forEachHighpass(smoothed, triangles, topology, cotangents, parallelFor, [&](std::size_t i, const double* d) {
-      levelS[i] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * inverseScale;
-      for (int a = 0; a < 3; ++a)
-      {
-        next[3 * i + a] = c[3 * i + a] - d[a]; // the lowpass band goes on
-        if (levelD)
-        {
-          levelD[3 * i + a] = d[a] * inverseScale;
-        }
-      }
-    });
-    if (slot == blockLevels - 1 || k == m - 1)
-    {
-      const int first = k - slot;
-      flushLevels(blockSignature, n, first, slot + 1, m, 1, out.signature, parallelFor);
-      if (options.keepDelta)
-      {
-        flushLevels(blockDelta, n, first, slot + 1, m, 3, out.delta, parallelFor);
-      }
-    }
-    report(static_cast<double>(k + 1) / m);
-  }
+  runLevels(positions, triangles, operators.topology, operators.G, n, nullptr, result, options, out, parallelFor,
+    report);
   result.levelSeconds = secondsSince(levelsStart);
   return result;
 }
@@ -246,6 +272,121 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
     SignatureOutput{ signature.data(), options.keepDelta ? delta.data() : nullptr }, parallelFor, progress);
   result.signature = std::move(signature);
   result.delta = std::move(delta);
+  return result;
+}
+
+} // namespace lps
+
+namespace lps
+{
+
+OwnedMeasures ownedMeasures(const Points& positions, const Triangles& triangles,
+  const std::vector<std::int64_t>& globalIds, std::size_t owned)
+{
+  OwnedMeasures measures;
+  std::vector<std::pair<std::int32_t, std::int32_t>> edges; // (lower-id end, other end), local indices
+  edges.reserve(static_cast<std::size_t>(triangles.rows()) * 3);
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    int lowest = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const std::int32_t a = triangles(t, c), b = triangles(t, (c + 1) % 3);
+      if (globalIds[a] == globalIds[b])
+      {
+        continue; // an edge joining a vertex to itself
+      }
+      const bool aLower = globalIds[a] < globalIds[b];
+      const std::int32_t lower = aLower ? a : b;
+      if (static_cast<std::size_t>(lower) < owned)
+      {
+        edges.emplace_back(lower, aLower ? b : a);
+      }
+      if (globalIds[triangles(t, c)] < globalIds[triangles(t, lowest)])
+      {
+        lowest = c;
+      }
+    }
+    if (static_cast<std::size_t>(triangles(t, lowest)) < owned)
+    {
+      const Eigen::RowVector3d p0 = positions.row(triangles(t, 0));
+      measures.area += 0.5 * (positions.row(triangles(t, 1)) - p0).cross(positions.row(triangles(t, 2)) - p0).norm();
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [&](const auto& x, const auto& y) {
+    return std::make_pair(globalIds[x.first], globalIds[x.second]) <
+      std::make_pair(globalIds[y.first], globalIds[y.second]);
+  });
+  for (std::size_t e = 0; e < edges.size(); ++e)
+  {
+    if (e > 0 && globalIds[edges[e].first] == globalIds[edges[e - 1].first] &&
+      globalIds[edges[e].second] == globalIds[edges[e - 1].second])
+    {
+      continue;
+    }
+    measures.edgeLengthSum += (positions.row(edges[e].first) - positions.row(edges[e].second)).norm();
+    ++measures.edgeCount;
+  }
+  return measures;
+}
+
+SignatureResult computeDistributedLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
+  std::size_t owned, const OwnedMeasures& global, const SignatureOptions& options, const HaloExchange& exchange,
+  const SignatureOutput& out, const ParallelFor& parallelFor, const ProgressCallback& progress)
+{
+  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  if (owned > n)
+  {
+    throw std::invalid_argument("more owned vertices than the piece holds");
+  }
+  if (options.gaussianWeights == GaussianWeights::Updated)
+  {
+    throw std::invalid_argument("GaussianWeights Updated cannot run across processes (its 3σ neighbourhoods move "
+                                "with the vertices); use Fixed, or run on one process");
+  }
+  if (global.edgeCount == 0)
+  {
+    throw std::invalid_argument("the mesh has no triangles");
+  }
+  validateOptions(options); // a piece may have no triangles: it owns nothing but takes part in the exchanges
+  if (!positions.allFinite())
+  {
+    throw std::invalid_argument("the mesh has NaN or infinite point coordinates");
+  }
+  if (!out.signature && owned > 0)
+  {
+    throw std::invalid_argument("no output buffer for the signature");
+  }
+  const auto report = [&](double fraction) {
+    if (progress && !progress(fraction))
+    {
+      throw Cancelled();
+    }
+  };
+  const Clock::time_point start = Clock::now();
+  SignatureResult result;
+  result.levels = static_cast<std::size_t>(options.numberOfLevels);
+  const double meanEdge = global.edgeLengthSum / static_cast<double>(global.edgeCount);
+  result.sigma = resolvedSigma(options, meanEdge);
+  if (!(result.sigma > 0.0) || !std::isfinite(result.sigma))
+  {
+    throw std::invalid_argument("the mean edge length is 0, so σ = SigmaFactor × mean edge length is 0; set an "
+                                "absolute Sigma > 0");
+  }
+  result.scale = options.normalization == ScaleNormalization::MeanEdgeLength ? meanEdge
+    : options.normalization == ScaleNormalization::SqrtArea                  ? std::sqrt(global.area)
+                                                                             : 1.0;
+  if (!(result.scale > 0.0) || !std::isfinite(result.scale))
+  {
+    throw std::invalid_argument("the normalization length is 0 (degenerate mesh); use ScaleNormalization None");
+  }
+  report(0.0);
+  const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
+  const SparseRows G = buildGaussianOperator(positions, result.sigma, options.maxGaussianEntries, parallelFor, owned);
+  result.operatorSeconds = secondsSince(start);
+  const Clock::time_point levelsStart = Clock::now();
+  runLevels(positions, triangles, topology, G, owned, &exchange, result, options, out, parallelFor, report);
+  result.levelSeconds = secondsSince(levelsStart);
   return result;
 }
 

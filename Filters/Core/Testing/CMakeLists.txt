@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 add_executable(lpsCoreTests
   ContextSignatureTest.cpp
   CotangentLaplacianTest.cpp
+  DistributedLaplacianPyramidTest.cpp
   GaussianOperatorTest.cpp
   LabelSwopSegmentationTest.cpp
   LaplacianPyramidSignatureTest.cpp
@@ -14,7 +15,8 @@ add_executable(lpsCoreTests
   SpectralSignaturesTest.cpp
   TestMeshes.cpp
   ViewSphereTest.cpp)
-target_link_libraries(lpsCoreTests PRIVATE LaplacianPyramid::Core GTest::gtest_main)
+find_package(Threads REQUIRED)
+target_link_libraries(lpsCoreTests PRIVATE LaplacianPyramid::Core GTest::gtest_main Threads::Threads)
 target_compile_definitions(lpsCoreTests PRIVATE LPS_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions")
 include(GoogleTest)
 gtest_discover_tests(lpsCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,371 @@
+// The distributed 3DLPS and Context against the serial ones: a mesh cut into pieces, one thread per piece, the
+// halo exchange done through shared memory between barriers (what vtkMultiProcessController does across ranks).
+#include "ContextSignature.h"
+#include "DistributedLaplacianPyramid.h"
+#include "GaussianOperator.h"
+
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <queue>
+#include <thread>
+
+namespace lps
+{
+namespace
+{
+
+class Barrier
+{
+public:
+  explicit Barrier(int parties)
+    : Parties(parties)
+  {
+  }
+  void wait()
+  {
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    const int generation = this->Generation;
+    if (++this->Arrived == this->Parties)
+    {
+      this->Arrived = 0;
+      ++this->Generation;
+      this->Changed.notify_all();
+      return;
+    }
+    this->Changed.wait(lock, [&] { return generation != this->Generation; });
+  }
+
+private:
+  std::mutex Mutex;
+  std::condition_variable Changed;
+  int Parties, Arrived = 0, Generation = 0;
+};
+
+/// One process's piece: local vertex l is global vertex ids[l]; the first `owned` are its own.
+struct Piece
+{
+  std::vector<std::int64_t> ids;
+  std::size_t owned = 0;
+  Points positions;
+  Triangles triangles;
+};
+
+/// Piece r of a mesh whose vertex v belongs to owner[v]: the owned vertices (in reverse global order, so that
+/// local and global numbering differ), then every other corner of their triangles and every vertex within radius.
+Piece makePiece(const test::Mesh& mesh, const std::vector<int>& owner, int r, double radius)
+{
+  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
+  Piece piece;
+  std::vector<std::int64_t> local(n, -1);
+  for (std::size_t v = n; v-- > 0;)
+  {
+    if (owner[v] == r)
+    {
+      local[v] = static_cast<std::int64_t>(piece.ids.size());
+      piece.ids.push_back(static_cast<std::int64_t>(v));
+    }
+  }
+  piece.owned = piece.ids.size();
+  const auto add = [&](std::size_t v) {
+    if (local[v] < 0)
+    {
+      local[v] = static_cast<std::int64_t>(piece.ids.size());
+      piece.ids.push_back(static_cast<std::int64_t>(v));
+    }
+  };
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+  {
+    const auto tri = mesh.triangles.row(t);
+    if (owner[tri[0]] == r || owner[tri[1]] == r || owner[tri[2]] == r)
+    {
+      kept.push_back(t);
+      for (int c = 0; c < 3; ++c)
+      {
+        add(static_cast<std::size_t>(tri[c]));
+      }
+    }
+  }
+  for (std::size_t o = 0; o < piece.owned; ++o)
+  {
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      if ((mesh.positions.row(v) - mesh.positions.row(piece.ids[o])).norm() < radius)
+      {
+        add(v);
+      }
+    }
+  }
+  piece.positions.resize(static_cast<Eigen::Index>(piece.ids.size()), 3);
+  for (std::size_t l = 0; l < piece.ids.size(); ++l)
+  {
+    piece.positions.row(static_cast<Eigen::Index>(l)) = mesh.positions.row(piece.ids[l]);
+  }
+  piece.triangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  for (std::size_t k = 0; k < kept.size(); ++k)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      piece.triangles(static_cast<Eigen::Index>(k), c) = static_cast<std::int32_t>(local[mesh.triangles(kept[k], c)]);
+    }
+  }
+  return piece;
+}
+
+/// Pieces by the angle around the z axis.
+std::vector<int> ownersByAngle(const test::Mesh& mesh, int pieces)
+{
+  std::vector<int> owner(static_cast<std::size_t>(mesh.positions.rows()));
+  for (std::size_t v = 0; v < owner.size(); ++v)
+  {
+    const double angle = std::atan2(mesh.positions(v, 1), mesh.positions(v, 0)) + M_PI; // [0, 2π]
+    owner[v] = std::min(pieces - 1, static_cast<int>(angle / (2.0 * M_PI) * pieces));
+  }
+  return owner;
+}
+
+struct DistributedRun
+{
+  std::vector<double> signature; // n×m in global order
+  double sigma = 0.0;
+};
+
+/// Runs the pieces concurrently; HaloExchange publishes owned rows to a global table and reads the halo back.
+DistributedRun runDistributed(const test::Mesh& mesh, const std::vector<Piece>& pieces, const SignatureOptions& options)
+{
+  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
+  const int m = options.numberOfLevels;
+  const int count = static_cast<int>(pieces.size());
+  OwnedMeasures global;
+  for (const Piece& piece : pieces)
+  {
+    const OwnedMeasures own = ownedMeasures(piece.positions, piece.triangles, piece.ids, piece.owned);
+    global.edgeLengthSum += own.edgeLengthSum;
+    global.edgeCount += own.edgeCount;
+    global.area += own.area;
+  }
+  DistributedRun run;
+  run.signature.assign(n * m, std::nan(""));
+  std::vector<double> table;
+  std::mutex tableMutex;
+  Barrier barrier(count);
+  std::vector<std::thread> threads;
+  std::vector<double> sigmas(pieces.size());
+  for (int r = 0; r < count; ++r)
+  {
+    threads.emplace_back([&, r] {
+      const Piece& piece = pieces[r];
+      const HaloExchange exchange = [&](double* rows, int components) {
+        barrier.wait();
+        {
+          std::lock_guard<std::mutex> lock(tableMutex);
+          table.resize(n * components);
+          for (std::size_t l = 0; l < piece.owned; ++l)
+          {
+            std::copy_n(rows + l * components, components, table.data() + piece.ids[l] * components);
+          }
+        }
+        barrier.wait();
+        for (std::size_t l = piece.owned; l < piece.ids.size(); ++l)
+        {
+          std::copy_n(table.data() + piece.ids[l] * components, components, rows + l * components);
+        }
+      };
+      std::vector<double> own(piece.owned * m);
+      const SignatureResult result = computeDistributedLaplacianPyramidSignature(piece.positions, piece.triangles,
+        piece.owned, global, options, exchange, SignatureOutput{ own.data(), nullptr });
+      sigmas[r] = result.sigma;
+      for (std::size_t l = 0; l < piece.owned; ++l)
+      {
+        std::copy_n(own.data() + l * m, m, run.signature.data() + piece.ids[l] * m);
+      }
+    });
+  }
+  for (std::thread& thread : threads)
+  {
+    thread.join();
+  }
+  run.sigma = sigmas[0];
+  return run;
+}
+
+double maxRelativeDifference(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    worst = std::max(worst, std::abs(a[i] - b[i]) / std::max(std::abs(b[i]), 1e-300));
+  }
+  return worst;
+}
+
+TEST(DistributedLaplacianPyramid, ThreePiecesMatchTheSerialSignature)
+{
+  const test::Mesh mesh = test::icosphere(3);
+  SignatureOptions options;
+  options.numberOfLevels = 12;
+  options.sigmaFactor = 1.5; // a ball of several rings, so the 3σ halo reaches past the 1-ring
+  const SignatureResult serial = computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, options);
+  const std::vector<int> owner = ownersByAngle(mesh, 3);
+  std::vector<Piece> pieces;
+  for (int r = 0; r < 3; ++r)
+  {
+    pieces.push_back(makePiece(mesh, owner, r, 3.0 * serial.sigma));
+    ASSERT_GT(pieces.back().ids.size(), pieces.back().owned + 20); // a real halo
+  }
+  const DistributedRun run = runDistributed(mesh, pieces, options);
+  EXPECT_NEAR(run.sigma, serial.sigma, 1e-14 * serial.sigma);
+  EXPECT_LT(maxRelativeDifference(run.signature, serial.signature), 1e-12);
+}
+
+TEST(DistributedLaplacianPyramid, AHaloTooSmallGivesAnotherSignature)
+{
+  // The check above could not fail if the halo did not matter: with only the 1-ring corners, G is truncated.
+  const test::Mesh mesh = test::icosphere(3);
+  SignatureOptions options;
+  options.numberOfLevels = 12;
+  options.sigmaFactor = 1.5;
+  const SignatureResult serial = computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, options);
+  const std::vector<int> owner = ownersByAngle(mesh, 3);
+  std::vector<Piece> pieces;
+  for (int r = 0; r < 3; ++r)
+  {
+    pieces.push_back(makePiece(mesh, owner, r, 0.0));
+  }
+  const DistributedRun run = runDistributed(mesh, pieces, options);
+  EXPECT_GT(maxRelativeDifference(run.signature, serial.signature), 1e-6);
+}
+
+TEST(DistributedLaplacianPyramid, OwnedMeasuresSumToTheSerialMeanEdgeAndArea)
+{
+  const test::Mesh mesh = test::planarGrid(12, 0.2);
+  std::vector<int> owner(static_cast<std::size_t>(mesh.positions.rows()));
+  for (std::size_t v = 0; v < owner.size(); ++v)
+  {
+    owner[v] = std::min(3, static_cast<int>(mesh.positions(v, 0) / 3.0)); // four bands along x
+  }
+  OwnedMeasures sum;
+  for (int r = 0; r < 4; ++r)
+  {
+    const Piece piece = makePiece(mesh, owner, r, 0.0);
+    const OwnedMeasures own = ownedMeasures(piece.positions, piece.triangles, piece.ids, piece.owned);
+    sum.edgeLengthSum += own.edgeLengthSum;
+    sum.edgeCount += own.edgeCount;
+    sum.area += own.area;
+  }
+  const MeshTopology topology = buildMeshTopology(static_cast<std::size_t>(mesh.positions.rows()), mesh.triangles);
+  EXPECT_EQ(sum.edgeCount, 12 * 13 * 2 + 12 * 12); // rows, columns and one diagonal per cell
+  EXPECT_NEAR(sum.edgeLengthSum / sum.edgeCount, meanEdgeLength(mesh.positions, mesh.triangles, topology), 1e-14);
+  EXPECT_NEAR(sum.area, surfaceArea(mesh.positions, mesh.triangles), 1e-12);
+}
+
+TEST(DistributedLaplacianPyramid, RefusesMovingGaussianNeighbourhoods)
+{
+  const test::Mesh mesh = test::icosphere(1);
+  SignatureOptions options;
+  options.gaussianWeights = GaussianWeights::Updated;
+  const std::vector<std::int64_t> ids(static_cast<std::size_t>(mesh.positions.rows()));
+  OwnedMeasures global{ 1.0, 1, 1.0 };
+  std::vector<double> out(ids.size() * 30);
+  EXPECT_THROW(computeDistributedLaplacianPyramidSignature(mesh.positions, mesh.triangles, ids.size(), global,
+                 options, [](double*, int) {}, SignatureOutput{ out.data(), nullptr }),
+    std::invalid_argument);
+}
+
+TEST(DistributedContext, OwnedRowsOfAPieceWithTheirRingsMatchTheWholeMesh)
+{
+  const test::Mesh mesh = test::icosphere(3);
+  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
+  const int m = 3, nr = 4;
+  std::vector<double> signature(n * m);
+  for (std::size_t i = 0; i < signature.size(); ++i)
+  {
+    signature[i] = std::sin(0.37 * static_cast<double>(i)) + 1.5;
+  }
+  const SparseRows rings = buildOneRings(mesh.triangles, buildMeshTopology(n, mesh.triangles));
+  std::vector<double> whole(n * m * (nr + 1));
+  contextSignature(rings, &mesh.positions, signature.data(), m, nr, whole.data());
+
+  // Piece: the vertices with x > 0.3, then every vertex within nr hops; the triangles at vertices < nr hops away.
+  std::vector<int> hops(n, -1);
+  std::queue<std::size_t> queue;
+  std::vector<std::int64_t> ids;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    if (mesh.positions(v, 0) > 0.3)
+    {
+      hops[v] = 0;
+      queue.push(v);
+      ids.push_back(static_cast<std::int64_t>(v));
+    }
+  }
+  const std::size_t owned = ids.size();
+  while (!queue.empty())
+  {
+    const std::size_t v = queue.front();
+    queue.pop();
+    for (std::int64_t e = rings.rowStart[v]; e < rings.rowStart[v + 1]; ++e)
+    {
+      const std::size_t w = static_cast<std::size_t>(rings.column[e]);
+      if (hops[w] < 0 && hops[v] < nr)
+      {
+        hops[w] = hops[v] + 1;
+        queue.push(w);
+        ids.push_back(static_cast<std::int64_t>(w));
+      }
+    }
+  }
+  std::vector<std::int32_t> local(n, -1);
+  for (std::size_t l = 0; l < ids.size(); ++l)
+  {
+    local[ids[l]] = static_cast<std::int32_t>(l);
+  }
+  std::vector<std::array<std::int32_t, 3>> kept;
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+  {
+    const auto tri = mesh.triangles.row(t);
+    const bool inner = std::any_of(tri.data(), tri.data() + 3, [&](std::int32_t v) { return hops[v] >= 0 && hops[v] < nr; });
+    if (inner)
+    {
+      kept.push_back({ local[tri[0]], local[tri[1]], local[tri[2]] });
+    }
+  }
+  Triangles triangles(static_cast<Eigen::Index>(kept.size()), 3);
+  Points positions(static_cast<Eigen::Index>(ids.size()), 3);
+  std::vector<double> pieceSignature(ids.size() * m);
+  for (std::size_t k = 0; k < kept.size(); ++k)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ASSERT_GE(kept[k][c], 0);
+      triangles(static_cast<Eigen::Index>(k), c) = kept[k][c];
+    }
+  }
+  for (std::size_t l = 0; l < ids.size(); ++l)
+  {
+    positions.row(static_cast<Eigen::Index>(l)) = mesh.positions.row(ids[l]);
+    std::copy_n(signature.data() + ids[l] * m, m, pieceSignature.data() + l * m);
+  }
+  ASSERT_LT(ids.size(), n); // a real cut
+  const SparseRows pieceRings = buildOneRings(triangles, buildMeshTopology(ids.size(), triangles));
+  std::vector<double> context(owned * m * (nr + 1));
+  contextSignature(pieceRings, &positions, pieceSignature.data(), m, nr, context.data(), serialFor, {}, owned);
+  const std::size_t width = static_cast<std::size_t>(m) * (nr + 1);
+  for (std::size_t l = 0; l < owned; ++l)
+  {
+    for (std::size_t k = 0; k < width; ++k)
+    {
+      ASSERT_NEAR(context[l * width + k], whole[ids[l] * width + k], 1e-12) << "vertex " << ids[l] << " value " << k;
+    }
+  }
+}
+
+} // namespace
+} // namespace lps
