@@ -24,7 +24,7 @@ if (LPS_SANITIZE)
 endif ()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-set(lps_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMisc
+set(lps_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMisc ParallelCore
   IOXML IOLegacy IOPLY IOGeometry FiltersCore FiltersSources
   IOImage RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle)
 if (LPS_WITH_PARAVIEW)

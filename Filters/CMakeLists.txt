@@ -12,9 +12,11 @@ vtk_module_add_module(LaplacianPyramid::Filters
     vtkSpectralSignatureFilter
     vtkWaveKernelSignature
   SOURCES
+    lpsDistributedSurface.cxx
     lpsVTKMeshConversion.cxx
     lpsVTKSelection.cxx
   PRIVATE_HEADERS
+    lpsDistributedSurface.h
     lpsVTKMeshConversion.h
     lpsVTKSelection.h)
 vtk_module_link(LaplacianPyramid::Filters PRIVATE LaplacianPyramid::Core)

@@ -1,6 +1,7 @@
 #include "vtkContextSignature.h"
 
 #include "ContextSignature.h"
+#include "lpsDistributedSurface.h"
 #include "lpsVTKMeshConversion.h"
 
 #include <vtkDataObject.h>
@@ -8,6 +9,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -17,10 +19,70 @@
 #include <string>
 
 vtkStandardNewMacro(vtkContextSignature);
+vtkCxxSetObjectMacro(vtkContextSignature, Controller, vtkMultiProcessController);
+
+namespace
+{
+/// The context of this process's piece of a mesh spread over controller's processes (collective; the signature
+/// array was checked on every process).
+bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
+  const double* values, int m, int nr, double* context)
+{
+  lps::vtk::DistributedSurface surface;
+  if (!surface.build(filter, input, controller))
+  {
+    return false;
+  }
+  surface.growRings(std::max(nr - 1, 0)); // the 1-rings of every vertex fewer than nr hops from an owned one
+  surface.finishHalo();
+  filter->UpdateProgress(0.1);
+  const std::size_t n = surface.vertexCount(), owned = surface.ownedCount();
+  std::vector<double> signature(n * m);
+  const std::vector<std::int32_t>& local = surface.pieceVertices();
+  for (std::size_t k = 0; k < local.size(); ++k)
+  {
+    if (static_cast<std::size_t>(local[k]) < owned)
+    {
+      std::copy_n(values + k * m, m, signature.data() + static_cast<std::size_t>(local[k]) * m);
+    }
+  }
+  surface.exchange(signature.data(), m);
+  const std::size_t width = static_cast<std::size_t>(m) * (nr + 1);
+  std::vector<double> ownedContext(owned * width);
+  try
+  {
+    const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
+    const lps::Triangles triangles = surface.triangles();
+    const lps::Points positions = surface.positions();
+    const lps::SparseRows rings =
+      lps::buildOneRings(triangles, lps::buildMeshTopology(n, triangles, parallel), parallel);
+    // Abort requests are not honoured here: a process that stopped alone would leave the others waiting.
+    lps::contextSignature(rings, &positions, signature.data(), m, nr, ownedContext.data(), parallel,
+      [filter](double f) {
+        filter->UpdateProgress(0.1 + 0.85 * f);
+        return true;
+      },
+      owned);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(filter, "Context signature failed: " << e.what());
+    return false;
+  }
+  surface.valuesOfPiece(ownedContext.data(), static_cast<int>(width), context);
+  return true;
+}
+} // namespace
 
 vtkContextSignature::vtkContextSignature()
 {
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "LPS");
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+vtkContextSignature::~vtkContextSignature()
+{
+  this->SetController(nullptr);
 }
 
 int vtkContextSignature::RequestData(
@@ -38,67 +100,94 @@ int vtkContextSignature::RequestData(
     vtkErrorMacro("NumberOfRings is " << this->NumberOfRings << "; set it to 0 or more (default 10).");
     return 0;
   }
-  lps::vtk::TriangleMeshView mesh;
-  switch (lps::vtk::readSurface(this, input, "the context", mesh))
+  const lps::vtk::Distribution distribution = lps::vtk::distributionOf(this->Controller, input);
+  if (distribution == lps::vtk::Distribution::Idle)
   {
-    case lps::vtk::SurfaceInput::Empty: return 1;
-    case lps::vtk::SurfaceInput::Invalid: return 0;
-    case lps::vtk::SurfaceInput::Ready: break;
+    output->ShallowCopy(input);
+    return 1;
+  }
+  const bool distributed = distribution == lps::vtk::Distribution::Distributed;
+  lps::vtk::TriangleMeshView mesh;
+  if (!distributed) // a distributed piece is read by DistributedSurface::build, on every process together
+  {
+    switch (lps::vtk::readSurface(this, input, "the context", mesh))
+    {
+      case lps::vtk::SurfaceInput::Empty: return 1;
+      case lps::vtk::SurfaceInput::Invalid: return 0;
+      case lps::vtk::SurfaceInput::Ready: break;
+    }
   }
   vtkDataArray* signature = this->GetInputArrayToProcess(0, inputVector);
   if (!signature)
   {
     signature = input->GetPointData()->GetArray("LPS"); // no (or an empty) selection: the default
   }
+  std::vector<double> copy;
+  const double* values = signature && lps::vtk::isPointArrayOf(this, signature, input)
+    ? lps::vtk::contiguousDoubles(signature, copy)
+    : nullptr;
+  const vtkIdType n = input->GetNumberOfPoints();
+  const int m = signature ? signature->GetNumberOfComponents() : 0;
+  bool usable = values != nullptr;
   if (!signature)
   {
     vtkErrorMacro("The input has no point signature array to average (default LPS): apply Laplacian Pyramid "
                   "Signature (or HKS/WKS) first, or choose the array with SetInputArrayToProcess.");
-    return 0;
   }
-  if (!lps::vtk::isPointArrayOf(this, signature, input))
-  {
-    return 0;
-  }
-
-  const int m = signature->GetNumberOfComponents();
-  const vtkIdType n = input->GetNumberOfPoints();
-  const std::string name = std::string("Context") + (signature->GetName() ? signature->GetName() : "Signature");
-  vtkSmartPointer<vtkDoubleArray> context = lps::vtk::newLargeDoubleArray(name.c_str(), m * (this->NumberOfRings + 1), n);
-  std::vector<double> copy;
-  const double* values = lps::vtk::contiguousDoubles(signature, copy);
   // A NaN would spread to every vertex whose rings reach it.
-  if (!std::all_of(values, values + n * m, [](double v) { return std::isfinite(v); }))
+  else if (values && !std::all_of(values, values + n * m, [](double v) { return std::isfinite(v); }))
   {
     vtkErrorMacro("The array '" << (signature->GetName() ? signature->GetName() : "")
                                 << "' has NaN or infinite values: recompute it on a mesh without NaN or Inf "
                                    "coordinates.");
+    usable = false;
+  }
+  if (distributed && !lps::vtk::ProcessGroup(this->Controller).all(usable) && usable)
+  {
+    vtkErrorMacro("Another process has no usable signature array (see its message); this process stops too.");
     return 0;
   }
-  try
+  if (!usable)
   {
-    const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
-    const lps::SparseRows rings = lps::buildOneRings(
-      mesh.triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles, parallel), parallel);
-    this->UpdateProgress(0.1);
-    if (this->GetAbortExecute())
+    return 0;
+  }
+
+  const std::string name = std::string("Context") + (signature->GetName() ? signature->GetName() : "Signature");
+  vtkSmartPointer<vtkDoubleArray> context = lps::vtk::newLargeDoubleArray(name.c_str(), m * (this->NumberOfRings + 1), n);
+  if (distributed)
+  {
+    if (!distributedContext(this, this->Controller, input, values, m, this->NumberOfRings, context->GetPointer(0)))
+    {
+      return 0;
+    }
+  }
+  else
+  {
+    try
+    {
+      const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
+      const lps::SparseRows rings = lps::buildOneRings(
+        mesh.triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles, parallel), parallel);
+      this->UpdateProgress(0.1);
+      if (this->GetAbortExecute())
+      {
+        return 1;
+      }
+      lps::contextSignature(rings, &mesh.positions, values, m, this->NumberOfRings, context->GetPointer(0),
+        parallel, [this](double f) {
+          this->UpdateProgress(0.1 + 0.9 * f);
+          return !this->GetAbortExecute();
+        });
+    }
+    catch (const lps::Cancelled&)
     {
       return 1;
     }
-    lps::contextSignature(rings, &mesh.positions, values, m, this->NumberOfRings, context->GetPointer(0), parallel,
-      [this](double f) {
-        this->UpdateProgress(0.1 + 0.9 * f);
-        return !this->GetAbortExecute();
-      });
-  }
-  catch (const lps::Cancelled&)
-  {
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("Context signature failed: " << e.what());
-    return 0;
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("Context signature failed: " << e.what());
+      return 0;
+    }
   }
   output->ShallowCopy(input);
   output->GetPointData()->AddArray(context);
@@ -110,4 +199,5 @@ void vtkContextSignature::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfRings: " << this->NumberOfRings << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
 }

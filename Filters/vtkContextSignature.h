@@ -7,12 +7,18 @@
  * its arrays plus the point array "Context<name>" (e.g. "ContextLPS"), m·(NumberOfRings+1) components, ring-major:
  * component i·m + k is ring i, level k + 1. The signature is chosen with SetInputArrayToProcess (default the point
  * array "LPS"); HKS and WKS work too. The algorithm lives in Filters/Core/ContextSignature.h.
+ *
+ * Distributed (the mesh partitioned over several processes of Controller): each process fetches the triangles
+ * NumberOfRings − 1 rings beyond its own vertices and the signature of that halo once, then computes its own rows;
+ * the result equals the serial run's up to summation order.
  */
 #ifndef vtkContextSignature_h
 #define vtkContextSignature_h
 
 #include "vtkLaplacianPyramidFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
+
+class vtkMultiProcessController;
 
 class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkContextSignature : public vtkPolyDataAlgorithm
 {
@@ -25,15 +31,22 @@ public:
   /// nr, the outermost ring (≥ 0, default 10).
   vtkSetMacro(NumberOfRings, int);
   vtkGetMacro(NumberOfRings, int);
+
+  ///@{
+  /// The processes a partitioned mesh is spread over; default: the global controller (pvbatch's MPI controller).
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
   ///@}
 
 protected:
   vtkContextSignature();
-  ~vtkContextSignature() override = default;
+  ~vtkContextSignature() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfRings = 10;
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkContextSignature(const vtkContextSignature&) = delete;

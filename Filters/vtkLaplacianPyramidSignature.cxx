@@ -1,12 +1,15 @@
 #include "vtkLaplacianPyramidSignature.h"
 
+#include "DistributedLaplacianPyramid.h"
 #include "LaplacianPyramidSignature.h"
+#include "lpsDistributedSurface.h"
 #include "lpsVTKMeshConversion.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -16,6 +19,7 @@
 #include <string>
 
 vtkStandardNewMacro(vtkLaplacianPyramidSignature);
+vtkCxxSetObjectMacro(vtkLaplacianPyramidSignature, Controller, vtkMultiProcessController);
 
 /// The operators of the last run and the geometry they were built on; σ and the Gaussian mode are checked by
 /// lps::SignatureOperators::matches.
@@ -25,9 +29,129 @@ struct vtkLaplacianPyramidSignature::OperatorCache
   lps::SignatureOperators operators;
 };
 
-vtkLaplacianPyramidSignature::vtkLaplacianPyramidSignature() = default;
+namespace
+{
+/// The signature arrays: LPS (m components) and, when asked, LPSDelta (3m), tuples rows each.
+vtkSmartPointer<vtkDoubleArray> newSignatureArray(int m, vtkIdType rows)
+{
+  vtkSmartPointer<vtkDoubleArray> signature = lps::vtk::newLargeDoubleArray("LPS", m, rows);
+  for (int k = 0; k < m; ++k)
+  {
+    signature->SetComponentName(k, ("S" + std::to_string(k + 1)).c_str());
+  }
+  return signature;
+}
 
-vtkLaplacianPyramidSignature::~vtkLaplacianPyramidSignature() = default;
+vtkSmartPointer<vtkDoubleArray> newDeltaArray(int m, vtkIdType rows)
+{
+  vtkSmartPointer<vtkDoubleArray> delta = lps::vtk::newLargeDoubleArray("LPSDelta", 3 * m, rows);
+  for (int k = 0; k < m; ++k)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      delta->SetComponentName(3 * k + a, ("delta" + std::to_string(k + 1) + "XYZ"[a]).c_str());
+    }
+  }
+  return delta;
+}
+
+void attachSignature(vtkPolyData* input, vtkPolyData* output, vtkDoubleArray* signature, vtkDoubleArray* delta,
+  const lps::SignatureResult& result)
+{
+  output->ShallowCopy(input);
+  output->GetPointData()->AddArray(signature);
+  output->GetPointData()->SetActiveScalars("LPS"); // the array users colour by; Context picks it by default
+  if (delta)
+  {
+    output->GetPointData()->AddArray(delta);
+  }
+  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSSigma", &result.sigma, 1));
+  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSScale", &result.scale, 1));
+}
+/// What a distributed run tells the filter besides its output.
+struct DistributedRun
+{
+  lps::SignatureResult result;
+  vtkIdType owned = 0, halo = 0;
+};
+
+/// The run on this process's piece of a mesh spread over controller's processes (collective).
+bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
+  vtkPolyData* output, const lps::SignatureOptions& options, DistributedRun& run)
+{
+  filter->UpdateProgress(0.0);
+  lps::vtk::DistributedSurface surface;
+  if (!surface.build(filter, input, controller))
+  {
+    return false;
+  }
+  const lps::vtk::ProcessGroup& group = surface.group();
+  // σ from the mean edge length of the whole mesh: each edge is counted by the owner of its lower-id end.
+  lps::OwnedMeasures global = lps::ownedMeasures(surface.positions(), surface.triangles(), surface.globalIds(),
+    surface.ownedCount());
+  global.edgeLengthSum = group.sum(global.edgeLengthSum);
+  global.edgeCount = group.sum(global.edgeCount);
+  global.area = group.sum(global.area);
+  const double meanEdge = global.edgeCount > 0 ? global.edgeLengthSum / static_cast<double>(global.edgeCount) : 0.0;
+  const double sigma = options.sigma > 0.0 ? options.sigma : options.sigmaFactor * meanEdge;
+  if (!(sigma > 0.0) || !std::isfinite(sigma) || options.gaussianWeights != lps::GaussianWeights::Fixed)
+  {
+    const char* why = options.gaussianWeights != lps::GaussianWeights::Fixed
+      ? "GaussianWeights Updated cannot run on a mesh spread over several processes (its 3σ neighbourhoods move "
+        "with the vertices); use Fixed, or run on one process."
+      : "The mean edge length is 0, so σ = SigmaFactor × mean edge length is 0; set Sigma > 0.";
+    vtkErrorWithObjectMacro(filter, << why);
+    return false;
+  }
+  surface.addSpatialHalo(3.0 * sigma);
+  surface.finishHalo();
+  filter->UpdateProgress(0.1);
+
+  const std::size_t owned = surface.ownedCount();
+  const int m = options.numberOfLevels;
+  std::vector<double> ownedSignature(owned * m), ownedDelta(options.keepDelta ? owned * 3 * m : 0);
+  lps::SignatureResult& result = run.result;
+  try
+  {
+    // Abort requests are not honoured here: a process that stopped alone would leave the others waiting.
+    result = lps::computeDistributedLaplacianPyramidSignature(surface.positions(), surface.triangles(), owned,
+      global, options, [&surface](double* rows, int components) { surface.exchange(rows, components); },
+      lps::SignatureOutput{ ownedSignature.data(), options.keepDelta ? ownedDelta.data() : nullptr },
+      lps::vtk::smpParallelFor(), [filter](double fraction) {
+        filter->UpdateProgress(0.1 + 0.85 * fraction);
+        return true;
+      });
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(filter, "3DLPS failed: " << e.what()); // the same parameters and global sums on every process
+    return false;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  vtkSmartPointer<vtkDoubleArray> signature = newSignatureArray(m, n);
+  surface.valuesOfPiece(ownedSignature.data(), m, signature->GetPointer(0));
+  vtkSmartPointer<vtkDoubleArray> delta;
+  if (options.keepDelta)
+  {
+    delta = newDeltaArray(m, n);
+    surface.valuesOfPiece(ownedDelta.data(), 3 * m, delta->GetPointer(0));
+  }
+  run.owned = static_cast<vtkIdType>(owned);
+  run.halo = static_cast<vtkIdType>(surface.vertexCount() - owned);
+  attachSignature(input, output, signature, delta, result);
+  return true;
+}
+} // namespace
+
+vtkLaplacianPyramidSignature::vtkLaplacianPyramidSignature()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+vtkLaplacianPyramidSignature::~vtkLaplacianPyramidSignature()
+{
+  this->SetController(nullptr);
+}
 
 void vtkLaplacianPyramidSignature::ReleaseOperatorCache()
 {
@@ -92,6 +216,25 @@ int vtkLaplacianPyramidSignature::RequestData(
       return 0;
   }
 
+  switch (lps::vtk::distributionOf(this->Controller, input))
+  {
+    case lps::vtk::Distribution::Idle: output->ShallowCopy(input); return 1;
+    case lps::vtk::Distribution::Distributed:
+    {
+      DistributedRun run;
+      if (!distributedSignature(this, this->Controller, input, output, options, run))
+      {
+        return 0;
+      }
+      this->OwnedVertices = run.owned;
+      this->HaloVertices = run.halo;
+      this->OperatorBuildSeconds = run.result.operatorSeconds;
+      this->LevelsSeconds = run.result.levelSeconds;
+      this->ReusedOperators = false;
+      return 1;
+    }
+    case lps::vtk::Distribution::Serial: break;
+  }
   lps::vtk::TriangleMeshView mesh;
   switch (lps::vtk::readSurface(this, input, "the signature", mesh))
   {
@@ -103,23 +246,8 @@ int vtkLaplacianPyramidSignature::RequestData(
   // The core writes straight into the output arrays.
   const vtkIdType n = input->GetNumberOfPoints();
   const int m = this->NumberOfLevels;
-  vtkSmartPointer<vtkDoubleArray> signature = lps::vtk::newLargeDoubleArray("LPS", m, n);
-  for (int k = 0; k < m; ++k)
-  {
-    signature->SetComponentName(k, ("S" + std::to_string(k + 1)).c_str());
-  }
-  vtkSmartPointer<vtkDoubleArray> delta;
-  if (this->OutputDeltaCoordinates)
-  {
-    delta = lps::vtk::newLargeDoubleArray("LPSDelta", 3 * m, n);
-    for (int k = 0; k < m; ++k)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        delta->SetComponentName(3 * k + a, ("delta" + std::to_string(k + 1) + "XYZ"[a]).c_str());
-      }
-    }
-  }
+  vtkSmartPointer<vtkDoubleArray> signature = newSignatureArray(m, n);
+  vtkSmartPointer<vtkDoubleArray> delta = this->OutputDeltaCoordinates ? newDeltaArray(m, n) : nullptr;
 
   lps::SignatureResult result;
   double buildSeconds = 0.0;
@@ -164,15 +292,7 @@ int vtkLaplacianPyramidSignature::RequestData(
 
   this->OperatorBuildSeconds = buildSeconds + result.operatorSeconds;
   this->LevelsSeconds = result.levelSeconds;
-  output->ShallowCopy(input);
-  output->GetPointData()->AddArray(signature);
-  output->GetPointData()->SetActiveScalars("LPS"); // the array users colour by; Context picks it by default
-  if (delta)
-  {
-    output->GetPointData()->AddArray(delta);
-  }
-  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSSigma", &result.sigma, 1));
-  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSScale", &result.scale, 1));
+  attachSignature(input, output, signature, delta, result);
   return 1;
 }
 
@@ -186,4 +306,5 @@ void vtkLaplacianPyramidSignature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LaplacianWeights: " << (this->LaplacianWeights == LAPLACIAN_FIXED ? "Fixed" : "Updated") << "\n";
   os << indent << "ScaleNormalization: " << this->ScaleNormalization << "\n";
   os << indent << "OutputDeltaCoordinates: " << this->OutputDeltaCoordinates << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
 }

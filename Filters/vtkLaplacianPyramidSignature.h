@@ -17,6 +17,12 @@
  * (their MTimes and sizes), σ and GaussianWeights stay the same: changing NumberOfLevels, LaplacianWeights,
  * ScaleNormalization or OutputDeltaCoordinates re-runs only the levels. G holds about 8·n·(neighbours in 3σ) bytes
  * of 12 bytes each; ReleaseOperatorCache() frees it.
+ *
+ * Distributed (pvbatch/pvserver under mpiexec, the mesh partitioned by D3): when several processes of Controller
+ * hold cells, each computes the rows of the vertices it owns and, per level, exchanges only the values of its halo
+ * (the vertices within 3σ and the 1-rings of its own), which gives every vertex the serial run's values up to
+ * summation order. Vertices are matched across processes by the GlobalIds point attribute, or by their exact
+ * coordinates when there is none. GaussianWeights Updated is refused there, and G is not kept between runs.
  */
 #ifndef vtkLaplacianPyramidSignature_h
 #define vtkLaplacianPyramidSignature_h
@@ -25,6 +31,8 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory>
+
+class vtkMultiProcessController;
 
 class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkLaplacianPyramidSignature : public vtkPolyDataAlgorithm
 {
@@ -115,6 +123,18 @@ public:
   /// Frees the kept operators; the next run rebuilds them.
   void ReleaseOperatorCache();
 
+  ///@{
+  /// The processes a partitioned mesh is spread over; default: the global controller (pvbatch's MPI controller).
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  ///@{
+  /// Of the last distributed run on this process: the vertices it owns, and the halo copies it exchanged.
+  vtkGetMacro(OwnedVertices, vtkIdType);
+  vtkGetMacro(HaloVertices, vtkIdType);
+  ///@}
+
 protected:
   vtkLaplacianPyramidSignature();
   ~vtkLaplacianPyramidSignature() override;
@@ -131,8 +151,12 @@ protected:
   double OperatorBuildSeconds = 0.0;
   double LevelsSeconds = 0.0;
   bool ReusedOperators = false;
+  vtkMultiProcessController* Controller = nullptr;
+  vtkIdType OwnedVertices = 0;
+  vtkIdType HaloVertices = 0;
 
 private:
+
   struct OperatorCache;
   std::unique_ptr<OperatorCache> Cache;
 

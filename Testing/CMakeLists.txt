@@ -53,11 +53,35 @@ if (LPS_WITH_PARAVIEW)
     ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "levels 30" TIMEOUT 120)
 endif ()
 
+# Distributed runs (issue 8): the 3DLPS and Context on a mesh D3 partitioned over 2 MPI ranks of pvbatch, against
+# the serial run. CI runs as root, hence --allow-run-as-root; --oversubscribe allows more ranks than cores.
+if (LPS_WITH_PARAVIEW)
+  find_program(LPS_MPIEXEC NAMES mpiexec)
+  if (LPS_MPIEXEC)
+    add_test(NAME mpi.distributed_signature_and_context_2_ranks
+      COMMAND "${LPS_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2 "${LPS_PVBATCH}" --symmetric
+              "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_mpi_distributed.py" bunny_npm.off)
+    set_tests_properties(mpi.distributed_signature_and_context_2_ranks PROPERTIES
+      ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "mpi distributed ok" TIMEOUT 300)
+  else ()
+    add_test(NAME mpi.distributed_signature_and_context_2_ranks
+      COMMAND sh -c "echo 'SKIPPED: mpiexec not found at configure time (apt-get install openmpi-bin, then re-run cmake)'; exit 77")
+    set_tests_properties(mpi.distributed_signature_and_context_2_ranks PROPERTIES SKIP_RETURN_CODE 77)
+  endif ()
+endif ()
+
 # Segmentation through the CLI: .seg face order, metrics, both readings, bad input (renders the picture, hence X).
 add_test(NAME cli.segment_and_evaluate
   COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_segment_cli.py")
 set_tests_properties(cli.segment_and_evaluate PROPERTIES
   ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "segment CLI ok" TIMEOUT 120 RESOURCE_LOCK x_display)
+
+# lps batch over a folder of good and bad meshes: statuses and summary.csv, SIGKILL and resume, a finished batch
+# rerun, two ranks by environment and by mpiexec (when installed), the bestview step (X display), bad arguments.
+add_test(NAME cli.batch
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli_batch.py")
+set_tests_properties(cli.batch PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "batch CLI ok" TIMEOUT 180 RESOURCE_LOCK x_display)
 
 # Issue 7: every command on broken files, unusable meshes and bad options exits non-zero with an lps: error: line
 # (render and bestview open the X display when the input is good).

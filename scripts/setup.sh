@@ -11,6 +11,7 @@ PACKAGES=(
   libcgns-dev libjsoncpp-dev libprotobuf-dev libgl-dev libx11-dev libxt-dev zlib1g-dev libgdal-dev
   libgtest-dev python3-numpy python3-scipy libspectra-dev
   dpkg-dev file # cpack -G DEB and dpkg-shlibdeps (the install.debian_package test)
+  openmpi-bin # mpiexec for the distributed tests (mpi.*) and `mpiexec lps batch`
 )
 
 missing=()

@@ -1,0 +1,95 @@
+"""Times the 3DLPS and Context on one mesh partitioned over the MPI ranks of pvbatch (issue 8's scaling figures).
+
+    mpiexec -n N pvbatch --symmetric Examples/Python/mpi_scaling.py [--resolution R] [--levels 30] [--rings 10]
+
+Rank 0 makes a UV sphere of about R² vertices (or reads --mesh FILE), D3 (vtkPDistributedDataFilter) partitions it,
+and each rank runs the filters on its piece with the MPI controller (one thread per rank: ParaView's VTK uses the
+Sequential SMP backend). Prints, from rank 0, the slowest rank's seconds per stage, the halo and the peak memory.
+With one rank the filters take their serial path.
+"""
+import argparse
+import resource
+import time
+
+from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+from vtkmodules.vtkFiltersParallelGeometry import vtkPDistributedDataFilter
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
+
+from lps import vtkContextSignature, vtkLaplacianPyramidSignature, vtkOFFMeshReader
+
+
+def reduce(controller, value, operation):
+    send, receive = vtkDoubleArray(), vtkDoubleArray()
+    send.InsertNextValue(value)
+    controller.AllReduce(send, receive, operation)
+    return receive.GetValue(0)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--resolution", type=int, default=500)
+    parser.add_argument("--mesh")
+    parser.add_argument("--levels", type=int, default=30)
+    parser.add_argument("--rings", type=int, default=10)
+    args = parser.parse_args()
+    controller = vtkMultiProcessController.GetGlobalController()
+    rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+    slowest = lambda seconds: reduce(controller, seconds, vtkCommunicator.MAX_OP)
+    total = lambda value: reduce(controller, value, vtkCommunicator.SUM_OP)
+
+    mesh = vtkPolyData()
+    if rank == 0:
+        if args.mesh:
+            source = vtkOFFMeshReader()
+            source.SetFileName(args.mesh)
+        else:
+            source = vtkSphereSource()
+            source.SetThetaResolution(args.resolution)
+            source.SetPhiResolution(args.resolution)
+        source.Update()
+        mesh.ShallowCopy(source.GetOutput())
+        mesh.GetPointData().Initialize()  # the sphere's normals are not needed
+    start = time.perf_counter()
+    if size > 1:
+        d3 = vtkPDistributedDataFilter()
+        d3.SetController(controller)
+        d3.SetInputData(mesh)
+        surface = vtkDataSetSurfaceFilter()
+        surface.SetInputConnection(d3.GetOutputPort())
+        surface.Update()
+        piece = vtkPolyData()
+        piece.ShallowCopy(surface.GetOutput())
+    else:
+        piece = mesh
+    partition = slowest(time.perf_counter() - start)
+
+    signature = vtkLaplacianPyramidSignature()
+    signature.SetNumberOfLevels(args.levels)
+    signature.SetInputData(piece)
+    start = time.perf_counter()
+    signature.Update()
+    lps_seconds = slowest(time.perf_counter() - start)
+    context = vtkContextSignature()
+    context.SetNumberOfRings(args.rings)
+    context.SetInputConnection(signature.GetOutputPort())
+    start = time.perf_counter()
+    context.Update()
+    context_seconds = slowest(time.perf_counter() - start)
+
+    owned = signature.GetOwnedVertices() if size > 1 else piece.GetNumberOfPoints()
+    halo = signature.GetHaloVertices() if size > 1 else 0
+    vertices = total(owned)
+    worst_halo = slowest(halo / max(owned, 1))
+    memory = slowest(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0)
+    levels = slowest(signature.GetLevelsSeconds())
+    build = slowest(signature.GetOperatorBuildSeconds())
+    if rank == 0:
+        print(f"ranks {size}: {int(vertices)} vertices; partition {partition:.2f} s; 3DLPS {lps_seconds:.2f} s "
+              f"(operators {build:.2f} s, {args.levels} levels {levels:.2f} s); Context (nr {args.rings}) "
+              f"{context_seconds:.2f} s; 3DLPS halo/owned ≤ {worst_halo:.3f}; peak memory per rank ≤ {memory:.0f} MiB")
+
+
+main()

@@ -1,0 +1,601 @@
+#include "lpsDistributedSurface.h"
+
+#include "lpsVTKMeshConversion.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCommunicator.h>
+#include <vtkDataArray.h>
+#include <vtkMultiProcessController.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+namespace lps
+{
+namespace vtk
+{
+namespace
+{
+constexpr int CountTag = 28417, DataTag = 28418; // the filters' messages, apart from ParaView's own
+
+template <typename T>
+void sendVector(vtkMultiProcessController* controller, const std::vector<T>& data, int remote)
+{
+  vtkIdType count = static_cast<vtkIdType>(data.size());
+  controller->Send(&count, 1, remote, CountTag);
+  if (count > 0)
+  {
+    controller->Send(data.data(), count, remote, DataTag);
+  }
+}
+
+template <typename T>
+std::vector<T> receiveVector(vtkMultiProcessController* controller, int remote)
+{
+  vtkIdType count = 0;
+  controller->Receive(&count, 1, remote, CountTag);
+  std::vector<T> data(static_cast<std::size_t>(count));
+  if (count > 0)
+  {
+    controller->Receive(data.data(), count, remote, DataTag);
+  }
+  return data;
+}
+
+/// The bits of a coordinate, with −0 read as +0 (they compare equal).
+std::int64_t coordinateBits(double x)
+{
+  if (x == 0.0)
+  {
+    x = 0.0;
+  }
+  std::int64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return bits;
+}
+
+int directoryOf(const std::array<std::int64_t, 3>& key, int size)
+{
+  std::uint64_t h = 1469598103934665603ULL; // FNV-1a over the key's words
+  for (const std::int64_t word : key)
+  {
+    h = (h ^ static_cast<std::uint64_t>(word)) * 1099511628211ULL;
+  }
+  return static_cast<int>(h % static_cast<std::uint64_t>(size));
+}
+} // namespace
+
+ProcessGroup::ProcessGroup(vtkMultiProcessController* controller)
+  : Controller(controller)
+{
+  if (controller)
+  {
+    this->Rank = controller->GetLocalProcessId();
+    this->Size = controller->GetNumberOfProcesses();
+  }
+}
+
+bool ProcessGroup::all(bool value) const
+{
+  if (this->Size == 1)
+  {
+    return value;
+  }
+  int mine = value ? 1 : 0, result = 0;
+  this->Controller->AllReduce(&mine, &result, 1, vtkCommunicator::MIN_OP);
+  return result == 1;
+}
+
+double ProcessGroup::sum(double value) const
+{
+  if (this->Size == 1)
+  {
+    return value;
+  }
+  double result = 0.0;
+  this->Controller->AllReduce(&value, &result, 1, vtkCommunicator::SUM_OP);
+  return result;
+}
+
+std::int64_t ProcessGroup::sum(std::int64_t value) const
+{
+  if (this->Size == 1)
+  {
+    return value;
+  }
+  vtkTypeInt64 mine = value, result = 0;
+  this->Controller->AllReduce(&mine, &result, 1, vtkCommunicator::SUM_OP);
+  return result;
+}
+
+std::vector<double> ProcessGroup::allGather(const std::vector<double>& mine) const
+{
+  std::vector<double> all(mine.size() * this->Size);
+  if (this->Size == 1)
+  {
+    return mine;
+  }
+  this->Controller->AllGather(mine.data(), all.data(), static_cast<vtkIdType>(mine.size()));
+  return all;
+}
+
+template <typename T>
+std::vector<std::vector<T>> ProcessGroup::trade(const std::vector<std::vector<T>>& outgoing) const
+{
+  std::vector<std::vector<T>> incoming(this->Size);
+  for (int round = 0; round < this->Size; ++round)
+  {
+    const int partner = ((round - this->Rank) % this->Size + this->Size) % this->Size;
+    if (partner == this->Rank)
+    {
+      incoming[partner] = outgoing[partner];
+    }
+    else if (this->Rank < partner)
+    {
+      sendVector(this->Controller, outgoing[partner], partner);
+      incoming[partner] = receiveVector<T>(this->Controller, partner);
+    }
+    else
+    {
+      incoming[partner] = receiveVector<T>(this->Controller, partner);
+      sendVector(this->Controller, outgoing[partner], partner);
+    }
+  }
+  return incoming;
+}
+
+std::vector<std::vector<double>> ProcessGroup::allToAll(const std::vector<std::vector<double>>& outgoing) const
+{
+  return this->trade(outgoing);
+}
+
+std::vector<std::vector<std::int64_t>> ProcessGroup::allToAll(
+  const std::vector<std::vector<std::int64_t>>& outgoing) const
+{
+  static_assert(sizeof(std::int64_t) == sizeof(vtkTypeInt64), "64-bit ids");
+  std::vector<std::vector<vtkTypeInt64>> converted(outgoing.size());
+  for (std::size_t r = 0; r < outgoing.size(); ++r)
+  {
+    converted[r].assign(outgoing[r].begin(), outgoing[r].end());
+  }
+  const std::vector<std::vector<vtkTypeInt64>> received = this->trade(converted);
+  std::vector<std::vector<std::int64_t>> result(received.size());
+  for (std::size_t r = 0; r < received.size(); ++r)
+  {
+    result[r].assign(received[r].begin(), received[r].end());
+  }
+  return result;
+}
+
+Distribution distributionOf(vtkMultiProcessController* controller, vtkPolyData* input)
+{
+  if (!controller || controller->GetNumberOfProcesses() < 2)
+  {
+    return Distribution::Serial;
+  }
+  const bool holds = input->GetNumberOfCells() > 0;
+  const std::int64_t holding = ProcessGroup(controller).sum(std::int64_t(holds ? 1 : 0));
+  if (holding > 1)
+  {
+    return Distribution::Distributed;
+  }
+  return holds || holding == 0 ? Distribution::Serial : Distribution::Idle;
+}
+
+std::int32_t DistributedSurface::addVertex(std::int64_t id, int owner, const double* xyz)
+{
+  const auto found = this->LocalOf.find(id);
+  if (found != this->LocalOf.end())
+  {
+    return found->second;
+  }
+  const std::int32_t local = static_cast<std::int32_t>(this->Ids.size());
+  this->LocalOf.emplace(id, local);
+  this->Ids.push_back(id);
+  this->Owner.push_back(owner);
+  this->Coordinates.insert(this->Coordinates.end(), xyz, xyz + 3);
+  this->Expanded.push_back(owner == this->Group->rank());
+  return local;
+}
+
+void DistributedSurface::addTriangle(const std::array<std::int32_t, 3>& corners)
+{
+  // The same triangle from two processes (or as a ghost cell) is merged; its orientation is kept.
+  std::array<std::int64_t, 3> key = { this->Ids[corners[0]], this->Ids[corners[1]], this->Ids[corners[2]] };
+  const int first = static_cast<int>(std::min_element(key.begin(), key.end()) - key.begin());
+  std::rotate(key.begin(), key.begin() + first, key.end());
+  if (this->TriangleOf.emplace(key, static_cast<std::int32_t>(this->Corners.size())).second)
+  {
+    this->Corners.push_back(corners);
+  }
+}
+
+void DistributedSurface::shareTriangles(const std::vector<std::vector<std::int32_t>>& trianglesFor)
+{
+  const int size = this->Group->size();
+  std::vector<std::vector<std::int64_t>> ids(size);
+  std::vector<std::vector<double>> xyz(size);
+  for (int r = 0; r < size; ++r)
+  {
+    for (const std::int32_t t : trianglesFor[r])
+    {
+      for (const std::int32_t v : this->Corners[t])
+      {
+        ids[r].push_back(this->Ids[v]);
+        ids[r].push_back(this->Owner[v]);
+        xyz[r].insert(xyz[r].end(), &this->Coordinates[3 * v], &this->Coordinates[3 * v] + 3);
+      }
+    }
+  }
+  const auto receivedIds = this->Group->allToAll(ids);
+  const auto receivedXyz = this->Group->allToAll(xyz);
+  for (int r = 0; r < size; ++r)
+  {
+    if (r == this->Group->rank())
+    {
+      continue;
+    }
+    for (std::size_t t = 0; 6 * t < receivedIds[r].size(); ++t)
+    {
+      std::array<std::int32_t, 3> corners;
+      for (int c = 0; c < 3; ++c)
+      {
+        corners[c] = this->addVertex(receivedIds[r][6 * t + 2 * c], static_cast<int>(receivedIds[r][6 * t + 2 * c + 1]),
+          &receivedXyz[r][9 * t + 3 * c]);
+      }
+      this->addTriangle(corners);
+    }
+  }
+}
+
+bool DistributedSurface::build(vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiProcessController* controller)
+{
+  this->Group.reset(new ProcessGroup(controller));
+  const ProcessGroup& group = *this->Group;
+  const int size = group.size(), rank = group.rank();
+
+  // 1. This piece on its own: triangles, finite positions, global ids when it has them.
+  TriangleMeshView mesh;
+  std::string problem;
+  try
+  {
+    mesh = toTriangleMesh(piece);
+  }
+  catch (const std::exception& e)
+  {
+    problem = std::string("cannot read the input piece: ") + e.what();
+  }
+  const vtkIdType n = piece->GetNumberOfPoints();
+  if (problem.empty() && !mesh.positions.allFinite())
+  {
+    problem = "the piece has NaN or infinite point coordinates; remove or fix those points first";
+  }
+  vtkDataArray* idArray = piece->GetPointData()->GetGlobalIds();
+  std::vector<std::int64_t> pieceIds;
+  if (idArray && problem.empty())
+  {
+    if (idArray->GetNumberOfComponents() != 1 || idArray->GetNumberOfTuples() != n)
+    {
+      problem = "the GlobalIds point array must have one component and one value per point";
+    }
+    else
+    {
+      pieceIds.resize(static_cast<std::size_t>(n));
+      for (vtkIdType k = 0; k < n && problem.empty(); ++k)
+      {
+        const double id = idArray->GetTuple1(k);
+        if (!(id >= 0.0) || id != std::floor(id))
+        {
+          problem = "the GlobalIds point array holds " + std::to_string(id) + "; ids must be integers ≥ 0";
+        }
+        pieceIds[k] = static_cast<std::int64_t>(id);
+      }
+    }
+  }
+  if (!group.all(problem.empty()))
+  {
+    if (!problem.empty())
+    {
+      vtkErrorWithObjectMacro(filter, "Process " << rank << " of " << size << ": " << problem << ".");
+    }
+    else
+    {
+      vtkErrorWithObjectMacro(filter, "Another process could not use its piece of the mesh (see its message); "
+                                      "process " << rank << " stops too.");
+    }
+    return false;
+  }
+  const bool givenIds = group.all(idArray != nullptr);
+
+  // 2. A directory spread over the processes by key: each key's owner is the lowest rank that sent it, and, when
+  //    the ids are generated, its id is its place among the directory's sorted keys after the lower directories.
+  std::vector<std::array<std::int64_t, 3>> keys(static_cast<std::size_t>(n));
+  std::vector<std::vector<std::int64_t>> toDirectory(size);
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    keys[k] = givenIds ? std::array<std::int64_t, 3>{ pieceIds[k], 0, 0 }
+                       : std::array<std::int64_t, 3>{ coordinateBits(mesh.positions(k, 0)),
+                           coordinateBits(mesh.positions(k, 1)), coordinateBits(mesh.positions(k, 2)) };
+    const int d = givenIds ? static_cast<int>(pieceIds[k] % size) : directoryOf(keys[k], size);
+    toDirectory[d].insert(toDirectory[d].end(), keys[k].begin(), keys[k].end());
+  }
+  const auto asked = group.allToAll(toDirectory);
+  std::map<std::array<std::int64_t, 3>, std::pair<int, std::int64_t>> entries; // key → (owner, id)
+  for (int r = 0; r < size; ++r)
+  {
+    for (std::size_t i = 0; i < asked[r].size(); i += 3)
+    {
+      const std::array<std::int64_t, 3> key = { asked[r][i], asked[r][i + 1], asked[r][i + 2] };
+      auto inserted = entries.emplace(key, std::make_pair(r, key[0]));
+      inserted.first->second.first = std::min(inserted.first->second.first, r);
+    }
+  }
+  if (!givenIds)
+  {
+    const std::vector<double> counts = group.allGather({ static_cast<double>(entries.size()) });
+    std::int64_t next = 0;
+    for (int r = 0; r < rank; ++r)
+    {
+      next += static_cast<std::int64_t>(counts[r]);
+    }
+    for (auto& entry : entries)
+    {
+      entry.second.second = next++;
+    }
+  }
+  std::vector<std::vector<std::int64_t>> answers(size);
+  for (int r = 0; r < size; ++r)
+  {
+    for (std::size_t i = 0; i < asked[r].size(); i += 3)
+    {
+      const auto& entry = entries.at({ asked[r][i], asked[r][i + 1], asked[r][i + 2] });
+      answers[r].push_back(entry.second);
+      answers[r].push_back(entry.first);
+    }
+  }
+  const auto answered = group.allToAll(answers);
+  std::vector<std::int64_t> ids(static_cast<std::size_t>(n));
+  std::vector<int> owners(static_cast<std::size_t>(n));
+  std::vector<std::size_t> nextAnswer(size, 0);
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    const int d = givenIds ? static_cast<int>(pieceIds[k] % size) : directoryOf(keys[k], size);
+    ids[k] = answered[d][nextAnswer[d]++];
+    owners[k] = static_cast<int>(answered[d][nextAnswer[d]++]);
+  }
+
+  // 3. The local vertices, owned ones first, and this piece's triangles at owned vertices.
+  this->PieceVertex.assign(static_cast<std::size_t>(n), -1);
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      if ((owners[k] == rank) == (pass == 0))
+      {
+        this->PieceVertex[k] = this->addVertex(ids[k], owners[k], mesh.positions.row(k).data());
+      }
+    }
+    if (pass == 0)
+    {
+      this->Owned = this->Ids.size();
+    }
+  }
+  std::vector<std::vector<std::int32_t>> trianglesFor(size);
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+  {
+    const std::array<std::int32_t, 3> corners = { this->PieceVertex[mesh.triangles(t, 0)],
+      this->PieceVertex[mesh.triangles(t, 1)], this->PieceVertex[mesh.triangles(t, 2)] };
+    const std::size_t before = this->Corners.size();
+    this->addTriangle(corners);
+    if (this->Corners.size() == before)
+    {
+      continue; // a duplicate within the piece
+    }
+    const std::int32_t local = static_cast<std::int32_t>(before);
+    for (int c = 0; c < 3; ++c)
+    {
+      const int owner = this->Owner[corners[c]];
+      if (owner != rank && (trianglesFor[owner].empty() || trianglesFor[owner].back() != local))
+      {
+        trianglesFor[owner].push_back(local);
+      }
+    }
+  }
+  this->shareTriangles(trianglesFor);
+  // Keep the triangles at owned vertices only: the others belong to other processes' rows.
+  this->TriangleOf.clear();
+  const std::vector<std::array<std::int32_t, 3>> all = std::move(this->Corners);
+  this->Corners.clear();
+  for (const auto& corners : all)
+  {
+    if (std::any_of(corners.begin(), corners.end(), [&](std::int32_t v) { return static_cast<std::size_t>(v) < this->Owned; }))
+    {
+      this->addTriangle(corners);
+    }
+  }
+  this->TrianglesAt.assign(this->Owned, {});
+  for (std::size_t t = 0; t < this->Corners.size(); ++t)
+  {
+    for (const std::int32_t v : this->Corners[t])
+    {
+      if (static_cast<std::size_t>(v) < this->Owned &&
+        (this->TrianglesAt[v].empty() || this->TrianglesAt[v].back() != static_cast<std::int32_t>(t)))
+      {
+        this->TrianglesAt[v].push_back(static_cast<std::int32_t>(t));
+      }
+    }
+  }
+  return true;
+}
+
+void DistributedSurface::addSpatialHalo(double radius)
+{
+  const int size = this->Group->size(), rank = this->Group->rank();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> box = { inf, inf, inf, -inf, -inf, -inf };
+  for (std::size_t v = 0; v < this->Owned; ++v)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      box[a] = std::min(box[a], this->Coordinates[3 * v + a]);
+      box[3 + a] = std::max(box[3 + a], this->Coordinates[3 * v + a]);
+    }
+  }
+  const std::vector<double> boxes = this->Group->allGather(box);
+  // A little over the radius: G's ball is open (< 3σ), and a vertex sent needlessly costs only its exchange.
+  const double reach2 = radius * radius * (1.0 + 1e-9);
+  std::vector<std::vector<std::int64_t>> ids(size);
+  std::vector<std::vector<double>> xyz(size);
+  for (int r = 0; r < size; ++r)
+  {
+    if (r == rank || !(boxes[6 * r] <= boxes[6 * r + 3]))
+    {
+      continue; // itself, or a process that owns nothing
+    }
+    for (std::size_t v = 0; v < this->Owned; ++v)
+    {
+      double d2 = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double x = this->Coordinates[3 * v + a];
+        const double gap = std::max({ boxes[6 * r + a] - x, 0.0, x - boxes[6 * r + 3 + a] });
+        d2 += gap * gap;
+      }
+      if (d2 <= reach2)
+      {
+        ids[r].push_back(this->Ids[v]);
+        xyz[r].insert(xyz[r].end(), &this->Coordinates[3 * v], &this->Coordinates[3 * v] + 3);
+      }
+    }
+  }
+  const auto receivedIds = this->Group->allToAll(ids);
+  const auto receivedXyz = this->Group->allToAll(xyz);
+  for (int r = 0; r < size; ++r)
+  {
+    for (std::size_t i = 0; i < receivedIds[r].size(); ++i)
+    {
+      if (r != rank)
+      {
+        this->addVertex(receivedIds[r][i], r, &receivedXyz[r][3 * i]);
+      }
+    }
+  }
+}
+
+void DistributedSurface::growRings(int rounds)
+{
+  const int size = this->Group->size();
+  for (int round = 0; round < rounds; ++round)
+  {
+    // Ask the owners of the corners not yet expanded for every triangle at them.
+    std::vector<std::vector<std::int64_t>> wanted(size);
+    for (const auto& corners : this->Corners)
+    {
+      for (const std::int32_t v : corners)
+      {
+        if (!this->Expanded[v])
+        {
+          this->Expanded[v] = true;
+          wanted[this->Owner[v]].push_back(this->Ids[v]);
+        }
+      }
+    }
+    const auto asked = this->Group->allToAll(wanted);
+    std::vector<std::vector<std::int32_t>> trianglesFor(size);
+    for (int r = 0; r < size; ++r)
+    {
+      for (const std::int64_t id : asked[r])
+      {
+        const std::int32_t v = this->LocalOf.at(id);
+        trianglesFor[r].insert(trianglesFor[r].end(), this->TrianglesAt[v].begin(), this->TrianglesAt[v].end());
+      }
+      std::sort(trianglesFor[r].begin(), trianglesFor[r].end());
+      trianglesFor[r].erase(std::unique(trianglesFor[r].begin(), trianglesFor[r].end()), trianglesFor[r].end());
+    }
+    this->shareTriangles(trianglesFor);
+  }
+}
+
+void DistributedSurface::finishHalo()
+{
+  const int size = this->Group->size();
+  this->HaloRows.assign(size, {});
+  std::vector<std::vector<std::int64_t>> wanted(size);
+  for (std::size_t v = this->Owned; v < this->Ids.size(); ++v)
+  {
+    this->HaloRows[this->Owner[v]].push_back(static_cast<std::int32_t>(v));
+    wanted[this->Owner[v]].push_back(this->Ids[v]);
+  }
+  const auto asked = this->Group->allToAll(wanted);
+  this->SendRows.assign(size, {});
+  for (int r = 0; r < size; ++r)
+  {
+    for (const std::int64_t id : asked[r])
+    {
+      this->SendRows[r].push_back(this->LocalOf.at(id));
+    }
+  }
+}
+
+void DistributedSurface::exchange(double* rows, int components) const
+{
+  const int size = this->Group->size();
+  std::vector<std::vector<double>> outgoing(size);
+  for (int r = 0; r < size; ++r)
+  {
+    for (const std::int32_t v : this->SendRows[r])
+    {
+      outgoing[r].insert(outgoing[r].end(), rows + static_cast<std::size_t>(v) * components,
+        rows + static_cast<std::size_t>(v + 1) * components);
+    }
+  }
+  const auto incoming = this->Group->allToAll(outgoing);
+  for (int r = 0; r < size; ++r)
+  {
+    for (std::size_t i = 0; i < this->HaloRows[r].size(); ++i)
+    {
+      std::copy_n(incoming[r].data() + i * components, components,
+        rows + static_cast<std::size_t>(this->HaloRows[r][i]) * components);
+    }
+  }
+}
+
+void DistributedSurface::valuesOfPiece(const double* ownedRows, int components, double* out) const
+{
+  std::vector<double> all(this->Ids.size() * components);
+  std::copy_n(ownedRows, this->Owned * components, all.data());
+  this->exchange(all.data(), components);
+  for (std::size_t k = 0; k < this->PieceVertex.size(); ++k)
+  {
+    std::copy_n(all.data() + static_cast<std::size_t>(this->PieceVertex[k]) * components, components,
+      out + k * components);
+  }
+}
+
+Points DistributedSurface::positions() const
+{
+  Points p(static_cast<Eigen::Index>(this->Ids.size()), 3);
+  std::copy(this->Coordinates.begin(), this->Coordinates.end(), p.data());
+  return p;
+}
+
+Triangles DistributedSurface::triangles() const
+{
+  Triangles t(static_cast<Eigen::Index>(this->Corners.size()), 3);
+  for (std::size_t i = 0; i < this->Corners.size(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      t(static_cast<Eigen::Index>(i), c) = this->Corners[i][c];
+    }
+  }
+  return t;
+}
+
+} // namespace vtk
+} // namespace lps

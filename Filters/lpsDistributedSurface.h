@@ -1,0 +1,127 @@
+// A triangle mesh distributed over the processes of a vtkMultiProcessController (pvbatch / pvserver under mpiexec),
+// as the distributed filters see it: each process owns some vertices and holds, after them, the halo its
+// operators reach (issue 8). Everything here is collective: every process calls the same methods in the same order.
+//
+//  - Identity: the input's GlobalIds point attribute, or ids generated from the exact coordinates (points that
+//    D3 duplicated on several processes are bit-identical copies) when it has none.
+//  - Ownership: a vertex belongs to the lowest-ranked process that holds it (a directory spread over the processes
+//    by id, so no process ever sees the whole mesh).
+//  - Triangles: every triangle with a corner at an owned vertex, once (duplicates, e.g. ghost cells, merged by
+//    their corner ids).
+//  - Halo: the other corners of those triangles; addSpatialHalo adds every vertex within a radius of an owned
+//    vertex (G's 3σ ball), growRings the triangles nr − 1 rings further out (the context's rings).
+#pragma once
+
+#include "Types.h"
+
+#include <array>
+#include <map>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkDataArray;
+class vtkMultiProcessController;
+class vtkPolyData;
+
+namespace lps
+{
+namespace vtk
+{
+
+/// The collective operations the distributed filters need, over any vtkMultiProcessController.
+class ProcessGroup
+{
+public:
+  explicit ProcessGroup(vtkMultiProcessController* controller);
+
+  int rank() const { return this->Rank; }
+  int size() const { return this->Size; }
+
+  /// True on every process when value is true on every process.
+  bool all(bool value) const;
+  double sum(double value) const;
+  std::int64_t sum(std::int64_t value) const;
+  /// values[r] of process r, on every process.
+  std::vector<double> allGather(const std::vector<double>& mine) const;
+
+  /// outgoing[r] goes to process r; returns incoming[r] from process r (a pairwise schedule: in round s, process
+  /// p trades with (s − p) mod size, the lower rank sending first, so blocking sends never deadlock).
+  std::vector<std::vector<double>> allToAll(const std::vector<std::vector<double>>& outgoing) const;
+  std::vector<std::vector<std::int64_t>> allToAll(const std::vector<std::vector<std::int64_t>>& outgoing) const;
+
+private:
+  template <typename T>
+  std::vector<std::vector<T>> trade(const std::vector<std::vector<T>>& outgoing) const;
+
+  vtkMultiProcessController* Controller;
+  int Rank = 0, Size = 1;
+};
+
+/// How a filter runs under controller: on its own (one process, or one process holding all the cells; the others
+/// hold none and pass their empty input on), or distributed. Collective when there are several processes.
+enum class Distribution
+{
+  Serial,
+  Idle,       ///< another process holds the whole mesh: pass the empty input through, silently
+  Distributed ///< several processes hold cells
+};
+Distribution distributionOf(vtkMultiProcessController* controller, vtkPolyData* input);
+
+class DistributedSurface
+{
+public:
+  /// Reads this process's piece and builds ownership and the owned vertices' triangles. Returns false on every
+  /// process when the piece of any process cannot be used; the process at fault reports why through filter's
+  /// error event, the others that another process failed.
+  bool build(vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiProcessController* controller);
+
+  /// Adds (with their input positions) every vertex of the mesh within radius of an owned vertex.
+  void addSpatialHalo(double radius);
+
+  /// Adds the triangles at every halo vertex fewer than `rounds` + 1 hops from an owned vertex, and their corners.
+  void growRings(int rounds);
+
+  /// Fixes the halo and the exchange plan: call after the last addSpatialHalo/growRings, before exchange.
+  void finishHalo();
+
+  /// Overwrites the halo rows [ownedCount, vertexCount) of an n×components array with the owners' rows.
+  void exchange(double* rows, int components) const;
+
+  /// Values for the piece's own points: row k of out = row inputVertex(k) of the local n×components values,
+  /// the owned rows computed here and the others fetched from their owners (collective).
+  void valuesOfPiece(const double* ownedRows, int components, double* out) const;
+
+  std::size_t ownedCount() const { return this->Owned; }
+  std::size_t vertexCount() const { return this->Ids.size(); }
+  const std::vector<std::int64_t>& globalIds() const { return this->Ids; }
+  Points positions() const;
+  Triangles triangles() const;
+  /// The local vertex of each point of the piece given to build.
+  const std::vector<std::int32_t>& pieceVertices() const { return this->PieceVertex; }
+  const ProcessGroup& group() const { return *this->Group; }
+
+private:
+  std::int32_t addVertex(std::int64_t id, int owner, const double* xyz);
+  /// Sends each of the given triangles (local corners) to the processes listed for it, and merges what arrives.
+  void shareTriangles(const std::vector<std::vector<std::int32_t>>& trianglesFor);
+  void addTriangle(const std::array<std::int32_t, 3>& corners);
+
+  std::unique_ptr<ProcessGroup> Group;
+  std::vector<std::int64_t> Ids;     // local vertex → global id (owned first)
+  std::vector<int> Owner;            // local vertex → owning process
+  std::vector<double> Coordinates;   // local vertex → input position
+  std::unordered_map<std::int64_t, std::int32_t> LocalOf;
+  std::size_t Owned = 0;
+  std::vector<std::array<std::int32_t, 3>> Corners;         // local triangles
+  std::map<std::array<std::int64_t, 3>, std::int32_t> TriangleOf; // corner ids (rotated, orientation kept)
+  std::vector<std::vector<std::int32_t>> TrianglesAt;       // owned vertex → its triangles, for growRings
+  std::vector<bool> Expanded;                               // local vertex → its triangles are all here
+  std::vector<std::int32_t> PieceVertex;
+  std::vector<std::vector<std::int32_t>> SendRows; // process → owned rows it asked for
+  std::vector<std::vector<std::int32_t>> HaloRows; // process → halo rows it sends, in that order
+};
+
+} // namespace vtk
+} // namespace lps

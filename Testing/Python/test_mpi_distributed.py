@@ -1,0 +1,171 @@
+"""The distributed 3DLPS and Context under `mpiexec -n N pvbatch --symmetric` against the serial run (issue 8).
+
+Rank 0 reads a bundled mesh, D3 (vtkPDistributedDataFilter) partitions it over the ranks, vtkDataSetSurfaceFilter
+turns each piece back into polydata, and the filters run on the pieces with the MPI controller. Every rank also
+runs the serial filters on the whole mesh (controller unset) and compares the values of each of its points, found
+by its GlobalIds (case "given ids") or by its exact coordinates (case "generated ids"). Prints one line per case
+and "mpi distributed ok" on rank 0.
+"""
+import os
+import sys
+import time
+
+from vtkmodules.vtkCommonCore import vtkIdTypeArray
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+from vtkmodules.vtkFiltersParallelGeometry import vtkPDistributedDataFilter
+from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
+from vtkmodules.vtkCommonCore import vtkDoubleArray
+
+from lps import vtkContextSignature, vtkLaplacianPyramidSignature, vtkOFFMeshReader
+
+LEVELS, RINGS = 12, 4
+
+
+def reduce_max(controller, value):
+    send, receive = vtkDoubleArray(), vtkDoubleArray()
+    send.InsertNextValue(value)
+    controller.AllReduce(send, receive, vtkCommunicator.MAX_OP)
+    return receive.GetValue(0)
+
+
+def signature_pipeline(mesh, controller):
+    """3DLPS then Context on mesh; controller None runs them serially."""
+    signature = vtkLaplacianPyramidSignature()
+    signature.SetController(controller)
+    signature.SetNumberOfLevels(LEVELS)
+    signature.SetInputData(mesh)
+    context = vtkContextSignature()
+    context.SetController(controller)
+    context.SetNumberOfRings(RINGS)
+    context.SetInputConnection(signature.GetOutputPort())
+    context.Update()
+    return signature, context.GetOutput()
+
+
+def differences(a, b, index):
+    """(scaled, pointwise): the largest |a−b| over the points of a, divided by the largest |b| of the same
+    component (scaled) or by |b| itself (pointwise); point k of a is point index[k] of b."""
+    width = b.GetNumberOfComponents()
+    scale = [max(abs(v) for v in b.GetRange(c)) or 1e-300 for c in range(width)]
+    scaled = pointwise = 0.0
+    for k, i in enumerate(index):
+        for c in range(width):
+            x, y = a.GetComponent(k, c), b.GetComponent(i, c)
+            scaled = max(scaled, abs(x - y) / scale[c])
+            pointwise = max(pointwise, abs(x - y) / max(abs(y), 1e-300))
+    return scaled, pointwise
+
+
+def compare(controller, serial, piece, by_ids):
+    """differences() of LPS and ContextLPS over this rank's points, reduced over the ranks."""
+    if by_ids:
+        ids = piece.GetPointData().GetGlobalIds()
+        index = [int(ids.GetValue(k)) for k in range(piece.GetNumberOfPoints())]
+    else:
+        where = {serial.GetPoint(i): i for i in range(serial.GetNumberOfPoints())}
+        index = [where[piece.GetPoint(k)] for k in range(piece.GetNumberOfPoints())]
+    worst = {}
+    for name in ("LPS", "ContextLPS"):
+        scaled, pointwise = differences(piece.GetPointData().GetArray(name), serial.GetPointData().GetArray(name), index)
+        worst[name] = (reduce_max(controller, scaled), reduce_max(controller, pointwise))
+    return worst
+
+
+def renumbered(mesh):
+    """mesh with its points in reverse order (the cells follow): the same surface, other summation orders."""
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray
+    n = mesh.GetNumberOfPoints()
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    for i in range(n):
+        points.InsertNextPoint(mesh.GetPoint(n - 1 - i))
+    cells = vtkCellArray()
+    polys = mesh.GetPolys()
+    for c in range(mesh.GetNumberOfCells()):
+        corners = mesh.GetCell(c).GetPointIds()
+        cells.InsertNextCell(corners.GetNumberOfIds())
+        for j in range(corners.GetNumberOfIds()):
+            cells.InsertCellPoint(n - 1 - corners.GetId(j))
+    copy = vtkPolyData()
+    copy.SetPoints(points)
+    copy.SetPolys(cells)
+    return copy
+
+
+def main():
+    controller = vtkMultiProcessController.GetGlobalController()
+    rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+    data = os.environ["LPS_TEST_DATA"]
+    reader = vtkOFFMeshReader()
+    reader.SetFileName(os.path.join(data, sys.argv[1] if len(sys.argv) > 1 else "bunny_npm.off"))
+    reader.Update()
+    whole = reader.GetOutput()
+    start = time.perf_counter()
+    _, serial = signature_pipeline(whole, None)
+    serial_seconds = time.perf_counter() - start
+    # The yardstick: how far the serial run moves when only the vertex numbering (the summation order) changes.
+    _, other = signature_pipeline(renumbered(whole), None)
+    n = whole.GetNumberOfPoints()
+    spread = {name: differences(other.GetPointData().GetArray(name), serial.GetPointData().GetArray(name),
+                                [n - 1 - i for i in range(n)]) for name in ("LPS", "ContextLPS")}
+    if rank == 0:
+        print(f"serial, vertices renumbered: largest difference LPS {spread['LPS'][0]:.1e} of the level's largest "
+              f"value ({spread['LPS'][1]:.1e} pointwise), ContextLPS {spread['ContextLPS'][0]:.1e} "
+              f"({spread['ContextLPS'][1]:.1e})")
+
+    failures = []
+    for by_ids in (True, False):
+        mesh = vtkPolyData()
+        if rank == 0:
+            mesh.ShallowCopy(whole)
+            if by_ids:
+                ids = vtkIdTypeArray()
+                ids.SetName("GlobalIds")
+                for i in range(whole.GetNumberOfPoints()):
+                    ids.InsertNextValue(i)
+                mesh.GetPointData().SetGlobalIds(ids)
+        d3 = vtkPDistributedDataFilter()
+        d3.SetController(controller)
+        d3.SetInputData(mesh)
+        surface = vtkDataSetSurfaceFilter()
+        surface.SetInputConnection(d3.GetOutputPort())
+        surface.Update()
+        piece = vtkPolyData()
+        piece.ShallowCopy(surface.GetOutput())
+        if by_ids and piece.GetPointData().GetGlobalIds() is None:
+            failures.append("D3 dropped the GlobalIds attribute")
+            continue
+        cells = piece.GetNumberOfCells()
+        start = time.perf_counter()
+        signature, result = signature_pipeline(piece, controller)
+        seconds = reduce_max(controller, time.perf_counter() - start)
+        worst = compare(controller, serial, result, by_ids)
+        halo = reduce_max(controller, signature.GetHaloVertices() / max(signature.GetOwnedVertices(), 1))
+        smallest = -reduce_max(controller, -cells)
+        label = "given ids" if by_ids else "generated ids"
+        if rank == 0:
+            print(f"{size} ranks, {label}: {whole.GetNumberOfPoints()} points, fewest cells on a rank {int(smallest)}"
+                  f" of {whole.GetNumberOfCells()}; largest difference from the serial run LPS {worst['LPS'][0]:.1e}"
+                  f" of the level's largest value ({worst['LPS'][1]:.1e} pointwise), ContextLPS "
+                  f"{worst['ContextLPS'][0]:.1e} ({worst['ContextLPS'][1]:.1e}); halo/owned ≤ {halo:.2f}; "
+                  f"distributed {seconds:.3f} s, serial {serial_seconds:.3f} s")
+        if smallest <= 0:
+            failures.append(f"{label}: a rank got no cells, so nothing was distributed")
+        for name, (scaled, pointwise) in worst.items():
+            # 1e-9 of the level's scale, as the issue asks; pointwise, small values carry the cancellation of
+            # δ = C − mean(C), as large as the renumbered serial run shows (checked within 100× of it, or 1e-9).
+            if not scaled < 1e-9:
+                failures.append(f"{label}: {name} differs from the serial run by {scaled:.3e} of the level's scale")
+            if not pointwise < max(1e-9, 100 * spread[name][1]):
+                failures.append(f"{label}: {name} differs pointwise by {pointwise:.3e}, more than 100× the "
+                                f"renumbered serial run's {spread[name][1]:.3e}")
+    if rank == 0:
+        if failures:
+            print("FAILED:\n  " + "\n  ".join(failures))
+            sys.exit(1)
+        print("mpi distributed ok")
+
+
+main()
