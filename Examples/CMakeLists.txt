@@ -1,11 +1,13 @@
 # The command-line tool `lps` (build/bin/lps) and the image comparison used by the regression tests.
 add_executable(lps
   Cxx/lps.cxx
+  Cxx/lpsBatchCommand.cxx
   Cxx/lpsBestViewCommand.cxx
   Cxx/lpsEvaluateSegmentationCommand.cxx
   Cxx/lpsMeshIO.cxx
   Cxx/lpsMessages.cxx
   Cxx/lpsRender.cxx
+  Cxx/lpsSteps.cxx
   Cxx/lpsVTPWriter.cxx)
 target_link_libraries(lps PRIVATE
   LaplacianPyramid::Filters

@@ -1,15 +1,15 @@
 // lps: the command-line face of the LaplacianPyramid filters. Every step is a filter of the module; this file
 // only parses arguments, reads, runs the pipeline and writes.
 #include "lpsArguments.h"
+#include "lpsBatchCommand.h"
 #include "lpsBestViewCommand.h"
 #include "lpsEvaluateSegmentationCommand.h"
 #include "lpsMeshIO.h"
 #include "lpsMessages.h"
 #include "lpsRender.h"
+#include "lpsSteps.h"
 
-#include "vtkContextSignature.h"
 #include "vtkHeatKernelSignature.h"
-#include "vtkLabelSwopSegmentation.h"
 #include "vtkSignatureMatcher.h"
 #include "vtkLaplacianPyramidSignature.h"
 #include "vtkWaveKernelSignature.h"
@@ -55,6 +55,8 @@ const char* const Usage = R"(usage:
   lps render IN.vtp -o OUT.png [--array LPS] [--level K] [--size WxH]
   lps evaluate-segmentation MESH PRED.seg|--baseline one|faces TRUTH.seg [TRUTH2.seg ...]
                 [--csv] [--csv-header]
+  lps batch INPUT_DIR -o OUTPUT_DIR [--steps signature,context,segment,bestview] [step options]
+                (resumable, shared by the ranks of mpiexec; lps batch --help)
   lps --version | --help
 
 IN: .off .ply .obj .stl .vtk .vtp. The signature is the point array LPS (one component per level).
@@ -69,36 +71,7 @@ using lps::cli::UsageError;
 using lps::cli::setUpThreads;
 using lps::cli::signatureFilter;
 using lps::cli::with;
-
-/// The mesh with its context signature: LPS computed first when the mesh has none (with the signature options).
-vtkSmartPointer<vtkPolyData> withContext(vtkPolyData* mesh, const Arguments& args, const std::string& name)
-{
-  vtkSmartPointer<vtkPolyData> current = mesh;
-  if (!mesh->GetPointData()->GetArray("LPS"))
-  {
-    vtkSmartPointer<vtkLaplacianPyramidSignature> signature = signatureFilter(args);
-    signature->SetInputData(mesh);
-    if (!lps::cli::updateReportingErrors(signature) || signature->GetOutput()->GetNumberOfPoints() == 0)
-    {
-      std::cerr << "lps: error: the signature of '" << name << "' failed\n";
-      return nullptr;
-    }
-    current = signature->GetOutput();
-  }
-  if (mesh->GetPointData()->GetArray("ContextLPS") && current == mesh && !args.get("--rings"))
-  {
-    return current; // already there, and no other ring count asked for
-  }
-  auto context = vtkSmartPointer<vtkContextSignature>::New();
-  context->SetNumberOfRings(args.integer("--rings", 10));
-  context->SetInputData(current);
-  if (!lps::cli::updateReportingErrors(context) || context->GetOutput()->GetNumberOfPoints() == 0)
-  {
-    std::cerr << "lps: error: the context signature of '" << name << "' failed\n";
-    return nullptr;
-  }
-  return context->GetOutput();
-}
+using lps::cli::withContext;
 
 int runSignature(int argc, char** argv)
 {
@@ -221,19 +194,7 @@ int runSegment(int argc, char** argv)
     throw UsageError("segment needs one input mesh, -n SEGMENTS and -o OUT.vtp");
   }
   setUpThreads(args);
-  auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
-  segmentation->SetNumberOfSegments(args.integer("-n", 2));
-  segmentation->SetLevel(args.integer("--level", 15));
-  segmentation->SetNumberOfRings(args.integer("--rings", 3));
-  segmentation->SetSigma(args.number("--density-sigma", 0.0));
-  segmentation->SetExemplarMode(args.choice("--exemplars",
-    { { "minima", vtkLabelSwopSegmentation::EXEMPLARS_AT_MINIMA },
-      { "maxima", vtkLabelSwopSegmentation::EXEMPLARS_AT_MAXIMA } },
-    vtkLabelSwopSegmentation::EXEMPLARS_AT_MINIMA));
-  segmentation->SetMergeCriterion(args.choice("--merge",
-    { { "ward", vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD },
-      { "boundary", vtkLabelSwopSegmentation::MERGE_BY_BOUNDARY_DENSITY } },
-    vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD));
+  vtkSmartPointer<vtkLabelSwopSegmentation> segmentation = lps::cli::segmentationFilter(args);
 
   StageTimer timer(args.flag("--timing"));
   vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
@@ -273,25 +234,9 @@ int runSegment(int argc, char** argv)
   {
     return EXIT_FAILURE;
   }
-  if (const auto segPath = args.get("--seg"))
+  if (const auto segPath = args.get("--seg"); segPath && !lps::cli::writeSegmentFile(output, *segPath))
   {
-    // Polygons only (vtkPolyData orders its cells verts, lines, polys, strips), in the file's order.
-    std::ofstream out(*segPath);
-    const vtkIdType first = output->GetNumberOfVerts() + output->GetNumberOfLines();
-    for (vtkIdType f = first; f < first + output->GetNumberOfPolys(); ++f)
-    {
-      out << static_cast<long long>(faceLabels->GetTuple1(f)) << "\n";
-    }
-    if (output->GetNumberOfStrips() > 0)
-    {
-      std::cerr << "lps: warning: the .seg file lists the polygons only, not the " << output->GetNumberOfStrips()
-                << " triangle strips\n";
-    }
-    if (!out)
-    {
-      std::cerr << "lps: error: cannot write '" << *segPath << "'\n";
-      return EXIT_FAILURE;
-    }
+    return EXIT_FAILURE;
   }
   timer.stage("write");
   std::vector<long long> faces;
@@ -457,6 +402,10 @@ int main(int argc, char** argv)
     if (command == "segment")
     {
       return runSegment(argc, argv);
+    }
+    if (command == "batch")
+    {
+      return lps::cli::runBatch(argc, argv);
     }
     if (command == "evaluate-segmentation")
     {

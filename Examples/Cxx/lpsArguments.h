@@ -34,6 +34,8 @@ struct Arguments
   std::vector<std::string> positional;
   std::map<std::string, std::string> options;
 
+  Arguments() = default; // options set in code (lps batch hands each step its options this way)
+
   Arguments(int argc, char** argv, int first, const std::vector<std::string>& valued,
     const std::vector<std::string>& flags)
   {

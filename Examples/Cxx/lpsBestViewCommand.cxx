@@ -14,6 +14,7 @@
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkInformation.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -39,17 +40,8 @@ void triple(std::ostream& out, vtkFieldData* data, const char* name, double* val
 }
 } // namespace
 
-int runBestView(int argc, char** argv)
+vtkSmartPointer<vtkBestViewSelector> bestViewSelector(const Arguments& args)
 {
-  const Arguments args(argc, argv, 2,
-    with({ "--output", "--function", "--level", "--array", "--component", "--views", "--size", "--view-angle",
-           "--tolerance", "--json", "--vtp", "--views-vtp", "--threads" },
-      SignatureOptions),
-    { "--exhaustive", "--timing" });
-  if (args.positional.size() != 1 || !args.get("--output"))
-  {
-    throw UsageError("bestview needs one input mesh and -o OUT.png");
-  }
   const int function = args.choice("--function",
     { { "level", vtkBestViewSelector::VIEW_FUNCTION_LEVEL }, { "ranksum", vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM },
       { "array", vtkBestViewSelector::VIEW_FUNCTION_ARRAY } },
@@ -58,7 +50,6 @@ int runBestView(int argc, char** argv)
   {
     throw UsageError("--function array needs --array NAME");
   }
-  setUpThreads(args);
   auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
   selector->SetViewFunction(function);
   selector->SetLevel(args.integer("--level", 1));
@@ -72,6 +63,77 @@ int runBestView(int argc, char** argv)
   {
     selector->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name->c_str());
   }
+  return selector;
+}
+
+bool renderBestView(vtkBestViewSelector* selector, const std::string& pngPath)
+{
+  vtkPolyData* output = selector->GetOutput(0);
+  vtkFieldData* field = output->GetFieldData();
+  RenderOptions render;
+  render.arrayName = "ViewFunction";
+  render.height = selector->GetImageSize();
+  render.width = 3 * render.height / 2; // room for the scalar bar beside the mesh (the view angle is vertical)
+  switch (selector->GetViewFunction())
+  {
+    case vtkBestViewSelector::VIEW_FUNCTION_LEVEL:
+      render.title = "LPS level " + std::to_string(selector->GetLevel());
+      break;
+    case vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM:
+      render.title = "LPS rank sum";
+      break;
+    default:
+      render.title = selector->GetInputArrayInformation(0)->Get(vtkDataObject::FIELD_NAME());
+  }
+  render.useCamera = true;
+  field->GetArray("BestViewPosition")->GetTuple(0, render.cameraPosition);
+  field->GetArray("BestViewFocalPoint")->GetTuple(0, render.cameraFocalPoint);
+  field->GetArray("BestViewUp")->GetTuple(0, render.cameraViewUp);
+  render.cameraViewAngle = field->GetArray("BestViewAngle")->GetTuple1(0);
+  return renderColorMap(output, render, pngPath);
+}
+
+std::string bestViewCamera(vtkBestViewSelector* selector)
+{
+  vtkFieldData* field = selector->GetOutput(0)->GetFieldData();
+  double p[3];
+  std::ostringstream camera;
+  camera << std::setprecision(10);
+  camera << "\"position\": ";
+  triple(camera, field, "BestViewPosition", p);
+  camera << ", \"focal_point\": ";
+  triple(camera, field, "BestViewFocalPoint", p);
+  camera << ", \"up\": ";
+  triple(camera, field, "BestViewUp", p);
+  return camera.str();
+}
+
+std::string bestViewJson(vtkBestViewSelector* selector)
+{
+  vtkFieldData* field = selector->GetOutput(0)->GetFieldData();
+  std::ostringstream json;
+  json << std::setprecision(12) << "{" << bestViewCamera(selector)
+       << ", \"view_angle\": " << field->GetArray("BestViewAngle")->GetTuple1(0)
+       << ", \"score\": " << field->GetArray("BestViewScore")->GetTuple1(0)
+       << ", \"views_evaluated\": " << selector->GetViewsEvaluated()
+       << ", \"seconds\": " << selector->GetSearchSeconds()
+       << "}\n";
+  return json.str();
+}
+
+int runBestView(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2,
+    with({ "--output", "--function", "--level", "--array", "--component", "--views", "--size", "--view-angle",
+           "--tolerance", "--json", "--vtp", "--views-vtp", "--threads" },
+      SignatureOptions),
+    { "--exhaustive", "--timing" });
+  if (args.positional.size() != 1 || !args.get("--output"))
+  {
+    throw UsageError("bestview needs one input mesh and -o OUT.png");
+  }
+  vtkSmartPointer<vtkBestViewSelector> selector = bestViewSelector(args);
+  setUpThreads(args);
 
   StageTimer timer(args.flag("--timing"));
   vtkSmartPointer<vtkPolyData> mesh = readMesh(args.positional[0]);
@@ -80,7 +142,8 @@ int runBestView(int argc, char** argv)
     return EXIT_FAILURE;
   }
   timer.stage("read");
-  if (function != vtkBestViewSelector::VIEW_FUNCTION_ARRAY && !mesh->GetPointData()->GetArray("LPS"))
+  if (selector->GetViewFunction() != vtkBestViewSelector::VIEW_FUNCTION_ARRAY &&
+    !mesh->GetPointData()->GetArray("LPS"))
   {
     vtkSmartPointer<vtkLaplacianPyramidSignature> signature = signatureFilter(args);
     signature->SetInputData(mesh);
@@ -99,48 +162,24 @@ int runBestView(int argc, char** argv)
     return EXIT_FAILURE;
   }
   timer.stage("best view");
-  vtkPolyData* output = selector->GetOutput(0);
-  vtkFieldData* field = output->GetFieldData();
-  const double score = field->GetArray("BestViewScore")->GetTuple1(0);
-  const double angle = field->GetArray("BestViewAngle")->GetTuple1(0);
-  const int views = selector->GetViewsEvaluated();
-  const double seconds = selector->GetSearchSeconds();
-
-  RenderOptions render;
-  render.arrayName = "ViewFunction";
-  render.height = selector->GetImageSize();
-  render.width = 3 * render.height / 2; // room for the scalar bar beside the mesh (the view angle is vertical)
-  render.title = function == vtkBestViewSelector::VIEW_FUNCTION_LEVEL
-    ? "LPS level " + std::to_string(selector->GetLevel())
-    : function == vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM ? std::string("LPS rank sum") : *args.get("--array");
-  render.useCamera = true;
-  field->GetArray("BestViewPosition")->GetTuple(0, render.cameraPosition);
-  field->GetArray("BestViewFocalPoint")->GetTuple(0, render.cameraFocalPoint);
-  field->GetArray("BestViewUp")->GetTuple(0, render.cameraViewUp);
-  render.cameraViewAngle = angle;
-  if (!renderColorMap(output, render, *args.get("--output")))
+  if (!renderBestView(selector, *args.get("--output")))
   {
     return EXIT_FAILURE;
   }
   timer.stage("render");
 
-  double p[3];
-  std::ostringstream camera;
-  camera << std::setprecision(10);
-  camera << "\"position\": ";
-  triple(camera, field, "BestViewPosition", p);
-  camera << ", \"focal_point\": ";
-  triple(camera, field, "BestViewFocalPoint", p);
-  camera << ", \"up\": ";
-  triple(camera, field, "BestViewUp", p);
-  std::cout << std::setprecision(10) << "best view: {" << camera.str() << "}, view angle " << angle << " deg\n"
-            << "U = " << score << " (" << views << " views in " << std::setprecision(3) << seconds << " s, "
-            << views / std::max(seconds, 1e-9) << " views/s); wrote " << *args.get("--output") << "\n";
+  vtkFieldData* field = selector->GetOutput(0)->GetFieldData();
+  const int views = selector->GetViewsEvaluated();
+  const double seconds = selector->GetSearchSeconds();
+  std::cout << std::setprecision(10) << "best view: {" << bestViewCamera(selector) << "}, view angle "
+            << field->GetArray("BestViewAngle")->GetTuple1(0) << " deg\n"
+            << "U = " << field->GetArray("BestViewScore")->GetTuple1(0) << " (" << views << " views in "
+            << std::setprecision(3) << seconds << " s, " << views / std::max(seconds, 1e-9) << " views/s); wrote "
+            << *args.get("--output") << "\n";
   if (const auto json = args.get("--json"))
   {
     std::ofstream out(*json);
-    out << std::setprecision(12) << "{" << camera.str() << ", \"view_angle\": " << angle << ", \"score\": " << score
-        << ", \"views_evaluated\": " << views << ", \"seconds\": " << seconds << "}\n";
+    out << bestViewJson(selector);
     if (!out)
     {
       std::cerr << "lps: error: cannot write '" << *json << "'\n";
@@ -149,7 +188,7 @@ int runBestView(int argc, char** argv)
   }
   if (const auto vtp = args.get("--vtp"))
   {
-    if (!writePolyData(output, *vtp))
+    if (!writePolyData(selector->GetOutput(0), *vtp))
     {
       return EXIT_FAILURE;
     }

@@ -1,0 +1,33 @@
+// The pipeline steps that more than one lps command runs (lps context and match, lps segment and batch), each set
+// from the options of its own command, so that every command computes a step the same way.
+#pragma once
+
+#include "lpsArguments.h"
+
+#include "vtkLabelSwopSegmentation.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkPolyData;
+
+namespace lps
+{
+namespace cli
+{
+
+/// The mesh with its context signature (--rings, default 10): LPS computed first, with the signature options,
+/// when the mesh has none. nullptr (message on stderr naming `name`) on failure.
+vtkSmartPointer<vtkPolyData> withContext(vtkPolyData* mesh, const Arguments& args, const std::string& name);
+
+/// A vtkLabelSwopSegmentation set from the options of lps segment: -n (default 2), --level 15, --rings 3,
+/// --density-sigma 0, --exemplars minima|maxima, --merge ward|boundary. Throws UsageError on a bad choice.
+vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& args);
+
+/// Writes the .seg file of a segmented mesh: the cell array SegmentId of its polygons, one per line, in the
+/// mesh's (the input file's) face order. False (message on stderr) on failure.
+bool writeSegmentFile(vtkPolyData* segmented, const std::string& path);
+
+} // namespace cli
+} // namespace lps
