@@ -14,6 +14,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 
 namespace lps
 {
@@ -61,12 +62,7 @@ std::int64_t coordinateBits(double x)
 
 int directoryOf(const std::array<std::int64_t, 3>& key, int size)
 {
-  std::uint64_t h = 1469598103934665603ULL; // FNV-1a over the key's words
-  for (const std::int64_t word : key)
-  {
-    h = (h ^ static_cast<std::uint64_t>(word)) * 1099511628211ULL;
-  }
-  return static_cast<int>(h % static_cast<std::uint64_t>(size));
+  return static_cast<int>(IdTripleHash()(key) % static_cast<std::uint64_t>(size));
 }
 } // namespace
 
@@ -187,6 +183,22 @@ Distribution distributionOf(vtkMultiProcessController* controller, vtkPolyData* 
   return holds || holding == 0 ? Distribution::Serial : Distribution::Idle;
 }
 
+SerialOnly serialOnly(vtkAlgorithm* filter, vtkPolyData* input, const char* what, const char* why)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  switch (distributionOf(controller, input))
+  {
+    case Distribution::Serial: return SerialOnly::Proceed;
+    case Distribution::Idle: return SerialOnly::PassThrough;
+    case Distribution::Distributed: break;
+  }
+  vtkErrorWithObjectMacro(filter, << what << " does not run on a mesh spread over "
+                                  << controller->GetNumberOfProcesses() << " processes: " << why
+                                  << ". Apply it to the mesh before it is partitioned (D3), or in a serial "
+                                     "pvpython; the 3DLPS and Context filters do run distributed.");
+  return SerialOnly::Refused;
+}
+
 std::int32_t DistributedSurface::addVertex(std::int64_t id, int owner, const double* xyz)
 {
   const auto found = this->LocalOf.find(id);
@@ -215,16 +227,16 @@ void DistributedSurface::addTriangle(const std::array<std::int32_t, 3>& corners)
   }
 }
 
-void DistributedSurface::shareTriangles(const std::vector<std::vector<std::int32_t>>& trianglesFor)
+void DistributedSurface::shareTriangles(const std::vector<std::vector<std::array<std::int32_t, 3>>>& trianglesFor)
 {
   const int size = this->Group->size();
   std::vector<std::vector<std::int64_t>> ids(size);
   std::vector<std::vector<double>> xyz(size);
   for (int r = 0; r < size; ++r)
   {
-    for (const std::int32_t t : trianglesFor[r])
+    for (const auto& corners : trianglesFor[r])
     {
-      for (const std::int32_t v : this->Corners[t])
+      for (const std::int32_t v : corners)
       {
         ids[r].push_back(this->Ids[v]);
         ids[r].push_back(this->Owner[v]);
@@ -313,7 +325,7 @@ bool DistributedSurface::build(vtkAlgorithm* filter, vtkPolyData* piece, vtkMult
   const bool givenIds = group.all(idArray != nullptr);
 
   // 2. A directory spread over the processes by key: each key's owner is the lowest rank that sent it, and, when
-  //    the ids are generated, its id is its place among the directory's sorted keys after the lower directories.
+  //    the ids are generated, its id is its place in the directory after the lower directories' keys.
   std::vector<std::array<std::int64_t, 3>> keys(static_cast<std::size_t>(n));
   std::vector<std::vector<std::int64_t>> toDirectory(size);
   for (vtkIdType k = 0; k < n; ++k)
@@ -325,37 +337,44 @@ bool DistributedSurface::build(vtkAlgorithm* filter, vtkPolyData* piece, vtkMult
     toDirectory[d].insert(toDirectory[d].end(), keys[k].begin(), keys[k].end());
   }
   const auto asked = group.allToAll(toDirectory);
-  std::map<std::array<std::int64_t, 3>, std::pair<int, std::int64_t>> entries; // key → (owner, id)
+  // Keys are numbered in the order they first arrive (processes in rank order), so the lowest rank is the owner.
+  std::unordered_map<std::array<std::int64_t, 3>, std::int64_t, IdTripleHash> entryOf;
+  std::vector<std::pair<int, std::int64_t>> entries; // (owner, id)
+  std::vector<std::vector<std::int64_t>> entryOfAsked(size);
   for (int r = 0; r < size; ++r)
   {
+    entryOf.reserve(entryOf.size() + asked[r].size() / 3);
     for (std::size_t i = 0; i < asked[r].size(); i += 3)
     {
       const std::array<std::int64_t, 3> key = { asked[r][i], asked[r][i + 1], asked[r][i + 2] };
-      auto inserted = entries.emplace(key, std::make_pair(r, key[0]));
-      inserted.first->second.first = std::min(inserted.first->second.first, r);
+      const auto inserted = entryOf.emplace(key, static_cast<std::int64_t>(entries.size()));
+      if (inserted.second)
+      {
+        entries.emplace_back(r, key[0]);
+      }
+      entryOfAsked[r].push_back(inserted.first->second);
     }
   }
   if (!givenIds)
   {
     const std::vector<double> counts = group.allGather({ static_cast<double>(entries.size()) });
-    std::int64_t next = 0;
+    std::int64_t first = 0;
     for (int r = 0; r < rank; ++r)
     {
-      next += static_cast<std::int64_t>(counts[r]);
+      first += static_cast<std::int64_t>(counts[r]);
     }
-    for (auto& entry : entries)
+    for (std::size_t e = 0; e < entries.size(); ++e)
     {
-      entry.second.second = next++;
+      entries[e].second = first + static_cast<std::int64_t>(e);
     }
   }
   std::vector<std::vector<std::int64_t>> answers(size);
   for (int r = 0; r < size; ++r)
   {
-    for (std::size_t i = 0; i < asked[r].size(); i += 3)
+    for (const std::int64_t e : entryOfAsked[r])
     {
-      const auto& entry = entries.at({ asked[r][i], asked[r][i + 1], asked[r][i + 2] });
-      answers[r].push_back(entry.second);
-      answers[r].push_back(entry.first);
+      answers[r].push_back(entries[e].second);
+      answers[r].push_back(entries[e].first);
     }
   }
   const auto answered = group.allToAll(answers);
@@ -371,6 +390,7 @@ bool DistributedSurface::build(vtkAlgorithm* filter, vtkPolyData* piece, vtkMult
 
   // 3. The local vertices, owned ones first, and this piece's triangles at owned vertices.
   this->PieceVertex.assign(static_cast<std::size_t>(n), -1);
+  this->LocalOf.reserve(static_cast<std::size_t>(n) * 5 / 4);
   for (int pass = 0; pass < 2; ++pass)
   {
     for (vtkIdType k = 0; k < n; ++k)
@@ -385,39 +405,29 @@ bool DistributedSurface::build(vtkAlgorithm* filter, vtkPolyData* piece, vtkMult
       this->Owned = this->Ids.size();
     }
   }
-  std::vector<std::vector<std::int32_t>> trianglesFor(size);
+  // A triangle is kept where it has an owned corner and sent to the owners of its other corners: every process
+  // then holds each triangle at its owned vertices exactly once.
+  std::vector<std::vector<std::array<std::int32_t, 3>>> trianglesFor(size);
+  this->TriangleOf.reserve(static_cast<std::size_t>(mesh.triangles.rows()) * 5 / 4);
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
   {
     const std::array<std::int32_t, 3> corners = { this->PieceVertex[mesh.triangles(t, 0)],
       this->PieceVertex[mesh.triangles(t, 1)], this->PieceVertex[mesh.triangles(t, 2)] };
-    const std::size_t before = this->Corners.size();
-    this->addTriangle(corners);
-    if (this->Corners.size() == before)
-    {
-      continue; // a duplicate within the piece
-    }
-    const std::int32_t local = static_cast<std::int32_t>(before);
+    const int owners[3] = { this->Owner[corners[0]], this->Owner[corners[1]], this->Owner[corners[2]] };
     for (int c = 0; c < 3; ++c)
     {
-      const int owner = this->Owner[corners[c]];
-      if (owner != rank && (trianglesFor[owner].empty() || trianglesFor[owner].back() != local))
+      const bool first = std::find(owners, owners + c, owners[c]) == owners + c; // once per process
+      if (owners[c] != rank && first)
       {
-        trianglesFor[owner].push_back(local);
+        trianglesFor[owners[c]].push_back(corners);
       }
     }
-  }
-  this->shareTriangles(trianglesFor);
-  // Keep the triangles at owned vertices only: the others belong to other processes' rows.
-  this->TriangleOf.clear();
-  const std::vector<std::array<std::int32_t, 3>> all = std::move(this->Corners);
-  this->Corners.clear();
-  for (const auto& corners : all)
-  {
     if (std::any_of(corners.begin(), corners.end(), [&](std::int32_t v) { return static_cast<std::size_t>(v) < this->Owned; }))
     {
       this->addTriangle(corners);
     }
   }
+  this->shareTriangles(trianglesFor);
   this->TrianglesAt.assign(this->Owned, {});
   for (std::size_t t = 0; t < this->Corners.size(); ++t)
   {
@@ -506,16 +516,21 @@ void DistributedSurface::growRings(int rounds)
       }
     }
     const auto asked = this->Group->allToAll(wanted);
-    std::vector<std::vector<std::int32_t>> trianglesFor(size);
+    std::vector<std::vector<std::array<std::int32_t, 3>>> trianglesFor(size);
     for (int r = 0; r < size; ++r)
     {
+      std::vector<std::int32_t> chosen;
       for (const std::int64_t id : asked[r])
       {
         const std::int32_t v = this->LocalOf.at(id);
-        trianglesFor[r].insert(trianglesFor[r].end(), this->TrianglesAt[v].begin(), this->TrianglesAt[v].end());
+        chosen.insert(chosen.end(), this->TrianglesAt[v].begin(), this->TrianglesAt[v].end());
       }
-      std::sort(trianglesFor[r].begin(), trianglesFor[r].end());
-      trianglesFor[r].erase(std::unique(trianglesFor[r].begin(), trianglesFor[r].end()), trianglesFor[r].end());
+      std::sort(chosen.begin(), chosen.end());
+      chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+      for (const std::int32_t t : chosen)
+      {
+        trianglesFor[r].push_back(this->Corners[t]);
+      }
     }
     this->shareTriangles(trianglesFor);
   }
@@ -544,14 +559,20 @@ void DistributedSurface::finishHalo()
 
 void DistributedSurface::exchange(double* rows, int components) const
 {
+  this->fetchHalo(rows, components, rows + this->Owned * components);
+}
+
+void DistributedSurface::fetchHalo(const double* ownedRows, int components, double* haloRows) const
+{
   const int size = this->Group->size();
   std::vector<std::vector<double>> outgoing(size);
   for (int r = 0; r < size; ++r)
   {
+    outgoing[r].reserve(this->SendRows[r].size() * components);
     for (const std::int32_t v : this->SendRows[r])
     {
-      outgoing[r].insert(outgoing[r].end(), rows + static_cast<std::size_t>(v) * components,
-        rows + static_cast<std::size_t>(v + 1) * components);
+      outgoing[r].insert(outgoing[r].end(), ownedRows + static_cast<std::size_t>(v) * components,
+        ownedRows + static_cast<std::size_t>(v + 1) * components);
     }
   }
   const auto incoming = this->Group->allToAll(outgoing);
@@ -560,20 +581,21 @@ void DistributedSurface::exchange(double* rows, int components) const
     for (std::size_t i = 0; i < this->HaloRows[r].size(); ++i)
     {
       std::copy_n(incoming[r].data() + i * components, components,
-        rows + static_cast<std::size_t>(this->HaloRows[r][i]) * components);
+        haloRows + (static_cast<std::size_t>(this->HaloRows[r][i]) - this->Owned) * components);
     }
   }
 }
 
 void DistributedSurface::valuesOfPiece(const double* ownedRows, int components, double* out) const
 {
-  std::vector<double> all(this->Ids.size() * components);
-  std::copy_n(ownedRows, this->Owned * components, all.data());
-  this->exchange(all.data(), components);
+  // Only the halo rows are fetched: a whole local copy would be another n × components of fresh memory.
+  LargeVector<double> halo((this->Ids.size() - this->Owned) * components);
+  this->fetchHalo(ownedRows, components, halo.data());
   for (std::size_t k = 0; k < this->PieceVertex.size(); ++k)
   {
-    std::copy_n(all.data() + static_cast<std::size_t>(this->PieceVertex[k]) * components, components,
-      out + k * components);
+    const std::size_t v = static_cast<std::size_t>(this->PieceVertex[k]);
+    const double* row = v < this->Owned ? ownedRows + v * components : halo.data() + (v - this->Owned) * components;
+    std::copy_n(row, components, out + k * components);
   }
 }
 

@@ -15,7 +15,6 @@
 #include "Types.h"
 
 #include <array>
-#include <map>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -69,6 +68,31 @@ enum class Distribution
 };
 Distribution distributionOf(vtkMultiProcessController* controller, vtkPolyData* input);
 
+/// For the filters that run on one process only, under the global controller: Proceed (serial), PassThrough
+/// (another process holds the whole mesh: the caller passes its empty input on), or Refused (the mesh is spread
+/// over several processes; reported through filter's error event with `why` and what to do). Collective.
+enum class SerialOnly
+{
+  Proceed,
+  PassThrough,
+  Refused
+};
+SerialOnly serialOnly(vtkAlgorithm* filter, vtkPolyData* input, const char* what, const char* why);
+
+/// Hash of three 64-bit words (vertex ids of a triangle, or the bits of a point's coordinates).
+struct IdTripleHash
+{
+  std::size_t operator()(const std::array<std::int64_t, 3>& k) const
+  {
+    std::uint64_t h = 1469598103934665603ULL; // FNV-1a over the words
+    for (const std::int64_t word : k)
+    {
+      h = (h ^ static_cast<std::uint64_t>(word)) * 1099511628211ULL;
+    }
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
 class DistributedSurface
 {
 public:
@@ -89,6 +113,9 @@ public:
   /// Overwrites the halo rows [ownedCount, vertexCount) of an n×components array with the owners' rows.
   void exchange(double* rows, int components) const;
 
+  /// Writes the halo rows, (vertexCount − ownedCount) × components, from the owners' rows.
+  void fetchHalo(const double* ownedRows, int components, double* haloRows) const;
+
   /// Values for the piece's own points: row k of out = row inputVertex(k) of the local n×components values,
   /// the owned rows computed here and the others fetched from their owners (collective).
   void valuesOfPiece(const double* ownedRows, int components, double* out) const;
@@ -104,8 +131,8 @@ public:
 
 private:
   std::int32_t addVertex(std::int64_t id, int owner, const double* xyz);
-  /// Sends each of the given triangles (local corners) to the processes listed for it, and merges what arrives.
-  void shareTriangles(const std::vector<std::vector<std::int32_t>>& trianglesFor);
+  /// Sends trianglesFor[r] (local corners) to process r, and merges what arrives.
+  void shareTriangles(const std::vector<std::vector<std::array<std::int32_t, 3>>>& trianglesFor);
   void addTriangle(const std::array<std::int32_t, 3>& corners);
 
   std::unique_ptr<ProcessGroup> Group;
@@ -115,7 +142,7 @@ private:
   std::unordered_map<std::int64_t, std::int32_t> LocalOf;
   std::size_t Owned = 0;
   std::vector<std::array<std::int32_t, 3>> Corners;         // local triangles
-  std::map<std::array<std::int64_t, 3>, std::int32_t> TriangleOf; // corner ids (rotated, orientation kept)
+  std::unordered_map<std::array<std::int64_t, 3>, std::int32_t, IdTripleHash> TriangleOf; // rotated corner ids
   std::vector<std::vector<std::int32_t>> TrianglesAt;       // owned vertex → its triangles, for growRings
   std::vector<bool> Expanded;                               // local vertex → its triangles are all here
   std::vector<std::int32_t> PieceVertex;

@@ -2,6 +2,7 @@
 
 #include "RayVisibility.h"
 #include "ViewSphere.h"
+#include "lpsDistributedSurface.h"
 #include "lpsVTKMeshConversion.h"
 
 #include <vtkActor.h>
@@ -323,6 +324,14 @@ int vtkBestViewSelector::RequestData(
   {
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
+  }
+  switch (lps::vtk::serialOnly(this, input, "Best view selection",
+    "its visibility renders the whole surface into one ID buffer (sort-last compositing of the "
+    "pieces is not implemented)"))
+  {
+    case lps::vtk::SerialOnly::Proceed: break;
+    case lps::vtk::SerialOnly::PassThrough: output->ShallowCopy(input); return 1;
+    case lps::vtk::SerialOnly::Refused: return 0;
   }
   if (this->ImageSize < 16 || this->ImageSize > 4096)
   {

@@ -37,7 +37,7 @@ bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* control
   surface.finishHalo();
   filter->UpdateProgress(0.1);
   const std::size_t n = surface.vertexCount(), owned = surface.ownedCount();
-  std::vector<double> signature(n * m);
+  lps::LargeVector<double> signature(n * m); // huge pages: fresh memory is the cost (LargePageAllocator.h)
   const std::vector<std::int32_t>& local = surface.pieceVertices();
   for (std::size_t k = 0; k < local.size(); ++k)
   {
@@ -48,7 +48,7 @@ bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* control
   }
   surface.exchange(signature.data(), m);
   const std::size_t width = static_cast<std::size_t>(m) * (nr + 1);
-  std::vector<double> ownedContext(owned * width);
+  lps::LargeVector<double> ownedContext(owned * width);
   try
   {
     const lps::ParallelFor parallel = lps::vtk::smpParallelFor();

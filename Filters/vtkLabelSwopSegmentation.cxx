@@ -1,6 +1,7 @@
 #include "vtkLabelSwopSegmentation.h"
 
 #include "LabelSwopSegmentation.h"
+#include "lpsDistributedSurface.h"
 #include "lpsVTKMeshConversion.h"
 
 #include <vtkCellArray.h>
@@ -34,6 +35,13 @@ int vtkLabelSwopSegmentation::RequestData(
   {
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
+  }
+  switch (lps::vtk::serialOnly(this, input, "Label-swop segmentation",
+    "its exemplar climb and segment merge need the whole mesh (distributing them is not implemented)"))
+  {
+    case lps::vtk::SerialOnly::Proceed: break;
+    case lps::vtk::SerialOnly::PassThrough: output->ShallowCopy(input); return 1;
+    case lps::vtk::SerialOnly::Refused: return 0;
   }
   if (this->NumberOfSegments < 1 || this->NumberOfRings < 0 || !(this->Sigma >= 0.0) || !std::isfinite(this->Sigma))
   {

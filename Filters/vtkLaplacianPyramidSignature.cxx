@@ -109,7 +109,8 @@ bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* contr
 
   const std::size_t owned = surface.ownedCount();
   const int m = options.numberOfLevels;
-  std::vector<double> ownedSignature(owned * m), ownedDelta(options.keepDelta ? owned * 3 * m : 0);
+  // Huge-page buffers: fresh memory is the cost here (see LargePageAllocator.h).
+  lps::LargeVector<double> ownedSignature(owned * m), ownedDelta(options.keepDelta ? owned * 3 * m : 0);
   lps::SignatureResult& result = run.result;
   try
   {

@@ -2,6 +2,7 @@
 
 #include "ChiSquareMatching.h"
 #include "MeshTopology.h"
+#include "lpsDistributedSurface.h"
 #include "lpsVTKMeshConversion.h"
 #include "lpsVTKSelection.h"
 
@@ -78,6 +79,14 @@ int vtkSignatureMatcher::RequestData(
   {
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
+  }
+  switch (lps::vtk::serialOnly(this, target, "χ² matching",
+    "it ranks every vertex against the query and keeps the best candidates of the whole mesh (not "
+    "implemented across processes)"))
+  {
+    case lps::vtk::SerialOnly::Proceed: break;
+    case lps::vtk::SerialOnly::PassThrough: output->ShallowCopy(target); return 1;
+    case lps::vtk::SerialOnly::Refused: return 0;
   }
   if (this->NumberOfCandidates < 1)
   {

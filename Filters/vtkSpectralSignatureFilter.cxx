@@ -1,6 +1,7 @@
 #include "vtkSpectralSignatureFilter.h"
 
 #include "LaplaceBeltrami.h"
+#include "lpsDistributedSurface.h"
 #include "lpsVTKMeshConversion.h"
 
 #include <vtkDoubleArray.h>
@@ -39,6 +40,13 @@ int vtkSpectralSignatureFilter::RequestData(
   {
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
+  }
+  switch (lps::vtk::serialOnly(this, input, this->GetClassName(),
+    "the Laplace–Beltrami eigenpairs are global (a distributed eigensolver is not implemented)"))
+  {
+    case lps::vtk::SerialOnly::Proceed: break;
+    case lps::vtk::SerialOnly::PassThrough: output->ShallowCopy(input); return 1;
+    case lps::vtk::SerialOnly::Refused: return 0;
   }
   if (this->NumberOfEigenpairs < 2)
   {

@@ -63,10 +63,19 @@ if (LPS_WITH_PARAVIEW)
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_mpi_distributed.py" bunny_npm.off)
     set_tests_properties(mpi.distributed_signature_and_context_2_ranks PROPERTIES
       ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "mpi distributed ok" TIMEOUT 300)
+    # The same through ParaView's proxies (reader, D3, ExtractSurface, the plugin's filters), as pvserver runs them.
+    add_test(NAME mpi.paraview_proxies_2_ranks
+      COMMAND "${LPS_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2 "${LPS_PVBATCH}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_mpi_paraview.py")
+    set_tests_properties(mpi.paraview_proxies_2_ranks PROPERTIES
+      ENVIRONMENT "${lps_test_env};LPS_PLUGIN=${LPS_PLUGIN_FILE}" PASS_REGULAR_EXPRESSION "paraview mpi ok"
+      TIMEOUT 300)
   else ()
-    add_test(NAME mpi.distributed_signature_and_context_2_ranks
-      COMMAND sh -c "echo 'SKIPPED: mpiexec not found at configure time (apt-get install openmpi-bin, then re-run cmake)'; exit 77")
-    set_tests_properties(mpi.distributed_signature_and_context_2_ranks PROPERTIES SKIP_RETURN_CODE 77)
+    foreach (lps_mpi_test mpi.distributed_signature_and_context_2_ranks mpi.paraview_proxies_2_ranks)
+      add_test(NAME ${lps_mpi_test} COMMAND sh -c
+        "echo 'SKIPPED: mpiexec not found at configure time (apt-get install openmpi-bin, then re-run cmake)'; exit 77")
+      set_tests_properties(${lps_mpi_test} PROPERTIES SKIP_RETURN_CODE 77)
+    endforeach ()
   endif ()
 endif ()
 

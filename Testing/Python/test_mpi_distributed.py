@@ -16,8 +16,10 @@ from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkFiltersParallelGeometry import vtkPDistributedDataFilter
 from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
 from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
 
-from lps import vtkContextSignature, vtkLaplacianPyramidSignature, vtkOFFMeshReader
+from lps import vtkContextSignature, vtkLabelSwopSegmentation, vtkLaplacianPyramidSignature, vtkOFFMeshReader
 
 LEVELS, RINGS = 12, 4
 
@@ -94,6 +96,75 @@ def renumbered(mesh):
     return copy
 
 
+def errors_of(algorithm):
+    """Runs algorithm; returns the error messages it reported (the output is then empty)."""
+    messages = []
+
+    @calldata_type(VTK_STRING)
+    def record(caller, event, message):
+        messages.append(message)
+
+    algorithm.AddObserver("ErrorEvent", record)
+    algorithm.Update()
+    return messages
+
+
+def check_refusals_and_errors(controller, piece, distributed):
+    """On a distributed mesh: segmentation refuses with its reason on every rank; a NaN on one rank's piece makes
+    every rank fail (none waits forever for the other)."""
+    failures = []
+    rank = controller.GetLocalProcessId()
+    segmentation = vtkLabelSwopSegmentation()
+    segmentation.SetInputData(distributed)
+    segmentation.SetNumberOfSegments(2)
+    segmentation.SetLevel(LEVELS)
+    messages = errors_of(segmentation)
+    refused = reduce_max(controller, 0.0 if any("spread over" in m for m in messages) else 1.0) == 0.0
+    if not refused:
+        failures.append("segmentation of a distributed mesh did not refuse on every rank: " + repr(messages))
+    broken = vtkPolyData()
+    broken.DeepCopy(piece)
+    if rank == 1:
+        broken.GetPoints().SetPoint(0, float("nan"), 0.0, 0.0)
+    signature = vtkLaplacianPyramidSignature()
+    signature.SetController(controller)
+    signature.SetInputData(broken)
+    messages = errors_of(signature)
+    failed = reduce_max(controller, 0.0 if messages and signature.GetOutput().GetNumberOfPoints() == 0 else 1.0) == 0.0
+    if not failed:
+        failures.append("a NaN on rank 1 did not make every rank fail: " + repr(messages))
+    elif rank == 0:
+        print("rank 0, NaN on rank 1: " + messages[0].strip().splitlines()[-1])
+    return failures
+
+
+def check_mesh_on_one_rank(controller, whole, serial):
+    """The mesh on rank 0 only (a reader that does not split): rank 0 runs serially, bit for bit, rank 1 passes its
+    empty input on, and segmentation runs there too."""
+    failures = []
+    rank = controller.GetLocalProcessId()
+    mesh = vtkPolyData()
+    if rank == 0:
+        mesh.ShallowCopy(whole)
+    _, result = signature_pipeline(mesh, controller)
+    segmentation = vtkLabelSwopSegmentation()
+    segmentation.SetInputData(result)
+    segmentation.SetNumberOfSegments(2)
+    segmentation.SetLevel(LEVELS)
+    messages = errors_of(segmentation)
+    if rank == 0:
+        a, b = result.GetPointData().GetArray("ContextLPS"), serial.GetPointData().GetArray("ContextLPS")
+        same = a is not None and all(a.GetValue(i) == b.GetValue(i) for i in range(b.GetNumberOfValues()))
+        segments = segmentation.GetOutput().GetCellData().GetArray("SegmentId")
+        if not same:
+            failures.append("mesh on rank 0 only: rank 0's context differs from the serial run")
+        if messages or segments is None or segments.GetRange()[1] != 1:
+            failures.append("mesh on rank 0 only: segmentation did not run on rank 0: " + repr(messages))
+    elif result.GetNumberOfPoints() != 0 or messages:
+        failures.append("mesh on rank 0 only: rank %d did not pass its empty input on" % rank)
+    return failures
+
+
 def main():
     controller = vtkMultiProcessController.GetGlobalController()
     rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
@@ -161,6 +232,9 @@ def main():
             if not pointwise < max(1e-9, 100 * spread[name][1]):
                 failures.append(f"{label}: {name} differs pointwise by {pointwise:.3e}, more than 100× the "
                                 f"renumbered serial run's {spread[name][1]:.3e}")
+        if by_ids:
+            failures += check_refusals_and_errors(controller, piece, result)
+    failures += check_mesh_on_one_rank(controller, whole, serial)
     if rank == 0:
         if failures:
             print("FAILED:\n  " + "\n  ".join(failures))
