@@ -405,6 +405,14 @@ bool DistributedSurface::build(vtkAlgorithm* filter, vtkPolyData* piece, vtkMult
       this->Owned = this->Ids.size();
     }
   }
+  this->OwnedPieceRow.assign(this->Owned, -1);
+  for (vtkIdType k = n; k-- > 0;)
+  {
+    if (static_cast<std::size_t>(this->PieceVertex[k]) < this->Owned)
+    {
+      this->OwnedPieceRow[this->PieceVertex[k]] = k; // ends at the first copy
+    }
+  }
   // A triangle is kept where it has an owned corner and sent to the owners of its other corners: every process
   // then holds each triangle at its owned vertices exactly once.
   std::vector<std::vector<std::array<std::int32_t, 3>>> trianglesFor(size);
@@ -559,10 +567,11 @@ void DistributedSurface::finishHalo()
 
 void DistributedSurface::exchange(double* rows, int components) const
 {
-  this->fetchHalo(rows, components, rows + this->Owned * components);
+  this->fetchHalo(rows, nullptr, components, rows + this->Owned * components);
 }
 
-void DistributedSurface::fetchHalo(const double* ownedRows, int components, double* haloRows) const
+void DistributedSurface::fetchHalo(
+  const double* rows, const std::int64_t* rowOf, int components, double* haloRows) const
 {
   const int size = this->Group->size();
   std::vector<std::vector<double>> outgoing(size);
@@ -571,8 +580,8 @@ void DistributedSurface::fetchHalo(const double* ownedRows, int components, doub
     outgoing[r].reserve(this->SendRows[r].size() * components);
     for (const std::int32_t v : this->SendRows[r])
     {
-      outgoing[r].insert(outgoing[r].end(), ownedRows + static_cast<std::size_t>(v) * components,
-        ownedRows + static_cast<std::size_t>(v + 1) * components);
+      const double* row = rows + static_cast<std::size_t>(rowOf ? rowOf[v] : v) * components;
+      outgoing[r].insert(outgoing[r].end(), row, row + components);
     }
   }
   const auto incoming = this->Group->allToAll(outgoing);
@@ -586,16 +595,20 @@ void DistributedSurface::fetchHalo(const double* ownedRows, int components, doub
   }
 }
 
-void DistributedSurface::valuesOfPiece(const double* ownedRows, int components, double* out) const
+void DistributedSurface::completePiece(double* pieceRows, int components) const
 {
-  // Only the halo rows are fetched: a whole local copy would be another n × components of fresh memory.
   LargeVector<double> halo((this->Ids.size() - this->Owned) * components);
-  this->fetchHalo(ownedRows, components, halo.data());
+  this->fetchHalo(pieceRows, this->OwnedPieceRow.data(), components, halo.data());
   for (std::size_t k = 0; k < this->PieceVertex.size(); ++k)
   {
     const std::size_t v = static_cast<std::size_t>(this->PieceVertex[k]);
-    const double* row = v < this->Owned ? ownedRows + v * components : halo.data() + (v - this->Owned) * components;
-    std::copy_n(row, components, out + k * components);
+    if (v < this->Owned && static_cast<std::size_t>(this->OwnedPieceRow[v]) == k)
+    {
+      continue; // computed here
+    }
+    const double* row = v < this->Owned ? pieceRows + static_cast<std::size_t>(this->OwnedPieceRow[v]) * components
+                                        : halo.data() + (v - this->Owned) * components;
+    std::copy_n(row, components, pieceRows + k * components);
   }
 }
 

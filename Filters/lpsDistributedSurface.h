@@ -113,12 +113,13 @@ public:
   /// Overwrites the halo rows [ownedCount, vertexCount) of an n×components array with the owners' rows.
   void exchange(double* rows, int components) const;
 
-  /// Writes the halo rows, (vertexCount − ownedCount) × components, from the owners' rows.
-  void fetchHalo(const double* ownedRows, int components, double* haloRows) const;
+  /// Completes a per-point array of the piece given to build, whose rows ownedPieceRows() hold this process's
+  /// values: every other row (a vertex owned elsewhere, or a second copy of an owned one) gets its owner's.
+  void completePiece(double* pieceRows, int components) const;
 
-  /// Values for the piece's own points: row k of out = row inputVertex(k) of the local n×components values,
-  /// the owned rows computed here and the others fetched from their owners (collective).
-  void valuesOfPiece(const double* ownedRows, int components, double* out) const;
+  /// The piece's row of each owned vertex (its first point there): the filters write their results straight into
+  /// the output array, which is 3DLPS- or Context-sized fresh memory, then call completePiece.
+  const std::vector<std::int64_t>& ownedPieceRows() const { return this->OwnedPieceRow; }
 
   std::size_t ownedCount() const { return this->Owned; }
   std::size_t vertexCount() const { return this->Ids.size(); }
@@ -134,6 +135,9 @@ private:
   /// Sends trianglesFor[r] (local corners) to process r, and merges what arrives.
   void shareTriangles(const std::vector<std::vector<std::array<std::int32_t, 3>>>& trianglesFor);
   void addTriangle(const std::array<std::int32_t, 3>& corners);
+  /// Writes the halo rows, (vertexCount − ownedCount) × components, from the owners' rows; an owner reads owned
+  /// vertex v at row rowOf[v] of rows (rowOf nullptr: row v).
+  void fetchHalo(const double* rows, const std::int64_t* rowOf, int components, double* haloRows) const;
 
   std::unique_ptr<ProcessGroup> Group;
   std::vector<std::int64_t> Ids;     // local vertex → global id (owned first)
@@ -146,6 +150,7 @@ private:
   std::vector<std::vector<std::int32_t>> TrianglesAt;       // owned vertex → its triangles, for growRings
   std::vector<bool> Expanded;                               // local vertex → its triangles are all here
   std::vector<std::int32_t> PieceVertex;
+  std::vector<std::int64_t> OwnedPieceRow;
   std::vector<std::vector<std::int32_t>> SendRows; // process → owned rows it asked for
   std::vector<std::vector<std::int32_t>> HaloRows; // process → halo rows it sends, in that order
 };

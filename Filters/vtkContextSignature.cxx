@@ -48,7 +48,6 @@ bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* control
   }
   surface.exchange(signature.data(), m);
   const std::size_t width = static_cast<std::size_t>(m) * (nr + 1);
-  lps::LargeVector<double> ownedContext(owned * width);
   try
   {
     const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
@@ -57,19 +56,20 @@ bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* control
     const lps::SparseRows rings =
       lps::buildOneRings(triangles, lps::buildMeshTopology(n, triangles, parallel), parallel);
     // Abort requests are not honoured here: a process that stopped alone would leave the others waiting.
-    lps::contextSignature(rings, &positions, signature.data(), m, nr, ownedContext.data(), parallel,
+    // Straight into the output array: at a million vertices and nr = 10 it is 2.6 GB of fresh memory.
+    lps::contextSignature(rings, &positions, signature.data(), m, nr, context, parallel,
       [filter](double f) {
         filter->UpdateProgress(0.1 + 0.85 * f);
         return true;
       },
-      owned);
+      owned, surface.ownedPieceRows().data());
   }
   catch (const std::exception& e)
   {
     vtkErrorWithObjectMacro(filter, "Context signature failed: " << e.what());
     return false;
   }
-  surface.valuesOfPiece(ownedContext.data(), static_cast<int>(width), context);
+  surface.completePiece(context, static_cast<int>(width));
   return true;
 }
 } // namespace

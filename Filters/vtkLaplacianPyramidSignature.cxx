@@ -109,15 +109,18 @@ bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* contr
 
   const std::size_t owned = surface.ownedCount();
   const int m = options.numberOfLevels;
-  // Huge-page buffers: fresh memory is the cost here (see LargePageAllocator.h).
-  lps::LargeVector<double> ownedSignature(owned * m), ownedDelta(options.keepDelta ? owned * 3 * m : 0);
+  const vtkIdType n = input->GetNumberOfPoints();
+  // The core writes the owned rows straight into the output arrays; completePiece fills the others.
+  vtkSmartPointer<vtkDoubleArray> signature = newSignatureArray(m, n);
+  vtkSmartPointer<vtkDoubleArray> delta = options.keepDelta ? newDeltaArray(m, n) : nullptr;
   lps::SignatureResult& result = run.result;
   try
   {
     // Abort requests are not honoured here: a process that stopped alone would leave the others waiting.
     result = lps::computeDistributedLaplacianPyramidSignature(surface.positions(), surface.triangles(), owned,
       global, options, [&surface](double* rows, int components) { surface.exchange(rows, components); },
-      lps::SignatureOutput{ ownedSignature.data(), options.keepDelta ? ownedDelta.data() : nullptr },
+      lps::SignatureOutput{ signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr,
+        surface.ownedPieceRows().data() },
       lps::vtk::smpParallelFor(), [filter](double fraction) {
         filter->UpdateProgress(0.1 + 0.85 * fraction);
         return true;
@@ -125,17 +128,13 @@ bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* contr
   }
   catch (const std::exception& e)
   {
-    vtkErrorWithObjectMacro(filter, "3DLPS failed: " << e.what()); // the same parameters and global sums on every process
+    vtkErrorWithObjectMacro(filter, "3DLPS failed: " << e.what()); // same parameters and sums on every process
     return false;
   }
-  const vtkIdType n = input->GetNumberOfPoints();
-  vtkSmartPointer<vtkDoubleArray> signature = newSignatureArray(m, n);
-  surface.valuesOfPiece(ownedSignature.data(), m, signature->GetPointer(0));
-  vtkSmartPointer<vtkDoubleArray> delta;
-  if (options.keepDelta)
+  surface.completePiece(signature->GetPointer(0), m);
+  if (delta)
   {
-    delta = newDeltaArray(m, n);
-    surface.valuesOfPiece(ownedDelta.data(), 3 * m, delta->GetPointer(0));
+    surface.completePiece(delta->GetPointer(0), 3 * m);
   }
   run.owned = static_cast<vtkIdType>(owned);
   run.halo = static_cast<vtkIdType>(surface.vertexCount() - owned);

@@ -1,8 +1,10 @@
 """Times the 3DLPS and Context on one mesh partitioned over the MPI ranks of pvbatch (issue 8's scaling figures).
 
-    mpiexec -n N pvbatch --symmetric Examples/Python/mpi_scaling.py [--resolution R] [--levels 30] [--rings 10]
+    mpiexec -n N pvbatch --symmetric Examples/Python/mpi_scaling.py [--subdivisions S] [--levels 30] [--rings 10]
 
-Rank 0 makes a UV sphere of about R² vertices (or reads --mesh FILE), D3 (vtkPDistributedDataFilter) partitions it,
+Rank 0 makes a geodesic sphere, the icosahedron subdivided S times (10·4^S + 2 vertices; S = 8: 655,362), or reads
+--mesh FILE. (A UV sphere is a poor test: at 1M vertices its polar slivers are 1e-5 wide and D3 merged 1,000 of
+their points.) D3 (vtkPDistributedDataFilter) partitions it,
 and each rank runs the filters on its piece with the MPI controller (one thread per rank: ParaView's VTK uses the
 Sequential SMP backend). Prints, from rank 0, the slowest rank's seconds per stage, the halo and the peak memory.
 With one rank the filters take their serial path.
@@ -15,7 +17,9 @@ from vtkmodules.vtkCommonCore import vtkDoubleArray
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkFiltersParallelGeometry import vtkPDistributedDataFilter
-from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
+from vtkmodules.vtkFiltersSources import vtkPlatonicSolidSource
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
 
 from lps import vtkContextSignature, vtkLaplacianPyramidSignature, vtkOFFMeshReader
@@ -30,7 +34,7 @@ def reduce(controller, value, operation):
 
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("--resolution", type=int, default=500)
+    parser.add_argument("--subdivisions", type=int, default=7)
     parser.add_argument("--mesh")
     parser.add_argument("--levels", type=int, default=30)
     parser.add_argument("--rings", type=int, default=10)
@@ -46,12 +50,19 @@ def main():
             source = vtkOFFMeshReader()
             source.SetFileName(args.mesh)
         else:
-            source = vtkSphereSource()
-            source.SetThetaResolution(args.resolution)
-            source.SetPhiResolution(args.resolution)
+            icosahedron = vtkPlatonicSolidSource()
+            icosahedron.SetSolidTypeToIcosahedron()
+            source = vtkLinearSubdivisionFilter()
+            source.SetInputConnection(icosahedron.GetOutputPort())
+            source.SetNumberOfSubdivisions(args.subdivisions)
         source.Update()
         mesh.ShallowCopy(source.GetOutput())
-        mesh.GetPointData().Initialize()  # the sphere's normals are not needed
+        mesh.GetPointData().Initialize()
+        mesh.GetCellData().Initialize()
+        if not args.mesh:  # onto the unit sphere
+            xyz = vtk_to_numpy(mesh.GetPoints().GetData()).astype("float64")
+            xyz /= (xyz ** 2).sum(axis=1, keepdims=True) ** 0.5
+            mesh.GetPoints().SetData(numpy_to_vtk(xyz, deep=True))
     start = time.perf_counter()
     if size > 1:
         d3 = vtkPDistributedDataFilter()

@@ -29,9 +29,10 @@ struct Scratch
 __attribute__((target_clones("avx2", "default")))
 #endif
 void contextOfBlock(const SparseRows& rings, const double* signature, int m, int numberOfRings,
-  const std::int32_t* sources, int count, double* context, Scratch& scratch, std::vector<double>& sums,
-  std::vector<std::int64_t>& counts)
+  const std::int32_t* sources, int count, double* context, const std::int64_t* rowOf, Scratch& scratch,
+  std::vector<double>& sums, std::vector<std::int64_t>& counts)
 {
+  const auto row = [rowOf](std::int32_t v) { return static_cast<std::size_t>(rowOf ? rowOf[v] : v); };
   const std::int64_t* rowStart = rings.rowStart.data();
   const std::int32_t* column = rings.column.data();
   std::uint64_t* reached = scratch.reached.data();
@@ -50,7 +51,7 @@ void contextOfBlock(const SparseRows& rings, const double* signature, int m, int
     arrived[v] = bit;
     scratch.touched.push_back(v);
     frontier.push_back(v);
-    std::memcpy(context + static_cast<std::size_t>(v) * width, signature + static_cast<std::size_t>(v) * m,
+    std::memcpy(context + row(v) * width, signature + static_cast<std::size_t>(v) * m,
       sizeof(double) * m); // ring 0 is the vertex itself
   }
   for (int i = 1; i <= numberOfRings; ++i)
@@ -101,7 +102,7 @@ void contextOfBlock(const SparseRows& rings, const double* signature, int m, int
     }
     for (int s = 0; s < count; ++s)
     {
-      double* target = context + static_cast<std::size_t>(sources[s]) * width + static_cast<std::size_t>(i) * m;
+      double* target = context + row(sources[s]) * width + static_cast<std::size_t>(i) * m;
       if (counts[s] == 0)
       {
         std::memcpy(target, target - m, sizeof(double) * m); // empty ring: repeat the last non-empty mean
@@ -172,7 +173,7 @@ std::vector<std::int32_t> spatialOrder(const Points& positions)
 
 void contextSignature(const SparseRows& rings, const Points* positions, const double* signature, int m,
   int numberOfRings, double* context, const ParallelFor& parallelFor, const ProgressCallback& progress,
-  std::size_t sourceCount)
+  std::size_t sourceCount, const std::int64_t* rowOf)
 {
   if (m < 1 || numberOfRings < 0)
   {
@@ -225,7 +226,8 @@ void contextSignature(const SparseRows& rings, const Points* positions, const do
       {
         const std::size_t first = b * BlockSize;
         const int count = static_cast<int>(std::min<std::size_t>(BlockSize, sources - first));
-        contextOfBlock(rings, signature, m, numberOfRings, order.data() + first, count, context, scratch, sums, counts);
+        contextOfBlock(
+          rings, signature, m, numberOfRings, order.data() + first, count, context, rowOf, scratch, sums, counts);
       }
     });
     if (progress && !progress(static_cast<double>(slice + 1) / slices))

@@ -19,10 +19,13 @@ namespace lps
 ///          m, nr        m ≥ 1, nr ≥ 0
 ///          sourceCount  the rows to compute: vertices [0, sourceCount) (a process's owned vertices, whose nr-ring
 ///                       balls the piece holds with their 1-rings; SIZE_MAX: all)
-/// Output:  context      rows × m(nr+1) row-major (caller-allocated), rows = min(n, sourceCount)
+///          rowOf        the output row of each source vertex (nullptr: the vertex itself), so that a caller can
+///                       write straight into an array ordered otherwise
+/// Output:  context      m(nr+1) values per row, row-major (caller-allocated: min(n, sourceCount) rows, or as
+///                       many as rowOf reaches)
 /// Throws std::invalid_argument for m < 1 or nr < 0.
 void contextSignature(const SparseRows& rings, const Points* positions, const double* signature, int m,
   int numberOfRings, double* context, const ParallelFor& parallelFor = serialFor,
-  const ProgressCallback& progress = {}, std::size_t sourceCount = SIZE_MAX);
+  const ProgressCallback& progress = {}, std::size_t sourceCount = SIZE_MAX, const std::int64_t* rowOf = nullptr);
 
 } // namespace lps

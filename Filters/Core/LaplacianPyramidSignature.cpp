@@ -47,17 +47,18 @@ void validate(const Points& positions, const Triangles& triangles, const Signatu
 /// Copies levels [first, first + count) from a level-major block (block[(j*n + i)*stride + a] for level
 /// first + j) into the per-vertex rows of out (out[i*width + k*stride + a], width = levels × stride).
 void flushLevels(const LargeVector<double>& block, std::size_t n, int first, int count, int levels, int stride,
-  double* out, const ParallelFor& parallelFor)
+  double* out, const std::int64_t* rowOf, const ParallelFor& parallelFor)
 {
   const std::size_t width = static_cast<std::size_t>(levels) * stride;
   parallelFor(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
+      const std::size_t row = rowOf ? static_cast<std::size_t>(rowOf[i]) : i;
       for (int j = 0; j < count; ++j)
       {
         for (int a = 0; a < stride; ++a)
         {
-          out[i * width + (first + j) * stride + a] = block[(j * n + i) * stride + a];
+          out[row * width + (first + j) * stride + a] = block[(j * n + i) * stride + a];
         }
       }
     }
@@ -139,10 +140,10 @@ void runLevels(const Points& positions, const Triangles& triangles, const MeshTo
     if (slot == blockLevels - 1 || k == m - 1)
     {
       const int first = k - slot;
-      flushLevels(blockSignature, owned, first, slot + 1, m, 1, out.signature, parallelFor);
+      flushLevels(blockSignature, owned, first, slot + 1, m, 1, out.signature, out.rowOf, parallelFor);
       if (options.keepDelta)
       {
-        flushLevels(blockDelta, owned, first, slot + 1, m, 3, out.delta, parallelFor);
+        flushLevels(blockDelta, owned, first, slot + 1, m, 3, out.delta, out.rowOf, parallelFor);
       }
     }
     report(static_cast<double>(k + 1) / m);

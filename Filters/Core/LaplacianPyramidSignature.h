@@ -73,6 +73,7 @@ struct SignatureOutput
 {
   double* signature = nullptr; ///< n×m row-major, required
   double* delta = nullptr;     ///< n×3m row-major, written when options.keepDelta
+  const std::int64_t* rowOf = nullptr; ///< the row of vertex i in signature and delta (nullptr: row i)
 };
 
 /// What the pyramid needs of the input mesh and σ, whatever the levels, Laplacian weights and normalization.
