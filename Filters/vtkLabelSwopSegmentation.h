@@ -17,6 +17,8 @@
 #include "vtkLaplacianPyramidFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkMultiProcessController;
+
 class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkLabelSwopSegmentation : public vtkPolyDataAlgorithm
 {
 public:
@@ -73,9 +75,17 @@ public:
   vtkGetMacro(MergeCriterion, int);
   ///@}
 
+  ///@{
+  /// The processes a partitioned mesh is spread over; default: the global controller (pvbatch's MPI controller).
+  /// Distributed, each process climbs on its own vertices (with an nr-ring halo) and one process merges the small
+  /// segment graph; ties are broken by GlobalIds, so ids equal to the serial point ids give the serial result.
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkLabelSwopSegmentation();
-  ~vtkLabelSwopSegmentation() override = default;
+  ~vtkLabelSwopSegmentation() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -85,6 +95,7 @@ protected:
   double Sigma = 0.0;
   int ExemplarMode = EXEMPLARS_AT_MINIMA;
   int MergeCriterion = MERGE_BY_SIGNATURE_WARD;
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkLabelSwopSegmentation(const vtkLabelSwopSegmentation&) = delete;

@@ -1,7 +1,10 @@
 #include "LabelSwopSegmentation.h"
 
+#include "DistributedSegmentation.h"
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <queue>
@@ -40,6 +43,50 @@ void ball(const SparseRows& ring, std::size_t v, int rings, std::vector<std::uin
   }
 }
 
+enum class BallPass
+{
+  Variation, ///< N(v) = max over the ball of |M(v) − M(u)|, values = M
+  Density    ///< D(v) = Σ over the ball of N(u) exp(−|v − u|² / 2σ²), values = N
+};
+
+/// N or D of the vertices [0, rows) over their nr-balls; the ring table must hold those balls (a distributed
+/// piece holds them with its halo, whose values the caller has filled).
+void ballMeasures(const SparseRows& ring, const Points& positions, const std::vector<double>& values,
+  std::size_t rows, const SegmentationOptions& options, BallPass pass, std::vector<double>& out,
+  const ParallelFor& parallelFor)
+{
+  const std::size_t n = ring.rows();
+  const double inverseTwoSigma2 = 1.0 / (2.0 * options.sigma * options.sigma);
+  parallelFor(rows, [&](std::size_t begin, std::size_t end) {
+    // Per-thread stamps, kept across ranges: a fresh token per ball, so nothing is cleared in between.
+    thread_local std::vector<std::uint32_t> stamp;
+    thread_local std::uint32_t token = 0;
+    if (stamp.size() != n || token > 0xFFFFFFF0u - (end - begin))
+    {
+      stamp.assign(n, 0);
+      token = 0;
+    }
+    std::vector<std::int32_t> members;
+    for (std::size_t v = begin; v < end; ++v)
+    {
+      ball(ring, v, options.numberOfRings, stamp, ++token, members);
+      double value = 0.0;
+      for (const std::int32_t u : members)
+      {
+        if (pass == BallPass::Variation)
+        {
+          value = std::max(value, std::abs(values[v] - values[u]));
+        }
+        else
+        {
+          value += values[u] * std::exp(-(positions.row(v) - positions.row(u)).squaredNorm() * inverseTwoSigma2);
+        }
+      }
+      out[v] = value;
+    }
+  });
+}
+
 struct UnionFind
 {
   std::vector<std::int32_t> parent;
@@ -61,136 +108,25 @@ struct UnionFind
 
 } // namespace
 
-SegmentationResult labelSwopSegmentation(const Points& positions, const Triangles& triangles,
-  const std::vector<double>& level, const SegmentationOptions& options, const ParallelFor& parallelFor)
+std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const SegmentationOptions& options, int& segments)
 {
-  const std::size_t n = static_cast<std::size_t>(positions.rows());
-  if (level.size() != n)
-  {
-    throw std::invalid_argument("the signature level has " + std::to_string(level.size()) + " values for " +
-      std::to_string(n) + " vertices");
-  }
-  if (options.numberOfSegments < 1 || options.numberOfRings < 0)
-  {
-    throw std::invalid_argument("the segmentation needs n ≥ 1 segments and nr ≥ 0 rings");
-  }
-  if (!(options.sigma > 0.0) || !std::isfinite(options.sigma))
-  {
-    throw std::invalid_argument("the density σ must be a finite number > 0");
-  }
-  const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
-  const SparseRows ring = buildOneRings(triangles, topology, parallelFor);
-
-  // Steps 1 and 2: local variation N and density D over each vertex's nr-ball.
-  SegmentationResult result;
-  result.variation.assign(n, 0.0);
-  result.density.assign(n, 0.0);
-  const double inverseTwoSigma2 = 1.0 / (2.0 * options.sigma * options.sigma);
-  for (int pass = 0; pass < 2; ++pass)
-  {
-    parallelFor(n, [&](std::size_t begin, std::size_t end) {
-      // Per-thread stamps, kept across ranges: a fresh token per ball, so nothing is cleared in between.
-      thread_local std::vector<std::uint32_t> stamp;
-      thread_local std::uint32_t token = 0;
-      if (stamp.size() != n || token > 0xFFFFFFF0u - (end - begin))
-      {
-        stamp.assign(n, 0);
-        token = 0;
-      }
-      std::vector<std::int32_t> members;
-      for (std::size_t v = begin; v < end; ++v)
-      {
-        ball(ring, v, options.numberOfRings, stamp, ++token, members);
-        double value = 0.0;
-        for (const std::int32_t u : members)
-        {
-          if (pass == 0)
-          {
-            value = std::max(value, std::abs(level[v] - level[u]));
-          }
-          else
-          {
-            value += result.variation[u] * std::exp(-(positions.row(v) - positions.row(u)).squaredNorm() *
-                                                     inverseTwoSigma2);
-          }
-        }
-        (pass == 0 ? result.variation : result.density)[v] = value;
-      }
-    });
-  }
-  // Minima mode is the same algorithm on −D.
-  std::vector<double> height(result.density);
-  if (options.mode == ExemplarMode::Minima)
-  {
-    for (double& h : height)
-    {
-      h = -h;
-    }
-  }
-
-  // Step 3: climb to the local maximum of the height.
-  std::vector<std::int32_t> up(n);
-  for (std::size_t v = 0; v < n; ++v)
-  {
-    std::int32_t best = static_cast<std::int32_t>(v);
-    for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
-    {
-      const std::int32_t w = ring.column[e];
-      if (height[w] > height[best]) // columns ascend, so equal heights keep the smaller id
-      {
-        best = w;
-      }
-    }
-    up[v] = best;
-  }
-  std::vector<std::int32_t> label(n);
-  for (std::size_t v = 0; v < n; ++v)
-  {
-    std::int32_t top = static_cast<std::int32_t>(v);
-    while (up[top] != top)
-    {
-      top = up[top];
-    }
-    label[v] = top;
-    // Path compression: later climbs through these vertices stop at once.
-    for (std::int32_t x = static_cast<std::int32_t>(v); up[x] != top && x != top;)
-    {
-      const std::int32_t next = up[x];
-      up[x] = top;
-      x = next;
-    }
-  }
-
-  // Step 4: merge adjacent segments. adjacency[a][b] holds the BoundaryDensity strength of their common boundary
-  // (the least height among the vertices on its common edges); joining two segments takes, per neighbour, the lesser.
+  // adjacency[a][b] holds the BoundaryDensity strength of their common boundary (the least height among the
+  // vertices on its common edges); joining two segments takes, per neighbour, the lesser.
+  const std::size_t n = graph.members.size();
   std::vector<std::unordered_map<std::int32_t, double>> adjacency(n);
-  for (std::size_t v = 0; v < n; ++v)
+  for (const SegmentEdge& edge : graph.edges)
   {
-    for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
+    for (const auto& [a, b] : { std::make_pair(edge.a, edge.b), std::make_pair(edge.b, edge.a) })
     {
-      const std::int32_t w = ring.column[e];
-      const std::int32_t a = label[v], b = label[w];
-      if (a == b)
-      {
-        continue;
-      }
-      const double strength = std::min(height[v], height[w]);
-      auto [it, inserted] = adjacency[a].emplace(b, strength);
+      auto [it, inserted] = adjacency[a].emplace(b, edge.strength);
       if (!inserted)
       {
-        it->second = std::min(it->second, strength);
+        it->second = std::min(it->second, edge.strength);
       }
     }
   }
-  int count = 0;
-  std::vector<double> members(n, 0.0), levelSum(n, 0.0); // per exemplar: vertex count and Σ M
-  for (std::size_t v = 0; v < n; ++v)
-  {
-    count += label[v] == static_cast<std::int32_t>(v);
-    members[label[v]] += 1.0;
-    levelSum[label[v]] += level[v];
-  }
-  result.exemplars = count;
+  int count = static_cast<int>(n);
+  std::vector<double> members(graph.members), levelSum(graph.levelSum); // per segment: vertex count and Σ M
   const bool ward = options.merge == MergeCriterion::SignatureWard;
   // The queue is a max-heap on priority: the boundary strength, or minus the Ward cost.
   const auto priority = [&](std::int32_t a, std::int32_t b, double strength) {
@@ -274,14 +210,15 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
 
   // Labels 0..count−1 by decreasing size (ties: the segment whose first vertex comes first).
   std::vector<std::int32_t> root(n);
-  std::unordered_map<std::int32_t, std::pair<std::int64_t, std::int32_t>> sizeAndFirst;
-  for (std::size_t v = 0; v < n; ++v)
+  std::unordered_map<std::int32_t, std::pair<double, std::int64_t>> sizeAndFirst;
+  for (std::size_t a = 0; a < n; ++a)
   {
-    root[v] = sets.find(label[v]);
-    auto [it, inserted] = sizeAndFirst.emplace(root[v], std::make_pair(0, static_cast<std::int32_t>(v)));
-    ++it->second.first;
+    root[a] = sets.find(static_cast<std::int32_t>(a));
+    auto [it, inserted] = sizeAndFirst.emplace(root[a], std::make_pair(0.0, graph.first[a]));
+    it->second.first += graph.members[a];
+    it->second.second = std::min(it->second.second, graph.first[a]);
   }
-  std::vector<std::pair<std::int32_t, std::pair<std::int64_t, std::int32_t>>> order(sizeAndFirst.begin(),
+  std::vector<std::pair<std::int32_t, std::pair<double, std::int64_t>>> order(sizeAndFirst.begin(),
     sizeAndFirst.end());
   std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
     return x.second.first != y.second.first ? x.second.first > y.second.first : x.second.second < y.second.second;
@@ -291,14 +228,123 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
   {
     rank[order[k].first] = static_cast<std::int32_t>(k);
   }
+  std::vector<std::int32_t> labelOf(n);
+  for (std::size_t a = 0; a < n; ++a)
+  {
+    labelOf[a] = rank[root[a]];
+  }
+  segments = static_cast<int>(order.size());
+  return labelOf;
+}
+
+SegmentationResult labelSwopSegmentation(const Points& positions, const Triangles& triangles,
+  const std::vector<double>& level, const SegmentationOptions& options, const ParallelFor& parallelFor)
+{
+  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  if (level.size() != n)
+  {
+    throw std::invalid_argument("the signature level has " + std::to_string(level.size()) + " values for " +
+      std::to_string(n) + " vertices");
+  }
+  if (options.numberOfSegments < 1 || options.numberOfRings < 0)
+  {
+    throw std::invalid_argument("the segmentation needs n ≥ 1 segments and nr ≥ 0 rings");
+  }
+  if (!(options.sigma > 0.0) || !std::isfinite(options.sigma))
+  {
+    throw std::invalid_argument("the density σ must be a finite number > 0");
+  }
+  const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
+  const SparseRows ring = buildOneRings(triangles, topology, parallelFor);
+
+  // Steps 1 and 2: local variation N and density D over each vertex's nr-ball.
+  SegmentationResult result;
+  result.variation.assign(n, 0.0);
+  result.density.assign(n, 0.0);
+  ballMeasures(ring, positions, level, n, options, BallPass::Variation, result.variation, parallelFor);
+  ballMeasures(ring, positions, result.variation, n, options, BallPass::Density, result.density, parallelFor);
+  // Minima mode is the same algorithm on −D.
+  std::vector<double> height(result.density);
+  if (options.mode == ExemplarMode::Minima)
+  {
+    for (double& h : height)
+    {
+      h = -h;
+    }
+  }
+
+  // Step 3: climb to the local maximum of the height.
+  std::vector<std::int32_t> up(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    std::int32_t best = static_cast<std::int32_t>(v);
+    for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
+    {
+      const std::int32_t w = ring.column[e];
+      if (height[w] > height[best]) // columns ascend, so equal heights keep the smaller id
+      {
+        best = w;
+      }
+    }
+    up[v] = best;
+  }
+  std::vector<std::int32_t> label(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    std::int32_t top = static_cast<std::int32_t>(v);
+    while (up[top] != top)
+    {
+      top = up[top];
+    }
+    label[v] = top;
+    // Path compression: later climbs through these vertices stop at once.
+    for (std::int32_t x = static_cast<std::int32_t>(v); up[x] != top && x != top;)
+    {
+      const std::int32_t next = up[x];
+      up[x] = top;
+      x = next;
+    }
+  }
+
+  // Step 4 on the segment graph: segments numbered in the order of their exemplars' ids.
+  SegmentGraph graph;
+  std::vector<std::int32_t> segmentOf(n, -1);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    if (label[v] == static_cast<std::int32_t>(v))
+    {
+      segmentOf[v] = static_cast<std::int32_t>(graph.members.size());
+      graph.members.push_back(0.0);
+      graph.levelSum.push_back(0.0);
+      graph.first.push_back(std::numeric_limits<std::int64_t>::max());
+    }
+  }
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    const std::int32_t a = segmentOf[label[v]];
+    graph.members[a] += 1.0;
+    graph.levelSum[a] += level[v];
+    graph.first[a] = std::min<std::int64_t>(graph.first[a], static_cast<std::int64_t>(v));
+    for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
+    {
+      const std::int32_t w = ring.column[e];
+      const std::int32_t b = segmentOf[label[w]];
+      if (a < b)
+      {
+        graph.edges.push_back({ a, b, std::min(height[v], height[w]) });
+      }
+    }
+  }
+  result.exemplars = static_cast<int>(graph.members.size());
+  const std::vector<std::int32_t> final = mergeSegments(graph, options, result.segments);
   result.vertexLabel.resize(n);
   for (std::size_t v = 0; v < n; ++v)
   {
-    result.vertexLabel[v] = rank[root[v]];
+    result.vertexLabel[v] = final[segmentOf[label[v]]];
   }
-  result.segments = static_cast<int>(order.size());
   return result;
 }
+
 
 std::vector<std::int32_t> majorityFaceLabels(const std::vector<std::int64_t>& offsets,
   const std::vector<std::int64_t>& connectivity, const std::vector<std::int32_t>& vertexLabel)
@@ -326,6 +372,158 @@ std::vector<std::int32_t> majorityFaceLabels(const std::vector<std::int64_t>& of
     labels[f] = best;
   }
   return labels;
+}
+
+PieceSegmentation segmentPiece(const Points& positions, const Triangles& triangles, const std::vector<double>& level,
+  const std::vector<std::int64_t>& globalIds, std::size_t owned, const SegmentationOptions& options,
+  const HaloExchange& exchange, const AllProcesses& all, const ParallelFor& parallelFor)
+{
+  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  if (level.size() != n || globalIds.size() != n || owned > n)
+  {
+    throw std::invalid_argument("the piece's signature level, ids and owned count do not match its vertices");
+  }
+  if (options.numberOfSegments < 1 || options.numberOfRings < 0 || !(options.sigma > 0.0) ||
+    !std::isfinite(options.sigma))
+  {
+    throw std::invalid_argument("the segmentation needs n ≥ 1 segments, nr ≥ 0 rings and a finite σ > 0");
+  }
+  const SparseRows ring = buildOneRings(triangles, buildMeshTopology(n, triangles, parallelFor), parallelFor);
+  PieceSegmentation piece;
+  piece.variation.assign(n, 0.0);
+  piece.density.assign(n, 0.0);
+  ballMeasures(ring, positions, level, owned, options, BallPass::Variation, piece.variation, parallelFor);
+  exchange(piece.variation.data(), 1); // the balls of owned vertices reach N of the halo
+  ballMeasures(ring, positions, piece.variation, owned, options, BallPass::Density, piece.density, parallelFor);
+  exchange(piece.density.data(), 1);
+  const double sign = options.mode == ExemplarMode::Minima ? -1.0 : 1.0;
+  const auto higher = [&](std::int32_t w, std::int32_t than) { // ties between neighbours: the smaller id
+    const double hw = sign * piece.density[w], ht = sign * piece.density[than];
+    return hw > ht || (hw == ht && globalIds[w] < globalIds[than]);
+  };
+
+  // Step 3: each owned vertex climbs within the piece's owned vertices; a climb that steps into the halo waits for
+  // the label of the halo vertex it reached, which its owner resolves.
+  std::vector<std::int32_t> up(owned);
+  for (std::size_t v = 0; v < owned; ++v)
+  {
+    std::int32_t best = static_cast<std::int32_t>(v);
+    for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
+    {
+      const std::int32_t w = ring.column[e];
+      const bool beatsVertex = sign * piece.density[w] > sign * piece.density[v];
+      if (beatsVertex && (best == static_cast<std::int32_t>(v) || higher(w, best)))
+      {
+        best = w;
+      }
+    }
+    up[v] = best;
+  }
+  std::vector<double> label(n, -1.0); // global ids of exemplars (exact in a double below 2^53); −1: not yet known
+  std::vector<std::int32_t> waitsOn(owned, -1);
+  for (std::size_t v = 0; v < owned; ++v)
+  {
+    std::int32_t top = static_cast<std::int32_t>(v);
+    std::size_t steps = 0;
+    while (static_cast<std::size_t>(top) < owned && up[top] != top && steps++ < owned)
+    {
+      top = up[top];
+    }
+    if (static_cast<std::size_t>(top) < owned)
+    {
+      label[v] = static_cast<double>(globalIds[top]);
+    }
+    else
+    {
+      waitsOn[v] = top;
+    }
+  }
+  for (;;)
+  {
+    exchange(label.data(), 1);
+    bool resolved = true;
+    for (std::size_t v = 0; v < owned; ++v)
+    {
+      if (label[v] < 0.0)
+      {
+        label[v] = label[waitsOn[v]];
+        resolved = resolved && label[v] >= 0.0;
+      }
+    }
+    if (all(resolved))
+    {
+      break;
+    }
+  }
+  exchange(label.data(), 1);
+
+  // This piece's part of the segment graph: its owned vertices' statistics and the boundaries at them.
+  std::unordered_map<std::int64_t, std::int32_t> segmentOf;
+  const auto segment = [&](std::int64_t key) {
+    const auto inserted = segmentOf.emplace(key, static_cast<std::int32_t>(piece.keys.size()));
+    if (inserted.second)
+    {
+      piece.keys.push_back(key);
+      piece.graph.members.push_back(0.0);
+      piece.graph.levelSum.push_back(0.0);
+      piece.graph.first.push_back(std::numeric_limits<std::int64_t>::max());
+    }
+    return inserted.first->second;
+  };
+  piece.exemplar.resize(owned);
+  for (std::size_t v = 0; v < owned; ++v)
+  {
+    piece.exemplar[v] = static_cast<std::int64_t>(label[v]);
+    const std::int32_t a = segment(piece.exemplar[v]);
+    piece.graph.members[a] += 1.0;
+    piece.graph.levelSum[a] += level[v];
+    piece.graph.first[a] = std::min(piece.graph.first[a], globalIds[v]);
+    for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
+    {
+      const std::int32_t w = ring.column[e];
+      if (label[w] != label[v])
+      {
+        const std::int32_t b = segment(static_cast<std::int64_t>(label[w]));
+        piece.graph.edges.push_back({ a, b, std::min(sign * piece.density[v], sign * piece.density[w]) });
+      }
+    }
+  }
+  return piece;
+}
+
+SegmentGraph combineSegmentGraphs(const std::vector<PieceSegmentation>& parts, std::vector<std::int64_t>& keys)
+{
+  keys.clear();
+  for (const PieceSegmentation& part : parts)
+  {
+    keys.insert(keys.end(), part.keys.begin(), part.keys.end());
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  SegmentGraph graph;
+  graph.members.assign(keys.size(), 0.0);
+  graph.levelSum.assign(keys.size(), 0.0);
+  graph.first.assign(keys.size(), std::numeric_limits<std::int64_t>::max());
+  const auto index = [&](std::int64_t key) {
+    return static_cast<std::int32_t>(std::lower_bound(keys.begin(), keys.end(), key) - keys.begin());
+  };
+  for (const PieceSegmentation& part : parts)
+  {
+    std::vector<std::int32_t> global(part.keys.size());
+    for (std::size_t k = 0; k < part.keys.size(); ++k)
+    {
+      global[k] = index(part.keys[k]);
+      graph.members[global[k]] += part.graph.members[k];
+      graph.levelSum[global[k]] += part.graph.levelSum[k];
+      graph.first[global[k]] = std::min(graph.first[global[k]], part.graph.first[k]);
+    }
+    for (const SegmentEdge& edge : part.graph.edges)
+    {
+      const std::int32_t a = global[edge.a], b = global[edge.b];
+      graph.edges.push_back({ std::min(a, b), std::max(a, b), edge.strength });
+    }
+  }
+  return graph;
 }
 
 } // namespace lps

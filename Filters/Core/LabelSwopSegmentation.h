@@ -57,6 +57,27 @@ struct SegmentationResult
   std::vector<double> density;           ///< D(v)
 };
 
+/// A common boundary of segments a < b and its BoundaryDensity strength (the least height of its vertices).
+struct SegmentEdge
+{
+  std::int32_t a, b;
+  double strength;
+};
+
+/// The segments after the climb, numbered in the order of their exemplars' ids (merge ties go to lower numbers).
+struct SegmentGraph
+{
+  std::vector<double> members;     ///< vertex count of each segment
+  std::vector<double> levelSum;    ///< Σ M over it
+  std::vector<std::int64_t> first; ///< its smallest vertex id
+  std::vector<SegmentEdge> edges;  ///< repeats allowed: the least strength counts
+};
+
+/// Step 4 alone: merges the graph's segments down to options.numberOfSegments (or its components) and numbers the
+/// result 0.. by decreasing size, ties by first vertex. Returns each input segment's final label; segments = count.
+/// The serial segmentation calls it, and a distributed one on the graph gathered from the processes.
+std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const SegmentationOptions& options, int& segments);
+
 /// Segments a triangle mesh from one level of its signature.
 /// Inputs:  positions n×3; triangles; level: M(v) for every vertex; options
 /// Throws std::invalid_argument on bad options or sizes.

@@ -19,7 +19,8 @@ from vtkmodules.vtkCommonCore import vtkDoubleArray
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 
-from lps import vtkContextSignature, vtkLabelSwopSegmentation, vtkLaplacianPyramidSignature, vtkOFFMeshReader
+from lps import (vtkContextSignature, vtkHeatKernelSignature, vtkLabelSwopSegmentation, vtkLaplacianPyramidSignature,
+                 vtkOFFMeshReader)
 
 LEVELS, RINGS = 12, 4
 
@@ -109,19 +110,59 @@ def errors_of(algorithm):
     return messages
 
 
-def check_refusals_and_errors(controller, piece, distributed):
-    """On a distributed mesh: segmentation refuses with its reason on every rank; a NaN on one rank's piece makes
-    every rank fail (none waits forever for the other)."""
+def segment(mesh, controller, segments=6):
+    segmentation = vtkLabelSwopSegmentation()
+    segmentation.SetController(controller)
+    segmentation.SetInputData(mesh)
+    segmentation.SetNumberOfSegments(segments)
+    segmentation.SetLevel(LEVELS)
+    return segmentation, errors_of(segmentation)
+
+
+def check_segmentation(controller, serial, distributed):
+    """Label-swop segmentation of the distributed signature against the serial one, point by point (by GlobalIds):
+    the same labels, N and D to 1e-9 of their largest value."""
     failures = []
     rank = controller.GetLocalProcessId()
-    segmentation = vtkLabelSwopSegmentation()
-    segmentation.SetInputData(distributed)
-    segmentation.SetNumberOfSegments(2)
-    segmentation.SetLevel(LEVELS)
-    messages = errors_of(segmentation)
+    reference, _ = segment(serial, None)
+    segmentation, messages = segment(distributed, controller)
+    result = segmentation.GetOutput()
+    ids = distributed.GetPointData().GetGlobalIds()
+    if messages or result.GetPointData().GetArray("SegmentId") is None:
+        return [f"distributed segmentation failed on rank {rank}: {messages!r}"]
+    mismatched = 0
+    worst = 0.0
+    for name in ("SegmentId", "LocalVariation", "Density"):
+        a, b = result.GetPointData().GetArray(name), reference.GetOutput().GetPointData().GetArray(name)
+        scale = max(abs(v) for v in b.GetRange()) or 1.0
+        for k in range(result.GetNumberOfPoints()):
+            x, y = a.GetValue(k), b.GetValue(int(ids.GetValue(k)))
+            if name == "SegmentId":
+                mismatched += x != y
+            else:
+                worst = max(worst, abs(x - y) / scale)
+    mismatched = reduce_max(controller, mismatched)
+    worst = reduce_max(controller, worst)
+    labels = reference.GetOutput().GetPointData().GetArray("SegmentId").GetRange()
+    if rank == 0:
+        print(f"segmentation into {int(labels[1]) + 1} segments: {int(mismatched)} points labelled otherwise than "
+              f"in the serial run; N and D within {worst:.1e} of their largest value")
+    if mismatched or not worst < 1e-9:
+        failures.append(f"distributed segmentation differs: {int(mismatched)} labels, N/D by {worst:.1e}")
+    return failures
+
+
+def check_refusals_and_errors(controller, piece, distributed):
+    """On a distributed mesh: HKS (global eigenpairs) refuses with its reason on every rank; a NaN on one rank's
+    piece makes every rank fail (none waits forever for the other)."""
+    failures = []
+    rank = controller.GetLocalProcessId()
+    spectral = vtkHeatKernelSignature()
+    spectral.SetInputData(distributed)
+    messages = errors_of(spectral)
     refused = reduce_max(controller, 0.0 if any("spread over" in m for m in messages) else 1.0) == 0.0
     if not refused:
-        failures.append("segmentation of a distributed mesh did not refuse on every rank: " + repr(messages))
+        failures.append("HKS of a distributed mesh did not refuse on every rank: " + repr(messages))
     broken = vtkPolyData()
     broken.DeepCopy(piece)
     if rank == 1:
@@ -147,11 +188,7 @@ def check_mesh_on_one_rank(controller, whole, serial):
     if rank == 0:
         mesh.ShallowCopy(whole)
     _, result = signature_pipeline(mesh, controller)
-    segmentation = vtkLabelSwopSegmentation()
-    segmentation.SetInputData(result)
-    segmentation.SetNumberOfSegments(2)
-    segmentation.SetLevel(LEVELS)
-    messages = errors_of(segmentation)
+    segmentation, messages = segment(result, controller, 2)
     if rank == 0:
         a, b = result.GetPointData().GetArray("ContextLPS"), serial.GetPointData().GetArray("ContextLPS")
         same = a is not None and all(a.GetValue(i) == b.GetValue(i) for i in range(b.GetNumberOfValues()))
@@ -233,6 +270,7 @@ def main():
                 failures.append(f"{label}: {name} differs pointwise by {pointwise:.3e}, more than 100× the "
                                 f"renumbered serial run's {spread[name][1]:.3e}")
         if by_ids:
+            failures += check_segmentation(controller, serial, result)
             failures += check_refusals_and_errors(controller, piece, result)
     failures += check_mesh_on_one_rank(controller, whole, serial)
     if rank == 0:

@@ -2,6 +2,7 @@
 // halo exchange done through shared memory between barriers (what vtkMultiProcessController does across ranks).
 #include "ContextSignature.h"
 #include "DistributedLaplacianPyramid.h"
+#include "DistributedSegmentation.h"
 #include "GaussianOperator.h"
 
 #include "TestMeshes.h"
@@ -14,6 +15,7 @@
 #include <condition_variable>
 #include <mutex>
 #include <queue>
+#include <random>
 #include <thread>
 
 namespace lps
@@ -363,6 +365,185 @@ TEST(DistributedContext, OwnedRowsOfAPieceWithTheirRingsMatchTheWholeMesh)
     for (std::size_t k = 0; k < width; ++k)
     {
       ASSERT_NEAR(context[l * width + k], whole[ids[l] * width + k], 1e-12) << "vertex " << ids[l] << " value " << k;
+    }
+  }
+}
+
+/// Piece r for the ring-based steps: the owned vertices, then every vertex within nr hops; the triangles at the
+/// vertices fewer than nr hops away (what DistributedSurface::growRings(nr − 1) gathers).
+Piece makeRingPiece(const test::Mesh& mesh, const std::vector<int>& owner, int r, int nr)
+{
+  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
+  const SparseRows rings = buildOneRings(mesh.triangles, buildMeshTopology(n, mesh.triangles));
+  Piece piece;
+  std::vector<int> hops(n, -1);
+  std::queue<std::size_t> queue;
+  for (std::size_t v = n; v-- > 0;)
+  {
+    if (owner[v] == r)
+    {
+      hops[v] = 0;
+      queue.push(v);
+      piece.ids.push_back(static_cast<std::int64_t>(v));
+    }
+  }
+  piece.owned = piece.ids.size();
+  while (!queue.empty())
+  {
+    const std::size_t v = queue.front();
+    queue.pop();
+    for (std::int64_t e = rings.rowStart[v]; e < rings.rowStart[v + 1]; ++e)
+    {
+      const std::size_t w = static_cast<std::size_t>(rings.column[e]);
+      if (hops[w] < 0 && hops[v] < nr)
+      {
+        hops[w] = hops[v] + 1;
+        queue.push(w);
+        piece.ids.push_back(static_cast<std::int64_t>(w));
+      }
+    }
+  }
+  std::vector<std::int32_t> local(n, -1);
+  for (std::size_t l = 0; l < piece.ids.size(); ++l)
+  {
+    local[piece.ids[l]] = static_cast<std::int32_t>(l);
+  }
+  std::vector<std::array<std::int32_t, 3>> kept;
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+  {
+    const auto tri = mesh.triangles.row(t);
+    if (std::any_of(tri.data(), tri.data() + 3, [&](std::int32_t v) { return hops[v] >= 0 && hops[v] < std::max(nr, 1); }))
+    {
+      kept.push_back({ local[tri[0]], local[tri[1]], local[tri[2]] });
+    }
+  }
+  piece.triangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  for (std::size_t k = 0; k < kept.size(); ++k)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      piece.triangles(static_cast<Eigen::Index>(k), c) = kept[k][c];
+    }
+  }
+  piece.positions.resize(static_cast<Eigen::Index>(piece.ids.size()), 3);
+  for (std::size_t l = 0; l < piece.ids.size(); ++l)
+  {
+    piece.positions.row(static_cast<Eigen::Index>(l)) = mesh.positions.row(piece.ids[l]);
+  }
+  return piece;
+}
+
+TEST(DistributedSegmentation, ThreePiecesGiveTheSerialSegmentation)
+{
+  const test::Mesh mesh = test::icosphere(3);
+  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
+  std::vector<double> level(n);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> noise(0.0, 0.05);
+  for (std::size_t v = 0; v < n; ++v) // bumps of several sizes, so the climb finds many exemplars to merge
+  {
+    const Eigen::RowVector3d p = mesh.positions.row(v);
+    // The noise breaks the icosphere's symmetries: with exact ties in D, the tie-break would see rounding.
+    level[v] = std::sin(5.0 * p[0]) * std::cos(3.0 * p[1]) + 0.5 * std::sin(7.0 * p[2] + 1.0) + noise(random);
+  }
+  const std::vector<int> owner = ownersByAngle(mesh, 3);
+  for (const MergeCriterion merge : { MergeCriterion::SignatureWard, MergeCriterion::BoundaryDensity })
+  {
+    for (const ExemplarMode mode : { ExemplarMode::Minima, ExemplarMode::Maxima })
+    {
+      SegmentationOptions options;
+      options.numberOfSegments = 4;
+      options.numberOfRings = 2;
+      options.sigma = 0.2;
+      options.merge = merge;
+      options.mode = mode;
+      const SegmentationResult serial = labelSwopSegmentation(mesh.positions, mesh.triangles, level, options);
+      ASSERT_GT(serial.exemplars, 8);
+
+      std::vector<Piece> pieces;
+      for (int r = 0; r < 3; ++r)
+      {
+        pieces.push_back(makeRingPiece(mesh, owner, r, options.numberOfRings));
+      }
+      std::vector<double> table;
+      std::mutex tableMutex;
+      Barrier barrier(3);
+      int votes = 0;
+      bool verdict = true;
+      std::vector<PieceSegmentation> parts(3);
+      std::vector<std::thread> threads;
+      for (int r = 0; r < 3; ++r)
+      {
+        threads.emplace_back([&, r] {
+          const Piece& piece = pieces[r];
+          const HaloExchange exchange = [&](double* rows, int components) {
+            barrier.wait();
+            {
+              std::lock_guard<std::mutex> lock(tableMutex);
+              table.resize(n * components);
+              for (std::size_t l = 0; l < piece.owned; ++l)
+              {
+                std::copy_n(rows + l * components, components, table.data() + piece.ids[l] * components);
+              }
+            }
+            barrier.wait();
+            for (std::size_t l = piece.owned; l < piece.ids.size(); ++l)
+            {
+              std::copy_n(table.data() + piece.ids[l] * components, components, rows + l * components);
+            }
+          };
+          const AllProcesses all = [&](bool mine) {
+            barrier.wait();
+            {
+              std::lock_guard<std::mutex> lock(tableMutex);
+              verdict = verdict && mine;
+              ++votes;
+            }
+            barrier.wait();
+            const bool result = verdict;
+            barrier.wait();
+            {
+              std::lock_guard<std::mutex> lock(tableMutex);
+              if (--votes == 0)
+              {
+                verdict = true;
+              }
+            }
+            barrier.wait();
+            return result;
+          };
+          std::vector<double> pieceLevel(piece.ids.size());
+          for (std::size_t l = 0; l < piece.ids.size(); ++l)
+          {
+            pieceLevel[l] = level[piece.ids[l]];
+          }
+          parts[r] = segmentPiece(piece.positions, piece.triangles, pieceLevel, piece.ids, piece.owned, options,
+            exchange, all);
+        });
+      }
+      for (std::thread& thread : threads)
+      {
+        thread.join();
+      }
+      std::vector<std::int64_t> keys;
+      const SegmentGraph graph = combineSegmentGraphs(parts, keys);
+      EXPECT_EQ(static_cast<int>(keys.size()), serial.exemplars);
+      int segments = 0;
+      const std::vector<std::int32_t> final = mergeSegments(graph, options, segments);
+      EXPECT_EQ(segments, serial.segments);
+      for (int r = 0; r < 3; ++r)
+      {
+        for (std::size_t l = 0; l < pieces[r].owned; ++l)
+        {
+          const std::int64_t v = pieces[r].ids[l];
+          const auto key = std::lower_bound(keys.begin(), keys.end(), parts[r].exemplar[l]) - keys.begin();
+          ASSERT_NEAR(parts[r].variation[l], serial.variation[v], 1e-12 * std::abs(serial.variation[v]) + 1e-300)
+            << "vertex " << v;
+          ASSERT_NEAR(parts[r].density[l], serial.density[v], 1e-12 * std::abs(serial.density[v]) + 1e-300)
+            << "vertex " << v;
+          ASSERT_EQ(final[key], serial.vertexLabel[v]) << "vertex " << v;
+        }
+      }
     }
   }
 }
