@@ -26,7 +26,7 @@ namespace
 /// The context of this process's piece of a mesh spread over controller's processes (collective; the signature
 /// array was checked on every process).
 bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
-  const double* values, int m, int nr, double* context)
+  const double* values, int m, int nr, double* context, vtkIdType& ownedCount, vtkIdType& haloCount)
 {
   lps::vtk::DistributedSurface surface;
   if (!surface.build(filter, input, controller))
@@ -37,6 +37,8 @@ bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* control
   surface.finishHalo();
   filter->UpdateProgress(0.1);
   const std::size_t n = surface.vertexCount(), owned = surface.ownedCount();
+  ownedCount = static_cast<vtkIdType>(owned);
+  haloCount = static_cast<vtkIdType>(n - owned);
   lps::LargeVector<double> signature(n * m); // huge pages: fresh memory is the cost (LargePageAllocator.h)
   const std::vector<std::int32_t>& local = surface.pieceVertices();
   for (std::size_t k = 0; k < local.size(); ++k)
@@ -156,7 +158,8 @@ int vtkContextSignature::RequestData(
   vtkSmartPointer<vtkDoubleArray> context = lps::vtk::newLargeDoubleArray(name.c_str(), m * (this->NumberOfRings + 1), n);
   if (distributed)
   {
-    if (!distributedContext(this, this->Controller, input, values, m, this->NumberOfRings, context->GetPointer(0)))
+    if (!distributedContext(this, this->Controller, input, values, m, this->NumberOfRings, context->GetPointer(0),
+          this->OwnedVertices, this->HaloVertices))
     {
       return 0;
     }

@@ -37,6 +37,12 @@ public:
   virtual void SetController(vtkMultiProcessController*);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
+
+  ///@{
+  /// Of the last distributed run on this process: the vertices it owns, and the halo copies it fetched.
+  vtkGetMacro(OwnedVertices, vtkIdType);
+  vtkGetMacro(HaloVertices, vtkIdType);
+  ///@}
   ///@}
 
 protected:
@@ -47,6 +53,8 @@ protected:
 
   int NumberOfRings = 10;
   vtkMultiProcessController* Controller = nullptr;
+  vtkIdType OwnedVertices = 0;
+  vtkIdType HaloVertices = 0;
 
 private:
   vtkContextSignature(const vtkContextSignature&) = delete;

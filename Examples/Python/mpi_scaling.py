@@ -38,6 +38,7 @@ def main():
     parser.add_argument("--mesh")
     parser.add_argument("--levels", type=int, default=30)
     parser.add_argument("--rings", type=int, default=10)
+    parser.add_argument("--skip-context", action="store_true", help="the 3DLPS only (its memory alone)")
     args = parser.parse_args()
     controller = vtkMultiProcessController.GetGlobalController()
     rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
@@ -87,8 +88,10 @@ def main():
     context.SetNumberOfRings(args.rings)
     context.SetInputConnection(signature.GetOutputPort())
     start = time.perf_counter()
-    context.Update()
+    if not args.skip_context:
+        context.Update()
     context_seconds = slowest(time.perf_counter() - start)
+    context_halo = slowest(context.GetHaloVertices() / max(context.GetOwnedVertices(), 1))
 
     owned = signature.GetOwnedVertices() if size > 1 else piece.GetNumberOfPoints()
     halo = signature.GetHaloVertices() if size > 1 else 0
@@ -100,7 +103,8 @@ def main():
     if rank == 0:
         print(f"ranks {size}: {int(vertices)} vertices; partition {partition:.2f} s; 3DLPS {lps_seconds:.2f} s "
               f"(operators {build:.2f} s, {args.levels} levels {levels:.2f} s); Context (nr {args.rings}) "
-              f"{context_seconds:.2f} s; 3DLPS halo/owned ≤ {worst_halo:.3f}; peak memory per rank ≤ {memory:.0f} MiB")
+              f"{context_seconds:.2f} s; halo/owned ≤ {worst_halo:.3f} (3DLPS), {context_halo:.3f} (Context); peak "
+              f"memory per rank ≤ {memory:.0f} MiB")
 
 
 main()
