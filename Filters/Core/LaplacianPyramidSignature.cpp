@@ -150,6 +150,17 @@ void runLevels(const Points& positions, const Triangles& triangles, const MeshTo
   }
 }
 
+/// progress as the level loop calls it: throws Cancelled when the callback asks to stop.
+std::function<void(double)> reporter(const ProgressCallback& progress)
+{
+  return [progress](double fraction) {
+    if (progress && !progress(fraction))
+    {
+      throw Cancelled();
+    }
+  };
+}
+
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point since)
@@ -203,12 +214,7 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
   {
     throw std::invalid_argument("no output buffer for the signature (or for δ)");
   }
-  const auto report = [&](double fraction) {
-    if (progress && !progress(fraction))
-    {
-      throw Cancelled();
-    }
-  };
+  const auto report = reporter(progress);
   const Clock::time_point start = Clock::now();
   SignatureResult result;
   result.levels = static_cast<std::size_t>(options.numberOfLevels);
@@ -358,12 +364,7 @@ SignatureResult computeDistributedLaplacianPyramidSignature(const Points& positi
   {
     throw std::invalid_argument("no output buffer for the signature");
   }
-  const auto report = [&](double fraction) {
-    if (progress && !progress(fraction))
-    {
-      throw Cancelled();
-    }
-  };
+  const auto report = reporter(progress);
   const Clock::time_point start = Clock::now();
   SignatureResult result;
   result.levels = static_cast<std::size_t>(options.numberOfLevels);

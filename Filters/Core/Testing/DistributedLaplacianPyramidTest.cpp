@@ -59,6 +59,63 @@ struct Piece
   Triangles triangles;
 };
 
+/// What vtkMultiProcessController does across ranks, for threads: owned rows are published by global id between
+/// two barriers and the halo rows read back; `all` is a collective AND.
+class SharedMemoryProcesses
+{
+public:
+  SharedMemoryProcesses(int count, std::size_t vertices)
+    : Sync(count)
+    , Vertices(vertices)
+  {
+  }
+
+  HaloExchange exchangeFor(const Piece& piece)
+  {
+    return [this, &piece](double* rows, int components) {
+      this->Sync.wait();
+      {
+        std::lock_guard<std::mutex> lock(this->Mutex);
+        this->Table.resize(this->Vertices * components);
+        for (std::size_t l = 0; l < piece.owned; ++l)
+        {
+          std::copy_n(rows + l * components, components, this->Table.data() + piece.ids[l] * components);
+        }
+      }
+      this->Sync.wait();
+      for (std::size_t l = piece.owned; l < piece.ids.size(); ++l)
+      {
+        std::copy_n(this->Table.data() + piece.ids[l] * components, components, rows + l * components);
+      }
+    };
+  }
+
+  bool all(bool mine)
+  {
+    this->Sync.wait();
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Verdict = this->Verdict && mine;
+    }
+    this->Sync.wait();
+    const bool result = this->Verdict;
+    this->Sync.wait();
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Verdict = true; // every thread has read it: reset for the next vote
+    }
+    this->Sync.wait();
+    return result;
+  }
+
+private:
+  Barrier Sync;
+  std::size_t Vertices;
+  std::mutex Mutex;
+  std::vector<double> Table;
+  bool Verdict = true;
+};
+
 /// Piece r of a mesh whose vertex v belongs to owner[v]: the owned vertices (in reverse global order, so that
 /// local and global numbering differ), then every other corner of their triangles and every vertex within radius.
 Piece makePiece(const test::Mesh& mesh, const std::vector<int>& owner, int r, double radius)
@@ -155,31 +212,14 @@ DistributedRun runDistributed(const test::Mesh& mesh, const std::vector<Piece>& 
   }
   DistributedRun run;
   run.signature.assign(n * m, std::nan(""));
-  std::vector<double> table;
-  std::mutex tableMutex;
-  Barrier barrier(count);
+  SharedMemoryProcesses processes(count, n);
   std::vector<std::thread> threads;
   std::vector<double> sigmas(pieces.size());
   for (int r = 0; r < count; ++r)
   {
     threads.emplace_back([&, r] {
       const Piece& piece = pieces[r];
-      const HaloExchange exchange = [&](double* rows, int components) {
-        barrier.wait();
-        {
-          std::lock_guard<std::mutex> lock(tableMutex);
-          table.resize(n * components);
-          for (std::size_t l = 0; l < piece.owned; ++l)
-          {
-            std::copy_n(rows + l * components, components, table.data() + piece.ids[l] * components);
-          }
-        }
-        barrier.wait();
-        for (std::size_t l = piece.owned; l < piece.ids.size(); ++l)
-        {
-          std::copy_n(table.data() + piece.ids[l] * components, components, rows + l * components);
-        }
-      };
+      const HaloExchange exchange = processes.exchangeFor(piece);
       std::vector<double> own(piece.owned * m);
       const SignatureResult result = computeDistributedLaplacianPyramidSignature(piece.positions, piece.triangles,
         piece.owned, global, options, exchange, SignatureOutput{ own.data(), nullptr });
@@ -465,53 +505,15 @@ TEST(DistributedSegmentation, ThreePiecesGiveTheSerialSegmentation)
       {
         pieces.push_back(makeRingPiece(mesh, owner, r, options.numberOfRings));
       }
-      std::vector<double> table;
-      std::mutex tableMutex;
-      Barrier barrier(3);
-      int votes = 0;
-      bool verdict = true;
+      SharedMemoryProcesses processes(3, n);
       std::vector<PieceSegmentation> parts(3);
       std::vector<std::thread> threads;
       for (int r = 0; r < 3; ++r)
       {
         threads.emplace_back([&, r] {
           const Piece& piece = pieces[r];
-          const HaloExchange exchange = [&](double* rows, int components) {
-            barrier.wait();
-            {
-              std::lock_guard<std::mutex> lock(tableMutex);
-              table.resize(n * components);
-              for (std::size_t l = 0; l < piece.owned; ++l)
-              {
-                std::copy_n(rows + l * components, components, table.data() + piece.ids[l] * components);
-              }
-            }
-            barrier.wait();
-            for (std::size_t l = piece.owned; l < piece.ids.size(); ++l)
-            {
-              std::copy_n(table.data() + piece.ids[l] * components, components, rows + l * components);
-            }
-          };
-          const AllProcesses all = [&](bool mine) {
-            barrier.wait();
-            {
-              std::lock_guard<std::mutex> lock(tableMutex);
-              verdict = verdict && mine;
-              ++votes;
-            }
-            barrier.wait();
-            const bool result = verdict;
-            barrier.wait();
-            {
-              std::lock_guard<std::mutex> lock(tableMutex);
-              if (--votes == 0)
-              {
-                verdict = true;
-              }
-            }
-            barrier.wait();
-            return result;
-          };
+          const HaloExchange exchange = processes.exchangeFor(piece);
+          const AllProcesses all = [&processes](bool mine) { return processes.all(mine); };
           std::vector<double> pieceLevel(piece.ids.size());
           for (std::size_t l = 0; l < piece.ids.size(); ++l)
           {
