@@ -9,6 +9,8 @@
         δ_k = C − Σ w_ij C_j / Σ w_ij with cotangent weights w_ij = cot α_ij + cot β_ij on the current C,
         S_k = |δ_k|, then C = C − δ_k. Output: the input mesh with its arrays, plus the point array LPS
         (m components S1..Sm), optionally LPSDelta (3m components), and field data LPSSigma and LPSScale.
+        On a pvserver or pvbatch under mpiexec, after D3 and Extract Surface, it runs distributed: each rank
+        computes its own vertices and exchanges only a 3σ halo per level, with the serial run's values.
         Quads and polygons are split into triangles for the computation; lines and vertices are ignored.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
@@ -161,6 +163,7 @@
         For each vertex v, ring i holds the vertices exactly i edge hops away (ring 0 = v); the output array
         Context&lt;name&gt; (e.g. ContextLPS) holds the mean signature of rings 0..nr, m (nr + 1) components,
         ring-major. An empty ring (small component) repeats the last non-empty mean. Works on LPS, HKS or WKS.
+        Runs distributed on a D3-partitioned mesh (each rank fetches the rings around its own vertices).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -206,6 +209,8 @@
         points), the point arrays LocalVariation and Density, and field data SegmentationSigma. The defaults
         (exemplars at minima of D, Ward merge of the mean signature) were chosen by measurement on the Princeton
         Segmentation Benchmark; the paper's literal reading is Exemplars = Maxima with Merge = Boundary Density.
+        Runs distributed on a D3-partitioned mesh: each rank climbs on its own vertices, one rank merges the small
+        segment graph.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
