@@ -58,11 +58,24 @@ endif ()
 if (LPS_WITH_PARAVIEW)
   find_program(LPS_MPIEXEC NAMES mpiexec)
   if (LPS_MPIEXEC)
+    # It renders (the distributed best view): every rank needs the X display, so mpiexec runs under xvfb-run.
+    find_program(LPS_XVFB_RUN NAMES xvfb-run)
+    set(lps_mpi_display)
+    if (LPS_XVFB_RUN)
+      set(lps_mpi_display "${LPS_XVFB_RUN}" -a -s "-screen 0 1280x1024x24 -noreset")
+    endif ()
     add_test(NAME mpi.distributed_signature_and_context_2_ranks
-      COMMAND "${LPS_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2 "${LPS_PVBATCH}" --symmetric
+      COMMAND ${lps_mpi_display} "${LPS_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2 "${LPS_PVBATCH}" --symmetric
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_mpi_distributed.py" bunny_npm.off)
     set_tests_properties(mpi.distributed_signature_and_context_2_ranks PROPERTIES
-      ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "mpi distributed ok" TIMEOUT 300)
+      ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "mpi distributed ok" TIMEOUT 300
+      RESOURCE_LOCK x_display)
+    # Pieces no partitioner makes: every other triangle on ranks 0 and 1, nothing on rank 2.
+    add_test(NAME mpi.uneven_pieces_3_ranks
+      COMMAND "${LPS_MPIEXEC}" --allow-run-as-root --oversubscribe -n 3 "${LPS_PVBATCH}" --symmetric
+              "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_mpi_uneven_pieces.py")
+    set_tests_properties(mpi.uneven_pieces_3_ranks PROPERTIES
+      ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "mpi uneven pieces ok" TIMEOUT 300)
     # The same through ParaView's proxies (reader, D3, ExtractSurface, the plugin's filters), as pvserver runs them.
     add_test(NAME mpi.paraview_proxies_2_ranks
       COMMAND "${LPS_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2 "${LPS_PVBATCH}"
@@ -71,7 +84,8 @@ if (LPS_WITH_PARAVIEW)
       ENVIRONMENT "${lps_test_env};LPS_PLUGIN=${LPS_PLUGIN_FILE}" PASS_REGULAR_EXPRESSION "paraview mpi ok"
       TIMEOUT 300)
   else ()
-    foreach (lps_mpi_test mpi.distributed_signature_and_context_2_ranks mpi.paraview_proxies_2_ranks)
+    foreach (lps_mpi_test mpi.distributed_signature_and_context_2_ranks mpi.paraview_proxies_2_ranks
+        mpi.uneven_pieces_3_ranks)
       add_test(NAME ${lps_mpi_test} COMMAND sh -c
         "echo 'SKIPPED: mpiexec not found at configure time (apt-get install openmpi-bin, then re-run cmake)'; exit 77")
       set_tests_properties(${lps_mpi_test} PROPERTIES SKIP_RETURN_CODE 77)
