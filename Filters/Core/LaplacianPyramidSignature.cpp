@@ -291,23 +291,26 @@ OwnedMeasures ownedMeasures(const Points& positions, const Triangles& triangles,
   const std::vector<std::int64_t>& globalIds, std::size_t owned)
 {
   OwnedMeasures measures;
-  std::vector<std::pair<std::int32_t, std::int32_t>> edges; // (lower-id end, other end), local indices
+  struct Edge
+  {
+    std::int64_t lowerId, upperId; // sorted by these, so an edge met from two triangles counts once
+    std::int32_t lower, upper;
+  };
+  std::vector<Edge> edges;
   edges.reserve(static_cast<std::size_t>(triangles.rows()) * 3);
   for (Eigen::Index t = 0; t < triangles.rows(); ++t)
   {
     int lowest = 0;
     for (int c = 0; c < 3; ++c)
     {
-      const std::int32_t a = triangles(t, c), b = triangles(t, (c + 1) % 3);
-      if (globalIds[a] == globalIds[b])
+      std::int32_t a = triangles(t, c), b = triangles(t, (c + 1) % 3);
+      if (globalIds[a] > globalIds[b])
       {
-        continue; // an edge joining a vertex to itself
+        std::swap(a, b);
       }
-      const bool aLower = globalIds[a] < globalIds[b];
-      const std::int32_t lower = aLower ? a : b;
-      if (static_cast<std::size_t>(lower) < owned)
+      if (globalIds[a] != globalIds[b] && static_cast<std::size_t>(a) < owned) // not a vertex joined to itself
       {
-        edges.emplace_back(lower, aLower ? b : a);
+        edges.push_back({ globalIds[a], globalIds[b], a, b });
       }
       if (globalIds[triangles(t, c)] < globalIds[triangles(t, lowest)])
       {
@@ -320,18 +323,16 @@ OwnedMeasures ownedMeasures(const Points& positions, const Triangles& triangles,
       measures.area += 0.5 * (positions.row(triangles(t, 1)) - p0).cross(positions.row(triangles(t, 2)) - p0).norm();
     }
   }
-  std::sort(edges.begin(), edges.end(), [&](const auto& x, const auto& y) {
-    return std::make_pair(globalIds[x.first], globalIds[x.second]) <
-      std::make_pair(globalIds[y.first], globalIds[y.second]);
+  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+    return x.lowerId != y.lowerId ? x.lowerId < y.lowerId : x.upperId < y.upperId;
   });
   for (std::size_t e = 0; e < edges.size(); ++e)
   {
-    if (e > 0 && globalIds[edges[e].first] == globalIds[edges[e - 1].first] &&
-      globalIds[edges[e].second] == globalIds[edges[e - 1].second])
+    if (e > 0 && edges[e].lowerId == edges[e - 1].lowerId && edges[e].upperId == edges[e - 1].upperId)
     {
       continue;
     }
-    measures.edgeLengthSum += (positions.row(edges[e].first) - positions.row(edges[e].second)).norm();
+    measures.edgeLengthSum += (positions.row(edges[e].lower) - positions.row(edges[e].upper)).norm();
     ++measures.edgeCount;
   }
   return measures;
