@@ -13,10 +13,12 @@ vtk_module_add_module(LaplacianPyramid::Filters
     vtkWaveKernelSignature
   SOURCES
     lpsDistributedSurface.cxx
+    lpsDistributedVisibility.cxx
     lpsVTKMeshConversion.cxx
     lpsVTKSelection.cxx
   PRIVATE_HEADERS
     lpsDistributedSurface.h
+    lpsDistributedVisibility.h
     lpsVTKMeshConversion.h
     lpsVTKSelection.h)
 vtk_module_link(LaplacianPyramid::Filters PRIVATE LaplacianPyramid::Core)

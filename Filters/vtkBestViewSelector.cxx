@@ -3,6 +3,7 @@
 #include "RayVisibility.h"
 #include "ViewSphere.h"
 #include "lpsDistributedSurface.h"
+#include "lpsDistributedVisibility.h"
 #include "lpsVTKMeshConversion.h"
 
 #include <vtkActor.h>
@@ -18,6 +19,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMatrix4x4.h>
+#include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -30,11 +32,14 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <limits>
 #include <numeric>
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 // The render window below comes from the object factory of RenderingOpenGL2: registering it here makes the
@@ -42,44 +47,21 @@
 VTK_MODULE_INIT(vtkRenderingOpenGL2);
 
 vtkStandardNewMacro(vtkBestViewSelector);
+vtkCxxSetObjectMacro(vtkBestViewSelector, Controller, vtkMultiProcessController);
 
 namespace
 {
-/// Extra starting views for the search. U can peak in a needle a few degrees wide (the bundled teapot's inside
-/// bottom pole, seen only through its opening, scores 200 against 123–135 four degrees away), which no climb from 42
-/// spread views finds. Such needles are made by the heaviest vertices, so the exact ray visibility of the 256
-/// largest f (no rendering) is summed over the 2562 dense directions and the `count` best directions, 10° apart at
-/// least, are proposed; the ID buffer then scores them like any view.
-std::vector<Eigen::Vector3d> heavyVertexSeeds(const lps::vtk::TriangleMeshView& mesh, const lps::CameraModel& model,
-  const std::vector<double>& f, std::size_t count, const lps::ParallelFor& parallel)
+/// How many of the largest f the seed views' ray cast looks at.
+constexpr std::size_t HeavyVertexCount = 256;
+
+/// The `count` heaviest of the dense directions (weights[d]: Σ f of the heavy vertices seen from dense[d]), at least
+/// 10° apart, heaviest first.
+std::vector<Eigen::Vector3d> seedsFromWeights(
+  const std::vector<Eigen::Vector3d>& dense, const std::vector<double>& weights, std::size_t count)
 {
-  if (count == 0)
-  {
-    return {};
-  }
-  const std::size_t n = f.size();
-  std::vector<std::int32_t> heavy(n);
-  std::iota(heavy.begin(), heavy.end(), 0);
-  const std::size_t k = std::min<std::size_t>(256, n);
-  std::partial_sort(heavy.begin(), heavy.begin() + static_cast<std::ptrdiff_t>(k), heavy.end(),
-    [&](std::int32_t a, std::int32_t b) { return f[a] != f[b] ? f[a] > f[b] : a < b; });
-  heavy.resize(k);
-  const lps::RayVisibility rays(mesh.positions, mesh.triangles);
-  const std::vector<Eigen::Vector3d> dense = lps::icosahedronDirections(4);
-  std::vector<double> partial(dense.size(), 0.0);
-  parallel(dense.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t d = begin; d < end; ++d)
-    {
-      const Eigen::Vector3d eye = model.position(dense[d]);
-      for (const std::int32_t v : heavy)
-      {
-        partial[d] += rays.occluded(eye, v) ? 0.0 : f[static_cast<std::size_t>(v)];
-      }
-    }
-  });
   std::vector<std::size_t> order(dense.size());
   std::iota(order.begin(), order.end(), std::size_t{ 0 });
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return partial[a] > partial[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return weights[a] > weights[b]; });
   std::vector<Eigen::Vector3d> seeds;
   const double apart = std::cos(10.0 * 3.14159265358979323846 / 180.0);
   for (const std::size_t d : order)
@@ -101,6 +83,89 @@ std::vector<Eigen::Vector3d> heavyVertexSeeds(const lps::vtk::TriangleMeshView& 
   return seeds;
 }
 
+/// Extra starting views for the search. U can peak in a needle a few degrees wide (the bundled teapot's inside
+/// bottom pole, seen only through its opening, scores 200 against 123–135 four degrees away), which no climb from 42
+/// spread views finds. Such needles are made by the heaviest vertices, so the exact ray visibility of the 256
+/// largest f (no rendering) is summed over the 2562 dense directions and the `count` best directions, 10° apart at
+/// least, are proposed; the ID buffer then scores them like any view.
+std::vector<Eigen::Vector3d> heavyVertexSeeds(const lps::vtk::TriangleMeshView& mesh, const lps::CameraModel& model,
+  const std::vector<double>& f, std::size_t count, const lps::ParallelFor& parallel)
+{
+  if (count == 0)
+  {
+    return {};
+  }
+  const std::size_t n = f.size();
+  std::vector<std::int32_t> heavy(n);
+  std::iota(heavy.begin(), heavy.end(), 0);
+  const std::size_t k = std::min(HeavyVertexCount, n);
+  std::partial_sort(heavy.begin(), heavy.begin() + static_cast<std::ptrdiff_t>(k), heavy.end(),
+    [&](std::int32_t a, std::int32_t b) { return f[a] != f[b] ? f[a] > f[b] : a < b; });
+  heavy.resize(k);
+  const lps::RayVisibility rays(mesh.positions, mesh.triangles);
+  const std::vector<Eigen::Vector3d> dense = lps::icosahedronDirections(4);
+  std::vector<double> partial(dense.size(), 0.0);
+  parallel(dense.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t d = begin; d < end; ++d)
+    {
+      const Eigen::Vector3d eye = model.position(dense[d]);
+      for (const std::int32_t v : heavy)
+      {
+        partial[d] += rays.occluded(eye, v) ? 0.0 : f[static_cast<std::size_t>(v)];
+      }
+    }
+  });
+  return seedsFromWeights(dense, partial, count);
+}
+
+/// heavyVertexSeeds on a mesh spread over processes: the heavy vertices are the whole mesh's; each process casts
+/// every ray against its own triangles (local holds those at its owned vertices, so every triangle is on some
+/// process) and a ray is blocked when it is blocked on any process, which is the serial test on the union.
+std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::vtk::DistributedSurface& surface,
+  const lps::vtk::TriangleMeshView& local, const lps::CameraModel& model, const std::vector<double>& ownedF,
+  std::size_t count, const lps::ParallelFor& parallel, vtkMultiProcessController* controller)
+{
+  if (count == 0)
+  {
+    return {};
+  }
+  const std::vector<lps::vtk::HeavyVertex> heavy = lps::vtk::heaviestVertices(surface, ownedF, HeavyVertexCount);
+  std::unordered_map<std::int64_t, std::int32_t> localOf;
+  for (std::size_t v = 0; v < surface.vertexCount(); ++v)
+  {
+    localOf.emplace(surface.globalIds()[v], static_cast<std::int32_t>(v));
+  }
+  std::vector<std::int32_t> skipped(heavy.size(), -1); // the ray's own vertex, whose triangles do not block it
+  for (std::size_t h = 0; h < heavy.size(); ++h)
+  {
+    const auto found = localOf.find(heavy[h].id);
+    skipped[h] = found == localOf.end() ? -1 : found->second;
+  }
+  const lps::RayVisibility rays(local.positions, local.triangles);
+  const std::vector<Eigen::Vector3d> dense = lps::icosahedronDirections(4);
+  std::vector<unsigned char> blocked(dense.size() * heavy.size(), 0);
+  parallel(dense.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t d = begin; d < end; ++d)
+    {
+      const Eigen::Vector3d eye = model.position(dense[d]);
+      for (std::size_t h = 0; h < heavy.size(); ++h)
+      {
+        blocked[d * heavy.size() + h] = rays.occluded(eye, heavy[h].position, skipped[h]) ? 1 : 0;
+      }
+    }
+  });
+  lps::vtk::orOverProcesses(controller, blocked);
+  std::vector<double> partial(dense.size(), 0.0);
+  for (std::size_t d = 0; d < dense.size(); ++d)
+  {
+    for (std::size_t h = 0; h < heavy.size(); ++h)
+    {
+      partial[d] += blocked[d * heavy.size() + h] ? 0.0 : heavy[h].value;
+    }
+  }
+  return seedsFromWeights(dense, partial, count);
+}
+
 /// 24-bit colours: ids 1 .. 2^24-1 (0 is the background).
 constexpr std::int64_t MaximumTriangles = (std::int64_t{ 1 } << 24) - 2;
 
@@ -109,7 +174,11 @@ constexpr std::int64_t MaximumTriangles = (std::int64_t{ 1 } << 24) - 2;
 class IdBufferRenderer
 {
 public:
-  IdBufferRenderer(const lps::vtk::TriangleMeshView& mesh, int size)
+  /// wholeMeshBox (lo x, y, z, hi x, y, z): when this process draws only its part of a mesh, the whole mesh's box.
+  /// Its two corners are added as points of no triangle, so that VTK's shift and scale of the float coordinates it
+  /// draws (VBO AUTO_SHIFT_SCALE, computed from the range of the points) are the serial run's: otherwise each
+  /// process rounds its corners differently, and the same triangle gets other depths on two processes.
+  IdBufferRenderer(const lps::vtk::TriangleMeshView& mesh, int size, const double* wholeMeshBox = nullptr)
     : Mesh(mesh)
     , Size(size)
   {
@@ -148,8 +217,12 @@ public:
 
     auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
     coordinates->SetNumberOfComponents(3);
-    coordinates->SetNumberOfTuples(mesh.positions.rows());
+    coordinates->SetNumberOfTuples(mesh.positions.rows() + (wholeMeshBox ? 2 : 0));
     std::copy(mesh.positions.data(), mesh.positions.data() + mesh.positions.size(), coordinates->GetPointer(0));
+    if (wholeMeshBox)
+    {
+      std::copy(wholeMeshBox, wholeMeshBox + 6, coordinates->GetPointer(3 * mesh.positions.rows()));
+    }
     auto points = vtkSmartPointer<vtkPoints>::New();
     points->SetData(coordinates);
     const vtkIdType f = mesh.triangles.rows();
@@ -225,6 +298,22 @@ public:
   void visibility(const lps::CameraModel& model, const Eigen::Vector3d& direction, std::vector<unsigned char>& visible,
     const lps::ParallelFor& parallel)
   {
+    this->render(model, direction, nullptr);
+    this->markVisible(visible, static_cast<std::size_t>(this->Mesh.positions.rows()), parallel);
+  }
+
+  /// The box of the triangles drawn (what ResetCameraClippingRange fits near and far to).
+  std::array<double, 6> drawnBounds()
+  {
+    std::array<double, 6> bounds;
+    this->Renderer->ComputeVisiblePropBounds(bounds.data());
+    return bounds;
+  }
+
+  /// Renders the view into the ID buffer. clippingBounds: the box near and far are fitted to (the whole mesh's,
+  /// when this process draws only its part), nullptr: the triangles drawn.
+  void render(const lps::CameraModel& model, const Eigen::Vector3d& direction, const double* clippingBounds)
+  {
     vtkCamera* camera = this->Renderer->GetActiveCamera();
     const Eigen::Vector3d eye = model.position(direction), up = model.up(direction);
     camera->SetFocalPoint(model.centre.data());
@@ -232,12 +321,46 @@ public:
     camera->SetViewUp(up.data());
     camera->SetViewAngle(model.viewAngleDegrees);
     camera->SetParallelProjection(false);
-    this->Renderer->ResetCameraClippingRange(); // tight near/far: the most depth precision
+    if (clippingBounds)
+    {
+      double bounds[6];
+      std::copy(clippingBounds, clippingBounds + 6, bounds);
+      this->Renderer->ResetCameraClippingRange(bounds);
+    }
+    else
+    {
+      this->Renderer->ResetCameraClippingRange(); // tight near/far: the most depth precision
+    }
     this->Window->Render();
     this->Window->GetPixelData(0, 0, this->Size - 1, this->Size - 1, 0, this->Pixels);
+    vtkMatrix4x4::DeepCopy(this->Projection, camera->GetCompositeProjectionTransformMatrix(1.0, -1.0, 1.0));
+  }
 
-    double m[16];
-    vtkMatrix4x4::DeepCopy(m, camera->GetCompositeProjectionTransformMatrix(1.0, -1.0, 1.0));
+  /// The depth buffer of the last render, row by row from the bottom, as the ID buffer.
+  std::vector<float> depth()
+  {
+    std::vector<float> z(static_cast<std::size_t>(this->Size) * this->Size);
+    this->Window->GetZbufferData(0, 0, this->Size - 1, this->Size - 1, z.data());
+    return z;
+  }
+
+  /// Shows the background at the pixels marked in lost (won by another process's nearer triangle).
+  void clearPixels(const std::vector<unsigned char>& lost)
+  {
+    unsigned char* rgb = this->Pixels->GetPointer(0);
+    for (std::size_t p = 0; p < lost.size(); ++p)
+    {
+      if (lost[p])
+      {
+        std::fill(rgb + 3 * p, rgb + 3 * p + 3, 0);
+      }
+    }
+  }
+
+  /// visible[v] for the vertices v < count by the rule of the class comment, from the last render (0 beyond).
+  void markVisible(std::vector<unsigned char>& visible, std::size_t count, const lps::ParallelFor& parallel)
+  {
+    const double* m = this->Projection;
     const unsigned char* rgb = this->Pixels->GetPointer(0);
     const int size = this->Size;
     const auto idAt = [&](int x, int y) -> std::int64_t {
@@ -249,7 +372,7 @@ public:
     const std::int64_t f = this->Mesh.triangles.rows();
     const std::int32_t* corners = this->Corners.data();
     visible.assign(static_cast<std::size_t>(positions.rows()), 0);
-    parallel(visible.size(), [&](std::size_t begin, std::size_t end) {
+    parallel(count, [&](std::size_t begin, std::size_t end) {
       for (std::size_t v = begin; v < end; ++v)
       {
         const double* p = positions.data() + 3 * v;
@@ -293,6 +416,7 @@ private:
   vtkSmartPointer<vtkRenderer> Renderer = vtkSmartPointer<vtkRenderer>::New();
   vtkSmartPointer<vtkRenderWindow> Window = vtkSmartPointer<vtkRenderWindow>::New();
   vtkSmartPointer<vtkUnsignedCharArray> Pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  double Projection[16] = {}; ///< world → normalised device coordinates of the last render
 };
 
 vtkSmartPointer<vtkDoubleArray> newVectorArray(const char* name, const double* values, int components)
@@ -304,12 +428,138 @@ vtkSmartPointer<vtkDoubleArray> newVectorArray(const char* name, const double* v
   array->SetTypedTuple(0, values);
   return array;
 }
+
+/// Output port 0: the input, Visible and ViewFunction (one value per point of output), the best view's field data.
+void writeMeshOutput(vtkPolyData* input, vtkPolyData* output, const std::vector<unsigned char>& visible,
+  const std::vector<double>& f, const lps::CameraModel& model, const lps::ViewSearchResult& result)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  output->ShallowCopy(input);
+  auto visibleArray = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  visibleArray->SetName("Visible");
+  visibleArray->SetNumberOfTuples(n);
+  std::copy(visible.begin(), visible.begin() + n, visibleArray->GetPointer(0));
+  output->GetPointData()->AddArray(visibleArray);
+  output->GetPointData()->AddArray(lps::vtk::newDoubleArray("ViewFunction", f.data(), n));
+  // Field data: a copy, so that the input's field data stays as it was.
+  auto fieldData = vtkSmartPointer<vtkFieldData>::New();
+  fieldData->ShallowCopy(input->GetFieldData());
+  const Eigen::Vector3d position = model.position(result.bestDirection), up = model.up(result.bestDirection);
+  fieldData->AddArray(newVectorArray("BestViewPosition", position.data(), 3));
+  fieldData->AddArray(newVectorArray("BestViewFocalPoint", model.centre.data(), 3));
+  fieldData->AddArray(newVectorArray("BestViewUp", up.data(), 3));
+  fieldData->AddArray(newVectorArray("BestViewAngle", &model.viewAngleDegrees, 1));
+  fieldData->AddArray(newVectorArray("BestViewScore", &result.bestScore, 1));
+  const double evaluated = static_cast<double>(result.views.size());
+  fieldData->AddArray(newVectorArray("ViewsEvaluated", &evaluated, 1));
+  output->SetFieldData(fieldData);
+}
+
+/// Output port 1: every evaluated viewpoint with its score.
+void writeViewsOutput(vtkPolyData* viewsOut, const lps::CameraModel& model, const lps::ViewSearchResult& result)
+{
+  auto viewPoints = vtkSmartPointer<vtkPoints>::New();
+  viewPoints->SetDataTypeToDouble();
+  auto scores = vtkSmartPointer<vtkDoubleArray>::New();
+  scores->SetName("ViewScore");
+  auto candidate = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  candidate->SetName("Candidate");
+  auto vertices = vtkSmartPointer<vtkCellArray>::New();
+  for (const lps::EvaluatedView& view : result.views)
+  {
+    const vtkIdType id = viewPoints->InsertNextPoint(model.position(view.direction).data());
+    vertices->InsertNextCell(1, &id);
+    scores->InsertNextValue(view.score);
+    candidate->InsertNextValue(view.candidate ? 1 : 0);
+  }
+  viewsOut->SetPoints(viewPoints);
+  viewsOut->SetVerts(vertices);
+  viewsOut->GetPointData()->AddArray(scores);
+  viewsOut->GetPointData()->AddArray(candidate);
+  viewsOut->GetPointData()->SetActiveScalars("ViewScore");
+}
 } // namespace
 
 vtkBestViewSelector::vtkBestViewSelector()
 {
   this->SetNumberOfOutputPorts(2);
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "LPS");
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+vtkBestViewSelector::~vtkBestViewSelector()
+{
+  this->SetController(nullptr);
+}
+
+bool vtkBestViewSelector::ReadPointFunction(vtkPolyData* input, vtkInformationVector** inputVector,
+  std::vector<double>& f, std::vector<double>& copy, const double*& signature, int& levels)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  f.clear();
+  signature = nullptr;
+  levels = 0;
+  if (this->ViewFunction == VIEW_FUNCTION_ARRAY)
+  {
+    vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector);
+    if (!array)
+    {
+      vtkErrorMacro("ViewFunction is Array but no point array is chosen: choose one with SetInputArrayToProcess "
+                    "(e.g. HKS or a curvature).");
+      return false;
+    }
+    if (!lps::vtk::isPointArrayOf(this, array, input))
+    {
+      return false;
+    }
+    if (this->ArrayComponent < 0 || this->ArrayComponent >= array->GetNumberOfComponents())
+    {
+      vtkErrorMacro("ArrayComponent is " << this->ArrayComponent << " but '"
+                                         << (array->GetName() ? array->GetName() : "") << "' has "
+                                         << array->GetNumberOfComponents() << " components; set it to 0.."
+                                         << array->GetNumberOfComponents() - 1 << ".");
+      return false;
+    }
+    f.resize(static_cast<std::size_t>(n));
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      f[static_cast<std::size_t>(v)] = array->GetComponent(v, this->ArrayComponent);
+    }
+    return true;
+  }
+  vtkDataArray* lpsArray = input->GetPointData()->GetArray("LPS");
+  if (!lpsArray)
+  {
+    vtkErrorMacro("The input has no point array LPS: apply Laplacian Pyramid Signature first, or set "
+                  "ViewFunction to Array and choose a point array.");
+    return false;
+  }
+  if (lpsArray->GetNumberOfTuples() != n)
+  {
+    vtkErrorMacro("The array LPS has " << lpsArray->GetNumberOfTuples() << " tuples for " << n
+                                       << " points; recompute the signature on this mesh.");
+    return false;
+  }
+  const int columns = lpsArray->GetNumberOfComponents();
+  const double* values = lps::vtk::contiguousDoubles(lpsArray, copy);
+  if (this->ViewFunction == VIEW_FUNCTION_LEVEL)
+  {
+    if (this->Level < 1 || this->Level > columns)
+    {
+      vtkErrorMacro("Level is " << this->Level << " but LPS has " << columns << " levels; set it to 1.." << columns
+                                << ".");
+      return false;
+    }
+    f.resize(static_cast<std::size_t>(n));
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      f[static_cast<std::size_t>(v)] = values[v * columns + this->Level - 1];
+    }
+    return true;
+  }
+  signature = values;
+  levels = columns;
+  return true;
 }
 
 int vtkBestViewSelector::RequestData(
@@ -325,13 +575,11 @@ int vtkBestViewSelector::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
-  switch (lps::vtk::serialOnly(this, input, "Best view selection",
-    "its visibility renders the whole surface into one ID buffer (sort-last compositing of the "
-    "pieces is not implemented)"))
+  const lps::vtk::Distribution distribution = lps::vtk::distributionOf(this->Controller, input);
+  if (distribution == lps::vtk::Distribution::Idle)
   {
-    case lps::vtk::SerialOnly::Proceed: break;
-    case lps::vtk::SerialOnly::PassThrough: output->ShallowCopy(input); return 1;
-    case lps::vtk::SerialOnly::Refused: return 0;
+    output->ShallowCopy(input);
+    return 1;
   }
   if (this->ImageSize < 16 || this->ImageSize > 4096)
   {
@@ -359,6 +607,10 @@ int vtkBestViewSelector::RequestData(
     vtkErrorMacro("SearchTolerance is " << this->SearchTolerance << "; set it in (0, 90] degrees (default 0.5).");
     return 0;
   }
+  if (distribution == lps::vtk::Distribution::Distributed)
+  {
+    return this->RequestDistributed(input, inputVector, output, viewsOut);
+  }
 
   lps::vtk::TriangleMeshView mesh;
   switch (lps::vtk::readSurface(this, input, "best-view selection", mesh))
@@ -376,68 +628,16 @@ int vtkBestViewSelector::RequestData(
 
   // f(v): one value per point.
   const vtkIdType n = input->GetNumberOfPoints();
-  std::vector<double> f(static_cast<std::size_t>(n));
-  std::vector<double> copy;
-  if (this->ViewFunction == VIEW_FUNCTION_ARRAY)
+  std::vector<double> f, copy;
+  const double* signature = nullptr;
+  int levels = 0;
+  if (!this->ReadPointFunction(input, inputVector, f, copy, signature, levels))
   {
-    vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector);
-    if (!array)
-    {
-      vtkErrorMacro("ViewFunction is Array but no point array is chosen: choose one with SetInputArrayToProcess "
-                    "(e.g. HKS or a curvature).");
-      return 0;
-    }
-    if (!lps::vtk::isPointArrayOf(this, array, input))
-    {
-      return 0;
-    }
-    if (this->ArrayComponent < 0 || this->ArrayComponent >= array->GetNumberOfComponents())
-    {
-      vtkErrorMacro("ArrayComponent is " << this->ArrayComponent << " but '"
-                                         << (array->GetName() ? array->GetName() : "") << "' has "
-                                         << array->GetNumberOfComponents() << " components; set it to 0.."
-                                         << array->GetNumberOfComponents() - 1 << ".");
-      return 0;
-    }
-    for (vtkIdType v = 0; v < n; ++v)
-    {
-      f[static_cast<std::size_t>(v)] = array->GetComponent(v, this->ArrayComponent);
-    }
+    return 0;
   }
-  else
+  if (signature)
   {
-    vtkDataArray* signature = input->GetPointData()->GetArray("LPS");
-    if (!signature)
-    {
-      vtkErrorMacro("The input has no point array LPS: apply Laplacian Pyramid Signature first, or set "
-                    "ViewFunction to Array and choose a point array.");
-      return 0;
-    }
-    if (signature->GetNumberOfTuples() != n)
-    {
-      vtkErrorMacro("The array LPS has " << signature->GetNumberOfTuples() << " tuples for " << n
-                                         << " points; recompute the signature on this mesh.");
-      return 0;
-    }
-    const int levels = signature->GetNumberOfComponents();
-    const double* values = lps::vtk::contiguousDoubles(signature, copy);
-    if (this->ViewFunction == VIEW_FUNCTION_LEVEL)
-    {
-      if (this->Level < 1 || this->Level > levels)
-      {
-        vtkErrorMacro("Level is " << this->Level << " but LPS has " << levels << " levels; set it to 1.." << levels
-                                  << ".");
-        return 0;
-      }
-      for (vtkIdType v = 0; v < n; ++v)
-      {
-        f[static_cast<std::size_t>(v)] = values[v * levels + this->Level - 1];
-      }
-    }
-    else
-    {
-      f = lps::rankSum(values, static_cast<std::size_t>(n), levels);
-    }
+    f = lps::rankSum(signature, static_cast<std::size_t>(n), levels);
   }
   for (double value : f)
   {
@@ -500,45 +700,215 @@ int vtkBestViewSelector::RequestData(
   this->ViewsEvaluated = static_cast<int>(result.views.size());
   this->SearchSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  output->ShallowCopy(input);
-  auto visibleArray = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  visibleArray->SetName("Visible");
-  visibleArray->SetNumberOfTuples(n);
-  std::copy(visible.begin(), visible.end(), visibleArray->GetPointer(0));
-  output->GetPointData()->AddArray(visibleArray);
-  output->GetPointData()->AddArray(lps::vtk::newDoubleArray("ViewFunction", f.data(), n));
-  // Field data: a copy, so that the input's field data stays as it was.
-  auto fieldData = vtkSmartPointer<vtkFieldData>::New();
-  fieldData->ShallowCopy(input->GetFieldData());
-  const Eigen::Vector3d position = model.position(result.bestDirection), up = model.up(result.bestDirection);
-  fieldData->AddArray(newVectorArray("BestViewPosition", position.data(), 3));
-  fieldData->AddArray(newVectorArray("BestViewFocalPoint", model.centre.data(), 3));
-  fieldData->AddArray(newVectorArray("BestViewUp", up.data(), 3));
-  fieldData->AddArray(newVectorArray("BestViewAngle", &model.viewAngleDegrees, 1));
-  fieldData->AddArray(newVectorArray("BestViewScore", &result.bestScore, 1));
-  const double evaluated = static_cast<double>(result.views.size());
-  fieldData->AddArray(newVectorArray("ViewsEvaluated", &evaluated, 1));
-  output->SetFieldData(fieldData);
+  writeMeshOutput(input, output, visible, f, model, result);
+  writeViewsOutput(viewsOut, model, result);
+  this->UpdateProgress(1.0);
+  return 1;
+}
 
-  auto viewPoints = vtkSmartPointer<vtkPoints>::New();
-  viewPoints->SetDataTypeToDouble();
-  auto scores = vtkSmartPointer<vtkDoubleArray>::New();
-  scores->SetName("ViewScore");
-  auto candidate = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  candidate->SetName("Candidate");
-  auto vertices = vtkSmartPointer<vtkCellArray>::New();
-  for (const lps::EvaluatedView& view : result.views)
+int vtkBestViewSelector::RequestDistributed(
+  vtkPolyData* input, vtkInformationVector** inputVector, vtkPolyData* output, vtkPolyData* viewsOut)
+{
+  lps::vtk::DistributedSurface surface;
+  if (!surface.build(this, input, this->Controller))
   {
-    const vtkIdType id = viewPoints->InsertNextPoint(model.position(view.direction).data());
-    vertices->InsertNextCell(1, &id);
-    scores->InsertNextValue(view.score);
-    candidate->InsertNextValue(view.candidate ? 1 : 0);
+    return 0;
   }
-  viewsOut->SetPoints(viewPoints);
-  viewsOut->SetVerts(vertices);
-  viewsOut->GetPointData()->AddArray(scores);
-  viewsOut->GetPointData()->AddArray(candidate);
-  viewsOut->GetPointData()->SetActiveScalars("ViewScore");
+  surface.finishHalo(); // no halo beyond the owned vertices' triangles: only completePiece's plan
+  const lps::vtk::ProcessGroup& group = surface.group();
+  const auto allOrReport = [&](bool ok) {
+    const bool all = group.all(ok);
+    if (!all && ok)
+    {
+      vtkErrorMacro("Another process could not run best-view selection (see its message); process "
+                    << group.rank() << " stops too.");
+    }
+    return all;
+  };
+
+  // f at the owned vertices (local rows [0, owned)): read at their piece rows, or the rank sum of the whole mesh.
+  // A process without points (D3 leaves some empty) has no arrays to read, and nothing to score.
+  std::vector<double> pieceF, copy;
+  const double* signature = nullptr;
+  int levels = 0;
+  const bool holdsPoints = input->GetNumberOfPoints() > 0;
+  if (!allOrReport(!holdsPoints || this->ReadPointFunction(input, inputVector, pieceF, copy, signature, levels)))
+  {
+    return 0;
+  }
+  const bool rankSum = this->ViewFunction == VIEW_FUNCTION_RANK_SUM;
+  if (rankSum)
+  {
+    // Every process gathers the same columns, so all must agree on how many (an empty one learns it here).
+    const std::vector<double> all = group.allGather({ static_cast<double>(levels) });
+    const int most = static_cast<int>(*std::max_element(all.begin(), all.end()));
+    const bool agree = !holdsPoints || levels == most;
+    if (!agree)
+    {
+      vtkErrorMacro("LPS has " << levels << " levels on process " << group.rank() << " but " << most
+                               << " on another; compute the signature of all pieces together.");
+    }
+    if (!allOrReport(agree))
+    {
+      return 0;
+    }
+    levels = most;
+  }
+  const std::size_t owned = surface.ownedCount();
+  const std::vector<std::int64_t>& pieceRowOf = surface.ownedPieceRows();
+  std::vector<double> f(owned);
+  if (rankSum)
+  {
+    std::vector<double> ownedRows(owned * static_cast<std::size_t>(levels));
+    for (std::size_t v = 0; v < owned; ++v)
+    {
+      std::copy_n(signature + pieceRowOf[v] * levels, levels, ownedRows.begin() + v * levels);
+    }
+    f = lps::vtk::distributedRankSum(this->Controller, ownedRows.data(), owned, levels);
+  }
+  else
+  {
+    for (std::size_t v = 0; v < owned; ++v)
+    {
+      f[v] = pieceF[static_cast<std::size_t>(pieceRowOf[v])];
+    }
+  }
+  const bool finite = std::all_of(f.begin(), f.end(), [](double value) { return std::isfinite(value); });
+  if (!finite)
+  {
+    vtkErrorMacro("f(v) has a NaN or infinite value; the view score would be meaningless. Clean the array.");
+  }
+  if (!allOrReport(finite))
+  {
+    return 0;
+  }
+  lps::vtk::TriangleMeshView local; // the triangles at the owned vertices, and their corners
+  local.positions = surface.positions();
+  local.triangles = surface.triangles();
+  if (local.triangles.rows() > MaximumTriangles)
+  {
+    vtkErrorMacro("The piece has " << local.triangles.rows() << " triangles; the ID buffer holds at most "
+                                   << MaximumTriangles << ". Spread the mesh over more processes.");
+  }
+  if (!allOrReport(local.triangles.rows() <= MaximumTriangles))
+  {
+    return 0;
+  }
+  this->UpdateProgress(0.05);
+
+  const auto start = std::chrono::steady_clock::now();
+  lps::ViewSearchResult result;
+  std::vector<unsigned char> visible;
+  lps::CameraModel model;
+  try
+  {
+    model = lps::vtk::distributedCameraModel(surface, this->ViewAngle,
+      Eigen::Vector3d(this->ReferenceUp[0], this->ReferenceUp[1], this->ReferenceUp[2]));
+    const std::array<double, 6> box = lps::vtk::wholeMeshBox(surface);
+    IdBufferRenderer renderer(local, this->ImageSize, box.data());
+    std::string why;
+    const bool renders = renderer.canRender(why);
+    if (!renders)
+    {
+      vtkErrorMacro(<< why);
+    }
+    if (!allOrReport(renders))
+    {
+      return 0;
+    }
+    // Near and far from the whole mesh's box, as the serial run fits them: the same depth for the same triangle
+    // on every process, so that the depths compare.
+    const std::array<double, 6> drawn = renderer.drawnBounds();
+    const std::vector<double> all = group.allGather(std::vector<double>(drawn.begin(), drawn.end()));
+    std::array<double, 6> bounds;
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = std::numeric_limits<double>::infinity();
+      bounds[2 * a + 1] = -std::numeric_limits<double>::infinity();
+      for (int r = 0; r < group.size(); ++r)
+      {
+        if (all[6 * r] <= all[6 * r + 1]) // a process that draws nothing has uninitialised bounds
+        {
+          bounds[2 * a] = std::min(bounds[2 * a], all[6 * r + 2 * a]);
+          bounds[2 * a + 1] = std::max(bounds[2 * a + 1], all[6 * r + 2 * a + 1]);
+        }
+      }
+    }
+    lps::vtk::CoincidentCopies copies;
+    copies.build(surface);
+    const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
+    const auto renderNearest = [&](const Eigen::Vector3d& d) {
+      renderer.render(model, d, bounds.data());
+      renderer.clearPixels(lps::vtk::lostPixels(this->Controller, renderer.depth()));
+      renderer.markVisible(visible, owned, parallel);
+      copies.combine(visible);
+    };
+    const lps::ViewScore score = [&](const Eigen::Vector3d& d) {
+      renderNearest(d);
+      double u = 0.0;
+      for (std::size_t v = 0; v < owned; ++v)
+      {
+        u += visible[v] ? f[v] : 0.0;
+      }
+      // One gather per view carries the partial sums and whether any process was asked to stop, so that all
+      // stop at the same view.
+      const std::vector<double> parts = group.allGather({ u, this->GetAbortExecute() ? 1.0 : 0.0 });
+      double total = 0.0;
+      bool abort = false;
+      for (int r = 0; r < group.size(); ++r)
+      {
+        total += parts[2 * r];
+        abort = abort || parts[2 * r + 1] != 0.0;
+      }
+      if (abort)
+      {
+        throw lps::Cancelled();
+      }
+      return total;
+    };
+    lps::ViewSearchOptions options;
+    options.candidates = this->NumberOfCandidateViews;
+    options.exhaustive = this->Exhaustive;
+    if (!this->Exhaustive)
+    {
+      options.seeds = distributedHeavyVertexSeeds(surface, local, model, f,
+        static_cast<std::size_t>(this->NumberOfSeedViews), parallel, this->Controller);
+    }
+    options.toleranceDegrees = this->SearchTolerance;
+    result = lps::searchBestView(score, options, [this](double fraction) {
+      this->UpdateProgress(0.05 + 0.9 * fraction);
+      return true; // stopping is decided together, in score
+    });
+    renderNearest(result.bestDirection); // the best view's vertices
+  }
+  catch (const lps::Cancelled&)
+  {
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Best-view selection failed: " << e.what());
+    return 0;
+  }
+  this->ViewsEvaluated = static_cast<int>(result.views.size());
+  this->SearchSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // Every point of the piece gets its owner's values.
+  const std::size_t n = static_cast<std::size_t>(input->GetNumberOfPoints());
+  std::vector<double> pieceVisible(n, 0.0), pieceFunction(n, 0.0);
+  for (std::size_t v = 0; v < owned; ++v)
+  {
+    pieceVisible[static_cast<std::size_t>(pieceRowOf[v])] = visible[v];
+    pieceFunction[static_cast<std::size_t>(pieceRowOf[v])] = f[v];
+  }
+  surface.completePiece(pieceVisible.data(), 1);
+  surface.completePiece(pieceFunction.data(), 1);
+  const std::vector<unsigned char> visibleAtPoints(pieceVisible.begin(), pieceVisible.end());
+  writeMeshOutput(input, output, visibleAtPoints, pieceFunction, model, result);
+  if (group.rank() == 0)
+  {
+    writeViewsOutput(viewsOut, model, result);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -555,6 +925,7 @@ void vtkBestViewSelector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImageSize: " << this->ImageSize << "\n";
   os << indent << "ViewAngle: " << this->ViewAngle << "\n";
   os << indent << "SearchTolerance: " << this->SearchTolerance << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "ReferenceUp: " << this->ReferenceUp[0] << " " << this->ReferenceUp[1] << " "
      << this->ReferenceUp[2] << "\n";
 }

@@ -34,12 +34,26 @@
  * "ViewScore" (U) and "Candidate" (1 for the evenly spread starting views, 0 for refinement steps).
  *
  * Rendering needs an OpenGL context: under X, run with a display (e.g. `xvfb-run -a`).
+ *
+ * Distributed (pvbatch/pvserver under mpiexec, the mesh partitioned by D3): when several processes of Controller
+ * hold cells, the mesh is never gathered. Each process renders the triangles at the vertices it owns with the same
+ * camera; the depth buffers are composited (sort-last, the minimum over the processes): a pixel shows a process's
+ * triangle where its depth is the smallest. Each process applies the visibility rule to its owned vertices and U
+ * is summed over the processes; the camera model, the rank sum and the seed views' ray cast come from global
+ * reductions, so every process evaluates the same views in the same order. The views, U and the best view are the
+ * serial run's up to the summation order of U (where they can differ: Filters/lpsDistributedVisibility.h).
+ * Output port 0: each piece with Visible and ViewFunction at all its points and the same field data on every
+ * process; port 1 (the views) on process 0 only, so that ParaView shows it once.
  */
 #ifndef vtkBestViewSelector_h
 #define vtkBestViewSelector_h
 
 #include "vtkLaplacianPyramidFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
+
+#include <vector>
+
+class vtkMultiProcessController;
 
 class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkBestViewSelector : public vtkPolyDataAlgorithm
 {
@@ -121,6 +135,12 @@ public:
   ///@}
 
   ///@{
+  /// The processes a partitioned mesh is spread over; default: the global controller (pvbatch's MPI controller).
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  ///@{
   /// Figures of the last run: the views scored and the wall time of the search, in seconds (rendering included).
   vtkGetMacro(ViewsEvaluated, int);
   vtkGetMacro(SearchSeconds, double);
@@ -128,9 +148,18 @@ public:
 
 protected:
   vtkBestViewSelector();
-  ~vtkBestViewSelector() override = default;
+  ~vtkBestViewSelector() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// The search on a mesh spread over the processes of Controller (collective).
+  int RequestDistributed(
+    vtkPolyData* input, vtkInformationVector** inputVector, vtkPolyData* output, vtkPolyData* viewsOut);
+
+  /// f at every point of input (Level, Array), or, for RankSum, f left empty and the LPS rows in signature
+  /// (levels columns; `copy` holds them when LPS is not contiguous doubles). Reports and returns false on bad input.
+  bool ReadPointFunction(vtkPolyData* input, vtkInformationVector** inputVector, std::vector<double>& f,
+    std::vector<double>& copy, const double*& signature, int& levels);
 
   int ViewFunction = VIEW_FUNCTION_LEVEL;
   int Level = 1;
@@ -144,6 +173,7 @@ protected:
   double ReferenceUp[3] = { 0.0, 1.0, 0.0 };
   int ViewsEvaluated = 0;
   double SearchSeconds = 0.0;
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkBestViewSelector(const vtkBestViewSelector&) = delete;

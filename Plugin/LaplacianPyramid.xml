@@ -440,6 +440,9 @@
         ViewFunction (f) and field data BestViewPosition, BestViewFocalPoint, BestViewUp, BestViewAngle,
         BestViewScore. Port 1: every evaluated viewpoint with its ViewScore. To look through the best view, copy
         these into the render view's camera (Examples/Python/paraview_bestview.py does).
+        On a pvserver or pvbatch under mpiexec, after D3 and Extract Surface, it runs distributed without gathering
+        the mesh: each rank renders its own triangles, the depth buffers are composited, and every rank scores the
+        same views, with the serial run's best view; port 1 is on rank 0 only.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -134,11 +134,17 @@ std::int32_t RayVisibility::build(std::int32_t first, std::int32_t count, int de
 
 bool RayVisibility::occluded(const Eigen::Vector3d& eye, std::int32_t vertex) const
 {
+  return this->occluded(eye, this->Positions.row(vertex).transpose(), vertex);
+}
+
+bool RayVisibility::occluded(
+  const Eigen::Vector3d& eye, const Eigen::Vector3d& target, std::int32_t skippedCorner) const
+{
   if (this->Nodes.empty())
   {
     return false;
   }
-  const Eigen::Vector3d direction = this->Positions.row(vertex).transpose() - eye;
+  const Eigen::Vector3d direction = target - eye;
   const Eigen::Vector3d inverse = direction.cwiseInverse();
   const double tMax = 1.0 - SegmentEpsilon;
   std::int32_t stack[128];
@@ -156,7 +162,8 @@ bool RayVisibility::occluded(const Eigen::Vector3d& eye, std::int32_t vertex) co
       for (std::int32_t i = node.first; i < node.first + node.count; ++i)
       {
         const std::int32_t t = this->Order[static_cast<std::size_t>(i)];
-        if (this->Faces(t, 0) == vertex || this->Faces(t, 1) == vertex || this->Faces(t, 2) == vertex)
+        if (this->Faces(t, 0) == skippedCorner || this->Faces(t, 1) == skippedCorner ||
+          this->Faces(t, 2) == skippedCorner)
         {
           continue;
         }

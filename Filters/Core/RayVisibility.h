@@ -33,6 +33,11 @@ public:
   /// True when some triangle without `vertex` as a corner meets the segment from eye to the vertex before it.
   bool occluded(const Eigen::Vector3d& eye, std::int32_t vertex) const;
 
+  /// The same test for any target point: true when some triangle without skippedCorner as a corner (−1: none is
+  /// skipped) meets the segment from eye to target before it. For a mesh split over processes: the target is a
+  /// vertex that may live elsewhere, and each process tests its own triangles.
+  bool occluded(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, std::int32_t skippedCorner) const;
+
 private:
   struct Node
   {

@@ -1,4 +1,5 @@
-"""The distributed 3DLPS and Context under `mpiexec -n N pvbatch --symmetric` against the serial run (issue 8).
+"""The distributed 3DLPS, Context, segmentation and best view under `mpiexec -n N pvbatch --symmetric` against the
+serial run (issue 8). The best view renders: run it with an X display (CTest wraps mpiexec in xvfb-run).
 
 Rank 0 reads a bundled mesh, D3 (vtkPDistributedDataFilter) partitions it over the ranks, vtkDataSetSurfaceFilter
 turns each piece back into polydata, and the filters run on the pieces with the MPI controller. Every rank also
@@ -19,10 +20,11 @@ from vtkmodules.vtkCommonCore import vtkDoubleArray
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 
-from lps import (vtkContextSignature, vtkHeatKernelSignature, vtkLabelSwopSegmentation, vtkLaplacianPyramidSignature,
-                 vtkOFFMeshReader)
+from lps import (vtkBestViewSelector, vtkContextSignature, vtkHeatKernelSignature, vtkLabelSwopSegmentation,
+                 vtkLaplacianPyramidSignature, vtkOFFMeshReader)
 
 LEVELS, RINGS = 12, 4
+BEST_VIEW_SIZE = int(os.environ.get("LPS_BEST_VIEW_SIZE", "512"))  # the filter's default ID buffer
 
 
 def reduce_max(controller, value):
@@ -179,6 +181,104 @@ def check_refusals_and_errors(controller, piece, distributed):
     return failures
 
 
+def best_view(mesh, controller, function, size):
+    """vtkBestViewSelector with the defaults, but ImageSize `size`; controller None runs it serially."""
+    selector = vtkBestViewSelector()
+    selector.SetController(controller)
+    selector.SetInputData(mesh)
+    selector.SetViewFunction(function)
+    selector.SetImageSize(size)
+    messages = errors_of(selector)
+    return selector, messages
+
+
+def field(data, name):
+    array = data.GetFieldData().GetArray(name)
+    return [array.GetComponent(0, c) for c in range(array.GetNumberOfComponents())]
+
+
+def check_best_view(controller, serial, piece, by_ids):
+    """Best-view selection of the distributed mesh against the serial run on the whole mesh, f being the serial
+    signature's (copied to the piece's points), so that only the view search's own arithmetic differs.
+
+    The same views are evaluated in the same order when every view's visible set is the serial one; then the
+    chosen direction is the same number (checked to 1e-12 of the camera distance, the rounding of position =
+    centre + D·d) and U differs only by summation order (Σ over ≤ n visible f, per process and then over the
+    processes: |ΔU| ≤ n·ε·Σ|f|; checked at 1e-12·Σ|f|). Visible and ViewFunction must equal the serial arrays at
+    every point, the views output (on rank 0) the serial one view by view."""
+    failures = []
+    rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+    label = "given ids" if by_ids else "generated ids"
+    if by_ids:
+        ids = piece.GetPointData().GetGlobalIds()
+        index = [int(ids.GetValue(k)) for k in range(piece.GetNumberOfPoints())]
+    else:
+        where = {serial.GetPoint(i): i for i in range(serial.GetNumberOfPoints())}
+        index = [where[piece.GetPoint(k)] for k in range(piece.GetNumberOfPoints())]
+    mesh = vtkPolyData()
+    mesh.ShallowCopy(piece)
+    source = serial.GetPointData().GetArray("LPS")
+    lps = vtkDoubleArray()
+    lps.SetName("LPS")
+    lps.SetNumberOfComponents(source.GetNumberOfComponents())
+    lps.SetNumberOfTuples(piece.GetNumberOfPoints())
+    for k, i in enumerate(index):
+        lps.SetTuple(k, source.GetTuple(i))
+    mesh.GetPointData().AddArray(lps)
+    for function, name in ((vtkBestViewSelector.VIEW_FUNCTION_LEVEL, "level 1"),
+                           (vtkBestViewSelector.VIEW_FUNCTION_RANK_SUM, "rank sum")):
+        start = time.perf_counter()
+        reference, _ = best_view(serial, None, function, BEST_VIEW_SIZE)
+        serial_seconds = time.perf_counter() - start
+        start = time.perf_counter()
+        selector, messages = best_view(mesh, controller, function, BEST_VIEW_SIZE)
+        seconds = reduce_max(controller, time.perf_counter() - start)
+        expected, result = reference.GetOutput(), selector.GetOutput()
+        if messages or result.GetFieldData().GetArray("BestViewScore") is None:
+            failures.append(f"{label}, {name}: distributed best view failed on rank {rank}: {messages!r}")
+            continue
+        f = expected.GetPointData().GetArray("ViewFunction")
+        scale = sum(abs(f.GetValue(i)) for i in range(f.GetNumberOfTuples()))
+        distance = sum((a - b) ** 2 for a, b in zip(field(expected, "BestViewPosition"),
+                                                    field(expected, "BestViewFocalPoint"))) ** 0.5
+        moved = max(abs(a - b) for a, b in zip(field(result, "BestViewPosition"), field(expected, "BestViewPosition")))
+        moved = reduce_max(controller, moved / distance)
+        score, expected_score = field(result, "BestViewScore")[0], field(expected, "BestViewScore")[0]
+        score_gap = reduce_max(controller, abs(score - expected_score) / scale)
+        up_gap = reduce_max(controller, max(abs(a - b) for a, b in zip(field(result, "BestViewUp"),
+                                                                       field(expected, "BestViewUp"))))
+        views, expected_views = int(field(result, "ViewsEvaluated")[0]), int(field(expected, "ViewsEvaluated")[0])
+        fewer_views = reduce_max(controller, abs(views - expected_views))
+        mismatched = {}
+        for array in ("Visible", "ViewFunction"):
+            a, b = result.GetPointData().GetArray(array), expected.GetPointData().GetArray(array)
+            mismatched[array] = reduce_max(controller, sum(a.GetValue(k) != b.GetValue(i) for k, i in enumerate(index)))
+        views_out = selector.GetOutput(1)
+        if rank == 0:
+            a = views_out.GetPointData().GetArray("ViewScore")
+            b = reference.GetOutput(1).GetPointData().GetArray("ViewScore")
+            if a is None or a.GetNumberOfTuples() != b.GetNumberOfTuples():
+                failures.append(f"{label}, {name}: the views output differs in length from the serial one")
+            elif max(abs(a.GetValue(i) - b.GetValue(i)) for i in range(b.GetNumberOfTuples())) / scale > 1e-12:
+                failures.append(f"{label}, {name}: a view's score differs from the serial one")
+        elif views_out.GetNumberOfPoints() != 0:
+            failures.append(f"{label}, {name}: rank {rank} has a views output (only rank 0 should)")
+        if rank == 0:
+            print(f"{size} ranks, {label}, best view ({name}, {BEST_VIEW_SIZE}²): direction moved {moved:.1e} of the "
+                  f"camera distance, up by {up_gap:.1e}, U {score:.12g} vs serial {expected_score:.12g} "
+                  f"(|ΔU|/Σ|f| {score_gap:.1e}), views {views} vs {expected_views}, Visible differs at "
+                  f"{int(mismatched['Visible'])} points, ViewFunction at {int(mismatched['ViewFunction'])}; "
+                  f"distributed {seconds:.2f} s, serial {serial_seconds:.2f} s")
+        if not moved < 1e-12 or not up_gap < 1e-9:
+            failures.append(f"{label}, {name}: the best view moved by {moved:.3e} of the distance (up {up_gap:.3e})")
+        if not score_gap < 1e-12:
+            failures.append(f"{label}, {name}: U differs from the serial run by {score_gap:.3e} of Σ|f|")
+        if fewer_views or any(mismatched.values()):
+            failures.append(f"{label}, {name}: {int(fewer_views)} views more or fewer, Visible differs at "
+                            f"{int(mismatched['Visible'])} points, ViewFunction at {int(mismatched['ViewFunction'])}")
+    return failures
+
+
 def check_mesh_on_one_rank(controller, whole, serial):
     """The mesh on rank 0 only (a reader that does not split): rank 0 runs serially, bit for bit, rank 1 passes its
     empty input on, and segmentation runs there too."""
@@ -189,6 +289,15 @@ def check_mesh_on_one_rank(controller, whole, serial):
         mesh.ShallowCopy(whole)
     _, result = signature_pipeline(mesh, controller)
     segmentation, messages = segment(result, controller, 2)
+    selector, view_messages = best_view(result, controller, vtkBestViewSelector.VIEW_FUNCTION_LEVEL, 64)
+    if rank == 0:
+        reference, _ = best_view(serial, None, vtkBestViewSelector.VIEW_FUNCTION_LEVEL, 64)
+        if view_messages or field(selector.GetOutput(), "BestViewPosition") != field(reference.GetOutput(),
+                                                                                      "BestViewPosition"):
+            failures.append("mesh on rank 0 only: rank 0's best view differs from the serial run: "
+                            + repr(view_messages))
+    elif selector.GetOutput().GetNumberOfPoints() != 0 or view_messages:
+        failures.append("mesh on rank 0 only: rank %d's best view did not pass its empty input on" % rank)
     if rank == 0:
         a, b = result.GetPointData().GetArray("ContextLPS"), serial.GetPointData().GetArray("ContextLPS")
         same = a is not None and all(a.GetValue(i) == b.GetValue(i) for i in range(b.GetNumberOfValues()))
@@ -269,6 +378,7 @@ def main():
             if not pointwise < max(1e-9, 100 * spread[name][1]):
                 failures.append(f"{label}: {name} differs pointwise by {pointwise:.3e}, more than 100× the "
                                 f"renumbered serial run's {spread[name][1]:.3e}")
+        failures += check_best_view(controller, serial, piece, by_ids)
         if by_ids:
             failures += check_segmentation(controller, serial, result)
             failures += check_refusals_and_errors(controller, piece, result)
