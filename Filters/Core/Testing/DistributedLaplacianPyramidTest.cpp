@@ -248,6 +248,70 @@ double maxRelativeDifference(const std::vector<double>& a, const std::vector<dou
   return worst;
 }
 
+/// Piece r for the ring-based steps: the owned vertices, then every vertex within nr hops; the triangles at the
+/// vertices fewer than nr hops away (what DistributedSurface::growRings(nr − 1) gathers).
+Piece makeRingPiece(const test::Mesh& mesh, const std::vector<int>& owner, int r, int nr)
+{
+  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
+  const SparseRows rings = buildOneRings(mesh.triangles, buildMeshTopology(n, mesh.triangles));
+  Piece piece;
+  std::vector<int> hops(n, -1);
+  std::queue<std::size_t> queue;
+  for (std::size_t v = n; v-- > 0;)
+  {
+    if (owner[v] == r)
+    {
+      hops[v] = 0;
+      queue.push(v);
+      piece.ids.push_back(static_cast<std::int64_t>(v));
+    }
+  }
+  piece.owned = piece.ids.size();
+  while (!queue.empty())
+  {
+    const std::size_t v = queue.front();
+    queue.pop();
+    for (std::int64_t e = rings.rowStart[v]; e < rings.rowStart[v + 1]; ++e)
+    {
+      const std::size_t w = static_cast<std::size_t>(rings.column[e]);
+      if (hops[w] < 0 && hops[v] < nr)
+      {
+        hops[w] = hops[v] + 1;
+        queue.push(w);
+        piece.ids.push_back(static_cast<std::int64_t>(w));
+      }
+    }
+  }
+  std::vector<std::int32_t> local(n, -1);
+  for (std::size_t l = 0; l < piece.ids.size(); ++l)
+  {
+    local[piece.ids[l]] = static_cast<std::int32_t>(l);
+  }
+  std::vector<std::array<std::int32_t, 3>> kept;
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+  {
+    const auto tri = mesh.triangles.row(t);
+    if (std::any_of(tri.data(), tri.data() + 3, [&](std::int32_t v) { return hops[v] >= 0 && hops[v] < std::max(nr, 1); }))
+    {
+      kept.push_back({ local[tri[0]], local[tri[1]], local[tri[2]] });
+    }
+  }
+  piece.triangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  for (std::size_t k = 0; k < kept.size(); ++k)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      piece.triangles(static_cast<Eigen::Index>(k), c) = kept[k][c];
+    }
+  }
+  piece.positions.resize(static_cast<Eigen::Index>(piece.ids.size()), 3);
+  for (std::size_t l = 0; l < piece.ids.size(); ++l)
+  {
+    piece.positions.row(static_cast<Eigen::Index>(l)) = mesh.positions.row(piece.ids[l]);
+  }
+  return piece;
+}
+
 TEST(DistributedLaplacianPyramid, ThreePiecesMatchTheSerialSignature)
 {
   const test::Mesh mesh = test::icosphere(3);
@@ -335,64 +399,20 @@ TEST(DistributedContext, OwnedRowsOfAPieceWithTheirRingsMatchTheWholeMesh)
   std::vector<double> whole(n * m * (nr + 1));
   contextSignature(rings, &mesh.positions, signature.data(), m, nr, whole.data());
 
-  // Piece: the vertices with x > 0.3, then every vertex within nr hops; the triangles at vertices < nr hops away.
-  std::vector<int> hops(n, -1);
-  std::queue<std::size_t> queue;
-  std::vector<std::int64_t> ids;
+  // Piece 0: the vertices with x > 0.3, then every vertex within nr hops, with the triangles at those < nr away.
+  std::vector<int> owner(n);
   for (std::size_t v = 0; v < n; ++v)
   {
-    if (mesh.positions(v, 0) > 0.3)
-    {
-      hops[v] = 0;
-      queue.push(v);
-      ids.push_back(static_cast<std::int64_t>(v));
-    }
+    owner[v] = mesh.positions(v, 0) > 0.3 ? 0 : 1;
   }
-  const std::size_t owned = ids.size();
-  while (!queue.empty())
-  {
-    const std::size_t v = queue.front();
-    queue.pop();
-    for (std::int64_t e = rings.rowStart[v]; e < rings.rowStart[v + 1]; ++e)
-    {
-      const std::size_t w = static_cast<std::size_t>(rings.column[e]);
-      if (hops[w] < 0 && hops[v] < nr)
-      {
-        hops[w] = hops[v] + 1;
-        queue.push(w);
-        ids.push_back(static_cast<std::int64_t>(w));
-      }
-    }
-  }
-  std::vector<std::int32_t> local(n, -1);
-  for (std::size_t l = 0; l < ids.size(); ++l)
-  {
-    local[ids[l]] = static_cast<std::int32_t>(l);
-  }
-  std::vector<std::array<std::int32_t, 3>> kept;
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
-  {
-    const auto tri = mesh.triangles.row(t);
-    const bool inner = std::any_of(tri.data(), tri.data() + 3, [&](std::int32_t v) { return hops[v] >= 0 && hops[v] < nr; });
-    if (inner)
-    {
-      kept.push_back({ local[tri[0]], local[tri[1]], local[tri[2]] });
-    }
-  }
-  Triangles triangles(static_cast<Eigen::Index>(kept.size()), 3);
-  Points positions(static_cast<Eigen::Index>(ids.size()), 3);
+  const Piece piece = makeRingPiece(mesh, owner, 0, nr);
+  const std::vector<std::int64_t>& ids = piece.ids;
+  const std::size_t owned = piece.owned;
+  const Triangles& triangles = piece.triangles;
+  const Points& positions = piece.positions;
   std::vector<double> pieceSignature(ids.size() * m);
-  for (std::size_t k = 0; k < kept.size(); ++k)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      ASSERT_GE(kept[k][c], 0);
-      triangles(static_cast<Eigen::Index>(k), c) = kept[k][c];
-    }
-  }
   for (std::size_t l = 0; l < ids.size(); ++l)
   {
-    positions.row(static_cast<Eigen::Index>(l)) = mesh.positions.row(ids[l]);
     std::copy_n(signature.data() + ids[l] * m, m, pieceSignature.data() + l * m);
   }
   ASSERT_LT(ids.size(), n); // a real cut
@@ -407,70 +427,6 @@ TEST(DistributedContext, OwnedRowsOfAPieceWithTheirRingsMatchTheWholeMesh)
       ASSERT_NEAR(context[l * width + k], whole[ids[l] * width + k], 1e-12) << "vertex " << ids[l] << " value " << k;
     }
   }
-}
-
-/// Piece r for the ring-based steps: the owned vertices, then every vertex within nr hops; the triangles at the
-/// vertices fewer than nr hops away (what DistributedSurface::growRings(nr − 1) gathers).
-Piece makeRingPiece(const test::Mesh& mesh, const std::vector<int>& owner, int r, int nr)
-{
-  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
-  const SparseRows rings = buildOneRings(mesh.triangles, buildMeshTopology(n, mesh.triangles));
-  Piece piece;
-  std::vector<int> hops(n, -1);
-  std::queue<std::size_t> queue;
-  for (std::size_t v = n; v-- > 0;)
-  {
-    if (owner[v] == r)
-    {
-      hops[v] = 0;
-      queue.push(v);
-      piece.ids.push_back(static_cast<std::int64_t>(v));
-    }
-  }
-  piece.owned = piece.ids.size();
-  while (!queue.empty())
-  {
-    const std::size_t v = queue.front();
-    queue.pop();
-    for (std::int64_t e = rings.rowStart[v]; e < rings.rowStart[v + 1]; ++e)
-    {
-      const std::size_t w = static_cast<std::size_t>(rings.column[e]);
-      if (hops[w] < 0 && hops[v] < nr)
-      {
-        hops[w] = hops[v] + 1;
-        queue.push(w);
-        piece.ids.push_back(static_cast<std::int64_t>(w));
-      }
-    }
-  }
-  std::vector<std::int32_t> local(n, -1);
-  for (std::size_t l = 0; l < piece.ids.size(); ++l)
-  {
-    local[piece.ids[l]] = static_cast<std::int32_t>(l);
-  }
-  std::vector<std::array<std::int32_t, 3>> kept;
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
-  {
-    const auto tri = mesh.triangles.row(t);
-    if (std::any_of(tri.data(), tri.data() + 3, [&](std::int32_t v) { return hops[v] >= 0 && hops[v] < std::max(nr, 1); }))
-    {
-      kept.push_back({ local[tri[0]], local[tri[1]], local[tri[2]] });
-    }
-  }
-  piece.triangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
-  for (std::size_t k = 0; k < kept.size(); ++k)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      piece.triangles(static_cast<Eigen::Index>(k), c) = kept[k][c];
-    }
-  }
-  piece.positions.resize(static_cast<Eigen::Index>(piece.ids.size()), 3);
-  for (std::size_t l = 0; l < piece.ids.size(); ++l)
-  {
-    piece.positions.row(static_cast<Eigen::Index>(l)) = mesh.positions.row(piece.ids[l]);
-  }
-  return piece;
 }
 
 TEST(DistributedSegmentation, ThreePiecesGiveTheSerialSegmentation)
