@@ -183,6 +183,27 @@ Distribution distributionOf(vtkMultiProcessController* controller, vtkPolyData* 
   return holds || holding == 0 ? Distribution::Serial : Distribution::Idle;
 }
 
+SurfaceStart startSurface(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
+  vtkPolyData* output, const char* result, TriangleMeshView& mesh, int& finishedWith)
+{
+  switch (distributionOf(controller, input))
+  {
+    case Distribution::Idle:
+      output->ShallowCopy(input);
+      finishedWith = 1;
+      return SurfaceStart::Finished;
+    case Distribution::Distributed: return SurfaceStart::Distributed;
+    case Distribution::Serial: break;
+  }
+  switch (readSurface(filter, input, result, mesh))
+  {
+    case SurfaceInput::Empty: finishedWith = 1; return SurfaceStart::Finished;
+    case SurfaceInput::Invalid: finishedWith = 0; return SurfaceStart::Finished;
+    case SurfaceInput::Ready: break;
+  }
+  return SurfaceStart::Serial;
+}
+
 SerialOnly serialOnly(vtkAlgorithm* filter, vtkPolyData* input, const char* what, const char* why)
 {
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();

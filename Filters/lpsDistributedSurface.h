@@ -13,6 +13,7 @@
 #pragma once
 
 #include "Types.h"
+#include "lpsVTKMeshConversion.h"
 
 #include <array>
 #include <memory>
@@ -67,6 +68,19 @@ enum class Distribution
   Distributed ///< several processes hold cells
 };
 Distribution distributionOf(vtkMultiProcessController* controller, vtkPolyData* input);
+
+/// How a surface filter that can run distributed goes on after its parameter checks (collective): Finished when
+/// this process is Idle (its empty input passed on, finishedWith 1) or its serial input is empty or unreadable
+/// (readSurface's warning or error, finishedWith 1 or 0); Serial with mesh read; Distributed with the piece left to
+/// DistributedSurface::build, which reads it on every process together.
+enum class SurfaceStart
+{
+  Finished,
+  Serial,
+  Distributed
+};
+SurfaceStart startSurface(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
+  vtkPolyData* output, const char* result, TriangleMeshView& mesh, int& finishedWith);
 
 /// For the filters that run on one process only, under the global controller: Proceed (serial), PassThrough
 /// (another process holds the whole mesh: the caller passes its empty input on), or Refused (the mesh is spread

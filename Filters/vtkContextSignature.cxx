@@ -102,23 +102,15 @@ int vtkContextSignature::RequestData(
     vtkErrorMacro("NumberOfRings is " << this->NumberOfRings << "; set it to 0 or more (default 10).");
     return 0;
   }
-  const lps::vtk::Distribution distribution = lps::vtk::distributionOf(this->Controller, input);
-  if (distribution == lps::vtk::Distribution::Idle)
-  {
-    output->ShallowCopy(input);
-    return 1;
-  }
-  const bool distributed = distribution == lps::vtk::Distribution::Distributed;
   lps::vtk::TriangleMeshView mesh;
-  if (!distributed) // a distributed piece is read by DistributedSurface::build, on every process together
+  int finishedWith = 0;
+  const lps::vtk::SurfaceStart start =
+    lps::vtk::startSurface(this, this->Controller, input, output, "the context", mesh, finishedWith);
+  if (start == lps::vtk::SurfaceStart::Finished)
   {
-    switch (lps::vtk::readSurface(this, input, "the context", mesh))
-    {
-      case lps::vtk::SurfaceInput::Empty: return 1;
-      case lps::vtk::SurfaceInput::Invalid: return 0;
-      case lps::vtk::SurfaceInput::Ready: break;
-    }
+    return finishedWith;
   }
+  const bool distributed = start == lps::vtk::SurfaceStart::Distributed;
   vtkDataArray* signature = this->GetInputArrayToProcess(0, inputVector);
   if (!signature)
   {

@@ -232,23 +232,15 @@ int vtkLabelSwopSegmentation::RequestData(
                                          << "; use ≥ 1 segments, ≥ 0 rings and Sigma ≥ 0 (0: the signature's σ).");
     return 0;
   }
-  const lps::vtk::Distribution distribution = lps::vtk::distributionOf(this->Controller, input);
-  if (distribution == lps::vtk::Distribution::Idle)
-  {
-    output->ShallowCopy(input);
-    return 1;
-  }
-  const bool distributed = distribution == lps::vtk::Distribution::Distributed;
   lps::vtk::TriangleMeshView mesh;
-  if (!distributed) // a distributed piece is read by DistributedSurface::build, on every process together
+  int finishedWith = 0;
+  const lps::vtk::SurfaceStart start =
+    lps::vtk::startSurface(this, this->Controller, input, output, "the segmentation", mesh, finishedWith);
+  if (start == lps::vtk::SurfaceStart::Finished)
   {
-    switch (lps::vtk::readSurface(this, input, "the segmentation", mesh))
-    {
-      case lps::vtk::SurfaceInput::Empty: return 1;
-      case lps::vtk::SurfaceInput::Invalid: return 0;
-      case lps::vtk::SurfaceInput::Ready: break;
-    }
+    return finishedWith;
   }
+  const bool distributed = start == lps::vtk::SurfaceStart::Distributed;
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<double> level(static_cast<std::size_t>(n));
   const bool usable = [&] {

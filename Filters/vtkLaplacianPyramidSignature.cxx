@@ -216,10 +216,12 @@ int vtkLaplacianPyramidSignature::RequestData(
       return 0;
   }
 
-  switch (lps::vtk::distributionOf(this->Controller, input))
+  lps::vtk::TriangleMeshView mesh;
+  int finishedWith = 0;
+  switch (lps::vtk::startSurface(this, this->Controller, input, output, "the signature", mesh, finishedWith))
   {
-    case lps::vtk::Distribution::Idle: output->ShallowCopy(input); return 1;
-    case lps::vtk::Distribution::Distributed:
+    case lps::vtk::SurfaceStart::Finished: return finishedWith;
+    case lps::vtk::SurfaceStart::Distributed:
     {
       DistributedRun run;
       if (!distributedSignature(this, this->Controller, input, output, options, run))
@@ -233,14 +235,7 @@ int vtkLaplacianPyramidSignature::RequestData(
       this->ReusedOperators = false;
       return 1;
     }
-    case lps::vtk::Distribution::Serial: break;
-  }
-  lps::vtk::TriangleMeshView mesh;
-  switch (lps::vtk::readSurface(this, input, "the signature", mesh))
-  {
-    case lps::vtk::SurfaceInput::Empty: return 1;
-    case lps::vtk::SurfaceInput::Invalid: return 0;
-    case lps::vtk::SurfaceInput::Ready: break;
+    case lps::vtk::SurfaceStart::Serial: break;
   }
 
   // The core writes straight into the output arrays.

@@ -62,14 +62,18 @@ def differences(a, b, index):
     return scaled, pointwise
 
 
-def compare(controller, serial, piece, by_ids):
-    """differences() of LPS and ContextLPS over this rank's points, reduced over the ranks."""
+def serial_index(serial, piece, by_ids):
+    """The serial point of each point of piece: by its GlobalIds, or by its exact coordinates."""
     if by_ids:
         ids = piece.GetPointData().GetGlobalIds()
-        index = [int(ids.GetValue(k)) for k in range(piece.GetNumberOfPoints())]
-    else:
-        where = {serial.GetPoint(i): i for i in range(serial.GetNumberOfPoints())}
-        index = [where[piece.GetPoint(k)] for k in range(piece.GetNumberOfPoints())]
+        return [int(ids.GetValue(k)) for k in range(piece.GetNumberOfPoints())]
+    where = {serial.GetPoint(i): i for i in range(serial.GetNumberOfPoints())}
+    return [where[piece.GetPoint(k)] for k in range(piece.GetNumberOfPoints())]
+
+
+def compare(controller, serial, piece, by_ids):
+    """differences() of LPS and ContextLPS over this rank's points, reduced over the ranks."""
+    index = serial_index(serial, piece, by_ids)
     worst = {}
     for name in ("LPS", "ContextLPS"):
         scaled, pointwise = differences(piece.GetPointData().GetArray(name), serial.GetPointData().GetArray(name), index)
@@ -209,12 +213,7 @@ def check_best_view(controller, serial, piece, by_ids):
     failures = []
     rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
     label = "given ids" if by_ids else "generated ids"
-    if by_ids:
-        ids = piece.GetPointData().GetGlobalIds()
-        index = [int(ids.GetValue(k)) for k in range(piece.GetNumberOfPoints())]
-    else:
-        where = {serial.GetPoint(i): i for i in range(serial.GetNumberOfPoints())}
-        index = [where[piece.GetPoint(k)] for k in range(piece.GetNumberOfPoints())]
+    index = serial_index(serial, piece, by_ids)
     mesh = vtkPolyData()
     mesh.ShallowCopy(piece)
     source = serial.GetPointData().GetArray("LPS")
