@@ -88,6 +88,17 @@ std::vector<Eigen::Vector3d> seedsFromWeights(
 /// spread views finds. Such needles are made by the heaviest vertices, so the exact ray visibility of the 256
 /// largest f (no rendering) is summed over the 2562 dense directions and the `count` best directions, 10° apart at
 /// least, are proposed; the ID buffer then scores them like any view.
+/// The view search's options as the filter's properties set them, for the serial and the distributed run (the
+/// seed views are each run's own).
+lps::ViewSearchOptions searchOptionsOf(vtkBestViewSelector* filter)
+{
+  lps::ViewSearchOptions options;
+  options.candidates = filter->GetNumberOfCandidateViews();
+  options.exhaustive = filter->GetExhaustive();
+  options.toleranceDegrees = filter->GetSearchTolerance();
+  return options;
+}
+
 std::vector<Eigen::Vector3d> heavyVertexSeeds(const lps::vtk::TriangleMeshView& mesh, const lps::CameraModel& model,
   const std::vector<double>& f, std::size_t count, const lps::ParallelFor& parallel)
 {
@@ -674,14 +685,11 @@ int vtkBestViewSelector::RequestData(
       }
       return u;
     };
-    lps::ViewSearchOptions options;
-    options.candidates = this->NumberOfCandidateViews;
-    options.exhaustive = this->Exhaustive;
+    lps::ViewSearchOptions options = searchOptionsOf(this);
     if (!this->Exhaustive)
     {
       options.seeds = heavyVertexSeeds(mesh, model, f, static_cast<std::size_t>(this->NumberOfSeedViews), parallel);
     }
-    options.toleranceDegrees = this->SearchTolerance;
     result = lps::searchBestView(score, options, [this](double fraction) {
       this->UpdateProgress(0.05 + 0.9 * fraction);
       return !this->GetAbortExecute();
@@ -866,15 +874,12 @@ int vtkBestViewSelector::RequestDistributed(
       }
       return total;
     };
-    lps::ViewSearchOptions options;
-    options.candidates = this->NumberOfCandidateViews;
-    options.exhaustive = this->Exhaustive;
+    lps::ViewSearchOptions options = searchOptionsOf(this);
     if (!this->Exhaustive)
     {
       options.seeds = distributedHeavyVertexSeeds(surface, local, model, f,
         static_cast<std::size_t>(this->NumberOfSeedViews), parallel, this->Controller);
     }
-    options.toleranceDegrees = this->SearchTolerance;
     result = lps::searchBestView(score, options, [this](double fraction) {
       this->UpdateProgress(0.05 + 0.9 * fraction);
       return true; // stopping is decided together, in score
