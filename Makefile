@@ -73,15 +73,20 @@ test-sanitize: setup
 	@cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -R '^(core|filters)\.'
 
-# libFuzzer on the OFF parser for FUZZ_SECONDS (default 600), seeded from Testing/Fuzz/corpus.
+# libFuzzer for FUZZ_SECONDS (default 600) per target of FUZZ_TARGETS: off, the OFF parser (seeds in
+# Testing/Fuzz/corpus), and mesh-header, the PLY and STL checks (Testing/Fuzz/corpus-mesh-header).
 FUZZ_SECONDS ?= 600
+FUZZ_TARGETS ?= off mesh-header
+fuzz_seeds_off := Testing/Fuzz/corpus
+fuzz_seeds_mesh-header := Testing/Fuzz/corpus-mesh-header
 fuzz: setup
-	@mkdir -p build-fuzz/corpus
+	@mkdir -p $(foreach target,$(FUZZ_TARGETS),build-fuzz/corpus-$(target))
 	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DLPS_FUZZ=ON -DBUILD_TESTING=OFF > build-fuzz/configure.log 2>&1 \
 	  || { cat build-fuzz/configure.log; exit 1; }
-	@cmake --build build-fuzz --target lps-fuzz-off > build-fuzz/build.log 2>&1 || { tail -30 build-fuzz/build.log; exit 1; }
-	@build-fuzz/bin/lps-fuzz-off -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
-	  build-fuzz/corpus Testing/Fuzz/corpus
+	@cmake --build build-fuzz --target $(addprefix lps-fuzz-,$(FUZZ_TARGETS)) > build-fuzz/build.log 2>&1 \
+	  || { tail -30 build-fuzz/build.log; exit 1; }
+	@$(foreach target,$(FUZZ_TARGETS),build-fuzz/bin/lps-fuzz-$(target) -max_total_time=$(FUZZ_SECONDS) -max_len=4096 \
+	  -timeout=10 -rss_limit_mb=2048 build-fuzz/corpus-$(target) $(fuzz_seeds_$(target)) &&) true
 
 # The speed figures of the README: generated 10k/100k/1M-vertex meshes (and any MESHES="a.off b.off").
 bench: build

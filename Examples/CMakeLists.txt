@@ -6,6 +6,8 @@ add_executable(lps
   Cxx/lpsEvaluateSegmentationCommand.cxx
   Cxx/lpsMeshIO.cxx
   Cxx/lpsMessages.cxx
+  Cxx/lpsOutputPaths.cxx
+  Cxx/lpsProgress.cxx
   Cxx/lpsRender.cxx
   Cxx/lpsSteps.cxx
   Cxx/lpsVTPWriter.cxx)

@@ -1,6 +1,7 @@
 #include "vtkSignatureMatcher.h"
 
 #include "ChiSquareMatching.h"
+#include "GeodesicBall.h"
 #include "MeshTopology.h"
 #include "lpsDistributedSurface.h"
 #include "lpsVTKMeshConversion.h"
@@ -98,6 +99,14 @@ int vtkSignatureMatcher::RequestData(
     vtkErrorMacro("MergeDistanceFactor is " << this->MergeDistanceFactor << "; set it to 0 or more (default 10).");
     return 0;
   }
+  if (!(this->ExclusionRadius >= 0.0) || !std::isfinite(this->ExclusionRadius))
+  {
+    vtkErrorMacro("ExclusionRadius is " << this->ExclusionRadius
+                                        << "; set it to 0 or more, a fraction of the square root of the surface "
+                                           "area (0 excludes the source point only; default "
+                                        << DefaultExclusionRadius << ").");
+    return 0;
+  }
   if (target->GetNumberOfPoints() == 0)
   {
     vtkWarningMacro("The target mesh is empty; the output is empty.");
@@ -175,11 +184,19 @@ int vtkSignatureMatcher::RequestData(
     vtkErrorMacro("The target mesh has NaN or infinite point coordinates; remove or fix those points first.");
     return 0;
   }
-  const double edge = mesh.triangles.rows() > 0
-    ? lps::meanEdgeLength(mesh.positions, mesh.triangles,
-        lps::buildMeshTopology(static_cast<std::size_t>(mesh.positions.rows()), mesh.triangles))
-    : 0.0;
+  const lps::MeshTopology topology =
+    lps::buildMeshTopology(static_cast<std::size_t>(mesh.positions.rows()), mesh.triangles);
+  const double edge =
+    mesh.triangles.rows() > 0 ? lps::meanEdgeLength(mesh.positions, mesh.triangles, topology) : 0.0;
   const double mergeDistance = this->MergeDistanceFactor * edge;
+  // On its own mesh the source's neighbours look most like it; leave out its geodesic ball so that the candidates
+  // are other places (the mirror point of a symmetric shape). The radius scales with the shape, not the sampling.
+  const bool excludeSource = sameMesh && !this->IncludeSource;
+  const double exclusionDistance = excludeSource && mesh.triangles.rows() > 0
+    ? this->ExclusionRadius * std::sqrt(lps::surfaceArea(mesh.positions, mesh.triangles))
+    : 0.0;
+  const lps::SparseRows oneRings =
+    exclusionDistance > 0.0 ? lps::buildOneRings(mesh.triangles, topology) : lps::SparseRows{};
 
   const std::size_t n = static_cast<std::size_t>(target->GetNumberOfPoints());
   const std::size_t width = static_cast<std::size_t>(targetSignature->GetNumberOfComponents());
@@ -224,7 +241,19 @@ int vtkSignatureMatcher::RequestData(
     {
       distanceArray->SetComponent(static_cast<vtkIdType>(i), static_cast<int>(s), distances[i]);
     }
-    const std::int64_t excluded = sameMesh && !this->IncludeSource ? sources[s] : -1;
+    std::vector<std::int32_t> excluded;
+    if (exclusionDistance > 0.0)
+    {
+      for (const lps::BallVertex& b :
+        lps::geodesicBall(mesh.positions, oneRings, static_cast<std::size_t>(sources[s]), exclusionDistance))
+      {
+        excluded.push_back(b.vertex);
+      }
+    }
+    else if (excludeSource)
+    {
+      excluded.push_back(static_cast<std::int32_t>(sources[s]));
+    }
     const std::vector<lps::Candidate> best =
       lps::selectCandidates(distances, mesh.positions, this->NumberOfCandidates, mergeDistance, excluded);
     for (std::size_t r = 0; r < best.size(); ++r)
@@ -268,4 +297,5 @@ void vtkSignatureMatcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfCandidates: " << this->NumberOfCandidates << "\n";
   os << indent << "MergeDistanceFactor: " << this->MergeDistanceFactor << "\n";
   os << indent << "IncludeSource: " << this->IncludeSource << "\n";
+  os << indent << "ExclusionRadius: " << this->ExclusionRadius << "\n";
 }

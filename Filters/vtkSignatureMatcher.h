@@ -8,8 +8,11 @@
  * For each source point (SourcePointIds, or SourcePointId when that list is empty) the χ² distance
  * Σ (h1 − h2)² / (h1 + h2) (a 0/0 term counts 0) from its signature to every target vertex is computed, then the
  * best NumberOfCandidates after merging: vertices are walked in increasing distance and any vertex closer than
- * MergeDistanceFactor × the target's mean edge length to a kept candidate is dropped. On the same mesh the source
- * point itself is excluded unless IncludeSource is on.
+ * MergeDistanceFactor × the target's mean edge length to a kept candidate is dropped. On the same mesh (no source
+ * input) the source point and every vertex within ExclusionRadius × √(surface area) of it along mesh edges are
+ * excluded, unless IncludeSource is on (then nothing is excluded): otherwise the best candidates are the source's
+ * own neighbours, whose signatures differ least, instead of similar places elsewhere such as the mirror point of a
+ * symmetric shape (the paper's Fig. 6(a)).
  *
  * Output port 0: the target mesh with the point array "ChiSquareDistance" (one component per source point).
  * Output port 1: the candidates as points (with vertex cells) with the arrays "PointId", "ChiSquareDistance",
@@ -64,11 +67,28 @@ public:
   ///@}
 
   ///@{
-  /// On the same mesh, may the source point be its own candidate (default off)?
+  /// On the same mesh, may the source point and its neighbourhood be candidates (default off)? On, nothing is
+  /// excluded and ExclusionRadius is not used.
   vtkSetMacro(IncludeSource, bool);
   vtkGetMacro(IncludeSource, bool);
   vtkBooleanMacro(IncludeSource, bool);
   ///@}
+
+  ///@{
+  /// On the same mesh, the radius of the neighbourhood of the source left out of the candidates: vertices within
+  /// ExclusionRadius × √(total surface area) of the source along mesh edges (Dijkstra) are skipped, so the radius
+  /// does not depend on the scale or the resolution of the mesh. 0 excludes the source point alone. Range: finite,
+  /// ≥ 0; default DefaultExclusionRadius = 0.05. Measured on the re-meshed TOSCA neutral poses (wolf0_r,
+  /// centaur0_r, horse0_r; 600 random sources each; Context 3DLPS with the defaults), the first candidate lies
+  /// within 0.05 √area of the mirror vertex for 30% of the sources at radius 0, 41% at 0.02, 48% from 0.04 to
+  /// 0.075 and 46% at 0.1; 0.05 is the smallest radius of that plateau at which no first candidate lies within
+  /// 0.05 √area of the source itself (larger radii also hide the mirror of sources near the symmetry plane).
+  /// On the held-out cat0_r: 29% at 0, 46% at 0.05. Ignored across two meshes and when IncludeSource is on.
+  vtkSetMacro(ExclusionRadius, double);
+  vtkGetMacro(ExclusionRadius, double);
+  ///@}
+
+  static constexpr double DefaultExclusionRadius = 0.05;
 
 protected:
   vtkSignatureMatcher();
@@ -82,6 +102,7 @@ protected:
   int NumberOfCandidates = 3;
   double MergeDistanceFactor = 10.0;
   bool IncludeSource = false;
+  double ExclusionRadius = DefaultExclusionRadius;
 
 private:
   vtkSignatureMatcher(const vtkSignatureMatcher&) = delete;

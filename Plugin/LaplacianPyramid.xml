@@ -286,8 +286,9 @@
         signature (point array ChiSquareDistance) and outputs the best NumberOfCandidates points on port 1
         (arrays PointId, ChiSquareDistance, Rank, SourcePointId), merging candidates closer than
         MergeDistanceFactor x the target's mean edge length. Without a Source, the target is its own source and the
-        source point is excluded unless IncludeSource is on. Pick the source points (Select Points On, then Copy
-        Active Selection on the Selection input) or type their ids.
+        source point with its neighbourhood (ExclusionRadius) is excluded unless IncludeSource is on, so that the
+        candidates are similar places elsewhere, such as the mirror point on a symmetric shape. Pick the source
+        points (Select Points On, then Copy Active Selection on the Selection input) or type their ids.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
@@ -349,9 +350,17 @@
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Candidates closer than this many mean edge lengths (Euclidean) to a better one are dropped.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="ExclusionRadius" command="SetExclusionRadius" number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0" max="0.5"/>
+        <Documentation>Matching within one mesh: vertices within this fraction of the square root of the surface
+          area from the source (along mesh edges) are not candidates, so the source's own neighbours do not hide
+          similar places elsewhere (the mirror point of a symmetric shape). 0 excludes the source point only. Not
+          used with a Source mesh or with Include Source on.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="IncludeSource" command="SetIncludeSource" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Matching within one mesh: may the source point be its own candidate?</Documentation>
+        <Documentation>Matching within one mesh: may the source point and its neighbourhood be candidates (nothing
+          is excluded, whatever Exclusion Radius)?</Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Source points">
         <Property name="SelectInputArray"/>
@@ -361,6 +370,7 @@
       <PropertyGroup label="Candidates">
         <Property name="NumberOfCandidates"/>
         <Property name="MergeDistanceFactor"/>
+        <Property name="ExclusionRadius"/>
         <Property name="IncludeSource"/>
       </PropertyGroup>
       <OutputPort name="Target" index="0"/>

@@ -17,6 +17,28 @@ if (LPS_PYTHON_ENABLED)
   set_tests_properties(python.lps_package_cli_and_reference PROPERTIES ENVIRONMENT "${lps_test_env}" TIMEOUT 600)
 endif ()
 
+# import lps puts the filters on every core unless VTK_SMP_BACKEND_IN_USE chose; without vtkmodules, its error
+# names the interpreters that have them.
+if (LPS_PYTHON_ENABLED)
+  add_test(NAME python.import_uses_every_core
+    COMMAND "${LPS_SYSTEM_PYTHON}" -c
+      "import lps; from vtkmodules.vtkCommonCore import vtkSMPTools as t; print('backend', t.GetBackend())")
+  set_tests_properties(python.import_uses_every_core PROPERTIES
+    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "backend STDThread" TIMEOUT 60)
+  add_test(NAME python.import_keeps_chosen_backend
+    COMMAND "${LPS_SYSTEM_PYTHON}" -c
+      "import lps; from vtkmodules.vtkCommonCore import vtkSMPTools as t; print('backend', t.GetBackend())")
+  set_tests_properties(python.import_keeps_chosen_backend PROPERTIES
+    ENVIRONMENT "${lps_test_env};VTK_SMP_BACKEND_IN_USE=Sequential" PASS_REGULAR_EXPRESSION "backend Sequential"
+    TIMEOUT 60)
+  # sys.modules['vtkmodules'] = None makes this interpreter one without VTK's modules.
+  add_test(NAME python.import_without_vtkmodules_names_interpreters
+    COMMAND "${LPS_SYSTEM_PYTHON}" -c
+      "import sys; sys.modules['vtkmodules'] = None\ntry:\n    import lps\nexcept ImportError as e:\n    print(e)")
+  set_tests_properties(python.import_without_vtkmodules_names_interpreters PROPERTIES
+    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "/usr/bin/python3 or ParaView's pvpython" TIMEOUT 60)
+endif ()
+
 # Offscreen image regression: lps renders level 5 of the bunny's signature; compared with the committed baseline.
 add_test(NAME render.image_regression_bunny_level5
   COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_image_regression.py")
@@ -28,6 +50,20 @@ if (LPS_WITH_PARAVIEW)
     COMMAND "${LPS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_paraview_plugin.py")
   set_tests_properties(paraview.plugin_in_pvbatch PROPERTIES
     ENVIRONMENT "${lps_test_env};LPS_PLUGIN=${LPS_PLUGIN_FILE}" TIMEOUT 300)
+endif ()
+
+# What loading the plugin sets up: every core (unless VTK_SMP_BACKEND_IN_USE chose), categorical SegmentId colours.
+if (LPS_WITH_PARAVIEW)
+  add_test(NAME paraview.plugin_defaults
+    COMMAND "${LPS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_paraview_defaults.py")
+  add_test(NAME paraview.plugin_defaults_user_backend
+    COMMAND "${LPS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_paraview_defaults.py")
+  set_tests_properties(paraview.plugin_defaults PROPERTIES
+    ENVIRONMENT "${lps_test_env};LPS_PLUGIN=${LPS_PLUGIN_FILE}" PASS_REGULAR_EXPRESSION "paraview defaults ok"
+    TIMEOUT 300)
+  set_tests_properties(paraview.plugin_defaults_user_backend PROPERTIES
+    ENVIRONMENT "${lps_test_env};LPS_PLUGIN=${LPS_PLUGIN_FILE};VTK_SMP_BACKEND_IN_USE=Sequential"
+    PASS_REGULAR_EXPRESSION "paraview defaults ok: backend Sequential" TIMEOUT 300)
 endif ()
 
 # The example scripts stay working: each runs on a bundled mesh.
@@ -108,6 +144,13 @@ set_tests_properties(cli.batch PROPERTIES
 
 # Issue 7: every command on broken files, unusable meshes and bad options exits non-zero with an lps: error: line
 # (render and bestview open the X display when the input is good).
+# The first use of the command line: --help of every command, outputs checked before the work, 'wrote' lines,
+# progress and warnings on stderr, --quiet, --threads.
+add_test(NAME cli.first_use
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli_first_use.py")
+set_tests_properties(cli.first_use PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "cli first use ok" TIMEOUT 300 RESOURCE_LOCK x_display)
+
 add_test(NAME cli.bad_inputs
   COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli_bad_inputs.py")
 set_tests_properties(cli.bad_inputs PROPERTIES

@@ -6,6 +6,7 @@
 #include "lpsEvaluateSegmentationCommand.h"
 #include "lpsMeshIO.h"
 #include "lpsMessages.h"
+#include "lpsOutputPaths.h"
 #include "lpsRender.h"
 #include "lpsSteps.h"
 
@@ -36,32 +37,131 @@
 namespace
 {
 
-const char* const Usage = R"(usage:
-  lps signature IN -o OUT.vtp [--levels 30] [--sigma-factor 1.0] [--sigma S]
-                [--normalize none|edge|area] [--gaussian fixed|updated]
-                [--laplacian updated|fixed] [--delta] [--png OUT.png [--png-level K]] [--timing]
-  lps context IN -o OUT.vtp [--rings 10] [signature options, used when IN has no LPS array]
-  lps match TARGET [--source SOURCE] --point ID [-k 3] [--merge-factor 10] [--include-source]
-                -o OUT.vtp [--candidates OUT.csv] [--rings 10] [signature options]
-  lps hks IN -o OUT.vtp [--eigenpairs 100] [--times 100]
-  lps wks IN -o OUT.vtp [--eigenpairs 100] [--energies 100]
-  lps segment IN -o OUT.vtp -n N [--level 15] [--rings 3] [--density-sigma S]
-                [--exemplars minima|maxima] [--merge ward|boundary] [--seg OUT.seg]
-                [--png OUT.png] [--timing] [signature options; --levels defaults to h here]
-  lps bestview IN -o OUT.png [--function level|ranksum|array] [--level 1] [--array NAME]
-                [--component 0] [--views 42] [--exhaustive] [--size 512] [--view-angle 30]
-                [--tolerance 0.5] [--json OUT.json] [--vtp OUT.vtp] [--views-vtp OUT.vtp]
-                [--timing] [signature options, used when IN has no LPS array]
-  lps render IN.vtp -o OUT.png [--array LPS] [--level K] [--size WxH]
-  lps evaluate-segmentation MESH PRED.seg|--baseline one|faces TRUTH.seg [TRUTH2.seg ...]
-                [--csv] [--csv-header]
-  lps batch INPUT_DIR -o OUTPUT_DIR [--steps signature,context,segment,bestview] [step options]
-                (resumable, shared by the ranks of mpiexec; lps batch --help)
-  lps --version | --help
+// Every command's options, with what each does, its range and its default: the parser and --help read them.
+using lps::cli::CommandSpec;
+using lps::cli::CommonOptionSpecs;
+using lps::cli::OptionSpec;
+using lps::cli::SignatureOptionSpecs;
 
-IN: .off .ply .obj .stl .vtk .vtp. The signature is the point array LPS (one component per level).
-Options common to all commands: --threads N (default: all cores).
-)";
+const OptionSpec MeshOutput = { "--output", "OUT",
+  "the output mesh (required): .vtp/.vtk keep every array, .ply/.stl/.obj the geometry" };
+const std::vector<OptionSpec> PictureOptions = {
+  { "--png", "OUT.png", "also render a picture of the result (needs an X display: xvfb-run -a)" },
+  { "--clip", "P", "colour range from the P-th to the (100-P)-th percentile, 0..49; 0 = full range (default 2)" },
+};
+
+const CommandSpec SignatureCommand = { "signature", "IN -o OUT.vtp [options]",
+  "The 3D Laplacian Pyramid Signature: point array LPS, one component |delta_k| per level.",
+  lps::cli::with(lps::cli::with({ MeshOutput,
+                                  { "--delta", "", "also write the delta_k vectors as point array LPSDelta (default off)" },
+                                  { "--png-level", "K", "the level the --png picture shows, 1..levels (default 1)" },
+                                  { "--timing", "", "print each stage's wall time on stderr" } },
+                   lps::cli::with(SignatureOptionSpecs, PictureOptions)),
+    CommonOptionSpecs),
+  "IN: .off .ply .obj .stl .vtk .vtp\n" };
+
+const std::vector<OptionSpec> RingsOption = { { "--rings", "NR",
+  "Context: average the signature over BFS rings 0..NR, >= 0 (default 10)" } };
+
+const CommandSpec ContextCommand = { "context", "IN -o OUT.vtp [options]",
+  "Context 3DLPS: point array ContextLPS, the signature averaged over each BFS ring 0..nr (LPS computed first "
+  "when IN has none).",
+  lps::cli::with(lps::cli::with({ MeshOutput }, RingsOption), lps::cli::with(SignatureOptionSpecs, CommonOptionSpecs)),
+  "" };
+
+const CommandSpec MatchCommand = { "match", "TARGET --point ID -o OUT.vtp [options]",
+  "Point-correspondence candidates on TARGET for a source point, by the chi-square distance of Context 3DLPS; the "
+  "candidate table is printed on stdout (CSV).",
+  lps::cli::with(
+    lps::cli::with({ MeshOutput, { "--point", "ID", "the source point, 0..points-1 of the source mesh (required)" },
+                     { "--source", "SOURCE", "the mesh the source point is on (default: TARGET itself)" },
+                     { "-k", "K", "candidates kept, >= 1 (default 3)" },
+                     { "--merge-factor", "F",
+                       "candidates closer than F x mean edge length merge into one, >= 0 (default 10)" },
+                     { "--exclude-radius", "R",
+                       "on the same mesh, skip the vertices within R x sqrt(area) of the source along edges, so "
+                       "that the first candidate is a symmetric point, not a neighbour; >= 0, 0 = the source "
+                       "only (default 0.05)" },
+                     { "--include-source", "", "on the same mesh, the source point may be its own candidate "
+                                               "(nothing is excluded)" },
+                     { "--candidates", "OUT.csv", "also write the candidate table to a CSV file" } },
+      RingsOption),
+    lps::cli::with(SignatureOptionSpecs, CommonOptionSpecs)),
+  "" };
+
+const std::vector<OptionSpec> SpectralOptions = {
+  MeshOutput,
+  { "--eigenpairs", "K", "the K smallest Laplace-Beltrami eigenpairs used, 2..points-1 (default 100)" },
+  { "--timing", "", "print each stage's wall time on stderr" },
+};
+
+const CommandSpec HksCommand = { "hks", "IN -o OUT.vtp [options]",
+  "The heat kernel signature (the spectral baseline): point array HKS.",
+  lps::cli::with(lps::cli::with(SpectralOptions, { { "--times", "T", "diffusion times sampled, >= 1 (default 100)" } }),
+    CommonOptionSpecs),
+  "" };
+
+const CommandSpec WksCommand = { "wks", "IN -o OUT.vtp [options]",
+  "The wave kernel signature (the spectral baseline): point array WKS.",
+  lps::cli::with(
+    lps::cli::with(SpectralOptions, { { "--energies", "E", "energies sampled, >= 1 (default 100)" } }),
+    CommonOptionSpecs),
+  "" };
+
+const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
+  "Label-swop segmentation into N segments: cell array SegmentId (LPS levels 1..h computed first when IN has "
+  "none).",
+  lps::cli::with(lps::cli::with({ MeshOutput, { "-n", "N", "the segments wanted, >= 1 (required)" },
+                                  { "--level", "H", "h, the signature level used, 1..levels (default 15)" },
+                                  { "--rings", "NR", "ring radius of the variation and density, >= 0 (default 3)" },
+                                  { "--density-sigma", "S",
+                                    "sigma of the density kernel, >= 0; 0 = the signature's sigma (default 0)" },
+                                  { "--exemplars", "minima|maxima", "where segments start (default minima)" },
+                                  { "--merge", "ward|boundary", "how segments merge down to N (default ward)" },
+                                  { "--seg", "OUT.seg", "also write the segment of each face, one per line" },
+                                  { "--png", "OUT.png", "also render the segments (needs an X display)" },
+                                  { "--timing", "", "print each stage's wall time on stderr" } },
+                   SignatureOptionSpecs),
+    CommonOptionSpecs),
+  "--levels defaults to h here: levels above h do not enter the segmentation.\n" };
+
+const CommandSpec RenderCommand = { "render", "IN -o OUT.png [options]",
+  "A picture of a point array's colour map (offscreen; needs an X display: xvfb-run -a).",
+  lps::cli::with({ { "--output", "OUT.png", "the picture (required, .png)" },
+                   { "--array", "NAME", "the point array shown (default LPS)" },
+                   { "--level", "K", "its component, 1..components (default 1)" },
+                   { "--size", "WxH", "picture size in pixels, 16..8192 each (default 800x600)" },
+                   PictureOptions[1] },
+    CommonOptionSpecs),
+  "The mesh is framed whole, seen along -Z with +Y up; the scalar bar has a strip of its own.\n" };
+
+/// lps --help: the commands, a line each.
+std::string generalHelp()
+{
+  std::string text = "usage: lps COMMAND [options]      lps COMMAND --help shows a command's options\n\ncommands:\n";
+  const std::vector<std::pair<std::string, std::string>> commands = {
+    { SignatureCommand.name, "the 3DLPS of a mesh (point array LPS)" },
+    { ContextCommand.name, "Context 3DLPS (point array ContextLPS)" },
+    { MatchCommand.name, "correspondence candidates of a point by the chi-square distance of Context 3DLPS" },
+    { SegmentCommand.name, "label-swop segmentation into n segments (cell array SegmentId)" },
+    { "bestview", "the view that shows the most of the signature, rendered to PNG" },
+    { RenderCommand.name, "a picture of a point array's colour map" },
+    { HksCommand.name, "the heat kernel signature (spectral baseline)" },
+    { WksCommand.name, "the wave kernel signature (spectral baseline)" },
+    { "evaluate-segmentation", "Princeton benchmark scores of a segmentation against human ones" },
+    { "batch", "the steps above on every mesh of a folder, resumable, across MPI ranks" },
+  };
+  for (const auto& [name, line] : commands)
+  {
+    std::string left = name;
+    left.resize(22, ' ');
+    text += "  " + left + line + "\n";
+  }
+  text += "\n  lps --version    the version\n\nMeshes in: .off .ply .obj .stl .vtk .vtp. Out: .vtp .vtk (every array), "
+          ".ply .stl .obj (geometry).\nEvery command uses all cores (--threads N) and shows progress on stderr for "
+          "long work (--quiet).\n";
+  return text;
+}
 
 // Shared with the commands in their own files (lpsArguments.h).
 using lps::cli::Arguments;
@@ -73,13 +173,33 @@ using lps::cli::signatureFilter;
 using lps::cli::with;
 using lps::cli::withContext;
 
+using lps::cli::checkOutputPath;
+using lps::cli::meshContents;
+using lps::cli::MeshOutputExtensions;
+using lps::cli::reportWritten;
+
+/// The picture options of a command: --clip in 0..49.
+double clipPercent(const Arguments& args)
+{
+  const double clip = args.number("--clip", 2.0);
+  if (!(clip >= 0.0 && clip < 50.0))
+  {
+    throw UsageError("--clip expects a percentile in 0..49 (0 = full range; default 2)");
+  }
+  return clip;
+}
+
 int runSignature(int argc, char** argv)
 {
-  const Arguments args(argc, argv, 2,
-    with({ "--output", "--png", "--png-level", "--threads" }, SignatureOptions), { "--delta", "--timing" });
+  const Arguments args(argc, argv, 2, SignatureCommand);
   if (args.positional.size() != 1 || !args.get("--output"))
   {
     throw UsageError("signature needs one input mesh and -o OUT.vtp");
+  }
+  checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
+  if (const auto png = args.get("--png"))
+  {
+    checkOutputPath(*png, "--png", { ".png" });
   }
   setUpThreads(args);
   vtkSmartPointer<vtkLaplacianPyramidSignature> filter = signatureFilter(args);
@@ -89,6 +209,7 @@ int runSignature(int argc, char** argv)
   {
     throw UsageError("--png-level must be in 1.." + std::to_string(filter->GetNumberOfLevels()));
   }
+  const double clip = clipPercent(args);
 
   StageTimer timer(args.flag("--timing"));
   vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
@@ -97,6 +218,7 @@ int runSignature(int argc, char** argv)
     return EXIT_FAILURE;
   }
   timer.stage("read");
+  lps::cli::warnAboutSignatureCost(mesh, filter);
   filter->SetInputData(mesh);
   if (!lps::cli::updateReportingErrors(filter))
   {
@@ -111,19 +233,23 @@ int runSignature(int argc, char** argv)
     std::cerr << "lps: error: '" << args.positional[0] << "' gave no signature (no triangles?)\n";
     return EXIT_FAILURE;
   }
-  if (!lps::cli::writePolyData(output, *args.get("--output")))
+  const std::string outputPath = *args.get("--output");
+  if (!lps::cli::writePolyData(output, outputPath))
   {
     return EXIT_FAILURE;
   }
+  reportWritten(outputPath, meshContents(output, outputPath, { "LPS", "LPSDelta" }));
   timer.stage("write");
   if (const auto png = args.get("--png"))
   {
     lps::cli::RenderOptions render;
     render.component = pngLevel - 1;
+    render.clipPercent = clip;
     if (!lps::cli::renderColorMap(output, render, *png))
     {
       return EXIT_FAILURE;
     }
+    reportWritten(*png, "LPS level " + std::to_string(pngLevel));
     timer.stage("render");
   }
   timer.total();
@@ -131,13 +257,15 @@ int runSignature(int argc, char** argv)
 }
 
 /// lps hks / lps wks: the spectral baselines, with the same input and output handling as signature.
-int runSpectral(int argc, char** argv, vtkSpectralSignatureFilter* filter, const char* samplesOption)
+int runSpectral(int argc, char** argv, const CommandSpec& command, vtkSpectralSignatureFilter* filter,
+  const char* samplesOption, const char* arrayName)
 {
-  const Arguments args(argc, argv, 2, { "--output", "--eigenpairs", samplesOption, "--threads" }, { "--timing" });
+  const Arguments args(argc, argv, 2, command);
   if (args.positional.size() != 1 || !args.get("--output"))
   {
-    throw UsageError(std::string(argv[1]) + " needs one input mesh and -o OUT.vtp");
+    throw UsageError(command.name + " needs one input mesh and -o OUT.vtp");
   }
+  checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
   setUpThreads(args);
   filter->SetNumberOfEigenpairs(args.integer("--eigenpairs", 100));
   filter->SetNumberOfSamples(args.integer(samplesOption, 100));
@@ -151,14 +279,16 @@ int runSpectral(int argc, char** argv, vtkSpectralSignatureFilter* filter, const
   filter->SetInputData(mesh);
   if (!lps::cli::updateReportingErrors(filter) || filter->GetOutput()->GetNumberOfPoints() == 0)
   {
-    std::cerr << "lps: error: " << argv[1] << " of '" << args.positional[0] << "' failed\n";
+    std::cerr << "lps: error: " << command.name << " of '" << args.positional[0] << "' failed\n";
     return EXIT_FAILURE;
   }
-  timer.stage(argv[1]);
-  if (!lps::cli::writePolyData(filter->GetOutput(), *args.get("--output")))
+  timer.stage(command.name.c_str());
+  const std::string outputPath = *args.get("--output");
+  if (!lps::cli::writePolyData(filter->GetOutput(), outputPath))
   {
     return EXIT_FAILURE;
   }
+  reportWritten(outputPath, meshContents(filter->GetOutput(), outputPath, { arrayName }));
   timer.stage("write");
   timer.total();
   return EXIT_SUCCESS;
@@ -166,11 +296,12 @@ int runSpectral(int argc, char** argv, vtkSpectralSignatureFilter* filter, const
 
 int runContext(int argc, char** argv)
 {
-  const Arguments args(argc, argv, 2, with({ "--output", "--rings", "--threads" }, SignatureOptions), {});
+  const Arguments args(argc, argv, 2, ContextCommand);
   if (args.positional.size() != 1 || !args.get("--output"))
   {
     throw UsageError("context needs one input mesh and -o OUT.vtp");
   }
+  checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
   setUpThreads(args);
   vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
   if (!mesh)
@@ -178,20 +309,31 @@ int runContext(int argc, char** argv)
     return EXIT_FAILURE;
   }
   vtkSmartPointer<vtkPolyData> result = withContext(mesh, args, args.positional[0]);
-  return result && lps::cli::writePolyData(result, *args.get("--output")) ? EXIT_SUCCESS : EXIT_FAILURE;
+  const std::string outputPath = *args.get("--output");
+  if (!result || !lps::cli::writePolyData(result, outputPath))
+  {
+    return EXIT_FAILURE;
+  }
+  reportWritten(outputPath, meshContents(result, outputPath, { "LPS", "ContextLPS" }));
+  return EXIT_SUCCESS;
 }
 
 /// lps segment: label-swop segmentation; the .seg file lists one segment id per face, in the file's face order.
 int runSegment(int argc, char** argv)
 {
-  const Arguments args(argc, argv, 2,
-    with({ "--output", "-n", "--level", "--rings", "--density-sigma", "--exemplars", "--merge", "--seg", "--png",
-           "--threads" },
-      SignatureOptions),
-    { "--timing" });
+  const Arguments args(argc, argv, 2, SegmentCommand);
   if (args.positional.size() != 1 || !args.get("--output") || !args.get("-n"))
   {
     throw UsageError("segment needs one input mesh, -n SEGMENTS and -o OUT.vtp");
+  }
+  checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
+  if (const auto seg = args.get("--seg"))
+  {
+    checkOutputPath(*seg, "--seg", {});
+  }
+  if (const auto png = args.get("--png"))
+  {
+    checkOutputPath(*png, "--png", { ".png" });
   }
   setUpThreads(args);
   vtkSmartPointer<vtkLabelSwopSegmentation> segmentation = lps::cli::segmentationFilter(args);
@@ -203,22 +345,15 @@ int runSegment(int argc, char** argv)
     return EXIT_FAILURE;
   }
   timer.stage("read");
-  vtkSmartPointer<vtkPolyData> current = mesh;
-  if (!mesh->GetPointData()->GetArray("LPS"))
+  // Levels above h do not enter the segmentation: computing 1..h only halves the default run's time.
+  vtkSmartPointer<vtkPolyData> current =
+    lps::cli::withSignature(mesh, args, args.positional[0], std::max(1, segmentation->GetLevel()));
+  if (!current)
   {
-    vtkSmartPointer<vtkLaplacianPyramidSignature> signature = signatureFilter(args);
-    if (!args.get("--levels"))
-    {
-      // Levels above h do not enter the segmentation: computing 1..h only halves the default run's time.
-      signature->SetNumberOfLevels(std::max(1, segmentation->GetLevel()));
-    }
-    signature->SetInputData(mesh);
-    if (!lps::cli::updateReportingErrors(signature) || signature->GetOutput()->GetNumberOfPoints() == 0)
-    {
-      std::cerr << "lps: error: the signature of '" << args.positional[0] << "' failed\n";
-      return EXIT_FAILURE;
-    }
-    current = signature->GetOutput();
+    return EXIT_FAILURE;
+  }
+  if (current != mesh)
+  {
     timer.stage("signature");
   }
   segmentation->SetInputData(current);
@@ -230,13 +365,19 @@ int runSegment(int argc, char** argv)
   timer.stage("segmentation");
   vtkPolyData* output = segmentation->GetOutput();
   vtkDataArray* faceLabels = output->GetCellData()->GetArray("SegmentId");
-  if (!lps::cli::writePolyData(output, *args.get("--output")))
+  const std::string outputPath = *args.get("--output");
+  if (!lps::cli::writePolyData(output, outputPath))
   {
     return EXIT_FAILURE;
   }
-  if (const auto segPath = args.get("--seg"); segPath && !lps::cli::writeSegmentFile(output, *segPath))
+  reportWritten(outputPath, meshContents(output, outputPath, { "SegmentId" }));
+  if (const auto segPath = args.get("--seg"))
   {
-    return EXIT_FAILURE;
+    if (!lps::cli::writeSegmentFile(output, *segPath))
+    {
+      return EXIT_FAILURE;
+    }
+    reportWritten(*segPath, "the segment of each of the " + std::to_string(output->GetNumberOfPolys()) + " faces");
   }
   timer.stage("write");
   std::vector<long long> faces;
@@ -258,6 +399,7 @@ int runSegment(int argc, char** argv)
     {
       return EXIT_FAILURE;
     }
+    reportWritten(*png, std::to_string(faces.size()) + " segments");
     timer.stage("render");
   }
   timer.total();
@@ -266,13 +408,15 @@ int runSegment(int argc, char** argv)
 
 int runMatch(int argc, char** argv)
 {
-  const Arguments args(argc, argv, 2,
-    with({ "--output", "--source", "--point", "-k", "--merge-factor", "--candidates", "--rings", "--threads" },
-      SignatureOptions),
-    { "--include-source" });
+  const Arguments args(argc, argv, 2, MatchCommand);
   if (args.positional.size() != 1 || !args.get("--output") || !args.get("--point"))
   {
     throw UsageError("match needs one target mesh, --point ID and -o OUT.vtp");
+  }
+  checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
+  if (const auto csv = args.get("--candidates"))
+  {
+    checkOutputPath(*csv, "--candidates", {});
   }
   setUpThreads(args);
   vtkSmartPointer<vtkPolyData> target = lps::cli::readMesh(args.positional[0]);
@@ -295,15 +439,18 @@ int runMatch(int argc, char** argv)
   matcher->SetNumberOfCandidates(args.integer("-k", 3));
   matcher->SetMergeDistanceFactor(args.number("--merge-factor", 10.0));
   matcher->SetIncludeSource(args.flag("--include-source"));
+  matcher->SetExclusionRadius(args.number("--exclude-radius", vtkSignatureMatcher::DefaultExclusionRadius));
   if (!lps::cli::updateReportingErrors(matcher) || matcher->GetOutput()->GetNumberOfPoints() == 0)
   {
     std::cerr << "lps: error: matching failed\n";
     return EXIT_FAILURE;
   }
-  if (!lps::cli::writePolyData(matcher->GetOutput(0), *args.get("--output")))
+  const std::string outputPath = *args.get("--output");
+  if (!lps::cli::writePolyData(matcher->GetOutput(0), outputPath))
   {
     return EXIT_FAILURE;
   }
+  reportWritten(outputPath, meshContents(matcher->GetOutput(0), outputPath, { "ChiSquareDistance" }));
   vtkPolyData* candidates = matcher->GetOutput(1);
   std::ostringstream table;
   table << "rank,point_id,chi_square,x,y,z\n";
@@ -326,23 +473,27 @@ int runMatch(int argc, char** argv)
       std::cerr << "lps: error: cannot write '" << *csv << "'\n";
       return EXIT_FAILURE;
     }
+    reportWritten(*csv, std::to_string(candidates->GetNumberOfPoints()) + " candidates");
   }
   return EXIT_SUCCESS;
 }
 
 int runRender(int argc, char** argv)
 {
-  const Arguments args(argc, argv, 2, { "--output", "--array", "--level", "--size", "--threads" }, {});
+  const Arguments args(argc, argv, 2, RenderCommand);
   if (args.positional.size() != 1 || !args.get("--output"))
   {
     throw UsageError("render needs one input mesh and -o OUT.png");
   }
+  checkOutputPath(*args.get("--output"), "-o", { ".png" });
   lps::cli::RenderOptions render;
   render.arrayName = args.get("--array").value_or("LPS");
   render.component = args.integer("--level", 1) - 1;
+  render.clipPercent = clipPercent(args);
   if (const auto size = args.get("--size"))
   {
-    if (std::sscanf(size->c_str(), "%dx%d", &render.width, &render.height) != 2 || render.width < 16 ||
+    char rest = 0;
+    if (std::sscanf(size->c_str(), "%dx%d%c", &render.width, &render.height, &rest) != 2 || render.width < 16 ||
       render.height < 16 || render.width > 8192 || render.height > 8192)
     {
       throw UsageError("--size expects WxH between 16 and 8192, got '" + *size + "'");
@@ -353,7 +504,14 @@ int runRender(int argc, char** argv)
   {
     return EXIT_FAILURE;
   }
-  return lps::cli::renderColorMap(mesh, render, *args.get("--output")) ? EXIT_SUCCESS : EXIT_FAILURE;
+  const std::string outputPath = *args.get("--output");
+  if (!lps::cli::renderColorMap(mesh, render, outputPath))
+  {
+    return EXIT_FAILURE;
+  }
+  reportWritten(outputPath, render.arrayName + " component " + std::to_string(render.component + 1) + ", " +
+      std::to_string(render.width) + "x" + std::to_string(render.height));
+  return EXIT_SUCCESS;
 }
 
 } // namespace
@@ -362,7 +520,7 @@ int main(int argc, char** argv)
 {
   if (argc < 2)
   {
-    std::cerr << Usage;
+    std::cerr << generalHelp();
     return 2;
   }
   const std::string command = argv[1];
@@ -376,7 +534,7 @@ int main(int argc, char** argv)
     }
     if (command == "--help" || command == "-h" || command == "help")
     {
-      std::cout << Usage;
+      std::cout << generalHelp();
       return EXIT_SUCCESS;
     }
     if (command == "signature")
@@ -413,17 +571,27 @@ int main(int argc, char** argv)
     }
     if (command == "hks")
     {
-      return runSpectral(argc, argv, vtkSmartPointer<vtkHeatKernelSignature>::New(), "--times");
+      return runSpectral(argc, argv, HksCommand, vtkSmartPointer<vtkHeatKernelSignature>::New(), "--times", "HKS");
     }
     if (command == "wks")
     {
-      return runSpectral(argc, argv, vtkSmartPointer<vtkWaveKernelSignature>::New(), "--energies");
+      return runSpectral(
+        argc, argv, WksCommand, vtkSmartPointer<vtkWaveKernelSignature>::New(), "--energies", "WKS");
     }
-    throw UsageError("unknown command '" + command + "'");
+    throw UsageError("unknown command '" + command + "'; lps --help lists the commands");
+  }
+  catch (const lps::cli::HelpRequested& help)
+  {
+    std::cout << help.text;
+    return EXIT_SUCCESS;
   }
   catch (const UsageError& e)
   {
-    std::cerr << "lps: error: " << e.what() << "\n\n" << Usage;
+    std::cerr << "lps: error: " << e.what() << "\n";
+    if (command.rfind("-", 0) != 0)
+    {
+      std::cerr << "(lps " << command << " --help shows its options)\n";
+    }
     return 2;
   }
   catch (const std::exception& e)

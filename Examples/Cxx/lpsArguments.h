@@ -28,6 +28,96 @@ struct UsageError : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
+/// One option of a command: what its parser accepts and what its --help says.
+struct OptionSpec
+{
+  std::string name;  ///< "--levels"
+  std::string value; ///< the value's placeholder ("M"); empty for a flag
+  std::string help;  ///< what it does, its range and its default
+};
+
+/// A command: its synopsis, its one-line summary (lps --help) and its options (lps CMD --help).
+struct CommandSpec
+{
+  std::string name;
+  std::string synopsis; ///< after "lps NAME "
+  std::string summary;
+  std::vector<OptionSpec> options;
+  std::string notes; ///< printed after the options
+};
+
+/// Thrown by Arguments when --help or -h is given; main prints `text` and exits 0.
+struct HelpRequested
+{
+  std::string text;
+};
+
+/// An option's name as --help shows it: --output also answers to -o.
+inline std::string shownName(const OptionSpec& option)
+{
+  return option.name == "--output" ? "-o, --output" : option.name;
+}
+
+/// text broken at spaces into lines of at most `columns` characters (a longer word keeps its own line).
+inline std::vector<std::string> wrappedLines(const std::string& text, std::size_t columns)
+{
+  std::vector<std::string> lines(1);
+  std::size_t start = 0;
+  while (start <= text.size())
+  {
+    const std::size_t end = std::min(text.find(' ', start), text.size());
+    const std::string word = text.substr(start, end - start);
+    if (!lines.back().empty() && lines.back().size() + 1 + word.size() > columns)
+    {
+      lines.emplace_back();
+    }
+    lines.back() += (lines.back().empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  return lines;
+}
+
+/// The --help text of a command: usage, summary, one line per option.
+inline std::string commandHelp(const CommandSpec& command)
+{
+  std::string text = "usage: lps " + command.name + " " + command.synopsis + "\n\n";
+  for (const std::string& line : wrappedLines(command.summary, 100))
+  {
+    text += line + "\n";
+  }
+  if (!command.options.empty())
+  {
+    text += "\noptions:\n";
+  }
+  std::size_t width = 0;
+  for (const OptionSpec& option : command.options)
+  {
+    width = std::max(width, shownName(option).size() + (option.value.empty() ? 0 : option.value.size() + 1));
+  }
+  const std::size_t columns = std::max<std::size_t>(40, 100 - (width + 4));
+  for (const OptionSpec& option : command.options)
+  {
+    std::string left = shownName(option) + (option.value.empty() ? "" : " " + option.value);
+    left.resize(width, ' ');
+    const std::vector<std::string> lines = wrappedLines(option.help, columns);
+    for (std::size_t i = 0; i < lines.size(); ++i)
+    {
+      text += (i == 0 ? "  " + left : std::string(width + 2, ' ')) + "  " + lines[i] + "\n";
+    }
+  }
+  if (!command.notes.empty())
+  {
+    text += "\n" + command.notes;
+  }
+  return text;
+}
+
+inline std::vector<OptionSpec> with(std::vector<OptionSpec> a, const std::vector<OptionSpec>& b)
+{
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
 /// Splits argv into positionals and --options (flags take no value, the rest exactly one).
 struct Arguments
 {
@@ -36,7 +126,42 @@ struct Arguments
 
   Arguments() = default; // options set in code (lps batch hands each step its options this way)
 
+  /// Parses argv[first..] against the command's options; throws HelpRequested on --help or -h and UsageError on
+  /// an unknown, incomplete or repeated option.
+  Arguments(int argc, char** argv, int first, const CommandSpec& command)
+  {
+    std::vector<std::string> valued, flags;
+    for (const OptionSpec& option : command.options)
+    {
+      (option.value.empty() ? flags : valued).push_back(option.name);
+    }
+    for (int i = first; i < argc; ++i)
+    {
+      const std::string arg = argv[i];
+      if (arg == "--help" || arg == "-h")
+      {
+        throw HelpRequested{ commandHelp(command) };
+      }
+    }
+    this->parse(argc, argv, first, valued, flags);
+  }
+
   Arguments(int argc, char** argv, int first, const std::vector<std::string>& valued,
+    const std::vector<std::string>& flags)
+  {
+    this->parse(argc, argv, first, valued, flags);
+  }
+
+  std::optional<std::string> get(const std::string& name) const
+  {
+    const auto it = this->options.find(name);
+    return it == this->options.end() ? std::nullopt : std::optional<std::string>(it->second);
+  }
+
+  bool flag(const std::string& name) const { return this->options.count(name) > 0; }
+
+private:
+  void parse(int argc, char** argv, int first, const std::vector<std::string>& valued,
     const std::vector<std::string>& flags)
   {
     for (int i = first; i < argc; ++i)
@@ -45,6 +170,11 @@ struct Arguments
       if (arg.size() > 1 && arg[0] == '-' && !(arg.size() > 1 && (std::isdigit(arg[1]) || arg[1] == '.')))
       {
         const std::string name = arg == "-o" ? "--output" : arg;
+        if (this->options.count(name))
+        {
+          // The last value silently winning hides typos in long command lines.
+          throw UsageError(arg + " is given twice; give it once");
+        }
         if (std::find(flags.begin(), flags.end(), name) != flags.end())
         {
           this->options[name] = "1";
@@ -69,14 +199,7 @@ struct Arguments
     }
   }
 
-  std::optional<std::string> get(const std::string& name) const
-  {
-    const auto it = this->options.find(name);
-    return it == this->options.end() ? std::nullopt : std::optional<std::string>(it->second);
-  }
-
-  bool flag(const std::string& name) const { return this->options.count(name) > 0; }
-
+public:
   double number(const std::string& name, double fallback) const
   {
     const auto value = this->get(name);
@@ -111,14 +234,16 @@ struct Arguments
     return static_cast<int>(x);
   }
 
-  int choice(const std::string& name, const std::map<std::string, int>& choices, int fallback) const
+  /// The value of a choice option; the choices in the order the message lists them, the default first.
+  int choice(const std::string& name, const std::vector<std::pair<std::string, int>>& choices, int fallback) const
   {
     const auto value = this->get(name);
     if (!value)
     {
       return fallback;
     }
-    const auto it = choices.find(*value);
+    const auto it = std::find_if(
+      choices.begin(), choices.end(), [&](const std::pair<std::string, int>& c) { return c.first == *value; });
     if (it == choices.end())
     {
       std::string known;
@@ -175,19 +300,57 @@ private:
   Clock::time_point Last = Start;
 };
 
+/// Options every command takes.
+inline const std::vector<OptionSpec> CommonOptionSpecs = {
+  { "--threads", "N", "worker threads, 0..1024; 0 = one per core (default 0)" },
+  { "--quiet", "", "no progress and no 'wrote' line on stderr (errors and warnings still show)" },
+  { "--help", "", "this help" },
+};
+
+/// Is progress (and the closing 'wrote' line) shown on stderr? Off with --quiet and inside lps batch.
+inline bool& progressShown()
+{
+  static bool shown = true;
+  return shown;
+}
+
+/// --threads and --quiet: STDThread with N threads (0, the default: one per core).
 inline void setUpThreads(const Arguments& args)
 {
   vtkSMPTools::SetBackend("STDThread");
   const int threads = args.integer("--threads", 0);
-  if (threads < 0)
+  if (threads < 0 || threads > 1024)
   {
-    throw UsageError("--threads expects a count ≥ 1");
+    throw UsageError("--threads expects 0..1024 (0 = one per core, the default), got " + std::to_string(threads));
   }
   vtkSMPTools::Initialize(threads);
+  if (args.flag("--quiet"))
+  {
+    progressShown() = false;
+  }
 }
 
-inline const std::vector<std::string> SignatureOptions = { "--levels", "--sigma-factor", "--sigma", "--normalize",
-  "--gaussian", "--laplacian" };
+/// The options of the 3DLPS, shared by every command that computes it.
+inline const std::vector<OptionSpec> SignatureOptionSpecs = {
+  { "--levels", "M", "pyramid levels m, >= 1 (default 30)" },
+  { "--sigma-factor", "F", "Gaussian sigma = F x mean edge length, > 0 (default 1.0)" },
+  { "--sigma", "S", "absolute sigma in mesh units, > 0; overrides --sigma-factor (default: unset)" },
+  { "--normalize", "none|edge|area", "divide S by the mean edge length or sqrt area (default none)" },
+  { "--gaussian", "fixed|updated", "G built once, or rebuilt on each level's positions (default fixed)" },
+  { "--laplacian", "updated|fixed", "cotangent weights of each level, or of the input only (default updated)" },
+};
+
+inline std::vector<std::string> namesOf(const std::vector<OptionSpec>& specs)
+{
+  std::vector<std::string> names;
+  for (const OptionSpec& spec : specs)
+  {
+    names.push_back(spec.name);
+  }
+  return names;
+}
+
+inline const std::vector<std::string> SignatureOptions = namesOf(SignatureOptionSpecs);
 
 inline std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b)
 {

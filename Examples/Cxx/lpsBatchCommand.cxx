@@ -7,7 +7,9 @@
 // - a record per mesh, written last, says which input and parameters its outputs came from, so a rerun skips it;
 // - ranks of mpiexec (read from the environment, no MPI library) split the meshes by index; each mesh's summary
 //   row is a file of its own; a rank waits on a file lock until every rank has computed its meshes, then
-//   rebuilds summary.csv from the rows and exits (RankBarrier).
+//   rebuilds summary.csv from the rows and exits (RankBarrier);
+// - each mesh is computed in a child process, so that a reader or filter that crashes (or the kernel killing it
+//   for memory) fails that mesh only: the child sends its summary row back through a pipe.
 #include "lpsBatchCommand.h"
 
 #include "lpsArguments.h"
@@ -23,6 +25,7 @@
 #include <cctype>
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -40,7 +43,11 @@
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/ioctl.h>
+#include <sys/wait.h>
 #include <unistd.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
 namespace lps
 {
@@ -89,6 +96,9 @@ the meshes i (0-based, in name order) with i % N == rank. Each mesh's summary ro
 summary.csv from the rows of all meshes and exits: 1 when one of its own meshes failed. Ranks run one
 after another (setting those variables by hand) give the same files; until the last has run, the summary
 lists the meshes of the others as "pending" (or with their row from an earlier run).
+
+Each mesh is computed in a child process: one that crashes (a signal, or killed for memory) is reported
+as failed, with the step it was in, and the others go on.
 
 Progress on stderr: a bar with an ETA on a terminal, else one line per mesh. Exit 0 when every mesh is
 ok or skipped, 1 when a mesh failed (the others are still computed), 2 for bad arguments.
@@ -545,6 +555,125 @@ class Progress
 {
 public:
   Progress(std::ostream& terminal, int meshes, const Rank& rank)
+/// Writes all of text to fd (a pipe), however the kernel splits it; stops when the reader is gone.
+void writeAll(int fd, const std::string& text)
+{
+  std::size_t done = 0;
+  while (done < text.size())
+  {
+    const ssize_t written = ::write(fd, text.data() + done, text.size() - done);
+    if (written < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (written <= 0)
+    {
+      return;
+    }
+    done += static_cast<std::size_t>(written);
+  }
+}
+
+/// Everything fd (a pipe) gives until its writer closes it.
+std::string readAll(int fd)
+{
+  std::string text;
+  char buffer[4096];
+  while (true)
+  {
+    const ssize_t got = ::read(fd, buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (got <= 0)
+    {
+      return text;
+    }
+    text.append(buffer, static_cast<std::size_t>(got));
+  }
+}
+
+std::string reportLine(const std::string& key, const std::string& value)
+{
+  std::string line = key + " " + value;
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  return line + "\n";
+}
+
+/// A child process's row and messages as lines "KEY VALUE", "end" last: a report that a crash cuts short has none.
+std::string childReport(const Row& row, const std::vector<std::string>& messages)
+{
+  std::string report = reportLine("status", row.status) + reportLine("error", row.error);
+  const std::pair<const char*, const std::optional<long long>*> counts[] = { { "points", &row.points },
+    { "triangles", &row.triangles }, { "output_bytes", &row.outputBytes } };
+  for (const auto& [key, count] : counts)
+  {
+    if (*count)
+    {
+      report += reportLine(key, std::to_string(**count));
+    }
+  }
+  for (const auto& [stage, seconds] : row.seconds)
+  {
+    std::ostringstream value;
+    value << stage << " " << std::setprecision(17) << seconds;
+    report += reportLine("seconds", value.str());
+  }
+  for (const std::string& message : messages)
+  {
+    report += reportLine("message", message);
+  }
+  return report + "end\n";
+}
+
+/// childReport() read back, and the last stage the child began ("stage NAME" lines); false without its "end".
+bool readChildReport(const std::string& report, Row& row, std::vector<std::string>& messages, std::string& stage)
+{
+  std::istringstream lines(report);
+  bool complete = false;
+  for (std::string line; std::getline(lines, line);)
+  {
+    const std::size_t space = line.find(' ');
+    const std::string key = line.substr(0, space);
+    const std::string value = space == std::string::npos ? std::string() : line.substr(space + 1);
+    if (key == "stage")
+    {
+      stage = value;
+    }
+    else if (key == "status")
+    {
+      row.status = value;
+    }
+    else if (key == "error")
+    {
+      row.error = value;
+    }
+    else if (key == "points" || key == "triangles" || key == "output_bytes")
+    {
+      (key == "points" ? row.points : key == "triangles" ? row.triangles : row.outputBytes) =
+        std::strtoll(value.c_str(), nullptr, 10);
+    }
+    else if (key == "seconds")
+    {
+      std::istringstream pair(value);
+      std::string name;
+      double seconds = 0.0;
+      pair >> name >> seconds;
+      row.seconds[name] = seconds;
+    }
+    else if (key == "message")
+    {
+      messages.push_back(value);
+    }
+    else if (key == "end")
+    {
+      complete = true;
+    }
+  }
+  return complete;
+}
+
     : Terminal(terminal)
     , IsTerminal(::isatty(STDERR_FILENO) == 1)
     , Meshes(meshes)
@@ -557,8 +686,15 @@ public:
     if (!this->IsTerminal)
     {
       return;
+  /// Also writes each stage's name to fd as a line: a child process's parent then knows where it crashed.
+  void reportStagesTo(int fd) { this->StageReport = fd; }
+
     }
     const int width = 24;
+    if (this->StageReport >= 0)
+    {
+      writeAll(this->StageReport, "stage " + stage + "\n");
+    }
     const int filled = this->Meshes > 0 ? width * this->Finished / this->Meshes : width;
     std::ostringstream bar;
     bar << "lps: batch: " << this->Prefix << "[" << std::string(filled, '#') << std::string(width - filled, '.')
@@ -638,6 +774,7 @@ private:
 /// Lets a rank exit only when every rank of its launch has computed its meshes. Launchers (Open MPI's mpiexec,
 /// MPICH's) abort the whole job as soon as one process exits non-zero, which would cut the other ranks short.
 /// Each rank holds a shared flock on .lps-batch/ranks.lock while it computes, then waits for the exclusive one
+  int StageReport = -1;
 /// and writes summary.csv under it: the last to get it has every rank's rows. Where the launcher names the job
 /// (PMIX_NAMESPACE, Open MPI's jobid), each rank also registers in .lps-batch/job-ID/ and waits for all of them
 /// first, so that a rank which starts late cannot be overtaken before it has taken its shared lock.
@@ -760,20 +897,7 @@ public:
     }
     std::error_code ec;
     fs::remove(record, ec); // the outputs are about to be replaced: no record may vouch for them meanwhile
-    {
-      StderrCapture capture;
-      const bool ok = this->compute(mesh, progress, outputs, key, row);
-      const std::vector<std::string> lines = capture.lines();
-      if (ok)
-      {
-        row.status = "ok";
-        messages = lines; // warnings
-      }
-      else
-      {
-        row.error = lines.empty() ? "failed" : joinedMessages(lines);
-      }
-    }
+    this->computeInChild(mesh, progress, outputs, key, row, messages);
     row.total = secondsSince(start);
     return row;
   }
@@ -801,6 +925,111 @@ private:
   {
     const std::optional<std::string> text = readTextFile(record);
     if (!text || text->compare(0, key.size(), key) != 0)
+  /// compute(), with what it prints kept: the error of a failed mesh, the warnings of one that is ok.
+  void computeCapturing(const MeshFile& mesh, Progress& progress, const std::vector<std::string>& outputs,
+    const std::string& key, Row& row, std::vector<std::string>& messages)
+  {
+    StderrCapture capture;
+    const bool ok = this->compute(mesh, progress, outputs, key, row);
+    const std::vector<std::string> lines = capture.lines();
+    if (ok)
+    {
+      row.status = "ok";
+      messages = lines; // warnings
+    }
+    else
+    {
+      row.error = lines.empty() ? "failed" : joinedMessages(lines);
+    }
+  }
+
+  /// computeCapturing() in a child process. The parent computes nothing itself (no SMP threads, no X
+  /// connection), so the fork copies no thread or display state; it reads the child's report until the child
+  /// exits, and a child that dies without a complete report makes the mesh fail with its signal and step.
+  void computeInChild(const MeshFile& mesh, Progress& progress, const std::vector<std::string>& outputs,
+    const std::string& key, Row& row, std::vector<std::string>& messages)
+  {
+    int channel[2] = { -1, -1 };
+    std::cout.flush();
+    std::cerr.flush();
+    const pid_t parent = ::getpid();
+    const pid_t child = ::pipe(channel) == 0 ? ::fork() : -1;
+    if (child < 0)
+    {
+      for (const int fd : channel)
+      {
+        if (fd >= 0)
+        {
+          ::close(fd);
+        }
+      }
+      this->computeCapturing(mesh, progress, outputs, key, row, messages); // no process to spare: here
+      return;
+    }
+    if (child == 0)
+    {
+      ::close(channel[0]);
+#ifdef __linux__
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL); // a killed batch (SIGKILL, mpiexec's abort) takes its mesh with it
+#endif
+      if (::getppid() != parent)
+      {
+        ::_exit(EXIT_FAILURE); // the parent died before prctl took effect
+      }
+      progress.reportStagesTo(channel[1]);
+      std::vector<std::string> childMessages;
+      try
+      {
+        this->computeCapturing(mesh, progress, outputs, key, row, childMessages);
+      }
+      catch (const std::exception& e)
+      {
+        row.status = "failed";
+        row.error = e.what();
+      }
+      writeAll(channel[1], childReport(row, childMessages));
+      std::cout.flush();
+      std::fflush(nullptr); // _exit() flushes nothing, and the child's stdio buffers are its own
+      ::_exit(EXIT_SUCCESS); // not exit(): the parent's objects are the parent's to destroy
+    }
+    ::close(channel[1]);
+    const std::string report = readAll(channel[0]);
+    ::close(channel[0]);
+    int status = 0;
+    while (::waitpid(child, &status, 0) < 0 && errno == EINTR)
+    {
+    }
+    std::string stage = "read";
+    if (!readChildReport(report, row, messages, stage) || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    {
+      row.status = "failed";
+      row.error = WIFSIGNALED(status)
+        ? "crashed in the " + stage + " step (signal " + std::to_string(WTERMSIG(status)) + ", " +
+          ::strsignal(WTERMSIG(status)) + ")"
+        : "the process computing it ended in the " + stage + " step without a result";
+      this->removeTemporariesOf(child);
+    }
+  }
+
+  /// What a crashed child left under temporary names (the next run would remove them too).
+  void removeTemporariesOf(pid_t child) const
+  {
+    const std::string suffix = ".tmp-" + std::to_string(child);
+    for (const fs::path& folder : { this->Output, this->Records })
+    {
+      std::error_code ec;
+      for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+      {
+        const std::string name = it->path().filename().string();
+        if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+        {
+          std::error_code removeError;
+          fs::remove(it->path(), removeError);
+        }
+      }
+    }
+  }
+
     {
       return false;
     }
@@ -900,7 +1129,7 @@ private:
     }
 
     progress.stage(mesh.name, "write");
-    if (!writePolyData(current, files.add(mesh.stem + ".vtp")) ||
+    if (!writePolyData(current, files.add(mesh.stem + ".vtp"), ".vtp") ||
       (pipeline.steps.segment && !writeSegmentFile(current, files.add(mesh.stem + ".seg"))) ||
       (pipeline.steps.bestView &&
         !writeTextFile(files.add(mesh.stem + "_bestview.json"), bestViewJson(pipeline.bestView))))
@@ -952,7 +1181,7 @@ int runBatch(int argc, char** argv)
            "--density-sigma", "--exemplars", "--merge", "--function", "--view-level", "--views", "--size",
            "--view-angle", "--tolerance", "--threads" },
       SignatureOptions),
-    { "--exhaustive" });
+    { "--exhaustive", "--quiet" });
   if (args.positional.size() != 1 || !args.get("--output"))
   {
     throw UsageError("batch needs one input folder and -o OUTPUT_DIR");
@@ -975,6 +1204,7 @@ int runBatch(int argc, char** argv)
   fs::create_directories(output / RecordFolder, ec);
   if (ec)
   {
+  progressShown() = false; // the batch's own progress below; the steps' progress would break its bar
     throw std::runtime_error("cannot create '" + (output / RecordFolder).string() + "': " + ec.message());
   }
   std::ostream terminal(std::cerr.rdbuf()); // std::cerr itself is captured while a mesh is computed

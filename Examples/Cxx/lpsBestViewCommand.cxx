@@ -8,6 +8,8 @@
 
 #include "lpsArguments.h"
 #include "lpsMeshIO.h"
+#include "lpsOutputPaths.h"
+#include "lpsSteps.h"
 #include "lpsRender.h"
 
 #include "vtkBestViewSelector.h"
@@ -121,16 +123,46 @@ std::string bestViewJson(vtkBestViewSelector* selector)
   return json.str();
 }
 
+const CommandSpec BestViewCommand = { "bestview", "IN -o OUT.png [options]",
+  "The view that shows the most information U(P) = sum f(v) over the vertices visible from P, rendered offscreen "
+  "coloured by f (needs an X display: xvfb-run -a). LPS is computed first when f needs it and IN has none.",
+  with(with({ { "--output", "OUT.png", "the picture of the best view (required, .png)" },
+              { "--function", "level|ranksum|array", "f: one LPS level, the rank sum of all levels, or a point "
+                                                     "array (default level)" },
+              { "--level", "H", "the LPS level of --function level, 1..levels (default 1)" },
+              { "--array", "NAME", "the point array of --function array" },
+              { "--component", "C", "its 0-based component (default 0)" },
+              { "--views", "N", "evenly spread starting views, 1..100000 (default 42)" },
+              { "--exhaustive", "", "score 2562 evenly spread views, no refinement (the reference; slower)" },
+              { "--size", "PX", "side of the offscreen image views are scored on, 16..4096 (default 512)" },
+              { "--view-angle", "DEG", "the camera's view angle in degrees, in (0, 180) (default 30)" },
+              { "--tolerance", "DEG", "the search stops refining below this angle, > 0 (default 0.5)" },
+              { "--json", "OUT.json", "also write the camera, U and the search's counts as JSON" },
+              { "--vtp", "OUT.vtp", "also write the mesh with Visible and ViewFunction" },
+              { "--views-vtp", "OUT.vtp", "also write the scored views as points with their U" },
+              { "--timing", "", "print each stage's wall time on stderr" } },
+         SignatureOptionSpecs),
+    CommonOptionSpecs),
+  "" };
+
 int runBestView(int argc, char** argv)
 {
-  const Arguments args(argc, argv, 2,
-    with({ "--output", "--function", "--level", "--array", "--component", "--views", "--size", "--view-angle",
-           "--tolerance", "--json", "--vtp", "--views-vtp", "--threads" },
-      SignatureOptions),
-    { "--exhaustive", "--timing" });
+  const Arguments args(argc, argv, 2, BestViewCommand);
   if (args.positional.size() != 1 || !args.get("--output"))
   {
     throw UsageError("bestview needs one input mesh and -o OUT.png");
+  }
+  checkOutputPath(*args.get("--output"), "-o", { ".png" });
+  if (const auto json = args.get("--json"))
+  {
+    checkOutputPath(*json, "--json", {});
+  }
+  for (const char* option : { "--vtp", "--views-vtp" })
+  {
+    if (const auto path = args.get(option))
+    {
+      checkOutputPath(*path, option, MeshOutputExtensions);
+    }
   }
   vtkSmartPointer<vtkBestViewSelector> selector = bestViewSelector(args);
   setUpThreads(args);
@@ -145,14 +177,10 @@ int runBestView(int argc, char** argv)
   if (selector->GetViewFunction() != vtkBestViewSelector::VIEW_FUNCTION_ARRAY &&
     !mesh->GetPointData()->GetArray("LPS"))
   {
-    vtkSmartPointer<vtkLaplacianPyramidSignature> signature = signatureFilter(args);
-    signature->SetInputData(mesh);
-    if (!updateReportingErrors(signature) || signature->GetOutput()->GetNumberOfPoints() == 0)
+    if (!(mesh = withSignature(mesh, args, args.positional[0])))
     {
-      std::cerr << "lps: error: the signature of '" << args.positional[0] << "' failed\n";
       return EXIT_FAILURE;
     }
-    mesh = signature->GetOutput();
     timer.stage("signature");
   }
   selector->SetInputData(mesh);
@@ -185,6 +213,7 @@ int runBestView(int argc, char** argv)
       std::cerr << "lps: error: cannot write '" << *json << "'\n";
       return EXIT_FAILURE;
     }
+    reportWritten(*json, "the best view's camera and U");
   }
   if (const auto vtp = args.get("--vtp"))
   {
@@ -192,6 +221,7 @@ int runBestView(int argc, char** argv)
     {
       return EXIT_FAILURE;
     }
+    reportWritten(*vtp, meshContents(selector->GetOutput(0), *vtp, { "Visible", "ViewFunction" }));
   }
   if (const auto vtp = args.get("--views-vtp"))
   {
@@ -199,6 +229,7 @@ int runBestView(int argc, char** argv)
     {
       return EXIT_FAILURE;
     }
+    reportWritten(*vtp, std::to_string(selector->GetOutput(1)->GetNumberOfPoints()) + " scored views");
   }
   timer.total();
   return EXIT_SUCCESS;

@@ -36,8 +36,18 @@ namespace cli
 {
 
 const char* const EvaluateSegmentationUsage =
-  "  lps evaluate-segmentation MESH PRED.seg|--baseline one|faces TRUTH.seg [TRUTH2.seg ...]\n"
-  "                [--csv] [--csv-header]\n";
+  "usage: lps evaluate-segmentation MESH PRED.seg|--baseline one|faces TRUTH.seg [TRUTH2.seg ...] [options]\n"
+  "\n"
+  "Scores a segmentation (one segment id per face, in MESH's face order) against one or more human ones with\n"
+  "the Princeton Segmentation Benchmark's measures (cut discrepancy, Hamming, 1 - Rand index, GCE, LCE) and\n"
+  "prints their means over the truths.\n"
+  "\n"
+  "options:\n"
+  "  --baseline one|faces  score a baseline instead of PRED.seg: every face in one segment, or each face its\n"
+  "                        own segment\n"
+  "  --csv                 one CSV row instead of the named lines\n"
+  "  --csv-header          the CSV header line, then the row (implies --csv)\n"
+  "  --help                this help\n";
 
 namespace
 {
@@ -194,6 +204,14 @@ std::string number(double value)
 
 int evaluate(int argc, char** argv)
 {
+  for (int i = 2; i < argc; ++i)
+  {
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h")
+    {
+      std::cout << EvaluateSegmentationUsage;
+      return EXIT_SUCCESS;
+    }
+  }
   std::vector<std::string> positional;
   std::string baseline;
   bool csv = false;
@@ -313,7 +331,7 @@ int runEvaluateSegmentation(int argc, char** argv)
   }
   catch (const UsageError& e)
   {
-    std::cerr << "lps: error: " << e.what() << "\n\nusage:\n" << EvaluateSegmentationUsage;
+    std::cerr << "lps: error: " << e.what() << "\n(lps evaluate-segmentation --help shows its options)\n";
     return 2;
   }
   catch (const std::exception& e)

@@ -1,7 +1,11 @@
 #include "lpsMeshIO.h"
 
 #include "lpsMessages.h"
+#include "lpsOutputPaths.h"
+#include "lpsProgress.h"
 #include "lpsVTPWriter.h"
+
+#include "MeshFileCheck.h"
 
 #include "vtkOFFMeshReader.h"
 
@@ -16,6 +20,11 @@
 #include <vtkSTLReader.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtkOBJWriter.h>
+#include <vtkPLYWriter.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkSTLWriter.h>
+#include <vtkWriter.h>
 
 #include <algorithm>
 #include <cctype>
@@ -42,12 +51,50 @@ void onMessage(vtkObject*, unsigned long event, void* clientData, void* callData
             << "\n";
 }
 
-std::string lowerExtension(const std::string& path)
+/// .vtk (legacy binary, every array), .ply, .stl, .obj (geometry only; the caller says so).
+bool writeMeshByExtension(vtkPolyData* mesh, const std::string& path, const std::string& extension)
 {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
+  vtkSmartPointer<vtkWriter> writer;
+  if (extension == ".vtk")
+  {
+    auto legacy = vtkSmartPointer<vtkPolyDataWriter>::New();
+    legacy->SetFileTypeToBinary();
+    legacy->SetFileName(path.c_str());
+    writer = legacy;
+  }
+  else if (extension == ".ply")
+  {
+    auto ply = vtkSmartPointer<vtkPLYWriter>::New();
+    ply->SetFileTypeToBinary();
+    ply->SetFileName(path.c_str());
+    writer = ply;
+  }
+  else if (extension == ".stl")
+  {
+    auto stl = vtkSmartPointer<vtkSTLWriter>::New();
+    stl->SetFileTypeToBinary();
+    stl->SetFileName(path.c_str());
+    writer = stl;
+  }
+  else if (extension == ".obj")
+  {
+    auto obj = vtkSmartPointer<vtkOBJWriter>::New();
+    obj->SetFileName(path.c_str());
+    writer = obj;
+  }
+  else
+  {
+    std::cerr << "lps: error: cannot write '" << path << "': unknown extension '" << extension
+              << "'; use .vtp, .vtk, .ply, .stl or .obj\n";
+    return false;
+  }
+  writer->SetInputData(mesh);
+  if (!writer->Write() || writer->GetErrorCode() != 0)
+  {
+    std::cerr << "lps: error: cannot write '" << path << "'\n";
+    return false;
+  }
+  return true;
 }
 } // namespace
 
@@ -59,7 +106,11 @@ bool updateReportingErrors(vtkAlgorithm* algorithm)
   callback->SetClientData(&log);
   const unsigned long errorTag = algorithm->AddObserver(vtkCommand::ErrorEvent, callback);
   const unsigned long warningTag = algorithm->AddObserver(vtkCommand::WarningEvent, callback);
-  const int ok = algorithm->GetExecutive()->Update();
+  int ok = 0;
+  {
+    ProgressDisplay progress(algorithm, workLabel(algorithm));
+    ok = algorithm->GetExecutive()->Update();
+  }
   algorithm->RemoveObserver(errorTag);
   algorithm->RemoveObserver(warningTag);
   return ok && !log.failed;
@@ -77,6 +128,17 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
   {
     std::cerr << "lps: error: '" << path << "' is a directory, not a mesh file\n";
     return nullptr;
+  }
+  // VTK's PLY reader crashes on a truncated or inconsistent file and its STL reader reads a cut one without a
+  // word: such files are refused here, with one line that says why.
+  if (hasMeshFileCheck(path))
+  {
+    const MeshFileCheckResult check = checkMeshFile(path);
+    if (!check.ok)
+    {
+      std::cerr << "lps: error: " << check.reason << "\n";
+      return nullptr;
+    }
   }
   const std::string extension = lowerExtension(path);
   vtkSmartPointer<vtkAlgorithm> reader;
@@ -143,8 +205,13 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
   return copy;
 }
 
-bool writePolyData(vtkPolyData* mesh, const std::string& path)
+bool writePolyData(vtkPolyData* mesh, const std::string& path, const std::string& format)
 {
+  const std::string extension = format.empty() ? lowerExtension(path) : format;
+  if (extension != ".vtp")
+  {
+    return writeMeshByExtension(mesh, path, extension);
+  }
   std::string error;
   switch (writeVTPFast(mesh, path, error))
   {

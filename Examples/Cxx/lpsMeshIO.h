@@ -19,8 +19,10 @@ bool updateReportingErrors(vtkAlgorithm* algorithm);
 /// Reads a surface mesh, choosing the reader by extension; nullptr (message on stderr) on failure.
 vtkSmartPointer<vtkPolyData> readMesh(const std::string& path);
 
-/// Writes .vtp in a layout this ParaView reads back (binary inline, base64, zlib); false on failure.
-bool writePolyData(vtkPolyData* mesh, const std::string& path);
+/// Writes the mesh in the format of `format` (".vtp", ".vtk", ".ply", ".stl", ".obj"), by default path's
+/// extension. .vtp: appended base64 data, a layout this ParaView reads back; .vtk: legacy binary; .ply, .stl,
+/// .obj: the geometry only. False (message on stderr) on failure or an unknown format.
+bool writePolyData(vtkPolyData* mesh, const std::string& path, const std::string& format = "");
 
 } // namespace cli
 } // namespace lps

@@ -21,6 +21,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <cmath>
 #include <iostream>
@@ -90,8 +91,15 @@ bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::
     std::cerr << "lps: error: the mesh has no points to render\n";
     return false;
   }
-  double lo = percentile(values, options.lowPercentile);
-  double hi = percentile(values, options.highPercentile);
+  const auto [minimum, maximum] = std::minmax_element(values.begin(), values.end());
+  const double fullLo = *minimum, fullHi = *maximum;
+  double lo = fullLo, hi = fullHi;
+  if (options.clipPercent > 0.0)
+  {
+    lo = percentile(values, options.clipPercent);
+    hi = percentile(values, 100.0 - options.clipPercent);
+  }
+  const bool clipped = lo > fullLo || hi < fullHi;
   if (!(hi > lo))
   {
     hi = lo + 1.0;
@@ -122,10 +130,23 @@ bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::
       title += " " + (component ? std::string(component) : std::to_string(options.component + 1));
     }
   }
+  if (clipped)
+  {
+    // Say that the ends of the bar are not the data's minimum and maximum.
+    char range[64];
+    std::snprintf(range, sizeof(range), "\n(%g-%gth percentile)", options.clipPercent, 100.0 - options.clipPercent);
+    title += range;
+  }
   bar->SetTitle(title.c_str());
   bar->SetNumberOfLabels(5);
   bar->SetLabelFormat("%.2e");
   bar->SetMaximumWidthInPixels(120);
+  bar->SetPosition(0.12, 0.05); // in the bar's own strip (see renderToPNG)
+  bar->SetWidth(0.8);
+  bar->SetHeight(0.9);
+  bar->UnconstrainedFontSizeOn(); // fixed sizes: the scaled ones overlapped the title
+  bar->GetTitleTextProperty()->SetFontSize(14);
+  bar->GetLabelTextProperty()->SetFontSize(13);
   bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
   bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
   bar->GetTitleTextProperty()->ShadowOff();
@@ -194,6 +215,73 @@ bool renderCellCategories(vtkPolyData* mesh, const std::string& cellArrayName, i
 
 namespace
 {
+/// The part of the image's width the scalar bar's strip takes: room for the bar and its labels.
+double barStripFraction(int width)
+{
+  return std::min(0.3, 200.0 / width);
+}
+
+/// Places the camera on the view along −Z (+Y up) at the distance where every point of the mesh lies inside
+/// the view angle, with a 4% margin, its projection centred: ResetCamera's bounding sphere leaves elongated
+/// meshes small, and a zoom on top of it crops them.
+void fitCamera(vtkCamera* camera, vtkPolyData* mesh, double aspect)
+{
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  const double pi = std::acos(-1.0);
+  const double angle = camera->GetViewAngle();
+  const double tanY = 0.96 * std::tan(0.5 * angle * pi / 180.0);
+  const double tanX = tanY * std::max(aspect, 1e-3);
+  // View along −Z: x right, y up, depth −z. A point at (x, y, z) relative to the focal point, seen from distance
+  // D, is inside the view when |x| ≤ (D − z)·tanX and |y| ≤ (D − z)·tanY.
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  auto distanceFor = [&](const double focal[3]) {
+    double distance = 0.0;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3];
+      mesh->GetPoint(i, p);
+      const double x = p[0] - focal[0], y = p[1] - focal[1], z = p[2] - focal[2];
+      distance = std::max({ distance, std::abs(x) / tanX + z, std::abs(y) / tanY + z });
+    }
+    return distance;
+  };
+  double distance = distanceFor(centre);
+  if (distance > 0.0)
+  {
+    // Centre the projection: shift the focal point by the middle of the projected extents, then fit again.
+    double loX = 1e300, hiX = -1e300, loY = 1e300, hiY = -1e300;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3];
+      mesh->GetPoint(i, p);
+      const double depth = distance - (p[2] - centre[2]);
+      if (depth > 0.0)
+      {
+        loX = std::min(loX, (p[0] - centre[0]) / depth);
+        hiX = std::max(hiX, (p[0] - centre[0]) / depth);
+        loY = std::min(loY, (p[1] - centre[1]) / depth);
+        hiY = std::max(hiY, (p[1] - centre[1]) / depth);
+      }
+    }
+    if (loX <= hiX && loY <= hiY)
+    {
+      centre[0] += 0.5 * (loX + hiX) * distance;
+      centre[1] += 0.5 * (loY + hiY) * distance;
+      distance = distanceFor(centre);
+    }
+  }
+  if (!(distance > 0.0))
+  {
+    distance = 1.0; // a single point
+  }
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0], centre[1], centre[2] + distance);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+}
+
 bool renderToPNG(vtkPolyDataMapper* mapper, vtkPolyData* mesh, vtkActor2D* overlay, int width, int height,
   const std::string& pngPath, const RenderOptions* camera)
 {
@@ -207,30 +295,39 @@ bool renderToPNG(vtkPolyDataMapper* mapper, vtkPolyData* mesh, vtkActor2D* overl
   actor->SetMapper(mapper);
   actor->GetProperty()->SetInterpolationToGouraud();
 
+  // The scalar bar gets a strip of its own on the right, so that it never covers the mesh.
+  const double meshWidth = overlay ? 1.0 - barStripFraction(width) : 1.0;
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   renderer->AddActor(actor);
-  if (overlay)
-  {
-    renderer->AddActor2D(overlay);
-  }
   renderer->SetBackground(1.0, 1.0, 1.0);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Zoom(1.2);
-  if (camera) // lps bestview: the camera of the chosen view, as the filter placed it
+  renderer->SetViewport(0.0, 0.0, meshWidth, 1.0);
+  vtkCamera* active = renderer->GetActiveCamera();
+  if (camera) // lps bestview and segment pictures: the camera as the caller placed it
   {
-    vtkCamera* active = renderer->GetActiveCamera();
     active->SetPosition(camera->cameraPosition);
     active->SetFocalPoint(camera->cameraFocalPoint);
     active->SetViewUp(camera->cameraViewUp);
     active->SetViewAngle(camera->cameraViewAngle);
-    renderer->ResetCameraClippingRange();
   }
+  else
+  {
+    fitCamera(active, mesh, meshWidth * width / height);
+  }
+  renderer->ResetCameraClippingRange();
 
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0); // identical pixels run to run, for the regression test
   window->SetSize(width, height);
   window->AddRenderer(renderer);
+  if (overlay)
+  {
+    auto barRenderer = vtkSmartPointer<vtkRenderer>::New();
+    barRenderer->SetViewport(meshWidth, 0.0, 1.0, 1.0);
+    barRenderer->SetBackground(1.0, 1.0, 1.0);
+    barRenderer->AddActor2D(overlay);
+    window->AddRenderer(barRenderer);
+  }
   window->Render();
 
   auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();

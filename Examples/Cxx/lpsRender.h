@@ -16,10 +16,11 @@ struct RenderOptions
   int component = 0;       ///< 0-based component of the array
   int width = 800;
   int height = 600;
-  double lowPercentile = 2.0;  ///< colour range: these percentiles of the values, so a few outliers do not
-  double highPercentile = 98.0; ///< wash out the map
-  std::string title;       ///< scalar bar title; default "<array> S<k>"
-  /// A given camera (lps bestview) instead of ResetCamera + zoom 1.2, when useCamera is set.
+  /// The colour range: from the clipPercent-th to the (100 − clipPercent)-th percentile of the values, so that
+  /// a few outliers do not wash out the map; 0 = the full range. The bar's title says when values were clipped.
+  double clipPercent = 2.0;
+  std::string title;       ///< scalar bar title; default "<array> <component>"
+  /// A given camera (lps bestview) instead of the default view along −Z fitted to the mesh, when useCamera is set.
   bool useCamera = false;
   double cameraPosition[3] = { 0.0, 0.0, 1.0 };
   double cameraFocalPoint[3] = { 0.0, 0.0, 0.0 };

@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <vector>
 
 class vtkPolyData;
 
@@ -16,6 +17,24 @@ namespace lps
 {
 namespace cli
 {
+
+/// The mesh with the point array LPS: the mesh itself when it has one, else the signature computed with the
+/// signature options (`levels` > 0 overrides --levels when that is not given). Warns first when the run would be
+/// very long or need more memory than the machine has (warnAboutSignatureCost). nullptr (message on stderr
+/// naming `name`) on failure.
+vtkSmartPointer<vtkPolyData> withSignature(vtkPolyData* mesh, const Arguments& args, const std::string& name,
+  int levels = 0);
+
+/// Warns on stderr before a signature run that would take long (many levels, or an updated Gaussian) or whose
+/// Gaussian operator would not fit in memory, with the estimate.
+void warnAboutSignatureCost(vtkPolyData* mesh, vtkLaplacianPyramidSignature* signature);
+
+/// "lps: wrote PATH (what)" on stderr, unless --quiet.
+void reportWritten(const std::string& path, const std::string& what);
+
+/// What a mesh file holds, for reportWritten: "N points, M triangles; point array LPS (30 components)" for the
+/// arrays named (those the mesh has), and a note when the format drops them.
+std::string meshContents(vtkPolyData* mesh, const std::string& path, const std::vector<std::string>& arrays);
 
 /// The mesh with its context signature (--rings, default 10): LPS computed first, with the signature options,
 /// when the mesh has none. nullptr (message on stderr naming `name`) on failure.

@@ -4,9 +4,11 @@ add_library(LaplacianPyramidCore STATIC
   ContextSignature.cpp
   CotangentLaplacian.cpp
   GaussianOperator.cpp
+  GeodesicBall.cpp
   LabelSwopSegmentation.cpp
   LaplaceBeltrami.cpp
   LaplacianPyramidSignature.cpp
+  MeshFileCheck.cpp
   MeshTopology.cpp
   OffFormat.cpp
   PolygonTriangulation.cpp

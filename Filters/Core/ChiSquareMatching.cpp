@@ -1,6 +1,7 @@
 #include "ChiSquareMatching.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 namespace lps
@@ -35,6 +36,17 @@ void chiSquareDistances(const double* signatures, std::size_t n, std::size_t wid
 std::vector<Candidate> selectCandidates(const std::vector<double>& distances, const Points& positions, int k,
   double mergeDistance, std::int64_t excluded)
 {
+  std::vector<std::int32_t> excludedSet;
+  if (excluded >= 0 && excluded <= std::numeric_limits<std::int32_t>::max())
+  {
+    excludedSet.push_back(static_cast<std::int32_t>(excluded));
+  }
+  return selectCandidates(distances, positions, k, mergeDistance, excludedSet);
+}
+
+std::vector<Candidate> selectCandidates(const std::vector<double>& distances, const Points& positions, int k,
+  double mergeDistance, const std::vector<std::int32_t>& excluded)
+{
   std::vector<Candidate> chosen;
   if (k < 1)
   {
@@ -47,6 +59,8 @@ std::vector<Candidate> selectCandidates(const std::vector<double>& distances, co
   const auto less = [&](std::int32_t a, std::int32_t b) {
     return distances[a] < distances[b] || (distances[a] == distances[b] && a < b);
   };
+  std::vector<std::int32_t> skipped(excluded);
+  std::sort(skipped.begin(), skipped.end());
   const double merge2 = mergeDistance * mergeDistance;
   for (std::size_t next = 0; next < order.size() && static_cast<int>(chosen.size()) < k; ++next)
   {
@@ -57,7 +71,7 @@ std::vector<Candidate> selectCandidates(const std::vector<double>& distances, co
       sorted = more;
     }
     const std::int32_t v = order[next];
-    if (v == excluded)
+    if (std::binary_search(skipped.begin(), skipped.end(), v))
     {
       continue;
     }

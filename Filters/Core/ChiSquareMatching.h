@@ -29,4 +29,11 @@ struct Candidate
 std::vector<Candidate> selectCandidates(const std::vector<double>& distances, const Points& positions, int k,
   double mergeDistance, std::int64_t excluded = -1);
 
+/// As above with several excluded vertices, e.g. the geodesic ball around the source on its own mesh
+/// (GeodesicBall.h), so that the source's neighbours, which look most like it, do not crowd out its matches
+/// elsewhere.
+/// Inputs:  excluded  vertex ids never kept, in any order (repeats and ids outside [0, n) are harmless)
+std::vector<Candidate> selectCandidates(const std::vector<double>& distances, const Points& positions, int k,
+  double mergeDistance, const std::vector<std::int32_t>& excluded);
+
 } // namespace lps

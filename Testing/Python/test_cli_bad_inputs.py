@@ -10,6 +10,7 @@ that does not exist (and a directory given as a file).
 """
 import os
 import shutil
+import struct
 import subprocess
 import sys
 
@@ -25,6 +26,15 @@ human = os.path.join(data, "psb_cup_21_0.seg")
 TRIANGLE = "3 0 1 2\n"
 THREE_POINTS = "0 0 0\n1 0 0\n0 1 0\n"
 garbage = bytes((i * 37 + 11) & 0xFF for i in range(600))
+
+# PLY and STL files that VTK's readers crash on or misread; lps checks them first (Filters/Core/MeshFileCheck).
+with open(os.path.join(data, "bob_small.ply"), "rb") as f:
+    bob_ply = f.read()  # binary PLY, 250 vertices and 500 faces, 9,698 bytes
+ASCII_PLY_HEADER = ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n")
+stl_triangle = struct.pack("<12f", 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0) + b"\0\0"
+binary_stl = b"binary".ljust(80, b"\0") + struct.pack("<I", 20) + stl_triangle * 20
+ascii_stl_facet = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
 
 # Files: name -> bytes. Each is broken, or a mesh no command can use.
 files = {
@@ -44,6 +54,12 @@ files = {
     "points_only.off": ("OFF\n3 0 0\n" + THREE_POINTS).encode(),
     "nan_coordinate.off": ("OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n" + TRIANGLE).encode(),
     "binary_garbage.ply": garbage,
+    "truncated.ply": bob_ply[:3000],  # VTK: thousands of warnings, then free(): invalid pointer
+    "header_only.ply": b"".join(bob_ply.splitlines(keepends=True)[:5]),  # VTK: "Cannot read geometry", then SIGSEGV
+    "truncated_ascii.ply": (ASCII_PLY_HEADER + THREE_POINTS + "3 0 1").encode(),  # VTK: an assertion, SIGABRT
+    "text_file.ply": b"notes about the bunny\nnot a mesh\n",
+    "truncated.stl": binary_stl[:500],  # VTK: 8 of the 20 triangles, no word
+    "truncated_ascii.stl": ("solid s\n" + ascii_stl_facet * 2)[:-20].encode(),
     "binary_garbage.vtp": garbage,
     "binary_garbage.obj": garbage,
     "binary_garbage.vtk": garbage,
@@ -110,6 +126,21 @@ def expect_failure(what, args, code=None):
 for command, make in commands.items():
     for name, path in paths.items():
         expect_failure(f"{command} / {name}", make(path))
+
+# 1b. The PLY and STL files VTK's readers crash on or misread: exactly one line, which says what is wrong, exit 1.
+checked = {"truncated.ply": "is truncated: its header declares 250 vertices and 500 faces, at least 9,698 bytes, "
+                            "but the file has 3,000 bytes",
+           "header_only.ply": "is truncated: the file ends inside its PLY header",
+           "truncated_ascii.ply": "is truncated: the file ends inside line 13 (face 0 of the 1 face",
+           "text_file.ply": "is not a PLY file: its first line is 'notes about the bunny'",
+           "truncated.stl": "is truncated: its header declares 20 triangles, 1,084 bytes, but the file has 500 bytes",
+           "truncated_ascii.stl": "is truncated: the file ends inside line 13, in facet 1"}
+for name, message in checked.items():
+    result = subprocess.run([lps, "signature", paths[name], "-o", out_vtp], capture_output=True, text=True)
+    lines = result.stderr.splitlines()
+    if result.returncode != 1 or len(lines) != 1 or message not in lines[0]:
+        failures.append(f"signature / {name}: exit {result.returncode}, {len(lines)} stderr lines, expected one with "
+                        f"'{message}':\n  {result.stderr[:600]}")
 
 # 2. Meshes that parse but cannot be used by the command.
 three_vertices = os.path.join(temp, "three_vertices.off")

@@ -1,6 +1,7 @@
 """lps batch over a folder of good and bad meshes: statuses and summary.csv, an interrupted run (SIGKILL) resumed,
 a rerun that computes nothing, two ranks given by the environment one after the other, mpiexec when installed,
-the bestview step when there is an X display, and bad arguments. Every run's outputs must equal the first run's,
+the bestview step when there is an X display, files VTK's readers crash on and a mesh whose process crashes, and
+bad arguments. Every run's outputs must equal the first run's,
 array for array (the computation is deterministic: other processes, thread counts and ranks give the same bits).
 """
 import csv
@@ -225,6 +226,61 @@ if os.environ.get("DISPLAY"):
     assert result.returncode == 0 and set(reported(result.stderr).values()) == {"skipped"}, result
     bestview = "bestview ok"
 
+# (7) A truncated PLY and a text file named .stl beside a good PLY (VTK's PLY reader aborted the whole batch on the
+# first): each bad one is a failed row with the reason, the good one is written, and the exit code 1 says a mesh
+# failed.
+checked, K = os.path.join(root, "in_checked"), os.path.join(root, "K")
+os.makedirs(checked)
+with open(os.path.join(data, "bob_small.ply"), "rb") as f:
+    bob = f.read()
+for name, content in (("good.ply", bob), ("cut.ply", bob[:3000]), ("notes.stl", b"not a mesh\n")):
+    with open(os.path.join(checked, name), "wb") as f:
+        f.write(content)
+result = subprocess.run([lps, "batch", checked, "-o", K, "--steps", "signature", "--levels", "4"],
+                        capture_output=True, text=True, timeout=60)
+assert result.returncode == 1, result
+with open(os.path.join(K, "summary.csv"), newline="") as f:
+    rows = {row["file"]: row for row in csv.DictReader(f)}
+assert {name: row["status"] for name, row in rows.items()} == {"cut.ply": "failed", "good.ply": "ok",
+                                                               "notes.stl": "failed"}, rows
+assert "is truncated: its header declares 250 vertices and 500 faces" in rows["cut.ply"]["error"], rows
+assert "is not an STL file" in rows["notes.stl"]["error"], rows
+assert final_outputs(K) == ["good.vtp"] and read_vtp(os.path.join(K, "good.vtp"))["point LPS"].shape == (250, 4)
+
+
+def children(pid):
+    """The processes whose parent is pid (from /proc)."""
+    found = []
+    for entry in os.listdir("/proc"):
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                if entry.isdigit() and int(f.read().rsplit(")", 1)[1].split()[1]) == pid:
+                    found.append(int(entry))
+        except (OSError, ValueError, IndexError):
+            pass
+    return found
+
+
+# A crash in a step (a SIGSEGV sent to the process that computes the first mesh) fails that mesh only.
+crashing, Z = os.path.join(root, "in_crash"), os.path.join(root, "Z")
+os.makedirs(crashing)
+shutil.copy(os.path.join(data, "psb_cup_21.off"), os.path.join(crashing, "a.off"))  # seconds with σ = 8 mean edges
+shutil.copy(os.path.join(data, "cube.off"), os.path.join(crashing, "b.off"))
+run = subprocess.Popen([lps, "batch", crashing, "-o", Z, "--steps", "signature", "--levels", "8", "--sigma-factor",
+                        "8", "--threads", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+deadline = time.monotonic() + 10
+while not children(run.pid):
+    assert run.poll() is None and time.monotonic() < deadline, "no child process computes the first mesh"
+    time.sleep(0.001)
+os.kill(children(run.pid)[0], signal.SIGSEGV)
+stdout, stderr = run.communicate(timeout=60)
+assert run.returncode == 1 and "1 ok, 0 skipped, 1 failed of 2 meshes" in stdout, (stdout, stderr)
+with open(os.path.join(Z, "summary.csv"), newline="") as f:
+    rows = {row["file"]: row for row in csv.DictReader(f)}
+assert rows["a.off"]["status"] == "failed" and "crashed in the" in rows["a.off"]["error"] and \
+    "(signal 11, Segmentation fault)" in rows["a.off"]["error"] and rows["b.off"]["status"] == "ok", rows
+assert final_outputs(Z) == ["b.vtp"] and not temporaries(Z), (final_outputs(Z), temporaries(Z))
+
 # (6) Bad arguments: one lps: error: line, exit 2; --help documents the options.
 for bad, message in (([], "needs one input folder"),
                      ([os.path.join(inputs, "cube.off"), "-o", os.path.join(root, "X")], "is not a directory"),
@@ -241,8 +297,9 @@ usage = subprocess.run([lps, "batch", "--help"], capture_output=True, text=True)
 documented = ("--steps", "summary.csv", "OMPI_COMM_WORLD_RANK", ".lps-batch", "ranks.lock", "--segments", "--size")
 assert usage.returncode == 0 and all(word in usage.stdout for word in documented), usage
 
-for scratch in ("A_other_rings", "B", "C", "D"):  # 29 MB each; A stays for a look
+for scratch in ("A_other_rings", "B", "C", "D", "K", "Z"):  # 29 MB each; A stays for a look
     shutil.rmtree(os.path.join(root, scratch), ignore_errors=True)
 print(f"batch CLI ok: {len(GOOD)} good and {len(BAD)} bad meshes; killed with {len(left)} temporaries left, "
       f"resumed with {len(skipped)} skipped; rerun of a finished batch {rerun_seconds:.2f} s; ranks: 2 by "
-      f"environment, {mpi}; {bestview}; {time.monotonic() - started:.1f} s in all")
+      f"environment, {mpi}; {bestview}; a truncated PLY, a text STL and a crashed step reported; "
+      f"{time.monotonic() - started:.1f} s in all")

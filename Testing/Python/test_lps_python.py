@@ -297,7 +297,7 @@ class CommandLine(unittest.TestCase):
             (["signature", sphere, "-o", out, "--bogus"], "unknown option"),
             (["signature", sphere], "needs one input mesh and -o"),
             (["signature", os.path.join(DATA, "SOURCES.md"), "-o", out], "unknown mesh format"),
-            (["signature", sphere, "-o", "/nonexistent-dir/x.vtp"], "cannot write"),
+            (["signature", sphere, "-o", "/nonexistent-dir/x.vtp"], "does not exist"),
             (["frobnicate"], "unknown command"),
         ]
         for args, message in cases:
@@ -331,7 +331,8 @@ class CommandLine(unittest.TestCase):
         r = self.run_lps("--version")
         self.assertEqual(r.returncode, 0)
         self.assertRegex(r.stdout, r"^lps \d+\.\d+\.\d+")
-        self.assertIn("lps signature", self.run_lps("--help").stdout)
+        self.assertIn("\n  signature ", self.run_lps("--help").stdout)
+        self.assertTrue(self.run_lps("signature", "--help").stdout.startswith("usage: lps signature IN -o OUT.vtp"))
 
 
 if __name__ == "__main__":

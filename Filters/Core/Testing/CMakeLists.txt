@@ -4,8 +4,10 @@ add_executable(lpsCoreTests
   CotangentLaplacianTest.cpp
   DistributedLaplacianPyramidTest.cpp
   GaussianOperatorTest.cpp
+  GeodesicBallTest.cpp
   LabelSwopSegmentationTest.cpp
   LaplacianPyramidSignatureTest.cpp
+  MeshFileCheckTest.cpp
   MeshTopologyTest.cpp
   OffFormatTest.cpp
   PolygonTriangulationTest.cpp
@@ -17,6 +19,7 @@ add_executable(lpsCoreTests
   ViewSphereTest.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(lpsCoreTests PRIVATE LaplacianPyramid::Core GTest::gtest_main Threads::Threads)
-target_compile_definitions(lpsCoreTests PRIVATE LPS_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions")
+target_compile_definitions(lpsCoreTests PRIVATE LPS_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions"
+  LPS_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
 include(GoogleTest)
 gtest_discover_tests(lpsCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

@@ -6,6 +6,7 @@ add_executable(lpsFilterTests
   TestLaplacianPyramidSignatureFilter.cxx
   TestOFFMeshReader.cxx
   TestSignatureCurves.cxx
+  TestSignatureMatcher.cxx
   TestSpectralSignatureFilters.cxx)
 target_link_libraries(lpsFilterTests PRIVATE
   LaplacianPyramid::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::FiltersCore
