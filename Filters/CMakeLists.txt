@@ -6,6 +6,7 @@ vtk_module_add_module(LaplacianPyramid::Filters
     vtkHeatKernelSignature
     vtkLabelSwopSegmentation
     vtkLaplacianPyramidSignature
+    vtkMeshFileReader
     vtkOFFMeshReader
     vtkSignatureCurves
     vtkSignatureMatcher

@@ -39,6 +39,14 @@ if (LPS_PYTHON_ENABLED)
     ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "/usr/bin/python3 or ParaView's pvpython" TIMEOUT 60)
 endif ()
 
+# vtkMeshFileReader from Python: broken PLY and STL files give one error, not an abort.
+if (LPS_PYTHON_ENABLED)
+  add_test(NAME python.mesh_file_reader_checks_ply_and_stl
+    COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_mesh_file_reader.py")
+  set_tests_properties(python.mesh_file_reader_checks_ply_and_stl PROPERTIES
+    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "mesh file reader ok" TIMEOUT 120)
+endif ()
+
 # Offscreen image regression: lps renders level 5 of the bunny's signature; compared with the committed baseline.
 add_test(NAME render.image_regression_bunny_level5
   COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_image_regression.py")

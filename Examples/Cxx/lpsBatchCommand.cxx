@@ -550,11 +550,6 @@ std::string joinedMessages(const std::vector<std::string>& lines)
   return joined;
 }
 
-/// Progress on stderr: a bar with an ETA redrawn in place on a terminal, else one plain line per finished mesh.
-class Progress
-{
-public:
-  Progress(std::ostream& terminal, int meshes, const Rank& rank)
 /// Writes all of text to fd (a pipe), however the kernel splits it; stops when the reader is gone.
 void writeAll(int fd, const std::string& text)
 {
@@ -674,6 +669,11 @@ bool readChildReport(const std::string& report, Row& row, std::vector<std::strin
   return complete;
 }
 
+/// Progress on stderr: a bar with an ETA redrawn in place on a terminal, else one plain line per finished mesh.
+class Progress
+{
+public:
+  Progress(std::ostream& terminal, int meshes, const Rank& rank)
     : Terminal(terminal)
     , IsTerminal(::isatty(STDERR_FILENO) == 1)
     , Meshes(meshes)
@@ -681,20 +681,20 @@ bool readChildReport(const std::string& report, Row& row, std::vector<std::strin
   {
   }
 
-  void stage(const std::string& file, const std::string& stage)
-  {
-    if (!this->IsTerminal)
-    {
-      return;
   /// Also writes each stage's name to fd as a line: a child process's parent then knows where it crashed.
   void reportStagesTo(int fd) { this->StageReport = fd; }
 
-    }
-    const int width = 24;
+  void stage(const std::string& file, const std::string& stage)
+  {
     if (this->StageReport >= 0)
     {
       writeAll(this->StageReport, "stage " + stage + "\n");
     }
+    if (!this->IsTerminal)
+    {
+      return;
+    }
+    const int width = 24;
     const int filled = this->Meshes > 0 ? width * this->Finished / this->Meshes : width;
     std::ostringstream bar;
     bar << "lps: batch: " << this->Prefix << "[" << std::string(filled, '#') << std::string(width - filled, '.')
@@ -769,12 +769,12 @@ private:
   int Finished = 0;
   int Computed = 0;
   double ComputedSeconds = 0.0;
+  int StageReport = -1;
 };
 
 /// Lets a rank exit only when every rank of its launch has computed its meshes. Launchers (Open MPI's mpiexec,
 /// MPICH's) abort the whole job as soon as one process exits non-zero, which would cut the other ranks short.
 /// Each rank holds a shared flock on .lps-batch/ranks.lock while it computes, then waits for the exclusive one
-  int StageReport = -1;
 /// and writes summary.csv under it: the last to get it has every rank's rows. Where the launcher names the job
 /// (PMIX_NAMESPACE, Open MPI's jobid), each rank also registers in .lps-batch/job-ID/ and waits for all of them
 /// first, so that a rank which starts late cannot be overtaken before it has taken its shared lock.
@@ -920,11 +920,6 @@ public:
   }
 
 private:
-  /// True, with the row filled in, when the record matches and every output exists.
-  bool skip(const fs::path& record, const std::string& key, const std::vector<std::string>& outputs, Row& row) const
-  {
-    const std::optional<std::string> text = readTextFile(record);
-    if (!text || text->compare(0, key.size(), key) != 0)
   /// compute(), with what it prints kept: the error of a failed mesh, the warnings of one that is ok.
   void computeCapturing(const MeshFile& mesh, Progress& progress, const std::vector<std::string>& outputs,
     const std::string& key, Row& row, std::vector<std::string>& messages)
@@ -1030,6 +1025,11 @@ private:
     }
   }
 
+  /// True, with the row filled in, when the record matches and every output exists.
+  bool skip(const fs::path& record, const std::string& key, const std::vector<std::string>& outputs, Row& row) const
+  {
+    const std::optional<std::string> text = readTextFile(record);
+    if (!text || text->compare(0, key.size(), key) != 0)
     {
       return false;
     }
@@ -1199,12 +1199,12 @@ int runBatch(int argc, char** argv)
   }
   Pipeline pipeline(args, parseSteps(args.get("--steps").value_or("signature,context")));
   setUpThreads(args);
+  progressShown() = false; // the batch's own progress below; the steps' progress would break its bar
   const Rank rank = rankFromEnvironment();
 
   fs::create_directories(output / RecordFolder, ec);
   if (ec)
   {
-  progressShown() = false; // the batch's own progress below; the steps' progress would break its bar
     throw std::runtime_error("cannot create '" + (output / RecordFolder).string() + "': " + ec.message());
   }
   std::ostream terminal(std::cerr.rdbuf()); // std::cerr itself is captured while a mesh is computed

@@ -5,20 +5,14 @@
 #include "lpsProgress.h"
 #include "lpsVTPWriter.h"
 
-#include "MeshFileCheck.h"
 
-#include "vtkOFFMeshReader.h"
+#include "vtkMeshFileReader.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
-#include <vtkOBJReader.h>
-#include <vtkPLYReader.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataReader.h>
-#include <vtkSTLReader.h>
-#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkOBJWriter.h>
 #include <vtkPLYWriter.h>
@@ -129,64 +123,19 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
     std::cerr << "lps: error: '" << path << "' is a directory, not a mesh file\n";
     return nullptr;
   }
-  // VTK's PLY reader crashes on a truncated or inconsistent file and its STL reader reads a cut one without a
-  // word: such files are refused here, with one line that says why.
-  if (hasMeshFileCheck(path))
-  {
-    const MeshFileCheckResult check = checkMeshFile(path);
-    if (!check.ok)
-    {
-      std::cerr << "lps: error: " << check.reason << "\n";
-      return nullptr;
-    }
-  }
   const std::string extension = lowerExtension(path);
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (extension == ".off")
-  {
-    auto r = vtkSmartPointer<vtkOFFMeshReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".ply")
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".obj")
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".stl")
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".vtk")
-  {
-    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".vtp")
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else
+  if (!vtkMeshFileReader::CanReadFile(path.c_str()))
   {
     std::cerr << "lps: error: '" << path << "': unknown mesh format '" << extension
               << "'; use .off, .ply, .obj, .stl, .vtk or .vtp\n";
     return nullptr;
   }
+  // It checks PLY and STL files before VTK's readers (which crash on a truncated PLY) and reports every problem
+  // as one error of its own.
+  auto reader = vtkSmartPointer<vtkMeshFileReader>::New();
+  reader->SetFileName(path.c_str());
   if (!updateReportingErrors(reader))
   {
-    std::cerr << "lps: error: cannot read '" << path << "'\n";
     return nullptr;
   }
   vtkPolyData* mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
