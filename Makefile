@@ -6,7 +6,7 @@ CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=Release
 # test that started right after another fail with "bad X server connection".
 XVFB := xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"
 
-.PHONY: all setup configure build demo test test-sanitize fuzz bench evaluate-segmentation compare-cgal deb clean
+.PHONY: all setup configure build demo test test-sanitize fuzz bench evaluate-segmentation evaluate-robustness compare-cgal deb clean
 
 all: build
 
@@ -52,6 +52,13 @@ evaluate-segmentation: build
 	@test -d $(PSB)/off || { echo "no benchmark data under $(PSB) (set PSB=...)"; exit 1; }
 	@/usr/bin/python3 Examples/evaluate_psb_segmentation.py $(PSB) --lps $(BUILD)/bin/lps --out psb-output \
 	  --baselines $$(test -x build-cgal/cgal-sdf-segment && echo --cgal build-cgal/cgal-sdf-segment)
+
+# Stability and correspondence of the default and robust descriptors across TOSCA re-meshings and resolutions
+# (../shared/data/tosca and tosca_remeshed); Documentation/robustness.md holds its tables.
+TOSCA_DATA ?= ../shared/data
+evaluate-robustness: build
+	@test -d $(TOSCA_DATA)/tosca_remeshed || { echo "no TOSCA data under $(TOSCA_DATA) (set TOSCA_DATA=...)"; exit 1; }
+	@PYTHONPATH=$(BUILD)/lib/python3/dist-packages /usr/bin/python3 Examples/Python/evaluate_robustness.py $(TOSCA_DATA)
 
 # The optional CGAL peer (never a dependency of the product): needs libcgal-dev.
 compare-cgal:

@@ -7,9 +7,15 @@ usage: evaluate_psb_segmentation.py DATA [--lps build/bin/lps] [--out DIR] [--co
                                     [--baselines] [--cgal build-cgal/cgal-sdf-segment] [--markdown] [--jobs N]
 
 DATA holds off/<id>.off, seg/<id>/<id>_<k>.seg and util_parameters/nSeg-ByModel.txt (line i = the segment count
-of model i, used as -n). Every model gets the same options; nothing is tuned per model. Without --config the four
-readings are compared: minima+ward (the default), minima+boundary, maxima+ward and maxima+boundary (the paper's
-literal reading). --cgal adds CGAL's SDF segmentation (make compare-cgal builds the tool) with K = n clusters.
+of model i, used as -n). Every model gets the same options; nothing is tuned per model. Without --config the
+readings and options of READINGS are compared (the default first, the paper's literal reading maxima+boundary
+among them). --cgal adds CGAL's SDF segmentation (make compare-cgal builds the tool) with K = n clusters.
+Each table counts the segments that are not one edge-connected piece of faces.
+
+Cross-validation (leave one category out): for each category, the option set with the least mean 1 - RI over the
+other categories' models is scored on that category's models; the mean of those held-out scores over all models
+is the cross-validated 1 - RI of choosing among the option sets, which is what a default chosen this way can be
+expected to score on models it never saw. It is printed after the tables, with the option set each fold chose.
 Timings are only comparable with --jobs 1.
 """
 import argparse
@@ -26,12 +32,86 @@ from evaluate_psb_baselines import METRICS, SHORT, human_segmentations, mean, sc
 CATEGORIES = ["Human", "Cup", "Glasses", "Airplane", "Ant", "Chair", "Octopus", "Table", "Teddy", "Hand", "Plier",
               "Fish", "Bird", "Spring", "Armadillo", "Bust", "Mech", "Bearing", "Vase", "Fourleg"]
 
+# The option sets compared (and cross-validated among): the default first, the earlier default h = 15, the other
+# levels, ring radii, the crease weight, islands kept, and the other readings (maxima+boundary is the paper's).
 READINGS = {
-    "minima+ward": "--exemplars minima --merge ward",
-    "minima+boundary": "--exemplars minima --merge boundary",
-    "maxima+ward": "--exemplars maxima --merge ward",
-    "maxima+boundary": "--exemplars maxima --merge boundary",
+    "default": "--level 10 --rings 3 --exemplars minima --merge ward",
+    "h15": "--level 15",
+    "h5": "--level 5",
+    "h7": "--level 7",
+    "h10-nr2": "--level 10 --rings 2",
+    "h10-nr5": "--level 10 --rings 5",
+    "h10-crease1": "--level 10 --crease-weight 1",
+    "keep-islands": "--level 10 --islands keep",
+    "minima+boundary": "--level 10 --exemplars minima --merge boundary",
+    "maxima+ward": "--level 10 --exemplars maxima --merge ward",
+    "maxima+boundary": "--level 10 --exemplars maxima --merge boundary",
 }
+
+
+def read_off_faces(path):
+    """The faces of an OFF file as lists of vertex ids (comments and the header's counts handled)."""
+    tokens = []
+    with open(path) as f:
+        for line in f:
+            tokens += line.split("#")[0].split()
+    if tokens[0].upper() != "OFF":  # "OFF4 ..." style headers are not in the benchmark; "OFFnv" neither
+        tokens = [tokens[0][3:]] + tokens[1:]
+    else:
+        tokens = tokens[1:]
+    vertices, faces = int(tokens[0]), int(tokens[1])
+    at = 3 + 3 * vertices
+    result = []
+    for _ in range(faces):
+        corners = int(tokens[at])
+        result.append([int(t) for t in tokens[at + 1:at + 1 + corners]])
+        at += 1 + corners
+    return result
+
+
+def disconnected_segments(mesh, seg):
+    """(segments whose faces form more than one edge-connected piece, segments) of a .seg file on mesh."""
+    faces = read_off_faces(mesh)
+    labels = [int(line) for line in open(seg)]
+    parent = list(range(len(faces)))
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+    first_on_edge = {}  # edge → the faces met so far on it
+    for f, corners in enumerate(faces):
+        for a, b in zip(corners, corners[1:] + corners[:1]):
+            for g in first_on_edge.setdefault((min(a, b), max(a, b)), []):
+                if labels[g] == labels[f]:
+                    parent[find(g)] = find(f)
+            first_on_edge[(min(a, b), max(a, b))].append(f)
+    pieces = {}
+    for f in range(len(faces)):
+        pieces.setdefault(labels[f], set()).add(find(f))
+    return sum(1 for p in pieces.values() if len(p) > 1), len(pieces)
+
+
+def cross_validate(tables, names, fold_of, metric="rand_index_error"):
+    """Per fold (fold_of(model)), the name with the least mean metric on the other folds' models, scored on the
+    fold's models. Returns ({model: held-out score}, {fold: chosen name})."""
+    held_out, chosen = {}, {}
+    models = [row[0] for row in tables[names[0]]]
+    by_name = {name: {row[0]: row[1][metric] for row in tables[name]} for name in names}
+    for fold in dict.fromkeys(fold_of(m) for m in models):
+        train = [m for m in models if fold_of(m) != fold]
+        best = min(names, key=lambda name: (mean([by_name[name][m] for m in train]), names.index(name)))
+        chosen[fold] = best
+        for m in models:
+            if fold_of(m) == fold:
+                held_out[m] = by_name[best][m]
+    return held_out, chosen
+
+
+def id_fold(model):
+    """The 3 folds by id: models 20c+1, 20c+6 and 20c+7 (the benchmark subset's ids) each make one."""
+    return f"ids 20c+{(int(model) - 1) % 20 + 1}"
 
 
 def category(model):
@@ -64,7 +144,7 @@ def main():
                         help="a named set of lps segment options, e.g. 'h10=--level 10'")
     parser.add_argument("--baselines", action="store_true", help="also score one segment / every face")
     parser.add_argument("--cgal", help="the cgal-sdf-segment tool, to score CGAL's SDF segmentation too")
-    parser.add_argument("--cgal-lambda", default=["0.26"], nargs="+",
+    parser.add_argument("--cgal-lambda", default=["0.26", "0.1"], nargs="+",
                         help="CGAL smoothing lambdas to score ('auto': per model, the one whose count is closest to n)")
     parser.add_argument("--markdown", action="store_true", help="print the tables as markdown")
     parser.add_argument("--jobs", type=int, default=1, help="parallel lps runs (timings need 1)")
@@ -83,7 +163,7 @@ def main():
             mesh = args.data / "off" / f"{model}.off"
             seg, wall, cpu, faces = segment(args.lps, mesh, counts[int(model) - 1], options, args.out, name)
             scores, _ = score(args.lps, mesh, str(seg), human_segmentations(args.data, model))
-            return model, scores, wall, cpu, faces
+            return model, scores, wall, cpu, faces, disconnected_segments(mesh, seg)
         with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
             tables[name] = list(pool.map(run, models))
     for lam in (args.cgal_lambda if args.cgal else []):
@@ -98,7 +178,7 @@ def main():
             after = resource.getrusage(resource.RUSAGE_CHILDREN)
             scores, _ = score(args.lps, mesh, str(seg), human_segmentations(args.data, model))
             cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-            return model, scores, wall, cpu, sum(1 for _ in open(seg))
+            return model, scores, wall, cpu, sum(1 for _ in open(seg)), disconnected_segments(mesh, seg)
         with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
             tables[f"cgal-sdf-{lam}"] = list(pool.map(run_cgal, models))
         configs[f"cgal-sdf-{lam}"] = f"CGAL 5.5 sdf_values + segmentation_from_sdf_values, K = n, lambda {lam}"
@@ -107,7 +187,7 @@ def main():
             def run_baseline(model, baseline=baseline):
                 mesh = args.data / "off" / f"{model}.off"
                 scores, _ = score(args.lps, mesh, f"baseline:{baseline}", human_segmentations(args.data, model))
-                return model, scores, float("nan"), float("nan"), 0
+                return model, scores, float("nan"), float("nan"), 0, None
             with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
                 tables[f"baseline:{baseline}"] = list(pool.map(run_baseline, models))
 
@@ -120,7 +200,7 @@ def main():
             print("|" + "---|" * len(header))
         else:
             print(" ".join(f"{h:>9}" for h in header))
-        for model, scores, wall, _, _ in rows:
+        for model, scores, wall, _, _, _ in rows:
             cells = [category(model), model, str(counts[int(model) - 1])] + \
                 [f"{scores[m]:.3f}" for m in METRICS] + [f"{wall:.2f}"]
             print(("| " + " | ".join(cells) + " |") if args.markdown else " ".join(f"{c:>9}" for c in cells))
@@ -136,6 +216,23 @@ def main():
             tool = "cgal-sdf-segment" if name.startswith("cgal-sdf") else "lps segment"
             print(f"{bar} {tool} on {len(rows)} models, {faces} faces: {wall:.2f} s wall, {cpu:.2f} CPU-s, "
                   f"{10000 * wall / faces:.3f} s wall per 10k faces ({args.jobs} job(s))")
+            split = sum(r[5][0] for r in rows)
+            print(f"{bar} segments not one edge-connected piece: {split} of {sum(r[5][1] for r in rows)} "
+                  f"({sum(1 for r in rows if r[5][0])} of {len(rows)} models); CD defined on "
+                  f"{sum(1 for r in rows if r[1]['cut_discrepancy'] == r[1]['cut_discrepancy'])} models")
+    lps_names = [name for name in configs if name in tables and not name.startswith(("cgal-sdf", "baseline:"))]
+    if len(lps_names) > 1:
+        overall = min(lps_names, key=lambda name: (mean([r[1]["rand_index_error"] for r in tables[name]]),
+                                                   lps_names.index(name)))
+        print(f"\nchosen on all {len(tables[overall])} models (the default to ship): {overall}")
+        for protocol, fold_of in (("leave one category out", category), ("3 folds by id", id_fold)):
+            held_out, chosen = cross_validate(tables, lps_names, fold_of)
+            print(f"cross-validated ({protocol}) over {', '.join(lps_names)}: 1-RI "
+                  f"{mean(list(held_out.values())):.3f} on {len(held_out)} models")
+            for name in lps_names:
+                folds = [fold for fold, c in chosen.items() if c == name]
+                if folds:
+                    print(f"{bar} chose {name} in {len(folds)} of {len(chosen)} folds ({', '.join(folds)})")
     print("\nLower is better for every metric; CD means skip undefined (nan) entries.")
 
 

@@ -333,5 +333,61 @@ void orOverProcesses(vtkMultiProcessController* controller, std::vector<unsigned
   mask.swap(any);
 }
 
+DistributedRayCast::DistributedRayCast(
+  const DistributedSurface& surface, const RayVisibility& localRays, vtkMultiProcessController* controller)
+  : Rays(localRays)
+  , Controller(controller)
+  , Owned(surface.ownedCount())
+{
+  const ProcessGroup& group = surface.group();
+  const Points positions = surface.positions();
+  const std::vector<std::int64_t>& ids = surface.globalIds();
+  std::vector<double> mine; // id, x, y, z of each owned vertex
+  mine.reserve(4 * this->Owned);
+  for (std::size_t v = 0; v < this->Owned; ++v)
+  {
+    const Eigen::Index row = static_cast<Eigen::Index>(v);
+    mine.insert(mine.end(), { static_cast<double>(ids[v]), positions(row, 0), positions(row, 1), positions(row, 2) });
+  }
+  const std::vector<std::vector<double>> all = group.allToAll(std::vector<std::vector<double>>(group.size(), mine));
+  std::unordered_map<std::int64_t, std::int32_t> localOf;
+  for (std::size_t v = 0; v < surface.vertexCount(); ++v)
+  {
+    localOf.emplace(ids[v], static_cast<std::int32_t>(v));
+  }
+  for (int r = 0; r < group.size(); ++r)
+  {
+    if (r == group.rank())
+    {
+      this->FirstOwned = this->Targets.size();
+    }
+    for (std::size_t i = 0; i + 3 < all[r].size(); i += 4)
+    {
+      const auto found = localOf.find(static_cast<std::int64_t>(all[r][i]));
+      this->SkippedCorner.push_back(found == localOf.end() ? -1 : found->second);
+      this->Targets.emplace_back(all[r][i + 1], all[r][i + 2], all[r][i + 3]);
+    }
+  }
+}
+
+void DistributedRayCast::visibleFrom(
+  const Eigen::Vector3d& eye, std::vector<unsigned char>& visible, const ParallelFor& parallel) const
+{
+  std::vector<unsigned char> blocked(this->Targets.size(), 0);
+  parallel(blocked.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      blocked[i] = this->Rays.occluded(eye, this->Targets[i], this->SkippedCorner[i]) ? 1 : 0;
+    }
+  });
+  orOverProcesses(this->Controller, blocked);
+  visible.assign(this->Owned, 0);
+  for (std::size_t v = 0; v < this->Owned; ++v)
+  {
+    // Every triangle at an owned vertex is here, so this process alone knows whether v is on the surface.
+    visible[v] = this->Rays.onSurface(static_cast<std::int32_t>(v)) && !blocked[this->FirstOwned + v] ? 1 : 0;
+  }
+}
+
 } // namespace vtk
 } // namespace lps

@@ -8,6 +8,8 @@
 //  - Sort-last compositing of the ID buffers: a pixel shows a process's triangle where that process's depth is the
 //    smallest of all processes' depths at the pixel.
 //  - Coincident vertices owned by different processes count as one, as in the serial rule.
+//  - The exact ray cast (VISIBILITY_RAY_CAST): every process casts every vertex's ray against its own triangles,
+//    and a ray is blocked when it is blocked on some process.
 //
 // Why the views are the serial run's: a triangle is rasterised from the same float corners (VTK's shift and scale
 // of them fitted to the whole mesh's box, see IdBufferRenderer), in the same corner order (DistributedSurface keeps
@@ -26,8 +28,12 @@
 //    axes of a nearly isotropic mesh are ill-conditioned.
 //  - Generated ids (no GlobalIds) merge coincident vertices into one, so a mesh with coincident vertices (the
 //    bundled teapot) is not the serial mesh: f, U and the covariance count such a point once.
+// The ray cast has none of the ID buffer's cases: a ray's verdict is a yes/no over triangles, each tested from the
+// same doubles as in the serial run (the corners in the piece's order, the eye from the same camera model), so the
+// visible vertices are the serial run's (with GlobalIds) and only the summation order of U differs.
 #pragma once
 
+#include "RayVisibility.h"
 #include "ViewSphere.h"
 #include "lpsDistributedSurface.h"
 
@@ -101,6 +107,30 @@ private:
 
 /// Element-wise OR of a byte mask over the processes.
 void orOverProcesses(vtkMultiProcessController* controller, std::vector<unsigned char>& mask);
+
+/// RayVisibility's rule on the whole mesh, for the owned vertices: the position of every vertex of the mesh is
+/// gathered on every process once (not the triangles); per view, each process casts all their rays against its own
+/// triangles (those at its owned vertices, so each triangle of the mesh is on some process), skipping the
+/// triangles at the ray's own vertex, and the verdicts are OR-ed over the processes (one byte per vertex).
+class DistributedRayCast
+{
+public:
+  /// localRays: the hierarchy over surface's triangles (positions() and triangles()); kept by reference. Collective.
+  DistributedRayCast(const DistributedSurface& surface, const RayVisibility& localRays,
+    vtkMultiProcessController* controller);
+
+  /// visible[v] for the owned vertices v (local rows [0, owned)) seen from eye, by the serial rule. Collective.
+  void visibleFrom(
+    const Eigen::Vector3d& eye, std::vector<unsigned char>& visible, const ParallelFor& parallel) const;
+
+private:
+  const RayVisibility& Rays;
+  vtkMultiProcessController* Controller;
+  std::size_t Owned = 0;
+  std::size_t FirstOwned = 0;                 ///< this process's owned vertices among Targets
+  std::vector<Eigen::Vector3d> Targets;       ///< every vertex of the mesh, process by process, in owned order
+  std::vector<std::int32_t> SkippedCorner;    ///< per target: its local vertex here (−1: not here)
+};
 
 } // namespace vtk
 } // namespace lps

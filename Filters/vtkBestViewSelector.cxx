@@ -35,6 +35,7 @@
 #include <array>
 #include <chrono>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <cmath>
 #include <cstdlib>
@@ -53,6 +54,24 @@ namespace
 {
 /// How many of the largest f the seed views' ray cast looks at.
 constexpr std::size_t HeavyVertexCount = 256;
+
+/// Under the ray cast, meshes up to this many vertices seed from all of them: the seed stage then scores the 2562
+/// dense views exactly (what Exhaustive does), so the search never ends below the exhaustive reference. Measured:
+/// on the armadillo decimated to 501 vertices, f = rank sum, two broad peaks of U 1.6 % apart (front and back);
+/// the 256 largest rank sums pointed the seeds at the lower one and the search ended at 0.988 of the exhaustive
+/// maximum, with all vertices at 1.004. It costs 2562 rays a vertex, at most twice the 256-vertex stage (2 s at
+/// 501 vertices on the 2 loaded cores that gave the figures above).
+constexpr std::int64_t AllVertexSeedLimit = 512;
+
+/// The vertices the seed stage ray-casts for a mesh of `vertices` vertices under `rule`.
+std::size_t seedVertexCount(int rule, std::int64_t vertices)
+{
+  if (rule == vtkBestViewSelector::VISIBILITY_RAY_CAST && vertices <= AllVertexSeedLimit)
+  {
+    return static_cast<std::size_t>(vertices);
+  }
+  return HeavyVertexCount;
+}
 
 /// The `count` heaviest of the dense directions (weights[d]: Σ f of the heavy vertices seen from dense[d]), at least
 /// 10° apart, heaviest first.
@@ -83,11 +102,6 @@ std::vector<Eigen::Vector3d> seedsFromWeights(
   return seeds;
 }
 
-/// Extra starting views for the search. U can peak in a needle a few degrees wide (the bundled teapot's inside
-/// bottom pole, seen only through its opening, scores 200 against 123–135 four degrees away), which no climb from 42
-/// spread views finds. Such needles are made by the heaviest vertices, so the exact ray visibility of the 256
-/// largest f (no rendering) is summed over the 2562 dense directions and the `count` best directions, 10° apart at
-/// least, are proposed; the ID buffer then scores them like any view.
 /// The view search's options as the filter's properties set them, for the serial and the distributed run (the
 /// seed views are each run's own).
 lps::ViewSearchOptions searchOptionsOf(vtkBestViewSelector* filter)
@@ -99,8 +113,13 @@ lps::ViewSearchOptions searchOptionsOf(vtkBestViewSelector* filter)
   return options;
 }
 
-std::vector<Eigen::Vector3d> heavyVertexSeeds(const lps::vtk::TriangleMeshView& mesh, const lps::CameraModel& model,
-  const std::vector<double>& f, std::size_t count, const lps::ParallelFor& parallel)
+/// Extra starting views for the search. U can peak in a needle a few degrees wide (the bundled teapot's inside
+/// bottom pole, seen only through its opening, scores 200 against 123–135 four degrees away), which no climb from 42
+/// spread views finds. Such needles are made by the heaviest vertices, so the exact ray visibility of the
+/// `heavyCount` largest f (no rendering) is summed over the 2562 dense directions and the `count` best directions,
+/// 10° apart at least, are proposed; the view score (ID buffer or ray cast) then scores them like any view.
+std::vector<Eigen::Vector3d> heavyVertexSeeds(const lps::RayVisibility& rays, const lps::CameraModel& model,
+  const std::vector<double>& f, std::size_t heavyCount, std::size_t count, const lps::ParallelFor& parallel)
 {
   if (count == 0)
   {
@@ -109,11 +128,10 @@ std::vector<Eigen::Vector3d> heavyVertexSeeds(const lps::vtk::TriangleMeshView& 
   const std::size_t n = f.size();
   std::vector<std::int32_t> heavy(n);
   std::iota(heavy.begin(), heavy.end(), 0);
-  const std::size_t k = std::min(HeavyVertexCount, n);
+  const std::size_t k = std::min(heavyCount, n);
   std::partial_sort(heavy.begin(), heavy.begin() + static_cast<std::ptrdiff_t>(k), heavy.end(),
     [&](std::int32_t a, std::int32_t b) { return f[a] != f[b] ? f[a] > f[b] : a < b; });
   heavy.resize(k);
-  const lps::RayVisibility rays(mesh.positions, mesh.triangles);
   const std::vector<Eigen::Vector3d> dense = lps::icosahedronDirections(4);
   std::vector<double> partial(dense.size(), 0.0);
   parallel(dense.size(), [&](std::size_t begin, std::size_t end) {
@@ -122,7 +140,7 @@ std::vector<Eigen::Vector3d> heavyVertexSeeds(const lps::vtk::TriangleMeshView& 
       const Eigen::Vector3d eye = model.position(dense[d]);
       for (const std::int32_t v : heavy)
       {
-        partial[d] += rays.occluded(eye, v) ? 0.0 : f[static_cast<std::size_t>(v)];
+        partial[d] += rays.onSurface(v) && !rays.occluded(eye, v) ? f[static_cast<std::size_t>(v)] : 0.0;
       }
     }
   });
@@ -133,26 +151,29 @@ std::vector<Eigen::Vector3d> heavyVertexSeeds(const lps::vtk::TriangleMeshView& 
 /// every ray against its own triangles (local holds those at its owned vertices, so every triangle is on some
 /// process) and a ray is blocked when it is blocked on any process, which is the serial test on the union.
 std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::vtk::DistributedSurface& surface,
-  const lps::vtk::TriangleMeshView& local, const lps::CameraModel& model, const std::vector<double>& ownedF,
-  std::size_t count, const lps::ParallelFor& parallel, vtkMultiProcessController* controller)
+  const lps::RayVisibility& rays, const lps::CameraModel& model, const std::vector<double>& ownedF,
+  std::size_t heavyCount, std::size_t count, const lps::ParallelFor& parallel, vtkMultiProcessController* controller)
 {
   if (count == 0)
   {
     return {};
   }
-  const std::vector<lps::vtk::HeavyVertex> heavy = lps::vtk::heaviestVertices(surface, ownedF, HeavyVertexCount);
+  const std::vector<lps::vtk::HeavyVertex> heavy = lps::vtk::heaviestVertices(surface, ownedF, heavyCount);
   std::unordered_map<std::int64_t, std::int32_t> localOf;
   for (std::size_t v = 0; v < surface.vertexCount(); ++v)
   {
     localOf.emplace(surface.globalIds()[v], static_cast<std::int32_t>(v));
   }
   std::vector<std::int32_t> skipped(heavy.size(), -1); // the ray's own vertex, whose triangles do not block it
+  std::vector<unsigned char> offSurface(heavy.size(), 0); // owned here and a corner of no triangle: never seen
   for (std::size_t h = 0; h < heavy.size(); ++h)
   {
     const auto found = localOf.find(heavy[h].id);
     skipped[h] = found == localOf.end() ? -1 : found->second;
+    // The owner holds all of a vertex's triangles, so it alone knows that there are none.
+    const bool ownedHere = skipped[h] >= 0 && static_cast<std::size_t>(skipped[h]) < surface.ownedCount();
+    offSurface[h] = ownedHere && !rays.onSurface(skipped[h]) ? 1 : 0;
   }
-  const lps::RayVisibility rays(local.positions, local.triangles);
   const std::vector<Eigen::Vector3d> dense = lps::icosahedronDirections(4);
   std::vector<unsigned char> blocked(dense.size() * heavy.size(), 0);
   parallel(dense.size(), [&](std::size_t begin, std::size_t end) {
@@ -161,7 +182,7 @@ std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::vtk::Distrib
       const Eigen::Vector3d eye = model.position(dense[d]);
       for (std::size_t h = 0; h < heavy.size(); ++h)
       {
-        blocked[d * heavy.size() + h] = rays.occluded(eye, heavy[h].position, skipped[h]) ? 1 : 0;
+        blocked[d * heavy.size() + h] = offSurface[h] || rays.occluded(eye, heavy[h].position, skipped[h]) ? 1 : 0;
       }
     }
   });
@@ -179,6 +200,15 @@ std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::vtk::Distrib
 
 /// 24-bit colours: ids 1 .. 2^24-1 (0 is the background).
 constexpr std::int64_t MaximumTriangles = (std::int64_t{ 1 } << 24) - 2;
+
+/// VISIBILITY_AUTOMATIC ray-casts meshes up to this many vertices: there a view's ray cast costs at most about
+/// 1 ms, a tenth of the ID buffer's frame under Xvfb and about a hardware GPU's frame with its 512² read-back (an
+/// estimate: no GPU here), so the default is not the slower rule on either. Measured per view, through the filter,
+/// under Xvfb: the ray cast 0.46 ms at 468 vertices, 0.53 ms at 792, 2.0 ms at 1,839, 85 ms at 37,706; the 512² ID
+/// buffer 9, 9, 15 and 134 ms.
+/// And it is where the ID buffer's silhouette misses cost the most: the view it chose scored below 0.99 of the
+/// exact optimum (down to 0.918) on 7 of the 12 meshes of 162–792 vertices tried, on none of the 3 of 1,197–1,839.
+constexpr vtkIdType AutomaticRayCastVertices = 1000;
 
 /// The ID buffer: the triangles drawn once into an offscreen window with their index + 1 as a flat colour; one
 /// window and GL context for all the views of a run.
@@ -440,9 +470,11 @@ vtkSmartPointer<vtkDoubleArray> newVectorArray(const char* name, const double* v
   return array;
 }
 
-/// Output port 0: the input, Visible and ViewFunction (one value per point of output), the best view's field data.
+/// Output port 0: the input, Visible and ViewFunction (one value per point of output), the best view's field data
+/// (BestViewVisibility: the VisibilityType of the rule used).
 void writeMeshOutput(vtkPolyData* input, vtkPolyData* output, const std::vector<unsigned char>& visible,
-  const std::vector<double>& f, const lps::CameraModel& model, const lps::ViewSearchResult& result)
+  const std::vector<double>& f, const lps::CameraModel& model, const lps::ViewSearchResult& result,
+  int visibilityRule)
 {
   const vtkIdType n = input->GetNumberOfPoints();
   output->ShallowCopy(input);
@@ -463,6 +495,8 @@ void writeMeshOutput(vtkPolyData* input, vtkPolyData* output, const std::vector<
   fieldData->AddArray(newVectorArray("BestViewScore", &result.bestScore, 1));
   const double evaluated = static_cast<double>(result.views.size());
   fieldData->AddArray(newVectorArray("ViewsEvaluated", &evaluated, 1));
+  const double rule = visibilityRule;
+  fieldData->AddArray(newVectorArray("BestViewVisibility", &rule, 1));
   output->SetFieldData(fieldData);
 }
 
@@ -501,6 +535,20 @@ vtkBestViewSelector::vtkBestViewSelector()
 vtkBestViewSelector::~vtkBestViewSelector()
 {
   this->SetController(nullptr);
+}
+
+vtkIdType vtkBestViewSelector::RayCastVertexLimit()
+{
+  return AutomaticRayCastVertices;
+}
+
+int vtkBestViewSelector::ResolveVisibility(int visibility, vtkIdType vertices)
+{
+  if (visibility == VISIBILITY_ID_BUFFER || visibility == VISIBILITY_RAY_CAST)
+  {
+    return visibility;
+  }
+  return vertices <= AutomaticRayCastVertices ? VISIBILITY_RAY_CAST : VISIBILITY_ID_BUFFER;
 }
 
 bool vtkBestViewSelector::ReadPointFunction(vtkPolyData* input, vtkInformationVector** inputVector,
@@ -581,6 +629,7 @@ int vtkBestViewSelector::RequestData(
   vtkPolyData* viewsOut = vtkPolyData::GetData(outputVector, 1);
   this->ViewsEvaluated = 0;
   this->SearchSeconds = 0.0;
+  this->VisibilityUsed = 0;
   if (!input || !output || !viewsOut)
   {
     vtkErrorMacro("Input or output is not a vtkPolyData.");
@@ -630,10 +679,11 @@ int vtkBestViewSelector::RequestData(
     case lps::vtk::SurfaceInput::Invalid: return 0;
     case lps::vtk::SurfaceInput::Ready: break;
   }
-  if (mesh.triangles.rows() > MaximumTriangles)
+  const int rule = ResolveVisibility(this->Visibility, mesh.positions.rows());
+  if (rule == VISIBILITY_ID_BUFFER && mesh.triangles.rows() > MaximumTriangles)
   {
     vtkErrorMacro("The mesh has " << mesh.triangles.rows() << " triangles; the ID buffer holds at most "
-                                  << MaximumTriangles << ". Decimate the mesh first.");
+                                  << MaximumTriangles << ". Decimate the mesh first, or set Visibility to RayCast.");
     return 0;
   }
 
@@ -668,16 +718,36 @@ int vtkBestViewSelector::RequestData(
   {
     model = lps::cameraModelOf(mesh.positions, this->ViewAngle,
       Eigen::Vector3d(this->ReferenceUp[0], this->ReferenceUp[1], this->ReferenceUp[2]));
-    IdBufferRenderer renderer(mesh, this->ImageSize);
-    std::string why;
-    if (!renderer.canRender(why))
+    const bool seeded = !this->Exhaustive && this->NumberOfSeedViews > 0;
+    std::unique_ptr<lps::RayVisibility> rays; // the ray cast's hierarchy, and the seed views'
+    if (rule == VISIBILITY_RAY_CAST || seeded)
     {
-      vtkErrorMacro(<< why);
-      return 0;
+      rays.reset(new lps::RayVisibility(mesh.positions, mesh.triangles));
+    }
+    std::unique_ptr<IdBufferRenderer> renderer;
+    if (rule == VISIBILITY_ID_BUFFER)
+    {
+      renderer.reset(new IdBufferRenderer(mesh, this->ImageSize));
+      std::string why;
+      if (!renderer->canRender(why))
+      {
+        vtkErrorMacro(<< why);
+        return 0;
+      }
     }
     const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
+    const auto see = [&](const Eigen::Vector3d& d) {
+      if (renderer)
+      {
+        renderer->visibility(model, d, visible, parallel);
+      }
+      else
+      {
+        visible = rays->visibleFrom(model.position(d), parallel);
+      }
+    };
     const lps::ViewScore score = [&](const Eigen::Vector3d& d) {
-      renderer.visibility(model, d, visible, parallel);
+      see(d);
       double u = 0.0;
       for (std::size_t v = 0; v < visible.size(); ++v)
       {
@@ -686,15 +756,16 @@ int vtkBestViewSelector::RequestData(
       return u;
     };
     lps::ViewSearchOptions options = searchOptionsOf(this);
-    if (!this->Exhaustive)
+    if (seeded)
     {
-      options.seeds = heavyVertexSeeds(mesh, model, f, static_cast<std::size_t>(this->NumberOfSeedViews), parallel);
+      options.seeds = heavyVertexSeeds(*rays, model, f, seedVertexCount(rule, mesh.positions.rows()),
+        static_cast<std::size_t>(this->NumberOfSeedViews), parallel);
     }
     result = lps::searchBestView(score, options, [this](double fraction) {
       this->UpdateProgress(0.05 + 0.9 * fraction);
       return !this->GetAbortExecute();
     });
-    renderer.visibility(model, result.bestDirection, visible, parallel); // the best view's vertices
+    see(result.bestDirection); // the best view's vertices
   }
   catch (const lps::Cancelled&)
   {
@@ -707,8 +778,9 @@ int vtkBestViewSelector::RequestData(
   }
   this->ViewsEvaluated = static_cast<int>(result.views.size());
   this->SearchSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  this->VisibilityUsed = rule;
 
-  writeMeshOutput(input, output, visible, f, model, result);
+  writeMeshOutput(input, output, visible, f, model, result, rule);
   writeViewsOutput(viewsOut, model, result);
   this->UpdateProgress(1.0);
   return 1;
@@ -793,12 +865,17 @@ int vtkBestViewSelector::RequestDistributed(
   lps::vtk::TriangleMeshView local; // the triangles at the owned vertices, and their corners
   local.positions = surface.positions();
   local.triangles = surface.triangles();
-  if (local.triangles.rows() > MaximumTriangles)
+  // Automatic decides on the whole mesh, so that every process, and the serial run, picks the same rule.
+  const std::int64_t wholeVertices = group.sum(static_cast<std::int64_t>(owned));
+  const int rule = ResolveVisibility(this->Visibility, wholeVertices);
+  const bool fits = rule == VISIBILITY_RAY_CAST || local.triangles.rows() <= MaximumTriangles;
+  if (!fits)
   {
     vtkErrorMacro("The piece has " << local.triangles.rows() << " triangles; the ID buffer holds at most "
-                                   << MaximumTriangles << ". Spread the mesh over more processes.");
+                                   << MaximumTriangles
+                                   << ". Spread the mesh over more processes, or set Visibility to RayCast.");
   }
-  if (!allOrReport(local.triangles.rows() <= MaximumTriangles))
+  if (!allOrReport(fits))
   {
     return 0;
   }
@@ -812,47 +889,67 @@ int vtkBestViewSelector::RequestDistributed(
   {
     model = lps::vtk::distributedCameraModel(surface, this->ViewAngle,
       Eigen::Vector3d(this->ReferenceUp[0], this->ReferenceUp[1], this->ReferenceUp[2]));
-    const std::array<double, 6> box = lps::vtk::wholeMeshBox(surface);
-    IdBufferRenderer renderer(local, this->ImageSize, box.data());
-    std::string why;
-    const bool renders = renderer.canRender(why);
-    if (!renders)
+    const bool seeded = !this->Exhaustive && this->NumberOfSeedViews > 0;
+    std::unique_ptr<lps::RayVisibility> rays; // over this process's triangles: the ray cast's and the seeds'
+    std::unique_ptr<lps::vtk::DistributedRayCast> rayCast;
+    if (rule == VISIBILITY_RAY_CAST || seeded)
     {
-      vtkErrorMacro(<< why);
+      rays.reset(new lps::RayVisibility(local.positions, local.triangles));
     }
-    if (!allOrReport(renders))
+    if (rule == VISIBILITY_RAY_CAST)
     {
-      return 0;
+      rayCast.reset(new lps::vtk::DistributedRayCast(surface, *rays, this->Controller));
     }
-    // Near and far from the whole mesh's box, as the serial run fits them: the same depth for the same triangle
-    // on every process, so that the depths compare.
-    const std::array<double, 6> drawn = renderer.drawnBounds();
-    const std::vector<double> all = group.allGather(std::vector<double>(drawn.begin(), drawn.end()));
+    std::unique_ptr<IdBufferRenderer> renderer;
     std::array<double, 6> bounds;
-    for (int a = 0; a < 3; ++a)
+    lps::vtk::CoincidentCopies copies;
+    if (rule == VISIBILITY_ID_BUFFER)
     {
-      bounds[2 * a] = std::numeric_limits<double>::infinity();
-      bounds[2 * a + 1] = -std::numeric_limits<double>::infinity();
-      for (int r = 0; r < group.size(); ++r)
+      const std::array<double, 6> box = lps::vtk::wholeMeshBox(surface);
+      renderer.reset(new IdBufferRenderer(local, this->ImageSize, box.data()));
+      std::string why;
+      const bool renders = renderer->canRender(why);
+      if (!renders)
       {
-        if (all[6 * r] <= all[6 * r + 1]) // a process that draws nothing has uninitialised bounds
+        vtkErrorMacro(<< why);
+      }
+      if (!allOrReport(renders))
+      {
+        return 0;
+      }
+      // Near and far from the whole mesh's box, as the serial run fits them: the same depth for the same triangle
+      // on every process, so that the depths compare.
+      const std::array<double, 6> drawn = renderer->drawnBounds();
+      const std::vector<double> all = group.allGather(std::vector<double>(drawn.begin(), drawn.end()));
+      for (int a = 0; a < 3; ++a)
+      {
+        bounds[2 * a] = std::numeric_limits<double>::infinity();
+        bounds[2 * a + 1] = -std::numeric_limits<double>::infinity();
+        for (int r = 0; r < group.size(); ++r)
         {
-          bounds[2 * a] = std::min(bounds[2 * a], all[6 * r + 2 * a]);
-          bounds[2 * a + 1] = std::max(bounds[2 * a + 1], all[6 * r + 2 * a + 1]);
+          if (all[6 * r] <= all[6 * r + 1]) // a process that draws nothing has uninitialised bounds
+          {
+            bounds[2 * a] = std::min(bounds[2 * a], all[6 * r + 2 * a]);
+            bounds[2 * a + 1] = std::max(bounds[2 * a + 1], all[6 * r + 2 * a + 1]);
+          }
         }
       }
+      copies.build(surface);
     }
-    lps::vtk::CoincidentCopies copies;
-    copies.build(surface);
     const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
-    const auto renderNearest = [&](const Eigen::Vector3d& d) {
-      renderer.render(model, d, bounds.data());
-      renderer.clearPixels(lps::vtk::lostPixels(this->Controller, renderer.depth()));
-      renderer.markVisible(visible, owned, parallel);
+    const auto see = [&](const Eigen::Vector3d& d) {
+      if (rayCast)
+      {
+        rayCast->visibleFrom(model.position(d), visible, parallel);
+        return;
+      }
+      renderer->render(model, d, bounds.data());
+      renderer->clearPixels(lps::vtk::lostPixels(this->Controller, renderer->depth()));
+      renderer->markVisible(visible, owned, parallel);
       copies.combine(visible);
     };
     const lps::ViewScore score = [&](const Eigen::Vector3d& d) {
-      renderNearest(d);
+      see(d);
       double u = 0.0;
       for (std::size_t v = 0; v < owned; ++v)
       {
@@ -875,16 +972,16 @@ int vtkBestViewSelector::RequestDistributed(
       return total;
     };
     lps::ViewSearchOptions options = searchOptionsOf(this);
-    if (!this->Exhaustive)
+    if (seeded)
     {
-      options.seeds = distributedHeavyVertexSeeds(surface, local, model, f,
+      options.seeds = distributedHeavyVertexSeeds(surface, *rays, model, f, seedVertexCount(rule, wholeVertices),
         static_cast<std::size_t>(this->NumberOfSeedViews), parallel, this->Controller);
     }
     result = lps::searchBestView(score, options, [this](double fraction) {
       this->UpdateProgress(0.05 + 0.9 * fraction);
       return true; // stopping is decided together, in score
     });
-    renderNearest(result.bestDirection); // the best view's vertices
+    see(result.bestDirection); // the best view's vertices
   }
   catch (const lps::Cancelled&)
   {
@@ -897,6 +994,7 @@ int vtkBestViewSelector::RequestDistributed(
   }
   this->ViewsEvaluated = static_cast<int>(result.views.size());
   this->SearchSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  this->VisibilityUsed = rule;
 
   // Every point of the piece gets its owner's values.
   const std::size_t n = static_cast<std::size_t>(input->GetNumberOfPoints());
@@ -909,7 +1007,7 @@ int vtkBestViewSelector::RequestDistributed(
   surface.completePiece(pieceVisible.data(), 1);
   surface.completePiece(pieceFunction.data(), 1);
   const std::vector<unsigned char> visibleAtPoints(pieceVisible.begin(), pieceVisible.end());
-  writeMeshOutput(input, output, visibleAtPoints, pieceFunction, model, result);
+  writeMeshOutput(input, output, visibleAtPoints, pieceFunction, model, result, rule);
   if (group.rank() == 0)
   {
     writeViewsOutput(viewsOut, model, result);
@@ -930,6 +1028,8 @@ void vtkBestViewSelector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImageSize: " << this->ImageSize << "\n";
   os << indent << "ViewAngle: " << this->ViewAngle << "\n";
   os << indent << "SearchTolerance: " << this->SearchTolerance << "\n";
+  os << indent << "Visibility: " << this->Visibility << "\n";
+  os << indent << "VisibilityUsed: " << this->VisibilityUsed << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "ReferenceUp: " << this->ReferenceUp[0] << " " << this->ReferenceUp[1] << " "
      << this->ReferenceUp[2] << "\n";

@@ -13,13 +13,25 @@
  * of the vertices most aligned with ReferenceUp (default +Y, VTK's default view up; set (0, 0, 1) for Z-up data),
  * signed towards it; when the view looks within 15° along that axis, the next most aligned axis.
  *
- * Visibility rule (rendered, offscreen, one render window and GL context per RequestData, reused for every view):
- * the triangles are drawn with unique flat colours (an ID buffer: no lighting, no anti-aliasing, depth test on);
- * vertex v is visible when one of the triangles with v as a corner is what the image shows at v's projected
- * pixel or at one of its 8 neighbours; vertices at exactly the same position (patch seams) count as one. So a
- * vertex hidden behind another surface, or whose triangles all lie under pixels won by others (seen edge-on or
- * smaller than a pixel), is not seen. The agreement with an exact ray cast (Filters/Core/RayVisibility.h)
- * is measured in the tests and the README.
+ * Visibility, two rules (Visibility chooses; the rule used is in the field data BestViewVisibility):
+ *  - VISIBILITY_RAY_CAST, exact (Filters/Core/RayVisibility.h, a bounding-volume hierarchy, no rendering and no
+ *    display): v is visible when it is a corner of some triangle and no triangle without v as a corner meets the
+ *    segment from the eye to v before v.
+ *  - VISIBILITY_ID_BUFFER, rendered (offscreen, one render window and GL context per RequestData, reused for every
+ *    view): the triangles are drawn with unique flat colours (no lighting, no anti-aliasing, depth test on); v is
+ *    visible when one of the triangles with v as a corner is what the image shows at v's projected pixel or at one
+ *    of its 8 neighbours; vertices at exactly the same position (patch seams) count as one. So a vertex hidden
+ *    behind another surface, or whose triangles all lie under pixels won by others (seen edge-on or smaller than a
+ *    pixel), is not seen; it agrees with the ray cast on 98.3–98.7 % of the vertex-views of the bundled bunny and
+ *    teapot, the disagreements on silhouettes. On a coarse mesh those are a large share of U: the view it chose
+ *    scored 0.918 of the best exact U on the bundled teapot (792 vertices, f = rank sum), 0.976 on the bunny
+ *    decimated to 501 vertices.
+ *  - VISIBILITY_AUTOMATIC (default): the ray cast when the mesh has at most RayCastVertexLimit() = 1000 vertices,
+ *    else the ID buffer. Up to there a view's ray cast costs at most about 1 ms, a tenth of an ID-buffer frame
+ *    under Xvfb and about a hardware GPU's (under Xvfb the ray cast is the cheaper rule up to 40,000 vertices and
+ *    more: set VISIBILITY_RAY_CAST there), and the ID buffer's silhouette misses cost the most.
+ *  Under the ray cast, on meshes of at most 512 vertices the seed views are chosen from all vertices (below), so
+ *  that the search (with at least one seed view) never ends below the Exhaustive reference.
  *
  * Search: NumberOfCandidateViews evenly spread directions (a subdivided icosahedron for 12, 42, 162, 642, 2562,
  * else a Fibonacci set) and NumberOfSeedViews directions from which the largest f are most visible (an exact ray
@@ -29,11 +41,12 @@
  *
  * Output port 0: the input with all its arrays, plus point arrays "Visible" (unsigned char, 1 for the vertices
  * seen from the best view) and "ViewFunction" (f), and field data BestViewPosition, BestViewFocalPoint,
- * BestViewUp (3 components each), BestViewAngle (degrees), BestViewScore (U) and ViewsEvaluated.
+ * BestViewUp (3 components each), BestViewAngle (degrees), BestViewScore (U), ViewsEvaluated and
+ * BestViewVisibility (the rule used: VISIBILITY_ID_BUFFER = 1 or VISIBILITY_RAY_CAST = 2).
  * Output port 1: every evaluated viewpoint (camera positions c + D·d, one vertex cell each) with point arrays
  * "ViewScore" (U) and "Candidate" (1 for the evenly spread starting views, 0 for refinement steps).
  *
- * Rendering needs an OpenGL context: under X, run with a display (e.g. `xvfb-run -a`).
+ * The ID buffer needs an OpenGL context: under X, run with a display (e.g. `xvfb-run -a`). The ray cast needs none.
  *
  * Distributed (pvbatch/pvserver under mpiexec, the mesh partitioned by D3): when several processes of Controller
  * hold cells, the mesh is never gathered. Each process renders the triangles at the vertices it owns with the same
@@ -42,6 +55,10 @@
  * is summed over the processes; the camera model, the rank sum and the seed views' ray cast come from global
  * reductions, so every process evaluates the same views in the same order. The views, U and the best view are the
  * serial run's up to the summation order of U (where they can differ: Filters/lpsDistributedVisibility.h).
+ * The ray cast runs distributed too, and Automatic decides on the whole mesh's vertex count, as the serial run
+ * does: the vertex positions (not the triangles) are gathered on every process once; every process casts every
+ * vertex's ray against its own triangles and a ray is blocked when it is blocked on some process (one all-reduce of
+ * a byte per vertex per view), which is the serial test on the union, so the views are the serial ones.
  * Output port 0: each piece with Visible and ViewFunction at all its points and the same field data on every
  * process; port 1 (the views) on process 0 only, so that ParaView shows it once.
  */
@@ -67,6 +84,13 @@ public:
     VIEW_FUNCTION_LEVEL = 0,    ///< f = level Level of the point array LPS
     VIEW_FUNCTION_RANK_SUM = 1, ///< f = Σ_i rank(v, i) over the levels of LPS (Eq. 9)
     VIEW_FUNCTION_ARRAY = 2     ///< f = component ArrayComponent of the array chosen with SetInputArrayToProcess
+  };
+
+  enum VisibilityType
+  {
+    VISIBILITY_AUTOMATIC = 0, ///< the ray cast up to RayCastVertexLimit() vertices, else the ID buffer
+    VISIBILITY_ID_BUFFER = 1, ///< rendered: a vertex's triangle at its pixel or one of the 8 around it
+    VISIBILITY_RAY_CAST = 2   ///< exact: no triangle meets the segment from the eye to the vertex
   };
 
   ///@{
@@ -97,7 +121,9 @@ public:
   /// Extra starting views guessed from the data, 0..20 (default 5): the directions of the 2562 dense ones from which
   /// the 256 largest f are most visible by an exact ray cast (no rendering), at least 10° apart. They catch needles
   /// of U a few degrees wide that no climb from the spread views finds (the bundled teapot: 0.947 of the exhaustive
-  /// maximum without them, 1.000 with them). Unused when Exhaustive.
+  /// maximum without them, 1.000 with them). Under the ray cast rule, a mesh of at most 512 vertices uses all its
+  /// vertices: the seeds then start from the best of the 2562 exact scores, at most twice the usual seed cost.
+  /// Unused when Exhaustive.
   vtkSetMacro(NumberOfSeedViews, int);
   vtkGetMacro(NumberOfSeedViews, int);
   ///@}
@@ -135,15 +161,31 @@ public:
   ///@}
 
   ///@{
+  /// Which vertices count as visible from a view (the class comment; default VISIBILITY_AUTOMATIC). Out-of-range
+  /// values are clamped.
+  vtkSetClampMacro(Visibility, int, VISIBILITY_AUTOMATIC, VISIBILITY_RAY_CAST);
+  vtkGetMacro(Visibility, int);
+  ///@}
+
+  /// The largest mesh, in vertices (of the whole mesh when distributed), that VISIBILITY_AUTOMATIC ray-casts.
+  static vtkIdType RayCastVertexLimit();
+
+  /// The rule that `visibility` (a VisibilityType) means for a mesh of `vertices` vertices: VISIBILITY_ID_BUFFER or
+  /// VISIBILITY_RAY_CAST.
+  static int ResolveVisibility(int visibility, vtkIdType vertices);
+
+  ///@{
   /// The processes a partitioned mesh is spread over; default: the global controller (pvbatch's MPI controller).
   virtual void SetController(vtkMultiProcessController*);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
   ///@{
-  /// Figures of the last run: the views scored and the wall time of the search, in seconds (rendering included).
+  /// Figures of the last run: the views scored, the wall time of the search, in seconds (rendering or ray casting
+  /// included), and the visibility rule used (VISIBILITY_ID_BUFFER or VISIBILITY_RAY_CAST; 0 before a run).
   vtkGetMacro(ViewsEvaluated, int);
   vtkGetMacro(SearchSeconds, double);
+  vtkGetMacro(VisibilityUsed, int);
   ///@}
 
 protected:
@@ -171,7 +213,9 @@ protected:
   double ViewAngle = 30.0;
   double SearchTolerance = 0.5;
   double ReferenceUp[3] = { 0.0, 1.0, 0.0 };
+  int Visibility = VISIBILITY_AUTOMATIC;
   int ViewsEvaluated = 0;
+  int VisibilityUsed = 0;
   double SearchSeconds = 0.0;
   vtkMultiProcessController* Controller = nullptr;
 

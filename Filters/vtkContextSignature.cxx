@@ -1,12 +1,14 @@
 #include "vtkContextSignature.h"
 
 #include "ContextSignature.h"
+#include "RobustSignature.h"
 #include "lpsDistributedSurface.h"
 #include "lpsVTKMeshConversion.h"
 
 #include <vtkDataObject.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMultiProcessController.h>
@@ -97,9 +99,20 @@ int vtkContextSignature::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
-  if (this->NumberOfRings < 0)
+  if (!this->Robust && this->NumberOfRings < 0)
   {
     vtkErrorMacro("NumberOfRings is " << this->NumberOfRings << "; set it to 0 or more (default 10).");
+    return 0;
+  }
+  if (this->Robust && this->RobustNumberOfScales < 0)
+  {
+    vtkErrorMacro("RobustNumberOfScales is " << this->RobustNumberOfScales << "; set it to 0 or more (default 8).");
+    return 0;
+  }
+  if (this->Robust && (!(this->RobustDiffusionFactor > 0.0) || !std::isfinite(this->RobustDiffusionFactor)))
+  {
+    vtkErrorMacro("RobustDiffusionFactor is " << this->RobustDiffusionFactor
+                                              << "; set a finite fraction of the area > 0 (default 4e-3).");
     return 0;
   }
   lps::vtk::TriangleMeshView mesh;
@@ -111,6 +124,12 @@ int vtkContextSignature::RequestData(
     return finishedWith;
   }
   const bool distributed = start == lps::vtk::SurfaceStart::Distributed;
+  if (distributed && this->Robust)
+  {
+    vtkErrorMacro("Robust runs on one process: its sparse factorisation spans the whole mesh. Turn Robust off "
+                  "(default), or gather the mesh onto one process.");
+    return 0;
+  }
   vtkDataArray* signature = this->GetInputArrayToProcess(0, inputVector);
   if (!signature)
   {
@@ -147,8 +166,40 @@ int vtkContextSignature::RequestData(
   }
 
   const std::string name = std::string("Context") + (signature->GetName() ? signature->GetName() : "Signature");
-  vtkSmartPointer<vtkDoubleArray> context = lps::vtk::newLargeDoubleArray(name.c_str(), m * (this->NumberOfRings + 1), n);
-  if (distributed)
+  const int scales = this->Robust ? this->RobustNumberOfScales : this->NumberOfRings;
+  vtkSmartPointer<vtkDoubleArray> context = lps::vtk::newLargeDoubleArray(name.c_str(), m * (scales + 1), n);
+  if (this->Robust)
+  {
+    if (std::any_of(values, values + n * m, [](double v) { return v < 0.0; }))
+    {
+      vtkErrorMacro("The array '" << signature->GetName() << "' has negative values: the robust context averages "
+                                  "non-negative signatures (robust LPS, HKS, WKS), as the χ² matcher needs.");
+      return 0;
+    }
+    try
+    {
+      const lps::RobustOperators operators = lps::buildRobustOperators(mesh.positions, mesh.triangles);
+      this->UpdateProgress(0.1);
+      lps::RobustContextOptions options;
+      options.numberOfScales = this->RobustNumberOfScales;
+      options.diffusionFactor = this->RobustDiffusionFactor;
+      lps::robustContextSignature(operators, values, m, options, context->GetPointer(0), lps::vtk::smpParallelFor(),
+        [this](double f) {
+          this->UpdateProgress(0.1 + 0.9 * f);
+          return !this->GetAbortExecute();
+        });
+    }
+    catch (const lps::Cancelled&)
+    {
+      return 1;
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("Robust context signature failed: " << e.what());
+      return 0;
+    }
+  }
+  else if (distributed)
   {
     if (!distributedContext(this, this->Controller, input, values, m, this->NumberOfRings, context->GetPointer(0),
           this->OwnedVertices, this->HaloVertices))
@@ -187,6 +238,12 @@ int vtkContextSignature::RequestData(
   output->ShallowCopy(input);
   output->GetPointData()->AddArray(context);
   output->GetPointData()->SetActiveScalars(name.c_str()); // the matcher's default
+  if (this->Robust)
+  {
+    const double robust = 1.0;
+    output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("ContextRobust", &robust, 1));
+    output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("ContextDiffusionTime", &this->RobustDiffusionFactor, 1));
+  }
   return 1;
 }
 
@@ -194,5 +251,8 @@ void vtkContextSignature::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfRings: " << this->NumberOfRings << "\n";
+  os << indent << "Robust: " << this->Robust << "\n";
+  os << indent << "RobustNumberOfScales: " << this->RobustNumberOfScales << "\n";
+  os << indent << "RobustDiffusionFactor: " << this->RobustDiffusionFactor << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
 }

@@ -11,6 +11,14 @@
  * Distributed (the mesh partitioned over several processes of Controller): each process fetches the triangles
  * NumberOfRings − 1 rings beyond its own vertices and the signature of that halo once, then computes its own rows;
  * the result equals the serial run's up to summation order.
+ *
+ * Robust (off by default): instead of hop rings, heat averages measured in surface units (Filters/Core/
+ * RobustSignature.h): X_0 = the signature, X_j = max(0, (M + sL)^{-1} M X_{j−1}) for j = 1..RobustNumberOfScales,
+ * s = RobustDiffusionFactor × the surface area (cotangent stiffness L, lumped mass M, one sparse factorisation);
+ * X_j averages the signature over a disc of radius about √(4js), weighted by area, whatever the sampling. The output
+ * array keeps its name, m·(RobustNumberOfScales+1) components, scale-major; field data "ContextRobust" (1) and
+ * "ContextDiffusionTime" (s / area). NumberOfRings does not apply. One process only. Pair it with the robust
+ * signature (vtkLaplacianPyramidSignature::Robust): Documentation/robustness.md measures the pair.
  */
 #ifndef vtkContextSignature_h
 #define vtkContextSignature_h
@@ -31,6 +39,26 @@ public:
   /// nr, the outermost ring (≥ 0, default 10).
   vtkSetMacro(NumberOfRings, int);
   vtkGetMacro(NumberOfRings, int);
+  ///@}
+
+  ///@{
+  /// Heat averages in surface units instead of hop rings (off by default; see the class description).
+  vtkSetMacro(Robust, bool);
+  vtkGetMacro(Robust, bool);
+  vtkBooleanMacro(Robust, bool);
+  ///@}
+
+  ///@{
+  /// Robust mode: the number of averaging scales nr (≥ 0, default 8); the output gets m·(nr+1) components.
+  vtkSetMacro(RobustNumberOfScales, int);
+  vtkGetMacro(RobustNumberOfScales, int);
+  ///@}
+
+  ///@{
+  /// Robust mode: the time of one averaging step as a fraction of the surface area (> 0, default 4e-3).
+  vtkSetMacro(RobustDiffusionFactor, double);
+  vtkGetMacro(RobustDiffusionFactor, double);
+  ///@}
 
   ///@{
   /// The processes a partitioned mesh is spread over; default: the global controller (pvbatch's MPI controller).
@@ -43,7 +71,6 @@ public:
   vtkGetMacro(OwnedVertices, vtkIdType);
   vtkGetMacro(HaloVertices, vtkIdType);
   ///@}
-  ///@}
 
 protected:
   vtkContextSignature();
@@ -52,6 +79,9 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfRings = 10;
+  bool Robust = false;
+  int RobustNumberOfScales = 8;
+  double RobustDiffusionFactor = 4e-3;
   vtkMultiProcessController* Controller = nullptr;
   vtkIdType OwnedVertices = 0;
   vtkIdType HaloVertices = 0;

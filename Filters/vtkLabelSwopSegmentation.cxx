@@ -1,5 +1,6 @@
 #include "vtkLabelSwopSegmentation.h"
 
+#include "ConnectedSegments.h"
 #include "DistributedSegmentation.h"
 #include "LabelSwopSegmentation.h"
 #include "lpsDistributedSurface.h"
@@ -19,36 +20,95 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 
 vtkStandardNewMacro(vtkLabelSwopSegmentation);
 vtkCxxSetObjectMacro(vtkLabelSwopSegmentation, Controller, vtkMultiProcessController);
 
 namespace
 {
-/// The output: the input with SegmentId on points and cells (the majority of each cell's corners), N and D.
-void attachSegmentation(vtkPolyData* input, vtkPolyData* output, const std::vector<std::int32_t>& vertexLabel,
-  const double* variation, const double* density, double sigma)
+/// Every cell's corners in vtkPolyData's cell order (verts, lines, polys, strips), and where its polygons lie.
+struct CellCorners
 {
-  // Cell labels, in vtkPolyData's cell order (verts, lines, polys, strips).
   std::vector<std::int64_t> offsets{ 0 }, connectivity;
-  for (vtkCellArray* cells : { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
+  std::size_t firstPolygon = 0, polygons = 0;
+
+  explicit CellCorners(vtkPolyData* input)
   {
-    if (!cells)
+    for (vtkCellArray* cells : { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
     {
-      continue;
-    }
-    auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(cells->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      vtkIdType size;
-      const vtkIdType* ids;
-      it->GetCurrentCell(size, ids);
-      connectivity.insert(connectivity.end(), ids, ids + size);
-      offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+      if (cells == input->GetPolys())
+      {
+        this->firstPolygon = this->offsets.size() - 1;
+        this->polygons = cells ? static_cast<std::size_t>(cells->GetNumberOfCells()) : 0;
+      }
+      if (!cells)
+      {
+        continue;
+      }
+      auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(cells->NewIterator());
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+      {
+        vtkIdType size;
+        const vtkIdType* ids;
+        it->GetCurrentCell(size, ids);
+        this->connectivity.insert(this->connectivity.end(), ids, ids + size);
+        this->offsets.push_back(static_cast<std::int64_t>(this->connectivity.size()));
+      }
     }
   }
-  const std::vector<std::int32_t> faceLabels = lps::majorityFaceLabels(offsets, connectivity, vertexLabel);
+
+  /// The polygons alone, as offsets from 0 and their corners.
+  void polygonLists(std::vector<std::int64_t>& polygonOffsets, std::vector<std::int64_t>& corners) const
+  {
+    const std::int64_t begin = this->offsets[this->firstPolygon];
+    polygonOffsets.assign(this->offsets.begin() + this->firstPolygon,
+      this->offsets.begin() + this->firstPolygon + this->polygons + 1);
+    for (std::int64_t& offset : polygonOffsets)
+    {
+      offset -= begin;
+    }
+    corners.assign(this->connectivity.begin() + begin, this->connectivity.begin() + begin + polygonOffsets.back());
+  }
+};
+
+/// The face labels of the polygons made edge-connected per label (serial: connectSegments on the whole mesh).
+using SegmentConnector = std::function<std::vector<std::int32_t>(const std::vector<std::int64_t>& offsets,
+  const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
+  std::vector<std::int32_t>& vertexLabel)>;
+
+lps::Points pointPositions(vtkPolyData* input)
+{
+  lps::Points positions(input->GetNumberOfPoints(), 3);
+  for (vtkIdType k = 0; k < input->GetNumberOfPoints(); ++k)
+  {
+    input->GetPoint(k, positions.row(k).data());
+  }
+  return positions;
+}
+
+/// The output: the input with SegmentId on points and cells (the majority of each cell's corners), N and D. With a
+/// connector, the polygons' labels are made edge-connected and the point labels follow them (the majority of each
+/// point's polygons).
+void attachSegmentation(vtkPolyData* input, vtkPolyData* output, std::vector<std::int32_t> vertexLabel,
+  const double* variation, const double* density, double sigma, const SegmentConnector& connector)
+{
+  const CellCorners cells(input);
+  std::vector<std::int32_t> faceLabels = lps::majorityFaceLabels(cells.offsets, cells.connectivity, vertexLabel);
+  if (connector)
+  {
+    std::vector<std::int64_t> offsets, corners;
+    cells.polygonLists(offsets, corners);
+    const std::vector<std::int32_t> polygonLabels = connector(offsets, corners,
+      std::vector<std::int32_t>(faceLabels.begin() + cells.firstPolygon,
+        faceLabels.begin() + cells.firstPolygon + cells.polygons),
+      vertexLabel);
+    faceLabels = lps::majorityFaceLabels(cells.offsets, cells.connectivity, vertexLabel); // verts, lines, strips
+    std::copy(polygonLabels.begin(), polygonLabels.end(), faceLabels.begin() + cells.firstPolygon);
+  }
   const vtkIdType n = input->GetNumberOfPoints();
   output->ShallowCopy(input);
   auto pointLabels = vtkSmartPointer<vtkIntArray>::New();
@@ -69,10 +129,118 @@ void attachSegmentation(vtkPolyData* input, vtkPolyData* output, const std::vect
   output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("SegmentationSigma", &sigma, 1));
 }
 
+/// connectSegments on the whole distributed mesh (collective): every process sends its polygons (corners as global
+/// ids), their labels and its points to process 0, which joins the islands and answers each process with the new
+/// labels of its polygons and points. Ordered by ids, as the serial run is, so equal ids give the serial labels.
+std::vector<std::int32_t> connectDistributed(const lps::vtk::ProcessGroup& group, vtkPolyData* input,
+  const std::vector<std::int64_t>& pointIds, const std::vector<std::int64_t>& offsets,
+  const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
+  std::vector<std::int32_t>& vertexLabel)
+{
+  const int size = group.size();
+  std::vector<std::vector<std::int64_t>> ids(size);
+  std::vector<std::vector<double>> values(size);
+  ids[0] = { static_cast<std::int64_t>(faceLabel.size()), static_cast<std::int64_t>(pointIds.size()) };
+  for (std::size_t f = 0; f < faceLabel.size(); ++f)
+  {
+    ids[0].push_back(offsets[f + 1] - offsets[f]);
+    for (std::int64_t k = offsets[f]; k < offsets[f + 1]; ++k)
+    {
+      ids[0].push_back(pointIds[corners[k]]);
+    }
+    ids[0].push_back(faceLabel[f]);
+  }
+  for (std::size_t k = 0; k < pointIds.size(); ++k)
+  {
+    ids[0].push_back(pointIds[k]);
+    ids[0].push_back(vertexLabel[k]);
+    double xyz[3];
+    input->GetPoint(static_cast<vtkIdType>(k), xyz);
+    values[0].insert(values[0].end(), xyz, xyz + 3);
+  }
+  const auto gatheredIds = group.allToAll(ids);
+  const auto gatheredValues = group.allToAll(values);
+  std::vector<std::vector<std::int64_t>> answers(size);
+  if (group.rank() == 0)
+  {
+    // The whole mesh: vertices in ascending id order, each polygon once.
+    std::vector<std::int64_t> allIds;
+    for (int r = 0; r < size; ++r)
+    {
+      const std::vector<std::int64_t>& in = gatheredIds[r];
+      const std::size_t points = static_cast<std::size_t>(in[1]), at = in.size() - 2 * points;
+      for (std::size_t k = 0; k < points; ++k)
+      {
+        allIds.push_back(in[at + 2 * k]);
+      }
+    }
+    std::sort(allIds.begin(), allIds.end());
+    allIds.erase(std::unique(allIds.begin(), allIds.end()), allIds.end());
+    const auto row = [&](std::int64_t id) {
+      return std::lower_bound(allIds.begin(), allIds.end(), id) - allIds.begin();
+    };
+    lps::Points positions(static_cast<Eigen::Index>(allIds.size()), 3);
+    std::vector<std::int32_t> wholeVertexLabel(allIds.size(), 0);
+    std::vector<std::int64_t> wholeOffsets{ 0 }, wholeCorners;
+    std::vector<std::int32_t> wholeLabel;
+    std::map<std::vector<std::int64_t>, std::int64_t> faceOf; // sorted corner ids → polygon
+    std::vector<std::vector<std::int64_t>> facesOf(size), rowsOf(size);
+    for (int r = 0; r < size; ++r)
+    {
+      const std::vector<std::int64_t>& in = gatheredIds[r];
+      const std::size_t faces = static_cast<std::size_t>(in[0]), points = static_cast<std::size_t>(in[1]);
+      std::size_t at = 2;
+      for (std::size_t f = 0; f < faces; ++f)
+      {
+        const std::size_t count = static_cast<std::size_t>(in[at++]);
+        std::vector<std::int64_t> key(in.begin() + at, in.begin() + at + count);
+        std::sort(key.begin(), key.end());
+        const auto [it, inserted] = faceOf.emplace(key, static_cast<std::int64_t>(wholeLabel.size()));
+        if (inserted)
+        {
+          for (std::size_t k = 0; k < count; ++k)
+          {
+            wholeCorners.push_back(row(in[at + k]));
+          }
+          wholeOffsets.push_back(static_cast<std::int64_t>(wholeCorners.size()));
+          wholeLabel.push_back(static_cast<std::int32_t>(in[at + count]));
+        }
+        facesOf[r].push_back(it->second);
+        at += count + 1;
+      }
+      for (std::size_t k = 0; k < points; ++k, at += 2)
+      {
+        const auto v = row(in[at]);
+        rowsOf[r].push_back(v);
+        wholeVertexLabel[v] = static_cast<std::int32_t>(in[at + 1]);
+        positions.row(v) = Eigen::Map<const Eigen::RowVector3d>(gatheredValues[r].data() + 3 * k);
+      }
+    }
+    std::vector<std::int32_t>& connected = wholeLabel;
+    lps::connectSegmentLabels(wholeOffsets, wholeCorners, positions, connected, wholeVertexLabel, allIds);
+    for (int r = 0; r < size; ++r)
+    {
+      for (const std::int64_t f : facesOf[r])
+      {
+        answers[r].push_back(connected[f]);
+      }
+      for (const std::int64_t v : rowsOf[r])
+      {
+        answers[r].push_back(wholeVertexLabel[v]);
+      }
+    }
+  }
+  const std::vector<std::int64_t> answer = group.allToAll(answers)[0];
+  std::vector<std::int32_t> polygonLabels(answer.begin(), answer.begin() + faceLabel.size());
+  std::copy(answer.begin() + faceLabel.size(), answer.end(), vertexLabel.begin());
+  return polygonLabels;
+}
+
 /// Steps 1–3 on each process's piece, step 4 on process 0 over the gathered segment graph (collective).
 /// level: M of the piece's points; sigma ≤ 0: the mesh's mean edge length. Returns false after reporting.
 bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
-  vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options, int& segments)
+  vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options, bool connect,
+  int& segments)
 {
   lps::vtk::DistributedSurface surface;
   if (!surface.build(filter, input, controller))
@@ -139,7 +307,7 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   {
     ids[0].push_back(edge.a);
     ids[0].push_back(edge.b);
-    values[0].push_back(edge.strength);
+    values[0].insert(values[0].end(), { edge.strength, edge.length, edge.concavity });
   }
   const auto gatheredIds = group.allToAll(ids);
   const auto gatheredValues = group.allToAll(values);
@@ -162,7 +330,8 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
       for (std::size_t e = 0; e < edges; ++e)
       {
         parts[r].graph.edges.push_back({ static_cast<std::int32_t>(in[2 + 2 * keys + 2 * e]),
-          static_cast<std::int32_t>(in[3 + 2 * keys + 2 * e]), x[2 * keys + e] });
+          static_cast<std::int32_t>(in[3 + 2 * keys + 2 * e]), x[2 * keys + 3 * e], x[2 * keys + 3 * e + 1],
+          x[2 * keys + 3 * e + 2] });
       }
     }
     std::vector<std::int64_t> keys;
@@ -198,8 +367,22 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   surface.completePiece(labels.data(), 1);
   surface.completePiece(variation.data(), 1);
   surface.completePiece(density.data(), 1);
+  SegmentConnector connector;
+  if (connect)
+  {
+    std::vector<std::int64_t> pointIds(local.size());
+    for (std::size_t k = 0; k < local.size(); ++k)
+    {
+      pointIds[k] = surface.globalIds()[local[k]];
+    }
+    connector = [&group, input, pointIds](const std::vector<std::int64_t>& offsets,
+                  const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
+                  std::vector<std::int32_t>& vertexLabel) {
+      return connectDistributed(group, input, pointIds, offsets, corners, faceLabel, vertexLabel);
+    };
+  }
   attachSegmentation(input, output, std::vector<std::int32_t>(labels.begin(), labels.end()), variation.data(),
-    density.data(), options.sigma);
+    density.data(), options.sigma, connector);
   return true;
 }
 } // namespace
@@ -225,11 +408,13 @@ int vtkLabelSwopSegmentation::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
-  if (this->NumberOfSegments < 1 || this->NumberOfRings < 0 || !(this->Sigma >= 0.0) || !std::isfinite(this->Sigma))
+  if (this->NumberOfSegments < 1 || this->NumberOfRings < 0 || !(this->Sigma >= 0.0) || !std::isfinite(this->Sigma) ||
+    !(this->CreaseWeight >= 0.0) || !std::isfinite(this->CreaseWeight))
   {
     vtkErrorMacro("NumberOfSegments is " << this->NumberOfSegments << ", NumberOfRings " << this->NumberOfRings
-                                         << ", Sigma " << this->Sigma
-                                         << "; use ≥ 1 segments, ≥ 0 rings and Sigma ≥ 0 (0: the signature's σ).");
+                                         << ", Sigma " << this->Sigma << ", CreaseWeight " << this->CreaseWeight
+                                         << "; use ≥ 1 segments, ≥ 0 rings, Sigma ≥ 0 (0: the signature's σ) and "
+                                            "CreaseWeight ≥ 0.");
     return 0;
   }
   lps::vtk::TriangleMeshView mesh;
@@ -293,6 +478,7 @@ int vtkLabelSwopSegmentation::RequestData(
   options.numberOfSegments = this->NumberOfSegments;
   options.numberOfRings = this->NumberOfRings;
   options.mode = this->ExemplarMode == EXEMPLARS_AT_MINIMA ? lps::ExemplarMode::Minima : lps::ExemplarMode::Maxima;
+  options.creaseWeight = this->CreaseWeight;
   options.merge = this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? lps::MergeCriterion::BoundaryDensity
                                                                      : lps::MergeCriterion::SignatureWard;
   // σ: Sigma, else the signature's (LPSSigma, the same on every process of a distributed run), else the mesh's
@@ -315,7 +501,8 @@ int vtkLabelSwopSegmentation::RequestData(
       options.sigma = 0.0; // every process then uses the global mean edge length
     }
     // Abort requests are not honoured here: a process that stopped alone would leave the others waiting.
-    if (!distributedSegmentation(this, this->Controller, input, output, level, options, segments))
+    if (!distributedSegmentation(
+          this, this->Controller, input, output, level, options, this->ConnectSegments != 0, segments))
     {
       return 0;
     }
@@ -349,8 +536,18 @@ int vtkLabelSwopSegmentation::RequestData(
       return 0;
     }
     segments = result.segments;
+    SegmentConnector connector;
+    if (this->ConnectSegments)
+    {
+      connector = [&mesh](const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& corners,
+                    const std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel) {
+        std::vector<std::int32_t> connected(faceLabel);
+        lps::connectSegmentLabels(offsets, corners, mesh.positions, connected, vertexLabel);
+        return connected;
+      };
+    }
     attachSegmentation(input, output, result.vertexLabel, result.variation.data(), result.density.data(),
-      options.sigma);
+      options.sigma, connector);
   }
   if (segments > this->NumberOfSegments)
   {
@@ -371,4 +568,6 @@ void vtkLabelSwopSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ExemplarMode: " << (this->ExemplarMode == EXEMPLARS_AT_MINIMA ? "Minima" : "Maxima") << "\n";
   os << indent << "MergeCriterion: "
      << (this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? "BoundaryDensity" : "SignatureWard") << "\n";
+  os << indent << "CreaseWeight: " << this->CreaseWeight << "\n";
+  os << indent << "ConnectSegments: " << this->ConnectSegments << "\n";
 }

@@ -7,8 +7,10 @@
  * the paper's literal Maxima reading); adjacent segments merge until NumberOfSegments remain, by the least Ward cost
  * of their mean M (default) or by the paper's boundary density rule. See Filters/Core/LabelSwopSegmentation.h and the
  * README for the measured comparison. Output: the input mesh with the point and cell arrays "SegmentId" (labels
- * 0..n−1 by decreasing vertex count; a cell takes the majority label of its points, ties to the smaller label) and the
- * point arrays "LocalVariation" (N) and "Density" (D). The signature array is chosen with SetInputArrayToProcess
+ * 0..n−1 by decreasing vertex count; a cell takes the majority label of its points, ties to the smaller label; with
+ * ConnectSegments, the default, each segment's polygons are then made one edge-connected piece and the points take
+ * the majority label of their polygons, see Filters/Core/ConnectedSegments.h) and the point arrays "LocalVariation"
+ * (N) and "Density" (D). The signature array is chosen with SetInputArrayToProcess
  * (default "LPS").
  */
 #ifndef vtkLabelSwopSegmentation_h
@@ -45,7 +47,8 @@ public:
   ///@}
 
   ///@{
-  /// h, the signature level used, 1-based like the paper's δ index (default 15).
+  /// h, the signature level used, 1-based like the paper's δ index (default 10: chosen by cross-validation on the
+  /// Princeton benchmark, see the README).
   vtkSetMacro(Level, int);
   vtkGetMacro(Level, int);
   ///@}
@@ -76,6 +79,25 @@ public:
   ///@}
 
   ///@{
+  /// c ≥ 0: the Ward cost of merging two segments becomes n_a n_b / (n_a + n_b) · ((μ_a − μ_b)² / V + c θ̄), θ̄ the
+  /// mean concave dihedral angle (radians) over the mesh edges that cross their common boundary and V the variance
+  /// of the climb's segment means, so that parts meeting at concave creases merge last. 0: the plain Ward cost.
+  /// Ignored by MERGE_BY_BOUNDARY_DENSITY.
+  vtkSetMacro(CreaseWeight, double);
+  vtkGetMacro(CreaseWeight, double);
+  ///@}
+
+  ///@{
+  /// On (default): every segment is one edge-connected piece of faces. The cell labels of each segment's smaller
+  /// pieces (islands) join the neighbouring segment they share the longest boundary with, and the point labels
+  /// follow the cells (the majority of each point's polygons). Off: the cells take the majority of their points'
+  /// labels, which can leave islands.
+  vtkSetMacro(ConnectSegments, vtkTypeBool);
+  vtkGetMacro(ConnectSegments, vtkTypeBool);
+  vtkBooleanMacro(ConnectSegments, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// The processes a partitioned mesh is spread over; default: the global controller (pvbatch's MPI controller).
   /// Distributed, each process climbs on its own vertices (with an nr-ring halo) and one process merges the small
   /// segment graph; ties are broken by GlobalIds, so ids equal to the serial point ids give the serial result.
@@ -90,11 +112,13 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfSegments = 4;
-  int Level = 15;
+  int Level = 10;
   int NumberOfRings = 3;
   double Sigma = 0.0;
   int ExemplarMode = EXEMPLARS_AT_MINIMA;
   int MergeCriterion = MERGE_BY_SIGNATURE_WARD;
+  double CreaseWeight = 0.0;
+  vtkTypeBool ConnectSegments = 1;
   vtkMultiProcessController* Controller = nullptr;
 
 private:

@@ -2,6 +2,7 @@
 
 #include "DistributedLaplacianPyramid.h"
 #include "LaplacianPyramidSignature.h"
+#include "RobustSignature.h"
 #include "lpsDistributedSurface.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -169,6 +170,11 @@ int vtkLaplacianPyramidSignature::RequestData(
     return 0;
   }
 
+  if (this->Robust)
+  {
+    return this->RequestRobust(input, output);
+  }
+
   lps::SignatureOptions options;
   options.numberOfLevels = this->NumberOfLevels;
   options.sigmaFactor = this->SigmaFactor;
@@ -291,6 +297,84 @@ int vtkLaplacianPyramidSignature::RequestData(
   return 1;
 }
 
+int vtkLaplacianPyramidSignature::RequestRobust(vtkPolyData* input, vtkPolyData* output)
+{
+  if (this->RobustNumberOfLevels < 1)
+  {
+    vtkErrorMacro("RobustNumberOfLevels is " << this->RobustNumberOfLevels << "; set it to 1 or more (default 16).");
+    return 0;
+  }
+  if (!(this->RobustDiffusionFactor > 0.0) || !std::isfinite(this->RobustDiffusionFactor))
+  {
+    vtkErrorMacro("RobustDiffusionFactor is " << this->RobustDiffusionFactor
+                                              << "; set a finite fraction of the area > 0 (default 5e-5).");
+    return 0;
+  }
+  lps::vtk::TriangleMeshView mesh;
+  int finishedWith = 0;
+  switch (lps::vtk::startSurface(this, this->Controller, input, output, "the signature", mesh, finishedWith))
+  {
+    case lps::vtk::SurfaceStart::Finished: return finishedWith;
+    case lps::vtk::SurfaceStart::Distributed:
+      vtkErrorMacro("Robust runs on one process: its sparse factorisation spans the whole mesh. Turn Robust off "
+                    "(default), or gather the mesh onto one process.");
+      return 0;
+    case lps::vtk::SurfaceStart::Serial: break;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  const int m = this->RobustNumberOfLevels;
+  vtkSmartPointer<vtkDoubleArray> signature = lps::vtk::newLargeDoubleArray("LPS", 2 * m, n);
+  for (int k = 0; k < m; ++k)
+  {
+    signature->SetComponentName(2 * k, ("S" + std::to_string(k + 1) + "+").c_str());
+    signature->SetComponentName(2 * k + 1, ("S" + std::to_string(k + 1) + "-").c_str());
+  }
+  vtkSmartPointer<vtkDoubleArray> delta = this->OutputDeltaCoordinates ? newDeltaArray(m, n) : nullptr;
+  lps::RobustSignatureResult result;
+  try
+  {
+    this->UpdateProgress(0.0);
+    const lps::RobustOperators operators = lps::buildRobustOperators(mesh.positions, mesh.triangles);
+    lps::RobustSignatureOptions options;
+    options.numberOfLevels = m;
+    options.diffusionFactor = this->RobustDiffusionFactor;
+    options.keepDelta = this->OutputDeltaCoordinates;
+    result = lps::robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, options,
+      signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr, nullptr, lps::vtk::smpParallelFor(),
+      [this](double fraction) {
+        this->UpdateProgress(fraction);
+        return !this->GetAbortExecute();
+      });
+  }
+  catch (const lps::Cancelled&)
+  {
+    return 1; // aborted on request: empty output
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Robust 3DLPS failed: " << e.what());
+    return 0;
+  }
+  this->OperatorBuildSeconds = 0.0;
+  this->LevelsSeconds = result.seconds;
+  this->ReusedOperators = false;
+  output->ShallowCopy(input);
+  output->GetPointData()->AddArray(signature);
+  output->GetPointData()->SetActiveScalars("LPS");
+  if (delta)
+  {
+    output->GetPointData()->AddArray(delta);
+  }
+  const double robust = 1.0, scale = std::sqrt(result.area);
+  const double sigma = std::sqrt(2.0 * this->RobustDiffusionFactor * result.area);
+  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSRobust", &robust, 1));
+  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray(
+    "LPSDiffusionTimes", result.levelTimes.data(), static_cast<vtkIdType>(result.levelTimes.size())));
+  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSSigma", &sigma, 1));
+  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSScale", &scale, 1));
+  return 1;
+}
+
 void vtkLaplacianPyramidSignature::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -301,5 +385,8 @@ void vtkLaplacianPyramidSignature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LaplacianWeights: " << (this->LaplacianWeights == LAPLACIAN_FIXED ? "Fixed" : "Updated") << "\n";
   os << indent << "ScaleNormalization: " << this->ScaleNormalization << "\n";
   os << indent << "OutputDeltaCoordinates: " << this->OutputDeltaCoordinates << "\n";
+  os << indent << "Robust: " << this->Robust << "\n";
+  os << indent << "RobustNumberOfLevels: " << this->RobustNumberOfLevels << "\n";
+  os << indent << "RobustDiffusionFactor: " << this->RobustDiffusionFactor << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
 }

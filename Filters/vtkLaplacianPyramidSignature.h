@@ -23,6 +23,16 @@
  * (the vertices within 3σ and the 1-rings of its own), which gives every vertex the serial run's values up to
  * summation order. Vertices are matched across processes by the GlobalIds point attribute, or by their exact
  * coordinates when there is none. GaussianWeights Updated is refused there, and G is not kept between runs.
+ *
+ * Robust (off by default): the resolution-robust signature of Filters/Core/RobustSignature.h instead, whose scales
+ * are fractions of the surface area A, so that the same shape gives nearly the same values at any triangulation and
+ * resolution: RobustNumberOfLevels implicit heat steps C_k = (M + tL)^{-1} M C_{k-1}, t = RobustDiffusionFactor × A
+ * (cotangent stiffness L, lumped mass M, one sparse factorisation, no eigendecomposition); h_k = (C_{k-1} − C_k)·n_k
+ * / √A; "LPS" then holds 2 × RobustNumberOfLevels components S1+, S1-, S2+, ... = max(h_k, 0), max(−h_k, 0).
+ * NumberOfLevels, SigmaFactor, Sigma, GaussianWeights, LaplacianWeights and ScaleNormalization do not apply. Field
+ * data: "LPSRobust" (1; absent in the default mode), "LPSDiffusionTimes" (t_k / A per level), "LPSSigma" (√(2t), the
+ * width of the Gaussian one step smooths like, mesh units) and "LPSScale" (√A). One process only: a mesh spread over
+ * several processes is refused. Documentation/robustness.md has the measurements that chose the defaults.
  */
 #ifndef vtkLaplacianPyramidSignature_h
 #define vtkLaplacianPyramidSignature_h
@@ -111,6 +121,25 @@ public:
   ///@}
 
   ///@{
+  /// The resolution-robust signature instead of the paper's (off by default; see the class description).
+  vtkSetMacro(Robust, bool);
+  vtkGetMacro(Robust, bool);
+  vtkBooleanMacro(Robust, bool);
+  ///@}
+
+  ///@{
+  /// Robust mode: the number of heat steps m (≥ 1, default 16); "LPS" gets 2m components.
+  vtkSetMacro(RobustNumberOfLevels, int);
+  vtkGetMacro(RobustNumberOfLevels, int);
+  ///@}
+
+  ///@{
+  /// Robust mode: the time of one heat step as a fraction of the surface area (> 0, default 5e-5).
+  vtkSetMacro(RobustDiffusionFactor, double);
+  vtkGetMacro(RobustDiffusionFactor, double);
+  ///@}
+
+  ///@{
   /// Wall times of the last run: topology and Gaussian operator build, and the levels (seconds).
   vtkGetMacro(OperatorBuildSeconds, double);
   vtkGetMacro(LevelsSeconds, double);
@@ -148,6 +177,9 @@ protected:
   int LaplacianWeights = LAPLACIAN_UPDATED;
   int ScaleNormalization = NORMALIZATION_NONE;
   bool OutputDeltaCoordinates = false;
+  bool Robust = false;
+  int RobustNumberOfLevels = 16;
+  double RobustDiffusionFactor = 5e-5;
   double OperatorBuildSeconds = 0.0;
   double LevelsSeconds = 0.0;
   bool ReusedOperators = false;
@@ -156,6 +188,7 @@ protected:
   vtkIdType HaloVertices = 0;
 
 private:
+  int RequestRobust(vtkPolyData* input, vtkPolyData* output);
 
   struct OperatorCache;
   std::unique_ptr<OperatorCache> Cache;

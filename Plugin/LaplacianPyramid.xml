@@ -66,6 +66,23 @@
         <BooleanDomain name="bool"/>
         <Documentation>Also output the highpass vectors δ_k as the point array LPSDelta (3 components per level).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Robust" command="SetRobust" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Resolution-robust signature (default off): RobustNumberOfLevels implicit heat steps C_k = (M + tL)^-1 M C_k-1 with t = RobustDiffusionFactor × surface area (cotangent stiffness L, lumped mass M, one sparse factorisation, no eigendecomposition); LPS then holds 2 values per level, the part of (C_k-1 − C_k)·normal / √area above and below 0. The same shape gives nearly the same values at any triangulation and resolution. The pyramid and paper-reading properties do not apply. One process only.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RobustNumberOfLevels" command="SetRobustNumberOfLevels" number_of_elements="1" default_values="16" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100"/>
+        <Documentation>Robust mode: the number of heat steps m (≥ 1, default 16); LPS gets 2m components.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RobustDiffusionFactor" command="SetRobustDiffusionFactor" number_of_elements="1" default_values="5e-5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-7" max="1e-2"/>
+        <Documentation>Robust mode: the time of one heat step as a fraction of the surface area (> 0, default 5e-5, chosen by leave-one-class-out cross-validation on TOSCA).</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Robust mode">
+        <Property name="Robust"/>
+        <Property name="RobustNumberOfLevels"/>
+        <Property name="RobustDiffusionFactor"/>
+      </PropertyGroup>
       <PropertyGroup label="Pyramid">
         <Property name="NumberOfLevels"/>
         <Property name="SigmaFactor"/>
@@ -189,9 +206,26 @@
         <IntRangeDomain name="range" min="0" max="50"/>
         <Documentation>nr, the outermost ring: the output has m (nr + 1) components.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Robust" command="SetRobust" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Heat averages in surface units instead of hop rings (default off): X_0 = the signature, X_j = max(0, (M + sL)^-1 M X_j-1) for j = 1..RobustNumberOfScales, s = RobustDiffusionFactor × surface area; X_j averages over a disc of radius about √(4js), weighted by area, whatever the sampling. Output m (nr + 1) components, scale-major. Pair it with the robust Laplacian Pyramid Signature. NumberOfRings does not apply. One process only.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RobustNumberOfScales" command="SetRobustNumberOfScales" number_of_elements="1" default_values="8" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="50"/>
+        <Documentation>Robust mode: the number of averaging scales nr (≥ 0, default 8); the output has m (nr + 1) components.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RobustDiffusionFactor" command="SetRobustDiffusionFactor" number_of_elements="1" default_values="4e-3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-7" max="1e-1"/>
+        <Documentation>Robust mode: the time of one averaging step as a fraction of the surface area (> 0, default 4e-3, chosen by leave-one-class-out cross-validation on TOSCA).</Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Context">
         <Property name="SelectInputArray"/>
         <Property name="NumberOfRings"/>
+      </PropertyGroup>
+      <PropertyGroup label="Robust mode">
+        <Property name="Robust"/>
+        <Property name="RobustNumberOfScales"/>
+        <Property name="RobustDiffusionFactor"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Laplacian Pyramid"/>
@@ -236,7 +270,7 @@
         <IntRangeDomain name="range" min="1" max="50"/>
         <Documentation>n, the segments wanted. A mesh with more connected parts than n keeps one segment per part (with a warning).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="15">
+      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="1" max="30"/>
         <Documentation>h, the signature level used, 1-based like the paper's delta index (the signature must have at least h levels).</Documentation>
       </IntVectorProperty>
@@ -262,14 +296,24 @@
         </EnumerationDomain>
         <Documentation>Signature Ward (default): join the adjacent pair whose union least increases the spread of M (Ward's criterion on vertex counts). Boundary Density: the paper's rule, join the pair whose weakest common-boundary vertex has the largest D (mirrored in Minima mode).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="CreaseWeight" command="SetCreaseWeight" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>c, at least 0: the Ward cost of a merge grows by c times the mean concave dihedral angle (radians) of the common boundary, so that parts meeting at concave creases merge last. 0 (default): the plain Ward cost. Ignored by Boundary Density.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ConnectSegments" command="SetConnectSegments" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>On (default): every segment is one edge-connected piece of faces; a segment's smaller pieces join the neighbouring segment they share the longest boundary with, and the point labels follow the cells. Off: each cell takes the majority label of its points, which can leave islands.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Segmentation">
         <Property name="NumberOfSegments"/>
         <Property name="Level"/>
         <Property name="NumberOfRings"/>
+        <Property name="ConnectSegments"/>
       </PropertyGroup>
       <PropertyGroup label="Reading of the paper">
         <Property name="ExemplarMode"/>
         <Property name="MergeCriterion"/>
+        <Property name="CreaseWeight"/>
         <Property name="Sigma"/>
         <Property name="SelectInputArray"/>
       </PropertyGroup>
@@ -443,16 +487,18 @@
         short_help="Best view by the sum of f over the visible vertices.">
         U(P) is the sum of f(v) over the vertices visible from P; f is a level of LPS, the rank sum of all levels
         (the paper's Eq. 9) or any point array. The camera sits at c + D d (c, r: centre and half-diagonal of the
-        bounding box, D = r / sin(ViewAngle / 2)), looking at c. Visibility is rendered offscreen (an ID buffer of
+        bounding box, D = r / sin(ViewAngle / 2)), looking at c. Visibility (the property of that name) is an exact
+        ray cast on meshes of at most 1000 vertices (no rendering) and, above, rendered offscreen (an ID buffer of
         ImageSize pixels): a vertex is visible when one of its triangles shows at its pixel or one of the 8 around
         it. The search scores NumberOfCandidateViews evenly spread views, then refines the best 3 by a pattern
         search until its step is under SearchTolerance degrees. Port 0: the mesh with point arrays Visible and
         ViewFunction (f) and field data BestViewPosition, BestViewFocalPoint, BestViewUp, BestViewAngle,
-        BestViewScore. Port 1: every evaluated viewpoint with its ViewScore. To look through the best view, copy
+        BestViewScore, BestViewVisibility (the rule used: 1 ID buffer, 2 ray cast). Port 1: every evaluated viewpoint with its ViewScore. To look through the best view, copy
         these into the render view's camera (Examples/Python/paraview_bestview.py does).
         On a pvserver or pvbatch under mpiexec, after D3 and Extract Surface, it runs distributed without gathering
         the mesh: each rank renders its own triangles, the depth buffers are composited, and every rank scores the
-        same views, with the serial run's best view; port 1 is on rank 0 only.
+        same views, with the serial run's best view; port 1 is on rank 0 only. The ray cast runs distributed too
+        (each rank casts every vertex's ray against its own triangles), with the serial run's views.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -504,9 +550,17 @@
         <BooleanDomain name="bool"/>
         <Documentation>Score 2562 evenly spread views and no refinement: the reference, about 10 times slower than the default search (8 to 15 times on the bundled meshes).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Visibility" command="SetVisibility" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="ID Buffer"/>
+          <Entry value="2" text="Ray Cast"/>
+        </EnumerationDomain>
+        <Documentation>Which vertices count as visible from a view. Ray Cast: exact, a vertex is visible when no triangle meets the segment from the camera to it (no rendering, no display needed). ID Buffer: rendered, a vertex is visible when one of its triangles shows at its pixel or one of the 8 around it; it misses vertices on silhouettes, which on coarse meshes are a large share of U (the chosen view scored down to 0.92 of the exact best on the bundled teapot). Automatic (default): Ray Cast on meshes of at most 1000 vertices, where a view's ray cast costs at most about 1 ms (a tenth of an ID-buffer frame under software OpenGL, about one on a GPU), else ID Buffer. Under software OpenGL (Xvfb) the ray cast is the cheaper rule up to 40000 vertices and more: choose Ray Cast there. The rule used is the field data BestViewVisibility (1 ID buffer, 2 ray cast).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ImageSize" command="SetImageSize" number_of_elements="1" default_values="512" panel_visibility="advanced">
         <IntRangeDomain name="range" min="16" max="4096"/>
-        <Documentation>The side of the square offscreen ID-buffer image, in pixels. Vertices smaller than a pixel may be missed.</Documentation>
+        <Documentation>The side of the square offscreen ID-buffer image, in pixels (unused by the ray cast). Vertices smaller than a pixel may be missed.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ViewAngle" command="SetViewAngle" number_of_elements="1" default_values="30" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" max="170"/>
@@ -538,6 +592,7 @@
       <PropertyGroup label="Camera and visibility">
         <Property name="ViewAngle"/>
         <Property name="ReferenceUp"/>
+        <Property name="Visibility"/>
         <Property name="ImageSize"/>
       </PropertyGroup>
       <OutputPort name="Mesh" index="0"/>

@@ -338,6 +338,7 @@ inline const std::vector<OptionSpec> SignatureOptionSpecs = {
   { "--normalize", "none|edge|area", "divide S by the mean edge length or sqrt area (default none)" },
   { "--gaussian", "fixed|updated", "G built once, or rebuilt on each level's positions (default fixed)" },
   { "--laplacian", "updated|fixed", "cotangent weights of each level, or of the input only (default updated)" },
+  { "--robust", "", "robust to the triangulation: scales in surface units; overrides the above (default off)" },
 };
 
 inline std::vector<std::string> namesOf(const std::vector<OptionSpec>& specs)
@@ -378,6 +379,7 @@ inline vtkSmartPointer<vtkLaplacianPyramidSignature> signatureFilter(const Argum
     { { "updated", vtkLaplacianPyramidSignature::LAPLACIAN_UPDATED },
       { "fixed", vtkLaplacianPyramidSignature::LAPLACIAN_FIXED } },
     vtkLaplacianPyramidSignature::LAPLACIAN_UPDATED));
+  filter->SetRobust(args.flag("--robust"));
   return filter;
 }
 

@@ -73,9 +73,9 @@ Steps (--steps, comma-separated; they run in this order; default signature,conte
 
 Options (the commands' own names and defaults; renamed where two steps share a name):
   signature   --levels 30  --sigma-factor 1.0  --sigma S  --normalize none|edge|area
-              --gaussian fixed|updated  --laplacian updated|fixed
+              --gaussian fixed|updated  --laplacian updated|fixed  --robust (signature and context)
   context     --rings 10
-  segment     -n N | --segments N (required with this step)  --segment-level 15 (segment's --level)
+  segment     -n N | --segments N (required with this step)  --segment-level 10 (segment's --level)
               --segment-rings 3 (segment's --rings)  --density-sigma S  --exemplars minima|maxima
               --merge ward|boundary
   bestview    --function level|ranksum  --view-level 1 (bestview's --level)  --views 42  --size 512
@@ -226,6 +226,10 @@ struct Pipeline
     }
     // Always explicit: withContext keeps a ContextLPS the input already has unless --rings is given.
     this->contextOptions.options["--rings"] = std::to_string(args.integer("--rings", 10));
+    if (args.flag("--robust"))
+    {
+      this->contextOptions.options["--robust"] = "1";
+    }
     // Every step's options are checked, chosen or not, so that a typo never waits for the step to be chosen.
     if (steps.segment && !args.get("-n") && !args.get("--segments"))
     {
@@ -249,7 +253,8 @@ struct Pipeline
     vtkLaplacianPyramidSignature* s = this->signature;
     out << "signature(levels=" << s->GetNumberOfLevels() << " sigma-factor=" << s->GetSigmaFactor()
         << " sigma=" << s->GetSigma() << " normalize=" << s->GetScaleNormalization()
-        << " gaussian=" << s->GetGaussianWeights() << " laplacian=" << s->GetLaplacianWeights() << ")";
+        << " gaussian=" << s->GetGaussianWeights() << " laplacian=" << s->GetLaplacianWeights()
+        << (s->GetRobust() ? " robust=1" : "") << ")";
     if (this->steps.context)
     {
       out << " context(rings=" << *this->contextOptions.get("--rings") << ")";

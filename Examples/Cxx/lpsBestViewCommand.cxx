@@ -61,6 +61,10 @@ vtkSmartPointer<vtkBestViewSelector> bestViewSelector(const Arguments& args)
   selector->SetImageSize(args.integer("--size", 512));
   selector->SetViewAngle(args.number("--view-angle", 30.0));
   selector->SetSearchTolerance(args.number("--tolerance", 0.5));
+  selector->SetVisibility(args.choice("--visibility",
+    { { "auto", vtkBestViewSelector::VISIBILITY_AUTOMATIC }, { "id-buffer", vtkBestViewSelector::VISIBILITY_ID_BUFFER },
+      { "ray-cast", vtkBestViewSelector::VISIBILITY_RAY_CAST } },
+    vtkBestViewSelector::VISIBILITY_AUTOMATIC));
   if (const auto name = args.get("--array"))
   {
     selector->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name->c_str());
@@ -117,6 +121,9 @@ std::string bestViewJson(vtkBestViewSelector* selector)
   json << std::setprecision(12) << "{" << bestViewCamera(selector)
        << ", \"view_angle\": " << field->GetArray("BestViewAngle")->GetTuple1(0)
        << ", \"score\": " << field->GetArray("BestViewScore")->GetTuple1(0)
+       << ", \"visibility\": \""
+       << (selector->GetVisibilityUsed() == vtkBestViewSelector::VISIBILITY_RAY_CAST ? "ray cast" : "ID buffer")
+       << "\""
        << ", \"views_evaluated\": " << selector->GetViewsEvaluated()
        << ", \"seconds\": " << selector->GetSearchSeconds()
        << "}\n";
@@ -137,6 +144,9 @@ const CommandSpec BestViewCommand = { "bestview", "IN -o OUT.png [options]",
               { "--size", "PX", "side of the offscreen image views are scored on, 16..4096 (default 512)" },
               { "--view-angle", "DEG", "the camera's view angle in degrees, in (0, 180) (default 30)" },
               { "--tolerance", "DEG", "the search stops refining below this angle, > 0 (default 0.5)" },
+              { "--visibility", "auto|id-buffer|ray-cast",
+                "which vertices a view sees: exact ray cast, or an offscreen ID buffer; auto = the ray cast up to "
+                "1,000 vertices, the ID buffer above (default auto)" },
               { "--json", "OUT.json", "also write the camera, U and the search's counts as JSON" },
               { "--vtp", "OUT.vtp", "also write the mesh with Visible and ViewFunction" },
               { "--views-vtp", "OUT.vtp", "also write the scored views as points with their U" },

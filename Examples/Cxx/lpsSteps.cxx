@@ -211,6 +211,7 @@ vtkSmartPointer<vtkPolyData> withContext(vtkPolyData* mesh, const Arguments& arg
   }
   auto context = vtkSmartPointer<vtkContextSignature>::New();
   context->SetNumberOfRings(args.integer("--rings", 10));
+  context->SetRobust(args.flag("--robust"));
   context->SetInputData(current);
   if (!updateReportingErrors(context) || context->GetOutput()->GetNumberOfPoints() == 0)
   {
@@ -224,7 +225,7 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
 {
   auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
   segmentation->SetNumberOfSegments(args.integer("-n", 2));
-  segmentation->SetLevel(args.integer("--level", 15));
+  segmentation->SetLevel(args.integer("--level", 10));
   segmentation->SetNumberOfRings(args.integer("--rings", 3));
   segmentation->SetSigma(args.number("--density-sigma", 0.0));
   segmentation->SetExemplarMode(args.choice("--exemplars",
@@ -235,6 +236,8 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
     { { "ward", vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD },
       { "boundary", vtkLabelSwopSegmentation::MERGE_BY_BOUNDARY_DENSITY } },
     vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD));
+  segmentation->SetCreaseWeight(args.number("--crease-weight", 0.0));
+  segmentation->SetConnectSegments(args.choice("--islands", { { "absorb", 1 }, { "keep", 0 } }, 1));
   return segmentation;
 }
 

@@ -5,6 +5,7 @@ add_library(LaplacianPyramidCore STATIC
   CotangentLaplacian.cpp
   GaussianOperator.cpp
   GeodesicBall.cpp
+  ConnectedSegments.cpp
   LabelSwopSegmentation.cpp
   LaplaceBeltrami.cpp
   LaplacianPyramidSignature.cpp
@@ -15,6 +16,7 @@ add_library(LaplacianPyramidCore STATIC
   SegFormat.cpp
   SegmentationMetrics.cpp
   RayVisibility.cpp
+  RobustSignature.cpp
   SpectralSignatures.cpp
   ViewSphere.cpp)
 add_library(LaplacianPyramid::Core ALIAS LaplacianPyramidCore)

@@ -87,6 +87,18 @@ void ballMeasures(const SparseRows& ring, const Points& positions, const std::ve
   });
 }
 
+/// A common boundary in the merge: the least height of its vertices, and the crossing edges' length and concavity.
+struct Boundary
+{
+  double strength, length, concavity;
+  void add(const Boundary& other)
+  {
+    this->strength = std::min(this->strength, other.strength);
+    this->length += other.length;
+    this->concavity += other.concavity;
+  }
+};
+
 struct UnionFind
 {
   std::vector<std::int32_t> parent;
@@ -108,34 +120,116 @@ struct UnionFind
 
 } // namespace
 
+double concaveDihedralAngle(const Points& positions, const Triangles& triangles, const MeshTopology& topology,
+  std::int32_t v, std::int32_t w)
+{
+  // The two triangles at the edge: each with its far corner and whether it runs v → w.
+  std::int32_t found[2] = { -1, -1 }, far[2] = { -1, -1 };
+  bool forward[2] = { false, false };
+  int count = 0;
+  for (std::int64_t e = topology.vertexTriangles.rowStart[v]; e < topology.vertexTriangles.rowStart[v + 1]; ++e)
+  {
+    const std::int32_t t = topology.vertexTriangles.column[e];
+    int at = -1;
+    for (int k = 0; k < 3; ++k)
+    {
+      at = triangles(t, k) == v ? k : at;
+    }
+    const std::int32_t next = triangles(t, (at + 1) % 3), previous = triangles(t, (at + 2) % 3);
+    if ((next != w && previous != w) || (count > 0 && found[0] == t))
+    {
+      continue;
+    }
+    if (count == 2)
+    {
+      return 0.0; // non-manifold
+    }
+    found[count] = t;
+    forward[count] = next == w;
+    far[count] = next == w ? previous : next;
+    ++count;
+  }
+  if (count != 2)
+  {
+    return 0.0;
+  }
+  // Normals from an edge direction fixed by the coordinates, so that both ends (and any numbering) agree.
+  std::int32_t from = v, to = w;
+  const auto pv = positions.row(v), pw = positions.row(w);
+  if (std::lexicographical_compare(pw.data(), pw.data() + 3, pv.data(), pv.data() + 3))
+  {
+    std::swap(from, to);
+  }
+  const Eigen::RowVector3d edge = positions.row(to) - positions.row(from);
+  Eigen::RowVector3d normal[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    const bool runsFromTo = forward[k] == (from == v);
+    normal[k] = (runsFromTo ? 1.0 : -1.0) * edge.cross(positions.row(far[k]) - positions.row(from));
+    const double length = normal[k].norm();
+    if (!(length > 0.0))
+    {
+      return 0.0;
+    }
+    normal[k] /= length;
+  }
+  // Concave (a valley) when each far corner lies on the outer side of the other triangle: (b − a)·(n1 − n2) > 0.
+  const double side = (positions.row(far[1]) - positions.row(far[0])).dot(normal[0] - normal[1]);
+  if (!(side > 0.0))
+  {
+    return 0.0;
+  }
+  return std::atan2(normal[0].cross(normal[1]).norm(), normal[0].dot(normal[1]));
+}
+
 std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const SegmentationOptions& options, int& segments)
 {
   // adjacency[a][b] holds the BoundaryDensity strength of their common boundary (the least height among the
-  // vertices on its common edges); joining two segments takes, per neighbour, the lesser.
+  // vertices on its common edges), its crossing length and concavity; joining two segments takes, per neighbour,
+  // the lesser strength and the sums.
   const std::size_t n = graph.members.size();
-  std::vector<std::unordered_map<std::int32_t, double>> adjacency(n);
+  std::vector<std::unordered_map<std::int32_t, Boundary>> adjacency(n);
   for (const SegmentEdge& edge : graph.edges)
   {
     for (const auto& [a, b] : { std::make_pair(edge.a, edge.b), std::make_pair(edge.b, edge.a) })
     {
-      auto [it, inserted] = adjacency[a].emplace(b, edge.strength);
+      auto [it, inserted] = adjacency[a].emplace(b, Boundary{ edge.strength, edge.length, edge.concavity });
       if (!inserted)
       {
-        it->second = std::min(it->second, edge.strength);
+        it->second.add(Boundary{ edge.strength, edge.length, edge.concavity });
       }
     }
   }
   int count = static_cast<int>(n);
   std::vector<double> members(graph.members), levelSum(graph.levelSum); // per segment: vertex count and Σ M
   const bool ward = options.merge == MergeCriterion::SignatureWard;
+  // The variance of the segments' means about the mesh's mean (vertex-weighted): the unit of (μ_a − μ_b)² when the
+  // crease term is added, so that the crease weight means the same on every mesh.
+  double meanVariance = 0.0;
+  {
+    const double total = std::accumulate(members.begin(), members.end(), 0.0);
+    const double overall = std::accumulate(levelSum.begin(), levelSum.end(), 0.0) / std::max(total, 1.0);
+    for (std::size_t a = 0; a < n; ++a)
+    {
+      const double deviation = levelSum[a] / members[a] - overall;
+      meanVariance += members[a] * deviation * deviation;
+    }
+    meanVariance = meanVariance > 0.0 ? meanVariance / total : 1.0;
+  }
   // The queue is a max-heap on priority: the boundary strength, or minus the Ward cost.
-  const auto priority = [&](std::int32_t a, std::int32_t b, double strength) {
+  const auto priority = [&](std::int32_t a, std::int32_t b, const Boundary& boundary) {
     if (!ward)
     {
-      return strength;
+      return boundary.strength;
     }
     const double difference = levelSum[a] / members[a] - levelSum[b] / members[b];
-    return -members[a] * members[b] / (members[a] + members[b]) * difference * difference;
+    const double harmonic = members[a] * members[b] / (members[a] + members[b]);
+    if (!(options.creaseWeight > 0.0))
+    {
+      return -harmonic * difference * difference;
+    }
+    const double angle = boundary.length > 0.0 ? boundary.concavity / boundary.length : 0.0;
+    return -harmonic * (difference * difference / meanVariance + options.creaseWeight * angle);
   };
   struct Entry
   {
@@ -155,11 +249,11 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
   std::priority_queue<Entry> queue;
   for (std::size_t a = 0; a < n; ++a)
   {
-    for (const auto& [b, strength] : adjacency[a])
+    for (const auto& [b, boundary] : adjacency[a])
     {
       if (static_cast<std::int32_t>(a) < b)
       {
-        queue.push({ priority(static_cast<std::int32_t>(a), b, strength), static_cast<std::int32_t>(a), b, 0, 0 });
+        queue.push({ priority(static_cast<std::int32_t>(a), b, boundary), static_cast<std::int32_t>(a), b, 0, 0 });
       }
     }
   }
@@ -182,16 +276,16 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
     members[keep] += members[gone];
     levelSum[keep] += levelSum[gone];
     adjacency[keep].erase(gone);
-    for (const auto& [k, strength] : adjacency[gone])
+    for (const auto& [k, boundary] : adjacency[gone])
     {
       if (k == keep)
       {
         continue;
       }
-      auto [it, inserted] = adjacency[keep].emplace(k, strength);
+      auto [it, inserted] = adjacency[keep].emplace(k, boundary);
       if (!inserted)
       {
-        it->second = std::min(it->second, strength);
+        it->second.add(boundary);
       }
       auto& back = adjacency[k];
       back.erase(gone);
@@ -200,10 +294,10 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
     adjacency[gone].clear();
     ++version[keep];
     ++version[gone];
-    for (const auto& [k, strength] : adjacency[keep])
+    for (const auto& [k, boundary] : adjacency[keep])
     {
       const std::int32_t lo = std::min(keep, k), hi = std::max(keep, k);
-      queue.push({ priority(lo, hi, strength), lo, hi, version[lo], version[hi] });
+      queue.push({ priority(lo, hi, boundary), lo, hi, version[lo], version[hi] });
     }
     --count;
   }
@@ -253,6 +347,10 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
   if (!(options.sigma > 0.0) || !std::isfinite(options.sigma))
   {
     throw std::invalid_argument("the density σ must be a finite number > 0");
+  }
+  if (!(options.creaseWeight >= 0.0) || !std::isfinite(options.creaseWeight))
+  {
+    throw std::invalid_argument("the crease weight must be a finite number ≥ 0");
   }
   const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
   const SparseRows ring = buildOneRings(triangles, topology, parallelFor);
@@ -329,9 +427,15 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
     {
       const std::int32_t w = ring.column[e];
       const std::int32_t b = segmentOf[label[w]];
-      if (a < b)
+      // Each crossing edge from both ends, as a distributed run sees it (an edge between pieces from each owner).
+      if (a != b)
       {
-        graph.edges.push_back({ a, b, std::min(height[v], height[w]) });
+        const double length = (positions.row(v) - positions.row(w)).norm();
+        const double concavity = options.creaseWeight > 0.0
+          ? length * concaveDihedralAngle(positions, triangles, topology, static_cast<std::int32_t>(v), w)
+          : 0.0;
+        graph.edges.push_back(
+          { std::min(a, b), std::max(a, b), std::min(height[v], height[w]), length, concavity });
       }
     }
   }
@@ -384,11 +488,13 @@ PieceSegmentation segmentPiece(const Points& positions, const Triangles& triangl
     throw std::invalid_argument("the piece's signature level, ids and owned count do not match its vertices");
   }
   if (options.numberOfSegments < 1 || options.numberOfRings < 0 || !(options.sigma > 0.0) ||
-    !std::isfinite(options.sigma))
+    !std::isfinite(options.sigma) || !(options.creaseWeight >= 0.0) || !std::isfinite(options.creaseWeight))
   {
-    throw std::invalid_argument("the segmentation needs n ≥ 1 segments, nr ≥ 0 rings and a finite σ > 0");
+    throw std::invalid_argument(
+      "the segmentation needs n ≥ 1 segments, nr ≥ 0 rings, a finite σ > 0 and a finite crease weight ≥ 0");
   }
-  const SparseRows ring = buildOneRings(triangles, buildMeshTopology(n, triangles, parallelFor), parallelFor);
+  const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
+  const SparseRows ring = buildOneRings(triangles, topology, parallelFor);
   PieceSegmentation piece;
   piece.variation.assign(n, 0.0);
   piece.density.assign(n, 0.0);
@@ -484,7 +590,12 @@ PieceSegmentation segmentPiece(const Points& positions, const Triangles& triangl
       if (label[w] != label[v])
       {
         const std::int32_t b = segment(static_cast<std::int64_t>(label[w]));
-        piece.graph.edges.push_back({ a, b, std::min(sign * piece.density[v], sign * piece.density[w]) });
+        const double length = (positions.row(v) - positions.row(w)).norm();
+        const double concavity = options.creaseWeight > 0.0
+          ? length * concaveDihedralAngle(positions, triangles, topology, static_cast<std::int32_t>(v), w)
+          : 0.0;
+        piece.graph.edges.push_back(
+          { a, b, std::min(sign * piece.density[v], sign * piece.density[w]), length, concavity });
       }
     }
   }
@@ -520,7 +631,7 @@ SegmentGraph combineSegmentGraphs(const std::vector<PieceSegmentation>& parts, s
     for (const SegmentEdge& edge : part.graph.edges)
     {
       const std::int32_t a = global[edge.a], b = global[edge.b];
-      graph.edges.push_back({ std::min(a, b), std::max(a, b), edge.strength });
+      graph.edges.push_back({ std::min(a, b), std::max(a, b), edge.strength, edge.length, edge.concavity });
     }
   }
   return graph;

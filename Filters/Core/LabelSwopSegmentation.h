@@ -10,7 +10,12 @@
 //     BoundaryDensity (the paper's step 4): the pair whose weakest common-boundary vertex (least height over the
 //                     vertices of either segment on their common edges) has the largest height
 //     SignatureWard:  the pair whose union least increases Σ (M − segment mean)², i.e. the least Ward cost
-//                     n_a n_b / (n_a + n_b) · (μ_a − μ_b)² with n = vertex count, μ = mean M over the segment
+//                     n_a n_b / (n_a + n_b) · (μ_a − μ_b)² with n = vertex count, μ = mean M over the segment;
+//                     with a crease weight c > 0, n_a n_b / (n_a + n_b) · ((μ_a − μ_b)² / V + c θ̄_ab): V = the
+//                     vertex-weighted variance of the climb's segment means, θ̄_ab = the length-weighted mean
+//                     concave dihedral angle (radians; convex and flat edges count 0) over the mesh edges that
+//                     cross their common boundary, so that parts meeting at concave creases (the minima rule)
+//                     merge last even when their signatures agree
 //
 // height = D in ExemplarMode::Maxima (the literal reading) and −D in ExemplarMode::Minima (its mirror: exemplars at
 // local minima of D, i.e. part interiors, and the pair whose boundary's strongest vertex is weakest merges first).
@@ -46,6 +51,7 @@ struct SegmentationOptions
   double sigma = 0.0;       ///< density kernel σ (> 0)
   ExemplarMode mode = ExemplarMode::Minima;
   MergeCriterion merge = MergeCriterion::SignatureWard;
+  double creaseWeight = 0.0; ///< c ≥ 0: how much a concave common boundary raises the Ward cost (0: not at all)
 };
 
 struct SegmentationResult
@@ -57,11 +63,14 @@ struct SegmentationResult
   std::vector<double> density;           ///< D(v)
 };
 
-/// A common boundary of segments a < b and its BoundaryDensity strength (the least height of its vertices).
+/// A common boundary of segments a < b: its BoundaryDensity strength (the least height of its vertices), and over
+/// the mesh edges that cross it, their total length and Σ length · concave dihedral angle.
 struct SegmentEdge
 {
   std::int32_t a, b;
   double strength;
+  double length = 0.0;
+  double concavity = 0.0;
 };
 
 /// The segments after the climb, numbered in the order of their exemplars' ids (merge ties go to lower numbers).
@@ -72,6 +81,11 @@ struct SegmentGraph
   std::vector<std::int64_t> first; ///< its smallest vertex id
   std::vector<SegmentEdge> edges;  ///< repeats allowed: the least strength counts
 };
+
+/// The concave dihedral angle (radians, 0 where convex or flat) at the mesh edge (v, w) between its two triangles,
+/// 0 at a border or non-manifold edge. The same whichever end is v, for any rotation of the triangles' corners.
+double concaveDihedralAngle(const Points& positions, const Triangles& triangles, const MeshTopology& topology,
+  std::int32_t v, std::int32_t w);
 
 /// Step 4 alone: merges the graph's segments down to options.numberOfSegments (or its components) and numbers the
 /// result 0.. by decreasing size, ties by first vertex. Returns each input segment's final label; segments = count.

@@ -77,6 +77,13 @@ def cli():
     assert answer["view_angle"] == 30, answer["view_angle"]
     assert answer["views_evaluated"] > 42, answer["views_evaluated"]
     assert answer["score"] > 0
+    # 1,839 vertices: above the ray cast's automatic limit, so the ID buffer; --visibility ray-cast forces it.
+    assert answer["visibility"] == "ID buffer", answer["visibility"]
+    forced = bestview("-o", os.path.join(temp, "bunny_bestview_ray.png"), "--json", json_path, "--size", "64",
+                      "--visibility", "ray-cast", "--views", "12")
+    assert forced.returncode == 0, forced.stderr
+    with open(json_path) as f:
+        assert json.load(f)["visibility"] == "ray cast"
     assert f"U = {answer['score']:.10g}" in run.stdout, "stdout and JSON disagree on U"
     # The camera model: focal point = the bounding box centre, distance r / sin(15°), up orthogonal to the view.
     with open(os.path.join(os.environ["LPS_TEST_DATA"], "bunny_npm.off")) as f:

@@ -21,11 +21,12 @@ PROPERTY_TAGS = {"IntVectorProperty", "DoubleVectorProperty", "IdTypeVectorPrope
 # The decision of what is "advanced": the paper-reading switches, the absolute overrides and the knobs of the
 # numerics. A change to this table is a change to the GUI: make it on purpose.
 ADVANCED = {
-    "LaplacianPyramidSignature": {"Sigma", "GaussianWeights", "LaplacianWeights", "OutputDeltaCoordinates"},
+    "LaplacianPyramidSignature": {"Sigma", "GaussianWeights", "LaplacianWeights", "OutputDeltaCoordinates",
+                                  "RobustNumberOfLevels", "RobustDiffusionFactor"},
     "HeatKernelSignature": set(),
     "WaveKernelSignature": set(),
-    "ContextSignature": set(),
-    "LabelSwopSegmentation": {"SelectInputArray", "Sigma", "ExemplarMode", "MergeCriterion"},
+    "ContextSignature": {"RobustNumberOfScales", "RobustDiffusionFactor"},
+    "LabelSwopSegmentation": {"SelectInputArray", "Sigma", "ExemplarMode", "MergeCriterion", "CreaseWeight"},
     "SignatureMatcher": {"SourcePointIds", "IncludeSource"},
     "SignatureCurves": set(),
     "BestViewSelector": {"ArrayComponent", "Exhaustive", "NumberOfSeedViews", "ImageSize", "ViewAngle", "SearchTolerance",
@@ -33,7 +34,10 @@ ADVANCED = {
     "OFFMeshReader": set(),
 }
 # Filter classes of the module without a proxy of their own.
-NO_PROXY = {"vtkSpectralSignatureFilter"}  # the common base of the HKS and WKS filters
+NO_PROXY = {"vtkSpectralSignatureFilter",  # the common base of the HKS and WKS filters
+            # ParaView has readers of its own for these formats; a second proxy for .ply and .stl would make it ask
+            # which reader to use at every open. The class is for Python and the CLI.
+            "vtkMeshFileReader"}
 
 
 def text_of(documentation):

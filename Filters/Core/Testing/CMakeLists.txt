@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 add_executable(lpsCoreTests
+  ConnectedSegmentsTest.cpp
   ContextSignatureTest.cpp
   CotangentLaplacianTest.cpp
   DistributedLaplacianPyramidTest.cpp
@@ -14,6 +15,7 @@ add_executable(lpsCoreTests
   SegFormatTest.cpp
   SegmentationMetricsTest.cpp
   RayVisibilityTest.cpp
+  RobustSignatureTest.cpp
   SpectralSignaturesTest.cpp
   TestMeshes.cpp
   ViewSphereTest.cpp)

@@ -7,9 +7,11 @@ add_executable(lpsFilterTests
   TestOFFMeshReader.cxx
   TestSignatureCurves.cxx
   TestSignatureMatcher.cxx
+  TestRobustSignatureFilters.cxx
   TestSpectralSignatureFilters.cxx)
 target_link_libraries(lpsFilterTests PRIVATE
-  LaplacianPyramid::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::FiltersCore
+  LaplacianPyramid::Filters LaplacianPyramid::Core VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources
+  VTK::FiltersCore
   GTest::gtest_main)
 target_compile_definitions(lpsFilterTests PRIVATE
   LPS_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data"

@@ -1,11 +1,13 @@
 // vtkBestViewSelector: bad inputs, the rendered visibility against the exact ray cast, the search against the
-// exhaustive reference, and rotation covariance. These tests render offscreen: they need an X display
-// (ctest runs them under xvfb-run with the X-display lock); without one they are skipped.
+// exhaustive reference, rotation covariance, and the choice between the two visibility rules. Most of these tests
+// render offscreen: they need an X display (ctest runs them under xvfb-run with the X-display lock); without one
+// they are skipped.
 #include "vtkBestViewSelector.h"
 #include "vtkLaplacianPyramidSignature.h"
 
 #include "RayVisibility.h"
 #include "ViewSphere.h"
+#include "lpsBadInputCases.h"
 #include "lpsTestHelpers.h"
 
 #include <vtkCellArray.h>
@@ -16,6 +18,8 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkQuadricDecimation.h>
+#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
@@ -25,6 +29,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 namespace
@@ -52,6 +57,21 @@ vtkSmartPointer<vtkPolyData> withSignature(const std::string& name)
   vtkSmartPointer<vtkPolyData> mesh = vtkSmartPointer<vtkPolyData>::New();
   mesh->DeepCopy(signature->GetOutput());
   return mesh;
+}
+
+/// A bundled mesh decimated (vtkQuadricDecimation) to about `vertices` vertices, with its 3DLPS (30 levels).
+vtkSmartPointer<vtkPolyData> decimatedWithSignature(const std::string& name, int vertices)
+{
+  vtkSmartPointer<vtkPolyData> mesh = readBundled(name);
+  auto decimation = vtkSmartPointer<vtkQuadricDecimation>::New();
+  decimation->SetInputData(mesh);
+  decimation->SetTargetReduction(1.0 - static_cast<double>(vertices) / mesh->GetNumberOfPoints());
+  auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  signature->SetInputConnection(decimation->GetOutputPort());
+  signature->Update();
+  vtkSmartPointer<vtkPolyData> result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(signature->GetOutput());
+  return result;
 }
 
 Eigen::Vector3d fieldVector(vtkPolyData* mesh, const char* name)
@@ -122,6 +142,96 @@ double angleDegrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
   return std::atan2(a.normalized().cross(b.normalized()).norm(), a.normalized().dot(b.normalized())) * 180.0 / Pi;
 }
+
+/// U under the exact rule: Σ f over the vertices that the ray cast sees from eye.
+double exactScore(const lps::RayVisibility& rays, const Eigen::Vector3d& eye, vtkDataArray* f)
+{
+  const std::vector<unsigned char> visible = rays.visibleFrom(eye);
+  double u = 0.0;
+  for (std::size_t v = 0; v < visible.size(); ++v)
+  {
+    u += visible[v] ? f->GetTuple1(static_cast<vtkIdType>(v)) : 0.0;
+  }
+  return u;
+}
+
+/// RayVisibility's rule with no hierarchy: every triangle tested, with the same arithmetic (Möller–Trumbore, edges
+/// b − a and c − a, barycentric slack 1e-9, hits at 0 < t < 1 − 1e-7).
+std::vector<unsigned char> bruteForceVisibility(
+  const lps::Points& p, const lps::Triangles& t, const Eigen::Vector3d& eye)
+{
+  std::vector<unsigned char> onSurface(static_cast<std::size_t>(p.rows()), 0), visible(onSurface.size(), 0);
+  for (Eigen::Index i = 0; i < t.rows(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      onSurface[static_cast<std::size_t>(t(i, k))] = 1;
+    }
+  }
+  const double slack = 1e-9, tMax = 1.0 - 1e-7;
+  for (Eigen::Index v = 0; v < p.rows(); ++v)
+  {
+    const Eigen::Vector3d direction = p.row(v).transpose() - eye;
+    bool blocked = false;
+    for (Eigen::Index i = 0; i < t.rows() && !blocked; ++i)
+    {
+      if (t(i, 0) == v || t(i, 1) == v || t(i, 2) == v)
+      {
+        continue;
+      }
+      const Eigen::Vector3d a = p.row(t(i, 0)).transpose();
+      const Eigen::Vector3d e1 = Eigen::Vector3d(p.row(t(i, 1)).transpose()) - a;
+      const Eigen::Vector3d e2 = Eigen::Vector3d(p.row(t(i, 2)).transpose()) - a;
+      const Eigen::Vector3d q = direction.cross(e2);
+      const double det = e1.dot(q);
+      if (det == 0.0)
+      {
+        continue;
+      }
+      const double inverse = 1.0 / det;
+      const Eigen::Vector3d s = eye - a;
+      const double u = s.dot(q) * inverse;
+      if (u < -slack || u > 1.0 + slack)
+      {
+        continue;
+      }
+      const Eigen::Vector3d r = s.cross(e1);
+      const double w = direction.dot(r) * inverse;
+      if (w < -slack || u + w > 1.0 + slack)
+      {
+        continue;
+      }
+      const double hit = e2.dot(r) * inverse;
+      blocked = hit > 0.0 && hit < tMax;
+    }
+    visible[static_cast<std::size_t>(v)] = onSurface[static_cast<std::size_t>(v)] && !blocked ? 1 : 0;
+  }
+  return visible;
+}
+
+/// Restores DISPLAY when it goes out of scope.
+class DisplayUnset
+{
+public:
+  DisplayUnset()
+  {
+    const char* display = std::getenv("DISPLAY");
+    this->Saved = display ? display : "";
+    this->Had = display != nullptr;
+    unsetenv("DISPLAY");
+  }
+  ~DisplayUnset()
+  {
+    if (this->Had)
+    {
+      setenv("DISPLAY", this->Saved.c_str(), 1);
+    }
+  }
+
+private:
+  std::string Saved;
+  bool Had = false;
+};
 } // namespace
 
 TEST(vtkBestViewSelector, BadInputsFailWithAMessageAndLeaveTheInputAlone)
@@ -269,6 +379,7 @@ TEST(vtkBestViewSelector, RenderedVisibilityAgreesWithTheRayCast)
     for (const Eigen::Vector3d& d : lps::icosahedronDirections(1))
     {
       auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
+      selector->SetVisibility(vtkBestViewSelector::VISIBILITY_ID_BUFFER);
       selector->SetNumberOfCandidateViews(1);
       selector->SetNumberOfSeedViews(0);
       selector->SetSearchTolerance(90.0); // above the first refinement step (45°): no refinement
@@ -302,10 +413,10 @@ TEST(vtkBestViewSelector, RenderedVisibilityAgreesWithTheRayCast)
 TEST(vtkBestViewSelector, SearchIsWithinOnePercentOfExhaustive)
 {
   REQUIRE_DISPLAY();
-  // The default search (42 candidates + 5 seed views + refinement) against 2562 evenly spread views, at 256² pixels
-  // to keep the test short (the README's table, at the default 512², has level 30 and more meshes too). The teapot's
-  // level-1 f is dominated by poles of 16 coincident vertices seen from narrow cones only: without the seed views
-  // the search missed that needle (0.947 at 512²).
+  // The default search (42 candidates + 5 seed views + refinement) against 2562 evenly spread views, both under the
+  // ID buffer, at 256² pixels to keep the test short (the README's table, at the default 512², has level 30 and
+  // more meshes too). The teapot's level-1 f is dominated by poles of 16 coincident vertices seen from narrow cones
+  // only: without the seed views the search missed that needle (0.947 at 512²).
   struct Case
   {
     const char* mesh;
@@ -323,6 +434,7 @@ TEST(vtkBestViewSelector, SearchIsWithinOnePercentOfExhaustive)
     selector->SetViewFunction(c.function);
     selector->SetLevel(c.level);
     selector->SetImageSize(256);
+    selector->SetVisibility(vtkBestViewSelector::VISIBILITY_ID_BUFFER);
     selector->Update();
     const double best = fieldScalar(selector->GetOutput(), "BestViewScore");
     const int views = selector->GetViewsEvaluated();
@@ -391,4 +503,248 @@ TEST(vtkBestViewSelector, RotatingTheInputRotatesTheView)
   EXPECT_GE(atRd, 0.995 * turnedScore);
   EXPECT_LT(angleDegrees(d, a), 6.0);
   EXPECT_LT(angleDegrees(turnedD, r * d), 6.0);
+}
+
+TEST(vtkBestViewSelector, VisibilityIsClampedAndAutomaticDependsOnTheVertexCount)
+{
+  auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
+  EXPECT_EQ(selector->GetVisibility(), vtkBestViewSelector::VISIBILITY_AUTOMATIC);
+  EXPECT_EQ(selector->GetVisibilityUsed(), 0);
+  selector->SetVisibility(7);
+  EXPECT_EQ(selector->GetVisibility(), vtkBestViewSelector::VISIBILITY_RAY_CAST);
+  selector->SetVisibility(-1);
+  EXPECT_EQ(selector->GetVisibility(), vtkBestViewSelector::VISIBILITY_AUTOMATIC);
+  const vtkIdType limit = vtkBestViewSelector::RayCastVertexLimit();
+  EXPECT_EQ(vtkBestViewSelector::ResolveVisibility(vtkBestViewSelector::VISIBILITY_AUTOMATIC, limit),
+    vtkBestViewSelector::VISIBILITY_RAY_CAST);
+  EXPECT_EQ(vtkBestViewSelector::ResolveVisibility(vtkBestViewSelector::VISIBILITY_AUTOMATIC, limit + 1),
+    vtkBestViewSelector::VISIBILITY_ID_BUFFER);
+  for (const int rule : { vtkBestViewSelector::VISIBILITY_ID_BUFFER, vtkBestViewSelector::VISIBILITY_RAY_CAST })
+  {
+    EXPECT_EQ(vtkBestViewSelector::ResolveVisibility(rule, 3), rule);
+    EXPECT_EQ(vtkBestViewSelector::ResolveVisibility(rule, 100 * limit), rule);
+  }
+}
+
+TEST(vtkBestViewSelector, TheRayCastHierarchyGivesTheBruteForceAnswer)
+{
+  // The hierarchy only skips triangles whose box the segment misses, so its answer is the loop over all triangles,
+  // bit for bit: from the 12 icosahedron directions at the camera distance, and from eyes close to the surface
+  // (inside the bounding box), where the segments are short and graze many boxes.
+  for (const char* name : { "bunny_npm.off", "teapot_npm.off" })
+  {
+    vtkSmartPointer<vtkPolyData> mesh = readBundled(name);
+    const lps::Points p = positionsOf(mesh);
+    const lps::Triangles t = trianglesOf(mesh);
+    const lps::RayVisibility rays(p, t);
+    const lps::CameraModel model = lps::cameraModelOf(p, 30.0);
+    std::vector<Eigen::Vector3d> eyes;
+    for (const Eigen::Vector3d& d : lps::icosahedronDirections(0))
+    {
+      eyes.push_back(model.position(d));
+      eyes.push_back(model.centre + 0.6 * model.radius * d);
+    }
+    long differ = 0, seen = 0;
+    for (const Eigen::Vector3d& eye : eyes)
+    {
+      const std::vector<unsigned char> fast = rays.visibleFrom(eye), slow = bruteForceVisibility(p, t, eye);
+      for (std::size_t v = 0; v < fast.size(); ++v)
+      {
+        differ += fast[v] != slow[v] ? 1 : 0;
+        seen += fast[v];
+      }
+    }
+    EXPECT_EQ(differ, 0) << name;
+    EXPECT_GT(seen, 0) << name;
+  }
+}
+
+TEST(vtkBestViewSelector, AutomaticVisibilityFindsTheExactOptimumOnCoarseMeshes)
+{
+  REQUIRE_DISPLAY(); // the ID-buffer run renders; the ray cast does not
+  // The view the ID buffer chose (512², the default search) against the best exact U of the 2562 exhaustive views:
+  // on the bundled teapot (792 vertices), f = rank sum, 0.918; on the bunny decimated to 501 vertices 0.976. The
+  // ID buffer misses silhouette vertices, on a coarse mesh a large share of U, so its landscape peaks elsewhere.
+  // Automatic ray-casts such meshes and must come within 1 % of the exact optimum (measured 1.0000 on all three).
+  struct Case
+  {
+    const char* mesh;
+    const char* name;
+    int function;
+    int decimateTo; ///< 0: as bundled
+  };
+  for (const Case c : { Case{ "teapot_npm.off", "rank sum", vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM, 0 },
+         Case{ "teapot_npm.off", "level 1", vtkBestViewSelector::VIEW_FUNCTION_LEVEL, 0 },
+         Case{ "bunny_npm.off", "rank sum", vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM, 500 } })
+  {
+    vtkSmartPointer<vtkPolyData> mesh = c.decimateTo > 0 ? decimatedWithSignature(c.mesh, c.decimateTo)
+                                                         : withSignature(c.mesh);
+    const lps::RayVisibility rays(positionsOf(mesh), trianglesOf(mesh));
+    const auto run = [&](int visibility, bool exhaustive, double& exact) {
+      auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
+      MessageCatcher messages(selector);
+      selector->SetInputData(mesh);
+      selector->SetViewFunction(c.function);
+      selector->SetVisibility(visibility);
+      selector->SetExhaustive(exhaustive);
+      selector->Update();
+      EXPECT_TRUE(messages.Errors.empty()) << c.mesh;
+      vtkPolyData* out = selector->GetOutput();
+      exact = exactScore(rays, fieldVector(out, "BestViewPosition"), out->GetPointData()->GetArray("ViewFunction"));
+      EXPECT_EQ(fieldScalar(out, "BestViewVisibility"), selector->GetVisibilityUsed());
+      if (selector->GetVisibilityUsed() == vtkBestViewSelector::VISIBILITY_RAY_CAST)
+      {
+        EXPECT_NEAR(fieldScalar(out, "BestViewScore"), exact, 1e-9 * exact); // the score is the exact U
+      }
+      return selector->GetVisibilityUsed();
+    };
+    double optimum = 0.0, automatic = 0.0, idBuffer = 0.0;
+    EXPECT_EQ(run(vtkBestViewSelector::VISIBILITY_RAY_CAST, true, optimum), vtkBestViewSelector::VISIBILITY_RAY_CAST);
+    EXPECT_EQ(run(vtkBestViewSelector::VISIBILITY_AUTOMATIC, false, automatic),
+      vtkBestViewSelector::VISIBILITY_RAY_CAST);
+    EXPECT_EQ(run(vtkBestViewSelector::VISIBILITY_ID_BUFFER, false, idBuffer),
+      vtkBestViewSelector::VISIBILITY_ID_BUFFER);
+    std::printf("%s (%lld vertices) %s: exact U of the chosen view / exact optimum of 2562 views: automatic (ray "
+                "cast) %.4f, ID buffer %.4f\n",
+      c.mesh, static_cast<long long>(mesh->GetNumberOfPoints()), c.name, automatic / optimum, idBuffer / optimum);
+    EXPECT_GE(automatic, 0.99 * optimum) << c.mesh << " " << c.name;
+  }
+}
+
+TEST(vtkBestViewSelector, AboveTheLimitAutomaticIsTheIdBuffer)
+{
+  REQUIRE_DISPLAY();
+  // A sphere of 7142 vertices (> RayCastVertexLimit): Automatic renders, and gives exactly what ID_BUFFER gives.
+  auto source = vtkSmartPointer<vtkSphereSource>::New();
+  source->SetThetaResolution(120);
+  source->SetPhiResolution(60);
+  source->Update();
+  vtkSmartPointer<vtkPolyData> sphere = vtkSmartPointer<vtkPolyData>::New();
+  sphere->DeepCopy(source->GetOutput());
+  ASSERT_GT(sphere->GetNumberOfPoints(), vtkBestViewSelector::RayCastVertexLimit());
+  auto f = vtkSmartPointer<vtkDoubleArray>::New();
+  f->SetName("Height");
+  f->SetNumberOfTuples(sphere->GetNumberOfPoints());
+  for (vtkIdType v = 0; v < sphere->GetNumberOfPoints(); ++v)
+  {
+    f->SetValue(v, sphere->GetPoint(v)[1] + 1.0);
+  }
+  sphere->GetPointData()->AddArray(f);
+  std::vector<std::vector<double>> runs;
+  for (const int visibility :
+    { vtkBestViewSelector::VISIBILITY_AUTOMATIC, vtkBestViewSelector::VISIBILITY_ID_BUFFER })
+  {
+    auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
+    selector->SetInputData(sphere);
+    selector->SetViewFunction(vtkBestViewSelector::VIEW_FUNCTION_ARRAY);
+    selector->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Height");
+    selector->SetNumberOfCandidateViews(12);
+    selector->SetNumberOfSeedViews(0);
+    selector->SetImageSize(128);
+    selector->SetVisibility(visibility);
+    selector->Update();
+    EXPECT_EQ(selector->GetVisibilityUsed(), vtkBestViewSelector::VISIBILITY_ID_BUFFER);
+    vtkPolyData* out = selector->GetOutput();
+    EXPECT_EQ(fieldScalar(out, "BestViewVisibility"), vtkBestViewSelector::VISIBILITY_ID_BUFFER);
+    runs.emplace_back();
+    for (const char* name : { "BestViewPosition", "BestViewUp" })
+    {
+      const Eigen::Vector3d v = fieldVector(out, name);
+      runs.back().insert(runs.back().end(), v.data(), v.data() + 3);
+    }
+    runs.back().push_back(fieldScalar(out, "BestViewScore"));
+    vtkDataArray* visible = out->GetPointData()->GetArray("Visible");
+    ASSERT_NE(visible, nullptr);
+    for (vtkIdType v = 0; v < visible->GetNumberOfTuples(); ++v)
+    {
+      runs.back().push_back(visible->GetTuple1(v));
+    }
+  }
+  EXPECT_EQ(runs[0], runs[1]);
+}
+
+TEST(vtkBestViewSelector, TheRayCastNeedsNoDisplayTheIdBufferSaysSo)
+{
+  vtkSmartPointer<vtkPolyData> mesh = withSignature("sphere.off");
+  const DisplayUnset noDisplay;
+  auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
+  MessageCatcher messages(selector);
+  selector->SetInputData(mesh);
+  selector->SetNumberOfCandidateViews(12);
+  selector->Update(); // 162 vertices: Automatic ray-casts
+  ASSERT_TRUE(messages.Errors.empty()) << messages.Errors.front();
+  EXPECT_EQ(selector->GetVisibilityUsed(), vtkBestViewSelector::VISIBILITY_RAY_CAST);
+  EXPECT_EQ(fieldScalar(selector->GetOutput(), "BestViewVisibility"), vtkBestViewSelector::VISIBILITY_RAY_CAST);
+  EXPECT_EQ(selector->GetOutput()->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+  EXPECT_GT(fieldScalar(selector->GetOutput(), "BestViewScore"), 0.0);
+  selector->SetVisibility(vtkBestViewSelector::VISIBILITY_ID_BUFFER);
+  selector->Update();
+  EXPECT_TRUE(messages.errorContains("needs an X display"));
+  EXPECT_EQ(selector->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(vtkBestViewSelector, EveryBadMeshEndsTheSameUnderBothRules)
+{
+  REQUIRE_DISPLAY();
+  // TestBestViewBadInputs.cxx runs the bad meshes with the default rule, which ray-casts these small meshes; the
+  // ID buffer must read them the same way (computed, empty with a warning, or an error).
+  using namespace badinputs;
+  for (const MeshCase& meshCase : meshCases())
+  {
+    Mesh input = meshCase.make();
+    addArrays(input, "LPS");
+    Outcome outcomes[2];
+    int k = 0;
+    for (const int visibility :
+      { vtkBestViewSelector::VISIBILITY_ID_BUFFER, vtkBestViewSelector::VISIBILITY_RAY_CAST })
+    {
+      auto filter = vtkSmartPointer<vtkBestViewSelector>::New();
+      filter->SetNumberOfCandidateViews(12);
+      filter->SetSearchTolerance(20.0);
+      filter->SetImageSize(64);
+      filter->SetLevel(2);
+      filter->SetVisibility(visibility);
+      outcomes[k++] = runAndCheck(filter, input, "Visible", meshCase.name).outcome;
+    }
+    EXPECT_EQ(outcomes[0], outcomes[1]) << meshCase.name << ": " << outcomeName(outcomes[0])
+                                        << " with the ID buffer, " << outcomeName(outcomes[1]) << " with the ray cast";
+  }
+}
+
+TEST(vtkBestViewSelector, TheRayCastAgreesBitForBitOnOneAndTwoThreads)
+{
+  // The teapot (792 vertices) is ray-cast by default; its rays and the seed stage's run through vtkSMPTools.
+  vtkSmartPointer<vtkPolyData> mesh = withSignature("teapot_npm.off");
+  std::vector<std::vector<double>> runs;
+  for (const char* backend : { "Sequential", "STDThread" })
+  {
+    vtkSMPTools::SetBackend(backend);
+    vtkSMPTools::Initialize(2);
+    auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
+    selector->SetInputData(mesh);
+    selector->SetViewFunction(vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM);
+    selector->Update();
+    EXPECT_EQ(selector->GetVisibilityUsed(), vtkBestViewSelector::VISIBILITY_RAY_CAST);
+    vtkPolyData* out = selector->GetOutput();
+    runs.emplace_back();
+    for (const char* name : { "BestViewPosition", "BestViewUp" })
+    {
+      const Eigen::Vector3d v = fieldVector(out, name);
+      runs.back().insert(runs.back().end(), v.data(), v.data() + 3);
+    }
+    runs.back().push_back(fieldScalar(out, "BestViewScore"));
+    vtkDataArray* visible = out->GetPointData()->GetArray("Visible");
+    ASSERT_NE(visible, nullptr);
+    for (vtkIdType v = 0; v < visible->GetNumberOfTuples(); ++v)
+    {
+      runs.back().push_back(visible->GetTuple1(v));
+    }
+    vtkDataArray* scores = selector->GetOutput(1)->GetPointData()->GetArray("ViewScore");
+    for (vtkIdType i = 0; i < scores->GetNumberOfTuples(); ++i)
+    {
+      runs.back().push_back(scores->GetTuple1(i));
+    }
+  }
+  vtkSMPTools::SetBackend("Sequential");
+  EXPECT_EQ(runs[0], runs[1]);
 }

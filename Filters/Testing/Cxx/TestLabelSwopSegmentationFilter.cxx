@@ -1,6 +1,7 @@
 #include "vtkLabelSwopSegmentation.h"
 #include "vtkLaplacianPyramidSignature.h"
 
+#include "ConnectedSegments.h"
 #include "lpsTestHelpers.h"
 
 #include <vtkCellData.h>
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -56,7 +58,7 @@ TEST(vtkLabelSwopSegmentation, TheCupsHandleComesApartFromItsBody)
   const int inputArrays = cup->GetPointData()->GetNumberOfArrays();
   auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
   segmentation->SetInputData(cup);
-  segmentation->SetNumberOfSegments(2); // defaults: level 15, 3 rings, Minima exemplars, Ward merge
+  segmentation->SetNumberOfSegments(2); // defaults: level 10, 3 rings, Minima exemplars, Ward merge
   segmentation->Update();
   vtkPolyData* out = segmentation->GetOutput();
   vtkDataArray* faces = out->GetCellData()->GetArray("SegmentId");
@@ -126,6 +128,43 @@ TEST(vtkLabelSwopSegmentation, BothReadingsAndBothMergesGiveNContiguousLabels)
         EXPECT_GE(sizes[k - 1], sizes[k]) << "labels ordered by size";
         EXPECT_GT(sizes[k], 0);
       }
+    }
+  }
+}
+
+TEST(vtkLabelSwopSegmentation, EverySegmentIsOneEdgeConnectedPieceAndThePointsFollowTheCells)
+{
+  vtkPolyData* cup = cupWithSignature();
+  for (const double creaseWeight : { 0.0, 3.0 })
+  {
+    auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+    segmentation->SetInputData(cup);
+    segmentation->SetNumberOfSegments(8);
+    segmentation->SetCreaseWeight(creaseWeight);
+    segmentation->Update();
+    vtkPolyData* out = segmentation->GetOutput();
+    vtkDataArray* cells = out->GetCellData()->GetArray("SegmentId");
+    vtkDataArray* points = out->GetPointData()->GetArray("SegmentId");
+    ASSERT_NE(cells, nullptr);
+    ASSERT_NE(points, nullptr);
+    std::vector<std::int64_t> offsets{ 0 }, corners;
+    std::vector<std::int32_t> faceLabel;
+    for (vtkIdType f = 0; f < out->GetNumberOfPolys(); ++f)
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      out->GetPolys()->GetCellAtId(f, size, ids);
+      corners.insert(corners.end(), ids, ids + size);
+      offsets.push_back(static_cast<std::int64_t>(corners.size()));
+      faceLabel.push_back(static_cast<std::int32_t>(cells->GetTuple1(f)));
+    }
+    EXPECT_EQ(lps::countSegmentIslands(offsets, corners, out->GetNumberOfPoints(), faceLabel), 0u) << creaseWeight;
+    EXPECT_EQ(std::set<std::int32_t>(faceLabel.begin(), faceLabel.end()).size(), 8u) << creaseWeight;
+    std::vector<std::int32_t> vertexLabel(static_cast<std::size_t>(out->GetNumberOfPoints()), -1);
+    vertexLabel = lps::majorityVertexLabels(offsets, corners, faceLabel, vertexLabel);
+    for (vtkIdType v = 0; v < out->GetNumberOfPoints(); ++v)
+    {
+      ASSERT_EQ(static_cast<std::int32_t>(points->GetTuple1(v)), vertexLabel[v]) << "point " << v;
     }
   }
 }
@@ -213,6 +252,15 @@ TEST(vtkLabelSwopSegmentation, BadInputsAndParametersFailWithAClearMessage)
   segmentation->SetSigma(std::nan(""));
   segmentation->Update();
   EXPECT_TRUE(messages.errorContains("Sigma nan"));
+  segmentation->SetSigma(0.0);
+  for (const double weight : { -1.0, std::nan(""), HUGE_VAL })
+  {
+    segmentation->SetCreaseWeight(weight);
+    segmentation->Update();
+    EXPECT_TRUE(messages.errorContains("CreaseWeight")) << weight;
+    EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  segmentation->SetCreaseWeight(0.0);
   segmentation->SetSigma(0.0);
 
   // More segments than points.

@@ -1,0 +1,415 @@
+#include "ConnectedSegments.h"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <queue>
+#include <stdexcept>
+#include <string>
+
+namespace lps
+{
+namespace
+{
+
+std::int32_t findRoot(std::vector<std::int32_t>& parent, std::int32_t x)
+{
+  while (parent[x] != x)
+  {
+    parent[x] = parent[parent[x]];
+    x = parent[x];
+  }
+  return x;
+}
+
+/// One side of a polygon: its corners (rows), ordered by id, and the polygon's rank in key order.
+struct Side
+{
+  std::int64_t lo, hi;   ///< ids
+  std::int64_t rowLo, rowHi;
+  std::int32_t face;     ///< rank
+};
+
+void checkPolygons(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
+  std::size_t vertexCount, std::size_t labels)
+{
+  const std::size_t faces = offsets.empty() ? 0 : offsets.size() - 1;
+  if (labels != faces || (!offsets.empty() && (offsets.front() != 0 ||
+                                                 offsets.back() != static_cast<std::int64_t>(connectivity.size()))))
+  {
+    throw std::invalid_argument("the face labels (" + std::to_string(labels) + ") do not match the " +
+      std::to_string(faces) + " polygons, or the polygon offsets do not match their corners");
+  }
+  for (const std::int64_t corner : connectivity)
+  {
+    if (corner < 0 || static_cast<std::size_t>(corner) >= vertexCount)
+    {
+      throw std::invalid_argument("a polygon corner (" + std::to_string(corner) + ") is not one of the " +
+        std::to_string(vertexCount) + " vertices");
+    }
+  }
+}
+
+/// The sides of every polygon, sorted so that the sides of one edge are consecutive, in an order fixed by the ids.
+std::vector<Side> polygonSides(const std::vector<std::int64_t>& offsets,
+  const std::vector<std::int64_t>& connectivity, const std::vector<std::int32_t>& rankOf,
+  const std::vector<std::int64_t>& id)
+{
+  std::vector<Side> sides;
+  sides.reserve(connectivity.size());
+  for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
+  {
+    const std::int64_t begin = offsets[f], end = offsets[f + 1];
+    for (std::int64_t k = begin; k < end; ++k)
+    {
+      std::int64_t a = connectivity[k], b = connectivity[k + 1 < end ? k + 1 : begin];
+      if (a == b)
+      {
+        continue; // a repeated corner is no side
+      }
+      if (id[a] > id[b])
+      {
+        std::swap(a, b);
+      }
+      sides.push_back({ id[a], id[b], a, b, rankOf[f] });
+    }
+  }
+  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
+    return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.face < y.face;
+  });
+  return sides;
+}
+
+/// rankOf[f]: the position of polygon f when the polygons are sorted by their sorted corner ids.
+std::vector<std::int32_t> keyRanks(const std::vector<std::int64_t>& offsets,
+  const std::vector<std::int64_t>& connectivity, const std::vector<std::int64_t>& id)
+{
+  const std::size_t faces = offsets.empty() ? 0 : offsets.size() - 1;
+  std::vector<std::vector<std::int64_t>> key(faces);
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    for (std::int64_t k = offsets[f]; k < offsets[f + 1]; ++k)
+    {
+      key[f].push_back(id[connectivity[k]]);
+    }
+    std::sort(key[f].begin(), key[f].end());
+  }
+  std::vector<std::int32_t> order(faces);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::int32_t x, std::int32_t y) { return key[x] < key[y]; });
+  std::vector<std::int32_t> rankOf(faces);
+  for (std::size_t r = 0; r < faces; ++r)
+  {
+    rankOf[order[r]] = static_cast<std::int32_t>(r);
+  }
+  return rankOf;
+}
+
+/// The edge-connected pieces of each label: pieceOf[rank], pieces numbered by their first face in rank order.
+std::vector<std::int32_t> labelPieces(const std::vector<Side>& sides, const std::vector<std::int32_t>& labelOfRank,
+  std::int32_t& pieces)
+{
+  const std::size_t faces = labelOfRank.size();
+  std::vector<std::int32_t> parent(faces);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (std::size_t begin = 0, end = 0; begin < sides.size(); begin = end)
+  {
+    for (end = begin + 1; end < sides.size() && sides[end].lo == sides[begin].lo && sides[end].hi == sides[begin].hi;
+         ++end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        if (labelOfRank[sides[k].face] == labelOfRank[sides[end].face])
+        {
+          const std::int32_t a = findRoot(parent, sides[k].face), b = findRoot(parent, sides[end].face);
+          parent[std::max(a, b)] = std::min(a, b);
+        }
+      }
+    }
+  }
+  std::vector<std::int32_t> pieceOf(faces, -1);
+  pieces = 0;
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    const std::int32_t root = findRoot(parent, static_cast<std::int32_t>(f));
+    if (pieceOf[root] < 0)
+    {
+      pieceOf[root] = pieces++;
+    }
+    pieceOf[f] = pieceOf[root];
+  }
+  return pieceOf;
+}
+
+std::vector<std::int64_t> rowIds(std::size_t vertexCount)
+{
+  std::vector<std::int64_t> id(vertexCount);
+  std::iota(id.begin(), id.end(), 0);
+  return id;
+}
+
+} // namespace
+
+std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offsets,
+  const std::vector<std::int64_t>& connectivity, const Points& positions, const std::vector<std::int32_t>& faceLabel,
+  const std::vector<std::int64_t>& vertexId)
+{
+  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  checkPolygons(offsets, connectivity, n, faceLabel.size());
+  if (!vertexId.empty() && vertexId.size() != n)
+  {
+    throw std::invalid_argument("the vertex ids do not match the vertices");
+  }
+  if (std::any_of(faceLabel.begin(), faceLabel.end(), [](std::int32_t label) { return label < 0; }))
+  {
+    throw std::invalid_argument("a face label is negative");
+  }
+  const std::vector<std::int64_t> id = vertexId.empty() ? rowIds(n) : vertexId;
+  const std::size_t faces = faceLabel.size();
+  const std::vector<std::int32_t> rankOf = keyRanks(offsets, connectivity, id);
+  std::vector<std::int32_t> labelOfRank(faces);
+  std::vector<double> areaOfRank(faces, 0.0);
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    labelOfRank[rankOf[f]] = faceLabel[f];
+    // Fan triangles from the corner of smallest id, so that a polygon's corners in any rotation give one area.
+    const std::int64_t begin = offsets[f], corners = offsets[f + 1] - begin;
+    std::int64_t start = 0;
+    for (std::int64_t k = 1; k < corners; ++k)
+    {
+      start = id[connectivity[begin + k]] < id[connectivity[begin + start]] ? k : start;
+    }
+    const auto corner = [&](std::int64_t k) { return positions.row(connectivity[begin + (start + k) % corners]); };
+    for (std::int64_t k = 1; k + 1 < corners; ++k)
+    {
+      areaOfRank[rankOf[f]] += 0.5 * (corner(k) - corner(0)).cross(corner(k + 1) - corner(0)).norm();
+    }
+  }
+  const std::vector<Side> sides = polygonSides(offsets, connectivity, rankOf, id);
+  std::int32_t pieces = 0;
+  const std::vector<std::int32_t> pieceOf = labelPieces(sides, labelOfRank, pieces);
+
+  // The pieces: label, area, whether it is its label's largest, and the boundary length to each neighbour.
+  std::vector<std::int32_t> label(pieces);
+  std::vector<double> area(pieces, 0.0);
+  for (std::size_t r = 0; r < faces; ++r)
+  {
+    label[pieceOf[r]] = labelOfRank[r];
+    area[pieceOf[r]] += areaOfRank[r];
+  }
+  std::vector<std::map<std::int32_t, double>> boundary(pieces);
+  for (std::size_t begin = 0, end = 0; begin < sides.size(); begin = end)
+  {
+    const double length = (positions.row(sides[begin].rowLo) - positions.row(sides[begin].rowHi)).norm();
+    for (end = begin + 1; end < sides.size() && sides[end].lo == sides[begin].lo && sides[end].hi == sides[begin].hi;
+         ++end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        const std::int32_t a = pieceOf[sides[k].face], b = pieceOf[sides[end].face];
+        if (a != b)
+        {
+          boundary[a][b] += length;
+          boundary[b][a] += length;
+        }
+      }
+    }
+  }
+  const std::int32_t labels = faces == 0 ? 0 : *std::max_element(faceLabel.begin(), faceLabel.end()) + 1;
+  std::vector<std::int32_t> largest(labels, -1);
+  for (std::int32_t p = 0; p < pieces; ++p) // pieces ascend by first face: equal areas keep the first
+  {
+    std::int32_t& best = largest[label[p]];
+    if (best < 0 || area[p] > area[best])
+    {
+      best = p;
+    }
+  }
+  std::vector<bool> kept(pieces, false);
+  for (const std::int32_t p : largest)
+  {
+    if (p >= 0)
+    {
+      kept[p] = true;
+    }
+  }
+
+  // Islands, smallest first (ties: the first piece), join their longest-boundary neighbour.
+  std::vector<std::int32_t> parent(pieces);
+  std::iota(parent.begin(), parent.end(), 0);
+  using Entry = std::pair<double, std::int32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> islands;
+  for (std::int32_t p = 0; p < pieces; ++p)
+  {
+    if (!kept[p])
+    {
+      islands.push({ area[p], p });
+    }
+  }
+  const auto join = [&](std::int32_t into, std::int32_t gone) {
+    parent[gone] = into;
+    area[into] += area[gone];
+    kept[into] = kept[into] || kept[gone];
+    boundary[into].erase(gone);
+    for (const auto& [k, length] : boundary[gone])
+    {
+      if (k == into)
+      {
+        continue;
+      }
+      const double total = boundary[into][k] += length;
+      boundary[k].erase(gone);
+      boundary[k][into] = total;
+    }
+    boundary[gone].clear();
+  };
+  std::int32_t nextLabel = labels;
+  while (!islands.empty())
+  {
+    const auto [size, p] = islands.top();
+    islands.pop();
+    if (parent[p] != p || kept[p] || size != area[p])
+    {
+      continue; // joined, or grown since (its newer entry counts)
+    }
+    if (boundary[p].empty())
+    {
+      label[p] = nextLabel++; // a whole component of the mesh: nothing to join
+      kept[p] = true;
+      continue;
+    }
+    std::int32_t into = -1;
+    double longest = -1.0;
+    for (const auto& [k, length] : boundary[p]) // ascending k: equal lengths keep the first piece
+    {
+      if (length > longest)
+      {
+        into = k;
+        longest = length;
+      }
+    }
+    std::vector<std::int32_t> touching; // the island's other neighbours of the label it takes: now one piece
+    for (const auto& [k, length] : boundary[p])
+    {
+      if (k != into && label[k] == label[into])
+      {
+        touching.push_back(k);
+      }
+    }
+    join(into, p);
+    for (const std::int32_t k : touching)
+    {
+      join(into, k);
+    }
+    if (!kept[into])
+    {
+      islands.push({ area[into], into });
+    }
+  }
+  std::vector<std::int32_t> result(faces);
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    result[f] = label[findRoot(parent, pieceOf[rankOf[f]])];
+  }
+  return result;
+}
+
+std::size_t countSegmentIslands(const std::vector<std::int64_t>& offsets,
+  const std::vector<std::int64_t>& connectivity, std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel)
+{
+  checkPolygons(offsets, connectivity, vertexCount, faceLabel.size());
+  const std::vector<std::int64_t> id = rowIds(vertexCount);
+  const std::vector<std::int32_t> rankOf = keyRanks(offsets, connectivity, id);
+  std::vector<std::int32_t> labelOfRank(faceLabel.size());
+  for (std::size_t f = 0; f < faceLabel.size(); ++f)
+  {
+    labelOfRank[rankOf[f]] = faceLabel[f];
+  }
+  std::int32_t pieces = 0;
+  labelPieces(polygonSides(offsets, connectivity, rankOf, id), labelOfRank, pieces);
+  std::vector<std::int32_t> labels(faceLabel);
+  std::sort(labels.begin(), labels.end());
+  const auto distinct = std::unique(labels.begin(), labels.end()) - labels.begin();
+  return static_cast<std::size_t>(pieces) - static_cast<std::size_t>(distinct);
+}
+
+std::vector<std::int32_t> majorityVertexLabels(const std::vector<std::int64_t>& offsets,
+  const std::vector<std::int64_t>& connectivity, const std::vector<std::int32_t>& faceLabel,
+  std::vector<std::int32_t> vertexLabel)
+{
+  checkPolygons(offsets, connectivity, vertexLabel.size(), faceLabel.size());
+  std::vector<std::pair<std::int64_t, std::int32_t>> votes; // (vertex, label of one of its polygons)
+  votes.reserve(connectivity.size());
+  for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
+  {
+    for (std::int64_t k = offsets[f]; k < offsets[f + 1]; ++k)
+    {
+      votes.emplace_back(connectivity[k], faceLabel[f]);
+    }
+  }
+  std::sort(votes.begin(), votes.end());
+  for (std::size_t begin = 0, end = 0; begin < votes.size(); begin = end)
+  {
+    std::int32_t best = votes[begin].second;
+    std::size_t bestCount = 0;
+    for (end = begin; end < votes.size() && votes[end].first == votes[begin].first;)
+    {
+      std::size_t run = end;
+      while (run < votes.size() && votes[run] == votes[end])
+      {
+        ++run;
+      }
+      if (run - end > bestCount) // ascending labels: a tie keeps the smaller
+      {
+        best = votes[end].second;
+        bestCount = run - end;
+      }
+      end = run;
+    }
+    vertexLabel[votes[begin].first] = best;
+  }
+  return vertexLabel;
+}
+
+void connectSegmentLabels(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
+  const Points& positions, std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel,
+  const std::vector<std::int64_t>& vertexId)
+{
+  if (vertexLabel.size() != static_cast<std::size_t>(positions.rows()) ||
+    std::any_of(vertexLabel.begin(), vertexLabel.end(), [](std::int32_t label) { return label < 0; }))
+  {
+    throw std::invalid_argument("the vertex labels do not match the vertices, or one is negative");
+  }
+  faceLabel = connectSegments(offsets, connectivity, positions, faceLabel, vertexId);
+  vertexLabel = majorityVertexLabels(offsets, connectivity, faceLabel, vertexLabel);
+  const std::int32_t labels = std::max(vertexLabel.empty() ? 0 : *std::max_element(vertexLabel.begin(),
+    vertexLabel.end()) + 1, faceLabel.empty() ? 0 : *std::max_element(faceLabel.begin(), faceLabel.end()) + 1);
+  std::vector<std::int64_t> count(labels, 0), first(labels, std::numeric_limits<std::int64_t>::max());
+  for (std::size_t v = 0; v < vertexLabel.size(); ++v)
+  {
+    ++count[vertexLabel[v]];
+    first[vertexLabel[v]] = std::min(first[vertexLabel[v]], vertexId.empty() ? static_cast<std::int64_t>(v)
+                                                                              : vertexId[v]);
+  }
+  std::vector<std::int32_t> order(labels);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::int32_t x, std::int32_t y) {
+    return count[x] != count[y] ? count[x] > count[y] : first[x] < first[y];
+  });
+  std::vector<std::int32_t> number(labels);
+  for (std::int32_t k = 0; k < labels; ++k)
+  {
+    number[order[k]] = k;
+  }
+  for (std::int32_t& label : faceLabel)
+  {
+    label = number[label];
+  }
+  for (std::int32_t& label : vertexLabel)
+  {
+    label = number[label];
+  }
+}
+
+} // namespace lps

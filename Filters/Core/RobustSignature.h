@@ -1,0 +1,106 @@
+// A resolution-robust 3DLPS and its context: the same shape gives nearly the same values at any triangulation and
+// resolution (Documentation/robustness.md measures how nearly, and why each choice was made).
+//
+// The default 3DLPS counts its scales in edges: σ is a multiple of the mean edge length, each level diffuses by
+// about one edge, δ = C − (row-normalised mean of the neighbours) scales with the local squared edge length, and the
+// context rings count edge hops. Here every scale is a fraction of the surface area A and every operator carries
+// the mass matrix, so that refining the mesh converges to one continuous quantity instead of changing it:
+//
+//   L  the cotangent stiffness, M the lumped mass, both built once on the input (LaplaceBeltrami.h)
+//   C_0 = V
+//   for k = 1..m:  C_k = (M + t_k L)^{-1} M C_{k-1}           (an implicit heat step of time t_k, always stable)
+//                  δ_k = (C_{k-1} − C_k) / √A = t_k M^{-1} L C_k / √A
+//                  h_k = δ_k · n_k   (n_k the unit area-weighted vertex normal of C_k; δ_k is t_k × the mean-
+//                                    curvature normal of the smoothed surface: sampling-independent, unitless)
+//                  S_k = (max(h_k, 0), max(−h_k, 0))   two non-negative values per level: bulges and hollows apart
+//                                    (χ² needs non-negative values; the sign follows the triangles' orientation)
+//   the times t_k: rung r = 0..R−1 holds m/R consecutive levels of time diffusionFactor × 4^r × A, so that R
+//   factorisations give a ladder whose cumulative time grows roughly geometrically.
+//
+//   context:  X_0 = S,  X_j = max(0, (M + s L)^{-1} M X_{j−1}),  j = 1..nr,  s = contextDiffusionFactor × A
+//             (a heat-kernel average of the signature over a disc of radius about √(4 j s): area-weighted, so it
+//             does not depend on how many vertices the disc holds), values (X_0, ..., X_nr), scale-major.
+//
+// No eigendecomposition: each distinct time is one sparse LDLᵀ factorisation (Eigen's SimplicialLDLT), reused by
+// every level and every column that needs it.
+#pragma once
+
+#include "Types.h"
+
+#include <Eigen/SparseCore>
+
+#include <memory>
+
+namespace lps
+{
+
+struct RobustSignatureOptions
+{
+  int numberOfLevels = 16;          ///< m ≥ 1
+  double diffusionFactor = 5e-5;    ///< time of one implicit step of the first rung, as a fraction of the area (> 0)
+  int rungs = 1;                    ///< R ≥ 1, R ≤ m: rung r steps with diffusionFactor × 4^r × A
+  bool keepDelta = false;           ///< also return the δ_k vectors
+};
+
+struct RobustContextOptions
+{
+  int numberOfScales = 8;               ///< nr ≥ 0: the context holds nr + 1 averages of each level
+  double diffusionFactor = 4e-3;        ///< time of one averaging step, as a fraction of the area (> 0)
+};
+
+/// What the robust signature and context need of the mesh: built once, reused by both.
+struct RobustOperators
+{
+  std::size_t vertexCount = 0;
+  double area = 0.0;              ///< A, the total area of the non-degenerate triangles
+  Eigen::SparseMatrix<double> L;  ///< cotangent stiffness
+  Eigen::VectorXd mass;           ///< lumped mass; vertices without area get 1 and no stiffness, so they stay put
+  std::size_t masslessVertices = 0;
+};
+
+/// Builds L, M and A on the input positions.
+/// Inputs:  positions  n×3 finite vertex positions
+///          triangles  f×3 corner indices, f ≥ 1
+/// Output:  RobustOperators
+/// Throws std::invalid_argument when there are no triangles, a coordinate is NaN or infinite, or the total area is
+/// 0 (every triangle degenerate). Isolated vertices and vertices of degenerate triangles only: S = 0 there.
+RobustOperators buildRobustOperators(const Points& positions, const Triangles& triangles);
+
+struct RobustSignatureResult
+{
+  std::vector<double> levelTimes; ///< t_k / A, k = 1..m
+  double area = 0.0;              ///< A (δ and S are divided by √A)
+  double seconds = 0.0;           ///< wall time, factorisations included
+};
+
+/// The robust 3DLPS.
+/// Inputs:  positions, triangles   the input mesh
+///          operators              buildRobustOperators(positions, triangles)
+///          options                see RobustSignatureOptions
+///          signature              caller-allocated n×2m row-major output: signature[i*2m + 2(k−1)] = max(h_k, 0),
+///                                 signature[i*2m + 2(k−1) + 1] = max(−h_k, 0)
+///          delta                  n×3m row-major δ_k (written when options.keepDelta; else may be nullptr)
+///          rowOf                  the output row of vertex i (nullptr: row i)
+/// Output:  RobustSignatureResult
+/// Throws std::invalid_argument for m < 1, rungs outside [1, m], a diffusionFactor that is not finite and > 0 or
+/// operators of another mesh; std::runtime_error when a factorisation fails; lps::Cancelled when progress returned
+/// false.
+RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
+  const RobustOperators& operators, const RobustSignatureOptions& options, double* signature, double* delta = nullptr,
+  const std::int64_t* rowOf = nullptr, const ParallelFor& parallelFor = serialFor,
+  const ProgressCallback& progress = {});
+
+/// The robust context of any per-vertex non-negative signature (robust 3DLPS, HKS, WKS, ...).
+/// Inputs:  operators   buildRobustOperators of the mesh
+///          signature   n×m row-major values
+///          m           values per vertex, ≥ 1
+///          options     see RobustContextOptions
+///          context     caller-allocated n×m(nr+1) row-major output: context[i*m(nr+1) + j*m + k] = X_j(i, k)
+/// Output:  the averaging time s / A
+/// Throws std::invalid_argument for m < 1, nr < 0 or a diffusionFactor that is not finite and > 0;
+/// std::runtime_error when the factorisation fails; lps::Cancelled when progress returned false.
+double robustContextSignature(const RobustOperators& operators, const double* signature, int m,
+  const RobustContextOptions& options, double* context, const ParallelFor& parallelFor = serialFor,
+  const ProgressCallback& progress = {});
+
+} // namespace lps

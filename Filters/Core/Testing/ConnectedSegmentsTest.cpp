@@ -1,0 +1,233 @@
+#include "ConnectedSegments.h"
+#include "LabelSwopSegmentation.h"
+#include "LaplacianPyramidSignature.h"
+#include "OffFormat.h"
+#include "PolygonTriangulation.h"
+
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+
+namespace lps
+{
+namespace
+{
+
+/// The triangles of a mesh as polygon lists.
+void polygonsOf(const Triangles& triangles, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& corners)
+{
+  offsets.assign(1, 0);
+  corners.clear();
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    corners.insert(corners.end(), { triangles(t, 0), triangles(t, 1), triangles(t, 2) });
+    offsets.push_back(static_cast<std::int64_t>(corners.size()));
+  }
+}
+
+/// A grid's triangles by cell: the two triangles of cell (i, j) are 2 (i · cells + j) and the next one.
+std::vector<std::int32_t> cellLabels(int cells, const std::function<std::int32_t(int, int)>& labelOfCell)
+{
+  std::vector<std::int32_t> labels;
+  for (int i = 0; i < cells; ++i)
+  {
+    for (int j = 0; j < cells; ++j)
+    {
+      labels.insert(labels.end(), 2, labelOfCell(i, j));
+    }
+  }
+  return labels;
+}
+
+class ConnectedSegmentsOnAGrid : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    this->mesh = test::planarGrid(Cells);
+    polygonsOf(this->mesh.triangles, this->offsets, this->corners);
+    ASSERT_EQ(this->offsets.size() - 1, static_cast<std::size_t>(2 * Cells * Cells)) << "two triangles per cell";
+  }
+  static constexpr int Cells = 12;
+  test::Mesh mesh;
+  std::vector<std::int64_t> offsets, corners;
+};
+
+TEST_F(ConnectedSegmentsOnAGrid, IslandsJoinTheSegmentAroundThemAndTheLabelsStay)
+{
+  // Left half 0, right half 1; islands: a 2×2 block of 0 inside 1, a single cell of 1 inside 0, a cell of 2 inside 1
+  // apart from label 2's own large block at the bottom right.
+  const std::vector<std::int32_t> labels = cellLabels(Cells, [](int i, int j) {
+    if (i >= 3 && i <= 4 && j >= 8 && j <= 9)
+    {
+      return 0;
+    }
+    if (i == 6 && j == 2)
+    {
+      return 1;
+    }
+    if ((i == 2 && j == 7) || (i >= 9 && j >= 9))
+    {
+      return 2;
+    }
+    return j < 6 ? 0 : 1;
+  });
+  ASSERT_EQ(countSegmentIslands(this->offsets, this->corners, this->mesh.positions.rows(), labels), 3u);
+  const std::vector<std::int32_t> connected = connectSegments(this->offsets, this->corners, this->mesh.positions,
+    labels);
+  EXPECT_EQ(countSegmentIslands(this->offsets, this->corners, this->mesh.positions.rows(), connected), 0u);
+  EXPECT_EQ(std::set<std::int32_t>(connected.begin(), connected.end()), (std::set<std::int32_t>{ 0, 1, 2 }));
+  const auto cellLabel = [&](int i, int j) { return connected[2 * (i * Cells + j)]; };
+  EXPECT_EQ(cellLabel(3, 8), 1) << "the block of 0 inside 1 joins 1";
+  EXPECT_EQ(cellLabel(6, 2), 0) << "the cell of 1 inside 0 joins 0";
+  EXPECT_EQ(cellLabel(2, 7), 1) << "the cell of 2 inside 1 joins 1";
+  EXPECT_EQ(cellLabel(10, 10), 2) << "label 2's largest piece keeps its label";
+  EXPECT_EQ(cellLabel(0, 0), 0);
+  EXPECT_EQ(cellLabel(0, 11), 1);
+}
+
+TEST_F(ConnectedSegmentsOnAGrid, AnIslandJoinsTheNeighbourOfLongestCommonBoundary)
+{
+  // Columns 0..5 label 0, 6..11 label 1; an island of label 2 spans columns 4..6 (two cells in 0, one in 1): it
+  // shares more boundary with 0. Label 2's own piece sits in the bottom row.
+  const std::vector<std::int32_t> labels = cellLabels(Cells, [](int i, int j) {
+    if (i == 5 && j >= 4 && j <= 6)
+    {
+      return 2;
+    }
+    if (i == Cells - 1)
+    {
+      return 2;
+    }
+    return j < 6 ? 0 : 1;
+  });
+  const std::vector<std::int32_t> connected = connectSegments(this->offsets, this->corners, this->mesh.positions,
+    labels);
+  EXPECT_EQ(connected[2 * (5 * Cells + 5)], 0);
+  EXPECT_EQ(connected[2 * (5 * Cells + 6)], 0);
+  EXPECT_EQ(countSegmentIslands(this->offsets, this->corners, this->mesh.positions.rows(), connected), 0u);
+}
+
+TEST_F(ConnectedSegmentsOnAGrid, TheResultDoesNotDependOnTheOrderOfFacesOrVertices)
+{
+  const std::vector<std::int32_t> labels = cellLabels(Cells, [](int i, int j) { return (i * 7 + j * 3) % 5 == 0; });
+  const std::vector<std::int32_t> reference = connectSegments(this->offsets, this->corners, this->mesh.positions,
+    labels);
+  // Faces reversed and each rotated; vertices renumbered backwards, with the ids of the original numbering.
+  const std::size_t faces = labels.size(), n = static_cast<std::size_t>(this->mesh.positions.rows());
+  std::vector<std::int64_t> offsets{ 0 }, corners, ids(n);
+  Points positions(this->mesh.positions.rows(), 3);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    positions.row(n - 1 - v) = this->mesh.positions.row(v);
+    ids[n - 1 - v] = static_cast<std::int64_t>(v);
+  }
+  std::vector<std::int32_t> permuted;
+  for (std::size_t f = faces; f-- > 0;)
+  {
+    for (int k : { 1, 2, 0 })
+    {
+      corners.push_back(static_cast<std::int64_t>(n - 1) - this->corners[3 * f + k]);
+    }
+    offsets.push_back(static_cast<std::int64_t>(corners.size()));
+    permuted.push_back(labels[f]);
+  }
+  const std::vector<std::int32_t> result = connectSegments(offsets, corners, positions, permuted, ids);
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    ASSERT_EQ(result[faces - 1 - f], reference[f]) << "face " << f;
+  }
+}
+
+TEST(ConnectedSegments, AComponentWithoutNeighboursTakesANewLabel)
+{
+  // Two separate triangles, both labelled 0: the smaller one cannot join anything.
+  Points positions(6, 3);
+  positions << 0, 0, 0, 2, 0, 0, 0, 2, 0, 5, 0, 0, 6, 0, 0, 5, 1, 0;
+  const std::vector<std::int64_t> offsets{ 0, 3, 6 }, corners{ 0, 1, 2, 3, 4, 5 };
+  EXPECT_EQ(connectSegments(offsets, corners, positions, { 0, 0 }), (std::vector<std::int32_t>{ 0, 1 }));
+  EXPECT_EQ(countSegmentIslands(offsets, corners, 6, { 0, 0 }), 1u);
+  std::vector<std::int32_t> faceLabel{ 0, 0 }, vertexLabel(6, 0);
+  connectSegmentLabels(offsets, corners, positions, faceLabel, vertexLabel);
+  EXPECT_EQ(faceLabel, (std::vector<std::int32_t>{ 0, 1 }));
+  EXPECT_EQ(vertexLabel, (std::vector<std::int32_t>{ 0, 0, 0, 1, 1, 1 }));
+}
+
+TEST(ConnectedSegments, VertexLabelsFollowTheMajorityOfTheirPolygons)
+{
+  // A fan of four triangles around vertex 0: three labelled 1, one 0; vertex 5 is on no polygon.
+  const std::vector<std::int64_t> offsets{ 0, 3, 6, 9, 12 }, corners{ 0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 1 };
+  const std::vector<std::int32_t> labels =
+    majorityVertexLabels(offsets, corners, { 1, 1, 0, 1 }, { 7, 7, 7, 7, 7, 7 });
+  EXPECT_EQ(labels, (std::vector<std::int32_t>{ 1, 1, 1, 0, 0, 7 })) << "ties (vertices 3 and 4) to the smaller";
+}
+
+TEST(ConnectedSegments, BadInputsThrow)
+{
+  Points positions(3, 3);
+  positions << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+  const std::vector<std::int64_t> offsets{ 0, 3 }, corners{ 0, 1, 2 };
+  EXPECT_THROW(connectSegments(offsets, corners, positions, {}), std::invalid_argument) << "labels ≠ faces";
+  EXPECT_THROW(connectSegments(offsets, corners, positions, { -1 }), std::invalid_argument) << "negative label";
+  EXPECT_THROW(connectSegments(offsets, { 0, 1, 3 }, positions, { 0 }), std::invalid_argument) << "corner 3";
+  EXPECT_THROW(connectSegments({ 0, 4 }, corners, positions, { 0 }), std::invalid_argument) << "offsets";
+  EXPECT_THROW(connectSegments(offsets, corners, positions, { 0 }, { 0, 1 }), std::invalid_argument) << "ids";
+  std::vector<std::int32_t> faceLabel{ 0 }, vertexLabel{ 0, 0 };
+  EXPECT_THROW(connectSegmentLabels(offsets, corners, positions, faceLabel, vertexLabel), std::invalid_argument);
+  EXPECT_TRUE(connectSegments({}, {}, Points(0, 3), {}).empty()) << "no faces, no labels";
+}
+
+/// Every bundled OFF mesh, segmented with the defaults into 2..8 segments: each segment one edge-connected piece of
+/// faces after connectSegmentLabels, the segment count the climb's and merge's.
+TEST(ConnectedSegments, EverySegmentOfEveryBundledMeshIsOnePiece)
+{
+  int meshes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(LPS_TEST_DATA))
+  {
+    if (entry.path().extension() != ".off")
+    {
+      continue;
+    }
+    std::ifstream in(entry.path());
+    const OffMesh off = parseOff(in);
+    Points positions(static_cast<Eigen::Index>(off.points.size() / 3), 3);
+    std::copy(off.points.begin(), off.points.end(), positions.data());
+    const Triangles triangles = fanTriangulate(off.faceOffsets, off.faceIndices);
+    SignatureOptions signatureOptions;
+    signatureOptions.numberOfLevels = 15;
+    const SignatureResult signature = computeLaplacianPyramidSignature(positions, triangles, signatureOptions);
+    std::vector<double> level(static_cast<std::size_t>(positions.rows()));
+    for (std::size_t v = 0; v < level.size(); ++v)
+    {
+      level[v] = signature.signature[v * 15 + 14];
+    }
+    for (const int n : { 2, 4, 8 })
+    {
+      SegmentationOptions options;
+      options.numberOfSegments = n;
+      options.sigma = signature.sigma;
+      const SegmentationResult result = labelSwopSegmentation(positions, triangles, level, options);
+      std::vector<std::int32_t> vertexLabel = result.vertexLabel;
+      std::vector<std::int32_t> faceLabel = majorityFaceLabels(off.faceOffsets, off.faceIndices, vertexLabel);
+      const std::set<std::int32_t> before(faceLabel.begin(), faceLabel.end());
+      connectSegmentLabels(off.faceOffsets, off.faceIndices, positions, faceLabel, vertexLabel);
+      EXPECT_EQ(countSegmentIslands(off.faceOffsets, off.faceIndices, positions.rows(), faceLabel), 0u)
+        << entry.path().filename() << " n = " << n;
+      EXPECT_EQ(std::set<std::int32_t>(faceLabel.begin(), faceLabel.end()).size(), before.size())
+        << entry.path().filename() << " n = " << n << ": no label lost or added";
+    }
+    ++meshes;
+  }
+  EXPECT_GE(meshes, 7);
+}
+
+} // namespace
+} // namespace lps

@@ -1,0 +1,191 @@
+#include "RobustSignature.h"
+
+#include "LaplacianPyramidSignature.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace lps
+{
+namespace
+{
+
+std::vector<double> robustOf(const test::Mesh& mesh, const RobustSignatureOptions& options)
+{
+  const RobustOperators operators = buildRobustOperators(mesh.positions, mesh.triangles);
+  std::vector<double> signature(static_cast<std::size_t>(mesh.positions.rows()) * 2 * options.numberOfLevels);
+  robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, options, signature.data());
+  return signature;
+}
+
+/// |h_k| at vertex i: one of the two parts is 0.
+double magnitude(const std::vector<double>& s, Eigen::Index i, int k, int m)
+{
+  return s[2 * (i * m + k)] + s[2 * (i * m + k) + 1];
+}
+
+/// On a sphere of radius R the coordinates are eigenfunctions of the Laplace–Beltrami operator with λ = 2/R², so
+/// the continuous ladder gives C_k = V / (1 + tλ)^k and S_k = R tλ / (1 + tλ)^k / √(4πR²) at every point.
+double sphereValue(double relativeTime, int level)
+{
+  const double R = 1.0, area = 4.0 * M_PI, t = relativeTime * area, lambda = 2.0 / (R * R);
+  return R * t * lambda / std::pow(1.0 + t * lambda, level) / std::sqrt(area);
+}
+
+TEST(RobustSignature, SphereAtTwoResolutionsMatchesTheContinuousValue)
+{
+  RobustSignatureOptions options;
+  options.diffusionFactor = 1e-4; // fixed here, so that the bounds below do not move with the default
+  const test::Mesh coarse = test::icosphere(3), fine = test::icosphere(5); // 642 and 10242 vertices
+  const std::vector<double> a = robustOf(coarse, options), b = robustOf(fine, options);
+  const int m = options.numberOfLevels;
+  double worstCoarse = 0.0, worstFine = 0.0;
+  for (int k = 0; k < m; ++k)
+  {
+    const double exact = sphereValue(options.diffusionFactor, k + 1);
+    for (Eigen::Index i = 0; i < coarse.positions.rows(); ++i)
+    {
+      worstCoarse = std::max(worstCoarse, std::abs(magnitude(a, i, k, m) / exact - 1.0));
+      // Vertex i of icosphere(3) is vertex i of icosphere(5) (subdivision keeps the old vertices first).
+      EXPECT_NEAR(magnitude(a, i, k, m), magnitude(b, i, k, m), 0.12 * exact) << "vertex " << i << ", level " << k + 1;
+      EXPECT_EQ(std::min(a[2 * (i * m + k)], a[2 * (i * m + k) + 1]), 0.0); // a sphere only bulges
+    }
+    for (Eigen::Index i = 0; i < fine.positions.rows(); ++i)
+    {
+      worstFine = std::max(worstFine, std::abs(magnitude(b, i, k, m) / exact - 1.0));
+    }
+  }
+  // The cotangent Laplacian's error on the icosphere is largest at its 12 valence-5 vertices and shrinks with the
+  // edge length (measured at 1e-4: 10.8% on icosphere(3), 3.1% on icosphere(5); the default mode's S_1 changes
+  // by a factor of about 4 per subdivision, see the next test).
+  EXPECT_LT(worstCoarse, 0.12);
+  EXPECT_LT(worstFine, 0.04);
+  EXPECT_LT(worstFine, worstCoarse / 3.0);
+}
+
+TEST(RobustSignature, DefaultModeScalesWithTheSquaredEdgeLengthWhereRobustDoesNot)
+{
+  // The reason for the robust mode, measured: the default S_1 at the same vertex drops by about 4 per subdivision.
+  const test::Mesh coarse = test::icosphere(3), fine = test::icosphere(4);
+  SignatureOptions defaults;
+  defaults.numberOfLevels = 1;
+  const SignatureResult a = computeLaplacianPyramidSignature(coarse.positions, coarse.triangles, defaults);
+  const SignatureResult b = computeLaplacianPyramidSignature(fine.positions, fine.triangles, defaults);
+  EXPECT_GT(a.signature[0] / b.signature[0], 3.0);
+  RobustSignatureOptions robust;
+  robust.numberOfLevels = 1;
+  EXPECT_NEAR(magnitude(robustOf(coarse, robust), 0, 0, 1) / magnitude(robustOf(fine, robust), 0, 0, 1), 1.0, 0.05);
+}
+
+TEST(RobustSignature, ScaleInvariantAndRungsMultiplyTheTime)
+{
+  test::Mesh sphere = test::icosphere(3);
+  RobustSignatureOptions options;
+  options.numberOfLevels = 4;
+  options.rungs = 2;
+  const std::vector<double> unit = robustOf(sphere, options);
+  sphere.positions *= 7.5;
+  const std::vector<double> scaled = robustOf(sphere, options);
+  for (std::size_t i = 0; i < unit.size(); ++i)
+  {
+    EXPECT_NEAR(unit[i], scaled[i], 1e-9 * unit[i]);
+  }
+  const RobustOperators operators = buildRobustOperators(sphere.positions, sphere.triangles);
+  std::vector<double> out(static_cast<std::size_t>(sphere.positions.rows()) * 8);
+  const RobustSignatureResult result =
+    robustLaplacianPyramidSignature(sphere.positions, sphere.triangles, operators, options, out.data());
+  ASSERT_EQ(result.levelTimes.size(), 4u);
+  EXPECT_EQ(result.levelTimes[0], options.diffusionFactor);
+  EXPECT_EQ(result.levelTimes[1], options.diffusionFactor);
+  EXPECT_EQ(result.levelTimes[2], 4.0 * options.diffusionFactor);
+  EXPECT_EQ(result.levelTimes[3], 4.0 * options.diffusionFactor);
+}
+
+TEST(RobustSignature, ContextOfAConstantIsThatConstantAndScaleZeroIsTheSignature)
+{
+  const test::Mesh sphere = test::icosphere(3);
+  const RobustOperators operators = buildRobustOperators(sphere.positions, sphere.triangles);
+  const std::size_t n = static_cast<std::size_t>(sphere.positions.rows());
+  std::vector<double> signature(2 * n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    signature[2 * i] = 3.0;                        // a constant is an eigenfunction with λ = 0
+    signature[2 * i + 1] = i == 0 ? 1.0 : 0.0;     // a spike spreads out, keeping its integral
+  }
+  RobustContextOptions options;
+  options.numberOfScales = 3;
+  std::vector<double> context(n * 2 * 4);
+  robustContextSignature(operators, signature.data(), 2, options, context.data());
+  double spreadIntegral = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    EXPECT_EQ(context[i * 8 + 0], signature[2 * i]);
+    EXPECT_EQ(context[i * 8 + 1], signature[2 * i + 1]);
+    for (int j = 1; j <= 3; ++j)
+    {
+      EXPECT_NEAR(context[i * 8 + 2 * j], 3.0, 1e-9);
+      EXPECT_GE(context[i * 8 + 2 * j + 1], 0.0);
+    }
+    spreadIntegral += operators.mass[static_cast<Eigen::Index>(i)] * context[i * 8 + 7];
+  }
+  EXPECT_NEAR(spreadIntegral, operators.mass[0], 1e-9 * operators.mass[0]);
+  EXPECT_LT(context[7], context[1]); // the spike got lower
+}
+
+TEST(RobustSignature, IsolatedVertexGetsZero)
+{
+  test::Mesh sphere = test::icosphere(2);
+  const Eigen::Index n = sphere.positions.rows();
+  sphere.positions.conservativeResize(n + 1, 3);
+  sphere.positions.row(n) << 5.0, 5.0, 5.0;
+  RobustSignatureOptions options;
+  options.numberOfLevels = 3;
+  const std::vector<double> s = robustOf(sphere, options);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_EQ(magnitude(s, n, k, 3), 0.0);
+    EXPECT_GT(magnitude(s, 0, k, 3), 0.0);
+  }
+}
+
+TEST(RobustSignature, BadInputAndParametersThrowNamingTheProblem)
+{
+  const test::Mesh sphere = test::icosphere(1);
+  EXPECT_THROW(buildRobustOperators(sphere.positions, Triangles(0, 3)), std::invalid_argument);
+  Points nan = sphere.positions;
+  nan(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(buildRobustOperators(nan, sphere.triangles), std::invalid_argument);
+  const Points flat = Points::Zero(sphere.positions.rows(), 3); // zero area
+  EXPECT_THROW(buildRobustOperators(flat, sphere.triangles), std::invalid_argument);
+
+  const RobustOperators operators = buildRobustOperators(sphere.positions, sphere.triangles);
+  std::vector<double> out(static_cast<std::size_t>(sphere.positions.rows()) * 64);
+  for (const double bad : { 0.0, -1e-3, std::numeric_limits<double>::quiet_NaN(),
+         std::numeric_limits<double>::infinity() })
+  {
+    RobustSignatureOptions options;
+    options.diffusionFactor = bad;
+    EXPECT_THROW(robustLaplacianPyramidSignature(sphere.positions, sphere.triangles, operators, options, out.data()),
+      std::invalid_argument);
+    RobustContextOptions context;
+    context.diffusionFactor = bad;
+    EXPECT_THROW(robustContextSignature(operators, out.data(), 1, context, out.data()), std::invalid_argument);
+  }
+  RobustSignatureOptions options;
+  options.numberOfLevels = 0;
+  EXPECT_THROW(robustLaplacianPyramidSignature(sphere.positions, sphere.triangles, operators, options, out.data()),
+    std::invalid_argument);
+  options.numberOfLevels = 2;
+  options.rungs = 3;
+  EXPECT_THROW(robustLaplacianPyramidSignature(sphere.positions, sphere.triangles, operators, options, out.data()),
+    std::invalid_argument);
+  RobustContextOptions context;
+  context.numberOfScales = -1;
+  EXPECT_THROW(robustContextSignature(operators, out.data(), 1, context, out.data()), std::invalid_argument);
+}
+
+} // namespace
+} // namespace lps

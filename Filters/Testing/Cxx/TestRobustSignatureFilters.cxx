@@ -1,0 +1,162 @@
+#include "vtkContextSignature.h"
+#include "vtkLaplacianPyramidSignature.h"
+#include "vtkSignatureMatcher.h"
+
+#include "lpsTestHelpers.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace
+{
+
+vtkSmartPointer<vtkPolyData> robustContextOf(vtkPolyData* mesh)
+{
+  auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  signature->RobustOn();
+  signature->SetInputData(mesh);
+  auto context = vtkSmartPointer<vtkContextSignature>::New();
+  context->RobustOn();
+  context->SetInputConnection(signature->GetOutputPort());
+  context->Update();
+  return context->GetOutput();
+}
+
+TEST(RobustSignatureFilters, ArraysKeepTheirNamesAndFieldDataRecordsTheScales)
+{
+  vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
+  vtkSmartPointer<vtkPolyData> out = robustContextOf(bunny);
+  ASSERT_EQ(out->GetNumberOfPoints(), bunny->GetNumberOfPoints());
+  vtkDataArray* lpsArray = out->GetPointData()->GetArray("LPS");
+  vtkDataArray* context = out->GetPointData()->GetArray("ContextLPS");
+  ASSERT_NE(lpsArray, nullptr);
+  ASSERT_NE(context, nullptr);
+  EXPECT_EQ(lpsArray->GetNumberOfComponents(), 32); // 16 levels, a bulge and a hollow part each
+  EXPECT_STREQ(lpsArray->GetComponentName(0), "S1+");
+  EXPECT_STREQ(lpsArray->GetComponentName(1), "S1-");
+  EXPECT_EQ(context->GetNumberOfComponents(), 32 * 9);
+  EXPECT_EQ(out->GetFieldData()->GetArray("LPSRobust")->GetTuple1(0), 1.0);
+  EXPECT_EQ(out->GetFieldData()->GetArray("LPSDiffusionTimes")->GetNumberOfTuples(), 16);
+  EXPECT_EQ(out->GetFieldData()->GetArray("LPSDiffusionTimes")->GetTuple1(0), 5e-5);
+  EXPECT_EQ(out->GetFieldData()->GetArray("ContextRobust")->GetTuple1(0), 1.0);
+  EXPECT_EQ(out->GetFieldData()->GetArray("ContextDiffusionTime")->GetTuple1(0), 4e-3);
+  for (vtkIdType i = 0; i < context->GetNumberOfValues(); ++i)
+  {
+    ASSERT_GE(context->GetVariantValue(i).ToDouble(), 0.0);
+  }
+  // The default mode adds none of the robust field data.
+  auto defaults = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  defaults->SetInputData(bunny);
+  defaults->Update();
+  EXPECT_EQ(defaults->GetOutput()->GetFieldData()->GetArray("LPSRobust"), nullptr);
+  EXPECT_EQ(defaults->GetOutput()->GetPointData()->GetArray("LPS")->GetNumberOfComponents(), 30);
+}
+
+TEST(RobustSignatureFilters, TwoResolutionsOfASphereGiveTheSameValues)
+{
+  // vtkSphereSource at two resolutions: its poles are vertices 0 and 1 in both.
+  const auto sphere = [](int resolution) {
+    auto source = vtkSmartPointer<vtkSphereSource>::New();
+    source->SetThetaResolution(resolution);
+    source->SetPhiResolution(resolution);
+    source->Update();
+    return vtkSmartPointer<vtkPolyData>(source->GetOutput());
+  };
+  vtkSmartPointer<vtkPolyData> coarse = robustContextOf(sphere(40)), fine = robustContextOf(sphere(80));
+  vtkDataArray* a = coarse->GetPointData()->GetArray("ContextLPS");
+  vtkDataArray* b = fine->GetPointData()->GetArray("ContextLPS");
+  double difference = 0.0, norm = 0.0;
+  for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+  {
+    difference += std::pow(a->GetComponent(0, c) - b->GetComponent(0, c), 2);
+    norm += std::pow(a->GetComponent(0, c), 2);
+  }
+  // Measured: 0.016 (relative L2 of ContextLPS at the pole, 40 against 80 segments); the default mode's differs
+  // by 0.89 there, as its S_k scales with the squared edge length.
+  EXPECT_LT(std::sqrt(difference / norm), 0.05);
+}
+
+TEST(RobustSignatureFilters, RobustContextMatchesThroughTheMatcher)
+{
+  vtkSmartPointer<vtkPolyData> out = robustContextOf(readBundled("bunny_npm.off"));
+  auto matcher = vtkSmartPointer<vtkSignatureMatcher>::New();
+  matcher->SetInputData(0, out);
+  matcher->SetSourcePointId(100);
+  matcher->Update();
+  EXPECT_GT(matcher->GetOutput(1)->GetNumberOfPoints(), 0);
+}
+
+TEST(RobustSignatureFilters, BadParametersAndInputGiveAnErrorAndAnEmptyOutput)
+{
+  vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
+  const vtkMTimeType before = bunny->GetMTime();
+  const auto expectFails = [&](vtkPolyDataAlgorithm* filter, vtkPolyData* input, const char* needle) {
+    MessageCatcher messages(filter);
+    filter->SetInputData(input);
+    filter->Update();
+    EXPECT_EQ(vtkPolyData::SafeDownCast(filter->GetOutputDataObject(0))->GetNumberOfPoints(), 0);
+    EXPECT_TRUE(messages.errorContains(needle)) << needle;
+  };
+  for (const double bad : { 0.0, -1.0, std::numeric_limits<double>::quiet_NaN() })
+  {
+    auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+    signature->RobustOn();
+    signature->SetRobustDiffusionFactor(bad);
+    expectFails(signature, bunny, "RobustDiffusionFactor");
+    auto context = vtkSmartPointer<vtkContextSignature>::New();
+    context->RobustOn();
+    context->SetRobustDiffusionFactor(bad);
+    expectFails(context, robustContextOf(bunny), "RobustDiffusionFactor");
+  }
+  auto levels = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  levels->RobustOn();
+  levels->SetRobustNumberOfLevels(0);
+  expectFails(levels, bunny, "RobustNumberOfLevels");
+  auto scales = vtkSmartPointer<vtkContextSignature>::New();
+  scales->RobustOn();
+  scales->SetRobustNumberOfScales(-1);
+  expectFails(scales, robustContextOf(bunny), "RobustNumberOfScales");
+
+  // Zero area: every point at the origin.
+  auto flat = vtkSmartPointer<vtkPolyData>::New();
+  flat->DeepCopy(bunny);
+  for (vtkIdType i = 0; i < flat->GetNumberOfPoints(); ++i)
+  {
+    flat->GetPoints()->SetPoint(i, 0.0, 0.0, 0.0);
+  }
+  auto zeroArea = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  zeroArea->RobustOn();
+  expectFails(zeroArea, flat, "area");
+  // NaN coordinates.
+  auto nan = vtkSmartPointer<vtkPolyData>::New();
+  nan->DeepCopy(bunny);
+  nan->GetPoints()->SetPoint(3, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
+  auto nanFilter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  nanFilter->RobustOn();
+  expectFails(nanFilter, nan, "NaN");
+  // A signed array cannot feed the robust context (χ² needs values ≥ 0).
+  auto signedInput = vtkSmartPointer<vtkPolyData>::New();
+  signedInput->ShallowCopy(bunny);
+  auto values = vtkSmartPointer<vtkDoubleArray>::New();
+  values->SetName("LPS");
+  values->SetNumberOfTuples(bunny->GetNumberOfPoints());
+  values->Fill(-1.0);
+  signedInput->GetPointData()->AddArray(values);
+  auto signedContext = vtkSmartPointer<vtkContextSignature>::New();
+  signedContext->RobustOn();
+  expectFails(signedContext, signedInput, "negative");
+  EXPECT_EQ(bunny->GetMTime(), before);
+  EXPECT_EQ(bunny->GetPointData()->GetArray("LPS"), nullptr);
+}
+
+} // namespace
