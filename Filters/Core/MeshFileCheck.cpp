@@ -1,5 +1,7 @@
 #include "MeshFileCheck.h"
 
+#include "PrintableText.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -52,27 +54,6 @@ std::string grouped(std::uint64_t n)
 std::string counted(std::uint64_t n, const char* one, const char* many)
 {
   return grouped(n) + " " + (n == 1 ? one : many);
-}
-
-/// Bytes of the file as a message may show them: outside printable ASCII as \xNN (a NUL would end the message,
-/// raw binary garbles a terminal), at most 32 bytes.
-std::string printable(std::string_view token)
-{
-  static const char* const hex = "0123456789abcdef";
-  std::string text;
-  for (std::size_t i = 0; i < token.size() && i < 32; ++i)
-  {
-    const unsigned char c = static_cast<unsigned char>(token[i]);
-    if (c >= 0x20 && c < 0x7f)
-    {
-      text += static_cast<char>(c);
-    }
-    else
-    {
-      text += { '\\', 'x', hex[c >> 4], hex[c & 15] };
-    }
-  }
-  return token.size() > 32 ? text + "..." : text;
 }
 
 /// Sums and products of declared counts, which a corrupt header can make arbitrarily large: they stop at 2^64-1.
@@ -295,14 +276,14 @@ std::string countOf(const PlyElement& element)
   {
     return counted(element.count, "face", "faces");
   }
-  return grouped(element.count) + " '" + printable(element.name) + "' element" + (element.count == 1 ? "" : "s");
+  return grouped(element.count) + " '" + printableBytes(element.name) + "' element" + (element.count == 1 ? "" : "s");
 }
 
 /// "vertex 12", "face 3", "'edge' element 5" (0-based, as the OFF reader's messages count).
 std::string oneOf(const PlyElement& element, std::uint64_t index)
 {
   const bool named = element.name == "vertex" || element.name == "face";
-  return (named ? element.name : "'" + printable(element.name) + "' element") + " " + std::to_string(index);
+  return (named ? element.name : "'" + printableBytes(element.name) + "' element") + " " + std::to_string(index);
 }
 
 /// The properties vtkPLYReader asks for, and whether it asks for a list: one of another shape would be misread.
@@ -399,7 +380,7 @@ private:
         {
           const bool crlf = !line.empty() && line.back() == '\r';
           const std::string_view shown = crlf ? line.substr(0, line.size() - 1) : line;
-          this->fail("is not a PLY file: its first line is '" + printable(shown) +
+          this->fail("is not a PLY file: its first line is '" + printableBytes(shown) +
             "', not 'ply'; give it the extension of its real format, or export the mesh as PLY again");
         }
       }
@@ -446,7 +427,7 @@ private:
       }
       else if (keyword != "comment" && keyword != "obj_info")
       {
-        this->failHeader(number, "'" + printable(keyword) +
+        this->failHeader(number, "'" + printableBytes(keyword) +
             "' is not a PLY header keyword (ply, format, element, property, comment, obj_info, end_header)");
       }
     }
@@ -486,14 +467,14 @@ private:
     else
     {
       this->failHeader(number,
-        "unknown format '" + printable(words[1]) + "' (ascii, binary_little_endian or binary_big_endian)");
+        "unknown format '" + printableBytes(words[1]) + "' (ascii, binary_little_endian or binary_big_endian)");
     }
     double version = 0.0;
     const char* end = words[2].data() + words[2].size();
     const auto [stop, error] = std::from_chars(words[2].data(), end, version);
     if (error != std::errc() || stop != end || version != 1.0)
     {
-      this->failHeader(number, "PLY version '" + printable(words[2]) + "'; VTK's PLY reader takes version 1.0");
+      this->failHeader(number, "PLY version '" + printableBytes(words[2]) + "'; VTK's PLY reader takes version 1.0");
     }
     this->FormatSeen = true;
   }
@@ -509,7 +490,7 @@ private:
     const std::string_view count = words[2];
     if (!std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; }))
     {
-      this->failHeader(number, "the count of element '" + printable(words[1]) + "' is '" + printable(count) +
+      this->failHeader(number, "the count of element '" + printableBytes(words[1]) + "' is '" + printableBytes(count) +
         "', not a whole number of 0 or more");
     }
     std::uint64_t value = 0;
@@ -518,8 +499,8 @@ private:
     {
       const std::string noun = element.name == "vertex" ? "vertices"
         : element.name == "face"                        ? "faces"
-                                                        : "'" + printable(element.name) + "' elements";
-      this->fail("declares " + (parsed ? grouped(value) : printable(count)) + " " + noun + " (header line " +
+                                                        : "'" + printableBytes(element.name) + "' elements";
+      this->fail("declares " + (parsed ? grouped(value) : printableBytes(count)) + " " + noun + " (header line " +
         std::to_string(number) + "), more than the 2,147,483,647 VTK's PLY reader can count: the header is corrupt" +
         AgainAdvice);
     }
@@ -545,7 +526,7 @@ private:
       const PlyType* type = findPlyType(name);
       if (!type)
       {
-        this->failHeader(number, "unknown type '" + printable(name) + "' of property '" + printable(property) +
+        this->failHeader(number, "unknown type '" + printableBytes(name) + "' of property '" + printableBytes(property) +
           "' (char, uchar, short, ushort, int, uint, float, double, or int8 to float64)");
       }
       return type;
@@ -563,8 +544,8 @@ private:
       property.type = typeOf(words[3], words[4]);
       if (!property.countType->integer)
       {
-        this->failHeader(number, "the count of list '" + printable(words[4]) + "' is of type '" +
-          printable(words[2]) + "'; a list's count needs an integer type");
+        this->failHeader(number, "the count of list '" + printableBytes(words[4]) + "' is of type '" +
+          printableBytes(words[2]) + "'; a list's count needs an integer type");
       }
     }
     else
@@ -651,7 +632,7 @@ private:
       if (e != this->Vertex && e != this->Face)
       {
         const std::string next = last == this->Face ? "face" : "vertex";
-        this->fail("has the element '" + printable(this->Elements[e].name) + "' before its " + next +
+        this->fail("has the element '" + printableBytes(this->Elements[e].name) + "' before its " + next +
           " element; VTK's PLY reader reads only the vertex and face elements, in file order, and would take its "
           "data for " + next + " data: export the mesh again with it after them, or without it");
       }
@@ -727,12 +708,12 @@ private:
   {
     if (items < 0)
     {
-      this->fail("has a list with a negative count (" + std::to_string(items) + " items of '" + printable(list.name) +
+      this->fail("has a list with a negative count (" + std::to_string(items) + " items of '" + printableBytes(list.name) +
         "' in " + oneOf(element, index) + "): the file is corrupt" + AgainAdvice);
     }
     if (static_cast<std::uint64_t>(items) > MaxCount)
     {
-      this->fail("has a list of " + grouped(static_cast<std::uint64_t>(items)) + " items ('" + printable(list.name) +
+      this->fail("has a list of " + grouped(static_cast<std::uint64_t>(items)) + " items ('" + printableBytes(list.name) +
         "' in " + oneOf(element, index) + "), more than VTK's PLY reader can count: the file is corrupt" +
         AgainAdvice);
     }
@@ -860,7 +841,7 @@ private:
     {
       const PlyType& type = role == Role::Count ? *property.countType : *property.type;
       const auto what = [&]() {
-        const std::string name = "'" + printable(property.name) + "'";
+        const std::string name = "'" + printableBytes(property.name) + "'";
         return role == Role::Value ? "property " + name
           : role == Role::Count    ? "the count of list " + name
                                    : "item " + std::to_string(item) + " of the " + std::to_string(items) +
@@ -876,7 +857,7 @@ private:
       {
         if (!isNumber(word))
         {
-          this->fail("'" + printable(word) + "' is not a number (" + what() + ")");
+          this->fail("'" + printableBytes(word) + "' is not a number (" + what() + ")");
         }
         return 0;
       }
@@ -884,7 +865,7 @@ private:
       if (!value)
       {
         this->fail(
-          "'" + printable(word) + "' is not a whole number (" + what() + ", " + std::string(type.name) + ")");
+          "'" + printableBytes(word) + "' is not a whole number (" + what() + ", " + std::string(type.name) + ")");
       }
       if (*value < lowestOf(type) || *value > highestOf(type))
       {
@@ -900,7 +881,7 @@ private:
       if (this->Line.next(word))
       {
         this->fail("it has more numbers than the properties of " + this->Check.declaredShape(this->Element) +
-          " take (the first one more: '" + printable(word) + "')");
+          " take (the first one more: '" + printableBytes(word) + "')");
       }
     }
 
@@ -930,7 +911,7 @@ private:
   std::string declaredShape(const PlyElement& element) const
   {
     const bool named = element.name == "vertex" || element.name == "face";
-    return "the " + (named ? element.name : "'" + printable(element.name) + "'") + " element";
+    return "the " + (named ? element.name : "'" + printableBytes(element.name) + "'") + " element";
   }
 
   void checkAsciiData() const
@@ -987,7 +968,7 @@ private:
         line = after.next(terminated);
       }
       this->fail("has more lines than its header declares: line " + grouped(after.number()) + " ('" +
-        printable(line) + "') comes after the last of the " + this->declared() +
+        printableBytes(line) + "') comes after the last of the " + this->declared() +
         "; the counts do not match the data: export the mesh again");
     }
   }
@@ -1153,7 +1134,7 @@ private:
         [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
       const auto found = [&]() {
         const std::string expected = expectedWords[static_cast<int>(expect)];
-        return "expected '" + expected + "', found '" + printable(first) + "'";
+        return "expected '" + expected + "', found '" + printableBytes(first) + "'";
       };
       switch (expect)
       {
@@ -1203,12 +1184,12 @@ private:
           {
             if (!words.next(coordinate) || !isNumber(coordinate))
             {
-              failLine("a vertex takes three numbers: '" + printable(line) + "'");
+              failLine("a vertex takes three numbers: '" + printableBytes(line) + "'");
             }
           }
           if (words.next(coordinate))
           {
-            failLine("a vertex takes three numbers, this one has more: '" + printable(line) + "'");
+            failLine("a vertex takes three numbers, this one has more: '" + printableBytes(line) + "'");
           }
           if (++vertices == 3)
           {

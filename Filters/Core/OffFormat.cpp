@@ -1,5 +1,7 @@
 #include "OffFormat.h"
 
+#include "PrintableText.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cstring>
@@ -11,27 +13,6 @@ namespace lps
 {
 namespace
 {
-/// A token as it may appear in a message: bytes outside printable ASCII as \xNN (a NUL would end the message
-/// early, raw binary garbles a terminal), at most 32 bytes.
-std::string quoted(std::string_view token)
-{
-  static const char* const hex = "0123456789abcdef";
-  std::string text;
-  for (std::size_t i = 0; i < token.size() && i < 32; ++i)
-  {
-    const unsigned char c = static_cast<unsigned char>(token[i]);
-    if (c >= 0x20 && c < 0x7f)
-    {
-      text += static_cast<char>(c);
-    }
-    else
-    {
-      text += {'\\', 'x', hex[c >> 4], hex[c & 15]};
-    }
-  }
-  return token.size() > 32 ? text + "..." : text;
-}
-
 
 /// Lines of an in-memory text: comments ('#' to the end of the line), surrounding blanks and CR stripped, empty
 /// lines skipped. Reading the whole file first and scanning it with memchr is several times faster than getline.
@@ -152,7 +133,7 @@ bool parseKeyword(std::string_view word, Header& header)
   }
   if (!prefix.empty())
   {
-    throw OffFormatError("OFF header '" + quoted(word) +
+    throw OffFormatError("OFF header '" + printableBytes(word) +
       "' is not supported (only 3D [ST][C][N]OFF; 4OFF and nOFF are not meshes in 3D)");
   }
   return true;
@@ -187,7 +168,7 @@ OffMesh parseOff(std::string_view text)
   else if (std::int64_t probe; !parseNumber(tokens[0], probe))
   {
     reader.fail("expected the OFF header keyword or the vertex and face counts, found '" +
-      quoted(tokens[0]) + "'");
+      printableBytes(tokens[0]) + "'");
   }
   if (countsAt == tokens.size())
   {
@@ -241,7 +222,7 @@ OffMesh parseOff(std::string_view text)
       double x = 0.0;
       if (!parseNumber(tokens[a], x))
       {
-        reader.fail("'" + quoted(tokens[a]) + "' is not a number (vertex " + std::to_string(v) + ")");
+        reader.fail("'" + printableBytes(tokens[a]) + "' is not a number (vertex " + std::to_string(v) + ")");
       }
       mesh.points.push_back(x);
     }
@@ -266,7 +247,7 @@ OffMesh parseOff(std::string_view text)
         float value = 0.0f;
         if (!parseNumber(tokens[3 + skipped + c], value))
         {
-          reader.fail("'" + quoted(tokens[3 + skipped + c]) + "' is not a colour value");
+          reader.fail("'" + printableBytes(tokens[3 + skipped + c]) + "' is not a colour value");
         }
         mesh.vertexColors.push_back(value);
       }
@@ -289,7 +270,7 @@ OffMesh parseOff(std::string_view text)
     std::int64_t corners = 0;
     if (!parseNumber(tokens[0], corners))
     {
-      reader.fail("'" + quoted(tokens[0]) + "' is not a corner count (face " + std::to_string(f) + ")");
+      reader.fail("'" + printableBytes(tokens[0]) + "' is not a corner count (face " + std::to_string(f) + ")");
     }
     if (corners < 3)
     {
@@ -305,7 +286,7 @@ OffMesh parseOff(std::string_view text)
       std::int64_t index = 0;
       if (!parseNumber(tokens[c], index))
       {
-        reader.fail("'" + quoted(tokens[c]) + "' is not a vertex index (face " + std::to_string(f) + ")");
+        reader.fail("'" + printableBytes(tokens[c]) + "' is not a vertex index (face " + std::to_string(f) + ")");
       }
       if (index < 0 || index >= vertexCount)
       {
