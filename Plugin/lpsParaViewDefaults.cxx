@@ -37,13 +37,28 @@ std::string segmentColourSettings()
     annotations + "], \"IndexedColors\": [" + colours + "] } } } }";
 }
 
+/// Is this one of several MPI processes (mpiexec sets these)? Each rank then already takes a core.
+bool severalMpiProcesses()
+{
+  for (const char* name : { "OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "MPI_LOCALNRANKS" })
+  {
+    const char* value = std::getenv(name);
+    if (value && std::atoi(value) > 1)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 struct PluginDefaults
 {
   PluginDefaults()
   {
     // ParaView's VTK starts on the Sequential backend: one core. VTK_SMP_BACKEND_IN_USE is VTK's own way to
     // choose; when it is set, that choice stands.
-    if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+    // Under mpiexec with several ranks it stays as it is: one thread per rank, so ranks do not oversubscribe.
+    if (!std::getenv("VTK_SMP_BACKEND_IN_USE") && !severalMpiProcesses())
     {
       vtkSMPTools::SetBackend("STDThread");
     }

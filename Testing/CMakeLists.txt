@@ -28,6 +28,11 @@ if (LPS_PYTHON_ENABLED)
   add_test(NAME python.import_keeps_chosen_backend
     COMMAND "${LPS_SYSTEM_PYTHON}" -c
       "import lps; from vtkmodules.vtkCommonCore import vtkSMPTools as t; print('backend', t.GetBackend())")
+  add_test(NAME python.import_keeps_one_thread_per_mpi_rank
+    COMMAND "${LPS_SYSTEM_PYTHON}" -c
+      "import lps; from vtkmodules.vtkCommonCore import vtkSMPTools as t; print('backend', t.GetBackend())")
+  set_tests_properties(python.import_keeps_one_thread_per_mpi_rank PROPERTIES
+    ENVIRONMENT "${lps_test_env};OMPI_COMM_WORLD_SIZE=2" PASS_REGULAR_EXPRESSION "backend Sequential" TIMEOUT 60)
   set_tests_properties(python.import_keeps_chosen_backend PROPERTIES
     ENVIRONMENT "${lps_test_env};VTK_SMP_BACKEND_IN_USE=Sequential" PASS_REGULAR_EXPRESSION "backend Sequential"
     TIMEOUT 60)

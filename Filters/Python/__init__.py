@@ -3,7 +3,8 @@
     from lps import vtkLaplacianPyramidSignature, vtkOFFMeshReader
 
 On import the filters are set to use every core (VTK's STDThread backend) unless VTK_SMP_BACKEND_IN_USE
-chooses a backend; vtkSMPTools.SetBackend("Sequential") afterwards opts out as well.
+chooses a backend or this is one of several MPI ranks; vtkSMPTools.SetBackend("Sequential") afterwards opts
+out as well.
 """
 import os as _os
 import sys as _sys
@@ -18,6 +19,17 @@ except ImportError as _error:
 
 from .vtkLaplacianPyramidFilters import *  # noqa: F401,F403,E402
 
-if "VTK_SMP_BACKEND_IN_USE" not in _os.environ:
+def _several_mpi_processes():
+    """Is this one of several MPI processes (mpiexec sets these)? Each rank then already takes a core."""
+    for name in ("OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "MPI_LOCALNRANKS"):
+        try:
+            if int(_os.environ.get(name, "1")) > 1:
+                return True
+        except ValueError:
+            pass
+    return False
+
+
+if "VTK_SMP_BACKEND_IN_USE" not in _os.environ and not _several_mpi_processes():
     # VTK starts on the Sequential backend: one core.
     _vtkSMPTools.SetBackend("STDThread")
