@@ -152,12 +152,13 @@ std::string meshContents(vtkPolyData* mesh, const std::string& path, const std::
   std::string kept;
   for (const std::string& name : arrays)
   {
-    vtkDataArray* array = mesh->GetPointData()->GetArray(name.c_str());
-    const char* where = "point";
+    // Cell data first: SegmentId is on the faces (and copied to the points).
+    vtkDataArray* array = mesh->GetCellData()->GetArray(name.c_str());
+    const char* where = "cell";
     if (!array)
     {
-      array = mesh->GetCellData()->GetArray(name.c_str());
-      where = "cell";
+      array = mesh->GetPointData()->GetArray(name.c_str());
+      where = "point";
     }
     if (array)
     {
