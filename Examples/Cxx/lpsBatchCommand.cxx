@@ -81,6 +81,7 @@ Options (the commands' own names and defaults; renamed where two steps share a n
   bestview    --function level|ranksum  --view-level 1 (bestview's --level)  --views 42  --size 512
               --view-angle 30  --tolerance 0.5  --exhaustive
   --threads N threads of each process (default: all cores; give several ranks on one machine fewer)
+  --quiet     no progress bar and no line for a mesh that is ok or skipped (failures still show)
 
 Resuming: each file is written as .NAME.tmp-PID beside NAME and renamed once complete, so a killed run
 leaves no truncated file under a final name; the next run removes such temporaries. A finished mesh gets
@@ -678,9 +679,11 @@ bool readChildReport(const std::string& report, Row& row, std::vector<std::strin
 class Progress
 {
 public:
-  Progress(std::ostream& terminal, int meshes, const Rank& rank)
+  /// quiet (--quiet): no bar and no line for a mesh that is ok or skipped; failures are still reported.
+  Progress(std::ostream& terminal, int meshes, const Rank& rank, bool quiet)
     : Terminal(terminal)
-    , IsTerminal(::isatty(STDERR_FILENO) == 1)
+    , IsTerminal(::isatty(STDERR_FILENO) == 1 && !quiet)
+    , Quiet(quiet)
     , Meshes(meshes)
     , Prefix(rank.count > 1 ? "rank " + std::to_string(rank.index) + "/" + std::to_string(rank.count) + " " : "")
   {
@@ -716,6 +719,10 @@ public:
     {
       ++this->Computed;
       this->ComputedSeconds += row.total;
+    }
+    if (this->Quiet && (row.status == "ok" || row.status == "skipped"))
+    {
+      return;
     }
     std::ostringstream line;
     line << "lps: batch: " << this->Prefix << "[" << this->Finished << "/" << this->Meshes << "] " << row.file << ": ";
@@ -769,6 +776,7 @@ private:
 
   std::ostream& Terminal;
   bool IsTerminal;
+  bool Quiet = false;
   int Meshes;
   std::string Prefix;
   int Finished = 0;
@@ -1226,7 +1234,7 @@ int runBatch(int argc, char** argv)
       mine.push_back(&meshes[i]);
     }
   }
-  Progress progress(terminal, static_cast<int>(mine.size()), rank);
+  Progress progress(terminal, static_cast<int>(mine.size()), rank, args.flag("--quiet"));
   Batch batch(output, pipeline);
   const auto start = Clock::now();
   std::map<std::string, int> counts;

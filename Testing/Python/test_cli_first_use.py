@@ -141,6 +141,16 @@ result = run("signature", bunny, "-o", os.path.join(temp, "g.vtk"), "--levels", 
 with open(os.path.join(temp, "g.vtk"), "rb") as f:
     check(result.returncode == 0 and f.read(22) == b"# vtk DataFile Version", "signature -o .vtk writes legacy VTK")
 
+# lps batch --quiet: only the failed meshes on stderr.
+batch_in = os.path.join(temp, "batch_in")
+os.makedirs(batch_in)
+shutil.copy(sphere, batch_in)
+with open(os.path.join(batch_in, "broken.ply"), "w") as f:
+    f.write("ply\nformat ascii 1.0\n")
+result = run("batch", batch_in, "-o", os.path.join(temp, "batch_out"), "--quiet")
+check(result.returncode == 1 and "broken.ply: failed" in result.stderr and "sphere.off: ok" not in result.stderr,
+      "batch --quiet: the failed mesh only", result)
+
 # 5. Long work shows progress on stderr (plain lines when stderr is not a terminal) and warns first.
 result = run("signature", bunny, "-o", os.path.join(temp, "long.vtp"), "--levels", "2500")
 progress = [line for line in result.stderr.splitlines() if line.startswith("lps: signature ") and "%" in line]
