@@ -5,6 +5,7 @@
 #include "lpsEvaluateSegmentationCommand.h"
 
 #include "lpsMeshIO.h"
+#include "lpsOutputPaths.h"
 
 #include "OffFormat.h"
 #include "SegFormat.h"
@@ -62,14 +63,6 @@ struct TriangleMesh
   Points positions;
   Triangles triangles;
 };
-
-std::string lowerExtension(const std::string& path)
-{
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
 
 std::string readFile(const std::string& path)
 {

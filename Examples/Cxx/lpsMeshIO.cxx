@@ -112,38 +112,15 @@ bool updateReportingErrors(vtkAlgorithm* algorithm)
 
 vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
 {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-  {
-    std::cerr << "lps: error: '" << path << "' does not exist\n";
-    return nullptr;
-  }
-  if (std::filesystem::is_directory(path, ec))
-  {
-    std::cerr << "lps: error: '" << path << "' is a directory, not a mesh file\n";
-    return nullptr;
-  }
-  const std::string extension = lowerExtension(path);
-  if (!vtkMeshFileReader::CanReadFile(path.c_str()))
-  {
-    std::cerr << "lps: error: '" << path << "': unknown mesh format '" << extension
-              << "'; use .off, .ply, .obj, .stl, .vtk or .vtp\n";
-    return nullptr;
-  }
-  // It checks PLY and STL files before VTK's readers (which crash on a truncated PLY) and reports every problem
-  // as one error of its own.
+  // The reader says itself when the file is missing, a folder or of an unknown format, and checks PLY and STL
+  // files before VTK's readers (which crash on a truncated PLY): every problem is one error of its own.
   auto reader = vtkSmartPointer<vtkMeshFileReader>::New();
   reader->SetFileName(path.c_str());
   if (!updateReportingErrors(reader))
   {
     return nullptr;
   }
-  vtkPolyData* mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!mesh)
-  {
-    std::cerr << "lps: error: '" << path << "' does not hold polygonal data\n";
-    return nullptr;
-  }
+  vtkPolyData* mesh = reader->GetOutput();
   if (mesh->GetNumberOfPoints() == 0)
   {
     std::cerr << "lps: error: '" << path << "' holds no points (empty or unreadable mesh)\n";
