@@ -185,6 +185,14 @@ ParallelFor smpParallelFor()
   };
 }
 
+ProgressCallback progressReporter(vtkAlgorithm* algorithm, double start, double end)
+{
+  return [algorithm, start, end](double fraction) {
+    algorithm->UpdateProgress(start + (end - start) * fraction);
+    return !algorithm->GetAbortExecute();
+  };
+}
+
 vtkSmartPointer<vtkDoubleArray> newLargeDoubleArray(const char* name, int components, vtkIdType tuples)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();

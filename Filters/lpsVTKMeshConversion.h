@@ -66,6 +66,10 @@ struct GeometryKey
 /// A ParallelFor that runs its ranges through vtkSMPTools (the backend VTK was told to use).
 ParallelFor smpParallelFor();
 
+/// A core ProgressCallback for an algorithm: the core's fraction f in [0, 1] becomes the algorithm's progress
+/// start + (end − start)·f, and the core is asked to stop when the algorithm's execution is aborted.
+ProgressCallback progressReporter(vtkAlgorithm* algorithm, double start = 0.0, double end = 1.0);
+
 /// A double array of tuples × components whose storage is advised as huge pages (see LargePageAllocator.h):
 /// at a million vertices a 30-level signature is 240 MB, and 4 KiB page faults would cost about 0.4 s.
 vtkSmartPointer<vtkDoubleArray> newLargeDoubleArray(const char* name, int components, vtkIdType tuples);

@@ -761,10 +761,7 @@ int vtkBestViewSelector::RequestData(
       options.seeds = heavyVertexSeeds(*rays, model, f, seedVertexCount(rule, mesh.positions.rows()),
         static_cast<std::size_t>(this->NumberOfSeedViews), parallel);
     }
-    result = lps::searchBestView(score, options, [this](double fraction) {
-      this->UpdateProgress(0.05 + 0.9 * fraction);
-      return !this->GetAbortExecute();
-    });
+    result = lps::searchBestView(score, options, lps::vtk::progressReporter(this, 0.05, 0.95));
     see(result.bestDirection); // the best view's vertices
   }
   catch (const lps::Cancelled&)

@@ -184,10 +184,7 @@ int vtkContextSignature::RequestData(
       options.numberOfScales = this->RobustNumberOfScales;
       options.diffusionFactor = this->RobustDiffusionFactor;
       lps::robustContextSignature(operators, values, m, options, context->GetPointer(0), lps::vtk::smpParallelFor(),
-        [this](double f) {
-          this->UpdateProgress(0.1 + 0.9 * f);
-          return !this->GetAbortExecute();
-        });
+        lps::vtk::progressReporter(this, 0.1));
     }
     catch (const lps::Cancelled&)
     {
@@ -220,10 +217,7 @@ int vtkContextSignature::RequestData(
         return 1;
       }
       lps::contextSignature(rings, &mesh.positions, values, m, this->NumberOfRings, context->GetPointer(0),
-        parallel, [this](double f) {
-          this->UpdateProgress(0.1 + 0.9 * f);
-          return !this->GetAbortExecute();
-        });
+        parallel, lps::vtk::progressReporter(this, 0.1));
     }
     catch (const lps::Cancelled&)
     {

@@ -276,10 +276,7 @@ int vtkLaplacianPyramidSignature::RequestData(
     }
     result = lps::computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, this->Cache->operators, options,
       lps::SignatureOutput{ signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr }, parallel,
-      [this, levelsProgress](double fraction) {
-        this->UpdateProgress(levelsProgress + (1.0 - levelsProgress) * fraction);
-        return !this->GetAbortExecute();
-      });
+      lps::vtk::progressReporter(this, levelsProgress));
   }
   catch (const lps::Cancelled&)
   {
@@ -341,10 +338,7 @@ int vtkLaplacianPyramidSignature::RequestRobust(vtkPolyData* input, vtkPolyData*
     options.keepDelta = this->OutputDeltaCoordinates;
     result = lps::robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, options,
       signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr, nullptr, lps::vtk::smpParallelFor(),
-      [this](double fraction) {
-        this->UpdateProgress(fraction);
-        return !this->GetAbortExecute();
-      });
+      lps::vtk::progressReporter(this));
   }
   catch (const lps::Cancelled&)
   {

@@ -84,10 +84,8 @@ int vtkSpectralSignatureFilter::RequestData(
       this->Cache.reset(); // K eigenvectors of n doubles: free the old ones before computing new ones
       const auto start = std::chrono::steady_clock::now();
       lps::Eigenpairs pairs =
-        lps::smallestEigenpairs(mesh.positions, mesh.triangles, this->NumberOfEigenpairs, [this](double f) {
-          this->UpdateProgress(0.9 * f);
-          return !this->GetAbortExecute();
-        });
+        lps::smallestEigenpairs(mesh.positions, mesh.triangles, this->NumberOfEigenpairs,
+          lps::vtk::progressReporter(this, 0.0, 0.9));
       if (this->GetAbortExecute())
       {
         return 1;
