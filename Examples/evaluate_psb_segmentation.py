@@ -32,20 +32,25 @@ from evaluate_psb_baselines import METRICS, SHORT, human_segmentations, mean, sc
 CATEGORIES = ["Human", "Cup", "Glasses", "Airplane", "Ant", "Chair", "Octopus", "Table", "Teddy", "Hand", "Plier",
               "Fish", "Bird", "Spring", "Armadillo", "Bust", "Mech", "Bearing", "Vase", "Fourleg"]
 
-# The option sets compared (and cross-validated among): the default first, the earlier default h = 15, the other
-# levels, ring radii, the crease weight, islands kept, and the other readings (maxima+boundary is the paper's).
+# The option sets compared (and cross-validated among): the default first; the boundary smoothing off, shorter and
+# longer; the other levels and ring radii; the crease weight in the merge; islands kept; the other readings
+# (maxima+boundary is the paper's). Every set but no-smoothing keeps the default's boundary smoothing.
 READINGS = {
-    "default": "--level 10 --rings 3 --exemplars minima --merge ward",
+    "default": "--level 10 --rings 3 --exemplars minima --merge ward --boundary-reach 0.16 --boundary-smoothness 2",
+    "no-smoothing": "--boundary-reach 0",
+    "reach0.08": "--boundary-reach 0.08",
+    "reach0.24": "--boundary-reach 0.24",
+    "smoothness0.5": "--boundary-smoothness 0.5",
+    "smoothness4": "--boundary-smoothness 4",
     "h15": "--level 15",
-    "h5": "--level 5",
     "h7": "--level 7",
-    "h10-nr2": "--level 10 --rings 2",
-    "h10-nr5": "--level 10 --rings 5",
-    "h10-crease1": "--level 10 --crease-weight 1",
-    "keep-islands": "--level 10 --islands keep",
-    "minima+boundary": "--level 10 --exemplars minima --merge boundary",
-    "maxima+ward": "--level 10 --exemplars maxima --merge ward",
-    "maxima+boundary": "--level 10 --exemplars maxima --merge boundary",
+    "nr2": "--rings 2",
+    "nr5": "--rings 5",
+    "crease1": "--crease-weight 1",
+    "keep-islands": "--islands keep",
+    "minima+boundary": "--exemplars minima --merge boundary",
+    "maxima+ward": "--exemplars maxima --merge ward",
+    "maxima+boundary": "--exemplars maxima --merge boundary",
 }
 
 

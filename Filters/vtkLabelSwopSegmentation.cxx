@@ -2,6 +2,7 @@
 
 #include "ConnectedSegments.h"
 #include "DistributedSegmentation.h"
+#include "SegmentBoundaries.h"
 #include "LabelSwopSegmentation.h"
 #include "lpsDistributedSurface.h"
 #include "lpsVTKMeshConversion.h"
@@ -80,6 +81,39 @@ using SegmentConnector = std::function<std::vector<std::int32_t>(const std::vect
   const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
   std::vector<std::int32_t>& vertexLabel)>;
 
+/// What happens to the face labels after the climb and merge: boundary smoothing (when reach > 0), then islands
+/// absorbed (when connect). Either one makes the point labels follow the faces.
+struct LabelFinishing
+{
+  bool connect = true;
+  double reach = 0.0; ///< 0: no boundary smoothing
+  double smoothness = 2.0;
+
+  bool any() const { return this->connect || this->reach > 0.0; }
+};
+
+/// The finishing steps on a whole mesh (serial, or process 0 of a distributed run); vertexId for tie-breaking.
+void finishLabels(const LabelFinishing& finishing, const std::vector<std::int64_t>& offsets,
+  const std::vector<std::int64_t>& corners, const lps::Points& positions, std::vector<std::int32_t>& faceLabel,
+  std::vector<std::int32_t>& vertexLabel, const std::vector<std::int64_t>& vertexId = {})
+{
+  if (finishing.reach > 0.0)
+  {
+    lps::BoundarySmoothingOptions smoothing;
+    smoothing.reach = finishing.reach;
+    smoothing.smoothness = finishing.smoothness;
+    faceLabel = lps::smoothSegmentBoundaries(offsets, corners, positions, faceLabel, smoothing);
+  }
+  if (finishing.connect)
+  {
+    lps::connectSegmentLabels(offsets, corners, positions, faceLabel, vertexLabel, vertexId);
+  }
+  else
+  {
+    vertexLabel = lps::majorityVertexLabels(offsets, corners, faceLabel, vertexLabel);
+  }
+}
+
 lps::Points pointPositions(vtkPolyData* input)
 {
   lps::Points positions(input->GetNumberOfPoints(), 3);
@@ -132,8 +166,8 @@ void attachSegmentation(vtkPolyData* input, vtkPolyData* output, std::vector<std
 /// connectSegments on the whole distributed mesh (collective): every process sends its polygons (corners as global
 /// ids), their labels and its points to process 0, which joins the islands and answers each process with the new
 /// labels of its polygons and points. Ordered by ids, as the serial run is, so equal ids give the serial labels.
-std::vector<std::int32_t> connectDistributed(const lps::vtk::ProcessGroup& group, vtkPolyData* input,
-  const std::vector<std::int64_t>& pointIds, const std::vector<std::int64_t>& offsets,
+std::vector<std::int32_t> connectDistributed(const lps::vtk::ProcessGroup& group, const LabelFinishing& finishing,
+  vtkPolyData* input, const std::vector<std::int64_t>& pointIds, const std::vector<std::int64_t>& offsets,
   const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
   std::vector<std::int32_t>& vertexLabel)
 {
@@ -217,7 +251,7 @@ std::vector<std::int32_t> connectDistributed(const lps::vtk::ProcessGroup& group
       }
     }
     std::vector<std::int32_t>& connected = wholeLabel;
-    lps::connectSegmentLabels(wholeOffsets, wholeCorners, positions, connected, wholeVertexLabel, allIds);
+    finishLabels(finishing, wholeOffsets, wholeCorners, positions, connected, wholeVertexLabel, allIds);
     for (int r = 0; r < size; ++r)
     {
       for (const std::int64_t f : facesOf[r])
@@ -239,7 +273,7 @@ std::vector<std::int32_t> connectDistributed(const lps::vtk::ProcessGroup& group
 /// Steps 1–3 on each process's piece, step 4 on process 0 over the gathered segment graph (collective).
 /// level: M of the piece's points; sigma ≤ 0: the mesh's mean edge length. Returns false after reporting.
 bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
-  vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options, bool connect,
+  vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options, const LabelFinishing& finishing,
   int& segments)
 {
   lps::vtk::DistributedSurface surface;
@@ -368,17 +402,17 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   surface.completePiece(variation.data(), 1);
   surface.completePiece(density.data(), 1);
   SegmentConnector connector;
-  if (connect)
+  if (finishing.any())
   {
     std::vector<std::int64_t> pointIds(local.size());
     for (std::size_t k = 0; k < local.size(); ++k)
     {
       pointIds[k] = surface.globalIds()[local[k]];
     }
-    connector = [&group, input, pointIds](const std::vector<std::int64_t>& offsets,
+    connector = [&group, &finishing, input, pointIds](const std::vector<std::int64_t>& offsets,
                   const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
                   std::vector<std::int32_t>& vertexLabel) {
-      return connectDistributed(group, input, pointIds, offsets, corners, faceLabel, vertexLabel);
+      return connectDistributed(group, finishing, input, pointIds, offsets, corners, faceLabel, vertexLabel);
     };
   }
   attachSegmentation(input, output, std::vector<std::int32_t>(labels.begin(), labels.end()), variation.data(),
@@ -415,6 +449,16 @@ int vtkLabelSwopSegmentation::RequestData(
                                          << ", Sigma " << this->Sigma << ", CreaseWeight " << this->CreaseWeight
                                          << "; use ≥ 1 segments, ≥ 0 rings, Sigma ≥ 0 (0: the signature's σ) and "
                                             "CreaseWeight ≥ 0.");
+    return 0;
+  }
+  if (!(this->BoundaryReach >= 0.0) || !(this->BoundaryReach <= 1.0) || !(this->BoundarySmoothness > 0.0) ||
+    !std::isfinite(this->BoundarySmoothness))
+  {
+    vtkErrorMacro("BoundaryReach is " << this->BoundaryReach << " and BoundarySmoothness "
+                                      << this->BoundarySmoothness
+                                      << "; use BoundaryReach in [0, 1] (a fraction of the square root of the "
+                                         "surface area; 0: no boundary smoothing) and a finite "
+                                         "BoundarySmoothness > 0.");
     return 0;
   }
   lps::vtk::TriangleMeshView mesh;
@@ -493,6 +537,10 @@ int vtkLabelSwopSegmentation::RequestData(
   {
     options.sigma = signatureSigma->GetTuple1(0);
   }
+  LabelFinishing finishing;
+  finishing.connect = this->ConnectSegments != 0;
+  finishing.reach = this->BoundaryReach;
+  finishing.smoothness = this->BoundarySmoothness;
   int segments = 0;
   if (distributed)
   {
@@ -501,8 +549,7 @@ int vtkLabelSwopSegmentation::RequestData(
       options.sigma = 0.0; // every process then uses the global mean edge length
     }
     // Abort requests are not honoured here: a process that stopped alone would leave the others waiting.
-    if (!distributedSegmentation(
-          this, this->Controller, input, output, level, options, this->ConnectSegments != 0, segments))
+    if (!distributedSegmentation(this, this->Controller, input, output, level, options, finishing, segments))
     {
       return 0;
     }
@@ -537,13 +584,14 @@ int vtkLabelSwopSegmentation::RequestData(
     }
     segments = result.segments;
     SegmentConnector connector;
-    if (this->ConnectSegments)
+    if (finishing.any())
     {
-      connector = [&mesh](const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& corners,
-                    const std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel) {
-        std::vector<std::int32_t> connected(faceLabel);
-        lps::connectSegmentLabels(offsets, corners, mesh.positions, connected, vertexLabel);
-        return connected;
+      connector = [&mesh, &finishing](const std::vector<std::int64_t>& offsets,
+                    const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
+                    std::vector<std::int32_t>& vertexLabel) {
+        std::vector<std::int32_t> finished(faceLabel);
+        finishLabels(finishing, offsets, corners, mesh.positions, finished, vertexLabel);
+        return finished;
       };
     }
     attachSegmentation(input, output, result.vertexLabel, result.variation.data(), result.density.data(),
@@ -569,5 +617,7 @@ void vtkLabelSwopSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MergeCriterion: "
      << (this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? "BoundaryDensity" : "SignatureWard") << "\n";
   os << indent << "CreaseWeight: " << this->CreaseWeight << "\n";
+  os << indent << "BoundaryReach: " << this->BoundaryReach << "\n";
+  os << indent << "BoundarySmoothness: " << this->BoundarySmoothness << "\n";
   os << indent << "ConnectSegments: " << this->ConnectSegments << "\n";
 }

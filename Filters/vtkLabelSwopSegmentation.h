@@ -98,6 +98,20 @@ public:
   ///@}
 
   ///@{
+  /// R in [0, 1], a fraction of √(surface area): after the merge, segment boundaries may move up to R to where they
+  /// are short and follow concave creases (an alpha-expansion over the face labels, SegmentBoundaries.h); 0: off.
+  vtkSetMacro(BoundaryReach, double);
+  vtkGetMacro(BoundaryReach, double);
+  ///@}
+
+  ///@{
+  /// κ > 0: how much a boundary's length (cheaper along concave creases) costs against moving it away from where
+  /// the merge put it; a boundary moves up to about R √(2κ). Used when BoundaryReach > 0.
+  vtkSetMacro(BoundarySmoothness, double);
+  vtkGetMacro(BoundarySmoothness, double);
+  ///@}
+
+  ///@{
   /// The processes a partitioned mesh is spread over; default: the global controller (pvbatch's MPI controller).
   /// Distributed, each process climbs on its own vertices (with an nr-ring halo) and one process merges the small
   /// segment graph; ties are broken by GlobalIds, so ids equal to the serial point ids give the serial result.
@@ -118,6 +132,8 @@ protected:
   int ExemplarMode = EXEMPLARS_AT_MINIMA;
   int MergeCriterion = MERGE_BY_SIGNATURE_WARD;
   double CreaseWeight = 0.0;
+  double BoundaryReach = 0.16;
+  double BoundarySmoothness = 2.0;
   vtkTypeBool ConnectSegments = 1;
   vtkMultiProcessController* Controller = nullptr;
 

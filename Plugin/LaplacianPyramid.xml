@@ -300,6 +300,14 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>c, at least 0: the Ward cost of a merge grows by c times the mean concave dihedral angle (radians) of the common boundary, so that parts meeting at concave creases merge last. 0 (default): the plain Ward cost. Ignored by Boundary Density.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="BoundaryReach" command="SetBoundaryReach" number_of_elements="1" default_values="0.16">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>R, a fraction of the square root of the surface area: after the merge, segment boundaries may move up to R to where they are short and follow concave creases (a graph-cut smoothing of the cell labels; no segment vanishes). 0: the boundaries stay where the merge put them.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BoundarySmoothness" command="SetBoundarySmoothness" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Greater than 0 (default 2): how much a boundary's length costs against moving it from where the merge put it (cuts along concave creases cost less); a boundary moves up to about R times the square root of 2 times this value. Used when Boundary Reach is above 0.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="ConnectSegments" command="SetConnectSegments" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>On (default): every segment is one edge-connected piece of faces; a segment's smaller pieces join the neighbouring segment they share the longest boundary with, and the point labels follow the cells. Off: each cell takes the majority label of its points, which can leave islands.</Documentation>
@@ -308,6 +316,8 @@
         <Property name="NumberOfSegments"/>
         <Property name="Level"/>
         <Property name="NumberOfRings"/>
+        <Property name="BoundaryReach"/>
+        <Property name="BoundarySmoothness"/>
         <Property name="ConnectSegments"/>
       </PropertyGroup>
       <PropertyGroup label="Reading of the paper">

@@ -120,6 +120,11 @@ const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
                                   { "--merge", "ward|boundary", "how segments merge down to N (default ward)" },
                                   { "--crease-weight", "C",
                                     "adds C x the boundary's mean concave angle to the ward cost, >= 0 (default 0)" },
+                                  { "--boundary-reach", "R",
+                                    "boundaries may move up to R x sqrt(area) to short, concave paths, 0..1; "
+                                    "0 = off (default 0.16)" },
+                                  { "--boundary-smoothness", "K",
+                                    "cost of boundary length against moving it, > 0 (default 2)" },
                                   { "--islands", "absorb|keep",
                                     "absorb: each segment one edge-connected piece of faces; keep: cells take "
                                     "their points' majority (default absorb)" },

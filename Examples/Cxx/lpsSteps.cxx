@@ -238,6 +238,8 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
       { "boundary", vtkLabelSwopSegmentation::MERGE_BY_BOUNDARY_DENSITY } },
     vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD));
   segmentation->SetCreaseWeight(args.number("--crease-weight", 0.0));
+  segmentation->SetBoundaryReach(args.number("--boundary-reach", 0.16));
+  segmentation->SetBoundarySmoothness(args.number("--boundary-smoothness", 2.0));
   segmentation->SetConnectSegments(args.choice("--islands", { { "absorb", 1 }, { "keep", 0 } }, 1));
   return segmentation;
 }

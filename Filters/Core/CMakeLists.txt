@@ -13,6 +13,8 @@ add_library(LaplacianPyramidCore STATIC
   MeshTopology.cpp
   OffFormat.cpp
   PolygonTriangulation.cpp
+  MinimumCut.cpp
+  SegmentBoundaries.cpp
   SegFormat.cpp
   SegmentationMetrics.cpp
   RayVisibility.cpp

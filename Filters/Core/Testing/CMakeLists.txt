@@ -10,9 +10,11 @@ add_executable(lpsCoreTests
   LaplacianPyramidSignatureTest.cpp
   MeshFileCheckTest.cpp
   MeshTopologyTest.cpp
+  MinimumCutTest.cpp
   OffFormatTest.cpp
   PolygonTriangulationTest.cpp
   SegFormatTest.cpp
+  SegmentBoundariesTest.cpp
   SegmentationMetricsTest.cpp
   RayVisibilityTest.cpp
   RobustSignatureTest.cpp

@@ -169,6 +169,36 @@ TEST(vtkLabelSwopSegmentation, EverySegmentIsOneEdgeConnectedPieceAndThePointsFo
   }
 }
 
+TEST(vtkLabelSwopSegmentation, BoundarySmoothingBringsTheHandleCutCloserToTheHumanOne)
+{
+  // The cup's handle meets the body at a concave crease; the human segmentation 21_0 cuts there. Measured: 643
+  // faces on the other side of the human cut without the smoothing, 285 with the defaults.
+  vtkPolyData* cup = cupWithSignature();
+  const std::vector<int> human = readSeg("psb_cup_21_0.seg");
+  const auto facesCutOtherwise = [&](double reach, bool connect) {
+    auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+    segmentation->SetInputData(cup);
+    segmentation->SetNumberOfSegments(2);
+    segmentation->SetBoundaryReach(reach);
+    segmentation->SetConnectSegments(connect);
+    segmentation->Update();
+    vtkDataArray* faces = segmentation->GetOutput()->GetCellData()->GetArray("SegmentId");
+    EXPECT_NE(faces, nullptr);
+    int same = 0, swapped = 0;
+    for (vtkIdType f = 0; faces && f < faces->GetNumberOfTuples(); ++f)
+    {
+      const int ours = static_cast<int>(faces->GetTuple1(f));
+      same += ours != human[f];
+      swapped += ours != 1 - human[f];
+    }
+    return std::min(same, swapped);
+  };
+  const int before = facesCutOtherwise(0.0, true);
+  const int after = facesCutOtherwise(0.16, true);
+  EXPECT_LT(after, 0.8 * before) << after << " faces on the other side of the human cut, " << before << " without";
+  EXPECT_LT(facesCutOtherwise(0.16, false), 0.8 * before) << "also with the islands kept";
+}
+
 TEST(vtkLabelSwopSegmentation, SigmaZeroTakesTheSignaturesSigma)
 {
   vtkPolyData* cup = cupWithSignature();
@@ -261,6 +291,22 @@ TEST(vtkLabelSwopSegmentation, BadInputsAndParametersFailWithAClearMessage)
     EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
   }
   segmentation->SetCreaseWeight(0.0);
+  for (const double reach : { -0.1, 1.5, std::nan("") })
+  {
+    segmentation->SetBoundaryReach(reach);
+    segmentation->Update();
+    EXPECT_TRUE(messages.errorContains("BoundaryReach is")) << reach;
+    EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  segmentation->SetBoundaryReach(0.16);
+  for (const double smoothness : { 0.0, -2.0, HUGE_VAL, std::nan("") })
+  {
+    segmentation->SetBoundarySmoothness(smoothness);
+    segmentation->Update();
+    EXPECT_TRUE(messages.errorContains("BoundarySmoothness")) << smoothness;
+    EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  segmentation->SetBoundarySmoothness(2.0);
   segmentation->SetSigma(0.0);
 
   // More segments than points.

@@ -1,0 +1,288 @@
+#include "MinimumCut.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace lps
+{
+
+MinimumCut::MinimumCut(std::int32_t nodes)
+  : Nodes(nodes)
+{
+  if (nodes < 0)
+  {
+    throw std::invalid_argument("a graph needs a node count ≥ 0, not " + std::to_string(nodes));
+  }
+  this->Head.assign(static_cast<std::size_t>(nodes), -1);
+  this->FromSource.assign(static_cast<std::size_t>(nodes), 0.0);
+  this->ToSink.assign(static_cast<std::size_t>(nodes), 0.0);
+}
+
+void MinimumCut::addEdge(std::int32_t a, std::int32_t b, double forward, double backward)
+{
+  const std::int32_t count = this->Nodes + 2;
+  if (a < 0 || b < 0 || a >= count || b >= count || a == b)
+  {
+    throw std::invalid_argument("an edge needs two different nodes in 0.." + std::to_string(count - 1));
+  }
+  if (!(forward >= 0.0) || !(backward >= 0.0) || !std::isfinite(forward) || !std::isfinite(backward))
+  {
+    throw std::invalid_argument("edge capacities must be finite and ≥ 0");
+  }
+  if (a >= this->Nodes || b >= this->Nodes)
+  {
+    // Terminal edges: only source → node and node → sink carry flow.
+    if (a == this->source() && b == this->sink())
+    {
+      this->Flow += forward;
+    }
+    else if (a == this->sink() && b == this->source())
+    {
+      this->Flow += backward;
+    }
+    else if (a == this->source())
+    {
+      this->FromSource[b] += forward;
+    }
+    else if (b == this->source())
+    {
+      this->FromSource[a] += backward;
+    }
+    else if (a == this->sink())
+    {
+      this->ToSink[b] += backward;
+    }
+    else
+    {
+      this->ToSink[a] += forward;
+    }
+    return;
+  }
+  for (const auto& [from, to, capacity] : { std::tuple{ a, b, forward }, std::tuple{ b, a, backward } })
+  {
+    this->To.push_back(to);
+    this->Capacity.push_back(capacity);
+    this->Next.push_back(this->Head[from]);
+    this->Head[from] = static_cast<std::int32_t>(this->To.size()) - 1;
+  }
+}
+
+bool MinimumCut::residualTowards(std::int32_t arc, std::int8_t tree) const
+{
+  // A source-tree node reaches along an arc's own direction; a sink-tree node is reached along its twin's.
+  return this->Capacity[tree == SourceTree ? arc : arc ^ 1] > this->Tolerance;
+}
+
+bool MinimumCut::rooted(std::int32_t v) const
+{
+  while (this->Parent[v] >= 0)
+  {
+    v = this->To[this->Parent[v]];
+  }
+  return this->Parent[v] == TerminalParent;
+}
+
+void MinimumCut::augment(std::int32_t middle)
+{
+  // middle runs from a source-tree node to a sink-tree node.
+  const std::int32_t a = this->To[middle ^ 1], b = this->To[middle];
+  double pushed = this->Capacity[middle];
+  std::int32_t v = a;
+  for (; this->Parent[v] >= 0; v = this->To[this->Parent[v]])
+  {
+    pushed = std::min(pushed, this->Capacity[this->Parent[v] ^ 1]);
+  }
+  pushed = std::min(pushed, this->Terminal[v]);
+  for (v = b; this->Parent[v] >= 0; v = this->To[this->Parent[v]])
+  {
+    pushed = std::min(pushed, this->Capacity[this->Parent[v]]);
+  }
+  pushed = std::min(pushed, -this->Terminal[v]);
+
+  this->Capacity[middle] -= pushed;
+  this->Capacity[middle ^ 1] += pushed;
+  for (v = a;;)
+  {
+    const std::int32_t arc = this->Parent[v];
+    if (arc < 0)
+    {
+      this->Terminal[v] -= pushed;
+      if (!(this->Terminal[v] > this->Tolerance))
+      {
+        this->Parent[v] = NoParent;
+        this->Orphans.push_back(v);
+      }
+      break;
+    }
+    this->Capacity[arc ^ 1] -= pushed;
+    this->Capacity[arc] += pushed;
+    const std::int32_t up = this->To[arc];
+    if (!(this->Capacity[arc ^ 1] > this->Tolerance))
+    {
+      this->Parent[v] = NoParent;
+      this->Orphans.push_back(v);
+    }
+    v = up;
+  }
+  for (v = b;;)
+  {
+    const std::int32_t arc = this->Parent[v];
+    if (arc < 0)
+    {
+      this->Terminal[v] += pushed;
+      if (!(-this->Terminal[v] > this->Tolerance))
+      {
+        this->Parent[v] = NoParent;
+        this->Orphans.push_back(v);
+      }
+      break;
+    }
+    this->Capacity[arc] -= pushed;
+    this->Capacity[arc ^ 1] += pushed;
+    const std::int32_t up = this->To[arc];
+    if (!(this->Capacity[arc] > this->Tolerance))
+    {
+      this->Parent[v] = NoParent;
+      this->Orphans.push_back(v);
+    }
+    v = up;
+  }
+  this->Flow += pushed;
+}
+
+void MinimumCut::adopt(std::int32_t p)
+{
+  const std::int8_t tree = this->Tree[p];
+  const bool fromTerminal = tree == SourceTree ? this->Terminal[p] > this->Tolerance
+                                               : -this->Terminal[p] > this->Tolerance;
+  if (fromTerminal)
+  {
+    this->Parent[p] = TerminalParent;
+    return;
+  }
+  for (std::int32_t arc = this->Head[p]; arc >= 0; arc = this->Next[arc])
+  {
+    const std::int32_t q = this->To[arc];
+    // q can be p's parent when q reaches p: along q → p (the twin) in the source tree, p → q in the sink tree.
+    if (this->Tree[q] == tree && this->residualTowards(arc ^ 1, tree) && this->rooted(q))
+    {
+      this->Parent[p] = arc;
+      return;
+    }
+  }
+  this->Tree[p] = Free;
+  for (std::int32_t arc = this->Head[p]; arc >= 0; arc = this->Next[arc])
+  {
+    const std::int32_t q = this->To[arc];
+    if (this->Tree[q] != tree)
+    {
+      continue;
+    }
+    if (this->residualTowards(arc ^ 1, tree) && !this->Active[q])
+    {
+      this->Active[q] = 1;
+      this->Queue.push_back(q);
+    }
+    if (this->Parent[q] >= 0 && this->To[this->Parent[q]] == p)
+    {
+      this->Parent[q] = NoParent;
+      this->Orphans.push_back(q);
+    }
+  }
+}
+
+double MinimumCut::solve()
+{
+  const std::size_t nodes = static_cast<std::size_t>(this->Nodes);
+  // Residuals below a relative tolerance count as saturated: rounding would otherwise leave 1e-17-sized capacities
+  // that keep trees attached through arcs that carry nothing.
+  double largest = 0.0;
+  for (const double c : this->Capacity)
+  {
+    largest = std::max(largest, c);
+  }
+  this->Terminal.resize(nodes);
+  for (std::size_t v = 0; v < nodes; ++v)
+  {
+    this->Flow += std::min(this->FromSource[v], this->ToSink[v]);
+    this->Terminal[v] = this->FromSource[v] - this->ToSink[v];
+    largest = std::max(largest, std::abs(this->Terminal[v]));
+  }
+  this->Tolerance = 1e-12 * largest;
+  this->Tree.assign(nodes, Free);
+  this->Parent.assign(nodes, NoParent);
+  this->Active.assign(nodes, 0);
+  this->Queue.clear();
+  for (std::size_t v = 0; v < nodes; ++v)
+  {
+    if (this->Terminal[v] > this->Tolerance || -this->Terminal[v] > this->Tolerance)
+    {
+      this->Tree[v] = this->Terminal[v] > 0.0 ? SourceTree : SinkTree;
+      this->Parent[v] = TerminalParent;
+      this->Active[v] = 1;
+      this->Queue.push_back(static_cast<std::int32_t>(v));
+    }
+  }
+  std::size_t front = 0;
+  while (front < this->Queue.size())
+  {
+    const std::int32_t p = this->Queue[front];
+    if (this->Tree[p] == Free)
+    {
+      this->Active[p] = 0;
+      ++front;
+      continue;
+    }
+    // Grow: the first arc that meets the other tree gives a path; free neighbours join p's tree.
+    std::int32_t middle = -1;
+    for (std::int32_t arc = this->Head[p]; arc >= 0 && middle < 0; arc = this->Next[arc])
+    {
+      if (!this->residualTowards(arc, this->Tree[p]))
+      {
+        continue;
+      }
+      const std::int32_t q = this->To[arc];
+      if (this->Tree[q] == Free)
+      {
+        this->Tree[q] = this->Tree[p];
+        this->Parent[q] = arc ^ 1;
+        if (!this->Active[q])
+        {
+          this->Active[q] = 1;
+          this->Queue.push_back(q);
+        }
+      }
+      else if (this->Tree[q] != this->Tree[p])
+      {
+        middle = this->Tree[p] == SourceTree ? arc : arc ^ 1;
+      }
+    }
+    if (middle < 0)
+    {
+      this->Active[p] = 0;
+      ++front;
+      continue;
+    }
+    // Augment, then re-adopt the orphans; p stays at the front, as it may meet the other tree again.
+    this->augment(middle);
+    while (!this->Orphans.empty())
+    {
+      const std::int32_t orphan = this->Orphans.back();
+      this->Orphans.pop_back();
+      this->adopt(orphan);
+    }
+    if (front > (1u << 16) && front * 2 > this->Queue.size())
+    {
+      this->Queue.erase(this->Queue.begin(), this->Queue.begin() + static_cast<std::ptrdiff_t>(front));
+      front = 0;
+    }
+  }
+  return this->Flow;
+}
+
+} // namespace lps
