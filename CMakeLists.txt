@@ -36,7 +36,7 @@ else ()
   set(LPS_PYTHON_ENABLED "${VTK_WRAP_PYTHON}")
 endif ()
 
-add_subdirectory(Filters/Core)
+add_subdirectory(Algorithms)
 
 vtk_module_scan(
   MODULE_FILES        "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
@@ -85,7 +85,7 @@ if (LPS_WITH_PARAVIEW)
   set(LPS_PLUGIN_FILE "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/LaplacianPyramid/LaplacianPyramid.so")
 endif ()
 
-add_subdirectory(Examples)
+add_subdirectory(Applications/lps)
 include(cmake/LaplacianPyramidInstall.cmake) # find_package(LaplacianPyramid) and the Debian package (cpack -G DEB)
 add_subdirectory(Testing/Benchmark)
 option(LPS_FUZZ "Build the libFuzzer targets (clang only; make fuzz)" OFF)

@@ -13,7 +13,7 @@ among them). --cgal adds CGAL's SDF segmentation (make compare-cgal builds the t
 Each table counts the segments that are not one edge-connected piece of faces.
 
 Cross-validation (leave one category out): for each category, the option set with the least mean 1 - RI over the
-other categories' models is scored on that category's models; the mean of those held-out scores over all models
+other categories' models, among the sets that leave no segment in pieces, is scored on that category's models; the mean of those held-out scores over all models
 is the cross-validated 1 - RI of choosing among the option sets, which is what a default chosen this way can be
 expected to score on models it never saw. It is printed after the tables, with the option set each fold chose.
 Timings are only comparable with --jobs 1.
@@ -226,6 +226,11 @@ def main():
                   f"({sum(1 for r in rows if r[5][0])} of {len(rows)} models); CD defined on "
                   f"{sum(1 for r in rows if r[1]['cut_discrepancy'] == r[1]['cut_discrepancy'])} models")
     lps_names = [name for name in configs if name in tables and not name.startswith(("cgal-sdf", "baseline:"))]
+    # A default must give connected segments: option sets that leave any segment in pieces are shown, not chosen.
+    split_sets = [name for name in lps_names if any(r[5][0] for r in tables[name])]
+    lps_names = [name for name in lps_names if name not in split_sets]
+    if split_sets:
+        print(f"\nnot eligible as a default (segments in pieces): {', '.join(split_sets)}")
     if len(lps_names) > 1:
         overall = min(lps_names, key=lambda name: (mean([r[1]["rand_index_error"] for r in tables[name]]),
                                                    lps_names.index(name)))

@@ -1,4 +1,4 @@
-# The VTK module: thin vtkPolyDataAlgorithm adapters over Filters/Core, and the OFF reader.
+# The VTK module: thin vtkPolyDataAlgorithm adapters over Algorithms, and the OFF reader.
 vtk_module_add_module(LaplacianPyramid::Filters
   CLASSES
     vtkBestViewSelector

@@ -18,7 +18,7 @@
 
 namespace lps
 {
-namespace vtk
+namespace adapters
 {
 namespace
 {
@@ -653,5 +653,5 @@ Triangles DistributedSurface::triangles() const
   return t;
 }
 
-} // namespace vtk
+} // namespace adapters
 } // namespace lps

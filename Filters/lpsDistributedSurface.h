@@ -27,7 +27,7 @@ class vtkPolyData;
 
 namespace lps
 {
-namespace vtk
+namespace adapters
 {
 
 /// The collective operations the distributed filters need, over any vtkMultiProcessController.
@@ -169,5 +169,5 @@ private:
   std::vector<std::vector<std::int32_t>> HaloRows; // process → halo rows it sends, in that order
 };
 
-} // namespace vtk
+} // namespace adapters
 } // namespace lps

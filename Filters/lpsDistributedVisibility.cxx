@@ -14,7 +14,7 @@
 
 namespace lps
 {
-namespace vtk
+namespace adapters
 {
 namespace
 {
@@ -389,5 +389,5 @@ void DistributedRayCast::visibleFrom(
   }
 }
 
-} // namespace vtk
+} // namespace adapters
 } // namespace lps

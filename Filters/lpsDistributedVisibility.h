@@ -47,7 +47,7 @@ class vtkMultiProcessController;
 
 namespace lps
 {
-namespace vtk
+namespace adapters
 {
 
 /// The box of the whole mesh's vertices (lo x, y, z, hi x, y, z), from the owned vertices of every process.
@@ -132,5 +132,5 @@ private:
   std::vector<std::int32_t> SkippedCorner;    ///< per target: its local vertex here (−1: not here)
 };
 
-} // namespace vtk
+} // namespace adapters
 } // namespace lps

@@ -18,7 +18,7 @@
 
 namespace lps
 {
-namespace vtk
+namespace adapters
 {
 
 TriangleMeshView toTriangleMesh(vtkPolyData* input)
@@ -32,7 +32,7 @@ TriangleMeshView toTriangleMesh(vtkPolyData* input)
   mesh.positions.resize(n, 3);
   if (n > 0)
   {
-    const auto range = ::vtk::DataArrayTupleRange<3>(input->GetPoints()->GetData());
+    const auto range = vtk::DataArrayTupleRange<3>(input->GetPoints()->GetData());
     vtkIdType i = 0;
     for (const auto tuple : range)
     {
@@ -219,10 +219,10 @@ const double* contiguousDoubles(vtkDataArray* array, std::vector<double>& copy)
   {
     return doubles->GetPointer(0);
   }
-  const auto values = ::vtk::DataArrayValueRange(array);
+  const auto values = vtk::DataArrayValueRange(array);
   copy.assign(values.begin(), values.end());
   return copy.data();
 }
 
-} // namespace vtk
+} // namespace adapters
 } // namespace lps

@@ -17,7 +17,7 @@ class vtkSmartPointer;
 
 namespace lps
 {
-namespace vtk
+namespace adapters
 {
 
 /// The triangle mesh of a vtkPolyData: polygons fan-triangulated, strips split, lines and vertices skipped.
@@ -81,5 +81,5 @@ vtkSmartPointer<vtkDoubleArray> newDoubleArray(const char* name, const double* v
 /// `copy`.
 const double* contiguousDoubles(vtkDataArray* array, std::vector<double>& copy);
 
-} // namespace vtk
+} // namespace adapters
 } // namespace lps

@@ -7,7 +7,7 @@
 
 namespace lps
 {
-namespace vtk
+namespace adapters
 {
 
 bool selectedPointIds(vtkSelection* selection, std::vector<vtkIdType>& ids)
@@ -28,5 +28,5 @@ bool selectedPointIds(vtkSelection* selection, std::vector<vtkIdType>& ids)
   return true;
 }
 
-} // namespace vtk
+} // namespace adapters
 } // namespace lps

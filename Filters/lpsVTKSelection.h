@@ -9,7 +9,7 @@ class vtkSelection;
 
 namespace lps
 {
-namespace vtk
+namespace adapters
 {
 
 /// Appends to ids the point ids of the selection's nodes, in node order. Returns false (ids then partly filled)
@@ -17,5 +17,5 @@ namespace vtk
 /// ParaView's point picking (Select Points On, then Copy Active Selection) makes such index selections.
 bool selectedPointIds(vtkSelection* selection, std::vector<vtkIdType>& ids);
 
-} // namespace vtk
+} // namespace adapters
 } // namespace lps

@@ -150,7 +150,7 @@ std::vector<Eigen::Vector3d> heavyVertexSeeds(const lps::RayVisibility& rays, co
 /// heavyVertexSeeds on a mesh spread over processes: the heavy vertices are the whole mesh's; each process casts
 /// every ray against its own triangles (local holds those at its owned vertices, so every triangle is on some
 /// process) and a ray is blocked when it is blocked on any process, which is the serial test on the union.
-std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::vtk::DistributedSurface& surface,
+std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::adapters::DistributedSurface& surface,
   const lps::RayVisibility& rays, const lps::CameraModel& model, const std::vector<double>& ownedF,
   std::size_t heavyCount, std::size_t count, const lps::ParallelFor& parallel, vtkMultiProcessController* controller)
 {
@@ -158,7 +158,7 @@ std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::vtk::Distrib
   {
     return {};
   }
-  const std::vector<lps::vtk::HeavyVertex> heavy = lps::vtk::heaviestVertices(surface, ownedF, heavyCount);
+  const std::vector<lps::adapters::HeavyVertex> heavy = lps::adapters::heaviestVertices(surface, ownedF, heavyCount);
   std::unordered_map<std::int64_t, std::int32_t> localOf;
   for (std::size_t v = 0; v < surface.vertexCount(); ++v)
   {
@@ -186,7 +186,7 @@ std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::vtk::Distrib
       }
     }
   });
-  lps::vtk::orOverProcesses(controller, blocked);
+  lps::adapters::orOverProcesses(controller, blocked);
   std::vector<double> partial(dense.size(), 0.0);
   for (std::size_t d = 0; d < dense.size(); ++d)
   {
@@ -219,7 +219,7 @@ public:
   /// Its two corners are added as points of no triangle, so that VTK's shift and scale of the float coordinates it
   /// draws (VBO AUTO_SHIFT_SCALE, computed from the range of the points) are the serial run's: otherwise each
   /// process rounds its corners differently, and the same triangle gets other depths on two processes.
-  IdBufferRenderer(const lps::vtk::TriangleMeshView& mesh, int size, const double* wholeMeshBox = nullptr)
+  IdBufferRenderer(const lps::adapters::TriangleMeshView& mesh, int size, const double* wholeMeshBox = nullptr)
     : Mesh(mesh)
     , Size(size)
   {
@@ -450,7 +450,7 @@ public:
   }
 
 private:
-  const lps::vtk::TriangleMeshView& Mesh;
+  const lps::adapters::TriangleMeshView& Mesh;
   int Size;
   std::vector<std::int32_t> Canonical; ///< per vertex: the lowest-sorted vertex at exactly its position
   std::vector<std::int32_t> Corners;   ///< per triangle: its 3 corners' canonical vertices
@@ -483,7 +483,7 @@ void writeMeshOutput(vtkPolyData* input, vtkPolyData* output, const std::vector<
   visibleArray->SetNumberOfTuples(n);
   std::copy(visible.begin(), visible.begin() + n, visibleArray->GetPointer(0));
   output->GetPointData()->AddArray(visibleArray);
-  output->GetPointData()->AddArray(lps::vtk::newDoubleArray("ViewFunction", f.data(), n));
+  output->GetPointData()->AddArray(lps::adapters::newDoubleArray("ViewFunction", f.data(), n));
   // Field data: a copy, so that the input's field data stays as it was.
   auto fieldData = vtkSmartPointer<vtkFieldData>::New();
   fieldData->ShallowCopy(input->GetFieldData());
@@ -567,7 +567,7 @@ bool vtkBestViewSelector::ReadPointFunction(vtkPolyData* input, vtkInformationVe
                     "(e.g. HKS or a curvature).");
       return false;
     }
-    if (!lps::vtk::isPointArrayOf(this, array, input))
+    if (!lps::adapters::isPointArrayOf(this, array, input))
     {
       return false;
     }
@@ -600,7 +600,7 @@ bool vtkBestViewSelector::ReadPointFunction(vtkPolyData* input, vtkInformationVe
     return false;
   }
   const int columns = lpsArray->GetNumberOfComponents();
-  const double* values = lps::vtk::contiguousDoubles(lpsArray, copy);
+  const double* values = lps::adapters::contiguousDoubles(lpsArray, copy);
   if (this->ViewFunction == VIEW_FUNCTION_LEVEL)
   {
     if (this->Level < 1 || this->Level > columns)
@@ -635,8 +635,8 @@ int vtkBestViewSelector::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
-  const lps::vtk::Distribution distribution = lps::vtk::distributionOf(this->Controller, input);
-  if (distribution == lps::vtk::Distribution::Idle)
+  const lps::adapters::Distribution distribution = lps::adapters::distributionOf(this->Controller, input);
+  if (distribution == lps::adapters::Distribution::Idle)
   {
     output->ShallowCopy(input);
     return 1;
@@ -667,17 +667,17 @@ int vtkBestViewSelector::RequestData(
     vtkErrorMacro("SearchTolerance is " << this->SearchTolerance << "; set it in (0, 90] degrees (default 0.5).");
     return 0;
   }
-  if (distribution == lps::vtk::Distribution::Distributed)
+  if (distribution == lps::adapters::Distribution::Distributed)
   {
     return this->RequestDistributed(input, inputVector, output, viewsOut);
   }
 
-  lps::vtk::TriangleMeshView mesh;
-  switch (lps::vtk::readSurface(this, input, "best-view selection", mesh))
+  lps::adapters::TriangleMeshView mesh;
+  switch (lps::adapters::readSurface(this, input, "best-view selection", mesh))
   {
-    case lps::vtk::SurfaceInput::Empty: return 1;
-    case lps::vtk::SurfaceInput::Invalid: return 0;
-    case lps::vtk::SurfaceInput::Ready: break;
+    case lps::adapters::SurfaceInput::Empty: return 1;
+    case lps::adapters::SurfaceInput::Invalid: return 0;
+    case lps::adapters::SurfaceInput::Ready: break;
   }
   const int rule = ResolveVisibility(this->Visibility, mesh.positions.rows());
   if (rule == VISIBILITY_ID_BUFFER && mesh.triangles.rows() > MaximumTriangles)
@@ -735,7 +735,7 @@ int vtkBestViewSelector::RequestData(
         return 0;
       }
     }
-    const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
+    const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
     const auto see = [&](const Eigen::Vector3d& d) {
       if (renderer)
       {
@@ -761,7 +761,7 @@ int vtkBestViewSelector::RequestData(
       options.seeds = heavyVertexSeeds(*rays, model, f, seedVertexCount(rule, mesh.positions.rows()),
         static_cast<std::size_t>(this->NumberOfSeedViews), parallel);
     }
-    result = lps::searchBestView(score, options, lps::vtk::progressReporter(this, 0.05, 0.95));
+    result = lps::searchBestView(score, options, lps::adapters::progressReporter(this, 0.05, 0.95));
     see(result.bestDirection); // the best view's vertices
   }
   catch (const lps::Cancelled&)
@@ -786,13 +786,13 @@ int vtkBestViewSelector::RequestData(
 int vtkBestViewSelector::RequestDistributed(
   vtkPolyData* input, vtkInformationVector** inputVector, vtkPolyData* output, vtkPolyData* viewsOut)
 {
-  lps::vtk::DistributedSurface surface;
+  lps::adapters::DistributedSurface surface;
   if (!surface.build(this, input, this->Controller))
   {
     return 0;
   }
   surface.finishHalo(); // no halo beyond the owned vertices' triangles: only completePiece's plan
-  const lps::vtk::ProcessGroup& group = surface.group();
+  const lps::adapters::ProcessGroup& group = surface.group();
   const auto allOrReport = [&](bool ok) {
     const bool all = group.all(ok);
     if (!all && ok)
@@ -841,7 +841,7 @@ int vtkBestViewSelector::RequestDistributed(
     {
       std::copy_n(signature + pieceRowOf[v] * levels, levels, ownedRows.begin() + v * levels);
     }
-    f = lps::vtk::distributedRankSum(this->Controller, ownedRows.data(), owned, levels);
+    f = lps::adapters::distributedRankSum(this->Controller, ownedRows.data(), owned, levels);
   }
   else
   {
@@ -859,7 +859,7 @@ int vtkBestViewSelector::RequestDistributed(
   {
     return 0;
   }
-  lps::vtk::TriangleMeshView local; // the triangles at the owned vertices, and their corners
+  lps::adapters::TriangleMeshView local; // the triangles at the owned vertices, and their corners
   local.positions = surface.positions();
   local.triangles = surface.triangles();
   // Automatic decides on the whole mesh, so that every process, and the serial run, picks the same rule.
@@ -884,25 +884,25 @@ int vtkBestViewSelector::RequestDistributed(
   lps::CameraModel model;
   try
   {
-    model = lps::vtk::distributedCameraModel(surface, this->ViewAngle,
+    model = lps::adapters::distributedCameraModel(surface, this->ViewAngle,
       Eigen::Vector3d(this->ReferenceUp[0], this->ReferenceUp[1], this->ReferenceUp[2]));
     const bool seeded = !this->Exhaustive && this->NumberOfSeedViews > 0;
     std::unique_ptr<lps::RayVisibility> rays; // over this process's triangles: the ray cast's and the seeds'
-    std::unique_ptr<lps::vtk::DistributedRayCast> rayCast;
+    std::unique_ptr<lps::adapters::DistributedRayCast> rayCast;
     if (rule == VISIBILITY_RAY_CAST || seeded)
     {
       rays.reset(new lps::RayVisibility(local.positions, local.triangles));
     }
     if (rule == VISIBILITY_RAY_CAST)
     {
-      rayCast.reset(new lps::vtk::DistributedRayCast(surface, *rays, this->Controller));
+      rayCast.reset(new lps::adapters::DistributedRayCast(surface, *rays, this->Controller));
     }
     std::unique_ptr<IdBufferRenderer> renderer;
     std::array<double, 6> bounds;
-    lps::vtk::CoincidentCopies copies;
+    lps::adapters::CoincidentCopies copies;
     if (rule == VISIBILITY_ID_BUFFER)
     {
-      const std::array<double, 6> box = lps::vtk::wholeMeshBox(surface);
+      const std::array<double, 6> box = lps::adapters::wholeMeshBox(surface);
       renderer.reset(new IdBufferRenderer(local, this->ImageSize, box.data()));
       std::string why;
       const bool renders = renderer->canRender(why);
@@ -933,7 +933,7 @@ int vtkBestViewSelector::RequestDistributed(
       }
       copies.build(surface);
     }
-    const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
+    const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
     const auto see = [&](const Eigen::Vector3d& d) {
       if (rayCast)
       {
@@ -941,7 +941,7 @@ int vtkBestViewSelector::RequestDistributed(
         return;
       }
       renderer->render(model, d, bounds.data());
-      renderer->clearPixels(lps::vtk::lostPixels(this->Controller, renderer->depth()));
+      renderer->clearPixels(lps::adapters::lostPixels(this->Controller, renderer->depth()));
       renderer->markVisible(visible, owned, parallel);
       copies.combine(visible);
     };

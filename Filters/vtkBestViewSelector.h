@@ -14,7 +14,7 @@
  * signed towards it; when the view looks within 15° along that axis, the next most aligned axis.
  *
  * Visibility, two rules (Visibility chooses; the rule used is in the field data BestViewVisibility):
- *  - VISIBILITY_RAY_CAST, exact (Filters/Core/RayVisibility.h, a bounding-volume hierarchy, no rendering and no
+ *  - VISIBILITY_RAY_CAST, exact (Algorithms/RayVisibility.h, a bounding-volume hierarchy, no rendering and no
  *    display): v is visible when it is a corner of some triangle and no triangle without v as a corner meets the
  *    segment from the eye to v before v.
  *  - VISIBILITY_ID_BUFFER, rendered (offscreen, one render window and GL context per RequestData, reused for every
@@ -36,7 +36,7 @@
  * Search: NumberOfCandidateViews evenly spread directions (a subdivided icosahedron for 12, 42, 162, 642, 2562,
  * else a Fibonacci set) and NumberOfSeedViews directions from which the largest f are most visible (an exact ray
  * cast, no rendering), then a pattern search on the sphere from the 3 best, halving its step until it is under
- * SearchTolerance degrees (Filters/Core/ViewSphere.h). Exhaustive: only 2562 icosahedron directions, the
+ * SearchTolerance degrees (Algorithms/ViewSphere.h). Exhaustive: only 2562 icosahedron directions, the
  * reference. Top views are often near-ties (within 1 %), so compare scores rather than directions.
  *
  * Output port 0: the input with all its arrays, plus point arrays "Visible" (unsigned char, 1 for the vertices

@@ -30,7 +30,7 @@ namespace
 bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
   const double* values, int m, int nr, double* context, vtkIdType& ownedCount, vtkIdType& haloCount)
 {
-  lps::vtk::DistributedSurface surface;
+  lps::adapters::DistributedSurface surface;
   if (!surface.build(filter, input, controller))
   {
     return false;
@@ -54,7 +54,7 @@ bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* control
   const std::size_t width = static_cast<std::size_t>(m) * (nr + 1);
   try
   {
-    const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
+    const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
     const lps::Triangles triangles = surface.triangles();
     const lps::Points positions = surface.positions();
     const lps::SparseRows rings =
@@ -115,15 +115,15 @@ int vtkContextSignature::RequestData(
                                               << "; set a finite fraction of the area > 0 (default 4e-3).");
     return 0;
   }
-  lps::vtk::TriangleMeshView mesh;
+  lps::adapters::TriangleMeshView mesh;
   int finishedWith = 0;
-  const lps::vtk::SurfaceStart start =
-    lps::vtk::startSurface(this, this->Controller, input, output, "the context", mesh, finishedWith);
-  if (start == lps::vtk::SurfaceStart::Finished)
+  const lps::adapters::SurfaceStart start =
+    lps::adapters::startSurface(this, this->Controller, input, output, "the context", mesh, finishedWith);
+  if (start == lps::adapters::SurfaceStart::Finished)
   {
     return finishedWith;
   }
-  const bool distributed = start == lps::vtk::SurfaceStart::Distributed;
+  const bool distributed = start == lps::adapters::SurfaceStart::Distributed;
   if (distributed && this->Robust)
   {
     vtkErrorMacro("Robust runs on one process: its sparse factorisation spans the whole mesh. Turn Robust off "
@@ -136,8 +136,8 @@ int vtkContextSignature::RequestData(
     signature = input->GetPointData()->GetArray("LPS"); // no (or an empty) selection: the default
   }
   std::vector<double> copy;
-  const double* values = signature && lps::vtk::isPointArrayOf(this, signature, input)
-    ? lps::vtk::contiguousDoubles(signature, copy)
+  const double* values = signature && lps::adapters::isPointArrayOf(this, signature, input)
+    ? lps::adapters::contiguousDoubles(signature, copy)
     : nullptr;
   const vtkIdType n = input->GetNumberOfPoints();
   const int m = signature ? signature->GetNumberOfComponents() : 0;
@@ -155,7 +155,7 @@ int vtkContextSignature::RequestData(
                                    "coordinates.");
     usable = false;
   }
-  if (distributed && !lps::vtk::ProcessGroup(this->Controller).all(usable) && usable)
+  if (distributed && !lps::adapters::ProcessGroup(this->Controller).all(usable) && usable)
   {
     vtkErrorMacro("Another process has no usable signature array (see its message); this process stops too.");
     return 0;
@@ -167,7 +167,7 @@ int vtkContextSignature::RequestData(
 
   const std::string name = std::string("Context") + (signature->GetName() ? signature->GetName() : "Signature");
   const int scales = this->Robust ? this->RobustNumberOfScales : this->NumberOfRings;
-  vtkSmartPointer<vtkDoubleArray> context = lps::vtk::newLargeDoubleArray(name.c_str(), m * (scales + 1), n);
+  vtkSmartPointer<vtkDoubleArray> context = lps::adapters::newLargeDoubleArray(name.c_str(), m * (scales + 1), n);
   if (this->Robust)
   {
     if (std::any_of(values, values + n * m, [](double v) { return v < 0.0; }))
@@ -183,8 +183,8 @@ int vtkContextSignature::RequestData(
       lps::RobustContextOptions options;
       options.numberOfScales = this->RobustNumberOfScales;
       options.diffusionFactor = this->RobustDiffusionFactor;
-      lps::robustContextSignature(operators, values, m, options, context->GetPointer(0), lps::vtk::smpParallelFor(),
-        lps::vtk::progressReporter(this, 0.1));
+      lps::robustContextSignature(operators, values, m, options, context->GetPointer(0), lps::adapters::smpParallelFor(),
+        lps::adapters::progressReporter(this, 0.1));
     }
     catch (const lps::Cancelled&)
     {
@@ -208,7 +208,7 @@ int vtkContextSignature::RequestData(
   {
     try
     {
-      const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
+      const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
       const lps::SparseRows rings = lps::buildOneRings(
         mesh.triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles, parallel), parallel);
       this->UpdateProgress(0.1);
@@ -217,7 +217,7 @@ int vtkContextSignature::RequestData(
         return 1;
       }
       lps::contextSignature(rings, &mesh.positions, values, m, this->NumberOfRings, context->GetPointer(0),
-        parallel, lps::vtk::progressReporter(this, 0.1));
+        parallel, lps::adapters::progressReporter(this, 0.1));
     }
     catch (const lps::Cancelled&)
     {
@@ -235,8 +235,8 @@ int vtkContextSignature::RequestData(
   if (this->Robust)
   {
     const double robust = 1.0;
-    output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("ContextRobust", &robust, 1));
-    output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("ContextDiffusionTime", &this->RobustDiffusionFactor, 1));
+    output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextRobust", &robust, 1));
+    output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextDiffusionTime", &this->RobustDiffusionFactor, 1));
   }
   return 1;
 }

@@ -6,13 +6,13 @@
  * ring_i (an empty ring, on a small component, repeats the last non-empty mean). Output: the input mesh with all
  * its arrays plus the point array "Context<name>" (e.g. "ContextLPS"), m·(NumberOfRings+1) components, ring-major:
  * component i·m + k is ring i, level k + 1. The signature is chosen with SetInputArrayToProcess (default the point
- * array "LPS"); HKS and WKS work too. The algorithm lives in Filters/Core/ContextSignature.h.
+ * array "LPS"); HKS and WKS work too. The algorithm lives in Algorithms/ContextSignature.h.
  *
  * Distributed (the mesh partitioned over several processes of Controller): each process fetches the triangles
  * NumberOfRings − 1 rings beyond its own vertices and the signature of that halo once, then computes its own rows;
  * the result equals the serial run's up to summation order.
  *
- * Robust (off by default): instead of hop rings, heat averages measured in surface units (Filters/Core/
+ * Robust (off by default): instead of hop rings, heat averages measured in surface units (Algorithms/
  * RobustSignature.h): X_0 = the signature, X_j = max(0, (M + sL)^{-1} M X_{j−1}) for j = 1..RobustNumberOfScales,
  * s = RobustDiffusionFactor × the surface area (cotangent stiffness L, lumped mass M, one sparse factorisation);
  * X_j averages the signature over a disc of radius about √(4js), weighted by area, whatever the sampling. The output

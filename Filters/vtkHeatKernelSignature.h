@@ -2,7 +2,7 @@
  * @class   vtkHeatKernelSignature
  * @brief   The heat kernel signature (HKS), a spectral baseline for comparing with 3DLPS.
  *
- * See Filters/Core/SpectralSignatures.h for the definition (times/energies, normalisation). Output: point array
+ * See Algorithms/SpectralSignatures.h for the definition (times/energies, normalisation). Output: point array
  * "HKS" with NumberOfSamples components, field data "HKSTimes" and "LaplacianEigenvalues".
  */
 #ifndef vtkHeatKernelSignature_h

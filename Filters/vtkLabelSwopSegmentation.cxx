@@ -154,19 +154,19 @@ void attachSegmentation(vtkPolyData* input, vtkPolyData* output, std::vector<std
   cellLabels->SetNumberOfTuples(static_cast<vtkIdType>(faceLabels.size()));
   std::copy(faceLabels.begin(), faceLabels.end(), cellLabels->GetPointer(0));
   output->GetPointData()->AddArray(pointLabels);
-  output->GetPointData()->AddArray(lps::vtk::newDoubleArray("LocalVariation", variation, n));
-  output->GetPointData()->AddArray(lps::vtk::newDoubleArray("Density", density, n));
+  output->GetPointData()->AddArray(lps::adapters::newDoubleArray("LocalVariation", variation, n));
+  output->GetPointData()->AddArray(lps::adapters::newDoubleArray("Density", density, n));
   output->GetCellData()->AddArray(cellLabels);
   output->GetCellData()->SetActiveScalars("SegmentId");
   // ParaView colours by the active point scalars first: clear them so that a new view shows the segments.
   output->GetPointData()->SetActiveAttribute(-1, vtkDataSetAttributes::SCALARS);
-  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("SegmentationSigma", &sigma, 1));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("SegmentationSigma", &sigma, 1));
 }
 
 /// connectSegments on the whole distributed mesh (collective): every process sends its polygons (corners as global
 /// ids), their labels and its points to process 0, which joins the islands and answers each process with the new
 /// labels of its polygons and points. Ordered by ids, as the serial run is, so equal ids give the serial labels.
-std::vector<std::int32_t> connectDistributed(const lps::vtk::ProcessGroup& group, const LabelFinishing& finishing,
+std::vector<std::int32_t> connectDistributed(const lps::adapters::ProcessGroup& group, const LabelFinishing& finishing,
   vtkPolyData* input, const std::vector<std::int64_t>& pointIds, const std::vector<std::int64_t>& offsets,
   const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
   std::vector<std::int32_t>& vertexLabel)
@@ -276,12 +276,12 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options, const LabelFinishing& finishing,
   int& segments)
 {
-  lps::vtk::DistributedSurface surface;
+  lps::adapters::DistributedSurface surface;
   if (!surface.build(filter, input, controller))
   {
     return false;
   }
-  const lps::vtk::ProcessGroup& group = surface.group();
+  const lps::adapters::ProcessGroup& group = surface.group();
   const std::int64_t vertices = group.sum(static_cast<std::int64_t>(surface.ownedCount()));
   if (options.numberOfSegments > vertices)
   {
@@ -315,7 +315,7 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   {
     piece = lps::segmentPiece(surface.positions(), surface.triangles(), localLevel, surface.globalIds(), owned,
       options, [&surface](double* rows, int components) { surface.exchange(rows, components); },
-      [&group](bool mine) { return group.all(mine); }, lps::vtk::smpParallelFor());
+      [&group](bool mine) { return group.all(mine); }, lps::adapters::smpParallelFor());
   }
   catch (const std::exception& e)
   {
@@ -461,15 +461,15 @@ int vtkLabelSwopSegmentation::RequestData(
                                          "BoundarySmoothness > 0.");
     return 0;
   }
-  lps::vtk::TriangleMeshView mesh;
+  lps::adapters::TriangleMeshView mesh;
   int finishedWith = 0;
-  const lps::vtk::SurfaceStart start =
-    lps::vtk::startSurface(this, this->Controller, input, output, "the segmentation", mesh, finishedWith);
-  if (start == lps::vtk::SurfaceStart::Finished)
+  const lps::adapters::SurfaceStart start =
+    lps::adapters::startSurface(this, this->Controller, input, output, "the segmentation", mesh, finishedWith);
+  if (start == lps::adapters::SurfaceStart::Finished)
   {
     return finishedWith;
   }
-  const bool distributed = start == lps::vtk::SurfaceStart::Distributed;
+  const bool distributed = start == lps::adapters::SurfaceStart::Distributed;
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<double> level(static_cast<std::size_t>(n));
   const bool usable = [&] {
@@ -505,7 +505,7 @@ int vtkLabelSwopSegmentation::RequestData(
     }
     return true;
   }();
-  if (distributed && !lps::vtk::ProcessGroup(this->Controller).all(usable) && usable)
+  if (distributed && !lps::adapters::ProcessGroup(this->Controller).all(usable) && usable)
   {
     vtkErrorMacro("Another process has no usable signature level (see its message); this process stops too.");
     return 0;
@@ -544,7 +544,7 @@ int vtkLabelSwopSegmentation::RequestData(
   int segments = 0;
   if (distributed)
   {
-    if (!lps::vtk::ProcessGroup(this->Controller).all(options.sigma > 0.0))
+    if (!lps::adapters::ProcessGroup(this->Controller).all(options.sigma > 0.0))
     {
       options.sigma = 0.0; // every process then uses the global mean edge length
     }
@@ -570,7 +570,7 @@ int vtkLabelSwopSegmentation::RequestData(
         return 1;
       }
       // The core takes no progress callback: the abort is checked before and after it.
-      result = lps::labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, lps::vtk::smpParallelFor());
+      result = lps::labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, lps::adapters::smpParallelFor());
       if (this->GetAbortExecute())
       {
         return 1;

@@ -26,7 +26,7 @@ vtkCxxSetObjectMacro(vtkLaplacianPyramidSignature, Controller, vtkMultiProcessCo
 /// lps::SignatureOperators::matches.
 struct vtkLaplacianPyramidSignature::OperatorCache
 {
-  lps::vtk::GeometryKey key;
+  lps::adapters::GeometryKey key;
   lps::SignatureOperators operators;
 };
 
@@ -35,7 +35,7 @@ namespace
 /// The signature arrays: LPS (m components) and, when asked, LPSDelta (3m), tuples rows each.
 vtkSmartPointer<vtkDoubleArray> newSignatureArray(int m, vtkIdType rows)
 {
-  vtkSmartPointer<vtkDoubleArray> signature = lps::vtk::newLargeDoubleArray("LPS", m, rows);
+  vtkSmartPointer<vtkDoubleArray> signature = lps::adapters::newLargeDoubleArray("LPS", m, rows);
   for (int k = 0; k < m; ++k)
   {
     signature->SetComponentName(k, ("S" + std::to_string(k + 1)).c_str());
@@ -45,7 +45,7 @@ vtkSmartPointer<vtkDoubleArray> newSignatureArray(int m, vtkIdType rows)
 
 vtkSmartPointer<vtkDoubleArray> newDeltaArray(int m, vtkIdType rows)
 {
-  vtkSmartPointer<vtkDoubleArray> delta = lps::vtk::newLargeDoubleArray("LPSDelta", 3 * m, rows);
+  vtkSmartPointer<vtkDoubleArray> delta = lps::adapters::newLargeDoubleArray("LPSDelta", 3 * m, rows);
   for (int k = 0; k < m; ++k)
   {
     for (int a = 0; a < 3; ++a)
@@ -66,8 +66,8 @@ void attachSignature(vtkPolyData* input, vtkPolyData* output, vtkDoubleArray* si
   {
     output->GetPointData()->AddArray(delta);
   }
-  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSSigma", &result.sigma, 1));
-  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSScale", &result.scale, 1));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSSigma", &result.sigma, 1));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSScale", &result.scale, 1));
 }
 /// What a distributed run tells the filter besides its output.
 struct DistributedRun
@@ -81,12 +81,12 @@ bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* contr
   vtkPolyData* output, const lps::SignatureOptions& options, DistributedRun& run)
 {
   filter->UpdateProgress(0.0);
-  lps::vtk::DistributedSurface surface;
+  lps::adapters::DistributedSurface surface;
   if (!surface.build(filter, input, controller))
   {
     return false;
   }
-  const lps::vtk::ProcessGroup& group = surface.group();
+  const lps::adapters::ProcessGroup& group = surface.group();
   // σ from the mean edge length of the whole mesh: each edge is counted by the owner of its lower-id end.
   lps::OwnedMeasures global = lps::ownedMeasures(surface.positions(), surface.triangles(), surface.globalIds(),
     surface.ownedCount());
@@ -122,7 +122,7 @@ bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* contr
       global, options, [&surface](double* rows, int components) { surface.exchange(rows, components); },
       lps::SignatureOutput{ signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr,
         surface.ownedPieceRows().data() },
-      lps::vtk::smpParallelFor(), [filter](double fraction) {
+      lps::adapters::smpParallelFor(), [filter](double fraction) {
         filter->UpdateProgress(0.1 + 0.85 * fraction);
         return true;
       });
@@ -222,12 +222,12 @@ int vtkLaplacianPyramidSignature::RequestData(
       return 0;
   }
 
-  lps::vtk::TriangleMeshView mesh;
+  lps::adapters::TriangleMeshView mesh;
   int finishedWith = 0;
-  switch (lps::vtk::startSurface(this, this->Controller, input, output, "the signature", mesh, finishedWith))
+  switch (lps::adapters::startSurface(this, this->Controller, input, output, "the signature", mesh, finishedWith))
   {
-    case lps::vtk::SurfaceStart::Finished: return finishedWith;
-    case lps::vtk::SurfaceStart::Distributed:
+    case lps::adapters::SurfaceStart::Finished: return finishedWith;
+    case lps::adapters::SurfaceStart::Distributed:
     {
       DistributedRun run;
       if (!distributedSignature(this, this->Controller, input, output, options, run))
@@ -241,7 +241,7 @@ int vtkLaplacianPyramidSignature::RequestData(
       this->ReusedOperators = false;
       return 1;
     }
-    case lps::vtk::SurfaceStart::Serial: break;
+    case lps::adapters::SurfaceStart::Serial: break;
   }
 
   // The core writes straight into the output arrays.
@@ -254,8 +254,8 @@ int vtkLaplacianPyramidSignature::RequestData(
   double buildSeconds = 0.0;
   try
   {
-    const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
-    const lps::vtk::GeometryKey key(input);
+    const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
+    const lps::adapters::GeometryKey key(input);
     const std::size_t count = static_cast<std::size_t>(n);
     this->ReusedOperators = this->Cache && this->Cache->key == key && this->Cache->operators.matches(count, options);
     // Building G costs about as much as a few levels: 10% of the progress when it is built.
@@ -276,7 +276,7 @@ int vtkLaplacianPyramidSignature::RequestData(
     }
     result = lps::computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, this->Cache->operators, options,
       lps::SignatureOutput{ signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr }, parallel,
-      lps::vtk::progressReporter(this, levelsProgress));
+      lps::adapters::progressReporter(this, levelsProgress));
   }
   catch (const lps::Cancelled&)
   {
@@ -307,20 +307,20 @@ int vtkLaplacianPyramidSignature::RequestRobust(vtkPolyData* input, vtkPolyData*
                                               << "; set a finite fraction of the area > 0 (default 5e-5).");
     return 0;
   }
-  lps::vtk::TriangleMeshView mesh;
+  lps::adapters::TriangleMeshView mesh;
   int finishedWith = 0;
-  switch (lps::vtk::startSurface(this, this->Controller, input, output, "the signature", mesh, finishedWith))
+  switch (lps::adapters::startSurface(this, this->Controller, input, output, "the signature", mesh, finishedWith))
   {
-    case lps::vtk::SurfaceStart::Finished: return finishedWith;
-    case lps::vtk::SurfaceStart::Distributed:
+    case lps::adapters::SurfaceStart::Finished: return finishedWith;
+    case lps::adapters::SurfaceStart::Distributed:
       vtkErrorMacro("Robust runs on one process: its sparse factorisation spans the whole mesh. Turn Robust off "
                     "(default), or gather the mesh onto one process.");
       return 0;
-    case lps::vtk::SurfaceStart::Serial: break;
+    case lps::adapters::SurfaceStart::Serial: break;
   }
   const vtkIdType n = input->GetNumberOfPoints();
   const int m = this->RobustNumberOfLevels;
-  vtkSmartPointer<vtkDoubleArray> signature = lps::vtk::newLargeDoubleArray("LPS", 2 * m, n);
+  vtkSmartPointer<vtkDoubleArray> signature = lps::adapters::newLargeDoubleArray("LPS", 2 * m, n);
   for (int k = 0; k < m; ++k)
   {
     signature->SetComponentName(2 * k, ("S" + std::to_string(k + 1) + "+").c_str());
@@ -337,8 +337,8 @@ int vtkLaplacianPyramidSignature::RequestRobust(vtkPolyData* input, vtkPolyData*
     options.diffusionFactor = this->RobustDiffusionFactor;
     options.keepDelta = this->OutputDeltaCoordinates;
     result = lps::robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, options,
-      signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr, nullptr, lps::vtk::smpParallelFor(),
-      lps::vtk::progressReporter(this));
+      signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr, nullptr, lps::adapters::smpParallelFor(),
+      lps::adapters::progressReporter(this));
   }
   catch (const lps::Cancelled&)
   {
@@ -361,11 +361,11 @@ int vtkLaplacianPyramidSignature::RequestRobust(vtkPolyData* input, vtkPolyData*
   }
   const double robust = 1.0, scale = std::sqrt(result.area);
   const double sigma = std::sqrt(2.0 * this->RobustDiffusionFactor * result.area);
-  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSRobust", &robust, 1));
-  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray(
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSRobust", &robust, 1));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray(
     "LPSDiffusionTimes", result.levelTimes.data(), static_cast<vtkIdType>(result.levelTimes.size())));
-  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSSigma", &sigma, 1));
-  output->GetFieldData()->AddArray(lps::vtk::newDoubleArray("LPSScale", &scale, 1));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSSigma", &sigma, 1));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSScale", &scale, 1));
   return 1;
 }
 

@@ -11,7 +11,7 @@
  * "LPSSigma" (σ used) and "LPSScale" (the length S was divided by; 1 without ScaleNormalization).
  * Polygons with more than 3 corners and triangle strips are split into triangles for the computation (the output
  * keeps the input's cells); lines and vertices are ignored with a warning. The algorithm lives in
- * Filters/Core/LaplacianPyramidSignature.h.
+ * Algorithms/LaplacianPyramidSignature.h.
  *
  * The topology, the mean edge length and G are kept between runs and reused while the input's points and cells
  * (their MTimes and sizes), σ and GaussianWeights stay the same: changing NumberOfLevels, LaplacianWeights,
@@ -24,7 +24,7 @@
  * summation order. Vertices are matched across processes by the GlobalIds point attribute, or by their exact
  * coordinates when there is none. GaussianWeights Updated is refused there, and G is not kept between runs.
  *
- * Robust (off by default): the resolution-robust signature of Filters/Core/RobustSignature.h instead, whose scales
+ * Robust (off by default): the resolution-robust signature of Algorithms/RobustSignature.h instead, whose scales
  * are fractions of the surface area A, so that the same shape gives nearly the same values at any triangulation and
  * resolution: RobustNumberOfLevels implicit heat steps C_k = (M + tL)^{-1} M C_{k-1}, t = RobustDiffusionFactor × A
  * (cotangent stiffness L, lumped mass M, one sparse factorisation, no eigendecomposition); h_k = (C_{k-1} − C_k)·n_k

@@ -4,7 +4,7 @@
  *
  * VTK 9.2's vtkPLYReader trusts a PLY header's counts and aborts the process on a truncated binary file, and
  * vtkSTLReader reads a cut binary STL without a word. This reader runs lps::checkMeshFile
- * (Filters/Core/MeshFileCheck.h) on .ply and .stl files before handing them to VTK's reader, so a broken file is
+ * (Algorithms/MeshFileCheck.h) on .ply and .stl files before handing them to VTK's reader, so a broken file is
  * one vtkErrorMacro line saying what is wrong, and an empty output, in Python as on the command line. The other
  * formats go to vtkOFFMeshReader, vtkOBJReader, vtkPolyDataReader and vtkXMLPolyDataReader; their errors are
  * reported as this reader's.

@@ -5,7 +5,7 @@
  * Points are double precision; faces become polygons as written (triangles stay triangles). COFF vertex colours
  * and per-face colours become the point / cell array "Colors" (unsigned char; values written in 0..1 are scaled
  * to 0..255). A malformed file (truncated, lying counts, bad indices) is reported through vtkErrorMacro with the
- * line number, and the output is empty. The parser lives in Filters/Core/OffFormat.h.
+ * line number, and the output is empty. The parser lives in Algorithms/OffFormat.h.
  */
 #ifndef vtkOFFMeshReader_h
 #define vtkOFFMeshReader_h

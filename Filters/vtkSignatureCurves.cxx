@@ -76,7 +76,7 @@ int vtkSignatureCurves::RequestData(
                   "HKS/WKS) first, or choose the array with SetInputArrayToProcess.");
     return 0;
   }
-  if (!lps::vtk::isPointArrayOf(this, signature, input))
+  if (!lps::adapters::isPointArrayOf(this, signature, input))
   {
     return 0;
   }
@@ -86,7 +86,7 @@ int vtkSignatureCurves::RequestData(
   {
     ids.clear();
     vtkSelection* selection = vtkSelection::GetData(inputVector[1], 0);
-    if (!selection || !lps::vtk::selectedPointIds(selection, ids))
+    if (!selection || !lps::adapters::selectedPointIds(selection, ids))
     {
       vtkErrorMacro("The selection must pick points by id (ParaView: Select Points On, or an ID selection of "
                     "points); cell or frustum selections are not supported.");

@@ -81,13 +81,13 @@ int vtkSignatureMatcher::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
-  switch (lps::vtk::serialOnly(this, target, "χ² matching",
+  switch (lps::adapters::serialOnly(this, target, "χ² matching",
     "it ranks every vertex against the query and keeps the best candidates of the whole mesh (not "
     "implemented across processes)"))
   {
-    case lps::vtk::SerialOnly::Proceed: break;
-    case lps::vtk::SerialOnly::PassThrough: output->ShallowCopy(target); return 1;
-    case lps::vtk::SerialOnly::Refused: return 0;
+    case lps::adapters::SerialOnly::Proceed: break;
+    case lps::adapters::SerialOnly::PassThrough: output->ShallowCopy(target); return 1;
+    case lps::adapters::SerialOnly::Refused: return 0;
   }
   if (this->NumberOfCandidates < 1)
   {
@@ -142,7 +142,7 @@ int vtkSignatureMatcher::RequestData(
   {
     sources.clear();
     vtkSelection* selection = vtkSelection::GetData(inputVector[2], 0);
-    if (!selection || !lps::vtk::selectedPointIds(selection, sources))
+    if (!selection || !lps::adapters::selectedPointIds(selection, sources))
     {
       vtkErrorMacro("The selection must pick points by id (ParaView: Select Points On, or an ID selection of "
                     "points); cell or frustum selections are not supported.");
@@ -168,10 +168,10 @@ int vtkSignatureMatcher::RequestData(
     }
   }
 
-  lps::vtk::TriangleMeshView mesh;
+  lps::adapters::TriangleMeshView mesh;
   try
   {
-    mesh = lps::vtk::toTriangleMesh(target);
+    mesh = lps::adapters::toTriangleMesh(target);
   }
   catch (const std::exception& e)
   {
@@ -201,8 +201,8 @@ int vtkSignatureMatcher::RequestData(
   const std::size_t n = static_cast<std::size_t>(target->GetNumberOfPoints());
   const std::size_t width = static_cast<std::size_t>(targetSignature->GetNumberOfComponents());
   std::vector<double> targetCopy, sourceCopy;
-  const double* targetValues = lps::vtk::contiguousDoubles(targetSignature, targetCopy);
-  const double* sourceValues = sameMesh ? targetValues : lps::vtk::contiguousDoubles(sourceSignature, sourceCopy);
+  const double* targetValues = lps::adapters::contiguousDoubles(targetSignature, targetCopy);
+  const double* sourceValues = sameMesh ? targetValues : lps::adapters::contiguousDoubles(sourceSignature, sourceCopy);
 
   auto distanceArray = vtkSmartPointer<vtkDoubleArray>::New();
   distanceArray->SetName("ChiSquareDistance");
@@ -232,7 +232,7 @@ int vtkSignatureMatcher::RequestData(
   }
 
   std::vector<double> distances(n);
-  const lps::ParallelFor parallel = lps::vtk::smpParallelFor();
+  const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
   for (std::size_t s = 0; s < sources.size(); ++s)
   {
     lps::chiSquareDistances(targetValues, n, width, sourceValues + static_cast<std::size_t>(sources[s]) * width,

@@ -17,7 +17,7 @@
 /// The eigenpairs of the last run and what they were computed from.
 struct vtkSpectralSignatureFilter::EigenpairCache
 {
-  lps::vtk::GeometryKey key;
+  lps::adapters::GeometryKey key;
   int numberOfEigenpairs;
   lps::Eigenpairs pairs;
 };
@@ -41,12 +41,12 @@ int vtkSpectralSignatureFilter::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
-  switch (lps::vtk::serialOnly(this, input, this->GetClassName(),
+  switch (lps::adapters::serialOnly(this, input, this->GetClassName(),
     "the Laplace–Beltrami eigenpairs are global (a distributed eigensolver is not implemented)"))
   {
-    case lps::vtk::SerialOnly::Proceed: break;
-    case lps::vtk::SerialOnly::PassThrough: output->ShallowCopy(input); return 1;
-    case lps::vtk::SerialOnly::Refused: return 0;
+    case lps::adapters::SerialOnly::Proceed: break;
+    case lps::adapters::SerialOnly::PassThrough: output->ShallowCopy(input); return 1;
+    case lps::adapters::SerialOnly::Refused: return 0;
   }
   if (this->NumberOfEigenpairs < 2)
   {
@@ -58,12 +58,12 @@ int vtkSpectralSignatureFilter::RequestData(
     vtkErrorMacro("NumberOfSamples is " << this->NumberOfSamples << "; set it to 1 or more (default 100).");
     return 0;
   }
-  lps::vtk::TriangleMeshView mesh;
-  switch (lps::vtk::readSurface(this, input, "a spectral signature", mesh))
+  lps::adapters::TriangleMeshView mesh;
+  switch (lps::adapters::readSurface(this, input, "a spectral signature", mesh))
   {
-    case lps::vtk::SurfaceInput::Empty: return 1;
-    case lps::vtk::SurfaceInput::Invalid: return 0;
-    case lps::vtk::SurfaceInput::Ready: break;
+    case lps::adapters::SurfaceInput::Empty: return 1;
+    case lps::adapters::SurfaceInput::Invalid: return 0;
+    case lps::adapters::SurfaceInput::Ready: break;
   }
   if (this->NumberOfEigenpairs >= input->GetNumberOfPoints())
   {
@@ -75,7 +75,7 @@ int vtkSpectralSignatureFilter::RequestData(
   std::vector<double> values, samples;
   try
   {
-    const lps::vtk::GeometryKey key(input);
+    const lps::adapters::GeometryKey key(input);
     this->ReusedEigenpairs =
       this->Cache && this->Cache->key == key && this->Cache->numberOfEigenpairs == this->NumberOfEigenpairs;
     this->EigenpairSeconds = 0.0;
@@ -85,7 +85,7 @@ int vtkSpectralSignatureFilter::RequestData(
       const auto start = std::chrono::steady_clock::now();
       lps::Eigenpairs pairs =
         lps::smallestEigenpairs(mesh.positions, mesh.triangles, this->NumberOfEigenpairs,
-          lps::vtk::progressReporter(this, 0.0, 0.9));
+          lps::adapters::progressReporter(this, 0.0, 0.9));
       if (this->GetAbortExecute())
       {
         return 1;
@@ -119,9 +119,9 @@ int vtkSpectralSignatureFilter::RequestData(
   output->GetPointData()->AddArray(signature);
   output->GetPointData()->SetActiveScalars(this->GetSignatureName());
   output->GetFieldData()->AddArray(
-    lps::vtk::newDoubleArray(this->GetSampleName(), samples.data(), static_cast<vtkIdType>(samples.size())));
+    lps::adapters::newDoubleArray(this->GetSampleName(), samples.data(), static_cast<vtkIdType>(samples.size())));
   output->GetFieldData()->AddArray(
-    lps::vtk::newDoubleArray("LaplacianEigenvalues", this->Cache->pairs.values.data(),
+    lps::adapters::newDoubleArray("LaplacianEigenvalues", this->Cache->pairs.values.data(),
       static_cast<vtkIdType>(this->Cache->pairs.values.size())));
   this->UpdateProgress(1.0);
   return 1;

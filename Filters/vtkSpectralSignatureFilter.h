@@ -3,7 +3,7 @@
  * @brief   Base of the spectral baselines (vtkHeatKernelSignature, vtkWaveKernelSignature).
  *
  * Computes the NumberOfEigenpairs smallest eigenpairs of the cotangent Laplace–Beltrami operator with lumped mass
- * (Filters/Core/LaplaceBeltrami.h) and hands them to the subclass's signature. Output: the input mesh with all
+ * (Algorithms/LaplaceBeltrami.h) and hands them to the subclass's signature. Output: the input mesh with all
  * its arrays, plus the subclass's point array, its samples (times or energies) as field data, and the field data
  * "LaplacianEigenvalues". Polygons are fan-triangulated for the computation; lines and vertices are ignored.
  *

@@ -2,7 +2,7 @@
  * @class   vtkWaveKernelSignature
  * @brief   The wave kernel signature (WKS), a spectral baseline for comparing with 3DLPS.
  *
- * See Filters/Core/SpectralSignatures.h for the definition (times/energies, normalisation). Output: point array
+ * See Algorithms/SpectralSignatures.h for the definition (times/energies, normalisation). Output: point array
  * "WKS" with NumberOfSamples components, field data "WKSEnergies" and "LaplacianEigenvalues".
  */
 #ifndef vtkWaveKernelSignature_h

@@ -1,6 +1,6 @@
 """An independent, deliberately plain implementation of the 3DLPS definition (issue 2), for cross-checking.
 
-Dense matrices and an edge-keyed weight table: nothing is shared with Filters/Core. Suitable for a few thousand
+Dense matrices and an edge-keyed weight table: nothing is shared with Algorithms. Suitable for a few thousand
 vertices.
 """
 import numpy as np

@@ -27,7 +27,7 @@ TRIANGLE = "3 0 1 2\n"
 THREE_POINTS = "0 0 0\n1 0 0\n0 1 0\n"
 garbage = bytes((i * 37 + 11) & 0xFF for i in range(600))
 
-# PLY and STL files that VTK's readers crash on or misread; lps checks them first (Filters/Core/MeshFileCheck).
+# PLY and STL files that VTK's readers crash on or misread; lps checks them first (Algorithms/MeshFileCheck).
 with open(os.path.join(data, "bob_small.ply"), "rb") as f:
     bob_ply = f.read()  # binary PLY, 250 vertices and 500 faces, 9,698 bytes
 ASCII_PLY_HEADER = ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"

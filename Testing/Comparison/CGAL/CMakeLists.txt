@@ -8,5 +8,5 @@ if (NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif ()
 find_package(CGAL REQUIRED) # Debian libcgal-dev
-add_executable(cgal-sdf-segment cgal_sdf_segment.cpp)
+add_executable(cgal-sdf-segment cgal_sdf_segment.cxx)
 target_link_libraries(cgal-sdf-segment PRIVATE CGAL::CGAL)

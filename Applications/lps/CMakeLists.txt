@@ -1,16 +1,16 @@
 # The command-line tool `lps` (build/bin/lps) and the image comparison used by the regression tests.
 add_executable(lps
-  Cxx/lps.cxx
-  Cxx/lpsBatchCommand.cxx
-  Cxx/lpsBestViewCommand.cxx
-  Cxx/lpsEvaluateSegmentationCommand.cxx
-  Cxx/lpsMeshIO.cxx
-  Cxx/lpsMessages.cxx
-  Cxx/lpsOutputPaths.cxx
-  Cxx/lpsProgress.cxx
-  Cxx/lpsRender.cxx
-  Cxx/lpsSteps.cxx
-  Cxx/lpsVTPWriter.cxx)
+  lps.cxx
+  lpsBatchCommand.cxx
+  lpsBestViewCommand.cxx
+  lpsEvaluateSegmentationCommand.cxx
+  lpsMeshIO.cxx
+  lpsMessages.cxx
+  lpsOutputPaths.cxx
+  lpsProgress.cxx
+  lpsRender.cxx
+  lpsSteps.cxx
+  lpsVTPWriter.cxx)
 target_link_libraries(lps PRIVATE
   LaplacianPyramid::Filters
   LaplacianPyramid::Core # evaluate-segmentation calls the core metrics directly

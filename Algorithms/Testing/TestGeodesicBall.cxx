@@ -2,7 +2,7 @@
 
 #include "ChiSquareMatching.h"
 #include "MeshTopology.h"
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include "RobustSignature.h"
 
 #include "LaplacianPyramidSignature.h"
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <algorithm>
 #include <array>

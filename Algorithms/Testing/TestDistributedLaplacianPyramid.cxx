@@ -5,7 +5,7 @@
 #include "DistributedSegmentation.h"
 #include "GaussianOperator.h"
 
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
 

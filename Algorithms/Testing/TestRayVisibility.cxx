@@ -1,6 +1,6 @@
 #include "RayVisibility.h"
 
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include "ChiSquareMatching.h"
 #include "ContextSignature.h"
 
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include "LabelSwopSegmentation.h"
 #include "LaplacianPyramidSignature.h"
 
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "ViewSphere.h"
 
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
 

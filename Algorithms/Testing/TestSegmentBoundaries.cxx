@@ -1,6 +1,6 @@
 #include "SegmentBoundaries.h"
 
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include "OffFormat.h"
 #include "PolygonTriangulation.h"
 
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
 

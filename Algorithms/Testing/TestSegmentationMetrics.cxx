@@ -1,6 +1,6 @@
 #include "SegmentationMetrics.h"
 
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
 

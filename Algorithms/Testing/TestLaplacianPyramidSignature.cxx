@@ -1,7 +1,7 @@
 #include "LaplacianPyramidSignature.h"
 
 #include "MeshTopology.h"
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
 

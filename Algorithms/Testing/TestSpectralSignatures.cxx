@@ -1,6 +1,6 @@
 #include "SpectralSignatures.h"
 
-#include "TestMeshes.h"
+#include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
 

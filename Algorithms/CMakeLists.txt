@@ -1,26 +1,26 @@
 # The algorithms in plain C++17 + Eigen (namespace lps): no VTK types, unit-tested on their own.
 add_library(LaplacianPyramidCore STATIC
-  ChiSquareMatching.cpp
-  ContextSignature.cpp
-  CotangentLaplacian.cpp
-  GaussianOperator.cpp
-  GeodesicBall.cpp
-  ConnectedSegments.cpp
-  LabelSwopSegmentation.cpp
-  LaplaceBeltrami.cpp
-  LaplacianPyramidSignature.cpp
-  MeshFileCheck.cpp
-  MeshTopology.cpp
-  OffFormat.cpp
-  PolygonTriangulation.cpp
-  MinimumCut.cpp
-  SegmentBoundaries.cpp
-  SegFormat.cpp
-  SegmentationMetrics.cpp
-  RayVisibility.cpp
-  RobustSignature.cpp
-  SpectralSignatures.cpp
-  ViewSphere.cpp)
+  ChiSquareMatching.cxx
+  ConnectedSegments.cxx
+  ContextSignature.cxx
+  CotangentLaplacian.cxx
+  GaussianOperator.cxx
+  GeodesicBall.cxx
+  LabelSwopSegmentation.cxx
+  LaplaceBeltrami.cxx
+  LaplacianPyramidSignature.cxx
+  MeshFileCheck.cxx
+  MeshTopology.cxx
+  MinimumCut.cxx
+  OffFormat.cxx
+  PolygonTriangulation.cxx
+  RayVisibility.cxx
+  RobustSignature.cxx
+  SegFormat.cxx
+  SegmentBoundaries.cxx
+  SegmentationMetrics.cxx
+  SpectralSignatures.cxx
+  ViewSphere.cxx)
 add_library(LaplacianPyramid::Core ALIAS LaplacianPyramidCore)
 target_include_directories(LaplacianPyramidCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"

@@ -1,7 +1,7 @@
 // lps evaluate-segmentation MESH (PRED.seg | --baseline one|faces) TRUTH.seg [TRUTH2.seg ...] [--csv] [--csv-header]
 //
 // Reads the mesh keeping the file's face order (the order .seg lines refer to), scores the prediction with
-// lps::evaluateSegmentation (Filters/Core/SegmentationMetrics.h) and prints the means over the truths.
+// lps::evaluateSegmentation (Algorithms/SegmentationMetrics.h) and prints the means over the truths.
 #include "lpsEvaluateSegmentationCommand.h"
 
 #include "lpsMeshIO.h"

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+add_executable(lpsCoreTests
+  SyntheticMeshes.cxx
+  TestConnectedSegments.cxx
+  TestContextSignature.cxx
+  TestCotangentLaplacian.cxx
+  TestDistributedLaplacianPyramid.cxx
+  TestGaussianOperator.cxx
+  TestGeodesicBall.cxx
+  TestLabelSwopSegmentation.cxx
+  TestLaplacianPyramidSignature.cxx
+  TestMeshFileCheck.cxx
+  TestMeshTopology.cxx
+  TestMinimumCut.cxx
+  TestOffFormat.cxx
+  TestPolygonTriangulation.cxx
+  TestRayVisibility.cxx
+  TestRobustSignature.cxx
+  TestSegFormat.cxx
+  TestSegmentBoundaries.cxx
+  TestSegmentationMetrics.cxx
+  TestSpectralSignatures.cxx
+  TestViewSphere.cxx)
+find_package(Threads REQUIRED)
+target_link_libraries(lpsCoreTests PRIVATE LaplacianPyramid::Core GTest::gtest_main Threads::Threads)
+target_compile_definitions(lpsCoreTests PRIVATE LPS_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions"
+  LPS_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
+include(GoogleTest)
+gtest_discover_tests(lpsCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
