@@ -10,7 +10,8 @@ namespace lps
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-double chiSquareDistance(const double* a, const double* b, std::size_t length)
+double
+chiSquareDistance(const double* a, const double* b, std::size_t length)
 {
   double sum = 0.0;
   for (std::size_t i = 0; i < length; ++i)
@@ -33,8 +34,8 @@ void chiSquareDistances(const double* signatures, std::size_t n, std::size_t wid
   });
 }
 
-std::vector<Candidate> selectCandidates(const std::vector<double>& distances, const Points& positions, int k,
-  double mergeDistance, std::int64_t excluded)
+std::vector<Candidate> selectCandidates(
+  const std::vector<double>& distances, const Points& positions, int k, double mergeDistance, std::int64_t excluded)
 {
   std::vector<std::int32_t> excludedSet;
   if (excluded >= 0 && excluded <= std::numeric_limits<std::int32_t>::max())

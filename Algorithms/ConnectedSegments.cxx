@@ -26,17 +26,17 @@ std::int32_t findRoot(std::vector<std::int32_t>& parent, std::int32_t x)
 /// One side of a polygon: its corners (rows), ordered by id, and the polygon's rank in key order.
 struct Side
 {
-  std::int64_t lo, hi;   ///< ids
+  std::int64_t lo, hi; ///< ids
   std::int64_t rowLo, rowHi;
-  std::int32_t face;     ///< rank
+  std::int32_t face; ///< rank
 };
 
 void checkPolygons(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
   std::size_t vertexCount, std::size_t labels)
 {
   const std::size_t faces = offsets.empty() ? 0 : offsets.size() - 1;
-  if (labels != faces || (!offsets.empty() && (offsets.front() != 0 ||
-                                                 offsets.back() != static_cast<std::int64_t>(connectivity.size()))))
+  if (labels != faces ||
+    (!offsets.empty() && (offsets.front() != 0 || offsets.back() != static_cast<std::int64_t>(connectivity.size()))))
   {
     throw std::invalid_argument("the face labels (" + std::to_string(labels) + ") do not match the " +
       std::to_string(faces) + " polygons, or the polygon offsets do not match their corners");
@@ -52,9 +52,8 @@ void checkPolygons(const std::vector<std::int64_t>& offsets, const std::vector<s
 }
 
 /// The sides of every polygon, sorted so that the sides of one edge are consecutive, in an order fixed by the ids.
-std::vector<Side> polygonSides(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity, const std::vector<std::int32_t>& rankOf,
-  const std::vector<std::int64_t>& id)
+std::vector<Side> polygonSides(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
+  const std::vector<std::int32_t>& rankOf, const std::vector<std::int64_t>& id)
 {
   std::vector<Side> sides;
   sides.reserve(connectivity.size());
@@ -107,8 +106,8 @@ std::vector<std::int32_t> keyRanks(const std::vector<std::int64_t>& offsets,
 }
 
 /// The edge-connected pieces of each label: pieceOf[rank], pieces numbered by their first face in rank order.
-std::vector<std::int32_t> labelPieces(const std::vector<Side>& sides, const std::vector<std::int32_t>& labelOfRank,
-  std::int32_t& pieces)
+std::vector<std::int32_t> labelPieces(
+  const std::vector<Side>& sides, const std::vector<std::int32_t>& labelOfRank, std::int32_t& pieces)
 {
   const std::size_t faces = labelOfRank.size();
   std::vector<std::int32_t> parent(faces);
@@ -315,8 +314,8 @@ std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offse
   return result;
 }
 
-std::size_t countSegmentIslands(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity, std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel)
+std::size_t countSegmentIslands(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
+  std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel)
 {
   checkPolygons(offsets, connectivity, vertexCount, faceLabel.size());
   const std::vector<std::int64_t> id = rowIds(vertexCount);
@@ -383,20 +382,20 @@ void connectSegmentLabels(const std::vector<std::int64_t>& offsets, const std::v
   }
   faceLabel = connectSegments(offsets, connectivity, positions, faceLabel, vertexId);
   vertexLabel = majorityVertexLabels(offsets, connectivity, faceLabel, vertexLabel);
-  const std::int32_t labels = std::max(vertexLabel.empty() ? 0 : *std::max_element(vertexLabel.begin(),
-    vertexLabel.end()) + 1, faceLabel.empty() ? 0 : *std::max_element(faceLabel.begin(), faceLabel.end()) + 1);
+  const std::int32_t labels =
+    std::max(vertexLabel.empty() ? 0 : *std::max_element(vertexLabel.begin(), vertexLabel.end()) + 1,
+      faceLabel.empty() ? 0 : *std::max_element(faceLabel.begin(), faceLabel.end()) + 1);
   std::vector<std::int64_t> count(labels, 0), first(labels, std::numeric_limits<std::int64_t>::max());
   for (std::size_t v = 0; v < vertexLabel.size(); ++v)
   {
     ++count[vertexLabel[v]];
-    first[vertexLabel[v]] = std::min(first[vertexLabel[v]], vertexId.empty() ? static_cast<std::int64_t>(v)
-                                                                              : vertexId[v]);
+    first[vertexLabel[v]] =
+      std::min(first[vertexLabel[v]], vertexId.empty() ? static_cast<std::int64_t>(v) : vertexId[v]);
   }
   std::vector<std::int32_t> order(labels);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::int32_t x, std::int32_t y) {
-    return count[x] != count[y] ? count[x] > count[y] : first[x] < first[y];
-  });
+  std::sort(order.begin(), order.end(),
+    [&](std::int32_t x, std::int32_t y) { return count[x] != count[y] ? count[x] > count[y] : first[x] < first[y]; });
   std::vector<std::int32_t> number(labels);
   for (std::int32_t k = 0; k < labels; ++k)
   {

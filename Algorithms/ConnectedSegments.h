@@ -35,8 +35,8 @@ std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offse
 
 /// The number of (label, piece) pairs beyond one per label: 0 exactly when every label's faces are edge-connected.
 /// Inputs as connectSegments.
-std::size_t countSegmentIslands(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity, std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel);
+std::size_t countSegmentIslands(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
+  std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel);
 
 /// Vertex labels from face labels: the label most of a vertex's polygons carry, ties to the smaller label; a vertex
 /// on no polygon keeps its entry of vertexLabel (which sets the count of vertices).

@@ -17,7 +17,7 @@ struct Scratch
   std::vector<std::uint64_t> reached;  // bit s: vertex reached by source s of the current block
   std::vector<std::uint64_t> arrivedA; // bits that reached the vertex at the previous hop / at this hop
   std::vector<std::uint64_t> arrivedB;
-  std::vector<std::int32_t> touched;   // vertices with reached != 0, to reset after the block
+  std::vector<std::int32_t> touched; // vertices with reached != 0, to reset after the block
   std::vector<std::int32_t> frontier, next;
 };
 
@@ -36,7 +36,7 @@ void contextOfBlock(const SparseRows& rings, const double* signature, int m, int
   const std::int64_t* rowStart = rings.rowStart.data();
   const std::int32_t* column = rings.column.data();
   std::uint64_t* reached = scratch.reached.data();
-  std::uint64_t* arrived = scratch.arrivedA.data(); // bits that arrived at the frontier at the previous hop
+  std::uint64_t* arrived = scratch.arrivedA.data();  // bits that arrived at the frontier at the previous hop
   std::uint64_t* arriving = scratch.arrivedB.data(); // bits arriving at this hop
   const std::size_t width = static_cast<std::size_t>(m) * (numberOfRings + 1);
 

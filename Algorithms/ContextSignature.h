@@ -25,7 +25,7 @@ namespace lps
 ///                       many as rowOf reaches)
 /// Throws std::invalid_argument for m < 1 or nr < 0.
 void contextSignature(const SparseRows& rings, const Points* positions, const double* signature, int m,
-  int numberOfRings, double* context, const ParallelFor& parallelFor = serialFor,
-  const ProgressCallback& progress = {}, std::size_t sourceCount = SIZE_MAX, const std::int64_t* rowOf = nullptr);
+  int numberOfRings, double* context, const ParallelFor& parallelFor = serialFor, const ProgressCallback& progress = {},
+  std::size_t sourceCount = SIZE_MAX, const std::int64_t* rowOf = nullptr);
 
 } // namespace lps

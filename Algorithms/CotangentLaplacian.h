@@ -33,10 +33,9 @@ void cornerCotangents(const Points& positions, const Triangles& triangles, Large
 /// Calls sink(i, δ_i) for every vertex i < rowCount (possibly concurrently for different i), δ = L·C with the
 /// weights given by cornerCotangents: the one implementation of the rules above, shared by cotangentHighpass and
 /// the pyramid. rowCount < n serves a process's owned vertices, whose 1-rings are complete, and not its halo.
-template <typename Sink>
+template<typename Sink>
 void forEachHighpass(const Points& positions, const Triangles& triangles, const MeshTopology& topology,
-  const LargeVector<double>& cotangents, const ParallelFor& parallelFor, Sink&& sink,
-  std::size_t rowCount = SIZE_MAX)
+  const LargeVector<double>& cotangents, const ParallelFor& parallelFor, Sink&& sink, std::size_t rowCount = SIZE_MAX)
 {
   const std::size_t n = std::min(static_cast<std::size_t>(positions.rows()), rowCount);
   const SparseRows& vt = topology.vertexTriangles;

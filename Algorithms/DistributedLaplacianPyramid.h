@@ -26,7 +26,7 @@ struct OwnedMeasures
 {
   double edgeLengthSum = 0.0; ///< over the distinct edges whose endpoint of smaller global id is owned
   std::int64_t edgeCount = 0;
-  double area = 0.0;          ///< over the triangles whose corner of smallest global id is owned
+  double area = 0.0; ///< over the triangles whose corner of smallest global id is owned
 };
 
 /// This process's measures.
@@ -34,8 +34,8 @@ struct OwnedMeasures
 ///          triangles  the piece's triangles, every one with a corner at an owned vertex listed once
 ///          globalIds  n global vertex ids (equal ids = the same vertex on every process)
 /// Output:  OwnedMeasures; summed over the processes they give the serial mesh's distinct-edge sums and area.
-OwnedMeasures ownedMeasures(const Points& positions, const Triangles& triangles,
-  const std::vector<std::int64_t>& globalIds, std::size_t owned);
+OwnedMeasures ownedMeasures(
+  const Points& positions, const Triangles& triangles, const std::vector<std::int64_t>& globalIds, std::size_t owned);
 
 /// Computes the 3DLPS rows of the owned vertices.
 /// Inputs:  positions, triangles, owned  the piece as above (its triangles may be none when owned is 0)

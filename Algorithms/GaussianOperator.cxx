@@ -118,7 +118,8 @@ public:
         const auto end = std::upper_bound(begin, this->CellKeys.end(), last);
         if (begin != end)
         {
-          runs.push_back({ this->CellStart[begin - this->CellKeys.begin()], this->CellStart[end - this->CellKeys.begin()] });
+          runs.push_back(
+            { this->CellStart[begin - this->CellKeys.begin()], this->CellStart[end - this->CellKeys.begin()] });
         }
       }
     }
@@ -149,8 +150,8 @@ private:
   Eigen::RowVector3d Origin;
   double CellSize = 1.0;
   std::int64_t Dims[3] = { 1, 1, 1 };
-  std::vector<std::int32_t> Order;    // sorted position → original index
-  std::vector<double> Sorted;         // coordinates in sorted order
+  std::vector<std::int32_t> Order;     // sorted position → original index
+  std::vector<double> Sorted;          // coordinates in sorted order
   std::vector<std::uint64_t> CellKeys; // occupied cells, ascending
   std::vector<std::int64_t> CellStart; // sorted positions of each occupied cell, plus the end
 };
@@ -163,8 +164,8 @@ inline double squaredDistance(const double* a, const double* b)
 
 } // namespace
 
-SparseRows buildGaussianOperator(const Points& positions, double sigma, std::size_t maxEntries,
-  const ParallelFor& parallelFor, std::size_t rowCount)
+SparseRows buildGaussianOperator(
+  const Points& positions, double sigma, std::size_t maxEntries, const ParallelFor& parallelFor, std::size_t rowCount)
 {
   if (!(sigma > 0.0) || !std::isfinite(sigma))
   {
@@ -213,8 +214,9 @@ SparseRows buildGaussianOperator(const Points& positions, double sigma, std::siz
   if (entries > maxEntries)
   {
     throw std::length_error("the Gaussian operator would hold " + std::to_string(entries) + " entries (" +
-      std::to_string(entries / std::max<std::size_t>(std::min(n, rowCount), 1)) + " neighbours per vertex), more than the limit of " +
-      std::to_string(maxEntries) + "; use a smaller SigmaFactor or Sigma");
+      std::to_string(entries / std::max<std::size_t>(std::min(n, rowCount), 1)) +
+      " neighbours per vertex), more than the limit of " + std::to_string(maxEntries) +
+      "; use a smaller SigmaFactor or Sigma");
   }
   G.column.resize(entries);
   G.value.resize(entries);

@@ -15,8 +15,8 @@ std::vector<BallVertex> geodesicBall(
   const std::size_t n = static_cast<std::size_t>(positions.rows());
   if (oneRings.rows() != n)
   {
-    throw std::invalid_argument("the 1-rings have " + std::to_string(oneRings.rows()) + " rows for " +
-      std::to_string(n) + " positions");
+    throw std::invalid_argument(
+      "the 1-rings have " + std::to_string(oneRings.rows()) + " rows for " + std::to_string(n) + " positions");
   }
   if (source >= n)
   {

@@ -51,9 +51,8 @@ enum class BallPass
 
 /// N or D of the vertices [0, rows) over their nr-balls; the ring table must hold those balls (a distributed
 /// piece holds them with its halo, whose values the caller has filled).
-void ballMeasures(const SparseRows& ring, const Points& positions, const std::vector<double>& values,
-  std::size_t rows, const SegmentationOptions& options, BallPass pass, std::vector<double>& out,
-  const ParallelFor& parallelFor)
+void ballMeasures(const SparseRows& ring, const Points& positions, const std::vector<double>& values, std::size_t rows,
+  const SegmentationOptions& options, BallPass pass, std::vector<double>& out, const ParallelFor& parallelFor)
 {
   const std::size_t n = ring.rows();
   const double inverseTwoSigma2 = 1.0 / (2.0 * options.sigma * options.sigma);
@@ -120,8 +119,8 @@ struct UnionFind
 
 } // namespace
 
-double concaveDihedralAngle(const Points& positions, const Triangles& triangles, const MeshTopology& topology,
-  std::int32_t v, std::int32_t w)
+double concaveDihedralAngle(
+  const Points& positions, const Triangles& triangles, const MeshTopology& topology, std::int32_t v, std::int32_t w)
 {
   // The two triangles at the edge: each with its far corner and whether it runs v → w.
   std::int32_t found[2] = { -1, -1 }, far[2] = { -1, -1 };
@@ -312,8 +311,7 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
     it->second.first += graph.members[a];
     it->second.second = std::min(it->second.second, graph.first[a]);
   }
-  std::vector<std::pair<std::int32_t, std::pair<double, std::int64_t>>> order(sizeAndFirst.begin(),
-    sizeAndFirst.end());
+  std::vector<std::pair<std::int32_t, std::pair<double, std::int64_t>>> order(sizeAndFirst.begin(), sizeAndFirst.end());
   std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
     return x.second.first != y.second.first ? x.second.first > y.second.first : x.second.second < y.second.second;
   });
@@ -337,8 +335,8 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
   const std::size_t n = static_cast<std::size_t>(positions.rows());
   if (level.size() != n)
   {
-    throw std::invalid_argument("the signature level has " + std::to_string(level.size()) + " values for " +
-      std::to_string(n) + " vertices");
+    throw std::invalid_argument(
+      "the signature level has " + std::to_string(level.size()) + " values for " + std::to_string(n) + " vertices");
   }
   if (options.numberOfSegments < 1 || options.numberOfRings < 0)
   {
@@ -434,8 +432,7 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
         const double concavity = options.creaseWeight > 0.0
           ? length * concaveDihedralAngle(positions, triangles, topology, static_cast<std::int32_t>(v), w)
           : 0.0;
-        graph.edges.push_back(
-          { std::min(a, b), std::max(a, b), std::min(height[v], height[w]), length, concavity });
+        graph.edges.push_back({ std::min(a, b), std::max(a, b), std::min(height[v], height[w]), length, concavity });
       }
     }
   }
@@ -448,7 +445,6 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
   }
   return result;
 }
-
 
 std::vector<std::int32_t> majorityFaceLabels(const std::vector<std::int64_t>& offsets,
   const std::vector<std::int64_t>& connectivity, const std::vector<std::int32_t>& vertexLabel)

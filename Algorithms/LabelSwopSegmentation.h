@@ -84,8 +84,8 @@ struct SegmentGraph
 
 /// The concave dihedral angle (radians, 0 where convex or flat) at the mesh edge (v, w) between its two triangles,
 /// 0 at a border or non-manifold edge. The same whichever end is v, for any rotation of the triangles' corners.
-double concaveDihedralAngle(const Points& positions, const Triangles& triangles, const MeshTopology& topology,
-  std::int32_t v, std::int32_t w);
+double concaveDihedralAngle(
+  const Points& positions, const Triangles& triangles, const MeshTopology& topology, std::int32_t v, std::int32_t w);
 
 /// Step 4 alone: merges the graph's segments down to options.numberOfSegments (or its components) and numbers the
 /// result 0.. by decreasing size, ties by first vertex. Returns each input segment's final label; segments = count.

@@ -119,7 +119,8 @@ Eigenpairs smallestEigenpairs(
   }
   if (massless > 0)
   {
-    throw std::invalid_argument(std::to_string(massless) + " vertices have no area (isolated, or only in "
+    throw std::invalid_argument(std::to_string(massless) +
+      " vertices have no area (isolated, or only in "
       "degenerate triangles); remove them (e.g. Clean) before a spectral signature");
   }
   if (progress && !progress(0.05))

@@ -32,7 +32,7 @@ struct Eigenpairs
 /// M^{-1/2} L M^{-1/2} − σ I with a small negative shift σ.
 /// Throws std::invalid_argument when K < 1 or K ≥ n, or a vertex has zero mass (isolated or only degenerate
 /// triangles); std::runtime_error when the factorisation or the iteration fails.
-Eigenpairs smallestEigenpairs(const Points& positions, const Triangles& triangles, int K,
-  const ProgressCallback& progress = {});
+Eigenpairs smallestEigenpairs(
+  const Points& positions, const Triangles& triangles, int K, const ProgressCallback& progress = {});
 
 } // namespace lps

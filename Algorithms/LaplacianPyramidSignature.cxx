@@ -176,8 +176,8 @@ bool SignatureOperators::matches(std::size_t n, const SignatureOptions& options)
     (this->gaussianWeights == GaussianWeights::Updated || this->G.rows() == n);
 }
 
-SignatureOperators buildSignatureOperators(const Points& positions, const Triangles& triangles,
-  const SignatureOptions& options, const ParallelFor& parallelFor)
+SignatureOperators buildSignatureOperators(
+  const Points& positions, const Triangles& triangles, const SignatureOptions& options, const ParallelFor& parallelFor)
 {
   validate(positions, triangles, options);
   const Clock::time_point start = Clock::now();
@@ -238,8 +238,8 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
   report(0.0);
   result.operatorSeconds = secondsSince(start);
   const Clock::time_point levelsStart = Clock::now();
-  runLevels(positions, triangles, operators.topology, operators.G, n, nullptr, result, options, out, parallelFor,
-    report);
+  runLevels(
+    positions, triangles, operators.topology, operators.G, n, nullptr, result, options, out, parallelFor, report);
   result.levelSeconds = secondsSince(levelsStart);
   return result;
 }
@@ -287,8 +287,8 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
 namespace lps
 {
 
-OwnedMeasures ownedMeasures(const Points& positions, const Triangles& triangles,
-  const std::vector<std::int64_t>& globalIds, std::size_t owned)
+OwnedMeasures ownedMeasures(
+  const Points& positions, const Triangles& triangles, const std::vector<std::int64_t>& globalIds, std::size_t owned)
 {
   OwnedMeasures measures;
   struct Edge

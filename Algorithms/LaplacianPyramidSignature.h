@@ -47,32 +47,32 @@ enum class ScaleNormalization
 
 struct SignatureOptions
 {
-  int numberOfLevels = 30;           ///< m ≥ 1
-  double sigmaFactor = 1.0;          ///< σ = sigmaFactor × mean edge length, when sigma ≤ 0
-  double sigma = 0.0;                ///< absolute σ; used when > 0
+  int numberOfLevels = 30;  ///< m ≥ 1
+  double sigmaFactor = 1.0; ///< σ = sigmaFactor × mean edge length, when sigma ≤ 0
+  double sigma = 0.0;       ///< absolute σ; used when > 0
   GaussianWeights gaussianWeights = GaussianWeights::Fixed;
   LaplacianWeights laplacianWeights = LaplacianWeights::Updated;
   ScaleNormalization normalization = ScaleNormalization::None;
-  bool keepDelta = false;            ///< also return the δ_k vectors
+  bool keepDelta = false;                                ///< also return the δ_k vectors
   std::size_t maxGaussianEntries = std::size_t(1) << 30; ///< refuse larger G (about 12 GiB)
 };
 
 struct SignatureResult
 {
-  double sigma = 0.0;             ///< the σ used
-  double scale = 1.0;             ///< the length S and δ were divided by (1 without normalization)
-  std::size_t levels = 0;         ///< m
-  std::vector<double> signature;  ///< n×m row-major: signature[i*m + (k-1)] = S_k(i) (the vector overload only)
-  std::vector<double> delta;      ///< n×3m row-major (δ_k of vertex i at [i*3m + 3(k-1)]), when keepDelta
-  double operatorSeconds = 0.0;   ///< wall time of the topology and G builds
-  double levelSeconds = 0.0;      ///< wall time of the m levels
+  double sigma = 0.0;            ///< the σ used
+  double scale = 1.0;            ///< the length S and δ were divided by (1 without normalization)
+  std::size_t levels = 0;        ///< m
+  std::vector<double> signature; ///< n×m row-major: signature[i*m + (k-1)] = S_k(i) (the vector overload only)
+  std::vector<double> delta;     ///< n×3m row-major (δ_k of vertex i at [i*3m + 3(k-1)]), when keepDelta
+  double operatorSeconds = 0.0;  ///< wall time of the topology and G builds
+  double levelSeconds = 0.0;     ///< wall time of the m levels
 };
 
 /// Where the signature goes: caller-owned buffers, so that a VTK array can be filled without a copy.
 struct SignatureOutput
 {
-  double* signature = nullptr; ///< n×m row-major, required
-  double* delta = nullptr;     ///< n×3m row-major, written when options.keepDelta
+  double* signature = nullptr;         ///< n×m row-major, required
+  double* delta = nullptr;             ///< n×3m row-major, written when options.keepDelta
   const std::int64_t* rowOf = nullptr; ///< the row of vertex i in signature and delta (nullptr: row i)
 };
 
@@ -118,7 +118,6 @@ SignatureResult computeLaplacianPyramidSignature(const Points& positions, const 
 /// Throws std::invalid_argument on bad parameters or input (the message says which), lps::Cancelled when progress
 /// returned false, std::length_error when G would exceed options.maxGaussianEntries.
 SignatureResult computeLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
-  const SignatureOptions& options, const ParallelFor& parallelFor = serialFor,
-  const ProgressCallback& progress = {});
+  const SignatureOptions& options, const ParallelFor& parallelFor = serialFor, const ProgressCallback& progress = {});
 
 } // namespace lps

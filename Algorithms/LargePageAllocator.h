@@ -16,13 +16,13 @@
 namespace lps
 {
 
-template <typename T>
+template<typename T>
 struct LargePageAllocator
 {
   using value_type = T;
 
   LargePageAllocator() = default;
-  template <typename U>
+  template<typename U>
   LargePageAllocator(const LargePageAllocator<U>&) noexcept
   {
   }
@@ -57,14 +57,17 @@ struct LargePageAllocator
     return static_cast<T*>(block);
   }
 
-  void deallocate(T* block, std::size_t) noexcept { std::free(block); }
+  void deallocate(T* block, std::size_t) noexcept
+  {
+    std::free(block);
+  }
 
-  template <typename U>
+  template<typename U>
   bool operator==(const LargePageAllocator<U>&) const noexcept
   {
     return true;
   }
-  template <typename U>
+  template<typename U>
   bool operator!=(const LargePageAllocator<U>&) const noexcept
   {
     return false;
@@ -72,7 +75,7 @@ struct LargePageAllocator
 };
 
 /// std::vector whose storage comes from LargePageAllocator.
-template <typename T>
+template<typename T>
 using LargeVector = std::vector<T, LargePageAllocator<T>>;
 
 } // namespace lps

@@ -30,7 +30,7 @@ constexpr std::uint64_t StlTriangleBytes = 50;
 /// vtkSTLReader reads a file as binary when 5% or more of its first 256 bytes are not text.
 constexpr std::size_t StlTypeWindow = 256;
 
-const char* const PlySeparators = " \t\r"; // vtkPLY turns tabs and CR into blanks and splits at blanks
+const char* const PlySeparators = " \t\r";       // vtkPLY turns tabs and CR into blanks and splits at blanks
 const char* const StlSeparators = " \t\r\n\f\v"; // vtkSTLReader splits at isspace()
 const char* const AgainAdvice = "; export or copy it again";
 
@@ -65,7 +65,7 @@ std::uint64_t addSaturated(std::uint64_t a, std::uint64_t b)
 std::uint64_t multiplySaturated(std::uint64_t a, std::uint64_t b)
 {
   return b != 0 && a > std::numeric_limits<std::uint64_t>::max() / b ? std::numeric_limits<std::uint64_t>::max()
-                                                                      : a * b;
+                                                                     : a * b;
 }
 
 /// A whole token as an integer (an optional sign, then decimal digits); nullopt when it is not one or exceeds int64.
@@ -299,9 +299,8 @@ constexpr ReaderProperty ReaderProperties[] = { { "vertex", "x", false }, { "ver
   { "vertex", "texture_v", false }, { "vertex", "nx", false }, { "vertex", "ny", false }, { "vertex", "nz", false },
   { "vertex", "red", false }, { "vertex", "green", false }, { "vertex", "blue", false }, { "vertex", "alpha", false },
   { "vertex", "diffuse_red", false }, { "vertex", "diffuse_green", false }, { "vertex", "diffuse_blue", false },
-  { "face", "vertex_indices", true }, { "face", "texcoord", true },
-  { "face", "intensity", false }, { "face", "red", false }, { "face", "green", false }, { "face", "blue", false },
-  { "face", "alpha", false } };
+  { "face", "vertex_indices", true }, { "face", "texcoord", true }, { "face", "intensity", false },
+  { "face", "red", false }, { "face", "green", false }, { "face", "blue", false }, { "face", "alpha", false } };
 
 class PlyCheck
 {
@@ -342,7 +341,7 @@ public:
     result.reason = reason;
     if (this->FormatSeen)
     {
-      result.format = this->Format == PlyFormat::Ascii ? "ascii PLY"
+      result.format = this->Format == PlyFormat::Ascii  ? "ascii PLY"
         : this->Format == PlyFormat::BinaryLittleEndian ? "binary_little_endian PLY"
                                                         : "binary_big_endian PLY";
     }
@@ -364,8 +363,8 @@ private:
     {
       if (lines.atEnd())
       {
-        this->fail("is truncated: the file ends inside its PLY header, before an end_header line" +
-          std::string(AgainAdvice));
+        this->fail(
+          "is truncated: the file ends inside its PLY header, before an end_header line" + std::string(AgainAdvice));
       }
       bool terminated = false;
       const std::string_view line = lines.next(terminated);
@@ -391,8 +390,8 @@ private:
       }
       if (!terminated)
       {
-        this->fail("is truncated: the file ends inside its PLY header, before an end_header line" +
-          std::string(AgainAdvice));
+        this->fail(
+          "is truncated: the file ends inside its PLY header, before an end_header line" + std::string(AgainAdvice));
       }
       if (number == 1)
       {
@@ -427,7 +426,8 @@ private:
       }
       else if (keyword != "comment" && keyword != "obj_info")
       {
-        this->failHeader(number, "'" + printableBytes(keyword) +
+        this->failHeader(number,
+          "'" + printableBytes(keyword) +
             "' is not a PLY header keyword (ply, format, element, property, comment, obj_info, end_header)");
       }
     }
@@ -466,8 +466,8 @@ private:
     }
     else
     {
-      this->failHeader(number,
-        "unknown format '" + printableBytes(words[1]) + "' (ascii, binary_little_endian or binary_big_endian)");
+      this->failHeader(
+        number, "unknown format '" + printableBytes(words[1]) + "' (ascii, binary_little_endian or binary_big_endian)");
     }
     double version = 0.0;
     const char* end = words[2].data() + words[2].size();
@@ -490,8 +490,9 @@ private:
     const std::string_view count = words[2];
     if (!std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; }))
     {
-      this->failHeader(number, "the count of element '" + printableBytes(words[1]) + "' is '" + printableBytes(count) +
-        "', not a whole number of 0 or more");
+      this->failHeader(number,
+        "the count of element '" + printableBytes(words[1]) + "' is '" + printableBytes(count) +
+          "', not a whole number of 0 or more");
     }
     std::uint64_t value = 0;
     const bool parsed = std::from_chars(count.data(), count.data() + count.size(), value).ec == std::errc();
@@ -526,8 +527,9 @@ private:
       const PlyType* type = findPlyType(name);
       if (!type)
       {
-        this->failHeader(number, "unknown type '" + printableBytes(name) + "' of property '" + printableBytes(property) +
-          "' (char, uchar, short, ushort, int, uint, float, double, or int8 to float64)");
+        this->failHeader(number,
+          "unknown type '" + printableBytes(name) + "' of property '" + printableBytes(property) +
+            "' (char, uchar, short, ushort, int, uint, float, double, or int8 to float64)");
       }
       return type;
     };
@@ -544,14 +546,14 @@ private:
       property.type = typeOf(words[3], words[4]);
       if (!property.countType->integer)
       {
-        this->failHeader(number, "the count of list '" + printableBytes(words[4]) + "' is of type '" +
-          printableBytes(words[2]) + "'; a list's count needs an integer type");
+        this->failHeader(number,
+          "the count of list '" + printableBytes(words[4]) + "' is of type '" + printableBytes(words[2]) +
+            "'; a list's count needs an integer type");
       }
     }
     else
     {
-      this->failHeader(
-        number, "'property' takes a type and a name, or 'list', a count type, an item type and a name");
+      this->failHeader(number, "'property' takes a type and a name, or 'list', a count type, an item type and a name");
     }
     this->Elements.back().properties.push_back(std::move(property));
   }
@@ -592,11 +594,11 @@ private:
     const PlyElement& vertex = this->Elements[this->Vertex];
     for (const char* axis : { "x", "y", "z" })
     {
-      if (std::none_of(vertex.properties.begin(), vertex.properties.end(),
-            [&](const PlyProperty& p) { return p.name == axis; }))
+      if (std::none_of(
+            vertex.properties.begin(), vertex.properties.end(), [&](const PlyProperty& p) { return p.name == axis; }))
       {
-        this->fail(std::string("has no property '") + axis +
-          "' in its vertex element; VTK's PLY reader needs x, y and z");
+        this->fail(
+          std::string("has no property '") + axis + "' in its vertex element; VTK's PLY reader needs x, y and z");
       }
     }
     if (this->Face >= 0)
@@ -634,7 +636,8 @@ private:
         const std::string next = last == this->Face ? "face" : "vertex";
         this->fail("has the element '" + printableBytes(this->Elements[e].name) + "' before its " + next +
           " element; VTK's PLY reader reads only the vertex and face elements, in file order, and would take its "
-          "data for " + next + " data: export the mesh again with it after them, or without it");
+          "data for " +
+          next + " data: export the mesh again with it after them, or without it");
       }
     }
   }
@@ -670,9 +673,8 @@ private:
       {
         const PlyProperty& property = element.properties[p];
         const int corners = static_cast<int>(e) == this->Face && static_cast<int>(p) == this->CornerList ? 3 : 0;
-        each += static_cast<std::uint64_t>(property.isList()
-            ? property.countType->bytes + corners * property.type->bytes
-            : property.type->bytes);
+        each += static_cast<std::uint64_t>(
+          property.isList() ? property.countType->bytes + corners * property.type->bytes : property.type->bytes);
       }
       total = addSaturated(total, multiplySaturated(element.count, each));
     }
@@ -703,19 +705,19 @@ private:
   }
 
   /// The count of a list in one element, as the reader would allocate it.
-  void checkListCount(std::int64_t items, const PlyElement& element, std::uint64_t index, const PlyProperty& list,
-    bool corners) const
+  void checkListCount(
+    std::int64_t items, const PlyElement& element, std::uint64_t index, const PlyProperty& list, bool corners) const
   {
     if (items < 0)
     {
-      this->fail("has a list with a negative count (" + std::to_string(items) + " items of '" + printableBytes(list.name) +
-        "' in " + oneOf(element, index) + "): the file is corrupt" + AgainAdvice);
+      this->fail("has a list with a negative count (" + std::to_string(items) + " items of '" +
+        printableBytes(list.name) + "' in " + oneOf(element, index) + "): the file is corrupt" + AgainAdvice);
     }
     if (static_cast<std::uint64_t>(items) > MaxCount)
     {
-      this->fail("has a list of " + grouped(static_cast<std::uint64_t>(items)) + " items ('" + printableBytes(list.name) +
-        "' in " + oneOf(element, index) + "), more than VTK's PLY reader can count: the file is corrupt" +
-        AgainAdvice);
+      this->fail("has a list of " + grouped(static_cast<std::uint64_t>(items)) + " items ('" +
+        printableBytes(list.name) + "' in " + oneOf(element, index) +
+        "), more than VTK's PLY reader can count: the file is corrupt" + AgainAdvice);
     }
     if (corners && items < 3)
     {
@@ -724,8 +726,8 @@ private:
     }
     if (corners && items > MaxFaceCorners)
     {
-      this->fail("has a face of " + grouped(static_cast<std::uint64_t>(items)) + " corners (" +
-        oneOf(element, index) + "); VTK's PLY reader takes at most 255: triangulate the mesh first");
+      this->fail("has a face of " + grouped(static_cast<std::uint64_t>(items)) + " corners (" + oneOf(element, index) +
+        "); VTK's PLY reader takes at most 255: triangulate the mesh first");
     }
   }
 
@@ -735,8 +737,7 @@ private:
     if (corner < 0 || static_cast<std::uint64_t>(corner) >= vertices)
     {
       this->fail("has a face corner outside its vertices: face " + std::to_string(face) + " refers to vertex " +
-        std::to_string(corner) + ", outside [0, " + std::to_string(vertices) + "): the file is corrupt" +
-        AgainAdvice);
+        std::to_string(corner) + ", outside [0, " + std::to_string(vertices) + "): the file is corrupt" + AgainAdvice);
     }
   }
 
@@ -843,9 +844,9 @@ private:
       const auto what = [&]() {
         const std::string name = "'" + printableBytes(property.name) + "'";
         return role == Role::Value ? "property " + name
-          : role == Role::Count    ? "the count of list " + name
-                                   : "item " + std::to_string(item) + " of the " + std::to_string(items) +
-              " of list " + name;
+          : role == Role::Count
+          ? "the count of list " + name
+          : "item " + std::to_string(item) + " of the " + std::to_string(items) + " of list " + name;
       };
       std::string_view word;
       if (!this->Line.next(word))
@@ -1023,8 +1024,8 @@ private:
   bool vtkReadsAsText() const
   {
     const std::size_t window = std::min(this->Bytes.size(), StlTypeWindow);
-    const std::size_t text = static_cast<std::size_t>(std::count_if(this->Bytes.begin(),
-      this->Bytes.begin() + static_cast<std::ptrdiff_t>(window), [](char c) {
+    const std::size_t text = static_cast<std::size_t>(
+      std::count_if(this->Bytes.begin(), this->Bytes.begin() + static_cast<std::ptrdiff_t>(window), [](char c) {
         const unsigned char u = static_cast<unsigned char>(c);
         return (u >= 0x20 && u <= 0x7f) || u == '\n' || u == '\r' || u == '\t';
       }));
@@ -1063,9 +1064,8 @@ private:
       const std::uint64_t extra = size - StlHeaderBytes;
       this->fail("has " + counted(size - expected, "byte", "bytes") + " more than the " + declared +
         " its header declares (" + grouped(expected) + " bytes)" +
-        (extra % StlTriangleBytes == 0
-            ? "; its size fits " + counted(extra / StlTriangleBytes, "triangle", "triangles")
-            : std::string()) +
+        (extra % StlTriangleBytes == 0 ? "; its size fits " + counted(extra / StlTriangleBytes, "triangle", "triangles")
+                                       : std::string()) +
         ": the count is wrong or the file is not a binary STL; export the mesh again");
     }
     MeshFileCheckResult result = this->rejected("");
@@ -1144,7 +1144,8 @@ private:
             if (solids == 0)
             {
               this->fail("is not an STL file: it is text, so not a binary STL, but does not start with 'solid' "
-                         "as an ASCII STL does; give it the extension of its real format" + this->binaryHint());
+                         "as an ASCII STL does; give it the extension of its real format" +
+                this->binaryHint());
             }
             failLine(found() + " after 'endsolid'");
           }

@@ -26,8 +26,8 @@ void gatherOneRing(
   std::size_t v, const Triangles& triangles, const MeshTopology& topology, std::vector<std::int32_t>& ring);
 
 /// Every vertex's 1-ring as sparse rows (value-less), rows as gatherOneRing gives them.
-SparseRows buildOneRings(const Triangles& triangles, const MeshTopology& topology,
-  const ParallelFor& parallelFor = serialFor);
+SparseRows buildOneRings(
+  const Triangles& triangles, const MeshTopology& topology, const ParallelFor& parallelFor = serialFor);
 
 /// Mean length of the distinct undirected edges of the triangles (an edge shared by several triangles counts once;
 /// edges joining a vertex to itself are excluded), measured on positions. 0 when there is no such edge.

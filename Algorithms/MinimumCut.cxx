@@ -158,8 +158,8 @@ void MinimumCut::augment(std::int32_t middle)
 void MinimumCut::adopt(std::int32_t p)
 {
   const std::int8_t tree = this->Tree[p];
-  const bool fromTerminal = tree == SourceTree ? this->Terminal[p] > this->Tolerance
-                                               : -this->Terminal[p] > this->Tolerance;
+  const bool fromTerminal =
+    tree == SourceTree ? this->Terminal[p] > this->Tolerance : -this->Terminal[p] > this->Tolerance;
   if (fromTerminal)
   {
     this->Parent[p] = TerminalParent;

@@ -89,7 +89,7 @@ void splitTokens(std::string_view line, std::vector<std::string_view>& tokens)
   }
 }
 
-template <typename T>
+template<typename T>
 bool parseNumber(std::string_view token, T& value)
 {
   const char* begin = token.data();
@@ -167,8 +167,8 @@ OffMesh parseOff(std::string_view text)
   }
   else if (std::int64_t probe; !parseNumber(tokens[0], probe))
   {
-    reader.fail("expected the OFF header keyword or the vertex and face counts, found '" +
-      printableBytes(tokens[0]) + "'");
+    reader.fail(
+      "expected the OFF header keyword or the vertex and face counts, found '" + printableBytes(tokens[0]) + "'");
   }
   if (countsAt == tokens.size())
   {
@@ -195,8 +195,8 @@ OffMesh parseOff(std::string_view text)
   // Each vertex line takes at least 6 bytes ("0 0 0\n"), each face line at least 8 ("3 0 1 2\n").
   if (static_cast<std::uint64_t>(vertexCount) * 6 + static_cast<std::uint64_t>(faceCount) * 8 > size)
   {
-    reader.fail("the header declares " + std::to_string(vertexCount) + " vertices and " +
-      std::to_string(faceCount) + " faces, more than a file of " + std::to_string(size) + " bytes can hold");
+    reader.fail("the header declares " + std::to_string(vertexCount) + " vertices and " + std::to_string(faceCount) +
+      " faces, more than a file of " + std::to_string(size) + " bytes can hold");
   }
 
   // The counts passed the size check, so reserving for them is bounded by the text's size.
@@ -209,8 +209,8 @@ OffMesh parseOff(std::string_view text)
   {
     if (!reader.next(line))
     {
-      reader.fail("the file ends after " + std::to_string(v) + " of " + std::to_string(vertexCount) +
-        " vertices (truncated?)");
+      reader.fail(
+        "the file ends after " + std::to_string(v) + " of " + std::to_string(vertexCount) + " vertices (truncated?)");
     }
     splitTokens(line, tokens);
     if (tokens.size() < 3)
@@ -263,8 +263,8 @@ OffMesh parseOff(std::string_view text)
   {
     if (!reader.next(line))
     {
-      reader.fail("the file ends after " + std::to_string(f) + " of " + std::to_string(faceCount) +
-        " faces (truncated?)");
+      reader.fail(
+        "the file ends after " + std::to_string(f) + " of " + std::to_string(faceCount) + " faces (truncated?)");
     }
     splitTokens(line, tokens);
     std::int64_t corners = 0;
@@ -290,8 +290,8 @@ OffMesh parseOff(std::string_view text)
       }
       if (index < 0 || index >= vertexCount)
       {
-        reader.fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(index) +
-          ", outside [0, " + std::to_string(vertexCount) + ")");
+        reader.fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(index) + ", outside [0, " +
+          std::to_string(vertexCount) + ")");
       }
       mesh.faceIndices.push_back(index);
     }

@@ -19,12 +19,12 @@ namespace lps
 
 struct OffMesh
 {
-  std::vector<double> points;              ///< 3 per vertex
-  std::vector<std::int64_t> faceOffsets;   ///< face f: faceIndices[faceOffsets[f] .. faceOffsets[f+1])
+  std::vector<double> points;            ///< 3 per vertex
+  std::vector<std::int64_t> faceOffsets; ///< face f: faceIndices[faceOffsets[f] .. faceOffsets[f+1])
   std::vector<std::int64_t> faceIndices;
-  int vertexColorComponents = 0;           ///< 0, 3 or 4
-  std::vector<float> vertexColors;         ///< as written in the file (0..1 or 0..255)
-  int faceColorComponents = 0;             ///< 0, 3 or 4; set only when every face carries the same count
+  int vertexColorComponents = 0;   ///< 0, 3 or 4
+  std::vector<float> vertexColors; ///< as written in the file (0..1 or 0..255)
+  int faceColorComponents = 0;     ///< 0, 3 or 4; set only when every face carries the same count
   std::vector<float> faceColors;
 };
 

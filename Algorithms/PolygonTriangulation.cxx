@@ -15,8 +15,8 @@ Triangles fanTriangulate(const std::vector<std::int64_t>& offsets, const std::ve
     const std::int64_t corners = offsets[p + 1] - offsets[p];
     if (corners < 3)
     {
-      throw std::invalid_argument("polygon " + std::to_string(p) + " has " + std::to_string(corners) +
-        " corners; a face needs at least 3");
+      throw std::invalid_argument(
+        "polygon " + std::to_string(p) + " has " + std::to_string(corners) + " corners; a face needs at least 3");
     }
     triangleCount += corners - 2;
   }

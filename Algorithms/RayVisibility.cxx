@@ -12,7 +12,7 @@ namespace
 {
 constexpr double SegmentEpsilon = 1e-7;
 constexpr std::int32_t LeafSize = 4;
-constexpr int Bins = 16; // surface-area-heuristic candidate splits per node, along its longest centroid axis
+constexpr int Bins = 16;         // surface-area-heuristic candidate splits per node, along its longest centroid axis
 constexpr int MaximumDepth = 60; // a deeper node is a leaf whatever its size: the walk's stack stays small
 // Barycentric slack: a ray exactly through an edge or a corner of two triangles must not slip between them
 // (measured: the eye on the z axis of an icosphere saw 4 back vertices through front vertices without it).
@@ -82,7 +82,7 @@ double halfArea(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
 
 struct RayVisibility::BuildState
 {
-  std::vector<std::int32_t> order; ///< triangle indices, permuted so that each node's are contiguous
+  std::vector<std::int32_t> order;               ///< triangle indices, permuted so that each node's are contiguous
   std::vector<Eigen::Vector3d> lo, hi, centroid; ///< per triangle
 };
 
@@ -211,8 +211,8 @@ std::int32_t RayVisibility::build(BuildState& state, std::int32_t first, std::in
       split = s;
     }
   }
-  const auto middle = std::stable_partition(state.order.begin() + first, state.order.begin() + first + count,
-    [&](std::int32_t t) { return binOf(t) < split; });
+  const auto middle = std::stable_partition(
+    state.order.begin() + first, state.order.begin() + first + count, [&](std::int32_t t) { return binOf(t) < split; });
   const std::int32_t half = static_cast<std::int32_t>(middle - (state.order.begin() + first));
   const std::int32_t leftChild = this->build(state, first, half, depth + 1);
   const std::int32_t rightChild = this->build(state, first + half, count - half, depth + 1);

@@ -34,8 +34,7 @@ public:
   RayVisibility(const Points& positions, const Triangles& triangles);
 
   /// visible[v] = 1 when vertex v is visible from eye (rule above), else 0. Runs vertices through parallelFor.
-  std::vector<unsigned char> visibleFrom(
-    const Eigen::Vector3d& eye, const ParallelFor& parallelFor = serialFor) const;
+  std::vector<unsigned char> visibleFrom(const Eigen::Vector3d& eye, const ParallelFor& parallelFor = serialFor) const;
 
   /// True when some triangle without `vertex` as a corner meets the segment from eye to the vertex before it.
   bool occluded(const Eigen::Vector3d& eye, std::int32_t vertex) const;

@@ -128,8 +128,8 @@ RobustOperators buildRobustOperators(const Points& positions, const Triangles& t
 }
 
 RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
-  const RobustOperators& operators, const RobustSignatureOptions& options, double* signature, double* delta, const std::int64_t* rowOf,
-  const ParallelFor& parallelFor, const ProgressCallback& progress)
+  const RobustOperators& operators, const RobustSignatureOptions& options, double* signature, double* delta,
+  const std::int64_t* rowOf, const ParallelFor& parallelFor, const ProgressCallback& progress)
 {
   const int m = options.numberOfLevels;
   if (m < 1)
@@ -138,8 +138,8 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
   }
   if (options.rungs < 1 || options.rungs > m)
   {
-    throw std::invalid_argument("the number of rungs must be in [1, levels = " + std::to_string(m) + "], got " +
-      std::to_string(options.rungs));
+    throw std::invalid_argument(
+      "the number of rungs must be in [1, levels = " + std::to_string(m) + "], got " + std::to_string(options.rungs));
   }
   requireFactor("the robust diffusion factor", options.diffusionFactor);
   const std::size_t n = static_cast<std::size_t>(positions.rows());

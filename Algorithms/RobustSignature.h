@@ -36,25 +36,25 @@ namespace lps
 
 struct RobustSignatureOptions
 {
-  int numberOfLevels = 16;          ///< m ≥ 1
-  double diffusionFactor = 5e-5;    ///< time of one implicit step of the first rung, as a fraction of the area (> 0)
-  int rungs = 1;                    ///< R ≥ 1, R ≤ m: rung r steps with diffusionFactor × 4^r × A
-  bool keepDelta = false;           ///< also return the δ_k vectors
+  int numberOfLevels = 16;       ///< m ≥ 1
+  double diffusionFactor = 5e-5; ///< time of one implicit step of the first rung, as a fraction of the area (> 0)
+  int rungs = 1;                 ///< R ≥ 1, R ≤ m: rung r steps with diffusionFactor × 4^r × A
+  bool keepDelta = false;        ///< also return the δ_k vectors
 };
 
 struct RobustContextOptions
 {
-  int numberOfScales = 8;               ///< nr ≥ 0: the context holds nr + 1 averages of each level
-  double diffusionFactor = 4e-3;        ///< time of one averaging step, as a fraction of the area (> 0)
+  int numberOfScales = 8;        ///< nr ≥ 0: the context holds nr + 1 averages of each level
+  double diffusionFactor = 4e-3; ///< time of one averaging step, as a fraction of the area (> 0)
 };
 
 /// What the robust signature and context need of the mesh: built once, reused by both.
 struct RobustOperators
 {
   std::size_t vertexCount = 0;
-  double area = 0.0;              ///< A, the total area of the non-degenerate triangles
-  Eigen::SparseMatrix<double> L;  ///< cotangent stiffness
-  Eigen::VectorXd mass;           ///< lumped mass; vertices without area get 1 and no stiffness, so they stay put
+  double area = 0.0;             ///< A, the total area of the non-degenerate triangles
+  Eigen::SparseMatrix<double> L; ///< cotangent stiffness
+  Eigen::VectorXd mass;          ///< lumped mass; vertices without area get 1 and no stiffness, so they stay put
   std::size_t masslessVertices = 0;
 };
 

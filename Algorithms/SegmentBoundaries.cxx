@@ -403,8 +403,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
   }
   const std::size_t faces = offsets.empty() ? 0 : offsets.size() - 1;
   if (faceLabel.size() != faces ||
-    (!offsets.empty() &&
-      (offsets.front() != 0 || offsets.back() != static_cast<std::int64_t>(connectivity.size()))))
+    (!offsets.empty() && (offsets.front() != 0 || offsets.back() != static_cast<std::int64_t>(connectivity.size()))))
   {
     throw std::invalid_argument("the face labels (" + std::to_string(faceLabel.size()) + ") do not match the " +
       std::to_string(faces) + " polygons, or the polygon offsets do not match their corners");

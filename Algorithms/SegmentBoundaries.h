@@ -31,10 +31,10 @@ namespace lps
 
 struct BoundarySmoothingOptions
 {
-  double reach = 0.16;          ///< R / √(total area), > 0
-  double smoothness = 2.0;      ///< κ > 0
-  double creaseAngle = 0.26;    ///< θ0 in radians (15°), > 0
-  int cycles = 4;               ///< at most this many passes over the labels, ≥ 1
+  double reach = 0.16;       ///< R / √(total area), > 0
+  double smoothness = 2.0;   ///< κ > 0
+  double creaseAngle = 0.26; ///< θ0 in radians (15°), > 0
+  int cycles = 4;            ///< at most this many passes over the labels, ≥ 1
 };
 
 /// Moves segment boundaries towards short, concave paths within the reach (see above).

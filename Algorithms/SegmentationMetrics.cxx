@@ -43,8 +43,8 @@ std::vector<std::int32_t> compactLabels(const std::vector<std::int32_t>& labels,
   std::vector<std::int32_t> compact(labels.size());
   for (std::size_t f = 0; f < labels.size(); ++f)
   {
-    compact[f] = static_cast<std::int32_t>(
-      std::lower_bound(distinct.begin(), distinct.end(), labels[f]) - distinct.begin());
+    compact[f] =
+      static_cast<std::int32_t>(std::lower_bound(distinct.begin(), distinct.end(), labels[f]) - distinct.begin());
   }
   return compact;
 }
@@ -64,8 +64,8 @@ struct Contingency
   std::vector<double> rowFaces, columnFaces, rowArea, columnArea;
 };
 
-Contingency buildContingency(const SegmentationMesh& mesh, const std::vector<std::int32_t>& computed,
-  const std::vector<std::int32_t>& truth)
+Contingency buildContingency(
+  const SegmentationMesh& mesh, const std::vector<std::int32_t>& computed, const std::vector<std::int32_t>& truth)
 {
   std::size_t rows = 0;
   std::size_t columns = 0;
@@ -75,9 +75,8 @@ Contingency buildContingency(const SegmentationMesh& mesh, const std::vector<std
   // one-segment-per-face baseline.
   std::vector<std::int32_t> order(mesh.faceCount);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::int32_t f, std::int32_t g) {
-    return a[f] < a[g] || (a[f] == a[g] && b[f] < b[g]);
-  });
+  std::sort(order.begin(), order.end(),
+    [&](std::int32_t f, std::int32_t g) { return a[f] < a[g] || (a[f] == a[g] && b[f] < b[g]); });
   Contingency table;
   table.rowFaces.assign(rows, 0.0);
   table.rowArea.assign(rows, 0.0);
@@ -255,8 +254,8 @@ void scoreCutDiscrepancy(const SegmentationMesh& mesh, const std::vector<std::in
     scores.cutDiscrepancy = scores.cutDistanceComputedToTruth = scores.cutDistanceTruthToComputed = Undefined;
     return;
   }
-  const auto sumTo = [&](const std::vector<std::int32_t>& from, const std::vector<std::int32_t>& to,
-                       double& sum, double& count) {
+  const auto sumTo = [&](const std::vector<std::int32_t>& from, const std::vector<std::int32_t>& to, double& sum,
+                       double& count) {
     const std::vector<double> distance = distancesFrom(mesh, to);
     sum = 0.0;
     count = 0.0;
@@ -275,8 +274,7 @@ void scoreCutDiscrepancy(const SegmentationMesh& mesh, const std::vector<std::in
   const double radius = mesh.averageRadius;
   scores.cutDistanceComputedToTruth = count12 > 0.0 ? sum12 / count12 / radius : Undefined;
   scores.cutDistanceTruthToComputed = count21 > 0.0 ? sum21 / count21 / radius : Undefined;
-  scores.cutDiscrepancy =
-    count12 + count21 > 0.0 ? (sum12 + sum21) / (count12 + count21) / radius : Undefined;
+  scores.cutDiscrepancy = count12 + count21 > 0.0 ? (sum12 + sum21) / (count12 + count21) / radius : Undefined;
 }
 
 } // namespace

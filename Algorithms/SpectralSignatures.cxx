@@ -77,7 +77,8 @@ std::vector<double> waveKernelSignature(const Eigenpairs& pairs, int energies, s
   const Eigen::Index usable = lambda.size() - first;
   if (usable < 2)
   {
-    throw std::invalid_argument("the wave kernel signature needs at least two nonzero eigenvalues; use more eigenpairs");
+    throw std::invalid_argument(
+      "the wave kernel signature needs at least two nonzero eigenvalues; use more eigenpairs");
   }
   const Eigen::VectorXd logLambda = lambda.tail(usable).array().log();
   const double eMin = logLambda.minCoeff();

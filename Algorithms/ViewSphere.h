@@ -52,8 +52,8 @@ struct CameraModel
 
 /// The camera model of a mesh: bounding box centre and half-diagonal, principal axes of the vertex covariance.
 /// Throws std::invalid_argument for an empty point set or a view angle outside (0, 180).
-CameraModel cameraModelOf(const Points& positions, double viewAngleDegrees,
-  const Eigen::Vector3d& referenceUp = Eigen::Vector3d::UnitY());
+CameraModel cameraModelOf(
+  const Points& positions, double viewAngleDegrees, const Eigen::Vector3d& referenceUp = Eigen::Vector3d::UnitY());
 
 /// f(v) = Σ_i rank(v, i) (the paper's Eq. 9): rank(v, i) is v's 0-based position when all vertices are sorted by
 /// column i ascending; tied vertices share the mean of their ranks.
@@ -65,11 +65,11 @@ using ViewScore = std::function<double(const Eigen::Vector3d& direction)>;
 
 struct ViewSearchOptions
 {
-  int candidates = 42;            ///< evenly spread starting views (evenDirections)
-  bool exhaustive = false;        ///< only score exhaustiveViews evenly spread views, no refinement
-  int exhaustiveViews = 2562;     ///< the dense reference set (subdivided icosahedron, 4 subdivisions)
-  int refineFrom = 3;             ///< local refinement starts from this many best candidates
-  double toleranceDegrees = 0.5;  ///< refinement stops when its step falls under this angle
+  int candidates = 42;           ///< evenly spread starting views (evenDirections)
+  bool exhaustive = false;       ///< only score exhaustiveViews evenly spread views, no refinement
+  int exhaustiveViews = 2562;    ///< the dense reference set (subdivided icosahedron, 4 subdivisions)
+  int refineFrom = 3;            ///< local refinement starts from this many best candidates
+  double toleranceDegrees = 0.5; ///< refinement stops when its step falls under this angle
   /// Extra starting views (e.g. guessed from the data), scored after the candidates and, like them, eligible as
   /// refinement starts; unused when exhaustive.
   std::vector<Eigen::Vector3d> seeds;

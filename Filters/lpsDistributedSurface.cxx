@@ -24,7 +24,7 @@ namespace
 {
 constexpr int CountTag = 28417, DataTag = 28418; // the filters' messages, apart from ParaView's own
 
-template <typename T>
+template<typename T>
 void sendVector(vtkMultiProcessController* controller, const std::vector<T>& data, int remote)
 {
   vtkIdType count = static_cast<vtkIdType>(data.size());
@@ -35,7 +35,7 @@ void sendVector(vtkMultiProcessController* controller, const std::vector<T>& dat
   }
 }
 
-template <typename T>
+template<typename T>
 std::vector<T> receiveVector(vtkMultiProcessController* controller, int remote)
 {
   vtkIdType count = 0;
@@ -120,7 +120,7 @@ std::vector<double> ProcessGroup::allGather(const std::vector<double>& mine) con
   return all;
 }
 
-template <typename T>
+template<typename T>
 std::vector<std::vector<T>> ProcessGroup::trade(const std::vector<std::vector<T>>& outgoing) const
 {
   std::vector<std::vector<T>> incoming(this->Size);
@@ -192,14 +192,21 @@ SurfaceStart startSurface(vtkAlgorithm* filter, vtkMultiProcessController* contr
       output->ShallowCopy(input);
       finishedWith = 1;
       return SurfaceStart::Finished;
-    case Distribution::Distributed: return SurfaceStart::Distributed;
-    case Distribution::Serial: break;
+    case Distribution::Distributed:
+      return SurfaceStart::Distributed;
+    case Distribution::Serial:
+      break;
   }
   switch (readSurface(filter, input, result, mesh))
   {
-    case SurfaceInput::Empty: finishedWith = 1; return SurfaceStart::Finished;
-    case SurfaceInput::Invalid: finishedWith = 0; return SurfaceStart::Finished;
-    case SurfaceInput::Ready: break;
+    case SurfaceInput::Empty:
+      finishedWith = 1;
+      return SurfaceStart::Finished;
+    case SurfaceInput::Invalid:
+      finishedWith = 0;
+      return SurfaceStart::Finished;
+    case SurfaceInput::Ready:
+      break;
   }
   return SurfaceStart::Serial;
 }
@@ -209,9 +216,12 @@ SerialOnly serialOnly(vtkAlgorithm* filter, vtkPolyData* input, const char* what
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   switch (distributionOf(controller, input))
   {
-    case Distribution::Serial: return SerialOnly::Proceed;
-    case Distribution::Idle: return SerialOnly::PassThrough;
-    case Distribution::Distributed: break;
+    case Distribution::Serial:
+      return SerialOnly::Proceed;
+    case Distribution::Idle:
+      return SerialOnly::PassThrough;
+    case Distribution::Distributed:
+      break;
   }
   vtkErrorWithObjectMacro(filter, << what << " does not run on a mesh spread over "
                                   << controller->GetNumberOfProcesses() << " processes: " << why
@@ -338,8 +348,10 @@ bool DistributedSurface::build(vtkAlgorithm* filter, vtkPolyData* piece, vtkMult
     }
     else
     {
-      vtkErrorWithObjectMacro(filter, "Another process could not use its piece of the mesh (see its message); "
-                                      "process " << rank << " stops too.");
+      vtkErrorWithObjectMacro(filter,
+        "Another process could not use its piece of the mesh (see its message); "
+        "process "
+          << rank << " stops too.");
     }
     return false;
   }
@@ -451,7 +463,8 @@ bool DistributedSurface::build(vtkAlgorithm* filter, vtkPolyData* piece, vtkMult
         trianglesFor[owners[c]].push_back(corners);
       }
     }
-    if (std::any_of(corners.begin(), corners.end(), [&](std::int32_t v) { return static_cast<std::size_t>(v) < this->Owned; }))
+    if (std::any_of(
+          corners.begin(), corners.end(), [&](std::int32_t v) { return static_cast<std::size_t>(v) < this->Owned; }))
     {
       this->addTriangle(corners);
     }

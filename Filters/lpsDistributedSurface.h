@@ -52,7 +52,7 @@ public:
   std::vector<std::vector<std::int64_t>> allToAll(const std::vector<std::vector<std::int64_t>>& outgoing) const;
 
 private:
-  template <typename T>
+  template<typename T>
   std::vector<std::vector<T>> trade(const std::vector<std::vector<T>>& outgoing) const;
 
   vtkMultiProcessController* Controller;
@@ -154,15 +154,15 @@ private:
   void fetchHalo(const double* rows, const std::int64_t* rowOf, int components, double* haloRows) const;
 
   std::unique_ptr<ProcessGroup> Group;
-  std::vector<std::int64_t> Ids;     // local vertex → global id (owned first)
-  std::vector<int> Owner;            // local vertex → owning process
-  std::vector<double> Coordinates;   // local vertex → input position
+  std::vector<std::int64_t> Ids;   // local vertex → global id (owned first)
+  std::vector<int> Owner;          // local vertex → owning process
+  std::vector<double> Coordinates; // local vertex → input position
   std::unordered_map<std::int64_t, std::int32_t> LocalOf;
   std::size_t Owned = 0;
-  std::vector<std::array<std::int32_t, 3>> Corners;         // local triangles
+  std::vector<std::array<std::int32_t, 3>> Corners;                                       // local triangles
   std::unordered_map<std::array<std::int64_t, 3>, std::int32_t, IdTripleHash> TriangleOf; // rotated corner ids
-  std::vector<std::vector<std::int32_t>> TrianglesAt;       // owned vertex → its triangles, for growRings
-  std::vector<bool> Expanded;                               // local vertex → its triangles are all here
+  std::vector<std::vector<std::int32_t>> TrianglesAt; // owned vertex → its triangles, for growRings
+  std::vector<bool> Expanded;                         // local vertex → its triangles are all here
   std::vector<std::int32_t> PieceVertex;
   std::vector<std::int64_t> OwnedPieceRow;
   std::vector<std::vector<std::int32_t>> SendRows; // process → owned rows it asked for

@@ -9,8 +9,8 @@
 #include <array>
 #include <cstring>
 #include <limits>
-#include <unordered_map>
 #include <numeric>
+#include <unordered_map>
 
 namespace lps
 {
@@ -184,8 +184,8 @@ std::vector<HeavyVertex> heaviestVertices(
     }
   }
   const std::size_t chosen = std::min(count, candidates.size());
-  std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(chosen), candidates.end(),
-    heavier);
+  std::partial_sort(
+    candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(chosen), candidates.end(), heavier);
   candidates.resize(chosen);
   return candidates;
 }

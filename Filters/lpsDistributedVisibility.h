@@ -68,15 +68,15 @@ std::vector<double> distributedRankSum(
 
 struct HeavyVertex
 {
-  double value = 0.0;    ///< f
-  std::int64_t id = -1;  ///< global id
+  double value = 0.0;   ///< f
+  std::int64_t id = -1; ///< global id
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
 };
 
 /// The `count` largest f of the whole mesh (ties: the smaller global id first, as the serial run prefers the smaller
 /// vertex index), in that order, on every process. ownedF: f of the owned vertices (local rows [0, owned)).
-std::vector<HeavyVertex> heaviestVertices(const DistributedSurface& surface, const std::vector<double>& ownedF,
-  std::size_t count);
+std::vector<HeavyVertex> heaviestVertices(
+  const DistributedSurface& surface, const std::vector<double>& ownedF, std::size_t count);
 
 /// Sort-last compositing (an all-reduce MIN of the depth buffers): returns, per pixel, whether this process lost it
 /// (its depth there is not the smallest of the processes' depths). A pixel whose smallest depth two processes share
@@ -116,20 +116,19 @@ class DistributedRayCast
 {
 public:
   /// localRays: the hierarchy over surface's triangles (positions() and triangles()); kept by reference. Collective.
-  DistributedRayCast(const DistributedSurface& surface, const RayVisibility& localRays,
-    vtkMultiProcessController* controller);
+  DistributedRayCast(
+    const DistributedSurface& surface, const RayVisibility& localRays, vtkMultiProcessController* controller);
 
   /// visible[v] for the owned vertices v (local rows [0, owned)) seen from eye, by the serial rule. Collective.
-  void visibleFrom(
-    const Eigen::Vector3d& eye, std::vector<unsigned char>& visible, const ParallelFor& parallel) const;
+  void visibleFrom(const Eigen::Vector3d& eye, std::vector<unsigned char>& visible, const ParallelFor& parallel) const;
 
 private:
   const RayVisibility& Rays;
   vtkMultiProcessController* Controller;
   std::size_t Owned = 0;
-  std::size_t FirstOwned = 0;                 ///< this process's owned vertices among Targets
-  std::vector<Eigen::Vector3d> Targets;       ///< every vertex of the mesh, process by process, in owned order
-  std::vector<std::int32_t> SkippedCorner;    ///< per target: its local vertex here (−1: not here)
+  std::size_t FirstOwned = 0;              ///< this process's owned vertices among Targets
+  std::vector<Eigen::Vector3d> Targets;    ///< every vertex of the mesh, process by process, in owned order
+  std::vector<std::int32_t> SkippedCorner; ///< per target: its local vertex here (−1: not here)
 };
 
 } // namespace adapters

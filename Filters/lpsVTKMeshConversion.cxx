@@ -7,9 +7,9 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArrayRange.h>
+#include <vtkDataSet.h>
 #include <vtkDoubleArray.h>
 #include <vtkPoints.h>
-#include <vtkDataSet.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
 
@@ -95,9 +95,9 @@ SurfaceInput readSurface(vtkAlgorithm* filter, vtkPolyData* input, const char* r
 {
   if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
   {
-    vtkWarningWithObjectMacro(filter, "The input has " << input->GetNumberOfPoints() << " points and "
-                                                       << input->GetNumberOfCells() << " cells; " << result
-                                                       << " needs a triangle mesh. The output is empty.");
+    vtkWarningWithObjectMacro(filter,
+      "The input has " << input->GetNumberOfPoints() << " points and " << input->GetNumberOfCells() << " cells; "
+                       << result << " needs a triangle mesh. The output is empty.");
     return SurfaceInput::Empty;
   }
   try
@@ -111,8 +111,9 @@ SurfaceInput readSurface(vtkAlgorithm* filter, vtkPolyData* input, const char* r
   }
   if (mesh.skippedLinesAndVertices > 0)
   {
-    vtkWarningWithObjectMacro(filter, "Ignoring " << mesh.skippedLinesAndVertices << " line and vertex cells: "
-                                                  << result << " uses the surface's triangles only.");
+    vtkWarningWithObjectMacro(filter,
+      "Ignoring " << mesh.skippedLinesAndVertices << " line and vertex cells: " << result
+                  << " uses the surface's triangles only.");
   }
   if (mesh.triangles.rows() == 0)
   {
@@ -131,9 +132,10 @@ SurfaceInput readSurface(vtkAlgorithm* filter, vtkPolyData* input, const char* r
   }
   if (bad > 0)
   {
-    vtkErrorWithObjectMacro(filter, "The mesh has NaN or infinite point coordinates at point "
-                              << first << " (" << bad << (bad == 1 ? " point" : " points") << " in all); "
-                              << result << " needs finite positions: remove or fix those points first.");
+    vtkErrorWithObjectMacro(filter,
+      "The mesh has NaN or infinite point coordinates at point "
+        << first << " (" << bad << (bad == 1 ? " point" : " points") << " in all); " << result
+        << " needs finite positions: remove or fix those points first.");
     return SurfaceInput::Invalid;
   }
   return SurfaceInput::Ready;
@@ -145,9 +147,9 @@ bool isPointArrayOf(vtkAlgorithm* filter, vtkDataArray* array, vtkDataSet* input
   {
     return true;
   }
-  vtkErrorWithObjectMacro(filter, "The array '" << (array->GetName() ? array->GetName() : "") << "' has "
-                                                << array->GetNumberOfTuples() << " tuples for "
-                                                << input->GetNumberOfPoints() << " points; choose a point array.");
+  vtkErrorWithObjectMacro(filter,
+    "The array '" << (array->GetName() ? array->GetName() : "") << "' has " << array->GetNumberOfTuples()
+                  << " tuples for " << input->GetNumberOfPoints() << " points; choose a point array.");
   return false;
 }
 
@@ -161,8 +163,8 @@ vtkMTimeType cellsMTime(vtkCellArray* cells)
   {
     return 0;
   }
-  return std::max({ cells->GetMTime(), cells->GetOffsetsArray()->GetMTime(),
-    cells->GetConnectivityArray()->GetMTime() });
+  return std::max(
+    { cells->GetMTime(), cells->GetOffsetsArray()->GetMTime(), cells->GetConnectivityArray()->GetMTime() });
 }
 } // namespace
 

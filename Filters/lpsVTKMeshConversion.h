@@ -12,7 +12,7 @@ class vtkDataArray;
 class vtkDataSet;
 class vtkDoubleArray;
 class vtkPolyData;
-template <class T>
+template<class T>
 class vtkSmartPointer;
 
 namespace lps

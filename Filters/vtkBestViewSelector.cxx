@@ -34,11 +34,11 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <numeric>
-#include <cmath>
-#include <cstdlib>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -164,7 +164,7 @@ std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::adapters::Di
   {
     localOf.emplace(surface.globalIds()[v], static_cast<std::int32_t>(v));
   }
-  std::vector<std::int32_t> skipped(heavy.size(), -1); // the ray's own vertex, whose triangles do not block it
+  std::vector<std::int32_t> skipped(heavy.size(), -1);    // the ray's own vertex, whose triangles do not block it
   std::vector<unsigned char> offSurface(heavy.size(), 0); // owned here and a corner of no triangle: never seen
   for (std::size_t h = 0; h < heavy.size(); ++h)
   {
@@ -285,9 +285,10 @@ public:
         connectivity->SetValue(3 * t + k, mesh.triangles(t, k));
       }
       const std::int64_t id = t + 1;
-      colours->SetTypedTuple(t, std::vector<unsigned char>{ static_cast<unsigned char>(id & 0xff),
-                                  static_cast<unsigned char>((id >> 8) & 0xff),
-                                  static_cast<unsigned char>((id >> 16) & 0xff) }.data());
+      colours->SetTypedTuple(t,
+        std::vector<unsigned char>{ static_cast<unsigned char>(id & 0xff), static_cast<unsigned char>((id >> 8) & 0xff),
+          static_cast<unsigned char>((id >> 16) & 0xff) }
+          .data());
     }
     auto polys = vtkSmartPointer<vtkCellArray>::New();
     polys->SetData(offsets, connectivity);
@@ -407,7 +408,8 @@ public:
     const auto idAt = [&](int x, int y) -> std::int64_t {
       const unsigned char* p = rgb + 3 * (static_cast<std::size_t>(y) * size + x);
       return (static_cast<std::int64_t>(p[0]) | (static_cast<std::int64_t>(p[1]) << 8) |
-               (static_cast<std::int64_t>(p[2]) << 16)) - 1;
+               (static_cast<std::int64_t>(p[2]) << 16)) -
+        1;
     };
     const lps::Points& positions = this->Mesh.positions;
     const std::int64_t f = this->Mesh.triangles.rows();
@@ -473,8 +475,7 @@ vtkSmartPointer<vtkDoubleArray> newVectorArray(const char* name, const double* v
 /// Output port 0: the input, Visible and ViewFunction (one value per point of output), the best view's field data
 /// (BestViewVisibility: the VisibilityType of the rule used).
 void writeMeshOutput(vtkPolyData* input, vtkPolyData* output, const std::vector<unsigned char>& visible,
-  const std::vector<double>& f, const lps::CameraModel& model, const lps::ViewSearchResult& result,
-  int visibilityRule)
+  const std::vector<double>& f, const lps::CameraModel& model, const lps::ViewSearchResult& result, int visibilityRule)
 {
   const vtkIdType n = input->GetNumberOfPoints();
   output->ShallowCopy(input);
@@ -605,8 +606,8 @@ bool vtkBestViewSelector::ReadPointFunction(vtkPolyData* input, vtkInformationVe
   {
     if (this->Level < 1 || this->Level > columns)
     {
-      vtkErrorMacro("Level is " << this->Level << " but LPS has " << columns << " levels; set it to 1.." << columns
-                                << ".");
+      vtkErrorMacro(
+        "Level is " << this->Level << " but LPS has " << columns << " levels; set it to 1.." << columns << ".");
       return false;
     }
     f.resize(static_cast<std::size_t>(n));
@@ -653,8 +654,8 @@ int vtkBestViewSelector::RequestData(
   }
   if (this->NumberOfCandidateViews < 1 || this->NumberOfCandidateViews > 100000)
   {
-    vtkErrorMacro("NumberOfCandidateViews is " << this->NumberOfCandidateViews
-                                               << "; set it to 1..100000 (default 42).");
+    vtkErrorMacro(
+      "NumberOfCandidateViews is " << this->NumberOfCandidateViews << "; set it to 1..100000 (default 42).");
     return 0;
   }
   if (this->NumberOfSeedViews < 0 || this->NumberOfSeedViews > 20)
@@ -675,9 +676,12 @@ int vtkBestViewSelector::RequestData(
   lps::adapters::TriangleMeshView mesh;
   switch (lps::adapters::readSurface(this, input, "best-view selection", mesh))
   {
-    case lps::adapters::SurfaceInput::Empty: return 1;
-    case lps::adapters::SurfaceInput::Invalid: return 0;
-    case lps::adapters::SurfaceInput::Ready: break;
+    case lps::adapters::SurfaceInput::Empty:
+      return 1;
+    case lps::adapters::SurfaceInput::Invalid:
+      return 0;
+    case lps::adapters::SurfaceInput::Ready:
+      break;
   }
   const int rule = ResolveVisibility(this->Visibility, mesh.positions.rows());
   if (rule == VISIBILITY_ID_BUFFER && mesh.triangles.rows() > MaximumTriangles)
@@ -797,8 +801,8 @@ int vtkBestViewSelector::RequestDistributed(
     const bool all = group.all(ok);
     if (!all && ok)
     {
-      vtkErrorMacro("Another process could not run best-view selection (see its message); process "
-                    << group.rank() << " stops too.");
+      vtkErrorMacro("Another process could not run best-view selection (see its message); process " << group.rank()
+                                                                                                    << " stops too.");
     }
     return all;
   };
@@ -884,8 +888,8 @@ int vtkBestViewSelector::RequestDistributed(
   lps::CameraModel model;
   try
   {
-    model = lps::adapters::distributedCameraModel(surface, this->ViewAngle,
-      Eigen::Vector3d(this->ReferenceUp[0], this->ReferenceUp[1], this->ReferenceUp[2]));
+    model = lps::adapters::distributedCameraModel(
+      surface, this->ViewAngle, Eigen::Vector3d(this->ReferenceUp[0], this->ReferenceUp[1], this->ReferenceUp[2]));
     const bool seeded = !this->Exhaustive && this->NumberOfSeedViews > 0;
     std::unique_ptr<lps::RayVisibility> rays; // over this process's triangles: the ray cast's and the seeds'
     std::unique_ptr<lps::adapters::DistributedRayCast> rayCast;
@@ -1028,6 +1032,6 @@ void vtkBestViewSelector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Visibility: " << this->Visibility << "\n";
   os << indent << "VisibilityUsed: " << this->VisibilityUsed << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
-  os << indent << "ReferenceUp: " << this->ReferenceUp[0] << " " << this->ReferenceUp[1] << " "
-     << this->ReferenceUp[2] << "\n";
+  os << indent << "ReferenceUp: " << this->ReferenceUp[0] << " " << this->ReferenceUp[1] << " " << this->ReferenceUp[2]
+     << "\n";
 }

@@ -61,7 +61,8 @@ bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* control
       lps::buildOneRings(triangles, lps::buildMeshTopology(n, triangles, parallel), parallel);
     // Abort requests are not honoured here: a process that stopped alone would leave the others waiting.
     // Straight into the output array: at a million vertices and nr = 10 it is 2.6 GB of fresh memory.
-    lps::contextSignature(rings, &positions, signature.data(), m, nr, context, parallel,
+    lps::contextSignature(
+      rings, &positions, signature.data(), m, nr, context, parallel,
       [filter](double f) {
         filter->UpdateProgress(0.1 + 0.85 * f);
         return true;
@@ -172,8 +173,9 @@ int vtkContextSignature::RequestData(
   {
     if (std::any_of(values, values + n * m, [](double v) { return v < 0.0; }))
     {
-      vtkErrorMacro("The array '" << signature->GetName() << "' has negative values: the robust context averages "
-                                  "non-negative signatures (robust LPS, HKS, WKS), as the χ² matcher needs.");
+      vtkErrorMacro("The array '" << signature->GetName()
+                                  << "' has negative values: the robust context averages "
+                                     "non-negative signatures (robust LPS, HKS, WKS), as the χ² matcher needs.");
       return 0;
     }
     try
@@ -183,8 +185,8 @@ int vtkContextSignature::RequestData(
       lps::RobustContextOptions options;
       options.numberOfScales = this->RobustNumberOfScales;
       options.diffusionFactor = this->RobustDiffusionFactor;
-      lps::robustContextSignature(operators, values, m, options, context->GetPointer(0), lps::adapters::smpParallelFor(),
-        lps::adapters::progressReporter(this, 0.1));
+      lps::robustContextSignature(operators, values, m, options, context->GetPointer(0),
+        lps::adapters::smpParallelFor(), lps::adapters::progressReporter(this, 0.1));
     }
     catch (const lps::Cancelled&)
     {
@@ -216,8 +218,8 @@ int vtkContextSignature::RequestData(
       {
         return 1;
       }
-      lps::contextSignature(rings, &mesh.positions, values, m, this->NumberOfRings, context->GetPointer(0),
-        parallel, lps::adapters::progressReporter(this, 0.1));
+      lps::contextSignature(rings, &mesh.positions, values, m, this->NumberOfRings, context->GetPointer(0), parallel,
+        lps::adapters::progressReporter(this, 0.1));
     }
     catch (const lps::Cancelled&)
     {
@@ -236,7 +238,8 @@ int vtkContextSignature::RequestData(
   {
     const double robust = 1.0;
     output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextRobust", &robust, 1));
-    output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextDiffusionTime", &this->RobustDiffusionFactor, 1));
+    output->GetFieldData()->AddArray(
+      lps::adapters::newDoubleArray("ContextDiffusionTime", &this->RobustDiffusionFactor, 1));
   }
   return 1;
 }

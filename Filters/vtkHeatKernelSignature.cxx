@@ -6,8 +6,7 @@
 
 vtkStandardNewMacro(vtkHeatKernelSignature);
 
-std::vector<double> vtkHeatKernelSignature::ComputeSignature(
-  const lps::Eigenpairs& pairs, std::vector<double>& samples)
+std::vector<double> vtkHeatKernelSignature::ComputeSignature(const lps::Eigenpairs& pairs, std::vector<double>& samples)
 {
   return lps::heatKernelSignature(pairs, this->NumberOfSamples, &samples);
 }

@@ -2,8 +2,8 @@
 
 #include "ConnectedSegments.h"
 #include "DistributedSegmentation.h"
-#include "SegmentBoundaries.h"
 #include "LabelSwopSegmentation.h"
+#include "SegmentBoundaries.h"
 #include "lpsDistributedSurface.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -66,8 +66,8 @@ struct CellCorners
   void polygonLists(std::vector<std::int64_t>& polygonOffsets, std::vector<std::int64_t>& corners) const
   {
     const std::int64_t begin = this->offsets[this->firstPolygon];
-    polygonOffsets.assign(this->offsets.begin() + this->firstPolygon,
-      this->offsets.begin() + this->firstPolygon + this->polygons + 1);
+    polygonOffsets.assign(
+      this->offsets.begin() + this->firstPolygon, this->offsets.begin() + this->firstPolygon + this->polygons + 1);
     for (std::int64_t& offset : polygonOffsets)
     {
       offset -= begin;
@@ -137,8 +137,8 @@ void attachSegmentation(vtkPolyData* input, vtkPolyData* output, std::vector<std
     std::vector<std::int64_t> offsets, corners;
     cells.polygonLists(offsets, corners);
     const std::vector<std::int32_t> polygonLabels = connector(offsets, corners,
-      std::vector<std::int32_t>(faceLabels.begin() + cells.firstPolygon,
-        faceLabels.begin() + cells.firstPolygon + cells.polygons),
+      std::vector<std::int32_t>(
+        faceLabels.begin() + cells.firstPolygon, faceLabels.begin() + cells.firstPolygon + cells.polygons),
       vertexLabel);
     faceLabels = lps::majorityFaceLabels(cells.offsets, cells.connectivity, vertexLabel); // verts, lines, strips
     std::copy(polygonLabels.begin(), polygonLabels.end(), faceLabels.begin() + cells.firstPolygon);
@@ -210,9 +210,8 @@ std::vector<std::int32_t> connectDistributed(const lps::adapters::ProcessGroup& 
     }
     std::sort(allIds.begin(), allIds.end());
     allIds.erase(std::unique(allIds.begin(), allIds.end()), allIds.end());
-    const auto row = [&](std::int64_t id) {
-      return std::lower_bound(allIds.begin(), allIds.end(), id) - allIds.begin();
-    };
+    const auto row = [&](
+                       std::int64_t id) { return std::lower_bound(allIds.begin(), allIds.end(), id) - allIds.begin(); };
     lps::Points positions(static_cast<Eigen::Index>(allIds.size()), 3);
     std::vector<std::int32_t> wholeVertexLabel(allIds.size(), 0);
     std::vector<std::int64_t> wholeOffsets{ 0 }, wholeCorners;
@@ -273,8 +272,8 @@ std::vector<std::int32_t> connectDistributed(const lps::adapters::ProcessGroup& 
 /// Steps 1–3 on each process's piece, step 4 on process 0 over the gathered segment graph (collective).
 /// level: M of the piece's points; sigma ≤ 0: the mesh's mean edge length. Returns false after reporting.
 bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
-  vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options, const LabelFinishing& finishing,
-  int& segments)
+  vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options,
+  const LabelFinishing& finishing, int& segments)
 {
   lps::adapters::DistributedSurface surface;
   if (!surface.build(filter, input, controller))
@@ -285,14 +284,14 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   const std::int64_t vertices = group.sum(static_cast<std::int64_t>(surface.ownedCount()));
   if (options.numberOfSegments > vertices)
   {
-    vtkErrorWithObjectMacro(filter, "NumberOfSegments is " << options.numberOfSegments << " but the mesh has only "
-                                                           << vertices << " points.");
+    vtkErrorWithObjectMacro(filter,
+      "NumberOfSegments is " << options.numberOfSegments << " but the mesh has only " << vertices << " points.");
     return false;
   }
   if (!(options.sigma > 0.0))
   {
-    const lps::OwnedMeasures own = lps::ownedMeasures(surface.positions(), surface.triangles(),
-      surface.globalIds(), surface.ownedCount());
+    const lps::OwnedMeasures own =
+      lps::ownedMeasures(surface.positions(), surface.triangles(), surface.globalIds(), surface.ownedCount());
     options.sigma = group.sum(own.edgeLengthSum) / std::max<double>(1.0, static_cast<double>(group.sum(own.edgeCount)));
   }
   surface.growRings(std::max(options.numberOfRings - 1, 0)); // the nr-balls of the owned vertices
@@ -313,8 +312,9 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   lps::PieceSegmentation piece;
   try
   {
-    piece = lps::segmentPiece(surface.positions(), surface.triangles(), localLevel, surface.globalIds(), owned,
-      options, [&surface](double* rows, int components) { surface.exchange(rows, components); },
+    piece = lps::segmentPiece(
+      surface.positions(), surface.triangles(), localLevel, surface.globalIds(), owned, options,
+      [&surface](double* rows, int components) { surface.exchange(rows, components); },
       [&group](bool mine) { return group.all(mine); }, lps::adapters::smpParallelFor());
   }
   catch (const std::exception& e)
@@ -363,9 +363,9 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
       }
       for (std::size_t e = 0; e < edges; ++e)
       {
-        parts[r].graph.edges.push_back({ static_cast<std::int32_t>(in[2 + 2 * keys + 2 * e]),
-          static_cast<std::int32_t>(in[3 + 2 * keys + 2 * e]), x[2 * keys + 3 * e], x[2 * keys + 3 * e + 1],
-          x[2 * keys + 3 * e + 2] });
+        parts[r].graph.edges.push_back(
+          { static_cast<std::int32_t>(in[2 + 2 * keys + 2 * e]), static_cast<std::int32_t>(in[3 + 2 * keys + 2 * e]),
+            x[2 * keys + 3 * e], x[2 * keys + 3 * e + 1], x[2 * keys + 3 * e + 2] });
       }
     }
     std::vector<std::int64_t> keys;
@@ -454,8 +454,7 @@ int vtkLabelSwopSegmentation::RequestData(
   if (!(this->BoundaryReach >= 0.0) || !(this->BoundaryReach <= 1.0) || !(this->BoundarySmoothness > 0.0) ||
     !std::isfinite(this->BoundarySmoothness))
   {
-    vtkErrorMacro("BoundaryReach is " << this->BoundaryReach << " and BoundarySmoothness "
-                                      << this->BoundarySmoothness
+    vtkErrorMacro("BoundaryReach is " << this->BoundaryReach << " and BoundarySmoothness " << this->BoundarySmoothness
                                       << "; use BoundaryReach in [0, 1] (a fraction of the square root of the "
                                          "surface area; 0: no boundary smoothing) and a finite "
                                          "BoundarySmoothness > 0.");
@@ -488,8 +487,7 @@ int vtkLabelSwopSegmentation::RequestData(
     }
     if (!distributed && this->NumberOfSegments > n)
     {
-      vtkErrorMacro("NumberOfSegments is " << this->NumberOfSegments << " but the mesh has only " << n
-                                           << " points.");
+      vtkErrorMacro("NumberOfSegments is " << this->NumberOfSegments << " but the mesh has only " << n << " points.");
       return false;
     }
     for (vtkIdType i = 0; i < n; ++i)
@@ -524,7 +522,7 @@ int vtkLabelSwopSegmentation::RequestData(
   options.mode = this->ExemplarMode == EXEMPLARS_AT_MINIMA ? lps::ExemplarMode::Minima : lps::ExemplarMode::Maxima;
   options.creaseWeight = this->CreaseWeight;
   options.merge = this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? lps::MergeCriterion::BoundaryDensity
-                                                                     : lps::MergeCriterion::SignatureWard;
+                                                                    : lps::MergeCriterion::SignatureWard;
   // σ: Sigma, else the signature's (LPSSigma, the same on every process of a distributed run), else the mesh's
   // mean edge length.
   vtkDataArray* signatureSigma = input->GetFieldData()->GetArray("LPSSigma");
@@ -570,7 +568,8 @@ int vtkLabelSwopSegmentation::RequestData(
         return 1;
       }
       // The core takes no progress callback: the abort is checked before and after it.
-      result = lps::labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, lps::adapters::smpParallelFor());
+      result =
+        lps::labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, lps::adapters::smpParallelFor());
       if (this->GetAbortExecute())
       {
         return 1;
@@ -594,8 +593,8 @@ int vtkLabelSwopSegmentation::RequestData(
         return finished;
       };
     }
-    attachSegmentation(input, output, result.vertexLabel, result.variation.data(), result.density.data(),
-      options.sigma, connector);
+    attachSegmentation(
+      input, output, result.vertexLabel, result.variation.data(), result.density.data(), options.sigma, connector);
   }
   if (segments > this->NumberOfSegments)
   {
@@ -614,8 +613,9 @@ void vtkLabelSwopSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfRings: " << this->NumberOfRings << "\n";
   os << indent << "Sigma: " << this->Sigma << "\n";
   os << indent << "ExemplarMode: " << (this->ExemplarMode == EXEMPLARS_AT_MINIMA ? "Minima" : "Maxima") << "\n";
-  os << indent << "MergeCriterion: "
-     << (this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? "BoundaryDensity" : "SignatureWard") << "\n";
+  os << indent
+     << "MergeCriterion: " << (this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? "BoundaryDensity" : "SignatureWard")
+     << "\n";
   os << indent << "CreaseWeight: " << this->CreaseWeight << "\n";
   os << indent << "BoundaryReach: " << this->BoundaryReach << "\n";
   os << indent << "BoundarySmoothness: " << this->BoundarySmoothness << "\n";

@@ -88,8 +88,8 @@ bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* contr
   }
   const lps::adapters::ProcessGroup& group = surface.group();
   // σ from the mean edge length of the whole mesh: each edge is counted by the owner of its lower-id end.
-  lps::OwnedMeasures global = lps::ownedMeasures(surface.positions(), surface.triangles(), surface.globalIds(),
-    surface.ownedCount());
+  lps::OwnedMeasures global =
+    lps::ownedMeasures(surface.positions(), surface.triangles(), surface.globalIds(), surface.ownedCount());
   global.edgeLengthSum = group.sum(global.edgeLengthSum);
   global.edgeCount = group.sum(global.edgeCount);
   global.area = group.sum(global.area);
@@ -118,11 +118,13 @@ bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* contr
   try
   {
     // Abort requests are not honoured here: a process that stopped alone would leave the others waiting.
-    result = lps::computeDistributedLaplacianPyramidSignature(surface.positions(), surface.triangles(), owned,
-      global, options, [&surface](double* rows, int components) { surface.exchange(rows, components); },
-      lps::SignatureOutput{ signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr,
-        surface.ownedPieceRows().data() },
-      lps::adapters::smpParallelFor(), [filter](double fraction) {
+    result = lps::computeDistributedLaplacianPyramidSignature(
+      surface.positions(), surface.triangles(), owned, global, options,
+      [&surface](double* rows, int components) { surface.exchange(rows, components); },
+      lps::SignatureOutput{
+        signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr, surface.ownedPieceRows().data() },
+      lps::adapters::smpParallelFor(),
+      [filter](double fraction) {
         filter->UpdateProgress(0.1 + 0.85 * fraction);
         return true;
       });
@@ -197,28 +199,42 @@ int vtkLaplacianPyramidSignature::RequestData(
   }
   switch (this->GaussianWeights)
   {
-    case GAUSSIAN_FIXED: options.gaussianWeights = lps::GaussianWeights::Fixed; break;
-    case GAUSSIAN_UPDATED: options.gaussianWeights = lps::GaussianWeights::Updated; break;
+    case GAUSSIAN_FIXED:
+      options.gaussianWeights = lps::GaussianWeights::Fixed;
+      break;
+    case GAUSSIAN_UPDATED:
+      options.gaussianWeights = lps::GaussianWeights::Updated;
+      break;
     default:
       vtkErrorMacro("GaussianWeights is " << this->GaussianWeights << "; use 0 (Fixed) or 1 (Updated).");
       return 0;
   }
   switch (this->LaplacianWeights)
   {
-    case LAPLACIAN_UPDATED: options.laplacianWeights = lps::LaplacianWeights::Updated; break;
-    case LAPLACIAN_FIXED: options.laplacianWeights = lps::LaplacianWeights::Fixed; break;
+    case LAPLACIAN_UPDATED:
+      options.laplacianWeights = lps::LaplacianWeights::Updated;
+      break;
+    case LAPLACIAN_FIXED:
+      options.laplacianWeights = lps::LaplacianWeights::Fixed;
+      break;
     default:
       vtkErrorMacro("LaplacianWeights is " << this->LaplacianWeights << "; use 0 (Updated) or 1 (Fixed).");
       return 0;
   }
   switch (this->ScaleNormalization)
   {
-    case NORMALIZATION_NONE: options.normalization = lps::ScaleNormalization::None; break;
-    case NORMALIZATION_MEAN_EDGE_LENGTH: options.normalization = lps::ScaleNormalization::MeanEdgeLength; break;
-    case NORMALIZATION_SQRT_AREA: options.normalization = lps::ScaleNormalization::SqrtArea; break;
+    case NORMALIZATION_NONE:
+      options.normalization = lps::ScaleNormalization::None;
+      break;
+    case NORMALIZATION_MEAN_EDGE_LENGTH:
+      options.normalization = lps::ScaleNormalization::MeanEdgeLength;
+      break;
+    case NORMALIZATION_SQRT_AREA:
+      options.normalization = lps::ScaleNormalization::SqrtArea;
+      break;
     default:
-      vtkErrorMacro("ScaleNormalization is " << this->ScaleNormalization
-                                             << "; use 0 (None), 1 (MeanEdgeLength) or 2 (SqrtArea).");
+      vtkErrorMacro(
+        "ScaleNormalization is " << this->ScaleNormalization << "; use 0 (None), 1 (MeanEdgeLength) or 2 (SqrtArea).");
       return 0;
   }
 
@@ -226,7 +242,8 @@ int vtkLaplacianPyramidSignature::RequestData(
   int finishedWith = 0;
   switch (lps::adapters::startSurface(this, this->Controller, input, output, "the signature", mesh, finishedWith))
   {
-    case lps::adapters::SurfaceStart::Finished: return finishedWith;
+    case lps::adapters::SurfaceStart::Finished:
+      return finishedWith;
     case lps::adapters::SurfaceStart::Distributed:
     {
       DistributedRun run;
@@ -241,7 +258,8 @@ int vtkLaplacianPyramidSignature::RequestData(
       this->ReusedOperators = false;
       return 1;
     }
-    case lps::adapters::SurfaceStart::Serial: break;
+    case lps::adapters::SurfaceStart::Serial:
+      break;
   }
 
   // The core writes straight into the output arrays.
@@ -311,12 +329,14 @@ int vtkLaplacianPyramidSignature::RequestRobust(vtkPolyData* input, vtkPolyData*
   int finishedWith = 0;
   switch (lps::adapters::startSurface(this, this->Controller, input, output, "the signature", mesh, finishedWith))
   {
-    case lps::adapters::SurfaceStart::Finished: return finishedWith;
+    case lps::adapters::SurfaceStart::Finished:
+      return finishedWith;
     case lps::adapters::SurfaceStart::Distributed:
       vtkErrorMacro("Robust runs on one process: its sparse factorisation spans the whole mesh. Turn Robust off "
                     "(default), or gather the mesh onto one process.");
       return 0;
-    case lps::adapters::SurfaceStart::Serial: break;
+    case lps::adapters::SurfaceStart::Serial:
+      break;
   }
   const vtkIdType n = input->GetNumberOfPoints();
   const int m = this->RobustNumberOfLevels;

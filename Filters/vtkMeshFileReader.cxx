@@ -125,8 +125,8 @@ int vtkMeshFileReader::RequestData(vtkInformation*, vtkInformationVector**, vtkI
   vtkSmartPointer<vtkAlgorithm> reader = readerFor(extension, path);
   if (!reader)
   {
-    vtkErrorMacro("'" << path << "': unknown mesh format '" << extension
-                      << "'; use .off, .ply, .obj, .stl, .vtk or .vtp.");
+    vtkErrorMacro(
+      "'" << path << "': unknown mesh format '" << extension << "'; use .off, .ply, .obj, .stl, .vtk or .vtp.");
     return 0;
   }
   if (lps::hasMeshFileCheck(path))

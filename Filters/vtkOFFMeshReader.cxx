@@ -90,7 +90,10 @@ public:
   MappedFile(const MappedFile&) = delete;
   MappedFile& operator=(const MappedFile&) = delete;
 
-  bool ok() const { return this->Ok; }
+  bool ok() const
+  {
+    return this->Ok;
+  }
   std::string_view text() const
   {
     return this->Mapped ? std::string_view(this->Mapped, this->Size) : std::string_view(this->Buffer);
@@ -113,8 +116,8 @@ vtkSmartPointer<vtkUnsignedCharArray> makeColors(const std::vector<float>& value
   colors->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
   for (std::size_t i = 0; i < values.size(); ++i)
   {
-    colors->SetValue(static_cast<vtkIdType>(i),
-      static_cast<unsigned char>(std::clamp(values[i] * factor + 0.5f, 0.0f, 255.0f)));
+    colors->SetValue(
+      static_cast<vtkIdType>(i), static_cast<unsigned char>(std::clamp(values[i] * factor + 0.5f, 0.0f, 255.0f)));
   }
   return colors;
 }

@@ -98,8 +98,7 @@ int vtkSignatureCurves::RequestData(
   {
     if (id < 0 || id >= n)
     {
-      vtkErrorMacro("Point " << id << " is out of range: the input has " << n << " points (ids 0.." << n - 1
-                             << ").");
+      vtkErrorMacro("Point " << id << " is out of range: the input has " << n << " points (ids 0.." << n - 1 << ").");
       return 0;
     }
   }

@@ -66,9 +66,8 @@ int vtkSignatureMatcher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* target = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* source = inputVector[1]->GetNumberOfInformationObjects() > 0
-    ? vtkPolyData::GetData(inputVector[1], 0)
-    : nullptr;
+  vtkPolyData* source =
+    inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
   const bool sameMesh = source == nullptr;
   if (sameMesh)
   {
@@ -85,9 +84,13 @@ int vtkSignatureMatcher::RequestData(
     "it ranks every vertex against the query and keeps the best candidates of the whole mesh (not "
     "implemented across processes)"))
   {
-    case lps::adapters::SerialOnly::Proceed: break;
-    case lps::adapters::SerialOnly::PassThrough: output->ShallowCopy(target); return 1;
-    case lps::adapters::SerialOnly::Refused: return 0;
+    case lps::adapters::SerialOnly::Proceed:
+      break;
+    case lps::adapters::SerialOnly::PassThrough:
+      output->ShallowCopy(target);
+      return 1;
+    case lps::adapters::SerialOnly::Refused:
+      return 0;
   }
   if (this->NumberOfCandidates < 1)
   {
@@ -126,9 +129,9 @@ int vtkSignatureMatcher::RequestData(
   }
   if (targetSignature->GetNumberOfComponents() != sourceSignature->GetNumberOfComponents())
   {
-    vtkErrorMacro("The source signature has " << sourceSignature->GetNumberOfComponents()
-                                              << " components and the target's " << targetSignature->GetNumberOfComponents()
-                                              << ": compute both with the same levels and rings.");
+    vtkErrorMacro("The source signature has "
+      << sourceSignature->GetNumberOfComponents() << " components and the target's "
+      << targetSignature->GetNumberOfComponents() << ": compute both with the same levels and rings.");
     return 0;
   }
   if (targetSignature->GetNumberOfTuples() != target->GetNumberOfPoints() ||
@@ -186,8 +189,7 @@ int vtkSignatureMatcher::RequestData(
   }
   const lps::MeshTopology topology =
     lps::buildMeshTopology(static_cast<std::size_t>(mesh.positions.rows()), mesh.triangles);
-  const double edge =
-    mesh.triangles.rows() > 0 ? lps::meanEdgeLength(mesh.positions, mesh.triangles, topology) : 0.0;
+  const double edge = mesh.triangles.rows() > 0 ? lps::meanEdgeLength(mesh.positions, mesh.triangles, topology) : 0.0;
   const double mergeDistance = this->MergeDistanceFactor * edge;
   // On its own mesh the source's neighbours look most like it; leave out its geodesic ball so that the candidates
   // are other places (the mirror point of a symmetric shape). The radius scales with the shape, not the sampling.
@@ -225,8 +227,9 @@ int vtkSignatureMatcher::RequestData(
   {
     if (!std::all_of(values, values + count, [](double v) { return std::isfinite(v); }))
     {
-      vtkErrorMacro("The " << which << " signature has NaN or infinite values: recompute it on a mesh without "
-                                      "NaN or Inf coordinates.");
+      vtkErrorMacro("The " << which
+                           << " signature has NaN or infinite values: recompute it on a mesh without "
+                              "NaN or Inf coordinates.");
       return 0;
     }
   }
@@ -235,8 +238,8 @@ int vtkSignatureMatcher::RequestData(
   const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
   for (std::size_t s = 0; s < sources.size(); ++s)
   {
-    lps::chiSquareDistances(targetValues, n, width, sourceValues + static_cast<std::size_t>(sources[s]) * width,
-      distances.data(), parallel);
+    lps::chiSquareDistances(
+      targetValues, n, width, sourceValues + static_cast<std::size_t>(sources[s]) * width, distances.data(), parallel);
     for (std::size_t i = 0; i < n; ++i)
     {
       distanceArray->SetComponent(static_cast<vtkIdType>(i), static_cast<int>(s), distances[i]);

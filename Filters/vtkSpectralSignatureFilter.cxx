@@ -44,9 +44,13 @@ int vtkSpectralSignatureFilter::RequestData(
   switch (lps::adapters::serialOnly(this, input, this->GetClassName(),
     "the Laplace–Beltrami eigenpairs are global (a distributed eigensolver is not implemented)"))
   {
-    case lps::adapters::SerialOnly::Proceed: break;
-    case lps::adapters::SerialOnly::PassThrough: output->ShallowCopy(input); return 1;
-    case lps::adapters::SerialOnly::Refused: return 0;
+    case lps::adapters::SerialOnly::Proceed:
+      break;
+    case lps::adapters::SerialOnly::PassThrough:
+      output->ShallowCopy(input);
+      return 1;
+    case lps::adapters::SerialOnly::Refused:
+      return 0;
   }
   if (this->NumberOfEigenpairs < 2)
   {
@@ -61,9 +65,12 @@ int vtkSpectralSignatureFilter::RequestData(
   lps::adapters::TriangleMeshView mesh;
   switch (lps::adapters::readSurface(this, input, "a spectral signature", mesh))
   {
-    case lps::adapters::SurfaceInput::Empty: return 1;
-    case lps::adapters::SurfaceInput::Invalid: return 0;
-    case lps::adapters::SurfaceInput::Ready: break;
+    case lps::adapters::SurfaceInput::Empty:
+      return 1;
+    case lps::adapters::SurfaceInput::Invalid:
+      return 0;
+    case lps::adapters::SurfaceInput::Ready:
+      break;
   }
   if (this->NumberOfEigenpairs >= input->GetNumberOfPoints())
   {
@@ -83,9 +90,8 @@ int vtkSpectralSignatureFilter::RequestData(
     {
       this->Cache.reset(); // K eigenvectors of n doubles: free the old ones before computing new ones
       const auto start = std::chrono::steady_clock::now();
-      lps::Eigenpairs pairs =
-        lps::smallestEigenpairs(mesh.positions, mesh.triangles, this->NumberOfEigenpairs,
-          lps::adapters::progressReporter(this, 0.0, 0.9));
+      lps::Eigenpairs pairs = lps::smallestEigenpairs(
+        mesh.positions, mesh.triangles, this->NumberOfEigenpairs, lps::adapters::progressReporter(this, 0.0, 0.9));
       if (this->GetAbortExecute())
       {
         return 1;
@@ -120,9 +126,8 @@ int vtkSpectralSignatureFilter::RequestData(
   output->GetPointData()->SetActiveScalars(this->GetSignatureName());
   output->GetFieldData()->AddArray(
     lps::adapters::newDoubleArray(this->GetSampleName(), samples.data(), static_cast<vtkIdType>(samples.size())));
-  output->GetFieldData()->AddArray(
-    lps::adapters::newDoubleArray("LaplacianEigenvalues", this->Cache->pairs.values.data(),
-      static_cast<vtkIdType>(this->Cache->pairs.values.size())));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LaplacianEigenvalues",
+    this->Cache->pairs.values.data(), static_cast<vtkIdType>(this->Cache->pairs.values.size())));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -6,8 +6,7 @@
 
 vtkStandardNewMacro(vtkWaveKernelSignature);
 
-std::vector<double> vtkWaveKernelSignature::ComputeSignature(
-  const lps::Eigenpairs& pairs, std::vector<double>& samples)
+std::vector<double> vtkWaveKernelSignature::ComputeSignature(const lps::Eigenpairs& pairs, std::vector<double>& samples)
 {
   return lps::waveKernelSignature(pairs, this->NumberOfSamples, &samples);
 }

@@ -16,12 +16,12 @@ constexpr int CategoricalSegments = 24;
 /// Tableau's 10 colours followed by their lighter variants, as lps segment --png draws them.
 std::string segmentColourSettings()
 {
-  static const double palette[20][3] = { { 0.122, 0.467, 0.706 }, { 1.000, 0.498, 0.055 },
-    { 0.173, 0.627, 0.173 }, { 0.839, 0.153, 0.157 }, { 0.580, 0.404, 0.741 }, { 0.549, 0.337, 0.294 },
-    { 0.890, 0.467, 0.761 }, { 0.498, 0.498, 0.498 }, { 0.737, 0.741, 0.133 }, { 0.090, 0.745, 0.812 },
-    { 0.682, 0.780, 0.910 }, { 1.000, 0.733, 0.471 }, { 0.596, 0.875, 0.541 }, { 1.000, 0.596, 0.588 },
-    { 0.773, 0.690, 0.835 }, { 0.769, 0.612, 0.580 }, { 0.969, 0.714, 0.824 }, { 0.780, 0.780, 0.780 },
-    { 0.859, 0.859, 0.553 }, { 0.620, 0.855, 0.898 } };
+  static const double palette[20][3] = { { 0.122, 0.467, 0.706 }, { 1.000, 0.498, 0.055 }, { 0.173, 0.627, 0.173 },
+    { 0.839, 0.153, 0.157 }, { 0.580, 0.404, 0.741 }, { 0.549, 0.337, 0.294 }, { 0.890, 0.467, 0.761 },
+    { 0.498, 0.498, 0.498 }, { 0.737, 0.741, 0.133 }, { 0.090, 0.745, 0.812 }, { 0.682, 0.780, 0.910 },
+    { 1.000, 0.733, 0.471 }, { 0.596, 0.875, 0.541 }, { 1.000, 0.596, 0.588 }, { 0.773, 0.690, 0.835 },
+    { 0.769, 0.612, 0.580 }, { 0.969, 0.714, 0.824 }, { 0.780, 0.780, 0.780 }, { 0.859, 0.859, 0.553 },
+    { 0.620, 0.855, 0.898 } };
   std::string annotations, colours;
   for (int id = 0; id < CategoricalSegments; ++id)
   {
@@ -32,7 +32,8 @@ std::string segmentColourSettings()
     std::snprintf(colour, sizeof(colour), "%s%.3f, %.3f, %.3f", id ? ", " : "", rgb[0], rgb[1], rgb[2]);
     colours += colour;
   }
-  return "{ \"array_lookup_tables\": { \"SegmentId\": { \"PVLookupTable\": { \"IndexedLookup\": 1, \"AnnotationsInitialized\": 1, "
+  return "{ \"array_lookup_tables\": { \"SegmentId\": { \"PVLookupTable\": { \"IndexedLookup\": 1, "
+         "\"AnnotationsInitialized\": 1, "
          "\"Annotations\": [" +
     annotations + "], \"IndexedColors\": [" + colours + "] } } } }";
 }

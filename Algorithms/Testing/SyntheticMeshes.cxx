@@ -153,8 +153,7 @@ Mesh surfaceOfRevolution(const std::function<double(double)>& radius, double x0,
     std::size_t a = na == 1 ? na : 0, b = nb == 1 ? nb : 0;
     while (a < na || b < nb)
     {
-      const bool advanceA =
-        b == nb || (a < na && (a + 1 + offsetA) * angleA < (b + 1 + offsetB) * angleB);
+      const bool advanceA = b == nb || (a < na && (a + 1 + offsetA) * angleA < (b + 1 + offsetB) * angleB);
       if (advanceA)
       {
         faces.push_back({ previous[a % na], ring[b % nb], previous[(a + 1) % na] });

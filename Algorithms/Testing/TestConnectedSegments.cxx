@@ -81,8 +81,8 @@ TEST_F(ConnectedSegmentsOnAGrid, IslandsJoinTheSegmentAroundThemAndTheLabelsStay
     return j < 6 ? 0 : 1;
   });
   ASSERT_EQ(countSegmentIslands(this->offsets, this->corners, this->mesh.positions.rows(), labels), 3u);
-  const std::vector<std::int32_t> connected = connectSegments(this->offsets, this->corners, this->mesh.positions,
-    labels);
+  const std::vector<std::int32_t> connected =
+    connectSegments(this->offsets, this->corners, this->mesh.positions, labels);
   EXPECT_EQ(countSegmentIslands(this->offsets, this->corners, this->mesh.positions.rows(), connected), 0u);
   EXPECT_EQ(std::set<std::int32_t>(connected.begin(), connected.end()), (std::set<std::int32_t>{ 0, 1, 2 }));
   const auto cellLabel = [&](int i, int j) { return connected[2 * (i * Cells + j)]; };
@@ -109,8 +109,8 @@ TEST_F(ConnectedSegmentsOnAGrid, AnIslandJoinsTheNeighbourOfLongestCommonBoundar
     }
     return j < 6 ? 0 : 1;
   });
-  const std::vector<std::int32_t> connected = connectSegments(this->offsets, this->corners, this->mesh.positions,
-    labels);
+  const std::vector<std::int32_t> connected =
+    connectSegments(this->offsets, this->corners, this->mesh.positions, labels);
   EXPECT_EQ(connected[2 * (5 * Cells + 5)], 0);
   EXPECT_EQ(connected[2 * (5 * Cells + 6)], 0);
   EXPECT_EQ(countSegmentIslands(this->offsets, this->corners, this->mesh.positions.rows(), connected), 0u);
@@ -119,8 +119,8 @@ TEST_F(ConnectedSegmentsOnAGrid, AnIslandJoinsTheNeighbourOfLongestCommonBoundar
 TEST_F(ConnectedSegmentsOnAGrid, TheResultDoesNotDependOnTheOrderOfFacesOrVertices)
 {
   const std::vector<std::int32_t> labels = cellLabels(Cells, [](int i, int j) { return (i * 7 + j * 3) % 5 == 0; });
-  const std::vector<std::int32_t> reference = connectSegments(this->offsets, this->corners, this->mesh.positions,
-    labels);
+  const std::vector<std::int32_t> reference =
+    connectSegments(this->offsets, this->corners, this->mesh.positions, labels);
   // Faces reversed and each rotated; vertices renumbered backwards, with the ids of the original numbering.
   const std::size_t faces = labels.size(), n = static_cast<std::size_t>(this->mesh.positions.rows());
   std::vector<std::int64_t> offsets{ 0 }, corners, ids(n);
@@ -165,8 +165,7 @@ TEST(ConnectedSegments, VertexLabelsFollowTheMajorityOfTheirPolygons)
 {
   // A fan of four triangles around vertex 0: three labelled 1, one 0; vertex 5 is on no polygon.
   const std::vector<std::int64_t> offsets{ 0, 3, 6, 9, 12 }, corners{ 0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 1 };
-  const std::vector<std::int32_t> labels =
-    majorityVertexLabels(offsets, corners, { 1, 1, 0, 1 }, { 7, 7, 7, 7, 7, 7 });
+  const std::vector<std::int32_t> labels = majorityVertexLabels(offsets, corners, { 1, 1, 0, 1 }, { 7, 7, 7, 7, 7, 7 });
   EXPECT_EQ(labels, (std::vector<std::int32_t>{ 1, 1, 1, 0, 0, 7 })) << "ties (vertices 3 and 4) to the smaller";
 }
 

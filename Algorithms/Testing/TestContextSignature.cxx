@@ -104,8 +104,8 @@ TEST(ContextSignature, MatchesAPerVertexBreadthFirstSearchIncludingSmallComponen
   contextSignature(rings, nullptr, signature.data(), m, nr, context.data());
   for (int k = 0; k < m; ++k)
   {
-    const double ring1 = (signature[(corner + 1) * m + k] + signature[(corner + 2) * m + k] +
-                           signature[(corner + 3) * m + k]) / 3.0;
+    const double ring1 =
+      (signature[(corner + 1) * m + k] + signature[(corner + 2) * m + k] + signature[(corner + 3) * m + k]) / 3.0;
     EXPECT_NEAR(context[corner * width + m + k], ring1, 1e-15);
     for (int i = 2; i <= nr; ++i)
     {

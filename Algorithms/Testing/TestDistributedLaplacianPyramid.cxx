@@ -291,7 +291,8 @@ Piece makeRingPiece(const test::Mesh& mesh, const std::vector<int>& owner, int r
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
   {
     const auto tri = mesh.triangles.row(t);
-    if (std::any_of(tri.data(), tri.data() + 3, [&](std::int32_t v) { return hops[v] >= 0 && hops[v] < std::max(nr, 1); }))
+    if (std::any_of(
+          tri.data(), tri.data() + 3, [&](std::int32_t v) { return hops[v] >= 0 && hops[v] < std::max(nr, 1); }))
     {
       kept.push_back({ local[tri[0]], local[tri[1]], local[tri[2]] });
     }
@@ -380,8 +381,9 @@ TEST(DistributedLaplacianPyramid, RefusesMovingGaussianNeighbourhoods)
   const std::vector<std::int64_t> ids(static_cast<std::size_t>(mesh.positions.rows()));
   OwnedMeasures global{ 1.0, 1, 1.0 };
   std::vector<double> out(ids.size() * 30);
-  EXPECT_THROW(computeDistributedLaplacianPyramidSignature(mesh.positions, mesh.triangles, ids.size(), global,
-                 options, [](double*, int) {}, SignatureOutput{ out.data(), nullptr }),
+  EXPECT_THROW(computeDistributedLaplacianPyramidSignature(
+                 mesh.positions, mesh.triangles, ids.size(), global, options, [](double*, int) {},
+                 SignatureOutput{ out.data(), nullptr }),
     std::invalid_argument);
 }
 
@@ -475,8 +477,8 @@ TEST(DistributedSegmentation, ThreePiecesGiveTheSerialSegmentation)
           {
             pieceLevel[l] = level[piece.ids[l]];
           }
-          parts[r] = segmentPiece(piece.positions, piece.triangles, pieceLevel, piece.ids, piece.owned, options,
-            exchange, all);
+          parts[r] =
+            segmentPiece(piece.positions, piece.triangles, pieceLevel, piece.ids, piece.owned, options, exchange, all);
         });
       }
       for (std::thread& thread : threads)

@@ -222,8 +222,8 @@ TEST(LabelSwopSegmentation, DensityIsTheKernelSumOfTheVariation)
     for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
     {
       const std::size_t u = static_cast<std::size_t>(ring.column[e]);
-      density += r.variation[u] *
-        std::exp(-(mesh.positions.row(v) - mesh.positions.row(u)).squaredNorm() / (2 * 0.3 * 0.3));
+      density +=
+        r.variation[u] * std::exp(-(mesh.positions.row(v) - mesh.positions.row(u)).squaredNorm() / (2 * 0.3 * 0.3));
     }
     EXPECT_NEAR(r.density[v], density, 1e-12);
   }
@@ -232,8 +232,7 @@ TEST(LabelSwopSegmentation, DensityIsTheKernelSumOfTheVariation)
 TEST(LabelSwopSegmentation, FaceLabelsTakeTheMajorityAndTiesTheSmallerLabel)
 {
   const std::vector<std::int32_t> vertex = { 0, 1, 1, 2, 3 };
-  const std::vector<std::int32_t> faces =
-    majorityFaceLabels({ 0, 3, 6, 10 }, { 0, 1, 2, 0, 3, 4, 0, 3, 1, 2 }, vertex);
+  const std::vector<std::int32_t> faces = majorityFaceLabels({ 0, 3, 6, 10 }, { 0, 1, 2, 0, 3, 4, 0, 3, 1, 2 }, vertex);
   EXPECT_EQ(faces, (std::vector<std::int32_t>{ 1, 0, 1 })); // {0,1,1} → 1; {0,2,3} tie → 0; {0,2,1,1} → 1
 }
 
@@ -248,8 +247,8 @@ TEST(LabelSwopSegmentation, RejectsBadOptions)
   options.numberOfSegments = 0;
   EXPECT_THROW(labelSwopSegmentation(mesh.positions, mesh.triangles, level, options), std::invalid_argument);
   options.numberOfSegments = 2;
-  EXPECT_THROW(labelSwopSegmentation(mesh.positions, mesh.triangles, std::vector<double>(3), options),
-    std::invalid_argument);
+  EXPECT_THROW(
+    labelSwopSegmentation(mesh.positions, mesh.triangles, std::vector<double>(3), options), std::invalid_argument);
 }
 
 } // namespace

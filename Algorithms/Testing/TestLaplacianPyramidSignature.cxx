@@ -244,8 +244,8 @@ TEST(LaplacianPyramidSignature, PrebuiltOperatorsGiveTheSameResultBitForBit)
     const SignatureResult fresh = computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, options);
     const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
     std::vector<double> signature(n * m), deltas(delta ? 3 * n * m : 0);
-    const SignatureResult reused = computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators,
-      options, SignatureOutput{ signature.data(), delta ? deltas.data() : nullptr });
+    const SignatureResult reused = computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, options,
+      SignatureOutput{ signature.data(), delta ? deltas.data() : nullptr });
     EXPECT_EQ(signature, fresh.signature) << m;
     EXPECT_EQ(deltas, fresh.delta) << m;
     EXPECT_EQ(reused.sigma, fresh.sigma);
@@ -282,8 +282,8 @@ TEST(LaplacianPyramidSignature, ReportsProgressAndStopsWhenAsked)
   EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
   EXPECT_EQ(seen.back(), 1.0);
   int calls = 0;
-  EXPECT_THROW(computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, levels(5), serialFor,
-                 [&](double) { return ++calls < 3; }),
+  EXPECT_THROW(computeLaplacianPyramidSignature(
+                 mesh.positions, mesh.triangles, levels(5), serialFor, [&](double) { return ++calls < 3; }),
     Cancelled);
 }
 

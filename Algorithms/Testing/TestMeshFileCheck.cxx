@@ -75,7 +75,7 @@ std::string asciiTetrahedron()
   return asciiPly("4", "4", std::string(TetrahedronVertices) + TetrahedronFaces);
 }
 
-template <typename T>
+template<typename T>
 void put(std::string& out, T value, bool bigEndian)
 {
   char bytes[sizeof(T)];
@@ -98,8 +98,8 @@ std::string binaryPlyHeader(bool bigEndian, int vertices, int faces, const std::
 }
 
 /// The tetrahedron as a binary PLY; faces[f] lists face f's corners.
-std::string binaryPly(bool bigEndian, const std::vector<std::vector<std::int32_t>>& faces =
-                                        { { 0, 1, 2 }, { 0, 1, 3 }, { 0, 2, 3 }, { 1, 2, 3 } })
+std::string binaryPly(bool bigEndian,
+  const std::vector<std::vector<std::int32_t>>& faces = { { 0, 1, 2 }, { 0, 1, 3 }, { 0, 2, 3 }, { 1, 2, 3 } })
 {
   std::string bytes = binaryPlyHeader(bigEndian, 4, static_cast<int>(faces.size()));
   const float points[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
@@ -287,8 +287,8 @@ TEST(MeshFileCheck, AHeaderWithoutEndHeaderIsRejected)
     "'t.ply' is truncated: the file ends inside its PLY header, before an end_header line; export or copy it again");
   // Binary data where the header should go on: read as header lines, it is no keyword.
   const std::string data = binaryPly(false);
-  const std::string withoutEnd = "ply\nformat binary_little_endian 1.0\nelement vertex 4\n" +
-    data.substr(data.find("end_header\n") + 11);
+  const std::string withoutEnd =
+    "ply\nformat binary_little_endian 1.0\nelement vertex 4\n" + data.substr(data.find("end_header\n") + 11);
   EXPECT_TRUE(contains(plyReason(withoutEnd), "is the end_header line missing?")) << plyReason(withoutEnd);
 }
 
@@ -343,8 +343,8 @@ TEST(MeshFileCheck, FacesNeedThreeTo255CornersWithinTheVertices)
   }
   const std::string wideFile =
     "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-    "element face 1\nproperty list ushort int vertex_indices\nend_header\n" + std::string(TetrahedronVertices) +
-    "256" + wide.substr(1) + "\n";
+    "element face 1\nproperty list ushort int vertex_indices\nend_header\n" +
+    std::string(TetrahedronVertices) + "256" + wide.substr(1) + "\n";
   EXPECT_TRUE(contains(plyReason(wideFile), "has a face of 256 corners (face 0); VTK's PLY reader takes at most 255"))
     << plyReason(wideFile);
 }
@@ -368,7 +368,8 @@ TEST(MeshFileCheck, WhatVtkPlyReaderReliesOnIsChecked)
     "has the element 'edge' before its face element"));
   EXPECT_EQ(plyReason(file(vertexXYZ + faces + "element edge 1\nproperty int a\n", data + "7\n")), "");
   EXPECT_TRUE(contains(plyReason(file("element vertex 1\nproperty list uchar float x\nproperty float y\n"
-                                      "property float z\n", "1 0 0 0\n")),
+                                      "property float z\n",
+                         "1 0 0 0\n")),
     "has the property 'x' of its vertex element as a list, but VTK's PLY reader reads it as one number"));
   EXPECT_TRUE(contains(plyReason(file(vertexXYZ + "element face 1\nproperty int vertex_indices\n",
                          std::string(TetrahedronVertices) + "0\n")),
@@ -402,8 +403,7 @@ TEST(MeshFileCheck, BrokenHeaderLinesNameTheLine)
     "the count of list 'w' is of type 'float'; a list's count needs an integer type"));
   EXPECT_TRUE(contains(header(format + vertex + "property list uchar int\n"), "'property' takes a type and a name"));
   EXPECT_TRUE(contains(header("format binary 1.0\n" + vertex), "unknown format 'binary'"));
-  EXPECT_TRUE(
-    contains(header("format ascii 2.0\n" + vertex), "PLY version '2.0'; VTK's PLY reader takes version 1.0"));
+  EXPECT_TRUE(contains(header("format ascii 2.0\n" + vertex), "PLY version '2.0'; VTK's PLY reader takes version 1.0"));
   EXPECT_TRUE(contains(header("format ascii\n" + vertex), "'format' takes a format and the version"));
   EXPECT_TRUE(contains(header(format + format + vertex), "line 3: a second format line"));
   EXPECT_TRUE(contains(header(vertex), "it has no format line"));
@@ -433,8 +433,8 @@ TEST(MeshFileCheck, AsciiDataLinesNeedExactlyTheirNumbers)
     "line 13 (vertex 3): it is longer than the 4,000 characters VTK's PLY reader takes"));
   const std::string typed = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
                             "property float z\nproperty uchar red\nend_header\n";
-  EXPECT_TRUE(contains(plyReason(typed + "0 0 0 300\n"),
-    "300 is outside the range of uchar, 0 to 255 (property 'red')"));
+  EXPECT_TRUE(
+    contains(plyReason(typed + "0 0 0 300\n"), "300 is outside the range of uchar, 0 to 255 (property 'red')"));
   EXPECT_TRUE(contains(plyReason(typed + "0 0 0 1.5\n"), "'1.5' is not a whole number (property 'red', uchar)"));
   EXPECT_TRUE(contains(plyReason(typed + "0 0 0 -1\n"), "-1 is outside the range of uchar"));
   EXPECT_TRUE(contains(plyReason(asciiPly("4", "1", std::string(TetrahedronVertices) + "3 0 1\n")),
@@ -472,8 +472,9 @@ TEST(MeshFileCheck, EveryCutOfABinaryStlIsRejected)
     EXPECT_NE(reason, "") << size;
     if (size >= 84)
     {
-      EXPECT_EQ(reason, "'t.stl' is truncated: its header declares 3 triangles, 234 bytes, but the file has " +
-                          std::to_string(size) + " bytes; export or copy it again");
+      EXPECT_EQ(reason,
+        "'t.stl' is truncated: its header declares 3 triangles, 234 bytes, but the file has " + std::to_string(size) +
+          " bytes; export or copy it again");
     }
   }
   EXPECT_EQ(stlReason(binaryStl(3).substr(0, 40)),
@@ -495,8 +496,8 @@ TEST(MeshFileCheck, AcceptsGoodAsciiStl)
   EXPECT_EQ(result.faces, 2);
   // Upper case, CRLF, blank lines, a colour line, two solids, no final newline.
   EXPECT_EQ(stlReason("SOLID a\r\n\r\ncolor 1 0 0\r\nFACET NORMAL 0 0 1\r\nOUTER LOOP\r\nVERTEX 0 0 0\r\n"
-                      "VERTEX 1 0 0\r\nVERTEX 0 1 0\r\nENDLOOP\r\nENDFACET\r\nENDSOLID a\r\n" + asciiStl(1) +
-              "solid c\nendsolid"),
+                      "VERTEX 1 0 0\r\nVERTEX 0 1 0\r\nENDLOOP\r\nENDFACET\r\nENDSOLID a\r\n" +
+              asciiStl(1) + "solid c\nendsolid"),
     "");
 }
 

@@ -112,8 +112,8 @@ TEST(RobustSignature, ContextOfAConstantIsThatConstantAndScaleZeroIsTheSignature
   std::vector<double> signature(2 * n);
   for (std::size_t i = 0; i < n; ++i)
   {
-    signature[2 * i] = 3.0;                        // a constant is an eigenfunction with λ = 0
-    signature[2 * i + 1] = i == 0 ? 1.0 : 0.0;     // a spike spreads out, keeping its integral
+    signature[2 * i] = 3.0;                    // a constant is an eigenfunction with λ = 0
+    signature[2 * i + 1] = i == 0 ? 1.0 : 0.0; // a spike spreads out, keeping its integral
   }
   RobustContextOptions options;
   options.numberOfScales = 3;
@@ -163,8 +163,8 @@ TEST(RobustSignature, BadInputAndParametersThrowNamingTheProblem)
 
   const RobustOperators operators = buildRobustOperators(sphere.positions, sphere.triangles);
   std::vector<double> out(static_cast<std::size_t>(sphere.positions.rows()) * 64);
-  for (const double bad : { 0.0, -1e-3, std::numeric_limits<double>::quiet_NaN(),
-         std::numeric_limits<double>::infinity() })
+  for (const double bad :
+    { 0.0, -1e-3, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
   {
     RobustSignatureOptions options;
     options.diffusionFactor = bad;

@@ -44,9 +44,11 @@ struct FoldedGrid
       offsets.push_back(static_cast<std::int64_t>(corners.size()));
       // The unfolded grid's centroid, to say which side of the fold a face is on and how far.
       centroidX.push_back((mesh.positions(mesh.triangles(t, 0), 0) + mesh.positions(mesh.triangles(t, 1), 0) +
-                            mesh.positions(mesh.triangles(t, 2), 0)) / 3.0);
+                            mesh.positions(mesh.triangles(t, 2), 0)) /
+        3.0);
       centroidY.push_back((mesh.positions(mesh.triangles(t, 0), 1) + mesh.positions(mesh.triangles(t, 1), 1) +
-                            mesh.positions(mesh.triangles(t, 2), 1)) / 3.0);
+                            mesh.positions(mesh.triangles(t, 2), 1)) /
+        3.0);
     }
   }
 
@@ -78,7 +80,7 @@ TEST(SegmentBoundaries, BoundaryMovesOntoAConcaveCrease)
   const auto start = valley.labelsLeftOf([](double) { return 12.0; });
   const auto smoothed = smoothSegmentBoundaries(valley.offsets, valley.corners, valley.positions, start, reaching(0.2));
   EXPECT_EQ(smoothed, valley.labelsLeftOf([](double) { return 10.0; })) << "the boundary two columns off the "
-                                                                          "crease moves onto it";
+                                                                           "crease moves onto it";
 }
 
 TEST(SegmentBoundaries, StraightBoundaryBesideAConvexRidgeStays)
@@ -118,7 +120,8 @@ TEST(SegmentBoundaries, FacesBeyondTheReachKeepTheirLabels)
   const FoldedGrid valley(M_PI / 3);
   const auto start = valley.labelsLeftOf([](double) { return 16.0; });
   // √area ≈ 24.5: a reach of 0.05 is about 1.2 units, too short to get from x = 16 to the crease at x = 10.
-  const auto smoothed = smoothSegmentBoundaries(valley.offsets, valley.corners, valley.positions, start, reaching(0.05));
+  const auto smoothed =
+    smoothSegmentBoundaries(valley.offsets, valley.corners, valley.positions, start, reaching(0.05));
   for (std::size_t f = 0; f < smoothed.size(); ++f)
   {
     if (std::abs(valley.centroidX[f] - 16.0) > 2.0)
@@ -155,8 +158,8 @@ TEST(SegmentBoundaries, ResultDoesNotDependOnTheOrderOfTheFaces)
   std::vector<std::int32_t> shuffledStart;
   for (const std::size_t f : order)
   {
-    corners.insert(corners.end(), valley.corners.begin() + valley.offsets[f],
-      valley.corners.begin() + valley.offsets[f + 1]);
+    corners.insert(
+      corners.end(), valley.corners.begin() + valley.offsets[f], valley.corners.begin() + valley.offsets[f + 1]);
     offsets.push_back(static_cast<std::int64_t>(corners.size()));
     shuffledStart.push_back(start[f]);
   }
@@ -190,8 +193,8 @@ TEST(SegmentBoundaries, RefusesBadInput)
     options.smoothness = smoothness;
     options.creaseAngle = angle;
     options.cycles = cycles;
-    EXPECT_THROW(smoothSegmentBoundaries(plane.offsets, plane.corners, plane.positions, labels, options),
-      std::invalid_argument);
+    EXPECT_THROW(
+      smoothSegmentBoundaries(plane.offsets, plane.corners, plane.positions, labels, options), std::invalid_argument);
   }
   auto negative = labels;
   negative[5] = -1;

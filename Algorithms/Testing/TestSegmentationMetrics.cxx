@@ -238,8 +238,7 @@ TEST(SegmentationMetrics, AveragesOverTruthsSkippingUndefinedCuts)
   const SegmentationScores vsSelf = compareSegmentations(mesh, Columns, Columns);
   const SegmentationScores vsOne = compareSegmentations(mesh, Columns, Labels(8, 4));
   const SegmentationScores mean = evaluateSegmentation(mesh, Columns, { Rows, Columns, Labels(8, 4) });
-  EXPECT_NEAR(mean.randIndexError, (vsRows.randIndexError + vsSelf.randIndexError + vsOne.randIndexError) / 3,
-    1e-15);
+  EXPECT_NEAR(mean.randIndexError, (vsRows.randIndexError + vsSelf.randIndexError + vsOne.randIndexError) / 3, 1e-15);
   EXPECT_NEAR(mean.hammingRm, (vsRows.hammingRm + vsOne.hammingRm) / 3, 1e-15);
   EXPECT_NEAR(mean.cutDiscrepancy, (vsRows.cutDiscrepancy + 0.0) / 2, 1e-15); // the one-segment truth is skipped
   EXPECT_TRUE(std::isnan(evaluateSegmentation(mesh, Labels(8, 0), { Rows }).cutDiscrepancy));

@@ -11,8 +11,8 @@
 #include "lpsSteps.h"
 
 #include "vtkHeatKernelSignature.h"
-#include "vtkSignatureMatcher.h"
 #include "vtkLaplacianPyramidSignature.h"
+#include "vtkSignatureMatcher.h"
 #include "vtkWaveKernelSignature.h"
 
 #include <vtkCellData.h>
@@ -26,10 +26,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
-#include <sstream>
 #include <iostream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -52,11 +52,12 @@ const std::vector<OptionSpec> PictureOptions = {
 
 const CommandSpec SignatureCommand = { "signature", "IN -o OUT.vtp [options]",
   "The 3D Laplacian Pyramid Signature: point array LPS, one component |delta_k| per level.",
-  lps::cli::with(lps::cli::with({ MeshOutput,
-                                  { "--delta", "", "also write the delta_k vectors as point array LPSDelta (default off)" },
-                                  { "--png-level", "K", "the level the --png picture shows, 1..levels (default 1)" },
-                                  { "--timing", "", "print each stage's wall time on stderr" } },
-                   lps::cli::with(SignatureOptionSpecs, PictureOptions)),
+  lps::cli::with(
+    lps::cli::with(
+      { MeshOutput, { "--delta", "", "also write the delta_k vectors as point array LPSDelta (default off)" },
+        { "--png-level", "K", "the level the --png picture shows, 1..levels (default 1)" },
+        { "--timing", "", "print each stage's wall time on stderr" } },
+      lps::cli::with(SignatureOptionSpecs, PictureOptions)),
     CommonOptionSpecs),
   "IN: .off .ply .obj .stl .vtk .vtp\n" };
 
@@ -73,18 +74,19 @@ const CommandSpec MatchCommand = { "match", "TARGET --point ID -o OUT.vtp [optio
   "Point-correspondence candidates on TARGET for a source point, by the chi-square distance of Context 3DLPS; the "
   "candidate table is printed on stdout (CSV).",
   lps::cli::with(
-    lps::cli::with({ MeshOutput, { "--point", "ID", "the source point, 0..points-1 of the source mesh (required)" },
-                     { "--source", "SOURCE", "the mesh the source point is on (default: TARGET itself)" },
-                     { "-k", "K", "candidates kept, >= 1 (default 3)" },
-                     { "--merge-factor", "F",
-                       "candidates closer than F x mean edge length merge into one, >= 0 (default 10)" },
-                     { "--exclude-radius", "R",
-                       "on the same mesh, skip the vertices within R x sqrt(area) of the source along edges, so "
-                       "that the first candidate is a symmetric point, not a neighbour; >= 0, 0 = the source "
-                       "only (default 0.05)" },
-                     { "--include-source", "", "on the same mesh, the source point may be its own candidate "
-                                               "(nothing is excluded)" },
-                     { "--candidates", "OUT.csv", "also write the candidate table to a CSV file" } },
+    lps::cli::with(
+      { MeshOutput, { "--point", "ID", "the source point, 0..points-1 of the source mesh (required)" },
+        { "--source", "SOURCE", "the mesh the source point is on (default: TARGET itself)" },
+        { "-k", "K", "candidates kept, >= 1 (default 3)" },
+        { "--merge-factor", "F", "candidates closer than F x mean edge length merge into one, >= 0 (default 10)" },
+        { "--exclude-radius", "R",
+          "on the same mesh, skip the vertices within R x sqrt(area) of the source along edges, so "
+          "that the first candidate is a symmetric point, not a neighbour; >= 0, 0 = the source "
+          "only (default 0.05)" },
+        { "--include-source", "",
+          "on the same mesh, the source point may be its own candidate "
+          "(nothing is excluded)" },
+        { "--candidates", "OUT.csv", "also write the candidate table to a CSV file" } },
       RingsOption),
     lps::cli::with(SignatureOptionSpecs, CommonOptionSpecs)),
   "" };
@@ -103,35 +105,33 @@ const CommandSpec HksCommand = { "hks", "IN -o OUT.vtp [options]",
 
 const CommandSpec WksCommand = { "wks", "IN -o OUT.vtp [options]",
   "The wave kernel signature (the spectral baseline): point array WKS.",
-  lps::cli::with(
-    lps::cli::with(SpectralOptions, { { "--energies", "E", "energies sampled, >= 1 (default 100)" } }),
+  lps::cli::with(lps::cli::with(SpectralOptions, { { "--energies", "E", "energies sampled, >= 1 (default 100)" } }),
     CommonOptionSpecs),
   "" };
 
 const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
   "Label-swop segmentation into N segments: cell array SegmentId (LPS levels 1..h computed first when IN has "
   "none).",
-  lps::cli::with(lps::cli::with({ MeshOutput, { "-n", "N", "the segments wanted, >= 1 (required)" },
-                                  { "--level", "H", "h, the signature level used, 1..levels (default 10)" },
-                                  { "--rings", "NR", "ring radius of the variation and density, >= 0 (default 3)" },
-                                  { "--density-sigma", "S",
-                                    "sigma of the density kernel, >= 0; 0 = the signature's sigma (default 0)" },
-                                  { "--exemplars", "minima|maxima", "where segments start (default minima)" },
-                                  { "--merge", "ward|boundary", "how segments merge down to N (default ward)" },
-                                  { "--crease-weight", "C",
-                                    "adds C x the boundary's mean concave angle to the ward cost, >= 0 (default 0)" },
-                                  { "--boundary-reach", "R",
-                                    "boundaries may move up to R x sqrt(area) to short, concave paths, 0..1; "
-                                    "0 = off (default 0.16)" },
-                                  { "--boundary-smoothness", "K",
-                                    "cost of boundary length against moving it, > 0 (default 2)" },
-                                  { "--islands", "absorb|keep",
-                                    "absorb: each segment one edge-connected piece of faces; keep: cells take "
-                                    "their points' majority (default absorb)" },
-                                  { "--seg", "OUT.seg", "also write the segment of each face, one per line" },
-                                  { "--png", "OUT.png", "also render the segments (needs an X display)" },
-                                  { "--timing", "", "print each stage's wall time on stderr" } },
-                   SignatureOptionSpecs),
+  lps::cli::with(
+    lps::cli::with(
+      { MeshOutput, { "-n", "N", "the segments wanted, >= 1 (required)" },
+        { "--level", "H", "h, the signature level used, 1..levels (default 10)" },
+        { "--rings", "NR", "ring radius of the variation and density, >= 0 (default 3)" },
+        { "--density-sigma", "S", "sigma of the density kernel, >= 0; 0 = the signature's sigma (default 0)" },
+        { "--exemplars", "minima|maxima", "where segments start (default minima)" },
+        { "--merge", "ward|boundary", "how segments merge down to N (default ward)" },
+        { "--crease-weight", "C", "adds C x the boundary's mean concave angle to the ward cost, >= 0 (default 0)" },
+        { "--boundary-reach", "R",
+          "boundaries may move up to R x sqrt(area) to short, concave paths, 0..1; "
+          "0 = off (default 0.16)" },
+        { "--boundary-smoothness", "K", "cost of boundary length against moving it, > 0 (default 2)" },
+        { "--islands", "absorb|keep",
+          "absorb: each segment one edge-connected piece of faces; keep: cells take "
+          "their points' majority (default absorb)" },
+        { "--seg", "OUT.seg", "also write the segment of each face, one per line" },
+        { "--png", "OUT.png", "also render the segments (needs an X display)" },
+        { "--timing", "", "print each stage's wall time on stderr" } },
+      SignatureOptionSpecs),
     CommonOptionSpecs),
   "--levels defaults to h here: levels above h do not enter the segmentation.\n" };
 
@@ -140,8 +140,7 @@ const CommandSpec RenderCommand = { "render", "IN -o OUT.png [options]",
   lps::cli::with({ { "--output", "OUT.png", "the picture (required, .png)" },
                    { "--array", "NAME", "the point array shown (default LPS)" },
                    { "--level", "K", "its component, 1..components (default 1)" },
-                   { "--size", "WxH", "picture size in pixels, 16..8192 each (default 800x600)" },
-                   PictureOptions[1] },
+                   { "--size", "WxH", "picture size in pixels, 16..8192 each (default 800x600)" }, PictureOptions[1] },
     CommonOptionSpecs),
   "The mesh is framed whole, seen along -Z with +Y up; the scalar bar has a strip of its own.\n" };
 
@@ -175,11 +174,11 @@ std::string generalHelp()
 
 // Shared with the commands in their own files (lpsArguments.h).
 using lps::cli::Arguments;
+using lps::cli::setUpThreads;
+using lps::cli::signatureFilter;
 using lps::cli::SignatureOptions;
 using lps::cli::StageTimer;
 using lps::cli::UsageError;
-using lps::cli::setUpThreads;
-using lps::cli::signatureFilter;
 using lps::cli::with;
 using lps::cli::withContext;
 
@@ -235,8 +234,8 @@ int runSignature(int argc, char** argv)
     std::cerr << "lps: error: the signature of '" << args.positional[0] << "' failed\n";
     return EXIT_FAILURE;
   }
-  timer.stage("signature", { { "operator build", filter->GetOperatorBuildSeconds() },
-                             { "levels", filter->GetLevelsSeconds() } });
+  timer.stage(
+    "signature", { { "operator build", filter->GetOperatorBuildSeconds() }, { "levels", filter->GetLevelsSeconds() } });
   vtkPolyData* output = filter->GetOutput();
   if (output->GetNumberOfPoints() == 0)
   {
@@ -519,8 +518,9 @@ int runRender(int argc, char** argv)
   {
     return EXIT_FAILURE;
   }
-  reportWritten(outputPath, render.arrayName + " component " + std::to_string(render.component + 1) + ", " +
-      std::to_string(render.width) + "x" + std::to_string(render.height));
+  reportWritten(outputPath,
+    render.arrayName + " component " + std::to_string(render.component + 1) + ", " + std::to_string(render.width) +
+      "x" + std::to_string(render.height));
   return EXIT_SUCCESS;
 }
 
@@ -585,8 +585,7 @@ int main(int argc, char** argv)
     }
     if (command == "wks")
     {
-      return runSpectral(
-        argc, argv, WksCommand, vtkSmartPointer<vtkWaveKernelSignature>::New(), "--energies", "WKS");
+      return runSpectral(argc, argv, WksCommand, vtkSmartPointer<vtkWaveKernelSignature>::New(), "--energies", "WKS");
     }
     throw UsageError("unknown command '" + command + "'; lps --help lists the commands");
   }

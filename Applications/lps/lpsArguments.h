@@ -146,8 +146,8 @@ struct Arguments
     this->parse(argc, argv, first, valued, flags);
   }
 
-  Arguments(int argc, char** argv, int first, const std::vector<std::string>& valued,
-    const std::vector<std::string>& flags)
+  Arguments(
+    int argc, char** argv, int first, const std::vector<std::string>& valued, const std::vector<std::string>& flags)
   {
     this->parse(argc, argv, first, valued, flags);
   }
@@ -161,8 +161,8 @@ struct Arguments
   bool flag(const std::string& name) const { return this->options.count(name) > 0; }
 
 private:
-  void parse(int argc, char** argv, int first, const std::vector<std::string>& valued,
-    const std::vector<std::string>& flags)
+  void parse(
+    int argc, char** argv, int first, const std::vector<std::string>& valued, const std::vector<std::string>& flags)
   {
     for (int i = first; i < argc; ++i)
     {

@@ -185,8 +185,8 @@ Rank rankFromEnvironment()
     if (*rank == '\0' || *rankEnd != '\0' || *size == '\0' || *sizeEnd != '\0' || count < 1 || index < 0 ||
       index >= count)
     {
-      throw std::runtime_error(std::string(rankVariable) + "=" + rank + " and " + sizeVariable + "=" + size +
-        " are not a rank and a size");
+      throw std::runtime_error(
+        std::string(rankVariable) + "=" + rank + " and " + sizeVariable + "=" + size + " are not a rank and a size");
     }
     return { static_cast<int>(index), static_cast<int>(count) };
   }
@@ -241,9 +241,8 @@ struct Pipeline
         { "--density-sigma", "--density-sigma" }, { "--exemplars", "--exemplars" }, { "--merge", "--merge" } }));
     args.choice("--function", { { "level", 0 }, { "ranksum", 1 } }, 0); // batch has no --array
     this->bestView = bestViewSelector(stepOptions(args,
-      { { "--function", "--function" }, { "--view-level", "--level" }, { "--views", "--views" },
-        { "--size", "--size" }, { "--view-angle", "--view-angle" }, { "--tolerance", "--tolerance" },
-        { "--exhaustive", "--exhaustive" } }));
+      { { "--function", "--function" }, { "--view-level", "--level" }, { "--views", "--views" }, { "--size", "--size" },
+        { "--view-angle", "--view-angle" }, { "--tolerance", "--tolerance" }, { "--exhaustive", "--exhaustive" } }));
   }
 
   /// Every parameter that shapes the outputs, as one line of the .done record.
@@ -282,8 +281,8 @@ struct Pipeline
 struct MeshFile
 {
   fs::path path;
-  std::string name; ///< the file name, the summary's key
-  std::string stem; ///< the outputs' names
+  std::string name;        ///< the file name, the summary's key
+  std::string stem;        ///< the outputs' names
   std::string stemTakenBy; ///< an earlier file of the same stem, whose outputs this one would overwrite
 };
 
@@ -499,8 +498,8 @@ std::string recordKey(const MeshFile& mesh, const Pipeline& pipeline)
   const auto size = fs::file_size(mesh.path, ec);
   const auto time = fs::last_write_time(mesh.path, ec).time_since_epoch().count();
   std::ostringstream key;
-  key << "lps batch record 1\ninput " << mesh.name << " " << size << " " << time << "\nsteps "
-      << pipeline.description() << "\n";
+  key << "lps batch record 1\ninput " << mesh.name << " " << size << " " << time << "\nsteps " << pipeline.description()
+      << "\n";
   return key.str();
 }
 
@@ -652,8 +651,9 @@ bool readChildReport(const std::string& report, Row& row, std::vector<std::strin
     }
     else if (key == "points" || key == "triangles" || key == "output_bytes")
     {
-      (key == "points" ? row.points : key == "triangles" ? row.triangles : row.outputBytes) =
-        std::strtoll(value.c_str(), nullptr, 10);
+      (key == "points"         ? row.points
+          : key == "triangles" ? row.triangles
+                               : row.outputBytes) = std::strtoll(value.c_str(), nullptr, 10);
     }
     else if (key == "seconds")
     {
@@ -705,8 +705,8 @@ public:
     const int width = 24;
     const int filled = this->Meshes > 0 ? width * this->Finished / this->Meshes : width;
     std::ostringstream bar;
-    bar << "lps: batch: " << this->Prefix << "[" << std::string(filled, '#') << std::string(width - filled, '.')
-        << "] " << this->Finished << "/" << this->Meshes << " ETA " << this->eta() << "  " << file << ": " << stage;
+    bar << "lps: batch: " << this->Prefix << "[" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
+        << this->Finished << "/" << this->Meshes << " ETA " << this->eta() << "  " << file << ": " << stage;
     std::string line = bar.str();
     line.resize(std::min(line.size(), this->columns() - 1));
     this->Terminal << "\r\033[K" << line << std::flush;
@@ -808,7 +808,8 @@ public:
     if (rank.count > 1 && job && *job)
     {
       std::string name = job;
-      std::replace_if(name.begin(), name.end(), [](unsigned char c) { return !std::isalnum(c); }, '_');
+      std::replace_if(
+        name.begin(), name.end(), [](unsigned char c) { return !std::isalnum(c); }, '_');
       this->JobFolder = records / ("job-" + name);
       std::error_code ec;
       fs::create_directories(this->JobFolder, ec);
@@ -997,7 +998,7 @@ private:
       }
       writeAll(channel[1], childReport(row, childMessages));
       std::cout.flush();
-      std::fflush(nullptr); // _exit() flushes nothing, and the child's stdio buffers are its own
+      std::fflush(nullptr);  // _exit() flushes nothing, and the child's stdio buffers are its own
       ::_exit(EXIT_SUCCESS); // not exit(): the parent's objects are the parent's to destroy
     }
     ::close(channel[1]);
@@ -1011,10 +1012,9 @@ private:
     if (!readChildReport(report, row, messages, stage) || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     {
       row.status = "failed";
-      row.error = WIFSIGNALED(status)
-        ? "crashed in the " + stage + " step (signal " + std::to_string(WTERMSIG(status)) + ", " +
-          ::strsignal(WTERMSIG(status)) + ")"
-        : "the process computing it ended in the " + stage + " step without a result";
+      row.error = WIFSIGNALED(status) ? "crashed in the " + stage + " step (signal " +
+          std::to_string(WTERMSIG(status)) + ", " + ::strsignal(WTERMSIG(status)) + ")"
+                                      : "the process computing it ended in the " + stage + " step without a result";
       this->removeTemporariesOf(child);
     }
   }
@@ -1070,8 +1070,8 @@ private:
   }
 
   /// The steps on one mesh; false on the first failure (the reason is on std::cerr).
-  bool compute(const MeshFile& mesh, Progress& progress, const std::vector<std::string>& outputs,
-    const std::string& key, Row& row)
+  bool compute(
+    const MeshFile& mesh, Progress& progress, const std::vector<std::string>& outputs, const std::string& key, Row& row)
   {
     const std::string path = mesh.path.string();
     auto last = Clock::now();
@@ -1114,8 +1114,7 @@ private:
     {
       progress.stage(mesh.name, "segment");
       pipeline.segmentation->SetInputData(current);
-      if (!updateReportingErrors(pipeline.segmentation) ||
-        pipeline.segmentation->GetOutput()->GetNumberOfPoints() == 0)
+      if (!updateReportingErrors(pipeline.segmentation) || pipeline.segmentation->GetOutput()->GetNumberOfPoints() == 0)
       {
         std::cerr << "lps: error: the segmentation of '" << path << "' failed\n";
         return false;
@@ -1220,7 +1219,7 @@ int runBatch(int argc, char** argv)
   {
     throw std::runtime_error("cannot create '" + (output / RecordFolder).string() + "': " + ec.message());
   }
-  std::ostream terminal(std::cerr.rdbuf()); // std::cerr itself is captured while a mesh is computed
+  std::ostream terminal(std::cerr.rdbuf());                   // std::cerr itself is captured while a mesh is computed
   RankBarrier barrier(output / RecordFolder, rank, terminal); // first, so that no rank can finish before it
   const std::vector<MeshFile> meshes = listMeshes(input);
   std::multimap<std::string, fs::path> left = leftTemporaries(output);

@@ -9,8 +9,8 @@
 #include "lpsArguments.h"
 #include "lpsMeshIO.h"
 #include "lpsOutputPaths.h"
-#include "lpsSteps.h"
 #include "lpsRender.h"
+#include "lpsSteps.h"
 
 #include "vtkBestViewSelector.h"
 
@@ -120,13 +120,10 @@ std::string bestViewJson(vtkBestViewSelector* selector)
   std::ostringstream json;
   json << std::setprecision(12) << "{" << bestViewCamera(selector)
        << ", \"view_angle\": " << field->GetArray("BestViewAngle")->GetTuple1(0)
-       << ", \"score\": " << field->GetArray("BestViewScore")->GetTuple1(0)
-       << ", \"visibility\": \""
-       << (selector->GetVisibilityUsed() == vtkBestViewSelector::VISIBILITY_RAY_CAST ? "ray cast" : "ID buffer")
-       << "\""
+       << ", \"score\": " << field->GetArray("BestViewScore")->GetTuple1(0) << ", \"visibility\": \""
+       << (selector->GetVisibilityUsed() == vtkBestViewSelector::VISIBILITY_RAY_CAST ? "ray cast" : "ID buffer") << "\""
        << ", \"views_evaluated\": " << selector->GetViewsEvaluated()
-       << ", \"seconds\": " << selector->GetSearchSeconds()
-       << "}\n";
+       << ", \"seconds\": " << selector->GetSearchSeconds() << "}\n";
   return json.str();
 }
 
@@ -134,8 +131,9 @@ const CommandSpec BestViewCommand = { "bestview", "IN -o OUT.png [options]",
   "The view that shows the most information U(P) = sum f(v) over the vertices visible from P, rendered offscreen "
   "coloured by f (needs an X display: xvfb-run -a). LPS is computed first when f needs it and IN has none.",
   with(with({ { "--output", "OUT.png", "the picture of the best view (required, .png)" },
-              { "--function", "level|ranksum|array", "f: one LPS level, the rank sum of all levels, or a point "
-                                                     "array (default level)" },
+              { "--function", "level|ranksum|array",
+                "f: one LPS level, the rank sum of all levels, or a point "
+                "array (default level)" },
               { "--level", "H", "the LPS level of --function level, 1..levels (default 1)" },
               { "--array", "NAME", "the point array of --function array" },
               { "--component", "C", "its 0-based component (default 0)" },
@@ -184,8 +182,7 @@ int runBestView(int argc, char** argv)
     return EXIT_FAILURE;
   }
   timer.stage("read");
-  if (selector->GetViewFunction() != vtkBestViewSelector::VIEW_FUNCTION_ARRAY &&
-    !mesh->GetPointData()->GetArray("LPS"))
+  if (selector->GetViewFunction() != vtkBestViewSelector::VIEW_FUNCTION_ARRAY && !mesh->GetPointData()->GetArray("LPS"))
   {
     if (!(mesh = withSignature(mesh, args, args.positional[0])))
     {

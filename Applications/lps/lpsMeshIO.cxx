@@ -5,20 +5,19 @@
 #include "lpsProgress.h"
 #include "lpsVTPWriter.h"
 
-
 #include "vtkMeshFileReader.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
-#include <vtkPolyData.h>
-#include <vtkXMLPolyDataWriter.h>
 #include <vtkOBJWriter.h>
 #include <vtkPLYWriter.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLWriter.h>
 #include <vtkWriter.h>
+#include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <cctype>
@@ -41,8 +40,7 @@ void onMessage(vtkObject*, unsigned long event, void* clientData, void* callData
   auto* log = static_cast<ErrorLog*>(clientData);
   const bool error = event == vtkCommand::ErrorEvent;
   log->failed = log->failed || error;
-  std::cerr << "lps: " << (error ? "error: " : "warning: ") << shortMessage(static_cast<const char*>(callData))
-            << "\n";
+  std::cerr << "lps: " << (error ? "error: " : "warning: ") << shortMessage(static_cast<const char*>(callData)) << "\n";
 }
 
 /// .vtk (legacy binary, every array), .ply, .stl, .obj (geometry only; the caller says so).

@@ -44,8 +44,7 @@ void checkOutputPath(const std::string& path, const std::string& option, const s
         known += (known.empty() ? "" : ", ") + e;
       }
       throw UsageError(option + " '" + path + "': " +
-        (extension.empty() ? std::string("no extension") : "unknown extension '" + extension + "'") +
-        "; use " + known);
+        (extension.empty() ? std::string("no extension") : "unknown extension '" + extension + "'") + "; use " + known);
     }
   }
   fs::path folder = fs::path(path).parent_path();
@@ -55,8 +54,8 @@ void checkOutputPath(const std::string& path, const std::string& option, const s
   }
   if (!fs::exists(folder, ec))
   {
-    throw UsageError(option + " '" + path + "': the folder '" + folder.string() +
-      "' does not exist; create it first (mkdir -p)");
+    throw UsageError(
+      option + " '" + path + "': the folder '" + folder.string() + "' does not exist; create it first (mkdir -p)");
   }
   if (!fs::is_directory(folder, ec))
   {

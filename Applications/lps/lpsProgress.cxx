@@ -34,8 +34,8 @@ std::string clock(double seconds)
   }
   else
   {
-    std::snprintf(text, sizeof(text), "%d min %02d s", static_cast<int>(seconds / 60.0),
-      static_cast<int>(seconds) % 60);
+    std::snprintf(
+      text, sizeof(text), "%d min %02d s", static_cast<int>(seconds / 60.0), static_cast<int>(seconds) % 60);
   }
   return text;
 }
@@ -45,8 +45,8 @@ std::string workLabel(vtkAlgorithm* algorithm)
 {
   static const std::map<std::string, std::string> labels = { { "vtkLaplacianPyramidSignature", "signature" },
     { "vtkContextSignature", "context" }, { "vtkLabelSwopSegmentation", "segmentation" },
-    { "vtkBestViewSelector", "best view" }, { "vtkSignatureMatcher", "matching" },
-    { "vtkHeatKernelSignature", "hks" }, { "vtkWaveKernelSignature", "wks" } };
+    { "vtkBestViewSelector", "best view" }, { "vtkSignatureMatcher", "matching" }, { "vtkHeatKernelSignature", "hks" },
+    { "vtkWaveKernelSignature", "wks" } };
   const auto it = labels.find(algorithm->GetClassName());
   return it != labels.end() ? it->second : "reading";
 }

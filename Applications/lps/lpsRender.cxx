@@ -3,8 +3,8 @@
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkCamera.h>
-#include <vtkColorTransferFunction.h>
 #include <vtkCellData.h>
+#include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkLookupTable.h>
 #include <vtkPNGWriter.h>
@@ -21,9 +21,9 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <iostream>
 #include <vector>
 
@@ -154,8 +154,8 @@ bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::
   return renderToPNG(mapper, mesh, bar, options.width, options.height, pngPath, options.useCamera ? &options : nullptr);
 }
 
-bool renderCellCategories(vtkPolyData* mesh, const std::string& cellArrayName, int width, int height,
-  const std::string& pngPath)
+bool renderCellCategories(
+  vtkPolyData* mesh, const std::string& cellArrayName, int width, int height, const std::string& pngPath)
 {
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
@@ -201,9 +201,9 @@ bool renderCellCategories(vtkPolyData* mesh, const std::string& cellArrayName, i
   const double pi = std::acos(-1.0), azimuth = 35.0 * pi / 180.0, elevation = 25.0 * pi / 180.0;
   const double direction[3] = { std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
     std::cos(azimuth) * std::cos(elevation) };
-  const double radius = 0.5 * std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-                          (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-                          (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  const double radius = 0.5 *
+    std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) + (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   const double distance = radius / std::sin(0.5 * camera.cameraViewAngle * pi / 180.0);
   for (int k = 0; k < 3; ++k)
   {
@@ -228,8 +228,7 @@ void fitCamera(vtkCamera* camera, vtkPolyData* mesh, double aspect)
 {
   double bounds[6];
   mesh->GetBounds(bounds);
-  double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-    0.5 * (bounds[4] + bounds[5]) };
+  double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]) };
   const double pi = std::acos(-1.0);
   const double angle = camera->GetViewAngle();
   const double tanY = 0.96 * std::tan(0.5 * angle * pi / 180.0);

@@ -13,13 +13,13 @@ namespace cli
 struct RenderOptions
 {
   std::string arrayName = "LPS";
-  int component = 0;       ///< 0-based component of the array
+  int component = 0; ///< 0-based component of the array
   int width = 800;
   int height = 600;
   /// The colour range: from the clipPercent-th to the (100 − clipPercent)-th percentile of the values, so that
   /// a few outliers do not wash out the map; 0 = the full range. The bar's title says when values were clipped.
   double clipPercent = 2.0;
-  std::string title;       ///< scalar bar title; default "<array> <component>"
+  std::string title; ///< scalar bar title; default "<array> <component>"
   /// A given camera (lps bestview) instead of the default view along −Z fitted to the mesh, when useCamera is set.
   bool useCamera = false;
   double cameraPosition[3] = { 0.0, 0.0, 1.0 };
@@ -33,8 +33,8 @@ bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::
 
 /// Renders mesh offscreen with one distinct colour per value of the integer cell array (e.g. SegmentId) and
 /// writes a PNG; false (message on stderr) on failure.
-bool renderCellCategories(vtkPolyData* mesh, const std::string& cellArrayName, int width, int height,
-  const std::string& pngPath);
+bool renderCellCategories(
+  vtkPolyData* mesh, const std::string& cellArrayName, int width, int height, const std::string& pngPath);
 
 } // namespace cli
 } // namespace lps

@@ -116,10 +116,10 @@ void warnAboutSignatureCost(vtkPolyData* mesh, vtkLaplacianPyramidSignature* sig
   const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
   if (memory > 0.0 && bytes > 0.5 * memory)
   {
-    std::cerr << "lps: warning: the Gaussian of sigma = " << sigma << " reaches about " << static_cast<long long>(perVertex)
-              << " vertices around each of the " << n << ": about " << gibibytes(bytes) << " of memory, "
-              << (bytes > memory ? "more than" : "over half of") << " this machine's " << gibibytes(memory)
-              << "; a smaller --sigma or --sigma-factor needs less\n";
+    std::cerr << "lps: warning: the Gaussian of sigma = " << sigma << " reaches about "
+              << static_cast<long long>(perVertex) << " vertices around each of the " << n << ": about "
+              << gibibytes(bytes) << " of memory, " << (bytes > memory ? "more than" : "over half of")
+              << " this machine's " << gibibytes(memory) << "; a smaller --sigma or --sigma-factor needs less\n";
   }
   const double meanEdge = edges / static_cast<double>(sides);
   const double defaultPerVertex = 1.0 + pi * 9.0 * meanEdge * meanEdge * n / area;
@@ -132,8 +132,8 @@ void warnAboutSignatureCost(vtkPolyData* mesh, vtkLaplacianPyramidSignature* sig
   }
   if (levels > 1000 || seconds > 60.0)
   {
-    std::cerr << "lps: warning: " << levels << " levels on " << n << " vertices will take about "
-              << duration(seconds) << " (estimated; Ctrl-C stops it)\n";
+    std::cerr << "lps: warning: " << levels << " levels on " << n << " vertices will take about " << duration(seconds)
+              << " (estimated; Ctrl-C stops it)\n";
   }
 }
 
@@ -147,8 +147,8 @@ void reportWritten(const std::string& path, const std::string& what)
 
 std::string meshContents(vtkPolyData* mesh, const std::string& path, const std::vector<std::string>& arrays)
 {
-  std::string text = std::to_string(mesh->GetNumberOfPoints()) + " points, " +
-    std::to_string(mesh->GetNumberOfPolys()) + " polygons";
+  std::string text =
+    std::to_string(mesh->GetNumberOfPoints()) + " points, " + std::to_string(mesh->GetNumberOfPolys()) + " polygons";
   std::string kept;
   for (const std::string& name : arrays)
   {
@@ -165,8 +165,8 @@ std::string meshContents(vtkPolyData* mesh, const std::string& path, const std::
       kept += std::string(kept.empty() ? "" : ", ") + where + " array " + name;
       if (array->GetNumberOfComponents() > 1)
       {
-        kept += " (" + std::to_string(array->GetNumberOfComponents()) +
-          (name == "LPS" ? " levels" : " components") + ")";
+        kept +=
+          " (" + std::to_string(array->GetNumberOfComponents()) + (name == "LPS" ? " levels" : " components") + ")";
       }
     }
   }
@@ -177,8 +177,8 @@ std::string meshContents(vtkPolyData* mesh, const std::string& path, const std::
   return text;
 }
 
-vtkSmartPointer<vtkPolyData> withSignature(vtkPolyData* mesh, const Arguments& args, const std::string& name,
-  int levels)
+vtkSmartPointer<vtkPolyData> withSignature(
+  vtkPolyData* mesh, const Arguments& args, const std::string& name, int levels)
 {
   if (mesh->GetPointData()->GetArray("LPS"))
   {

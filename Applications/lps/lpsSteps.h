@@ -22,8 +22,8 @@ namespace cli
 /// signature options (`levels` > 0 overrides --levels when that is not given). Warns first when the run would be
 /// very long or need more memory than the machine has (warnAboutSignatureCost). nullptr (message on stderr
 /// naming `name`) on failure.
-vtkSmartPointer<vtkPolyData> withSignature(vtkPolyData* mesh, const Arguments& args, const std::string& name,
-  int levels = 0);
+vtkSmartPointer<vtkPolyData> withSignature(
+  vtkPolyData* mesh, const Arguments& args, const std::string& name, int levels = 0);
 
 /// Warns on stderr before a signature run that would take long (many levels, or an updated Gaussian) or whose
 /// Gaussian operator would not fit in memory, with the estimate.

@@ -30,20 +30,34 @@ const char* xmlTypeName(int vtkType)
   switch (vtkType)
   {
     case VTK_CHAR:
-    case VTK_SIGNED_CHAR: return "Int8";
-    case VTK_UNSIGNED_CHAR: return "UInt8";
-    case VTK_SHORT: return "Int16";
-    case VTK_UNSIGNED_SHORT: return "UInt16";
-    case VTK_INT: return "Int32";
-    case VTK_UNSIGNED_INT: return "UInt32";
-    case VTK_LONG: return sizeof(long) == 8 ? "Int64" : "Int32";
-    case VTK_UNSIGNED_LONG: return sizeof(unsigned long) == 8 ? "UInt64" : "UInt32";
-    case VTK_LONG_LONG: return "Int64";
-    case VTK_ID_TYPE: return sizeof(vtkIdType) == 8 ? "Int64" : "Int32";
-    case VTK_UNSIGNED_LONG_LONG: return "UInt64";
-    case VTK_FLOAT: return "Float32";
-    case VTK_DOUBLE: return "Float64";
-    default: return nullptr;
+    case VTK_SIGNED_CHAR:
+      return "Int8";
+    case VTK_UNSIGNED_CHAR:
+      return "UInt8";
+    case VTK_SHORT:
+      return "Int16";
+    case VTK_UNSIGNED_SHORT:
+      return "UInt16";
+    case VTK_INT:
+      return "Int32";
+    case VTK_UNSIGNED_INT:
+      return "UInt32";
+    case VTK_LONG:
+      return sizeof(long) == 8 ? "Int64" : "Int32";
+    case VTK_UNSIGNED_LONG:
+      return sizeof(unsigned long) == 8 ? "UInt64" : "UInt32";
+    case VTK_LONG_LONG:
+      return "Int64";
+    case VTK_ID_TYPE:
+      return sizeof(vtkIdType) == 8 ? "Int64" : "Int32";
+    case VTK_UNSIGNED_LONG_LONG:
+      return "UInt64";
+    case VTK_FLOAT:
+      return "Float32";
+    case VTK_DOUBLE:
+      return "Float64";
+    default:
+      return nullptr;
   }
 }
 
@@ -54,12 +68,23 @@ std::string escaped(const char* text)
   {
     switch (*c)
     {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += *c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += *c;
     }
   }
   return out;
@@ -266,8 +291,7 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
     return FastWrite::Unsupported;
   }
   xml << "      <Points>\n";
-  if (mesh->GetPoints() &&
-    !describe(mesh->GetPoints()->GetData(), "Points", false, offset, xml, "        ", entries))
+  if (mesh->GetPoints() && !describe(mesh->GetPoints()->GetData(), "Points", false, offset, xml, "        ", entries))
   {
     return FastWrite::Unsupported;
   }

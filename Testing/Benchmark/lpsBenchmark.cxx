@@ -16,8 +16,8 @@
 #include "vtkHeatKernelSignature.h"
 #include "vtkLabelSwopSegmentation.h"
 #include "vtkLaplacianPyramidSignature.h"
-#include "vtkWaveKernelSignature.h"
 #include "vtkOFFMeshReader.h"
+#include "vtkWaveKernelSignature.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -143,11 +143,11 @@ struct Options
   std::string writeDirectory; ///< when set, the generated meshes are also written there as OFF
   std::string psbDirectory;   ///< --psb: the benchmark data (off/, util_parameters/nSeg-ByModel.txt)
   std::string lpsCommand = "build/bin/lps";
-  std::string cgalCommand;    ///< --cgal: the optional cgal-sdf-segment tool
+  std::string cgalCommand; ///< --cgal: the optional cgal-sdf-segment tool
 };
 
 /// Seconds of one Update of a fresh filter on mesh.
-template <typename Filter>
+template<typename Filter>
 double timeSpectral(vtkPolyData* mesh, int eigenpairs)
 {
   auto filter = vtkSmartPointer<Filter>::New();
@@ -189,8 +189,8 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
       bestLevels = filter->GetLevelsSeconds();
     }
   }
-  std::printf("  3DLPS %d levels, polydata in to arrays out: %.3f s (best of %d; first run %.3f s)\n",
-    options.levels, best, options.repeat, first);
+  std::printf("  3DLPS %d levels, polydata in to arrays out: %.3f s (best of %d; first run %.3f s)\n", options.levels,
+    best, options.repeat, first);
   std::printf("  3DLPS operator build (topology + G): %.3f s\n", bestOperator);
   std::printf("  3DLPS levels: %.3f s, %.1f ms per level\n", bestLevels, 1e3 * bestLevels / options.levels);
   std::printf("  3DLPS per vertex: %.3f us\n", 1e6 * best / static_cast<double>(n));
@@ -230,8 +230,9 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
       bestSeconds = std::min(bestSeconds, seconds);
     }
     const int views = selector->GetViewsEvaluated();
-    std::printf("  best view (level 1, 42 candidates + 5 seeds + refinement, 512^2): %d views in %.3f s (best of %d; first run "
-                "%.3f s), %.1f views/s\n",
+    std::printf(
+      "  best view (level 1, 42 candidates + 5 seeds + refinement, 512^2): %d views in %.3f s (best of %d; first run "
+      "%.3f s), %.1f views/s\n",
       views, bestSeconds, options.repeat, firstSeconds, views / bestSeconds);
   }
   else
@@ -251,8 +252,8 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
       vtkSMPTools::For(0, static_cast<vtkIdType>(count),
         [&body](vtkIdType b, vtkIdType e) { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
     };
-    const double* signature = vtkDoubleArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("LPS"))
-                                ->GetPointer(0);
+    const double* signature =
+      vtkDoubleArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("LPS"))->GetPointer(0);
     const int rings = 10;
     const std::size_t width = static_cast<std::size_t>(options.levels) * (rings + 1);
     lps::LargeVector<double> context;
@@ -440,7 +441,8 @@ int main(int argc, char** argv)
     else if (arg == "--help" || arg == "-h")
     {
       std::printf("usage: lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] "
-                  "[--repeat 3] [--spectral-limit 200000] [--bestview-limit 200000] [--eigenpairs 100] [--write-meshes DIR] [MESH.off ...] [--psb DIR [--lps build/bin/lps] "
+                  "[--repeat 3] [--spectral-limit 200000] [--bestview-limit 200000] [--eigenpairs 100] [--write-meshes "
+                  "DIR] [MESH.off ...] [--psb DIR [--lps build/bin/lps] "
                   "[--cgal build-cgal/cgal-sdf-segment]]\n");
       return 0;
     }
@@ -456,8 +458,8 @@ int main(int argc, char** argv)
   }
   vtkSMPTools::SetBackend("STDThread");
   vtkSMPTools::Initialize(threads);
-  std::printf("threads: %d (vtkSMPTools %s backend)\n", vtkSMPTools::GetEstimatedNumberOfThreads(),
-    vtkSMPTools::GetBackend());
+  std::printf(
+    "threads: %d (vtkSMPTools %s backend)\n", vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend());
 
   std::vector<Figures> all;
   for (const std::size_t size : options.sizes)

@@ -12,8 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     const lps::OffMesh mesh = lps::parseOff(std::string_view(reinterpret_cast<const char*>(data), size));
     // Invariants of a successful parse.
-    if (mesh.points.size() % 3 != 0 || mesh.faceOffsets.empty() || mesh.faceOffsets.back() !=
-        static_cast<std::int64_t>(mesh.faceIndices.size()))
+    if (mesh.points.size() % 3 != 0 || mesh.faceOffsets.empty() ||
+      mesh.faceOffsets.back() != static_cast<std::int64_t>(mesh.faceIndices.size()))
     {
       __builtin_trap();
     }

@@ -8,8 +8,8 @@
 #include "vtkContextSignature.h"
 #include "vtkHeatKernelSignature.h"
 #include "vtkLabelSwopSegmentation.h"
-#include "vtkOFFMeshReader.h"
 #include "vtkLaplacianPyramidSignature.h"
+#include "vtkOFFMeshReader.h"
 #include "vtkSignatureMatcher.h"
 #include "vtkWaveKernelSignature.h"
 
@@ -203,7 +203,7 @@ struct ParameterCase
   const char* message; ///< part of the expected error
 };
 
-template <typename Filter>
+template<typename Filter>
 std::function<vtkSmartPointer<vtkAlgorithm>()> configured(std::function<void(Filter*)> set)
 {
   return [set] {
@@ -265,9 +265,9 @@ const std::vector<ParameterCase>& parameterCases()
     { "Matcher", "source point -1", configured<Matcher>([](Matcher* f) { f->SetSourcePointId(-1); }),
       sphereWith("ContextLPS"), "Source point -1 is out of range" },
     { "Matcher", "one bad id of a list", configured<Matcher>([](Matcher* f) {
-        f->AddSourcePointId(3);
-        f->AddSourcePointId(1000);
-      }),
+       f->AddSourcePointId(3);
+       f->AddSourcePointId(1000);
+     }),
       sphereWith("ContextLPS"), "Source point 1000 is out of range" },
     { "Matcher", "0 candidates", configured<Matcher>([](Matcher* f) { f->SetNumberOfCandidates(0); }),
       sphereWith("ContextLPS"), "NumberOfCandidates is 0" },
@@ -280,33 +280,33 @@ const std::vector<ParameterCase>& parameterCases()
     { "Matcher", "NaN in the signature", configured<Matcher>([](Matcher*) {}),
       sphereWith("ContextLPS", [](vtkPolyData* m) { putNaN(m, "ContextLPS"); }), "NaN or infinite values" },
     { "Segmentation", "0 segments", configured<Segmentation>([](Segmentation* f) {
-        f->SetNumberOfSegments(0);
-        f->SetLevel(1);
-      }),
+       f->SetNumberOfSegments(0);
+       f->SetLevel(1);
+     }),
       sphereWith("LPS"), "NumberOfSegments is 0" },
     { "Segmentation", "-2 segments", configured<Segmentation>([](Segmentation* f) {
-        f->SetNumberOfSegments(-2);
-        f->SetLevel(1);
-      }),
+       f->SetNumberOfSegments(-2);
+       f->SetLevel(1);
+     }),
       sphereWith("LPS"), "NumberOfSegments is -2" },
     { "Segmentation", "163 segments on 162 points", configured<Segmentation>([](Segmentation* f) {
-        f->SetNumberOfSegments(163);
-        f->SetLevel(1);
-      }),
+       f->SetNumberOfSegments(163);
+       f->SetLevel(1);
+     }),
       sphereWith("LPS"), "NumberOfSegments is 163 but the mesh has only 162 points" },
     { "Segmentation", "-1 rings", configured<Segmentation>([](Segmentation* f) {
-        f->SetNumberOfRings(-1);
-        f->SetLevel(1);
-      }),
+       f->SetNumberOfRings(-1);
+       f->SetLevel(1);
+     }),
       sphereWith("LPS"), "NumberOfRings -1" },
-    { "Segmentation", "level 0", configured<Segmentation>([](Segmentation* f) { f->SetLevel(0); }),
-      sphereWith("LPS"), "Level is 0 but the signature has levels 1..4" },
+    { "Segmentation", "level 0", configured<Segmentation>([](Segmentation* f) { f->SetLevel(0); }), sphereWith("LPS"),
+      "Level is 0 but the signature has levels 1..4" },
     { "Segmentation", "level 5 of 4", configured<Segmentation>([](Segmentation* f) { f->SetLevel(5); }),
       sphereWith("LPS"), "Level is 5 but the signature has levels 1..4" },
     { "Segmentation", "density sigma -1", configured<Segmentation>([](Segmentation* f) {
-        f->SetSigma(-1.0);
-        f->SetLevel(1);
-      }),
+       f->SetSigma(-1.0);
+       f->SetLevel(1);
+     }),
       sphereWith("LPS"), "Sigma -1" },
     { "Segmentation", "no LPS array", configured<Segmentation>([](Segmentation* f) { f->SetLevel(1); }),
       sphereWith("Other"), "no point signature" },
@@ -314,31 +314,27 @@ const std::vector<ParameterCase>& parameterCases()
       sphereWith("LPS", [](vtkPolyData* m) { shortenArray(m, "LPS"); }), "no point signature" },
     { "Segmentation", "NaN in the signature", configured<Segmentation>([](Segmentation* f) { f->SetLevel(2); }),
       sphereWith("LPS", [](vtkPolyData* m) { putNaN(m, "LPS"); }), "not finite at point 7" },
-    { "HKS", "1 eigenpair", configured<vtkHeatKernelSignature>([](vtkHeatKernelSignature* f) {
-        f->SetNumberOfEigenpairs(1);
-      }),
+    { "HKS", "1 eigenpair",
+      configured<vtkHeatKernelSignature>([](vtkHeatKernelSignature* f) { f->SetNumberOfEigenpairs(1); }),
       sphereWith("X"), "NumberOfEigenpairs is 1; set it to 2 or more" },
-    { "HKS", "162 eigenpairs on 162 points", configured<vtkHeatKernelSignature>([](vtkHeatKernelSignature* f) {
-        f->SetNumberOfEigenpairs(162);
-      }),
+    { "HKS", "162 eigenpairs on 162 points",
+      configured<vtkHeatKernelSignature>([](vtkHeatKernelSignature* f) { f->SetNumberOfEigenpairs(162); }),
       sphereWith("X"), "only 162 points" },
     { "HKS", "0 times", configured<vtkHeatKernelSignature>([](vtkHeatKernelSignature* f) {
-        f->SetNumberOfEigenpairs(6);
-        f->SetNumberOfSamples(0);
-      }),
+       f->SetNumberOfEigenpairs(6);
+       f->SetNumberOfSamples(0);
+     }),
       sphereWith("X"), "NumberOfSamples is 0" },
-    { "WKS", "-4 eigenpairs", configured<vtkWaveKernelSignature>([](vtkWaveKernelSignature* f) {
-        f->SetNumberOfEigenpairs(-4);
-      }),
+    { "WKS", "-4 eigenpairs",
+      configured<vtkWaveKernelSignature>([](vtkWaveKernelSignature* f) { f->SetNumberOfEigenpairs(-4); }),
       sphereWith("X"), "NumberOfEigenpairs is -4" },
     { "WKS", "-2 energies", configured<vtkWaveKernelSignature>([](vtkWaveKernelSignature* f) {
-        f->SetNumberOfEigenpairs(6);
-        f->SetNumberOfSamples(-2);
-      }),
+       f->SetNumberOfEigenpairs(6);
+       f->SetNumberOfSamples(-2);
+     }),
       sphereWith("X"), "NumberOfSamples is -2" },
-    { "WKS", "2 eigenpairs (one nonzero)", configured<vtkWaveKernelSignature>([](vtkWaveKernelSignature* f) {
-        f->SetNumberOfEigenpairs(2);
-      }),
+    { "WKS", "2 eigenpairs (one nonzero)",
+      configured<vtkWaveKernelSignature>([](vtkWaveKernelSignature* f) { f->SetNumberOfEigenpairs(2); }),
       sphereWith("X"), "at least two nonzero eigenvalues" },
   };
   return cases;
@@ -382,15 +378,13 @@ TEST(BadInputs, BrokenOffFilesGiveAnErrorAndAnEmptyOutput)
     std::string text;
     const char* message;
   } cases[] = {
-    { "zero_bytes.off", "", "empty" },
-    { "header_only.off", "OFF\n", "ends before the vertex and face counts" },
+    { "zero_bytes.off", "", "empty" }, { "header_only.off", "OFF\n", "ends before the vertex and face counts" },
     { "truncated_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "" },
     { "negative_vertices.off", "OFF\n-3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "negative or exceed 2^31-1" },
     { "negative_faces.off", "OFF\n3 -1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "negative or exceed 2^31-1" },
     { "two_to_the_31.off", "OFF\n2147483648 1 0\n0 0 0\n", "negative or exceed 2^31-1" },
     { "faces_2_to_the_31.off", "OFF\n3 2147483648 0\n0 0 0\n1 0 0\n0 1 0\n", "negative or exceed 2^31-1" },
-    { "more_faces_than_present.off", "OFF\n3 4 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n" + std::string(40, ' '),
-      "faces" },
+    { "more_faces_than_present.off", "OFF\n3 4 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n" + std::string(40, ' '), "faces" },
     { "corner_count_2_to_the_31.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2147483648 0 1 2\n", "" },
     { "negative_corner_count.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n", "" },
     { "negative_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "" },

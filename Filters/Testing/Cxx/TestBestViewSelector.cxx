@@ -42,10 +42,10 @@ bool haveDisplay()
   return display && *display;
 }
 
-#define REQUIRE_DISPLAY()                                                                                            \
-  if (!haveDisplay())                                                                                                \
-  {                                                                                                                  \
-    GTEST_SKIP() << "no X display: run under xvfb-run -a";                                                          \
+#define REQUIRE_DISPLAY()                                                                                              \
+  if (!haveDisplay())                                                                                                  \
+  {                                                                                                                    \
+    GTEST_SKIP() << "no X display: run under xvfb-run -a";                                                             \
   }
 
 /// A bundled mesh with its 3DLPS (30 levels).
@@ -443,8 +443,8 @@ TEST(vtkBestViewSelector, SearchIsWithinOnePercentOfExhaustive)
     selector->Update();
     const double exhaustive = fieldScalar(selector->GetOutput(), "BestViewScore");
     EXPECT_EQ(selector->GetViewsEvaluated(), 2562);
-    std::printf("%s %s, 256²: U_best/U_exhaustive = %.4f, %d views in %.2f s (exhaustive: %.2f s)\n", c.mesh,
-      c.name, best / exhaustive, views, seconds, selector->GetSearchSeconds());
+    std::printf("%s %s, 256²: U_best/U_exhaustive = %.4f, %d views in %.2f s (exhaustive: %.2f s)\n", c.mesh, c.name,
+      best / exhaustive, views, seconds, selector->GetSearchSeconds());
     EXPECT_GE(best, 0.99 * exhaustive) << c.mesh << " " << c.name;
   }
 }
@@ -577,8 +577,8 @@ TEST(vtkBestViewSelector, AutomaticVisibilityFindsTheExactOptimumOnCoarseMeshes)
          Case{ "teapot_npm.off", "level 1", vtkBestViewSelector::VIEW_FUNCTION_LEVEL, 0 },
          Case{ "bunny_npm.off", "rank sum", vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM, 500 } })
   {
-    vtkSmartPointer<vtkPolyData> mesh = c.decimateTo > 0 ? decimatedWithSignature(c.mesh, c.decimateTo)
-                                                         : withSignature(c.mesh);
+    vtkSmartPointer<vtkPolyData> mesh =
+      c.decimateTo > 0 ? decimatedWithSignature(c.mesh, c.decimateTo) : withSignature(c.mesh);
     const lps::RayVisibility rays(positionsOf(mesh), trianglesOf(mesh));
     const auto run = [&](int visibility, bool exhaustive, double& exact) {
       auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
@@ -600,10 +600,10 @@ TEST(vtkBestViewSelector, AutomaticVisibilityFindsTheExactOptimumOnCoarseMeshes)
     };
     double optimum = 0.0, automatic = 0.0, idBuffer = 0.0;
     EXPECT_EQ(run(vtkBestViewSelector::VISIBILITY_RAY_CAST, true, optimum), vtkBestViewSelector::VISIBILITY_RAY_CAST);
-    EXPECT_EQ(run(vtkBestViewSelector::VISIBILITY_AUTOMATIC, false, automatic),
-      vtkBestViewSelector::VISIBILITY_RAY_CAST);
-    EXPECT_EQ(run(vtkBestViewSelector::VISIBILITY_ID_BUFFER, false, idBuffer),
-      vtkBestViewSelector::VISIBILITY_ID_BUFFER);
+    EXPECT_EQ(
+      run(vtkBestViewSelector::VISIBILITY_AUTOMATIC, false, automatic), vtkBestViewSelector::VISIBILITY_RAY_CAST);
+    EXPECT_EQ(
+      run(vtkBestViewSelector::VISIBILITY_ID_BUFFER, false, idBuffer), vtkBestViewSelector::VISIBILITY_ID_BUFFER);
     std::printf("%s (%lld vertices) %s: exact U of the chosen view / exact optimum of 2562 views: automatic (ray "
                 "cast) %.4f, ID buffer %.4f\n",
       c.mesh, static_cast<long long>(mesh->GetNumberOfPoints()), c.name, automatic / optimum, idBuffer / optimum);
@@ -631,8 +631,7 @@ TEST(vtkBestViewSelector, AboveTheLimitAutomaticIsTheIdBuffer)
   }
   sphere->GetPointData()->AddArray(f);
   std::vector<std::vector<double>> runs;
-  for (const int visibility :
-    { vtkBestViewSelector::VISIBILITY_AUTOMATIC, vtkBestViewSelector::VISIBILITY_ID_BUFFER })
+  for (const int visibility : { vtkBestViewSelector::VISIBILITY_AUTOMATIC, vtkBestViewSelector::VISIBILITY_ID_BUFFER })
   {
     auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
     selector->SetInputData(sphere);
@@ -695,8 +694,7 @@ TEST(vtkBestViewSelector, EveryBadMeshEndsTheSameUnderBothRules)
     addArrays(input, "LPS");
     Outcome outcomes[2];
     int k = 0;
-    for (const int visibility :
-      { vtkBestViewSelector::VISIBILITY_ID_BUFFER, vtkBestViewSelector::VISIBILITY_RAY_CAST })
+    for (const int visibility : { vtkBestViewSelector::VISIBILITY_ID_BUFFER, vtkBestViewSelector::VISIBILITY_RAY_CAST })
     {
       auto filter = vtkSmartPointer<vtkBestViewSelector>::New();
       filter->SetNumberOfCandidateViews(12);
@@ -706,8 +704,8 @@ TEST(vtkBestViewSelector, EveryBadMeshEndsTheSameUnderBothRules)
       filter->SetVisibility(visibility);
       outcomes[k++] = runAndCheck(filter, input, "Visible", meshCase.name).outcome;
     }
-    EXPECT_EQ(outcomes[0], outcomes[1]) << meshCase.name << ": " << outcomeName(outcomes[0])
-                                        << " with the ID buffer, " << outcomeName(outcomes[1]) << " with the ray cast";
+    EXPECT_EQ(outcomes[0], outcomes[1]) << meshCase.name << ": " << outcomeName(outcomes[0]) << " with the ID buffer, "
+                                        << outcomeName(outcomes[1]) << " with the ray cast";
   }
 }
 

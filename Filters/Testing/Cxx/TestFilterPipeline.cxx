@@ -115,14 +115,14 @@ std::map<std::string, std::vector<double>> outputs(vtkAlgorithm* filter)
   for (int port = 0; port < filter->GetNumberOfOutputPorts(); ++port)
   {
     auto* out = vtkPolyData::SafeDownCast(filter->GetOutputDataObject(port));
-    for (vtkFieldData* data : { static_cast<vtkFieldData*>(out->GetPointData()),
-           static_cast<vtkFieldData*>(out->GetCellData()) })
+    for (vtkFieldData* data :
+      { static_cast<vtkFieldData*>(out->GetPointData()), static_cast<vtkFieldData*>(out->GetCellData()) })
     {
       for (int a = 0; a < data->GetNumberOfArrays(); ++a)
       {
         vtkDataArray* array = data->GetArray(a);
-        std::vector<double>& v = values[std::to_string(port) + (data == out->GetPointData() ? " point " : " cell ") +
-          array->GetName()];
+        std::vector<double>& v =
+          values[std::to_string(port) + (data == out->GetPointData() ? " point " : " cell ") + array->GetName()];
         for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
         {
           v.push_back(array->GetComponent(i / array->GetNumberOfComponents(), i % array->GetNumberOfComponents()));

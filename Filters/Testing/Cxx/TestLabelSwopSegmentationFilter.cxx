@@ -74,8 +74,8 @@ TEST(vtkLabelSwopSegmentation, TheCupsHandleComesApartFromItsBody)
     ++overlap[{ static_cast<int>(faces->GetTuple1(f)), human[f] }];
     ++humanSize[human[f]];
   }
-  const int handle = humanSize.begin()->second < humanSize.rbegin()->second ? humanSize.begin()->first
-                                                                            : humanSize.rbegin()->first;
+  const int handle =
+    humanSize.begin()->second < humanSize.rbegin()->second ? humanSize.begin()->first : humanSize.rbegin()->first;
   // Label 1 is our smaller segment; at least 85% of the human handle must be in it, and 85% of it in the handle.
   const int handleInOurs = overlap[{ 1, handle }];
   int ours = 0;
@@ -101,11 +101,11 @@ TEST(vtkLabelSwopSegmentation, TheCupsHandleComesApartFromItsBody)
 TEST(vtkLabelSwopSegmentation, BothReadingsAndBothMergesGiveNContiguousLabels)
 {
   vtkPolyData* cup = cupWithSignature();
-  for (const int exemplars : { vtkLabelSwopSegmentation::EXEMPLARS_AT_MAXIMA,
-         vtkLabelSwopSegmentation::EXEMPLARS_AT_MINIMA })
+  for (const int exemplars :
+    { vtkLabelSwopSegmentation::EXEMPLARS_AT_MAXIMA, vtkLabelSwopSegmentation::EXEMPLARS_AT_MINIMA })
   {
-    for (const int merge : { vtkLabelSwopSegmentation::MERGE_BY_BOUNDARY_DENSITY,
-           vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD })
+    for (const int merge :
+      { vtkLabelSwopSegmentation::MERGE_BY_BOUNDARY_DENSITY, vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD })
     {
       auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
       segmentation->SetInputData(cup);

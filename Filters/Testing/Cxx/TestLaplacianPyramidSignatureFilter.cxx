@@ -250,8 +250,8 @@ TEST(vtkLaplacianPyramidSignature, ThreadedAndSequentialRunsAgreeExactly)
 }
 
 /// Every value of the named point array of a fresh filter's output, set up by `set`.
-std::vector<double> freshValues(vtkPolyData* input, const char* name,
-  const std::function<void(vtkLaplacianPyramidSignature*)>& set)
+std::vector<double> freshValues(
+  vtkPolyData* input, const char* name, const std::function<void(vtkLaplacianPyramidSignature*)>& set)
 {
   auto fresh = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
   set(fresh);
@@ -292,8 +292,7 @@ TEST(vtkLaplacianPyramidSignature, KeepsItsOperatorsWhenOnlyLevelOptionsChange)
     EXPECT_TRUE(filter->GetReusedOperators()) << what;
     // What is left is the per-run set-up (the area, the fixed cotangents): microseconds against G's milliseconds.
     // Not asserted: a wall time under a loaded machine (make test -j, sanitizers) is no test; the flag is.
-    std::cout << what << ": set-up " << filter->GetOperatorBuildSeconds() << " s, first build " << firstBuild
-              << " s\n";
+    std::cout << what << ": set-up " << filter->GetOperatorBuildSeconds() << " s, first build " << firstBuild << " s\n";
     const std::vector<double> expected = freshValues(bunny, "LPS", [&](vtkLaplacianPyramidSignature* f) {
       for (const auto& c : applied)
       {

@@ -80,8 +80,8 @@ TEST(vtkOFFMeshReader, CommentsCRLFAndColours)
     readText("crlf.off", "OFF\r\n# comment\r\n4 2 0\r\n0 0 0\r\n1 0 0\r\n1 1 0\r\n0 1 0\r\n3 0 1 2\r\n3 0 2 3\r\n");
   EXPECT_TRUE(crlf.errors.empty());
   EXPECT_EQ(crlf.mesh->GetNumberOfPolys(), 2);
-  const ReadResult coff = readText("colours.off",
-    "COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n3 0 1 2 255 128 0\n");
+  const ReadResult coff =
+    readText("colours.off", "COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n3 0 1 2 255 128 0\n");
   ASSERT_TRUE(coff.errors.empty());
   auto* colors = vtkUnsignedCharArray::SafeDownCast(coff.mesh->GetPointData()->GetArray("Colors"));
   ASSERT_NE(colors, nullptr);

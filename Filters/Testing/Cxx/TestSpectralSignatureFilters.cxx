@@ -18,7 +18,7 @@
 namespace
 {
 
-template <typename Filter>
+template<typename Filter>
 void checkArrays(const char* arrayName, const char* sampleName)
 {
   vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
@@ -82,7 +82,7 @@ TEST(vtkHeatKernelSignature, BadParametersAndEmptyInputs)
   EXPECT_TRUE(messages.warningContains("0 points and 0 cells"));
 }
 
-template <typename Filter>
+template<typename Filter>
 void checkEigenpairsAreKept(const char* arrayName)
 {
   vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");

@@ -425,8 +425,8 @@ inline RunResult runAndCheck(vtkAlgorithm* filter, vtkPolyData* input, const cha
   }
   else
   {
-    for (vtkFieldData* data : { static_cast<vtkFieldData*>(input->GetPointData()),
-           static_cast<vtkFieldData*>(input->GetCellData()) })
+    for (vtkFieldData* data :
+      { static_cast<vtkFieldData*>(input->GetPointData()), static_cast<vtkFieldData*>(input->GetCellData()) })
     {
       vtkFieldData* out = data == input->GetPointData() ? static_cast<vtkFieldData*>(output->GetPointData())
                                                         : static_cast<vtkFieldData*>(output->GetCellData());

@@ -69,8 +69,7 @@ int main(int argc, char** argv)
   {
     out << segment[f] << "\n";
   }
-  std::cout << "faces " << mesh.number_of_faces() << " segments " << segments << " lambda " << chosen
-            << " sdf_seconds "
+  std::cout << "faces " << mesh.number_of_faces() << " segments " << segments << " lambda " << chosen << " sdf_seconds "
             << std::chrono::duration<double>(afterSdf - start).count() << " segmentation_seconds "
             << std::chrono::duration<double>(end - afterSdf).count() << "\n";
   return out ? 0 : 1;
