@@ -6,7 +6,7 @@ CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=Release
 # test that started right after another fail with "bad X server connection".
 XVFB := xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"
 
-.PHONY: all setup configure build demo test test-sanitize fuzz bench evaluate-segmentation evaluate-robustness compare-cgal deb clean
+.PHONY: all setup configure build demo test test-sanitize format format-check fuzz bench evaluate-segmentation evaluate-robustness compare-cgal deb clean
 
 all: build
 
@@ -69,6 +69,15 @@ compare-cgal:
 
 test: build
 	@cd $(BUILD) && $(XVFB) ctest --output-on-failure -j $(JOBS)
+
+# The C++ sources in the style of .clang-format (clang-format 14, Debian 12's): format applies it, format-check (CI)
+# fails on any file that differs.
+CLANG_FORMAT ?= clang-format-14
+FORMAT_FILES = $(shell git ls-files '*.cxx' '*.h')
+format: setup
+	@$(CLANG_FORMAT) -i $(FORMAT_FILES)
+format-check: setup
+	@$(CLANG_FORMAT) --dry-run -Werror $(FORMAT_FILES) && echo "format-check: $(words $(FORMAT_FILES)) files as .clang-format says"
 
 # The core and filter tests built with AddressSanitizer + UndefinedBehaviorSanitizer, in build-sanitize/.
 test-sanitize: setup

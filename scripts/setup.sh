@@ -12,6 +12,7 @@ PACKAGES=(
   libgtest-dev python3-numpy python3-scipy libspectra-dev
   dpkg-dev file # cpack -G DEB and dpkg-shlibdeps (the install.debian_package test)
   openmpi-bin # mpiexec for the distributed tests (mpi.*) and `mpiexec lps batch`
+  clang-format-14 # make format-check (CI) and make format
 )
 
 missing=()
