@@ -16,6 +16,7 @@ add_library(LaplacianPyramidCore STATIC
   PolygonTriangulation.cxx
   RayVisibility.cxx
   RobustSignature.cxx
+  SeedViews.cxx
   SegFormat.cxx
   SegmentBoundaries.cxx
   SegmentationMetrics.cxx

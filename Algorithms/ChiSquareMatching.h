@@ -1,4 +1,4 @@
-// χ² matching of context signatures (issue 4).
+// χ² matching of context signatures: point-correspondence candidates on the same or another mesh.
 //
 //   Sim(h1, h2) = Σ_i (h1_i − h2_i)² / (h1_i + h2_i),   a term whose denominator is 0 counts 0
 #pragma once
@@ -21,7 +21,7 @@ struct Candidate
   double distance;
 };
 
-/// The best k candidates after merging (issue 4): walk the vertices in increasing distance (ties by id) and keep a
+/// The best k candidates after merging: walk the vertices in increasing distance (ties by id) and keep a
 /// vertex unless it lies closer than mergeDistance (Euclidean) to one already kept; `excluded` (e.g. the source
 /// point on its own mesh, −1 for none) is never kept.
 /// Inputs:  distances  n χ² distances; positions n×3 target positions; k ≥ 1; mergeDistance ≥ 0

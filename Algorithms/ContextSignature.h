@@ -1,4 +1,4 @@
-// Context 3DLPS (issue 4): a per-vertex signature averaged over the edge-hop rings around each vertex.
+// Context 3DLPS: a per-vertex signature averaged over the edge-hop rings around each vertex.
 //
 //   ring_i(v) = the vertices exactly i edge hops from v (ring_0 = {v}), i = 0..nr
 //   S̄_i(v)    = mean of the signature over ring_i(v); an empty ring (a small component) repeats the last

@@ -1,4 +1,4 @@
-// The normalized cotangent Laplacian of the 3D Laplacian Pyramid (issue 2, step 2).
+// The normalized cotangent Laplacian of the 3D Laplacian Pyramid (step 2 of each level; Documentation/definition.md).
 //
 //   w_ij = cot α_ij + cot β_ij   (the angles opposite edge ij; one angle on a boundary edge, every incident
 //                                 triangle's angle on a non-manifold edge)

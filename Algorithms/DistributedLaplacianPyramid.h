@@ -1,4 +1,4 @@
-// The 3DLPS of a mesh distributed over several processes, each holding a piece (issue 8).
+// The 3DLPS of a mesh distributed over several processes, each holding a piece.
 //
 // Every operator is local: G reaches 3σ, the cotangent Laplacian one ring. A process computes the rows of the
 // vertices it owns, given a piece that holds, after them, a halo: every vertex within 3σ of an owned vertex and

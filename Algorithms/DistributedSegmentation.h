@@ -1,4 +1,4 @@
-// Label-swop segmentation of a mesh distributed over several processes (issue 8).
+// Label-swop segmentation of a mesh distributed over several processes.
 //
 // Steps 1–3 are local: each process computes N, D and the climb for the vertices it owns, on a piece that holds,
 // after them, every vertex within nr hops with the triangles of those fewer than nr hops away (so their nr-balls

@@ -1,4 +1,4 @@
-// The Gaussian smoothing operator G of the 3D Laplacian Pyramid (issue 2, step 1).
+// The Gaussian smoothing operator G of the 3D Laplacian Pyramid (step 1 of each level; Documentation/definition.md).
 //
 //   (G·C)_i = Σ_j g_ij C_j / Σ_j g_ij,   g_ij = exp(−|V_i − V_j|² / 2σ²),
 //

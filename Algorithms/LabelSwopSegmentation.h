@@ -1,4 +1,4 @@
-// Label-swop segmentation (the paper's Algorithm 2, as fixed by issue 5).
+// Label-swop segmentation (the paper's Algorithm 2, in the reading of Documentation/segmentation.md).
 //
 //   M(v) = S_h(v), one level of the signature
 //   N(v) = max over B(v, nr) of |M(v) − M(u)|                          local variation

@@ -1,4 +1,4 @@
-// The 3D Laplacian Pyramid Signature (3DLPS), as fixed by issue 2.
+// The 3D Laplacian Pyramid Signature (3DLPS), in the reading of Documentation/definition.md.
 //
 //   σ = SigmaFactor × mean edge length of the input (or an absolute Sigma > 0, which overrides)
 //   G built once on the input positions V (GaussianOperator.h)

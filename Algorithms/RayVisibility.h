@@ -1,4 +1,4 @@
-// Exact ray-cast visibility (issue 6): the reference that the rendered (ID-buffer) visibility of best-view
+// Exact ray-cast visibility: the reference that the rendered (ID-buffer) visibility of best-view
 // selection is measured against, and the best-view filter's exact visibility rule (vtkBestViewSelector's
 // VISIBILITY_RAY_CAST, chosen automatically on coarse meshes).
 //

@@ -1,4 +1,4 @@
-// Best-view selection (the paper's second application, issue 6): viewpoints on a sphere around the mesh, the fixed
+// Best-view selection (the paper's second application): viewpoints on a sphere around the mesh, the fixed
 // camera model, the upright, the per-vertex function f(v) and the search for the view of largest
 //
 //   U(P) = Σ_{v ∈ F(P)} f(v)          F(P): the vertices visible from viewpoint P

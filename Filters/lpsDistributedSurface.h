@@ -1,6 +1,6 @@
 // A triangle mesh distributed over the processes of a vtkMultiProcessController (pvbatch / pvserver under mpiexec),
 // as the distributed filters see it: each process owns some vertices and holds, after them, the halo its
-// operators reach (issue 8). Everything here is collective: every process calls the same methods in the same order.
+// operators reach. Everything here is collective: every process calls the same methods in the same order.
 //
 //  - Identity: the input's GlobalIds point attribute, or ids generated from the exact coordinates (points that
 //    D3 duplicated on several processes are bit-identical copies) when it has none.

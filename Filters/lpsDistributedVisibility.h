@@ -1,4 +1,4 @@
-// Best-view selection on a mesh spread over processes (issue 8's DistributedSurface): the global reductions that
+// Best-view selection on a mesh spread over processes (over lpsDistributedSurface.h): the global reductions that
 // make every process see the numbers the serial run computes on the whole mesh, so that all of them run the view
 // search in lock step. Everything here is collective: every process calls the same functions in the same order.
 //

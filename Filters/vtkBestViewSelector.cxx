@@ -1,6 +1,7 @@
 #include "vtkBestViewSelector.h"
 
 #include "RayVisibility.h"
+#include "SeedViews.h"
 #include "ViewSphere.h"
 #include "lpsDistributedSurface.h"
 #include "lpsDistributedVisibility.h"
@@ -52,56 +53,6 @@ vtkCxxSetObjectMacro(vtkBestViewSelector, Controller, vtkMultiProcessController)
 
 namespace
 {
-/// How many of the largest f the seed views' ray cast looks at.
-constexpr std::size_t HeavyVertexCount = 256;
-
-/// Under the ray cast, meshes up to this many vertices seed from all of them: the seed stage then scores the 2562
-/// dense views exactly (what Exhaustive does), so the search never ends below the exhaustive reference. Measured:
-/// on the armadillo decimated to 501 vertices, f = rank sum, two broad peaks of U 1.6 % apart (front and back);
-/// the 256 largest rank sums pointed the seeds at the lower one and the search ended at 0.988 of the exhaustive
-/// maximum, with all vertices at 1.004. It costs 2562 rays a vertex, at most twice the 256-vertex stage (2 s at
-/// 501 vertices on the 2 loaded cores that gave the figures above).
-constexpr std::int64_t AllVertexSeedLimit = 512;
-
-/// The vertices the seed stage ray-casts for a mesh of `vertices` vertices under `rule`.
-std::size_t seedVertexCount(int rule, std::int64_t vertices)
-{
-  if (rule == vtkBestViewSelector::VISIBILITY_RAY_CAST && vertices <= AllVertexSeedLimit)
-  {
-    return static_cast<std::size_t>(vertices);
-  }
-  return HeavyVertexCount;
-}
-
-/// The `count` heaviest of the dense directions (weights[d]: Σ f of the heavy vertices seen from dense[d]), at least
-/// 10° apart, heaviest first.
-std::vector<Eigen::Vector3d> seedsFromWeights(
-  const std::vector<Eigen::Vector3d>& dense, const std::vector<double>& weights, std::size_t count)
-{
-  std::vector<std::size_t> order(dense.size());
-  std::iota(order.begin(), order.end(), std::size_t{ 0 });
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return weights[a] > weights[b]; });
-  std::vector<Eigen::Vector3d> seeds;
-  const double apart = std::cos(10.0 * 3.14159265358979323846 / 180.0);
-  for (const std::size_t d : order)
-  {
-    if (seeds.size() == count)
-    {
-      break;
-    }
-    bool far = true;
-    for (const Eigen::Vector3d& s : seeds)
-    {
-      far = far && s.dot(dense[d]) < apart;
-    }
-    if (far)
-    {
-      seeds.push_back(dense[d]);
-    }
-  }
-  return seeds;
-}
-
 /// The view search's options as the filter's properties set them, for the serial and the distributed run (the
 /// seed views are each run's own).
 lps::ViewSearchOptions searchOptionsOf(vtkBestViewSelector* filter)
@@ -113,41 +64,7 @@ lps::ViewSearchOptions searchOptionsOf(vtkBestViewSelector* filter)
   return options;
 }
 
-/// Extra starting views for the search. U can peak in a needle a few degrees wide (the bundled teapot's inside
-/// bottom pole, seen only through its opening, scores 200 against 123–135 four degrees away), which no climb from 42
-/// spread views finds. Such needles are made by the heaviest vertices, so the exact ray visibility of the
-/// `heavyCount` largest f (no rendering) is summed over the 2562 dense directions and the `count` best directions,
-/// 10° apart at least, are proposed; the view score (ID buffer or ray cast) then scores them like any view.
-std::vector<Eigen::Vector3d> heavyVertexSeeds(const lps::RayVisibility& rays, const lps::CameraModel& model,
-  const std::vector<double>& f, std::size_t heavyCount, std::size_t count, const lps::ParallelFor& parallel)
-{
-  if (count == 0)
-  {
-    return {};
-  }
-  const std::size_t n = f.size();
-  std::vector<std::int32_t> heavy(n);
-  std::iota(heavy.begin(), heavy.end(), 0);
-  const std::size_t k = std::min(heavyCount, n);
-  std::partial_sort(heavy.begin(), heavy.begin() + static_cast<std::ptrdiff_t>(k), heavy.end(),
-    [&](std::int32_t a, std::int32_t b) { return f[a] != f[b] ? f[a] > f[b] : a < b; });
-  heavy.resize(k);
-  const std::vector<Eigen::Vector3d> dense = lps::icosahedronDirections(4);
-  std::vector<double> partial(dense.size(), 0.0);
-  parallel(dense.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t d = begin; d < end; ++d)
-    {
-      const Eigen::Vector3d eye = model.position(dense[d]);
-      for (const std::int32_t v : heavy)
-      {
-        partial[d] += rays.onSurface(v) && !rays.occluded(eye, v) ? f[static_cast<std::size_t>(v)] : 0.0;
-      }
-    }
-  });
-  return seedsFromWeights(dense, partial, count);
-}
-
-/// heavyVertexSeeds on a mesh spread over processes: the heavy vertices are the whole mesh's; each process casts
+/// lps::heavyVertexSeeds on a mesh spread over processes: the heavy vertices are the whole mesh's; each process casts
 /// every ray against its own triangles (local holds those at its owned vertices, so every triangle is on some
 /// process) and a ray is blocked when it is blocked on any process, which is the serial test on the union.
 std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::adapters::DistributedSurface& surface,
@@ -195,7 +112,7 @@ std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::adapters::Di
       partial[d] += blocked[d * heavy.size() + h] ? 0.0 : heavy[h].value;
     }
   }
-  return seedsFromWeights(dense, partial, count);
+  return lps::seedsFromWeights(dense, partial, count);
 }
 
 /// 24-bit colours: ids 1 .. 2^24-1 (0 is the background).
@@ -762,8 +679,9 @@ int vtkBestViewSelector::RequestData(
     lps::ViewSearchOptions options = searchOptionsOf(this);
     if (seeded)
     {
-      options.seeds = heavyVertexSeeds(*rays, model, f, seedVertexCount(rule, mesh.positions.rows()),
-        static_cast<std::size_t>(this->NumberOfSeedViews), parallel);
+      options.seeds =
+        lps::heavyVertexSeeds(*rays, model, f, lps::seedVertexCount(rule == VISIBILITY_RAY_CAST, mesh.positions.rows()),
+          static_cast<std::size_t>(this->NumberOfSeedViews), parallel);
     }
     result = lps::searchBestView(score, options, lps::adapters::progressReporter(this, 0.05, 0.95));
     see(result.bestDirection); // the best view's vertices
@@ -975,7 +893,8 @@ int vtkBestViewSelector::RequestDistributed(
     lps::ViewSearchOptions options = searchOptionsOf(this);
     if (seeded)
     {
-      options.seeds = distributedHeavyVertexSeeds(surface, *rays, model, f, seedVertexCount(rule, wholeVertices),
+      options.seeds = distributedHeavyVertexSeeds(surface, *rays, model, f,
+        lps::seedVertexCount(rule == VISIBILITY_RAY_CAST, wholeVertices),
         static_cast<std::size_t>(this->NumberOfSeedViews), parallel, this->Controller);
     }
     result = lps::searchBestView(score, options, [this](double fraction) {

@@ -102,7 +102,7 @@ if (LPS_WITH_PARAVIEW)
     ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "levels 30" TIMEOUT 120)
 endif ()
 
-# Distributed runs (issue 8): the 3DLPS and Context on a mesh D3 partitioned over 2 MPI ranks of pvbatch, against
+# Distributed runs: the 3DLPS and Context on a mesh D3 partitioned over 2 MPI ranks of pvbatch, against
 # the serial run. CI runs as root, hence --allow-run-as-root; --oversubscribe allows more ranks than cores.
 if (LPS_WITH_PARAVIEW)
   find_program(LPS_MPIEXEC NAMES mpiexec)
@@ -155,7 +155,7 @@ add_test(NAME cli.batch
 set_tests_properties(cli.batch PROPERTIES
   ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "batch CLI ok" TIMEOUT 180 RESOURCE_LOCK x_display)
 
-# Issue 7: every command on broken files, unusable meshes and bad options exits non-zero with an lps: error: line
+# Bad input: every command on broken files, unusable meshes and bad options exits non-zero with an lps: error: line
 # (render and bestview open the X display when the input is good).
 # The first use of the command line: --help of every command, outputs checked before the work, 'wrote' lines,
 # progress and warnings on stderr, --quiet, --threads.

@@ -16,6 +16,7 @@ add_executable(lpsCoreTests
   TestPolygonTriangulation.cxx
   TestRayVisibility.cxx
   TestRobustSignature.cxx
+  TestSeedViews.cxx
   TestSegFormat.cxx
   TestSegmentBoundaries.cxx
   TestSegmentationMetrics.cxx

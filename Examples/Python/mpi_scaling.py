@@ -1,4 +1,4 @@
-"""Times the 3DLPS and Context on one mesh partitioned over the MPI ranks of pvbatch (issue 8's scaling figures).
+"""Times the 3DLPS and Context on one mesh partitioned over the MPI ranks of pvbatch (the scaling figures of Documentation/distributed.md).
 
     mpiexec -n N pvbatch --symmetric Examples/Python/mpi_scaling.py [--subdivisions S] [--levels 30] [--rings 10]
 

@@ -6,7 +6,7 @@
 //                           [--psb DIR --lps build/bin/lps [--cgal build-cgal/cgal-sdf-segment]]
 //
 // --psb: `lps segment` (process start, reading, signature, segmentation, writing) on every benchmark model, against
-// CGAL's SDF segmentation: the 1.1 s per 10k faces, and the measured figure when --cgal names the tool.
+// CGAL's SDF segmentation: a reference figure of 1.1 s per 10k faces, and the measured one when --cgal names the tool.
 #include "ChiSquareMatching.h"
 #include "ContextSignature.h"
 #include "GeneratedMeshes.h"
@@ -364,7 +364,7 @@ int benchmarkSegmentCommand(const Options& options)
   std::printf("lps segment (signature + segmentation, process start and file I/O included) on %d PSB models, %.0f "
               "faces: %.2f s, %.3f s per 10k faces\n",
     models, faces, lpsSeconds, perTenThousand);
-  std::printf("speed-up vs CGAL SDF at the issue's 1.1 s per 10k faces: %.1f\n", 1.1 / perTenThousand);
+  std::printf("speed-up vs CGAL SDF at a reference 1.1 s per 10k faces: %.1f\n", 1.1 / perTenThousand);
   if (!options.cgalCommand.empty())
   {
     std::printf("CGAL SDF segmentation measured on the same models: %.2f s, %.3f s per 10k faces; speed-up %.1f\n",

@@ -1,4 +1,4 @@
-"""An independent, deliberately plain implementation of the 3DLPS definition (issue 2), for cross-checking.
+"""An independent, deliberately plain implementation of the 3DLPS definition (Documentation/definition.md), for cross-checking.
 
 Dense matrices and an edge-keyed weight table: nothing is shared with Algorithms. Suitable for a few thousand
 vertices.

@@ -1,4 +1,4 @@
-"""Issue 7, the command line: every command of lps on broken files, meshes it cannot use and bad options.
+"""Bad input on the command line: every command of lps on broken files, meshes it cannot use and bad options.
 
 Each run must exit with a positive code (1 for bad input, 2 for bad usage; a negative code would be a signal, i.e.
 a crash), print at least one "lps: error: ..." line on stderr and nothing that looks like a crash or a raw VTK dump.

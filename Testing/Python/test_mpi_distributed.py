@@ -1,5 +1,5 @@
 """The distributed 3DLPS, Context, segmentation and best view under `mpiexec -n N pvbatch --symmetric` against the
-serial run (issue 8). The best view renders: run it with an X display (CTest wraps mpiexec in xvfb-run).
+serial run. The best view renders: run it with an X display (CTest wraps mpiexec in xvfb-run).
 
 Rank 0 reads a bundled mesh, D3 (vtkPDistributedDataFilter) partitions it over the ranks, vtkDataSetSurfaceFilter
 turns each piece back into polydata, and the filters run on the pieces with the MPI controller. Every rank also

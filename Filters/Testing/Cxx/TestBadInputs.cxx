@@ -1,4 +1,4 @@
-// Issue 7: every filter on every bad mesh of the list, and every out-of-range parameter.
+// Bad input: every filter on every bad mesh of the list, and every out-of-range parameter.
 //
 // Each (filter, mesh) pair must end in one of three outcomes, fixed per pair in the table below: Computed (the
 // result array, no NaN/Inf in any new double array), Empty (no points, a warning saying why) or Error (an error

@@ -1,4 +1,4 @@
-// Issue 7 for vtkBestViewSelector: every bad mesh of lpsBadInputCases.h, and its out-of-range parameters. It renders
+// Bad input for vtkBestViewSelector: every bad mesh of lpsBadInputCases.h, and its out-of-range parameters. It renders
 // offscreen, so this runs in lpsBestViewTests (the X display, one test at a time).
 #include "vtkBestViewSelector.h"
 

@@ -1,4 +1,4 @@
-// Issue 7, pipeline behaviour of every filter: an abort set from a progress observer stops it promptly with an
+// Pipeline behaviour of every filter: an abort set from a progress observer stops it promptly with an
 // empty output, and one and two STDThread threads give the same arrays bit for bit.
 #include "vtkContextSignature.h"
 #include "vtkHeatKernelSignature.h"

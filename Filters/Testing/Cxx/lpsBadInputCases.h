@@ -1,4 +1,4 @@
-// The bad inputs of issue 7, shared by the filter tests (TestBadInputs.cxx) and the best-view tests
+// The bad inputs (Documentation/development.md, "What each bad mesh gives"), shared by the filter tests (TestBadInputs.cxx) and the best-view tests
 // (TestBestViewBadInputs.cxx, which need the X display): the meshes, made in code, and the checks every run of a
 // filter on them must pass.
 #pragma once
