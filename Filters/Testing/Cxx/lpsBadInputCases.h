@@ -1,6 +1,6 @@
-// The bad inputs (Documentation/development.md, "What each bad mesh gives"), shared by the filter tests (TestBadInputs.cxx) and the best-view tests
-// (TestBestViewBadInputs.cxx, which need the X display): the meshes, made in code, and the checks every run of a
-// filter on them must pass.
+// The bad inputs (Documentation/development.md, "What each bad mesh gives"), shared by the filter tests
+// (TestBadInputs.cxx) and the best-view tests (TestBestViewBadInputs.cxx, which need the X display): the meshes, made
+// in code, and the checks every run of a filter on them must pass.
 #pragma once
 
 #include "lpsTestHelpers.h"
