@@ -104,7 +104,7 @@ fuzz: setup
 	@$(foreach target,$(FUZZ_TARGETS),build-fuzz/bin/lps-fuzz-$(target) -max_total_time=$(FUZZ_SECONDS) -max_len=4096 \
 	  -timeout=10 -rss_limit_mb=2048 build-fuzz/corpus-$(target) $(fuzz_seeds_$(target)) &&) true
 
-# The speed figures of the README: generated 10k/100k/1M-vertex meshes (and any MESHES="a.off b.off").
+# The speed figures of Documentation/speed.md: generated 10k/100k/1M-vertex meshes (and any MESHES="a.off b.off").
 bench: build
 	@$(BUILD)/bin/lps-benchmark $(MESHES)
 

@@ -21,7 +21,7 @@
 // local minima of D, i.e. part interiors, and the pair whose boundary's strongest vertex is weakest merges first).
 // Why Ward exists: on the Princeton benchmark neither BoundaryDensity reading separates parts whose boundary D is
 // no higher than tessellation noise in D (the cup's handle); the climb's basins do follow the parts, and merging them
-// by their mean signature does (README, "Segmentation", has the measured table). Vertex counts, not areas, weight
+// by their mean signature does (Documentation/segmentation.md has the measured table). Vertex counts, not areas, weight
 // the means: a few huge triangles carry outsized S_h (δ grows with h²) and area weights let them dominate.
 // Each merge is a lazy priority-queue step over the segment adjacency graph: O(E log E) in all, no rescans.
 // Labels come out 0..segments−1 by decreasing vertex count (ties: the segment whose first vertex comes first).

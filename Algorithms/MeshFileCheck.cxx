@@ -1241,14 +1241,6 @@ private:
   bool Ascii = false;
 };
 
-std::string lowerExtension(const std::string& name)
-{
-  std::string extension = std::filesystem::path(name).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
 } // namespace
 
 MeshFileCheckResult checkPly(std::string_view bytes, const std::string& name)
@@ -1275,6 +1267,14 @@ MeshFileCheckResult checkStl(std::string_view bytes, const std::string& name)
   {
     return check.rejected(rejection.reason);
   }
+}
+
+std::string lowerExtension(const std::string& name)
+{
+  std::string extension = std::filesystem::path(name).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
 }
 
 bool hasMeshFileCheck(const std::string& name)

@@ -51,6 +51,9 @@ MeshFileCheckResult checkPly(std::string_view bytes, const std::string& name);
 /// Checks an STL file (binary or ASCII) held in memory; inputs, output and throws as checkPly.
 MeshFileCheckResult checkStl(std::string_view bytes, const std::string& name);
 
+/// A file name's extension, dot included, in lower case ("" when it has none): "a/B.PLY" gives ".ply".
+std::string lowerExtension(const std::string& name);
+
 /// Whether a file name calls for one of the checks: a .ply or .stl extension, in any case.
 bool hasMeshFileCheck(const std::string& name);
 

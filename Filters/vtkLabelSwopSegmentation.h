@@ -5,13 +5,14 @@
  * M(v) = S_Level(v); N(v) = max |M(v) − M(u)| over the NumberOfRings-ball around v; D(v) = Σ N(u) exp(−|v−u|²/2σ²)
  * over the same ball; every vertex climbs to its exemplar (a local minimum of D by default, or a local maximum in
  * the paper's literal Maxima reading); adjacent segments merge until NumberOfSegments remain, by the least Ward cost
- * of their mean M (default) or by the paper's boundary density rule. See Algorithms/LabelSwopSegmentation.h and the
- * README for the measured comparison. Output: the input mesh with the point and cell arrays "SegmentId" (labels
- * 0..n−1 by decreasing vertex count; a cell takes the majority label of its points, ties to the smaller label; with
- * ConnectSegments, the default, each segment's polygons are then made one edge-connected piece and the points take
- * the majority label of their polygons, see Algorithms/ConnectedSegments.h) and the point arrays "LocalVariation"
- * (N) and "Density" (D). The signature array is chosen with SetInputArrayToProcess
- * (default "LPS").
+ * of their mean M (default) or by the paper's boundary density rule. The cells take the majority label of their
+ * points (ties to the smaller label); with BoundaryReach > 0 (default 0.16) the boundaries then move to short paths
+ * along concave creases (Algorithms/SegmentBoundaries.h), and with ConnectSegments (default) each segment's
+ * polygons are made one edge-connected piece (Algorithms/ConnectedSegments.h); the points take the majority label
+ * of their polygons. See Algorithms/LabelSwopSegmentation.h, and Documentation/segmentation.md for the measured
+ * comparison. Output: the input mesh with the point and cell arrays "SegmentId" (labels 0..n−1 by decreasing vertex
+ * count) and the point arrays "LocalVariation" (N) and "Density" (D). The signature array is chosen with
+ * SetInputArrayToProcess (default "LPS").
  */
 #ifndef vtkLabelSwopSegmentation_h
 #define vtkLabelSwopSegmentation_h
@@ -48,7 +49,7 @@ public:
 
   ///@{
   /// h, the signature level used, 1-based like the paper's δ index (default 10: chosen by cross-validation on the
-  /// Princeton benchmark, see the README).
+  /// Princeton benchmark, see Documentation/segmentation.md).
   vtkSetMacro(Level, int);
   vtkGetMacro(Level, int);
   ///@}

@@ -25,14 +25,6 @@ vtkStandardNewMacro(vtkMeshFileReader);
 
 namespace
 {
-std::string lowerExtensionOf(const std::string& path)
-{
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
 /// The VTK reader of an extension, with its file name set; nullptr for an unknown one.
 vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& extension, const std::string& path)
 {
@@ -98,7 +90,7 @@ vtkMeshFileReader::vtkMeshFileReader()
 
 int vtkMeshFileReader::CanReadFile(const char* fileName)
 {
-  return fileName && readerFor(lowerExtensionOf(fileName), fileName) ? 1 : 0;
+  return fileName && readerFor(lps::lowerExtension(fileName), fileName) ? 1 : 0;
 }
 
 int vtkMeshFileReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
@@ -121,7 +113,7 @@ int vtkMeshFileReader::RequestData(vtkInformation*, vtkInformationVector**, vtkI
     vtkErrorMacro("'" << path << "' is a directory, not a mesh file.");
     return 0;
   }
-  const std::string extension = lowerExtensionOf(path);
+  const std::string extension = lps::lowerExtension(path);
   vtkSmartPointer<vtkAlgorithm> reader = readerFor(extension, path);
   if (!reader)
   {

@@ -286,9 +286,8 @@ int runSpectral(int argc, char** argv, const CommandSpec& command, vtkSpectralSi
   }
   timer.stage("read");
   filter->SetInputData(mesh);
-  if (!lps::cli::updateReportingErrors(filter) || filter->GetOutput()->GetNumberOfPoints() == 0)
+  if (!lps::cli::updateToNonEmptyOutput(filter, command.name + " of '" + args.positional[0] + "'"))
   {
-    std::cerr << "lps: error: " << command.name << " of '" << args.positional[0] << "' failed\n";
     return EXIT_FAILURE;
   }
   timer.stage(command.name.c_str());
@@ -366,9 +365,8 @@ int runSegment(int argc, char** argv)
     timer.stage("signature");
   }
   segmentation->SetInputData(current);
-  if (!lps::cli::updateReportingErrors(segmentation) || segmentation->GetOutput()->GetNumberOfPoints() == 0)
+  if (!lps::cli::updateToNonEmptyOutput(segmentation, std::string("the segmentation of '") + args.positional[0] + "'"))
   {
-    std::cerr << "lps: error: the segmentation of '" << args.positional[0] << "' failed\n";
     return EXIT_FAILURE;
   }
   timer.stage("segmentation");
@@ -449,9 +447,8 @@ int runMatch(int argc, char** argv)
   matcher->SetMergeDistanceFactor(args.number("--merge-factor", 10.0));
   matcher->SetIncludeSource(args.flag("--include-source"));
   matcher->SetExclusionRadius(args.number("--exclude-radius", vtkSignatureMatcher::DefaultExclusionRadius));
-  if (!lps::cli::updateReportingErrors(matcher) || matcher->GetOutput()->GetNumberOfPoints() == 0)
+  if (!lps::cli::updateToNonEmptyOutput(matcher, "matching"))
   {
-    std::cerr << "lps: error: matching failed\n";
     return EXIT_FAILURE;
   }
   const std::string outputPath = *args.get("--output");

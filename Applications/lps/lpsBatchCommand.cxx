@@ -14,6 +14,7 @@
 
 #include "lpsArguments.h"
 #include "lpsBestViewCommand.h"
+#include "lpsCsv.h"
 #include "lpsMeshIO.h"
 #include "lpsSteps.h"
 
@@ -451,20 +452,6 @@ struct Row
 
 const char* const SummaryHeader =
   "file,status,points,triangles,read_s,signature_s,context_s,segment_s,bestview_s,write_s,total_s,output_bytes,error\n";
-
-std::string csvField(const std::string& text)
-{
-  if (text.find_first_of(",\"\n\r") == std::string::npos)
-  {
-    return text;
-  }
-  std::string quoted = "\"";
-  for (const char c : text)
-  {
-    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  }
-  return quoted + "\"";
-}
 
 std::string csvLine(const Row& row)
 {
@@ -1093,9 +1080,8 @@ private:
 
     progress.stage(mesh.name, "signature");
     pipeline.signature->SetInputData(current);
-    if (!updateReportingErrors(pipeline.signature) || pipeline.signature->GetOutput()->GetNumberOfPoints() == 0)
+    if (!updateToNonEmptyOutput(pipeline.signature, std::string("the signature of '") + path + "'"))
     {
-      std::cerr << "lps: error: the signature of '" << path << "' failed\n";
       return false;
     }
     current = pipeline.signature->GetOutput();
@@ -1114,9 +1100,8 @@ private:
     {
       progress.stage(mesh.name, "segment");
       pipeline.segmentation->SetInputData(current);
-      if (!updateReportingErrors(pipeline.segmentation) || pipeline.segmentation->GetOutput()->GetNumberOfPoints() == 0)
+      if (!updateToNonEmptyOutput(pipeline.segmentation, std::string("the segmentation of '") + path + "'"))
       {
-        std::cerr << "lps: error: the segmentation of '" << path << "' failed\n";
         return false;
       }
       current = pipeline.segmentation->GetOutput();
@@ -1127,9 +1112,8 @@ private:
     {
       progress.stage(mesh.name, "bestview");
       pipeline.bestView->SetInputData(current);
-      if (!updateReportingErrors(pipeline.bestView) || pipeline.bestView->GetOutput()->GetNumberOfPoints() == 0)
+      if (!updateToNonEmptyOutput(pipeline.bestView, std::string("best-view selection on '") + path + "'"))
       {
-        std::cerr << "lps: error: best-view selection on '" << path << "' failed\n";
         return false;
       }
       current = pipeline.bestView->GetOutput(0);

@@ -191,9 +191,8 @@ int runBestView(int argc, char** argv)
     timer.stage("signature");
   }
   selector->SetInputData(mesh);
-  if (!updateReportingErrors(selector) || selector->GetOutput()->GetNumberOfPoints() == 0)
+  if (!updateToNonEmptyOutput(selector, std::string("best-view selection on '") + args.positional[0] + "'"))
   {
-    std::cerr << "lps: error: best-view selection on '" << args.positional[0] << "' failed\n";
     return EXIT_FAILURE;
   }
   timer.stage("best view");

@@ -4,6 +4,7 @@
 // lps::evaluateSegmentation (Algorithms/SegmentationMetrics.h) and prints the means over the truths.
 #include "lpsEvaluateSegmentationCommand.h"
 
+#include "lpsCsv.h"
 #include "lpsMeshIO.h"
 #include "lpsOutputPaths.h"
 
@@ -172,20 +173,6 @@ std::vector<std::int32_t> readSegFile(const std::string& path, std::int64_t face
   {
     throw std::runtime_error("'" + path + "': " + e.what());
   }
-}
-
-std::string csvField(const std::string& text)
-{
-  if (text.find_first_of(",\"\n") == std::string::npos)
-  {
-    return text;
-  }
-  std::string quoted = "\"";
-  for (const char c : text)
-  {
-    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  }
-  return quoted + "\"";
 }
 
 std::string number(double value)

@@ -14,6 +14,7 @@
 #include <vtkOBJWriter.h>
 #include <vtkPLYWriter.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataAlgorithm.h>
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLWriter.h>
 #include <vtkWriter.h>
@@ -106,6 +107,16 @@ bool updateReportingErrors(vtkAlgorithm* algorithm)
   algorithm->RemoveObserver(errorTag);
   algorithm->RemoveObserver(warningTag);
   return ok && !log.failed;
+}
+
+bool updateToNonEmptyOutput(vtkPolyDataAlgorithm* algorithm, const std::string& what)
+{
+  if (!updateReportingErrors(algorithm) || algorithm->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    std::cerr << "lps: error: " << what << " failed\n";
+    return false;
+  }
+  return true;
 }
 
 vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)

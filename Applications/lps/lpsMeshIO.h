@@ -7,6 +7,7 @@
 
 class vtkAlgorithm;
 class vtkPolyData;
+class vtkPolyDataAlgorithm;
 
 namespace lps
 {
@@ -15,6 +16,9 @@ namespace cli
 
 /// Runs algorithm->Update(); VTK errors it raises are printed to stderr as "lps: <message>" and make it fail.
 bool updateReportingErrors(vtkAlgorithm* algorithm);
+
+/// updateReportingErrors, then the output must have points; otherwise "lps: error: <what> failed" on stderr.
+bool updateToNonEmptyOutput(vtkPolyDataAlgorithm* algorithm, const std::string& what);
 
 /// Reads a surface mesh, choosing the reader by extension; nullptr (message on stderr) on failure.
 vtkSmartPointer<vtkPolyData> readMesh(const std::string& path);

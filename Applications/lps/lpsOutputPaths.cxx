@@ -13,14 +13,6 @@ namespace lps
 namespace cli
 {
 
-std::string lowerExtension(const std::string& path)
-{
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
 void checkOutputPath(const std::string& path, const std::string& option, const std::vector<std::string>& extensions)
 {
   namespace fs = std::filesystem;

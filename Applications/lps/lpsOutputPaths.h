@@ -2,6 +2,8 @@
 // at once, not after minutes of computing.
 #pragma once
 
+#include "MeshFileCheck.h"
+
 #include <string>
 #include <vector>
 
@@ -14,8 +16,8 @@ namespace cli
 /// (geometry only).
 inline const std::vector<std::string> MeshOutputExtensions = { ".vtp", ".vtk", ".ply", ".stl", ".obj" };
 
-/// The lower-case extension of path, with its dot ("" when none).
-std::string lowerExtension(const std::string& path);
+/// The lower-case extension of path, with its dot ("" when none): the one the mesh reader uses.
+using lps::lowerExtension;
 
 /// Throws UsageError naming `option` unless path can be written: its folder exists and is writable, it is not a
 /// folder itself, and (when `extensions` is not empty) its extension is one of them.

@@ -191,9 +191,8 @@ vtkSmartPointer<vtkPolyData> withSignature(
   }
   warnAboutSignatureCost(mesh, signature);
   signature->SetInputData(mesh);
-  if (!updateReportingErrors(signature) || signature->GetOutput()->GetNumberOfPoints() == 0)
+  if (!updateToNonEmptyOutput(signature, std::string("the signature of '") + name + "'"))
   {
-    std::cerr << "lps: error: the signature of '" << name << "' failed\n";
     return nullptr;
   }
   return signature->GetOutput();
@@ -214,9 +213,8 @@ vtkSmartPointer<vtkPolyData> withContext(vtkPolyData* mesh, const Arguments& arg
   context->SetNumberOfRings(args.integer("--rings", 10));
   context->SetRobust(args.flag("--robust"));
   context->SetInputData(current);
-  if (!updateReportingErrors(context) || context->GetOutput()->GetNumberOfPoints() == 0)
+  if (!updateToNonEmptyOutput(context, std::string("the context signature of '") + name + "'"))
   {
-    std::cerr << "lps: error: the context signature of '" << name << "' failed\n";
     return nullptr;
   }
   return context->GetOutput();

@@ -59,7 +59,7 @@ assert human_scores["rand_index_error"] < 0.15, human_scores  # the handle comes
 one = metrics(run("evaluate-segmentation", cup, "--baseline", "one", human).stdout)
 assert one["rand_index_error"] > human_scores["rand_index_error"], (one, human_scores)
 
-# The paper's literal reading runs too (and is measurably worse on the cup: README, Segmentation).
+# The paper's literal reading runs too (and is measurably worse on the cup: Documentation/segmentation.md).
 literal = os.path.join(temp, "cup_literal.seg")
 run("segment", cup, "-n", "2", "-o", os.path.join(temp, "cup_literal.vtp"), "--seg", literal,
     "--exemplars", "maxima", "--merge", "boundary")

@@ -414,9 +414,9 @@ TEST(vtkBestViewSelector, SearchIsWithinOnePercentOfExhaustive)
 {
   REQUIRE_DISPLAY();
   // The default search (42 candidates + 5 seed views + refinement) against 2562 evenly spread views, both under the
-  // ID buffer, at 256² pixels to keep the test short (the README's table, at the default 512², has level 30 and
-  // more meshes too). The teapot's level-1 f is dominated by poles of 16 coincident vertices seen from narrow cones
-  // only: without the seed views the search missed that needle (0.947 at 512²).
+  // ID buffer, at 256² pixels to keep the test short (Documentation/bestview.md's table, at the default 512², has level
+  // 30 and more meshes too). The teapot's level-1 f is dominated by poles of 16 coincident vertices seen from narrow
+  // cones only: without the seed views the search missed that needle (0.947 at 512²).
   struct Case
   {
     const char* mesh;
