@@ -15,6 +15,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -62,6 +63,216 @@ int vtkSignatureMatcher::FillInputPortInformation(int port, vtkInformation* info
   return 1;
 }
 
+namespace
+{
+/// The signature arrays to compare: the selected ones (SetInputArrayToProcess), else ContextLPS on each mesh;
+/// checked for a common width and one tuple per point; false after reporting.
+bool signatureArrays(vtkSignatureMatcher* self, vtkPolyData* target, vtkPolyData* source,
+  vtkDataArray*& targetSignature, vtkDataArray*& sourceSignature)
+{
+  // No (or an empty) array selection means the default, ContextLPS.
+  targetSignature = targetSignature ? targetSignature : target->GetPointData()->GetArray("ContextLPS");
+  sourceSignature = sourceSignature ? sourceSignature : source->GetPointData()->GetArray("ContextLPS");
+  if (!targetSignature || !sourceSignature)
+  {
+    vtkErrorWithObjectMacro(self,
+      "The " << (!targetSignature ? "target" : "source")
+             << " mesh has no signature array to match (default ContextLPS): apply Context Signature "
+                "first, or choose the array with SetInputArrayToProcess.");
+    return false;
+  }
+  if (targetSignature->GetNumberOfComponents() != sourceSignature->GetNumberOfComponents())
+  {
+    vtkErrorWithObjectMacro(self,
+      "The source signature has " << sourceSignature->GetNumberOfComponents() << " components and the target's "
+                                  << targetSignature->GetNumberOfComponents()
+                                  << ": compute both with the same levels and rings.");
+    return false;
+  }
+  if (targetSignature->GetNumberOfTuples() != target->GetNumberOfPoints() ||
+    sourceSignature->GetNumberOfTuples() != source->GetNumberOfPoints())
+  {
+    vtkErrorWithObjectMacro(self, "The signature array must be a point array (one tuple per point).");
+    return false;
+  }
+  return true;
+}
+
+enum class Sources
+{
+  Ok,
+  Empty, ///< an empty selection: empty output, a warning
+  Bad
+};
+
+/// The source points: the selection's point ids when one is connected, else SourcePointIds, else SourcePointId;
+/// each checked against the source mesh.
+Sources sourcePoints(vtkSignatureMatcher* self, vtkInformationVector* selectionInput,
+  const std::vector<vtkIdType>& configured, vtkPolyData* source, std::vector<vtkIdType>& sources)
+{
+  sources = configured;
+  if (selectionInput->GetNumberOfInformationObjects() > 0)
+  {
+    sources.clear();
+    vtkSelection* selection = vtkSelection::GetData(selectionInput, 0);
+    if (!selection || !lps::adapters::selectedPointIds(selection, sources))
+    {
+      vtkErrorWithObjectMacro(self,
+        "The selection must pick points by id (ParaView: Select Points On, or an ID selection of "
+        "points); cell or frustum selections are not supported.");
+      return Sources::Bad;
+    }
+    if (sources.empty())
+    {
+      vtkWarningWithObjectMacro(self, "The selection holds no points; the output is empty.");
+      return Sources::Empty;
+    }
+  }
+  if (sources.empty())
+  {
+    sources.push_back(self->GetSourcePointId());
+  }
+  for (const vtkIdType id : sources)
+  {
+    if (id < 0 || id >= source->GetNumberOfPoints())
+    {
+      vtkErrorWithObjectMacro(self,
+        "Source point " << id << " is out of range: the source mesh has " << source->GetNumberOfPoints()
+                        << " points (ids 0.." << source->GetNumberOfPoints() - 1 << ").");
+      return Sources::Bad;
+    }
+  }
+  return Sources::Ok;
+}
+
+/// The target mesh's geometry the candidate selection needs: positions, the merge distance (MergeDistanceFactor ×
+/// mean edge length) and, on the source's own mesh, the exclusion ball's radius and the one-rings to grow it.
+struct TargetGeometry
+{
+  lps::adapters::TriangleMeshView mesh;
+  double mergeDistance = 0.0;
+  bool excludeSource = false;
+  double exclusionDistance = 0.0;
+  lps::SparseRows oneRings;
+};
+
+bool targetGeometry(vtkSignatureMatcher* self, vtkPolyData* target, bool sameMesh, TargetGeometry& geometry)
+{
+  try
+  {
+    geometry.mesh = lps::adapters::toTriangleMesh(target);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(self, "Cannot read the target mesh: " << e.what());
+    return false;
+  }
+  const lps::adapters::TriangleMeshView& mesh = geometry.mesh;
+  // A NaN position makes the mean edge length, hence the merge distance, NaN: merging would silently stop.
+  if (!mesh.positions.allFinite())
+  {
+    vtkErrorWithObjectMacro(
+      self, "The target mesh has NaN or infinite point coordinates; remove or fix those points first.");
+    return false;
+  }
+  const lps::MeshTopology topology =
+    lps::buildMeshTopology(static_cast<std::size_t>(mesh.positions.rows()), mesh.triangles);
+  const double edge = mesh.triangles.rows() > 0 ? lps::meanEdgeLength(mesh.positions, mesh.triangles, topology) : 0.0;
+  geometry.mergeDistance = self->GetMergeDistanceFactor() * edge;
+  // On its own mesh the source's neighbours look most like it; leave out its geodesic ball so that the candidates
+  // are other places (the mirror point of a symmetric shape). The radius scales with the shape, not the sampling.
+  geometry.excludeSource = sameMesh && !self->GetIncludeSource();
+  geometry.exclusionDistance = geometry.excludeSource && mesh.triangles.rows() > 0
+    ? self->GetExclusionRadius() * std::sqrt(lps::surfaceArea(mesh.positions, mesh.triangles))
+    : 0.0;
+  if (geometry.exclusionDistance > 0.0)
+  {
+    geometry.oneRings = lps::buildOneRings(mesh.triangles, topology);
+  }
+  return true;
+}
+
+/// One NaN in the source's signature would make every distance NaN; one in the target's, that vertex's.
+bool finiteSignatures(vtkSignatureMatcher* self, const double* targetValues, std::size_t targetCount,
+  const double* sourceValues, std::size_t sourceCount)
+{
+  for (const auto& [values, count, which] :
+    { std::make_tuple(targetValues, targetCount, "target"), std::make_tuple(sourceValues, sourceCount, "source") })
+  {
+    if (!std::all_of(values, values + count, [](double v) { return std::isfinite(v); }))
+    {
+      vtkErrorWithObjectMacro(self,
+        "The " << which
+               << " signature has NaN or infinite values: recompute it on a mesh without "
+                  "NaN or Inf coordinates.");
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The outputs being filled: the χ² distance of every target point to each source (one component per source), and
+/// the candidates as points with their target id, distance, rank and source.
+struct MatchArrays
+{
+  vtkNew<vtkDoubleArray> distance;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkIdTypeArray> pointIds;
+  vtkNew<vtkDoubleArray> candidateDistances;
+  vtkNew<vtkIntArray> ranks;
+  vtkNew<vtkIdTypeArray> sourceIds;
+
+  MatchArrays(std::size_t points, std::size_t sources)
+  {
+    this->distance->SetName("ChiSquareDistance");
+    this->distance->SetNumberOfComponents(static_cast<int>(sources));
+    this->distance->SetNumberOfTuples(static_cast<vtkIdType>(points));
+    this->points->SetDataTypeToDouble();
+    this->pointIds->SetName("PointId");
+    this->candidateDistances->SetName("ChiSquareDistance");
+    this->ranks->SetName("Rank");
+    this->sourceIds->SetName("SourcePointId");
+  }
+
+  void attach(vtkPolyData* target, vtkPolyData* output, vtkPolyData* candidates) const
+  {
+    output->ShallowCopy(target);
+    output->GetPointData()->AddArray(this->distance);
+    output->GetPointData()->SetActiveScalars("ChiSquareDistance");
+    candidates->SetPoints(this->points);
+    vtkNew<vtkCellArray> vertices;
+    for (vtkIdType i = 0; i < this->points->GetNumberOfPoints(); ++i)
+    {
+      vertices->InsertNextCell(1, &i);
+    }
+    candidates->SetVerts(vertices);
+    candidates->GetPointData()->AddArray(this->pointIds);
+    candidates->GetPointData()->AddArray(this->candidateDistances);
+    candidates->GetPointData()->AddArray(this->ranks);
+    candidates->GetPointData()->AddArray(this->sourceIds);
+  }
+};
+
+/// The vertices that cannot be candidates of source point s: its geodesic ball on its own mesh (or s alone).
+std::vector<std::int32_t> excludedVertices(const TargetGeometry& geometry, vtkIdType s)
+{
+  std::vector<std::int32_t> excluded;
+  if (geometry.exclusionDistance > 0.0)
+  {
+    for (const lps::BallVertex& b : lps::geodesicBall(
+           geometry.mesh.positions, geometry.oneRings, static_cast<std::size_t>(s), geometry.exclusionDistance))
+    {
+      excluded.push_back(b.vertex);
+    }
+  }
+  else if (geometry.excludeSource)
+  {
+    excluded.push_back(static_cast<std::int32_t>(s));
+  }
+  return excluded;
+}
+} // namespace
+
 int vtkSignatureMatcher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -69,10 +280,7 @@ int vtkSignatureMatcher::RequestData(
   vtkPolyData* source =
     inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
   const bool sameMesh = source == nullptr;
-  if (sameMesh)
-  {
-    source = target;
-  }
+  source = sameMesh ? target : source;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* candidatesOut = vtkPolyData::GetData(outputVector, 1);
   if (!target || !output || !candidatesOut)
@@ -92,22 +300,8 @@ int vtkSignatureMatcher::RequestData(
     case lps::adapters::SerialOnly::Refused:
       return 0;
   }
-  if (this->NumberOfCandidates < 1)
+  if (!this->CheckParameters())
   {
-    vtkErrorMacro("NumberOfCandidates is " << this->NumberOfCandidates << "; set it to 1 or more (default 3).");
-    return 0;
-  }
-  if (!(this->MergeDistanceFactor >= 0.0) || !std::isfinite(this->MergeDistanceFactor))
-  {
-    vtkErrorMacro("MergeDistanceFactor is " << this->MergeDistanceFactor << "; set it to 0 or more (default 10).");
-    return 0;
-  }
-  if (!(this->ExclusionRadius >= 0.0) || !std::isfinite(this->ExclusionRadius))
-  {
-    vtkErrorMacro("ExclusionRadius is " << this->ExclusionRadius
-                                        << "; set it to 0 or more, a fraction of the square root of the surface "
-                                           "area (0 excludes the source point only; default "
-                                        << DefaultExclusionRadius << ").");
     return 0;
   }
   if (target->GetNumberOfPoints() == 0)
@@ -115,125 +309,39 @@ int vtkSignatureMatcher::RequestData(
     vtkWarningMacro("The target mesh is empty; the output is empty.");
     return 1;
   }
-  // No (or an empty) array selection means the default, ContextLPS.
   vtkDataArray* targetSignature = this->GetInputArrayToProcess(0, target);
-  targetSignature = targetSignature ? targetSignature : target->GetPointData()->GetArray("ContextLPS");
   vtkDataArray* sourceSignature = this->GetInputArrayToProcess(0, source);
-  sourceSignature = sourceSignature ? sourceSignature : source->GetPointData()->GetArray("ContextLPS");
-  if (!targetSignature || !sourceSignature)
+  if (!signatureArrays(this, target, source, targetSignature, sourceSignature))
   {
-    vtkErrorMacro("The " << (!targetSignature ? "target" : "source")
-                         << " mesh has no signature array to match (default ContextLPS): apply Context Signature "
-                            "first, or choose the array with SetInputArrayToProcess.");
     return 0;
   }
-  if (targetSignature->GetNumberOfComponents() != sourceSignature->GetNumberOfComponents())
+  std::vector<vtkIdType> sources;
+  switch (sourcePoints(this, inputVector[2], this->SourcePointIds, source, sources))
   {
-    vtkErrorMacro("The source signature has "
-      << sourceSignature->GetNumberOfComponents() << " components and the target's "
-      << targetSignature->GetNumberOfComponents() << ": compute both with the same levels and rings.");
-    return 0;
-  }
-  if (targetSignature->GetNumberOfTuples() != target->GetNumberOfPoints() ||
-    sourceSignature->GetNumberOfTuples() != source->GetNumberOfPoints())
-  {
-    vtkErrorMacro("The signature array must be a point array (one tuple per point).");
-    return 0;
-  }
-  std::vector<vtkIdType> sources = this->SourcePointIds;
-  if (inputVector[2]->GetNumberOfInformationObjects() > 0)
-  {
-    sources.clear();
-    vtkSelection* selection = vtkSelection::GetData(inputVector[2], 0);
-    if (!selection || !lps::adapters::selectedPointIds(selection, sources))
-    {
-      vtkErrorMacro("The selection must pick points by id (ParaView: Select Points On, or an ID selection of "
-                    "points); cell or frustum selections are not supported.");
-      return 0;
-    }
-    if (sources.empty())
-    {
-      vtkWarningMacro("The selection holds no points; the output is empty.");
+    case Sources::Ok:
+      break;
+    case Sources::Empty:
       return 1;
-    }
-  }
-  if (sources.empty())
-  {
-    sources.push_back(this->SourcePointId);
-  }
-  for (const vtkIdType id : sources)
-  {
-    if (id < 0 || id >= source->GetNumberOfPoints())
-    {
-      vtkErrorMacro("Source point " << id << " is out of range: the source mesh has " << source->GetNumberOfPoints()
-                                    << " points (ids 0.." << source->GetNumberOfPoints() - 1 << ").");
+    case Sources::Bad:
       return 0;
-    }
   }
-
-  lps::adapters::TriangleMeshView mesh;
-  try
+  TargetGeometry geometry;
+  if (!targetGeometry(this, target, sameMesh, geometry))
   {
-    mesh = lps::adapters::toTriangleMesh(target);
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("Cannot read the target mesh: " << e.what());
     return 0;
   }
-  // A NaN position makes the mean edge length, hence the merge distance, NaN: merging would silently stop.
-  if (!mesh.positions.allFinite())
-  {
-    vtkErrorMacro("The target mesh has NaN or infinite point coordinates; remove or fix those points first.");
-    return 0;
-  }
-  const lps::MeshTopology topology =
-    lps::buildMeshTopology(static_cast<std::size_t>(mesh.positions.rows()), mesh.triangles);
-  const double edge = mesh.triangles.rows() > 0 ? lps::meanEdgeLength(mesh.positions, mesh.triangles, topology) : 0.0;
-  const double mergeDistance = this->MergeDistanceFactor * edge;
-  // On its own mesh the source's neighbours look most like it; leave out its geodesic ball so that the candidates
-  // are other places (the mirror point of a symmetric shape). The radius scales with the shape, not the sampling.
-  const bool excludeSource = sameMesh && !this->IncludeSource;
-  const double exclusionDistance = excludeSource && mesh.triangles.rows() > 0
-    ? this->ExclusionRadius * std::sqrt(lps::surfaceArea(mesh.positions, mesh.triangles))
-    : 0.0;
-  const lps::SparseRows oneRings =
-    exclusionDistance > 0.0 ? lps::buildOneRings(mesh.triangles, topology) : lps::SparseRows{};
-
   const std::size_t n = static_cast<std::size_t>(target->GetNumberOfPoints());
   const std::size_t width = static_cast<std::size_t>(targetSignature->GetNumberOfComponents());
   std::vector<double> targetCopy, sourceCopy;
   const double* targetValues = lps::adapters::contiguousDoubles(targetSignature, targetCopy);
   const double* sourceValues = sameMesh ? targetValues : lps::adapters::contiguousDoubles(sourceSignature, sourceCopy);
-
-  auto distanceArray = vtkSmartPointer<vtkDoubleArray>::New();
-  distanceArray->SetName("ChiSquareDistance");
-  distanceArray->SetNumberOfComponents(static_cast<int>(sources.size()));
-  distanceArray->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  auto pointIds = vtkSmartPointer<vtkIdTypeArray>::New();
-  pointIds->SetName("PointId");
-  auto candidateDistances = vtkSmartPointer<vtkDoubleArray>::New();
-  candidateDistances->SetName("ChiSquareDistance");
-  auto ranks = vtkSmartPointer<vtkIntArray>::New();
-  ranks->SetName("Rank");
-  auto sourceIds = vtkSmartPointer<vtkIdTypeArray>::New();
-  sourceIds->SetName("SourcePointId");
-
-  // One NaN in the source's signature would make every distance NaN; one in the target's, that vertex's.
-  for (const auto& [values, count, which] : { std::make_tuple(targetValues, n * width, "target"),
-         std::make_tuple(sourceValues, static_cast<std::size_t>(source->GetNumberOfPoints()) * width, "source") })
+  if (!finiteSignatures(
+        this, targetValues, n * width, sourceValues, static_cast<std::size_t>(source->GetNumberOfPoints()) * width))
   {
-    if (!std::all_of(values, values + count, [](double v) { return std::isfinite(v); }))
-    {
-      vtkErrorMacro("The " << which
-                           << " signature has NaN or infinite values: recompute it on a mesh without "
-                              "NaN or Inf coordinates.");
-      return 0;
-    }
+    return 0;
   }
 
+  MatchArrays arrays(n, sources.size());
   std::vector<double> distances(n);
   const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
   for (std::size_t s = 0; s < sources.size(); ++s)
@@ -242,30 +350,17 @@ int vtkSignatureMatcher::RequestData(
       targetValues, n, width, sourceValues + static_cast<std::size_t>(sources[s]) * width, distances.data(), parallel);
     for (std::size_t i = 0; i < n; ++i)
     {
-      distanceArray->SetComponent(static_cast<vtkIdType>(i), static_cast<int>(s), distances[i]);
+      arrays.distance->SetComponent(static_cast<vtkIdType>(i), static_cast<int>(s), distances[i]);
     }
-    std::vector<std::int32_t> excluded;
-    if (exclusionDistance > 0.0)
-    {
-      for (const lps::BallVertex& b :
-        lps::geodesicBall(mesh.positions, oneRings, static_cast<std::size_t>(sources[s]), exclusionDistance))
-      {
-        excluded.push_back(b.vertex);
-      }
-    }
-    else if (excludeSource)
-    {
-      excluded.push_back(static_cast<std::int32_t>(sources[s]));
-    }
-    const std::vector<lps::Candidate> best =
-      lps::selectCandidates(distances, mesh.positions, this->NumberOfCandidates, mergeDistance, excluded);
+    const std::vector<lps::Candidate> best = lps::selectCandidates(distances, geometry.mesh.positions,
+      this->NumberOfCandidates, geometry.mergeDistance, excludedVertices(geometry, sources[s]));
     for (std::size_t r = 0; r < best.size(); ++r)
     {
-      points->InsertNextPoint(target->GetPoint(best[r].pointId));
-      pointIds->InsertNextValue(best[r].pointId);
-      candidateDistances->InsertNextValue(best[r].distance);
-      ranks->InsertNextValue(static_cast<int>(r + 1));
-      sourceIds->InsertNextValue(sources[s]);
+      arrays.points->InsertNextPoint(target->GetPoint(best[r].pointId));
+      arrays.pointIds->InsertNextValue(best[r].pointId);
+      arrays.candidateDistances->InsertNextValue(best[r].distance);
+      arrays.ranks->InsertNextValue(static_cast<int>(r + 1));
+      arrays.sourceIds->InsertNextValue(sources[s]);
     }
     this->UpdateProgress(static_cast<double>(s + 1) / sources.size());
     if (this->GetAbortExecute())
@@ -273,23 +368,31 @@ int vtkSignatureMatcher::RequestData(
       return 1;
     }
   }
-
-  output->ShallowCopy(target);
-  output->GetPointData()->AddArray(distanceArray);
-  output->GetPointData()->SetActiveScalars("ChiSquareDistance");
-
-  candidatesOut->SetPoints(points);
-  auto vertices = vtkSmartPointer<vtkCellArray>::New();
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-  {
-    vertices->InsertNextCell(1, &i);
-  }
-  candidatesOut->SetVerts(vertices);
-  candidatesOut->GetPointData()->AddArray(pointIds);
-  candidatesOut->GetPointData()->AddArray(candidateDistances);
-  candidatesOut->GetPointData()->AddArray(ranks);
-  candidatesOut->GetPointData()->AddArray(sourceIds);
+  arrays.attach(target, output, candidatesOut);
   return 1;
+}
+
+bool vtkSignatureMatcher::CheckParameters()
+{
+  if (this->NumberOfCandidates < 1)
+  {
+    vtkErrorMacro("NumberOfCandidates is " << this->NumberOfCandidates << "; set it to 1 or more (default 3).");
+    return false;
+  }
+  if (!(this->MergeDistanceFactor >= 0.0) || !std::isfinite(this->MergeDistanceFactor))
+  {
+    vtkErrorMacro("MergeDistanceFactor is " << this->MergeDistanceFactor << "; set it to 0 or more (default 10).");
+    return false;
+  }
+  if (!(this->ExclusionRadius >= 0.0) || !std::isfinite(this->ExclusionRadius))
+  {
+    vtkErrorMacro("ExclusionRadius is " << this->ExclusionRadius
+                                        << "; set it to 0 or more, a fraction of the square root of the surface "
+                                           "area (0 excludes the source point only; default "
+                                        << DefaultExclusionRadius << ").");
+    return false;
+  }
+  return true;
 }
 
 void vtkSignatureMatcher::PrintSelf(ostream& os, vtkIndent indent)

@@ -96,6 +96,8 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// NumberOfCandidates, MergeDistanceFactor and ExclusionRadius in range; false after reporting.
+  bool CheckParameters();
 
   vtkIdType SourcePointId = 0;
   std::vector<vtkIdType> SourcePointIds;

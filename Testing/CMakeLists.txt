@@ -148,6 +148,13 @@ add_test(NAME cli.segment_and_evaluate
 set_tests_properties(cli.segment_and_evaluate PROPERTIES
   ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "segment CLI ok" TIMEOUT 120 RESOURCE_LOCK x_display)
 
+# --robust through the CLI: the arrays and field data of the robust mode, its scale invariance against the default's,
+# match and segment on it, bad input.
+add_test(NAME cli.robust_mode
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_robust_cli.py")
+set_tests_properties(cli.robust_mode PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "robust CLI ok" TIMEOUT 120)
+
 # lps batch over a folder of good and bad meshes: statuses and summary.csv, SIGKILL and resume, a finished batch
 # rerun, two ranks by environment and by mpiexec (when installed), the bestview step (X display), bad arguments.
 add_test(NAME cli.batch

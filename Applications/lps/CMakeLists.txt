@@ -1,13 +1,16 @@
-# The command-line tool `lps` (build/bin/lps) and the image comparison used by the regression tests.
+# The command-line application `lps` (build/bin/lps): one file per command or shared step.
 add_executable(lps
   lps.cxx
   lpsBatchCommand.cxx
+  lpsBatchFiles.cxx
   lpsBestViewCommand.cxx
+  lpsChildProcess.cxx
   lpsEvaluateSegmentationCommand.cxx
   lpsMeshIO.cxx
   lpsMessages.cxx
   lpsOutputPaths.cxx
   lpsProgress.cxx
+  lpsRankBarrier.cxx
   lpsRender.cxx
   lpsSteps.cxx
   lpsVTPWriter.cxx)

@@ -13,9 +13,13 @@
 #include "lpsBatchCommand.h"
 
 #include "lpsArguments.h"
+#include "lpsBatchFiles.h"
 #include "lpsBestViewCommand.h"
+#include "lpsChildProcess.h"
 #include "lpsCsv.h"
 #include "lpsMeshIO.h"
+#include "lpsOutputPaths.h"
+#include "lpsRankBarrier.h"
 #include "lpsSteps.h"
 
 #include <vtkCellArray.h>
@@ -161,39 +165,6 @@ Steps parseSteps(const std::string& list)
   return steps;
 }
 
-/// This process's place among the ranks of mpiexec, from the launcher's environment (Open MPI, else PMI).
-struct Rank
-{
-  int index = 0;
-  int count = 1;
-};
-
-Rank rankFromEnvironment()
-{
-  for (const auto& [rankVariable, sizeVariable] :
-    { std::pair("OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"), std::pair("PMI_RANK", "PMI_SIZE") })
-  {
-    const char* rank = std::getenv(rankVariable);
-    const char* size = std::getenv(sizeVariable);
-    if (!rank || !size)
-    {
-      continue;
-    }
-    char* rankEnd = nullptr;
-    char* sizeEnd = nullptr;
-    const long index = std::strtol(rank, &rankEnd, 10);
-    const long count = std::strtol(size, &sizeEnd, 10);
-    if (*rank == '\0' || *rankEnd != '\0' || *size == '\0' || *sizeEnd != '\0' || count < 1 || index < 0 ||
-      index >= count)
-    {
-      throw std::runtime_error(
-        std::string(rankVariable) + "=" + rank + " and " + sizeVariable + "=" + size + " are not a rank and a size");
-    }
-    return { static_cast<int>(index), static_cast<int>(count) };
-  }
-  return {};
-}
-
 /// The options of one step under the names its own command reads: {batch name, step name} pairs.
 Arguments stepOptions(const Arguments& batch, const std::vector<std::pair<std::string, std::string>>& names)
 {
@@ -292,9 +263,7 @@ std::vector<MeshFile> listMeshes(const fs::path& folder)
   std::vector<MeshFile> meshes;
   for (const fs::directory_entry& entry : fs::directory_iterator(folder))
   {
-    std::string extension = entry.path().extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-      [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string extension = lowerExtension(entry.path().string());
     std::error_code ec;
     if (entry.is_regular_file(ec) &&
       std::find(MeshExtensions.begin(), MeshExtensions.end(), extension) != MeshExtensions.end())
@@ -329,112 +298,6 @@ std::vector<std::string> outputNames(const std::string& stem, const Steps& steps
     names.push_back(stem + "_bestview.json");
   }
   return names;
-}
-
-std::string temporaryName(const std::string& finalName)
-{
-  return "." + finalName + ".tmp-" + std::to_string(::getpid());
-}
-
-/// The temporaries that killed runs left in a folder, keyed by the path they were to be renamed to.
-std::multimap<std::string, fs::path> leftTemporaries(const fs::path& folder)
-{
-  std::multimap<std::string, fs::path> left;
-  std::error_code ec;
-  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec))
-  {
-    const std::string name = entry.path().filename().string();
-    const std::size_t mark = name.rfind(".tmp-");
-    const std::string pid = mark == std::string::npos ? "" : name.substr(mark + 5);
-    if (name.size() > 1 && name[0] == '.' && !pid.empty() &&
-      std::all_of(pid.begin(), pid.end(), [](unsigned char c) { return std::isdigit(c); }))
-    {
-      left.emplace((folder / name.substr(1, mark - 1)).string(), entry.path());
-    }
-  }
-  return left;
-}
-
-/// Files written under temporary names and renamed to their final names together once all are complete; what is
-/// not committed is removed.
-class PendingFiles
-{
-public:
-  explicit PendingFiles(fs::path folder)
-    : Folder(std::move(folder))
-  {
-  }
-  PendingFiles(const PendingFiles&) = delete;
-  PendingFiles& operator=(const PendingFiles&) = delete;
-  ~PendingFiles()
-  {
-    for (const auto& [temporary, final] : this->Files)
-    {
-      std::remove(temporary.c_str());
-    }
-  }
-
-  /// The temporary path to write finalName's content to.
-  std::string add(const std::string& finalName)
-  {
-    this->Files.emplace_back((this->Folder / temporaryName(finalName)).string(), (this->Folder / finalName).string());
-    return this->Files.back().first;
-  }
-
-  bool commit(std::string& error)
-  {
-    for (const auto& [temporary, final] : this->Files)
-    {
-      if (std::rename(temporary.c_str(), final.c_str()) != 0)
-      {
-        error = "cannot rename '" + temporary + "' to '" + final + "': " + std::strerror(errno);
-        return false;
-      }
-    }
-    this->Files.clear();
-    return true;
-  }
-
-private:
-  fs::path Folder;
-  std::vector<std::pair<std::string, std::string>> Files;
-};
-
-bool writeTextFile(const std::string& path, const std::string& text)
-{
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out)
-  {
-    std::cerr << "lps: error: cannot write '" << path << "'\n";
-  }
-  return static_cast<bool>(out);
-}
-
-/// Writes one small file through a temporary name (the records and rows); false (message on stderr) on failure.
-bool writeTextFileAtomically(const fs::path& folder, const std::string& finalName, const std::string& text)
-{
-  PendingFiles file(folder);
-  std::string error;
-  if (!writeTextFile(file.add(finalName), text) || !file.commit(error))
-  {
-    std::cerr << "lps: error: " << error << "\n";
-    return false;
-  }
-  return true;
-}
-
-std::optional<std::string> readTextFile(const fs::path& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 /// One line of summary.csv.
@@ -492,36 +355,6 @@ std::string recordKey(const MeshFile& mesh, const Pipeline& pipeline)
 
 /// What lps prints on std::cerr while one mesh is computed (the helpers report there), kept for the summary's
 /// error column and printed after the mesh's progress line so that it does not break the progress bar.
-class StderrCapture
-{
-public:
-  StderrCapture()
-    : Saved(std::cerr.rdbuf(this->Buffer.rdbuf()))
-  {
-  }
-  StderrCapture(const StderrCapture&) = delete;
-  StderrCapture& operator=(const StderrCapture&) = delete;
-  ~StderrCapture() { std::cerr.rdbuf(this->Saved); }
-
-  std::vector<std::string> lines() const
-  {
-    std::vector<std::string> lines;
-    std::istringstream text(this->Buffer.str());
-    for (std::string line; std::getline(text, line);)
-    {
-      if (!line.empty())
-      {
-        lines.push_back(line);
-      }
-    }
-    return lines;
-  }
-
-private:
-  std::ostringstream Buffer;
-  std::streambuf* Saved;
-};
-
 /// The messages of a failed mesh as one line: "lps: error: " dropped, "warning: " kept.
 std::string joinedMessages(const std::vector<std::string>& lines)
 {
@@ -540,45 +373,6 @@ std::string joinedMessages(const std::vector<std::string>& lines)
     joined += (joined.empty() ? "" : "; ") + message;
   }
   return joined;
-}
-
-/// Writes all of text to fd (a pipe), however the kernel splits it; stops when the reader is gone.
-void writeAll(int fd, const std::string& text)
-{
-  std::size_t done = 0;
-  while (done < text.size())
-  {
-    const ssize_t written = ::write(fd, text.data() + done, text.size() - done);
-    if (written < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (written <= 0)
-    {
-      return;
-    }
-    done += static_cast<std::size_t>(written);
-  }
-}
-
-/// Everything fd (a pipe) gives until its writer closes it.
-std::string readAll(int fd)
-{
-  std::string text;
-  char buffer[4096];
-  while (true)
-  {
-    const ssize_t got = ::read(fd, buffer, sizeof buffer);
-    if (got < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (got <= 0)
-    {
-      return text;
-    }
-    text.append(buffer, static_cast<std::size_t>(got));
-  }
 }
 
 std::string reportLine(const std::string& key, const std::string& value)
@@ -770,83 +564,6 @@ private:
   int Computed = 0;
   double ComputedSeconds = 0.0;
   int StageReport = -1;
-};
-
-/// Lets a rank exit only when every rank of its launch has computed its meshes. Launchers (Open MPI's mpiexec,
-/// MPICH's) abort the whole job as soon as one process exits non-zero, which would cut the other ranks short.
-/// Each rank holds a shared flock on .lps-batch/ranks.lock while it computes, then waits for the exclusive one
-/// and writes summary.csv under it: the last to get it has every rank's rows. Where the launcher names the job
-/// (PMIX_NAMESPACE, Open MPI's jobid), each rank also registers in .lps-batch/job-ID/ and waits for all of them
-/// first, so that a rank which starts late cannot be overtaken before it has taken its shared lock.
-class RankBarrier
-{
-public:
-  RankBarrier(const fs::path& records, const Rank& rank, std::ostream& terminal)
-    : Lock(::open((records / "ranks.lock").c_str(), O_RDWR | O_CREAT, 0644))
-    , Ranks(rank.count)
-    , Terminal(terminal)
-  {
-    if (this->Lock < 0 || ::flock(this->Lock, LOCK_SH) != 0)
-    {
-      throw std::runtime_error("cannot lock '" + (records / "ranks.lock").string() + "': " + std::strerror(errno));
-    }
-    const char* job = std::getenv("PMIX_NAMESPACE");
-    job = job ? job : std::getenv("OMPI_MCA_ess_base_jobid");
-    if (rank.count > 1 && job && *job)
-    {
-      std::string name = job;
-      std::replace_if(
-        name.begin(), name.end(), [](unsigned char c) { return !std::isalnum(c); }, '_');
-      this->JobFolder = records / ("job-" + name);
-      std::error_code ec;
-      fs::create_directories(this->JobFolder, ec);
-      std::ofstream(this->JobFolder / ("rank-" + std::to_string(rank.index)));
-    }
-  }
-  RankBarrier(const RankBarrier&) = delete;
-  RankBarrier& operator=(const RankBarrier&) = delete;
-  ~RankBarrier() { ::close(this->Lock); }
-
-  void waitForAllRanks()
-  {
-    if (!this->JobFolder.empty())
-    {
-      const auto start = Clock::now();
-      int registered = 0;
-      while ((registered = this->registeredRanks()) < this->Ranks && secondsSince(start) < 600)
-      {
-        ::usleep(50000);
-      }
-      if (registered < this->Ranks)
-      {
-        this->Terminal << "lps: warning: only " << registered << " of " << this->Ranks
-                       << " ranks started in 10 minutes; writing the summary without waiting for the others\n";
-      }
-    }
-    ::flock(this->Lock, LOCK_EX); // converting gives the shared lock up first, so two waiting ranks cannot deadlock
-    if (!this->JobFolder.empty())
-    {
-      std::error_code ec;
-      fs::remove_all(this->JobFolder, ec); // every rank is past its wait now: none reads the folder again
-    }
-  }
-
-private:
-  int registeredRanks() const
-  {
-    std::error_code ec;
-    int count = 0;
-    for (auto it = fs::directory_iterator(this->JobFolder, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
-    {
-      ++count;
-    }
-    return count;
-  }
-
-  int Lock;
-  int Ranks;
-  std::ostream& Terminal;
-  fs::path JobFolder;
 };
 
 class Batch

@@ -1,7 +1,8 @@
 // lps-benchmark: wall times of the product's filters on generated and given meshes, one printed line per figure.
 //
 //   build/bin/lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] [--repeat R]
-//                           [--spectral-limit 200000] [--bestview-limit 200000] [--eigenpairs 100]
+//                           [--spectral-limit 200000] [--bestview-limit 200000] [--robust-limit 200000]
+//                           [--eigenpairs 100]
 //                           [--write-meshes DIR] [MESH ...]
 //                           [--psb DIR --lps build/bin/lps [--cgal build-cgal/cgal-sdf-segment]]
 //
@@ -13,6 +14,7 @@
 #include "MeshTopology.h"
 
 #include "vtkBestViewSelector.h"
+#include "vtkContextSignature.h"
 #include "vtkHeatKernelSignature.h"
 #include "vtkLabelSwopSegmentation.h"
 #include "vtkLaplacianPyramidSignature.h"
@@ -135,6 +137,7 @@ struct Options
 {
   std::size_t spectralLimit = 200000; ///< HKS/WKS are skipped on larger meshes
   std::size_t bestViewLimit = 200000; ///< best-view selection is skipped on larger meshes
+  std::size_t robustLimit = 200000;   ///< the robust mode is skipped on larger meshes
   int eigenpairs = 100;
   std::vector<std::size_t> sizes{ 10000, 100000, 1000000 };
   int levels = 30;
@@ -284,6 +287,34 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
     std::printf("  chi-square query against all %lld vertices: %.3f s (best of %d)\n", static_cast<long long>(n),
       bestQuery, options.repeat);
   }
+  // The robust mode beside the default (its own defaults: 16 implicit heat steps, 8 context scales), as the filters
+  // run it: the signature builds and factors its operators, the context then reuses nothing. One run each, for
+  // they take seconds at 100k vertices.
+  if (static_cast<std::size_t>(n) <= options.robustLimit)
+  {
+    auto robust = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+    robust->SetRobust(true);
+    robust->SetInputData(mesh);
+    Clock::time_point start = Clock::now();
+    robust->Update();
+    const double robustSignature = since(start);
+    auto robustContext = vtkSmartPointer<vtkContextSignature>::New();
+    robustContext->SetRobust(true);
+    robustContext->SetInputConnection(robust->GetOutputPort());
+    start = Clock::now();
+    robustContext->Update();
+    const double robustContextSeconds = since(start);
+    vtkDataArray* values = robustContext->GetOutput()->GetPointData()->GetArray("ContextLPS");
+    std::printf("  robust 3DLPS (%d levels, %d values per vertex): %.3f s (one run)\n",
+      robust->GetRobustNumberOfLevels(), robust->GetOutput()->GetPointData()->GetArray("LPS")->GetNumberOfComponents(),
+      robustSignature);
+    std::printf("  robust Context (%d scales, %d values per vertex) on it: %.3f s (one run)\n",
+      robustContext->GetRobustNumberOfScales(), values ? values->GetNumberOfComponents() : 0, robustContextSeconds);
+  }
+  else
+  {
+    std::printf("  robust 3DLPS and Context: skipped above %zu vertices (--robust-limit)\n", options.robustLimit);
+  }
   Figures figures{ n, best, 0.0 };
   if (static_cast<std::size_t>(n) <= options.spectralLimit && options.eigenpairs < n)
   {
@@ -414,6 +445,10 @@ int main(int argc, char** argv)
     {
       options.spectralLimit = std::stoul(argv[++i]);
     }
+    else if (arg == "--robust-limit" && hasValue)
+    {
+      options.robustLimit = std::stoul(argv[++i]);
+    }
     else if (arg == "--bestview-limit" && hasValue)
     {
       options.bestViewLimit = std::stoul(argv[++i]);
@@ -441,7 +476,8 @@ int main(int argc, char** argv)
     else if (arg == "--help" || arg == "-h")
     {
       std::printf("usage: lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] "
-                  "[--repeat 3] [--spectral-limit 200000] [--bestview-limit 200000] [--eigenpairs 100] [--write-meshes "
+                  "[--repeat 3] [--spectral-limit 200000] [--bestview-limit 200000] [--robust-limit 200000] "
+                  "[--eigenpairs 100] [--write-meshes "
                   "DIR] [MESH.off ...] [--psb DIR [--lps build/bin/lps] "
                   "[--cgal build-cgal/cgal-sdf-segment]]\n");
       return 0;

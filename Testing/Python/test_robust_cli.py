@@ -1,0 +1,97 @@
+"""--robust on the command line: lps signature and lps context write the robust arrays under their usual names with
+the mode in field data, the robust context does not change when the mesh is scaled (its scales are in surface
+units) while the default's does, and match and segment run on it; bad input still exits non-zero."""
+import os
+import subprocess
+
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+lps = os.environ["LPS_BINARY"]
+data = os.environ["LPS_TEST_DATA"]
+temp = os.environ["LPS_TEST_TEMP"]
+os.makedirs(temp, exist_ok=True)
+bunny = os.path.join(data, "bunny_npm.off")
+
+
+def run(*args, expect=0):
+    result = subprocess.run([lps, *args], capture_output=True, text=True)
+    if expect == "fail":
+        assert result.returncode != 0, f"{args} should fail:\n{result.stdout}"
+        assert "lps: error:" in result.stderr, f"{args}: no message on stderr:\n{result.stderr}"
+    else:
+        assert result.returncode == expect, f"{args} exit {result.returncode}:\n{result.stderr}"
+    return result
+
+
+def read(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def field(mesh, name):
+    array = mesh.GetFieldData().GetArray(name)
+    return None if array is None else array.GetTuple1(0)
+
+
+# The robust signature: 16 levels, each split into its positive and negative part.
+signature = os.path.join(temp, "robust_signature.vtp")
+run("signature", bunny, "--robust", "-o", signature, "--quiet")
+mesh = read(signature)
+assert mesh.GetPointData().GetArray("LPS").GetNumberOfComponents() == 32
+assert field(mesh, "LPSRobust") == 1.0
+default = os.path.join(temp, "default_signature.vtp")
+run("signature", bunny, "-o", default, "--quiet")
+assert read(default).GetPointData().GetArray("LPS").GetNumberOfComponents() == 30
+assert field(read(default), "LPSRobust") in (None, 0.0)
+
+# The robust context (8 heat scales + the signature itself: 32 x 9 values), and its scale invariance.
+with open(bunny) as off:
+    lines = [line for line in off.read().split("\n")]
+vertices = int(lines[1].split()[0])
+scaled_off = os.path.join(temp, "bunny_x10.off")
+with open(scaled_off, "w") as out:
+    out.write("\n".join(lines[:2]) + "\n")
+    for line in lines[2:2 + vertices]:
+        out.write(" ".join(repr(10.0 * float(x)) for x in line.split()) + "\n")
+    out.write("\n".join(lines[2 + vertices:]))
+contexts = {}
+for mode in ("robust", "default"):
+    for name, path in (("x1", bunny), ("x10", scaled_off)):
+        out = os.path.join(temp, f"context_{mode}_{name}.vtp")
+        run("context", path, "-o", out, "--quiet", *(["--robust"] if mode == "robust" else []))
+        contexts[mode, name] = vtk_to_numpy(read(out).GetPointData().GetArray("ContextLPS"))
+assert contexts["robust", "x1"].shape == (1839, 288), contexts["robust", "x1"].shape
+assert field(read(os.path.join(temp, "context_robust_x1.vtp")), "ContextRobust") == 1.0
+
+
+def relative(a, b):
+    return float(((a - b) ** 2).sum() ** 0.5 / (b ** 2).sum() ** 0.5)
+
+
+robust_change = relative(contexts["robust", "x10"], contexts["robust", "x1"])
+default_change = relative(contexts["default", "x10"], contexts["default", "x1"])
+print(f"scaling the bunny by 10 changes the robust context by {robust_change:.1e}, the default by {default_change:.2f}")
+assert robust_change < 1e-6, robust_change
+assert default_change > 1.0, default_change
+
+# Consumers of the signature run on the robust one.
+run("match", bunny, "--point", "100", "--robust", "-o", os.path.join(temp, "robust_match.vtp"), "--candidates",
+    os.path.join(temp, "robust_candidates.csv"), "--quiet")
+assert len(open(os.path.join(temp, "robust_candidates.csv")).read().strip().split("\n")) >= 2
+cup = os.path.join(data, "psb_cup_21.off")
+out = run("segment", cup, "-n", "2", "--robust", "-o", os.path.join(temp, "robust_cup.vtp"), "--quiet").stdout
+assert "segments 2 " in out, out
+
+# Bad input stays an error in the robust mode.
+empty = os.path.join(temp, "no_triangles.off")
+with open(empty, "w") as f:
+    f.write("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
+run("context", empty, "--robust", "-o", os.path.join(temp, "x.vtp"), expect="fail")
+nan = os.path.join(temp, "nan.off")
+with open(nan, "w") as f:
+    f.write("OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n")
+run("signature", nan, "--robust", "-o", os.path.join(temp, "x.vtp"), expect="fail")
+print("robust CLI ok")
