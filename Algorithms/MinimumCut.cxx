@@ -78,13 +78,39 @@ bool MinimumCut::residualTowards(std::int32_t arc, std::int8_t tree) const
   return this->Capacity[tree == SourceTree ? arc : arc ^ 1] > this->Tolerance;
 }
 
-bool MinimumCut::rooted(std::int32_t v) const
+std::int32_t MinimumCut::rootDepth(std::int32_t v)
 {
-  while (this->Parent[v] >= 0)
+  // Walks up from v until a terminal, an orphan, or a node already checked since the last augmentation (Stamp ==
+  // Time, whose Depth is then exact); then stamps the path with its depths, so that later walks stop early
+  // (Boykov and Kolmogorov's timestamps: without them each check costs the tree's depth).
+  std::int32_t steps = 0, depth = -1;
+  for (std::int32_t u = v;; u = this->To[this->Parent[u]], ++steps)
   {
-    v = this->To[this->Parent[v]];
+    if (this->Stamp[u] == this->Time)
+    {
+      depth = this->Depth[u] + steps;
+      break;
+    }
+    if (this->Parent[u] == TerminalParent)
+    {
+      depth = steps + 1;
+      break;
+    }
+    if (this->Parent[u] == NoParent)
+    {
+      return -1;
+    }
   }
-  return this->Parent[v] == TerminalParent;
+  for (std::int32_t u = v, d = depth; this->Stamp[u] != this->Time; u = this->To[this->Parent[u]], --d)
+  {
+    this->Stamp[u] = this->Time;
+    this->Depth[u] = d;
+    if (this->Parent[u] == TerminalParent)
+    {
+      break;
+    }
+  }
+  return depth;
 }
 
 void MinimumCut::augment(std::int32_t middle)
@@ -163,17 +189,32 @@ void MinimumCut::adopt(std::int32_t p)
   if (fromTerminal)
   {
     this->Parent[p] = TerminalParent;
+    this->Stamp[p] = this->Time;
+    this->Depth[p] = 1;
     return;
   }
+  // The new parent: of p's neighbours in its tree that reach p and are still rooted, the one nearest its terminal.
+  std::int32_t best = -1, bestDepth = std::numeric_limits<std::int32_t>::max();
   for (std::int32_t arc = this->Head[p]; arc >= 0; arc = this->Next[arc])
   {
     const std::int32_t q = this->To[arc];
     // q can be p's parent when q reaches p: along q → p (the twin) in the source tree, p → q in the sink tree.
-    if (this->Tree[q] == tree && this->residualTowards(arc ^ 1, tree) && this->rooted(q))
+    if (this->Tree[q] == tree && this->residualTowards(arc ^ 1, tree))
     {
-      this->Parent[p] = arc;
-      return;
+      const std::int32_t depth = this->rootDepth(q);
+      if (depth >= 0 && depth < bestDepth)
+      {
+        best = arc;
+        bestDepth = depth;
+      }
     }
+  }
+  if (best >= 0)
+  {
+    this->Parent[p] = best;
+    this->Stamp[p] = this->Time;
+    this->Depth[p] = bestDepth + 1;
+    return;
   }
   this->Tree[p] = Free;
   for (std::int32_t arc = this->Head[p]; arc >= 0; arc = this->Next[arc])
@@ -217,6 +258,9 @@ double MinimumCut::solve()
   this->Tree.assign(nodes, Free);
   this->Parent.assign(nodes, NoParent);
   this->Active.assign(nodes, 0);
+  this->Stamp.assign(nodes, 0);
+  this->Depth.assign(nodes, 0);
+  this->Time = 1;
   this->Queue.clear();
   for (std::size_t v = 0; v < nodes; ++v)
   {
@@ -224,6 +268,8 @@ double MinimumCut::solve()
     {
       this->Tree[v] = this->Terminal[v] > 0.0 ? SourceTree : SinkTree;
       this->Parent[v] = TerminalParent;
+      this->Stamp[v] = this->Time;
+      this->Depth[v] = 1;
       this->Active[v] = 1;
       this->Queue.push_back(static_cast<std::int32_t>(v));
     }
@@ -251,6 +297,8 @@ double MinimumCut::solve()
       {
         this->Tree[q] = this->Tree[p];
         this->Parent[q] = arc ^ 1;
+        this->Stamp[q] = this->Stamp[p];
+        this->Depth[q] = this->Depth[p] + 1;
         if (!this->Active[q])
         {
           this->Active[q] = 1;
@@ -270,6 +318,7 @@ double MinimumCut::solve()
     }
     // Augment, then re-adopt the orphans; p stays at the front, as it may meet the other tree again.
     this->augment(middle);
+    ++this->Time; // depths stamped before this augmentation may be stale now
     while (!this->Orphans.empty())
     {
       const std::int32_t orphan = this->Orphans.back();

@@ -42,7 +42,8 @@ private:
   static constexpr std::int32_t TerminalParent = -1, NoParent = -2;
 
   bool residualTowards(std::int32_t arc, std::int8_t tree) const;
-  bool rooted(std::int32_t v) const;
+  /// The distance from v to its tree's terminal along parents, or -1 when the path ends at an orphan.
+  std::int32_t rootDepth(std::int32_t v);
   void augment(std::int32_t middle);
   void adopt(std::int32_t orphan);
 
@@ -54,7 +55,9 @@ private:
   std::vector<double> FromSource, ToSink; // terminal capacities; solve() nets them into Terminal
   std::vector<double> Terminal;           // > 0: residual from the source, < 0: residual to the sink
   std::vector<std::int8_t> Tree;
-  std::vector<std::int32_t> Parent; // the arc from a node to its parent, TerminalParent or NoParent
+  std::vector<std::int32_t> Parent;       // the arc from a node to its parent, TerminalParent or NoParent
+  std::vector<std::int32_t> Stamp, Depth; // when Depth was last known right, and its value
+  std::int32_t Time = 0;
   std::vector<std::int32_t> Orphans;
   std::vector<char> Active;
   std::vector<std::int32_t> Queue;

@@ -21,6 +21,7 @@ struct DualGraph
   std::vector<std::int64_t> start; // faces + 1
   std::vector<std::int32_t> neighbour;
   std::vector<double> distance, cut;
+  double meanEdgeLength = 0.0; ///< over the mesh's distinct edges
 };
 
 struct FaceGeometry
@@ -102,6 +103,8 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
     double cut;
   };
   std::vector<Link> links;
+  double edgeLengthSum = 0.0;
+  std::size_t edges = 0;
   for (std::size_t i = 0; i < sides.size();)
   {
     std::size_t j = i;
@@ -110,6 +113,8 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
       ++j;
     }
     const double length = (positions.row(sides[i].lo) - positions.row(sides[i].hi)).norm();
+    edgeLengthSum += length;
+    ++edges;
     const bool manifold = j - i == 2 && sides[i].forward != sides[i + 1].forward && sides[i].face != sides[i + 1].face;
     for (std::size_t p = i; p < j; ++p)
     {
@@ -126,6 +131,7 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
     i = j;
   }
   DualGraph graph;
+  graph.meanEdgeLength = edges > 0 ? edgeLengthSum / static_cast<double>(edges) : 0.0;
   graph.start.assign(faces + 1, 0);
   for (const Link& link : links)
   {
@@ -394,12 +400,12 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
   const std::vector<std::int64_t>& connectivity, const Points& positions, const std::vector<std::int32_t>& faceLabel,
   const BoundarySmoothingOptions& options)
 {
-  if (!(options.reach > 0.0) || !std::isfinite(options.reach) || !(options.smoothness > 0.0) ||
-    !std::isfinite(options.smoothness) || !(options.creaseAngle > 0.0) || !std::isfinite(options.creaseAngle) ||
-    options.cycles < 1)
+  if (!(options.reach > 0.0) || !std::isfinite(options.reach) || !(options.reachCapEdges > 0.0) ||
+    !(options.smoothness > 0.0) || !std::isfinite(options.smoothness) || !(options.creaseAngle > 0.0) ||
+    !std::isfinite(options.creaseAngle) || options.cycles < 1)
   {
-    throw std::invalid_argument("boundary smoothing needs reach > 0, smoothness > 0, crease angle > 0 (all finite) "
-                                "and cycles ≥ 1");
+    throw std::invalid_argument("boundary smoothing needs reach > 0, a reach cap > 0, smoothness > 0, crease angle > 0 "
+                                "(all finite but the cap) and cycles ≥ 1");
   }
   const std::size_t faces = offsets.empty() ? 0 : offsets.size() - 1;
   if (faceLabel.size() != faces ||
@@ -442,9 +448,13 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
   {
     return faceLabel;
   }
-  const double reach = options.reach * std::sqrt(area);
-  const double lambda = options.smoothness * reach;
   const DualGraph graph = dualGraph(offsets, connectivity, positions, geometry, options.creaseAngle);
+  const double reach = std::min(options.reach * std::sqrt(area), options.reachCapEdges * graph.meanEdgeLength);
+  const double lambda = options.smoothness * reach;
+  if (!(reach > 0.0))
+  {
+    return faceLabel;
+  }
   const auto candidates = candidateLabels(graph, geometry, faceLabel, labels, reach);
   std::vector<std::int32_t> label(faceLabel);
   double current = energy(graph, candidates, faceLabel, label, lambda);

@@ -11,7 +11,9 @@
 //             the dual graph (centroid to centroid); faces farther than R from k cannot take k, nor faces deeper
 //             than half their own segment's depth (the largest distance from one of its faces to another
 //             segment), so that no segment vanishes
-//   R         the reach, a fraction of √(total area): how far a boundary may move
+//   R         the reach, a fraction of √(total area): how far a boundary may move; at most 32 mean edge lengths,
+//             so that the cost stays linear in the faces on fine meshes (the cap binds above about 90k
+//             faces: on the 57 Princeton benchmark models, at most 54,874 faces, it never does)
 //   ℓ_fg, θ_fg the length of the edge faces f and g share and its concave dihedral angle (0 where convex, flat,
 //             at a border, non-manifold or inconsistently oriented)
 //   κ, θ0     how much a boundary's length costs against moving it, and the angle that makes an edge e times cheaper
@@ -31,10 +33,11 @@ namespace lps
 
 struct BoundarySmoothingOptions
 {
-  double reach = 0.16;       ///< R / √(total area), > 0
-  double smoothness = 2.0;   ///< κ > 0
-  double creaseAngle = 0.26; ///< θ0 in radians (15°), > 0
-  int cycles = 4;            ///< at most this many passes over the labels, ≥ 1
+  double reach = 0.16;         ///< R / √(total area), > 0
+  double reachCapEdges = 32.0; ///< R is at most this many mean edge lengths (> 0; infinity: no cap)
+  double smoothness = 2.0;     ///< κ > 0
+  double creaseAngle = 0.26;   ///< θ0 in radians (15°), > 0
+  int cycles = 4;              ///< at most this many passes over the labels, ≥ 1
 };
 
 /// Moves segment boundaries towards short, concave paths within the reach (see above).

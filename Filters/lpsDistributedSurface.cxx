@@ -87,6 +87,17 @@ bool ProcessGroup::all(bool value) const
   return result == 1;
 }
 
+bool ProcessGroup::allOrReport(vtkAlgorithm* filter, bool ok, const char* failed) const
+{
+  const bool every = this->all(ok);
+  if (!every && ok)
+  {
+    vtkErrorWithObjectMacro(
+      filter, "Another process " << failed << " (see its message); process " << this->Rank << " stops too.");
+  }
+  return every;
+}
+
 double ProcessGroup::sum(double value) const
 {
   if (this->Size == 1)
@@ -340,19 +351,12 @@ bool DistributedSurface::build(vtkAlgorithm* filter, vtkPolyData* piece, vtkMult
       }
     }
   }
-  if (!group.all(problem.empty()))
+  if (!problem.empty())
   {
-    if (!problem.empty())
-    {
-      vtkErrorWithObjectMacro(filter, "Process " << rank << " of " << size << ": " << problem << ".");
-    }
-    else
-    {
-      vtkErrorWithObjectMacro(filter,
-        "Another process could not use its piece of the mesh (see its message); "
-        "process "
-          << rank << " stops too.");
-    }
+    vtkErrorWithObjectMacro(filter, "Process " << rank << " of " << size << ": " << problem << ".");
+  }
+  if (!group.allOrReport(filter, problem.empty(), "could not use its piece of the mesh"))
+  {
     return false;
   }
   const bool givenIds = group.all(idArray != nullptr);

@@ -41,6 +41,9 @@ public:
 
   /// True on every process when value is true on every process.
   bool all(bool value) const;
+  /// all(ok), and where this process was ok but another was not, an error on filter: "Another process <failed>
+  /// (see its message); process R stops too." (the process that failed has reported why). Collective.
+  bool allOrReport(vtkAlgorithm* filter, bool ok, const char* failed) const;
   double sum(double value) const;
   std::int64_t sum(std::int64_t value) const;
   /// values[r] of process r, on every process.

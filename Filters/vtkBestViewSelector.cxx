@@ -715,15 +715,7 @@ int vtkBestViewSelector::RequestDistributed(
   }
   surface.finishHalo(); // no halo beyond the owned vertices' triangles: only completePiece's plan
   const lps::adapters::ProcessGroup& group = surface.group();
-  const auto allOrReport = [&](bool ok) {
-    const bool all = group.all(ok);
-    if (!all && ok)
-    {
-      vtkErrorMacro("Another process could not run best-view selection (see its message); process " << group.rank()
-                                                                                                    << " stops too.");
-    }
-    return all;
-  };
+  const auto allOrReport = [&](bool ok) { return group.allOrReport(this, ok, "could not run best-view selection"); };
 
   // f at the owned vertices (local rows [0, owned)): read at their piece rows, or the rank sum of the whole mesh.
   // A process without points (D3 leaves some empty) has no arrays to read, and nothing to score.

@@ -156,9 +156,9 @@ int vtkContextSignature::RequestData(
                                    "coordinates.");
     usable = false;
   }
-  if (distributed && !lps::adapters::ProcessGroup(this->Controller).all(usable) && usable)
+  if (distributed &&
+    !lps::adapters::ProcessGroup(this->Controller).allOrReport(this, usable, "has no usable signature array"))
   {
-    vtkErrorMacro("Another process has no usable signature array (see its message); this process stops too.");
     return 0;
   }
   if (!usable)

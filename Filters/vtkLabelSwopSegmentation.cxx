@@ -503,9 +503,9 @@ int vtkLabelSwopSegmentation::RequestData(
     }
     return true;
   }();
-  if (distributed && !lps::adapters::ProcessGroup(this->Controller).all(usable) && usable)
+  if (distributed &&
+    !lps::adapters::ProcessGroup(this->Controller).allOrReport(this, usable, "has no usable signature level"))
   {
-    vtkErrorMacro("Another process has no usable signature level (see its message); this process stops too.");
     return 0;
   }
   if (!usable)

@@ -68,12 +68,12 @@ private:
   std::vector<std::pair<std::string, std::string>> Files;
 };
 
-
 /// Writes text to path; false (message on stderr) on failure.
 bool writeTextFile(const std::string& path, const std::string& text);
 
 /// Writes one small file through a temporary name (the records and rows); false (message on stderr) on failure.
-bool writeTextFileAtomically(const std::filesystem::path& folder, const std::string& finalName, const std::string& text);
+bool writeTextFileAtomically(
+  const std::filesystem::path& folder, const std::string& finalName, const std::string& text);
 
 /// The whole content of a file, or nothing when it cannot be read.
 std::optional<std::string> readTextFile(const std::filesystem::path& path);

@@ -18,7 +18,6 @@ struct Rank
   int count = 1;
 };
 
-
 /// The rank from OMPI_COMM_WORLD_RANK/SIZE, else PMI_RANK/SIZE, else 0 of 1. Throws std::runtime_error when the
 /// variables are set but are not a rank below a size ≥ 1.
 Rank rankFromEnvironment();

@@ -212,7 +212,8 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
       bestSegmentation = std::min(bestSegmentation, since(start));
     }
     const double faces = static_cast<double>(mesh->GetNumberOfCells());
-    std::printf("  label-swop segmentation (n = 8, h = 15, nr = 3) on the signature: %.3f s (best of %d), "
+    std::printf("  label-swop segmentation (n = 8, h = 15, nr = 3, the filter's default boundary smoothing) on the "
+                "signature: %.3f s (best of %d), "
                 "%.3f s per 100k faces\n",
       bestSegmentation, options.repeat, bestSegmentation * 1e5 / faces);
   }
