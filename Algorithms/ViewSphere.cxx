@@ -42,7 +42,7 @@ bool isIcosahedronSize(int count, int& levels)
 }
 } // namespace
 
-std::vector<Eigen::Vector3d> icosahedronDirections(int levels)
+void subdividedIcosahedron(int levels, Points& positions, Triangles& triangles)
 {
   if (levels < 0 || levels > 7)
   {
@@ -85,7 +85,29 @@ std::vector<Eigen::Vector3d> icosahedronDirections(int levels)
     }
     f.swap(next);
   }
-  return p;
+  positions.resize(static_cast<Eigen::Index>(p.size()), 3);
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    positions.row(static_cast<Eigen::Index>(i)) = p[i].transpose();
+  }
+  triangles.resize(static_cast<Eigen::Index>(f.size()), 3);
+  for (std::size_t i = 0; i < f.size(); ++i)
+  {
+    triangles.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
+  }
+}
+
+std::vector<Eigen::Vector3d> icosahedronDirections(int levels)
+{
+  Points positions;
+  Triangles triangles;
+  subdividedIcosahedron(levels, positions, triangles);
+  std::vector<Eigen::Vector3d> directions(static_cast<std::size_t>(positions.rows()));
+  for (Eigen::Index i = 0; i < positions.rows(); ++i)
+  {
+    directions[static_cast<std::size_t>(i)] = positions.row(i).transpose();
+  }
+  return directions;
 }
 
 std::vector<Eigen::Vector3d> fibonacciDirections(int count)

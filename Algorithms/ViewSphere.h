@@ -18,6 +18,11 @@
 namespace lps
 {
 
+/// The icosahedron subdivided `levels` times (each triangle split in 4 at its edge midpoints, new vertices pushed
+/// onto the unit sphere): 10·4^levels + 2 unit vertices and 20·4^levels triangles, outward-oriented.
+/// Throws std::invalid_argument for levels outside 0..7.
+void subdividedIcosahedron(int levels, Points& positions, Triangles& triangles);
+
 /// Unit directions of the icosahedron subdivided `levels` times (1→4 midpoint split, projected on the sphere):
 /// 10·4^levels + 2 directions (12, 42, 162, 642, 2562 for levels 0..4), nearly evenly spread.
 std::vector<Eigen::Vector3d> icosahedronDirections(int levels);

@@ -2,8 +2,8 @@
 the mode in field data, the robust context does not change when the mesh is scaled (its scales are in surface
 units) while the default's does, and match and segment run on it; bad input still exits non-zero."""
 import os
-import subprocess
 
+from lps_cli import run
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
@@ -12,16 +12,6 @@ data = os.environ["LPS_TEST_DATA"]
 temp = os.environ["LPS_TEST_TEMP"]
 os.makedirs(temp, exist_ok=True)
 bunny = os.path.join(data, "bunny_npm.off")
-
-
-def run(*args, expect=0):
-    result = subprocess.run([lps, *args], capture_output=True, text=True)
-    if expect == "fail":
-        assert result.returncode != 0, f"{args} should fail:\n{result.stdout}"
-        assert "lps: error:" in result.stderr, f"{args}: no message on stderr:\n{result.stderr}"
-    else:
-        assert result.returncode == expect, f"{args} exit {result.returncode}:\n{result.stderr}"
-    return result
 
 
 def read(path):

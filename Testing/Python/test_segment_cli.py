@@ -2,9 +2,9 @@
 face in the OFF file's face order, the picture is written, the metrics are 0 against itself and small against the
 human segmentation, and bad input exits non-zero with a message on stderr."""
 import os
-import subprocess
 import sys
 
+from lps_cli import run
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
@@ -14,16 +14,6 @@ temp = os.environ["LPS_TEST_TEMP"]
 os.makedirs(temp, exist_ok=True)
 cup = os.path.join(data, "psb_cup_21.off")
 human = os.path.join(data, "psb_cup_21_0.seg")
-
-
-def run(*args, expect=0):
-    result = subprocess.run([lps, *args], capture_output=True, text=True)
-    if expect == "fail":
-        assert result.returncode != 0, f"{args} should fail:\n{result.stdout}"
-        assert "lps: error:" in result.stderr, f"{args}: no message on stderr:\n{result.stderr}"
-    else:
-        assert result.returncode == expect, f"{args} exit {result.returncode}:\n{result.stderr}"
-    return result
 
 
 def metrics(text):
