@@ -6,6 +6,7 @@ add_library(LaplacianPyramidCore STATIC
   CotangentLaplacian.cxx
   GaussianOperator.cxx
   GeodesicBall.cxx
+  IdBufferVisibility.cxx
   LabelSwopSegmentation.cxx
   LaplaceBeltrami.cxx
   LaplacianPyramidSignature.cxx

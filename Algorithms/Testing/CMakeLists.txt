@@ -7,6 +7,7 @@ add_executable(lpsCoreTests
   TestDistributedLaplacianPyramid.cxx
   TestGaussianOperator.cxx
   TestGeodesicBall.cxx
+  TestIdBufferVisibility.cxx
   TestLabelSwopSegmentation.cxx
   TestLaplacianPyramidSignature.cxx
   TestMeshFileCheck.cxx
