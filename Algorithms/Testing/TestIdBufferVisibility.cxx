@@ -40,7 +40,7 @@ TEST(IdBufferVisibility, AVertexIsSeenThroughATriangleOfItsOwnWithinOnePixel)
   const int size = 8;
   Points positions(4, 3);
   // Pixel centres: x = −1 + (2i + 1) / 8. Vertex 0 projects into pixel (1, 1), vertex 1 into (6, 6).
-  positions << -0.7, -0.7, 0, 0.6, 0.6, 0, -0.7, 0.6, 0, 5.0, 5.0, 0; // vertex 3 is outside the image
+  positions << -0.7, -0.7, 0, 0.6, 0.6, 0, -0.7, 0.6, 0, 5.0, 5.0, 0;      // vertex 3 is outside the image
   const std::vector<std::int32_t> corners = { 0, 2, 3, 1, 2, 3, 2, 3, 3 }; // triangles 0, 1, 2
   const std::vector<std::int32_t> canonical = { 0, 1, 2, 3 };
   std::vector<unsigned char> rgb = image(size, -1);
@@ -61,9 +61,11 @@ TEST(IdBufferVisibility, CopiesAtOnePositionShareTheirCanonicalVertex)
   EXPECT_EQ(idBufferVisibility(rgb.data(), size, Identity, positions, corners, { 0, 0 }, 2),
     (std::vector<unsigned char>{ 1, 1 }));
   EXPECT_EQ(idBufferVisibility(rgb.data(), size, Identity, positions, corners, { 0, 1 }, 2),
-    (std::vector<unsigned char>{ 1, 0 })) << "without the canonical map only the corner itself is seen";
+    (std::vector<unsigned char>{ 1, 0 }))
+    << "without the canonical map only the corner itself is seen";
   EXPECT_EQ(idBufferVisibility(rgb.data(), size, Identity, positions, corners, { 0, 0 }, 1),
-    (std::vector<unsigned char>{ 1, 0 })) << "vertices from count on are not tested";
+    (std::vector<unsigned char>{ 1, 0 }))
+    << "vertices from count on are not tested";
 }
 
 TEST(IdBufferVisibility, BackgroundAndPointsBehindTheEyeAreNotSeen)
