@@ -73,7 +73,7 @@ test: build
 # The C++ sources in the style of .clang-format (clang-format 14, Debian 12's): format applies it, format-check (CI)
 # fails on any file that differs.
 CLANG_FORMAT ?= clang-format-14
-FORMAT_FILES = $(shell git ls-files '*.cxx' '*.h')
+FORMAT_FILES = $(shell git ls-files --cached --others --exclude-standard '*.cxx' '*.h')
 format: setup
 	@$(CLANG_FORMAT) -i $(FORMAT_FILES)
 format-check: setup
