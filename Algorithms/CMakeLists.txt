@@ -1,5 +1,6 @@
 # The algorithms in plain C++17 + Eigen (namespace lps): no VTK types, unit-tested on their own.
 add_library(LaplacianPyramidCore STATIC
+  BoxUnion.cxx
   ChiSquareMatching.cxx
   ConnectedSegments.cxx
   ContextSignature.cxx

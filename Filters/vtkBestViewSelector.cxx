@@ -1,5 +1,6 @@
 #include "vtkBestViewSelector.h"
 
+#include "BoxUnion.h"
 #include "IdBufferVisibility.h"
 #include "RayVisibility.h"
 #include "SeedViews.h"
@@ -788,20 +789,7 @@ int vtkBestViewSelector::RequestDistributed(
       // Near and far from the whole mesh's box, as the serial run fits them: the same depth for the same triangle
       // on every process, so that the depths compare.
       const std::array<double, 6> drawn = renderer->drawnBounds();
-      const std::vector<double> all = group.allGather(std::vector<double>(drawn.begin(), drawn.end()));
-      for (int a = 0; a < 3; ++a)
-      {
-        bounds[2 * a] = std::numeric_limits<double>::infinity();
-        bounds[2 * a + 1] = -std::numeric_limits<double>::infinity();
-        for (int r = 0; r < group.size(); ++r)
-        {
-          if (all[6 * r] <= all[6 * r + 1]) // a process that draws nothing has uninitialised bounds
-          {
-            bounds[2 * a] = std::min(bounds[2 * a], all[6 * r + 2 * a]);
-            bounds[2 * a + 1] = std::max(bounds[2 * a + 1], all[6 * r + 2 * a + 1]);
-          }
-        }
-      }
+      bounds = lps::boxUnion(group.allGather(std::vector<double>(drawn.begin(), drawn.end())));
       copies.build(surface);
     }
     const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
