@@ -162,6 +162,41 @@ inline double squaredDistance(const double* a, const double* b)
   return dx * dx + dy * dy + dz * dz;
 }
 
+/// visit(p, x, runs) for every sorted point p that has a row (its original id < rowCount; halo vertices keep an
+/// empty row), x its position and runs the sorted-point ranges of its block of cells; cells spread over the runner.
+template<typename Visit>
+void forEachRow(const CellGrid& grid, std::size_t rowCount, const ParallelFor& parallelFor, const Visit& visit)
+{
+  parallelFor(grid.occupiedCells(), [&](std::size_t begin, std::size_t end) {
+    std::vector<std::array<std::int64_t, 2>> runs;
+    for (std::size_t c = begin; c < end; ++c)
+    {
+      grid.blockRuns(c, runs);
+      for (std::int64_t p = grid.cellBegin(c); p < grid.cellEnd(c); ++p)
+      {
+        if (static_cast<std::size_t>(grid.original(p)) < rowCount)
+        {
+          visit(p, grid.sortedPoint(p), runs);
+        }
+      }
+    }
+  });
+}
+
+/// near(q, d2) for every sorted point q of runs, d2 its squared distance to x (the caller keeps those < 9σ²).
+template<typename Near>
+inline void forEachCandidate(
+  const CellGrid& grid, const std::vector<std::array<std::int64_t, 2>>& runs, const double* x, const Near& near)
+{
+  for (const auto& run : runs)
+  {
+    for (std::int64_t q = run[0]; q < run[1]; ++q)
+    {
+      near(q, squaredDistance(x, grid.sortedPoint(q)));
+    }
+  }
+}
+
 } // namespace
 
 SparseRows buildGaussianOperator(
@@ -182,32 +217,13 @@ SparseRows buildGaussianOperator(
     return G;
   }
   const CellGrid grid(positions, 3.0 * sigma);
-  const std::size_t cells = grid.occupiedCells();
+  using Runs = std::vector<std::array<std::int64_t, 2>>;
 
   // Pass 1: row sizes, so that the rows are filled in place, without per-row allocation.
-  parallelFor(cells, [&](std::size_t begin, std::size_t end) {
-    std::vector<std::array<std::int64_t, 2>> runs;
-    for (std::size_t c = begin; c < end; ++c)
-    {
-      grid.blockRuns(c, runs);
-      for (std::int64_t p = grid.cellBegin(c); p < grid.cellEnd(c); ++p)
-      {
-        if (static_cast<std::size_t>(grid.original(p)) >= rowCount)
-        {
-          continue; // a halo vertex: its row stays empty
-        }
-        const double* x = grid.sortedPoint(p);
-        std::int64_t count = 0;
-        for (const auto& run : runs)
-        {
-          for (std::int64_t q = run[0]; q < run[1]; ++q)
-          {
-            count += squaredDistance(x, grid.sortedPoint(q)) < radius2;
-          }
-        }
-        G.rowStart[grid.original(p) + 1] = count;
-      }
-    }
+  forEachRow(grid, rowCount, parallelFor, [&](std::int64_t p, const double* x, const Runs& runs) {
+    std::int64_t count = 0;
+    forEachCandidate(grid, runs, x, [&](std::int64_t, double d2) { count += d2 < radius2; });
+    G.rowStart[grid.original(p) + 1] = count;
   });
   std::partial_sum(G.rowStart.begin(), G.rowStart.end(), G.rowStart.begin());
   const std::size_t entries = static_cast<std::size_t>(G.rowStart[n]);
@@ -222,38 +238,20 @@ SparseRows buildGaussianOperator(
   G.value.resize(entries);
 
   // Pass 2: the weights, normalised by their row sum. Columns come in sorted-cell order.
-  parallelFor(cells, [&](std::size_t begin, std::size_t end) {
-    std::vector<std::array<std::int64_t, 2>> runs;
-    for (std::size_t c = begin; c < end; ++c)
-    {
-      grid.blockRuns(c, runs);
-      for (std::int64_t p = grid.cellBegin(c); p < grid.cellEnd(c); ++p)
+  forEachRow(grid, rowCount, parallelFor, [&](std::int64_t p, const double* x, const Runs& runs) {
+    const std::int64_t start = G.rowStart[grid.original(p)];
+    std::int64_t k = start;
+    forEachCandidate(grid, runs, x, [&](std::int64_t q, double d2) {
+      if (d2 < radius2)
       {
-        if (static_cast<std::size_t>(grid.original(p)) >= rowCount)
-        {
-          continue;
-        }
-        const double* x = grid.sortedPoint(p);
-        const std::int64_t start = G.rowStart[grid.original(p)];
-        std::int64_t k = start;
-        for (const auto& run : runs)
-        {
-          for (std::int64_t q = run[0]; q < run[1]; ++q)
-          {
-            const double d2 = squaredDistance(x, grid.sortedPoint(q));
-            if (d2 < radius2)
-            {
-              G.column[k] = grid.original(q);
-              G.value[k++] = d2;
-            }
-          }
-        }
-        // Eigen's vectorised exp (within an ulp or two of std::exp) on the row's squared distances.
-        Eigen::Map<Eigen::ArrayXd> row(G.value.data() + start, k - start);
-        row = (row * -inverseTwoSigma2).exp();
-        row *= 1.0 / row.sum();
+        G.column[k] = grid.original(q);
+        G.value[k++] = d2;
       }
-    }
+    });
+    // Eigen's vectorised exp (within an ulp or two of std::exp) on the row's squared distances.
+    Eigen::Map<Eigen::ArrayXd> row(G.value.data() + start, k - start);
+    row = (row * -inverseTwoSigma2).exp();
+    row *= 1.0 / row.sum();
   });
   return G;
 }

@@ -15,11 +15,13 @@ vtk_module_add_module(LaplacianPyramid::Filters
   SOURCES
     lpsDistributedSurface.cxx
     lpsDistributedVisibility.cxx
+    lpsIdBufferRenderer.cxx
     lpsVTKMeshConversion.cxx
     lpsVTKSelection.cxx
   PRIVATE_HEADERS
     lpsDistributedSurface.h
     lpsDistributedVisibility.h
+    lpsIdBufferRenderer.h
     lpsVTKMeshConversion.h
     lpsVTKSelection.h)
 vtk_module_link(LaplacianPyramid::Filters PRIVATE LaplacianPyramid::Core)

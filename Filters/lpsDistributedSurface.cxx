@@ -208,16 +208,11 @@ SurfaceStart startSurface(vtkAlgorithm* filter, vtkMultiProcessController* contr
     case Distribution::Serial:
       break;
   }
-  switch (readSurface(filter, input, result, mesh))
+  const SurfaceInput surface = readSurface(filter, input, result, mesh);
+  if (surface != SurfaceInput::Ready)
   {
-    case SurfaceInput::Empty:
-      finishedWith = 1;
-      return SurfaceStart::Finished;
-    case SurfaceInput::Invalid:
-      finishedWith = 0;
-      return SurfaceStart::Finished;
-    case SurfaceInput::Ready:
-      break;
+    finishedWith = requestResultOf(surface);
+    return SurfaceStart::Finished;
   }
   return SurfaceStart::Serial;
 }

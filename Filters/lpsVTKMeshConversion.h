@@ -43,6 +43,12 @@ enum class SurfaceInput
 /// events, and a warning for ignored lines and vertices. `result` names the output in messages ("the signature").
 SurfaceInput readSurface(vtkAlgorithm* filter, vtkPolyData* input, const char* result, TriangleMeshView& mesh);
 
+/// What RequestData returns when readSurface did not give Ready: 1 (success, empty output) for Empty, 0 for Invalid.
+inline int requestResultOf(SurfaceInput state)
+{
+  return state == SurfaceInput::Empty ? 1 : 0;
+}
+
 /// True when array holds one tuple per point of input; otherwise reports "The array '<name>' has N tuples for M
 /// points; choose a point array." through filter's error event and returns false.
 bool isPointArrayOf(vtkAlgorithm* filter, vtkDataArray* array, vtkDataSet* input);

@@ -72,6 +72,14 @@
 
 class vtkMultiProcessController;
 
+namespace lps
+{
+namespace adapters
+{
+class DistributedSurface;
+}
+}
+
 class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkBestViewSelector : public vtkPolyDataAlgorithm
 {
 public:
@@ -194,9 +202,19 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /// ImageSize, ViewAngle, the numbers of candidate and seed views, SearchTolerance in range; false after reporting.
+  bool CheckParameters();
+
   /// The search on a mesh spread over the processes of Controller (collective).
   int RequestDistributed(
     vtkPolyData* input, vtkInformationVector** inputVector, vtkPolyData* output, vtkPolyData* viewsOut);
+
+  /// f(v) at every point (ReadPointFunction, then the rank sum for RankSum), all finite; false after reporting.
+  bool ComputePointFunction(vtkPolyData* input, vtkInformationVector** inputVector, std::vector<double>& f);
+
+  /// f(v) at surface's owned vertices, all finite; false on every process when one process failed (collective).
+  bool ComputeOwnedPointFunction(vtkPolyData* input, vtkInformationVector** inputVector,
+    const lps::adapters::DistributedSurface& surface, std::vector<double>& f);
 
   /// f at every point of input (Level, Array), or, for RankSum, f left empty and the LPS rows in signature
   /// (levels columns; `copy` holds them when LPS is not contiguous doubles). Reports and returns false on bad input.

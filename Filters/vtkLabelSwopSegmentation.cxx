@@ -419,6 +419,62 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
     density.data(), options.sigma, connector);
   return true;
 }
+
+/// How a serial run ended: Aborted on request (the filter succeeds with an empty output), Failed after reporting.
+enum class RunEnd
+{
+  Done,
+  Aborted,
+  Failed
+};
+
+/// Steps 1–4 and the label finishing on the whole mesh (one process). sigma ≤ 0: the mesh's mean edge length.
+RunEnd serialSegmentation(vtkAlgorithm* filter, const lps::adapters::TriangleMeshView& mesh, vtkPolyData* input,
+  vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options,
+  const LabelFinishing& finishing, int& segments)
+{
+  lps::SegmentationResult result;
+  try
+  {
+    if (!(options.sigma > 0.0))
+    {
+      options.sigma = lps::meanEdgeLength(mesh.positions, mesh.triangles,
+        lps::buildMeshTopology(static_cast<std::size_t>(input->GetNumberOfPoints()), mesh.triangles));
+    }
+    filter->UpdateProgress(0.1);
+    if (filter->GetAbortExecute())
+    {
+      return RunEnd::Aborted;
+    }
+    // The core takes no progress callback: the abort is checked before and after it.
+    result =
+      lps::labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, lps::adapters::smpParallelFor());
+    if (filter->GetAbortExecute())
+    {
+      return RunEnd::Aborted;
+    }
+    filter->UpdateProgress(0.9);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(filter, "Segmentation failed: " << e.what());
+    return RunEnd::Failed;
+  }
+  segments = result.segments;
+  SegmentConnector connector;
+  if (finishing.any())
+  {
+    connector = [&mesh, &finishing](const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& corners,
+                  const std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel) {
+      std::vector<std::int32_t> finished(faceLabel);
+      finishLabels(finishing, offsets, corners, mesh.positions, finished, vertexLabel);
+      return finished;
+    };
+  }
+  attachSegmentation(
+    input, output, result.vertexLabel, result.variation.data(), result.density.data(), options.sigma, connector);
+  return RunEnd::Done;
+}
 } // namespace
 
 vtkLabelSwopSegmentation::vtkLabelSwopSegmentation()
@@ -442,22 +498,8 @@ int vtkLabelSwopSegmentation::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
-  if (this->NumberOfSegments < 1 || this->NumberOfRings < 0 || !(this->Sigma >= 0.0) || !std::isfinite(this->Sigma) ||
-    !(this->CreaseWeight >= 0.0) || !std::isfinite(this->CreaseWeight))
+  if (!this->CheckParameters())
   {
-    vtkErrorMacro("NumberOfSegments is " << this->NumberOfSegments << ", NumberOfRings " << this->NumberOfRings
-                                         << ", Sigma " << this->Sigma << ", CreaseWeight " << this->CreaseWeight
-                                         << "; use ≥ 1 segments, ≥ 0 rings, Sigma ≥ 0 (0: the signature's σ) and "
-                                            "CreaseWeight ≥ 0.");
-    return 0;
-  }
-  if (!(this->BoundaryReach >= 0.0) || !(this->BoundaryReach <= 1.0) || !(this->BoundarySmoothness > 0.0) ||
-    !std::isfinite(this->BoundarySmoothness))
-  {
-    vtkErrorMacro("BoundaryReach is " << this->BoundaryReach << " and BoundarySmoothness " << this->BoundarySmoothness
-                                      << "; use BoundaryReach in [0, 1] (a fraction of the square root of the "
-                                         "surface area; 0: no boundary smoothing) and a finite "
-                                         "BoundarySmoothness > 0.");
     return 0;
   }
   lps::adapters::TriangleMeshView mesh;
@@ -469,40 +511,8 @@ int vtkLabelSwopSegmentation::RequestData(
     return finishedWith;
   }
   const bool distributed = start == lps::adapters::SurfaceStart::Distributed;
-  const vtkIdType n = input->GetNumberOfPoints();
-  std::vector<double> level(static_cast<std::size_t>(n));
-  const bool usable = [&] {
-    vtkDataArray* signature = this->GetInputArrayToProcess(0, inputVector);
-    signature = signature ? signature : input->GetPointData()->GetArray("LPS");
-    if (!signature || signature->GetNumberOfTuples() != n)
-    {
-      vtkErrorMacro("The input has no point signature (default LPS): apply Laplacian Pyramid Signature first.");
-      return false;
-    }
-    if (this->Level < 1 || this->Level > signature->GetNumberOfComponents())
-    {
-      vtkErrorMacro("Level is " << this->Level << " but the signature has levels 1.."
-                                << signature->GetNumberOfComponents() << "; choose one of those.");
-      return false;
-    }
-    if (!distributed && this->NumberOfSegments > n)
-    {
-      vtkErrorMacro("NumberOfSegments is " << this->NumberOfSegments << " but the mesh has only " << n << " points.");
-      return false;
-    }
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      level[static_cast<std::size_t>(i)] = signature->GetComponent(i, this->Level - 1);
-      if (!std::isfinite(level[static_cast<std::size_t>(i)]))
-      {
-        vtkErrorMacro("The signature level " << this->Level << " is not finite at point " << i
-                                             << ": recompute the signature on a mesh without NaN or Inf "
-                                                "coordinates.");
-        return false;
-      }
-    }
-    return true;
-  }();
+  std::vector<double> level;
+  const bool usable = this->ReadSignatureLevel(input, inputVector, distributed, level);
   if (distributed &&
     !lps::adapters::ProcessGroup(this->Controller).allOrReport(this, usable, "has no usable signature level"))
   {
@@ -516,25 +526,7 @@ int vtkLabelSwopSegmentation::RequestData(
   {
     return 1;
   }
-  lps::SegmentationOptions options;
-  options.numberOfSegments = this->NumberOfSegments;
-  options.numberOfRings = this->NumberOfRings;
-  options.mode = this->ExemplarMode == EXEMPLARS_AT_MINIMA ? lps::ExemplarMode::Minima : lps::ExemplarMode::Maxima;
-  options.creaseWeight = this->CreaseWeight;
-  options.merge = this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? lps::MergeCriterion::BoundaryDensity
-                                                                    : lps::MergeCriterion::SignatureWard;
-  // σ: Sigma, else the signature's (LPSSigma, the same on every process of a distributed run), else the mesh's
-  // mean edge length.
-  vtkDataArray* signatureSigma = input->GetFieldData()->GetArray("LPSSigma");
-  if (this->Sigma > 0.0)
-  {
-    options.sigma = this->Sigma;
-  }
-  else if (signatureSigma && signatureSigma->GetNumberOfTuples() == 1 && signatureSigma->GetTuple1(0) > 0.0 &&
-    std::isfinite(signatureSigma->GetTuple1(0)))
-  {
-    options.sigma = signatureSigma->GetTuple1(0);
-  }
+  lps::SegmentationOptions options = this->SegmentationOptionsOf(input);
   LabelFinishing finishing;
   finishing.connect = this->ConnectSegments != 0;
   finishing.reach = this->BoundaryReach;
@@ -554,47 +546,15 @@ int vtkLabelSwopSegmentation::RequestData(
   }
   else
   {
-    lps::SegmentationResult result;
-    try
+    switch (serialSegmentation(this, mesh, input, output, level, options, finishing, segments))
     {
-      if (!(options.sigma > 0.0))
-      {
-        options.sigma = lps::meanEdgeLength(
-          mesh.positions, mesh.triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles));
-      }
-      this->UpdateProgress(0.1);
-      if (this->GetAbortExecute())
-      {
+      case RunEnd::Done:
+        break;
+      case RunEnd::Aborted:
         return 1;
-      }
-      // The core takes no progress callback: the abort is checked before and after it.
-      result =
-        lps::labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, lps::adapters::smpParallelFor());
-      if (this->GetAbortExecute())
-      {
-        return 1;
-      }
-      this->UpdateProgress(0.9);
+      case RunEnd::Failed:
+        return 0;
     }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro("Segmentation failed: " << e.what());
-      return 0;
-    }
-    segments = result.segments;
-    SegmentConnector connector;
-    if (finishing.any())
-    {
-      connector = [&mesh, &finishing](const std::vector<std::int64_t>& offsets,
-                    const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
-                    std::vector<std::int32_t>& vertexLabel) {
-        std::vector<std::int32_t> finished(faceLabel);
-        finishLabels(finishing, offsets, corners, mesh.positions, finished, vertexLabel);
-        return finished;
-      };
-    }
-    attachSegmentation(
-      input, output, result.vertexLabel, result.variation.data(), result.density.data(), options.sigma, connector);
   }
   if (segments > this->NumberOfSegments)
   {
@@ -603,6 +563,90 @@ int vtkLabelSwopSegmentation::RequestData(
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+bool vtkLabelSwopSegmentation::CheckParameters()
+{
+  if (this->NumberOfSegments < 1 || this->NumberOfRings < 0 || !(this->Sigma >= 0.0) || !std::isfinite(this->Sigma) ||
+    !(this->CreaseWeight >= 0.0) || !std::isfinite(this->CreaseWeight))
+  {
+    vtkErrorMacro("NumberOfSegments is " << this->NumberOfSegments << ", NumberOfRings " << this->NumberOfRings
+                                         << ", Sigma " << this->Sigma << ", CreaseWeight " << this->CreaseWeight
+                                         << "; use ≥ 1 segments, ≥ 0 rings, Sigma ≥ 0 (0: the signature's σ) and "
+                                            "CreaseWeight ≥ 0.");
+    return false;
+  }
+  if (!(this->BoundaryReach >= 0.0) || !(this->BoundaryReach <= 1.0) || !(this->BoundarySmoothness > 0.0) ||
+    !std::isfinite(this->BoundarySmoothness))
+  {
+    vtkErrorMacro("BoundaryReach is " << this->BoundaryReach << " and BoundarySmoothness " << this->BoundarySmoothness
+                                      << "; use BoundaryReach in [0, 1] (a fraction of the square root of the "
+                                         "surface area; 0: no boundary smoothing) and a finite "
+                                         "BoundarySmoothness > 0.");
+    return false;
+  }
+  return true;
+}
+
+bool vtkLabelSwopSegmentation::ReadSignatureLevel(
+  vtkPolyData* input, vtkInformationVector** inputVector, bool distributed, std::vector<double>& level)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  level.assign(static_cast<std::size_t>(n), 0.0);
+  vtkDataArray* signature = this->GetInputArrayToProcess(0, inputVector);
+  signature = signature ? signature : input->GetPointData()->GetArray("LPS");
+  if (!signature || signature->GetNumberOfTuples() != n)
+  {
+    vtkErrorMacro("The input has no point signature (default LPS): apply Laplacian Pyramid Signature first.");
+    return false;
+  }
+  if (this->Level < 1 || this->Level > signature->GetNumberOfComponents())
+  {
+    vtkErrorMacro("Level is " << this->Level << " but the signature has levels 1.."
+                              << signature->GetNumberOfComponents() << "; choose one of those.");
+    return false;
+  }
+  if (!distributed && this->NumberOfSegments > n)
+  {
+    vtkErrorMacro("NumberOfSegments is " << this->NumberOfSegments << " but the mesh has only " << n << " points.");
+    return false;
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    level[static_cast<std::size_t>(i)] = signature->GetComponent(i, this->Level - 1);
+    if (!std::isfinite(level[static_cast<std::size_t>(i)]))
+    {
+      vtkErrorMacro("The signature level " << this->Level << " is not finite at point " << i
+                                           << ": recompute the signature on a mesh without NaN or Inf "
+                                              "coordinates.");
+      return false;
+    }
+  }
+  return true;
+}
+
+lps::SegmentationOptions vtkLabelSwopSegmentation::SegmentationOptionsOf(vtkPolyData* input)
+{
+  lps::SegmentationOptions options;
+  options.numberOfSegments = this->NumberOfSegments;
+  options.numberOfRings = this->NumberOfRings;
+  options.mode = this->ExemplarMode == EXEMPLARS_AT_MINIMA ? lps::ExemplarMode::Minima : lps::ExemplarMode::Maxima;
+  options.creaseWeight = this->CreaseWeight;
+  options.merge = this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? lps::MergeCriterion::BoundaryDensity
+                                                                    : lps::MergeCriterion::SignatureWard;
+  // σ: Sigma, else the signature's (LPSSigma, the same on every process of a distributed run), else the mesh's
+  // mean edge length.
+  vtkDataArray* signatureSigma = input->GetFieldData()->GetArray("LPSSigma");
+  if (this->Sigma > 0.0)
+  {
+    options.sigma = this->Sigma;
+  }
+  else if (signatureSigma && signatureSigma->GetNumberOfTuples() == 1 && signatureSigma->GetTuple1(0) > 0.0 &&
+    std::isfinite(signatureSigma->GetTuple1(0)))
+  {
+    options.sigma = signatureSigma->GetTuple1(0);
+  }
+  return options;
 }
 
 void vtkLabelSwopSegmentation::PrintSelf(ostream& os, vtkIndent indent)

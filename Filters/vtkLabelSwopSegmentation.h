@@ -20,7 +20,14 @@
 #include "vtkLaplacianPyramidFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <vector>
+
 class vtkMultiProcessController;
+
+namespace lps
+{
+struct SegmentationOptions;
+}
 
 class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkLabelSwopSegmentation : public vtkPolyDataAlgorithm
 {
@@ -125,6 +132,16 @@ protected:
   ~vtkLabelSwopSegmentation() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// The segment, ring, σ, crease and boundary-smoothing properties in range; false after reporting.
+  bool CheckParameters();
+
+  /// level: signature level Level at each point, all finite (serial: NumberOfSegments ≤ points); false after reporting.
+  bool ReadSignatureLevel(
+    vtkPolyData* input, vtkInformationVector** inputVector, bool distributed, std::vector<double>& level);
+
+  /// The core's options from the properties; σ: Sigma, else field data LPSSigma, else 0 (the mean edge length).
+  lps::SegmentationOptions SegmentationOptionsOf(vtkPolyData* input);
 
   int NumberOfSegments = 4;
   int Level = 10;

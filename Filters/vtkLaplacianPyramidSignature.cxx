@@ -69,6 +69,40 @@ void attachSignature(vtkPolyData* input, vtkPolyData* output, vtkDoubleArray* si
   output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSSigma", &result.sigma, 1));
   output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSScale", &result.scale, 1));
 }
+
+/// Robust mode's LPS: 2m components, S<k>+ and S<k>- for level k (Algorithms/RobustSignature.h).
+vtkSmartPointer<vtkDoubleArray> newRobustSignatureArray(int m, vtkIdType rows)
+{
+  vtkSmartPointer<vtkDoubleArray> signature = lps::adapters::newLargeDoubleArray("LPS", 2 * m, rows);
+  for (int k = 0; k < m; ++k)
+  {
+    signature->SetComponentName(2 * k, ("S" + std::to_string(k + 1) + "+").c_str());
+    signature->SetComponentName(2 * k + 1, ("S" + std::to_string(k + 1) + "-").c_str());
+  }
+  return signature;
+}
+
+/// Robust mode's output: attachSignature's arrays, and field data LPSRobust = 1, LPSDiffusionTimes, and LPSSigma and
+/// LPSScale from the surface area (σ = √(2 · diffusionFactor · area), the scale √area).
+void attachRobustSignature(vtkPolyData* input, vtkPolyData* output, vtkDoubleArray* signature, vtkDoubleArray* delta,
+  const lps::RobustSignatureResult& result, double diffusionFactor)
+{
+  output->ShallowCopy(input);
+  output->GetPointData()->AddArray(signature);
+  output->GetPointData()->SetActiveScalars("LPS");
+  if (delta)
+  {
+    output->GetPointData()->AddArray(delta);
+  }
+  const double robust = 1.0, scale = std::sqrt(result.area);
+  const double sigma = std::sqrt(2.0 * diffusionFactor * result.area);
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSRobust", &robust, 1));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray(
+    "LPSDiffusionTimes", result.levelTimes.data(), static_cast<vtkIdType>(result.levelTimes.size())));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSSigma", &sigma, 1));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSScale", &scale, 1));
+}
+
 /// What a distributed run tells the filter besides its output.
 struct DistributedRun
 {
@@ -178,64 +212,9 @@ int vtkLaplacianPyramidSignature::RequestData(
   }
 
   lps::SignatureOptions options;
-  options.numberOfLevels = this->NumberOfLevels;
-  options.sigmaFactor = this->SigmaFactor;
-  options.sigma = this->Sigma;
-  options.keepDelta = this->OutputDeltaCoordinates;
-  if (this->NumberOfLevels < 1)
+  if (!this->CheckParameters(options))
   {
-    vtkErrorMacro("NumberOfLevels is " << this->NumberOfLevels << "; set it to 1 or more (default 30).");
     return 0;
-  }
-  if (!(this->Sigma >= 0.0) || !std::isfinite(this->Sigma))
-  {
-    vtkErrorMacro("Sigma is " << this->Sigma << "; set an absolute σ > 0, or 0 to use SigmaFactor.");
-    return 0;
-  }
-  if (this->Sigma == 0.0 && (!(this->SigmaFactor > 0.0) || !std::isfinite(this->SigmaFactor)))
-  {
-    vtkErrorMacro("SigmaFactor is " << this->SigmaFactor << "; set it > 0 (default 1), or set Sigma > 0.");
-    return 0;
-  }
-  switch (this->GaussianWeights)
-  {
-    case GAUSSIAN_FIXED:
-      options.gaussianWeights = lps::GaussianWeights::Fixed;
-      break;
-    case GAUSSIAN_UPDATED:
-      options.gaussianWeights = lps::GaussianWeights::Updated;
-      break;
-    default:
-      vtkErrorMacro("GaussianWeights is " << this->GaussianWeights << "; use 0 (Fixed) or 1 (Updated).");
-      return 0;
-  }
-  switch (this->LaplacianWeights)
-  {
-    case LAPLACIAN_UPDATED:
-      options.laplacianWeights = lps::LaplacianWeights::Updated;
-      break;
-    case LAPLACIAN_FIXED:
-      options.laplacianWeights = lps::LaplacianWeights::Fixed;
-      break;
-    default:
-      vtkErrorMacro("LaplacianWeights is " << this->LaplacianWeights << "; use 0 (Updated) or 1 (Fixed).");
-      return 0;
-  }
-  switch (this->ScaleNormalization)
-  {
-    case NORMALIZATION_NONE:
-      options.normalization = lps::ScaleNormalization::None;
-      break;
-    case NORMALIZATION_MEAN_EDGE_LENGTH:
-      options.normalization = lps::ScaleNormalization::MeanEdgeLength;
-      break;
-    case NORMALIZATION_SQRT_AREA:
-      options.normalization = lps::ScaleNormalization::SqrtArea;
-      break;
-    default:
-      vtkErrorMacro(
-        "ScaleNormalization is " << this->ScaleNormalization << "; use 0 (None), 1 (MeanEdgeLength) or 2 (SqrtArea).");
-      return 0;
   }
 
   lps::adapters::TriangleMeshView mesh;
@@ -261,7 +240,76 @@ int vtkLaplacianPyramidSignature::RequestData(
     case lps::adapters::SurfaceStart::Serial:
       break;
   }
+  return this->ComputeSerial(mesh, input, output, options);
+}
 
+bool vtkLaplacianPyramidSignature::CheckParameters(lps::SignatureOptions& options)
+{
+  options.numberOfLevels = this->NumberOfLevels;
+  options.sigmaFactor = this->SigmaFactor;
+  options.sigma = this->Sigma;
+  options.keepDelta = this->OutputDeltaCoordinates;
+  if (this->NumberOfLevels < 1)
+  {
+    vtkErrorMacro("NumberOfLevels is " << this->NumberOfLevels << "; set it to 1 or more (default 30).");
+    return false;
+  }
+  if (!(this->Sigma >= 0.0) || !std::isfinite(this->Sigma))
+  {
+    vtkErrorMacro("Sigma is " << this->Sigma << "; set an absolute σ > 0, or 0 to use SigmaFactor.");
+    return false;
+  }
+  if (this->Sigma == 0.0 && (!(this->SigmaFactor > 0.0) || !std::isfinite(this->SigmaFactor)))
+  {
+    vtkErrorMacro("SigmaFactor is " << this->SigmaFactor << "; set it > 0 (default 1), or set Sigma > 0.");
+    return false;
+  }
+  switch (this->GaussianWeights)
+  {
+    case GAUSSIAN_FIXED:
+      options.gaussianWeights = lps::GaussianWeights::Fixed;
+      break;
+    case GAUSSIAN_UPDATED:
+      options.gaussianWeights = lps::GaussianWeights::Updated;
+      break;
+    default:
+      vtkErrorMacro("GaussianWeights is " << this->GaussianWeights << "; use 0 (Fixed) or 1 (Updated).");
+      return false;
+  }
+  switch (this->LaplacianWeights)
+  {
+    case LAPLACIAN_UPDATED:
+      options.laplacianWeights = lps::LaplacianWeights::Updated;
+      break;
+    case LAPLACIAN_FIXED:
+      options.laplacianWeights = lps::LaplacianWeights::Fixed;
+      break;
+    default:
+      vtkErrorMacro("LaplacianWeights is " << this->LaplacianWeights << "; use 0 (Updated) or 1 (Fixed).");
+      return false;
+  }
+  switch (this->ScaleNormalization)
+  {
+    case NORMALIZATION_NONE:
+      options.normalization = lps::ScaleNormalization::None;
+      break;
+    case NORMALIZATION_MEAN_EDGE_LENGTH:
+      options.normalization = lps::ScaleNormalization::MeanEdgeLength;
+      break;
+    case NORMALIZATION_SQRT_AREA:
+      options.normalization = lps::ScaleNormalization::SqrtArea;
+      break;
+    default:
+      vtkErrorMacro(
+        "ScaleNormalization is " << this->ScaleNormalization << "; use 0 (None), 1 (MeanEdgeLength) or 2 (SqrtArea).");
+      return false;
+  }
+  return true;
+}
+
+int vtkLaplacianPyramidSignature::ComputeSerial(const lps::adapters::TriangleMeshView& mesh, vtkPolyData* input,
+  vtkPolyData* output, const lps::SignatureOptions& options)
+{
   // The core writes straight into the output arrays.
   const vtkIdType n = input->GetNumberOfPoints();
   const int m = this->NumberOfLevels;
@@ -314,15 +362,8 @@ int vtkLaplacianPyramidSignature::RequestData(
 
 int vtkLaplacianPyramidSignature::RequestRobust(vtkPolyData* input, vtkPolyData* output)
 {
-  if (this->RobustNumberOfLevels < 1)
+  if (!this->CheckRobustParameters())
   {
-    vtkErrorMacro("RobustNumberOfLevels is " << this->RobustNumberOfLevels << "; set it to 1 or more (default 16).");
-    return 0;
-  }
-  if (!(this->RobustDiffusionFactor > 0.0) || !std::isfinite(this->RobustDiffusionFactor))
-  {
-    vtkErrorMacro("RobustDiffusionFactor is " << this->RobustDiffusionFactor
-                                              << "; set a finite fraction of the area > 0 (default 5e-5).");
     return 0;
   }
   lps::adapters::TriangleMeshView mesh;
@@ -340,12 +381,7 @@ int vtkLaplacianPyramidSignature::RequestRobust(vtkPolyData* input, vtkPolyData*
   }
   const vtkIdType n = input->GetNumberOfPoints();
   const int m = this->RobustNumberOfLevels;
-  vtkSmartPointer<vtkDoubleArray> signature = lps::adapters::newLargeDoubleArray("LPS", 2 * m, n);
-  for (int k = 0; k < m; ++k)
-  {
-    signature->SetComponentName(2 * k, ("S" + std::to_string(k + 1) + "+").c_str());
-    signature->SetComponentName(2 * k + 1, ("S" + std::to_string(k + 1) + "-").c_str());
-  }
+  vtkSmartPointer<vtkDoubleArray> signature = newRobustSignatureArray(m, n);
   vtkSmartPointer<vtkDoubleArray> delta = this->OutputDeltaCoordinates ? newDeltaArray(m, n) : nullptr;
   lps::RobustSignatureResult result;
   try
@@ -372,21 +408,24 @@ int vtkLaplacianPyramidSignature::RequestRobust(vtkPolyData* input, vtkPolyData*
   this->OperatorBuildSeconds = 0.0;
   this->LevelsSeconds = result.seconds;
   this->ReusedOperators = false;
-  output->ShallowCopy(input);
-  output->GetPointData()->AddArray(signature);
-  output->GetPointData()->SetActiveScalars("LPS");
-  if (delta)
-  {
-    output->GetPointData()->AddArray(delta);
-  }
-  const double robust = 1.0, scale = std::sqrt(result.area);
-  const double sigma = std::sqrt(2.0 * this->RobustDiffusionFactor * result.area);
-  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSRobust", &robust, 1));
-  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray(
-    "LPSDiffusionTimes", result.levelTimes.data(), static_cast<vtkIdType>(result.levelTimes.size())));
-  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSSigma", &sigma, 1));
-  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSScale", &scale, 1));
+  attachRobustSignature(input, output, signature, delta, result, this->RobustDiffusionFactor);
   return 1;
+}
+
+bool vtkLaplacianPyramidSignature::CheckRobustParameters()
+{
+  if (this->RobustNumberOfLevels < 1)
+  {
+    vtkErrorMacro("RobustNumberOfLevels is " << this->RobustNumberOfLevels << "; set it to 1 or more (default 16).");
+    return false;
+  }
+  if (!(this->RobustDiffusionFactor > 0.0) || !std::isfinite(this->RobustDiffusionFactor))
+  {
+    vtkErrorMacro("RobustDiffusionFactor is " << this->RobustDiffusionFactor
+                                              << "; set a finite fraction of the area > 0 (default 5e-5).");
+    return false;
+  }
+  return true;
 }
 
 void vtkLaplacianPyramidSignature::PrintSelf(ostream& os, vtkIndent indent)

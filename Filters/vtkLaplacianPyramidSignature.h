@@ -44,6 +44,15 @@
 
 class vtkMultiProcessController;
 
+namespace lps
+{
+struct SignatureOptions;
+namespace adapters
+{
+struct TriangleMeshView;
+}
+}
+
 class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkLaplacianPyramidSignature : public vtkPolyDataAlgorithm
 {
 public:
@@ -170,6 +179,9 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /// The properties of the default (non-robust) mode as the core's options; false after reporting one out of range.
+  bool CheckParameters(lps::SignatureOptions& options);
+
   int NumberOfLevels = 30;
   double SigmaFactor = 1.0;
   double Sigma = 0.0;
@@ -189,6 +201,11 @@ protected:
 
 private:
   int RequestRobust(vtkPolyData* input, vtkPolyData* output);
+  /// RobustNumberOfLevels and RobustDiffusionFactor in range; false after reporting.
+  bool CheckRobustParameters();
+  /// The default mode on one process: G from the cache when it still fits, else built and kept, then the levels.
+  int ComputeSerial(const lps::adapters::TriangleMeshView& mesh, vtkPolyData* input, vtkPolyData* output,
+    const lps::SignatureOptions& options);
 
   struct OperatorCache;
   std::unique_ptr<OperatorCache> Cache;

@@ -63,14 +63,10 @@ int vtkSpectralSignatureFilter::RequestData(
     return 0;
   }
   lps::adapters::TriangleMeshView mesh;
-  switch (lps::adapters::readSurface(this, input, "a spectral signature", mesh))
+  const lps::adapters::SurfaceInput surface = lps::adapters::readSurface(this, input, "a spectral signature", mesh);
+  if (surface != lps::adapters::SurfaceInput::Ready)
   {
-    case lps::adapters::SurfaceInput::Empty:
-      return 1;
-    case lps::adapters::SurfaceInput::Invalid:
-      return 0;
-    case lps::adapters::SurfaceInput::Ready:
-      break;
+    return lps::adapters::requestResultOf(surface);
   }
   if (this->NumberOfEigenpairs >= input->GetNumberOfPoints())
   {

@@ -1,4 +1,30 @@
 <ServerManagerConfiguration>
+  <ProxyGroup name="lps_internal_filters">
+    <!-- Not in any menu: the properties HeatKernelSignature and WaveKernelSignature inherit. -->
+    <SourceProxy name="SpectralSignatureBase" class="vtkHeatKernelSignature" label="Spectral Signature">
+      <Documentation
+        long_help="The common properties of the heat and wave kernel signatures."
+        short_help="Spectral signature properties.">
+        The input and NumberOfEigenpairs, shared by HeatKernelSignature and WaveKernelSignature; each adds its own
+        NumberOfSamples (ParaView does not let a derived proxy redefine a property of its base).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A triangle surface mesh without isolated vertices.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfEigenpairs" command="SetNumberOfEigenpairs" number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="2" max="500"/>
+        <Documentation>K, the number of smallest eigenpairs (fewer than the number of vertices). The cost grows with K.</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+
   <ProxyGroup name="filters">
     <SourceProxy name="LaplacianPyramidSignature" class="vtkLaplacianPyramidSignature"
                  label="Laplacian Pyramid Signature">
@@ -101,7 +127,12 @@
       </Hints>
     </SourceProxy>
 
-    <SourceProxy name="HeatKernelSignature" class="vtkHeatKernelSignature" label="Heat Kernel Signature">
+    <!-- HKS and WKS share their input and NumberOfEigenpairs: SpectralSignatureBase (group
+         lps_internal_filters, at the top of this file: ParaView needs a base defined before its use) holds them;
+         each proxy adds its documentation, NumberOfSamples, the panel group and the menu entry (a derived proxy gets
+         the base's hints without their attributes). -->
+    <SourceProxy name="HeatKernelSignature" class="vtkHeatKernelSignature" label="Heat Kernel Signature"
+      base_proxygroup="lps_internal_filters" base_proxyname="SpectralSignatureBase">
       <Documentation
         long_help="Heat kernel signature: point array HKS with one component per time, from the smallest eigenpairs of the cotangent Laplace-Beltrami operator."
         short_help="Heat kernel signature (HKS).">
@@ -110,20 +141,6 @@
         NumberOfSamples times. Times are log-spaced over [4 ln10 / lambda_max, 4 ln10 / lambda_1]; each time is scaled by the sum of exp(-t lambda_k). Field data: HKS sample values and LaplacianEigenvalues.
         Much slower than the pyramid on large meshes (an eigendecomposition).
       </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
-        </DataTypeDomain>
-        <Documentation>A triangle surface mesh without isolated vertices.</Documentation>
-      </InputProperty>
-      <IntVectorProperty name="NumberOfEigenpairs" command="SetNumberOfEigenpairs" number_of_elements="1" default_values="100">
-        <IntRangeDomain name="range" min="2" max="500"/>
-        <Documentation>K, the number of smallest eigenpairs (fewer than the number of vertices). The cost grows with K.</Documentation>
-      </IntVectorProperty>
       <IntVectorProperty name="NumberOfSamples" command="SetNumberOfSamples" number_of_elements="1" default_values="100">
         <IntRangeDomain name="range" min="1" max="1000"/>
         <Documentation>Number of times: the components of the HKS array.</Documentation>
@@ -137,7 +154,8 @@
       </Hints>
     </SourceProxy>
 
-    <SourceProxy name="WaveKernelSignature" class="vtkWaveKernelSignature" label="Wave Kernel Signature">
+    <SourceProxy name="WaveKernelSignature" class="vtkWaveKernelSignature" label="Wave Kernel Signature"
+      base_proxygroup="lps_internal_filters" base_proxyname="SpectralSignatureBase">
       <Documentation
         long_help="Wave kernel signature: point array WKS with one component per energy, from the smallest eigenpairs of the cotangent Laplace-Beltrami operator."
         short_help="Wave kernel signature (WKS).">
@@ -146,20 +164,6 @@
         NumberOfSamples energies. Log-energies evenly spaced over [log lambda_1 + 2s, log lambda_max - 2s], s = 7 (log lambda_max - log lambda_1) / 100, normalised per energy. Field data: WKS sample values and LaplacianEigenvalues.
         Much slower than the pyramid on large meshes (an eigendecomposition).
       </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
-        </DataTypeDomain>
-        <Documentation>A triangle surface mesh without isolated vertices.</Documentation>
-      </InputProperty>
-      <IntVectorProperty name="NumberOfEigenpairs" command="SetNumberOfEigenpairs" number_of_elements="1" default_values="100">
-        <IntRangeDomain name="range" min="2" max="500"/>
-        <Documentation>K, the number of smallest eigenpairs (fewer than the number of vertices). The cost grows with K.</Documentation>
-      </IntVectorProperty>
       <IntVectorProperty name="NumberOfSamples" command="SetNumberOfSamples" number_of_elements="1" default_values="100">
         <IntRangeDomain name="range" min="1" max="1000"/>
         <Documentation>Number of energies: the components of the WKS array.</Documentation>

@@ -55,8 +55,7 @@ const CommandSpec SignatureCommand = { "signature", "IN -o OUT.vtp [options]",
   lps::cli::with(
     lps::cli::with(
       { MeshOutput, { "--delta", "", "also write the delta_k vectors as point array LPSDelta (default off)" },
-        { "--png-level", "K", "the level the --png picture shows, 1..levels (default 1)" },
-        { "--timing", "", "print each stage's wall time on stderr" } },
+        { "--png-level", "K", "the level the --png picture shows, 1..levels (default 1)" }, lps::cli::TimingOption },
       lps::cli::with(SignatureOptionSpecs, PictureOptions)),
     CommonOptionSpecs),
   "IN: .off .ply .obj .stl .vtk .vtp\n" };
@@ -94,7 +93,7 @@ const CommandSpec MatchCommand = { "match", "TARGET --point ID -o OUT.vtp [optio
 const std::vector<OptionSpec> SpectralOptions = {
   MeshOutput,
   { "--eigenpairs", "K", "the K smallest Laplace-Beltrami eigenpairs used, 2..points-1 (default 100)" },
-  { "--timing", "", "print each stage's wall time on stderr" },
+  lps::cli::TimingOption,
 };
 
 const CommandSpec HksCommand = { "hks", "IN -o OUT.vtp [options]",
@@ -129,8 +128,7 @@ const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
           "absorb: each segment one edge-connected piece of faces; keep: cells take "
           "their points' majority (default absorb)" },
         { "--seg", "OUT.seg", "also write the segment of each face, one per line" },
-        { "--png", "OUT.png", "also render the segments (needs an X display)" },
-        { "--timing", "", "print each stage's wall time on stderr" } },
+        { "--png", "OUT.png", "also render the segments (needs an X display)" }, lps::cli::TimingOption },
       SignatureOptionSpecs),
     CommonOptionSpecs),
   "--levels defaults to h here: levels above h do not enter the segmentation.\n" };

@@ -307,6 +307,9 @@ inline const std::vector<OptionSpec> CommonOptionSpecs = {
   { "--help", "", "this help" },
 };
 
+/// --timing, taken by the commands whose stages take long.
+inline const OptionSpec TimingOption = { "--timing", "", "print each stage's wall time on stderr" };
+
 /// Is progress (and the closing 'wrote' line) shown on stderr? Off with --quiet and inside lps batch.
 inline bool& progressShown()
 {

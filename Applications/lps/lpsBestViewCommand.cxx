@@ -130,26 +130,26 @@ std::string bestViewJson(vtkBestViewSelector* selector)
 const CommandSpec BestViewCommand = { "bestview", "IN -o OUT.png [options]",
   "The view that shows the most information U(P) = sum f(v) over the vertices visible from P, rendered offscreen "
   "coloured by f (needs an X display: xvfb-run -a). LPS is computed first when f needs it and IN has none.",
-  with(with({ { "--output", "OUT.png", "the picture of the best view (required, .png)" },
-              { "--function", "level|ranksum|array",
-                "f: one LPS level, the rank sum of all levels, or a point "
-                "array (default level)" },
-              { "--level", "H", "the LPS level of --function level, 1..levels (default 1)" },
-              { "--array", "NAME", "the point array of --function array" },
-              { "--component", "C", "its 0-based component (default 0)" },
-              { "--views", "N", "evenly spread starting views, 1..100000 (default 42)" },
-              { "--exhaustive", "", "score 2562 evenly spread views, no refinement (the reference; slower)" },
-              { "--size", "PX", "side of the offscreen image views are scored on, 16..4096 (default 512)" },
-              { "--view-angle", "DEG", "the camera's view angle in degrees, in (0, 180) (default 30)" },
-              { "--tolerance", "DEG", "the search stops refining below this angle, > 0 (default 0.5)" },
-              { "--visibility", "auto|id-buffer|ray-cast",
-                "which vertices a view sees: exact ray cast, or an offscreen ID buffer; auto = the ray cast up to "
-                "1,000 vertices, the ID buffer above (default auto)" },
-              { "--json", "OUT.json", "also write the camera, U and the search's counts as JSON" },
-              { "--vtp", "OUT.vtp", "also write the mesh with Visible and ViewFunction" },
-              { "--views-vtp", "OUT.vtp", "also write the scored views as points with their U" },
-              { "--timing", "", "print each stage's wall time on stderr" } },
-         SignatureOptionSpecs),
+  with(
+    with({ { "--output", "OUT.png", "the picture of the best view (required, .png)" },
+           { "--function", "level|ranksum|array",
+             "f: one LPS level, the rank sum of all levels, or a point "
+             "array (default level)" },
+           { "--level", "H", "the LPS level of --function level, 1..levels (default 1)" },
+           { "--array", "NAME", "the point array of --function array" },
+           { "--component", "C", "its 0-based component (default 0)" },
+           { "--views", "N", "evenly spread starting views, 1..100000 (default 42)" },
+           { "--exhaustive", "", "score 2562 evenly spread views, no refinement (the reference; slower)" },
+           { "--size", "PX", "side of the offscreen image views are scored on, 16..4096 (default 512)" },
+           { "--view-angle", "DEG", "the camera's view angle in degrees, in (0, 180) (default 30)" },
+           { "--tolerance", "DEG", "the search stops refining below this angle, > 0 (default 0.5)" },
+           { "--visibility", "auto|id-buffer|ray-cast",
+             "which vertices a view sees: exact ray cast, or an offscreen ID buffer; auto = the ray cast up to "
+             "1,000 vertices, the ID buffer above (default auto)" },
+           { "--json", "OUT.json", "also write the camera, U and the search's counts as JSON" },
+           { "--vtp", "OUT.vtp", "also write the mesh with Visible and ViewFunction" },
+           { "--views-vtp", "OUT.vtp", "also write the scored views as points with their U" }, lps::cli::TimingOption },
+      SignatureOptionSpecs),
     CommonOptionSpecs),
   "" };
 

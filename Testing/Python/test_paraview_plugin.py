@@ -38,6 +38,14 @@ for proxy, array in (("HeatKernelSignature", "HKS"), ("WaveKernelSignature", "WK
     spectral.NumberOfSamples = 8
     spectral.UpdatePipeline()
     assert spectral.PointData[array].GetNumberOfComponents() == 8, proxy
+    # Both inherit their properties from SpectralSignatureBase: the base's NumberOfEigenpairs text, their own
+    # NumberOfSamples text, and the base's place in the menu.
+    eigenpairs = spectral.SMProxy.GetProperty("NumberOfEigenpairs").GetDocumentation().GetDescription()
+    samples = spectral.SMProxy.GetProperty("NumberOfSamples").GetDocumentation().GetDescription()
+    assert "smallest eigenpairs" in eigenpairs, (proxy, eigenpairs)
+    assert ("times" if array == "HKS" else "energies") in samples, (proxy, samples)
+    menu = spectral.SMProxy.GetHints().FindNestedElementByName("ShowInMenu")
+    assert menu is not None and menu.GetAttribute("category") == "Laplacian Pyramid", proxy
 
 # Correspondence: pick a source point by id, match within the mesh, colour by the chi-square distance.
 context = ContextSignature(Input=signature)  # noqa: F821

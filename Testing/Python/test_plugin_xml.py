@@ -2,7 +2,9 @@
 the <Documentation> elements, so every proxy documents itself (short_help, long_help and text) and every property;
 every filter sits in the "Laplacian Pyramid" menu; property groups name existing properties; the properties
 hidden as advanced are exactly the rarely used ones listed below; array selections use an input-array domain; and
-every filter class of the VTK module has a proxy. Plain Python (no ParaView needed):
+every filter class of the VTK module has a proxy. A proxy with base_proxygroup/base_proxyname is checked with what
+it inherits: the base's properties and property groups beside its own (a property defined in both fails: ParaView
+keeps the base's), the base's hints where it has none. Plain Python (no ParaView needed):
 
     /usr/bin/python3 Testing/Python/test_plugin_xml.py [Plugin/LaplacianPyramid.xml]
 
@@ -43,6 +45,34 @@ NO_PROXY = {"vtkSpectralSignatureFilter",  # the common base of the HKS and WKS 
 
 def text_of(documentation):
     return " ".join("".join(documentation.itertext()).split()) if documentation is not None else ""
+
+
+# Groups of proxies that exist only to be inherited (not in any menu, not checked on their own).
+BASE_GROUPS = {"lps_internal_filters"}
+
+
+def inherited(proxy, definitions, failures):
+    """The proxy as ParaView builds it: its base's children (recursively) and its own. ParaView keeps the base's
+    property when both define one of the same name (with a warning), so that is a failure here; the proxy's own
+    Documentation and Hints replace the base's."""
+    group, name = proxy.get("base_proxygroup"), proxy.get("base_proxyname")
+    if not group:
+        return proxy
+    base = inherited(definitions[(group, name)], definitions, failures)
+    merged = ET.Element(proxy.tag, dict(proxy.attrib))
+    base_properties = {child.get("name") for child in base if child.tag in PROPERTY_TAGS}
+    own_tags = {child.tag for child in proxy}
+    for child in base:
+        if child.tag in ("Documentation", "Hints") and child.tag in own_tags:
+            continue
+        merged.append(child)
+    for child in proxy:
+        if child.tag in PROPERTY_TAGS and child.get("name") in base_properties:
+            failures.append(f"{proxy.get('name')}.{child.get('name')}: also defined by its base {name}; ParaView "
+                            "would keep the base's")
+            continue
+        merged.append(child)
+    return merged
 
 
 def check_proxy(group, proxy, failures):
@@ -94,11 +124,17 @@ def main():
     xml_path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "Plugin", "LaplacianPyramid.xml")
     tree = ET.parse(xml_path)
     failures, classes, names = [], set(), []
-    for group in tree.getroot().findall("ProxyGroup"):
-        for proxy in group:
-            if proxy.tag.endswith("Proxy"):
-                classes.add(check_proxy(group.get("name"), proxy, failures))
-                names.append((group.get("name"), proxy.get("name")))
+    definitions = {(group.get("name"), proxy.get("name")): proxy
+                   for group in tree.getroot().findall("ProxyGroup") for proxy in group if proxy.tag.endswith("Proxy")}
+    for (group, name), proxy in definitions.items():
+        base = (proxy.get("base_proxygroup"), proxy.get("base_proxyname"))
+        if base[0] and base not in definitions:
+            failures.append(f"{group}/{name}: its base {base[0]}/{base[1]} is not defined here")
+            continue
+        if group in BASE_GROUPS:
+            continue
+        classes.add(check_proxy(group, inherited(proxy, definitions, failures), failures))
+        names.append((group, name))
 
     # Every filter class of the module has a proxy.
     cmake = open(os.path.join(ROOT, "Filters", "CMakeLists.txt")).read()
