@@ -3,6 +3,7 @@
 #include "MinimumCut.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -312,6 +313,30 @@ double energy(const DualGraph& graph, const std::vector<std::vector<Candidate>>&
   return sum;
 }
 
+/// E(trial) − E(label) where trial differs from label only at the faces changed: their data terms and the cut
+/// terms of their edges, each edge once (an edge between two changed faces is counted from its lower face).
+double energyChange(const DualGraph& graph, const std::vector<std::vector<Candidate>>& candidates,
+  const std::vector<std::int32_t>& input, const std::vector<std::int32_t>& label,
+  const std::vector<std::int32_t>& trial, const std::vector<std::size_t>& changed, double lambda)
+{
+  double change = 0.0;
+  for (const std::size_t f : changed)
+  {
+    change += dataCost(candidates, input, f, trial[f]) - dataCost(candidates, input, f, label[f]);
+    for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
+    {
+      const std::size_t g = static_cast<std::size_t>(graph.neighbour[e]);
+      if (trial[g] != label[g] && g < f)
+      {
+        continue; // both ends changed: counted from g
+      }
+      const double before = label[g] != label[f] ? 1.0 : 0.0, after = trial[g] != trial[f] ? 1.0 : 0.0;
+      change += lambda * graph.cut[e] * (after - before);
+    }
+  }
+  return change;
+}
+
 /// One expansion move: the faces that may take alpha take it where that lowers E most (a minimum cut).
 /// Returns whether any face changed.
 bool expand(const DualGraph& graph, const std::vector<std::vector<Candidate>>& candidates,
@@ -476,8 +501,19 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
       {
         continue;
       }
-      const double next = energy(graph, candidates, faceLabel, trial, lambda);
-      if (!(next < current - 1e-12 * std::abs(current)))
+      std::vector<std::size_t> changed;
+      for (std::size_t f = 0; f < trial.size(); ++f)
+      {
+        if (trial[f] != label[f])
+        {
+          changed.push_back(f);
+        }
+      }
+      const double change = energyChange(graph, candidates, faceLabel, label, trial, changed, lambda);
+      // Debug builds (make test-sanitize) check the local change against the whole energy.
+      assert(std::abs(change - (energy(graph, candidates, faceLabel, trial, lambda) - current)) <=
+        1e-9 * (1.0 + std::abs(current)));
+      if (!(change < -1e-12 * std::abs(current)))
       {
         continue;
       }
@@ -488,20 +524,17 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
           pending[c.label] = 1;
         }
       };
-      for (std::size_t f = 0; f < trial.size(); ++f)
+      for (const std::size_t f : changed)
       {
-        if (trial[f] != label[f])
+        mark(f);
+        for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
         {
-          mark(f);
-          for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
-          {
-            mark(static_cast<std::size_t>(graph.neighbour[e]));
-          }
+          mark(static_cast<std::size_t>(graph.neighbour[e]));
         }
       }
       pending[alpha] = 0;
       label.swap(trial);
-      current = next;
+      current += change;
       lowered = true;
     }
     if (!lowered)
