@@ -238,14 +238,19 @@ double robustContextSignature(const RobustOperators& operators, const double* si
   for (int j = 1; j <= nr; ++j)
   {
     heatStep(factor, operators.mass, current, next, parallelFor);
+    // Band j between the discs D_{j−1} and D_j, whose heat "areas" grow as j·s: (j D_j − (j−1) D_{j−1}).
+    const bool band = options.bands && j > 1;
+    const double outer = j, inner = j - 1.0;
     parallelFor(n, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
       {
         for (int k = 0; k < m; ++k)
         {
           // An obtuse triangle's negative cotangent can undershoot 0 by rounding-sized amounts; χ² needs ≥ 0.
-          double& value = next(static_cast<Eigen::Index>(i), k);
-          value = std::max(value, 0.0);
+          const Eigen::Index v = static_cast<Eigen::Index>(i);
+          double& disc = next(v, k);
+          disc = std::max(disc, 0.0);
+          const double value = band ? std::max(outer * disc - inner * current(v, k), 0.0) : disc;
           context[i * width + static_cast<std::size_t>(j) * m + k] = value;
         }
       }

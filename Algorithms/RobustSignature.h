@@ -17,9 +17,12 @@
 //   the times t_k: rung r = 0..R−1 holds m/R consecutive levels of time diffusionFactor × 4^r × A, so that R
 //   factorisations give a ladder whose cumulative time grows roughly geometrically.
 //
-//   context:  X_0 = S,  X_j = max(0, (M + s L)^{-1} M X_{j−1}),  j = 1..nr,  s = contextDiffusionFactor × A
+//   context:  D_0 = S,  D_j = max(0, (M + s L)^{-1} M D_{j−1}),  j = 1..nr,  s = contextDiffusionFactor × A
 //             (a heat-kernel average of the signature over a disc of radius about √(4 j s): area-weighted, so it
-//             does not depend on how many vertices the disc holds), values (X_0, ..., X_nr), scale-major.
+//             does not depend on how many vertices the disc holds);
+//             X_0 = S, X_1 = D_1, X_j = max(0, j D_j − (j−1) D_{j−1}) for j ≥ 2 (bands, the default: the average
+//             over the ring between two discs, whose heat "areas" grow as j s, as the default mode's hop rings are
+//             rings, not discs) or X_j = D_j (bands off); values (X_0, ..., X_nr), scale-major.
 //
 // No eigendecomposition: each distinct time is one sparse LDLᵀ factorisation (Eigen's SimplicialLDLT), reused by
 // every level and every column that needs it.
@@ -44,8 +47,11 @@ struct RobustSignatureOptions
 
 struct RobustContextOptions
 {
-  int numberOfScales = 8;        ///< nr ≥ 0: the context holds nr + 1 averages of each level
+  int numberOfScales = 10;       ///< nr ≥ 0: the context holds nr + 1 averages of each level
   double diffusionFactor = 4e-3; ///< time of one averaging step, as a fraction of the area (> 0)
+  /// Scales j ≥ 2 hold the band between the discs of scales j − 1 and j, as the default mode's hop rings are rings,
+  /// not discs (false: the discs themselves).
+  bool bands = true;
 };
 
 /// What the robust signature and context need of the mesh: built once, reused by both.
@@ -96,6 +102,7 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
 ///          m           values per vertex, ≥ 1
 ///          options     see RobustContextOptions
 ///          context     caller-allocated n×m(nr+1) row-major output: context[i*m(nr+1) + j*m + k] = X_j(i, k)
+///                      (bands or discs as options.bands says)
 /// Output:  the averaging time s / A
 /// Throws std::invalid_argument for m < 1, nr < 0 or a diffusionFactor that is not finite and > 0;
 /// std::runtime_error when the factorisation fails; lps::Cancelled when progress returned false.

@@ -107,7 +107,7 @@ int vtkContextSignature::RequestData(
   }
   if (this->Robust && this->RobustNumberOfScales < 0)
   {
-    vtkErrorMacro("RobustNumberOfScales is " << this->RobustNumberOfScales << "; set it to 0 or more (default 8).");
+    vtkErrorMacro("RobustNumberOfScales is " << this->RobustNumberOfScales << "; set it to 0 or more (default 10).");
     return 0;
   }
   if (this->Robust && (!(this->RobustDiffusionFactor > 0.0) || !std::isfinite(this->RobustDiffusionFactor)))
@@ -185,6 +185,7 @@ int vtkContextSignature::RequestData(
       lps::RobustContextOptions options;
       options.numberOfScales = this->RobustNumberOfScales;
       options.diffusionFactor = this->RobustDiffusionFactor;
+      options.bands = this->RobustBands;
       lps::robustContextSignature(operators, values, m, options, context->GetPointer(0),
         lps::adapters::smpParallelFor(), lps::adapters::progressReporter(this, 0.1));
     }
@@ -240,6 +241,8 @@ int vtkContextSignature::RequestData(
     output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextRobust", &robust, 1));
     output->GetFieldData()->AddArray(
       lps::adapters::newDoubleArray("ContextDiffusionTime", &this->RobustDiffusionFactor, 1));
+    const double bands = this->RobustBands ? 1.0 : 0.0;
+    output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextBands", &bands, 1));
   }
   return 1;
 }
@@ -251,5 +254,6 @@ void vtkContextSignature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Robust: " << this->Robust << "\n";
   os << indent << "RobustNumberOfScales: " << this->RobustNumberOfScales << "\n";
   os << indent << "RobustDiffusionFactor: " << this->RobustDiffusionFactor << "\n";
+  os << indent << "RobustBands: " << this->RobustBands << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
 }

@@ -13,12 +13,14 @@
  * the result equals the serial run's up to summation order.
  *
  * Robust (off by default): instead of hop rings, heat averages measured in surface units (Algorithms/
- * RobustSignature.h): X_0 = the signature, X_j = max(0, (M + sL)^{-1} M X_{j−1}) for j = 1..RobustNumberOfScales,
+ * RobustSignature.h): D_0 = the signature, D_j = max(0, (M + sL)^{-1} M D_{j−1}) for j = 1..RobustNumberOfScales,
  * s = RobustDiffusionFactor × the surface area (cotangent stiffness L, lumped mass M, one sparse factorisation);
- * X_j averages the signature over a disc of radius about √(4js), weighted by area, whatever the sampling. The output
- * array keeps its name, m·(RobustNumberOfScales+1) components, scale-major; field data "ContextRobust" (1) and
- * "ContextDiffusionTime" (s / area). NumberOfRings does not apply. One process only. Pair it with the robust
- * signature (vtkLaplacianPyramidSignature::Robust): Documentation/robustness.md measures the pair.
+ * D_j averages the signature over a disc of radius about √(4js), weighted by area, whatever the sampling. Scale j ≥ 2
+ * of the output is the band between two discs, max(0, j D_j − (j−1) D_{j−1}) (RobustBands, default on; off: D_j).
+ * The output array keeps its name, m·(RobustNumberOfScales+1) components, scale-major; field data "ContextRobust"
+ * (1), "ContextDiffusionTime" (s / area) and "ContextBands" (1 or 0). NumberOfRings does not apply. One process
+ * only. Pair it with the robust signature (vtkLaplacianPyramidSignature::Robust): Documentation/robustness.md
+ * measures the pair.
  */
 #ifndef vtkContextSignature_h
 #define vtkContextSignature_h
@@ -49,7 +51,7 @@ public:
   ///@}
 
   ///@{
-  /// Robust mode: the number of averaging scales nr (≥ 0, default 8); the output gets m·(nr+1) components.
+  /// Robust mode: the number of averaging scales nr (≥ 0, default 10); the output gets m·(nr+1) components.
   vtkSetMacro(RobustNumberOfScales, int);
   vtkGetMacro(RobustNumberOfScales, int);
   ///@}
@@ -58,6 +60,14 @@ public:
   /// Robust mode: the time of one averaging step as a fraction of the surface area (> 0, default 4e-3).
   vtkSetMacro(RobustDiffusionFactor, double);
   vtkGetMacro(RobustDiffusionFactor, double);
+  ///@}
+
+  ///@{
+  /// Robust mode: scales j ≥ 2 hold the band between the discs j − 1 and j, as hop rings are rings (default on);
+  /// off: the discs themselves.
+  vtkSetMacro(RobustBands, bool);
+  vtkGetMacro(RobustBands, bool);
+  vtkBooleanMacro(RobustBands, bool);
   ///@}
 
   ///@{
@@ -80,8 +90,9 @@ protected:
 
   int NumberOfRings = 10;
   bool Robust = false;
-  int RobustNumberOfScales = 8;
+  int RobustNumberOfScales = 10;
   double RobustDiffusionFactor = 4e-3;
+  bool RobustBands = true;
   vtkMultiProcessController* Controller = nullptr;
   vtkIdType OwnedVertices = 0;
   vtkIdType HaloVertices = 0;

@@ -212,16 +212,20 @@
       </IntVectorProperty>
       <IntVectorProperty name="Robust" command="SetRobust" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
-        <Documentation>Heat averages in surface units instead of hop rings (default off): X_0 = the signature, X_j = max(0, (M + sL)^-1 M X_j-1) for j = 1..RobustNumberOfScales, s = RobustDiffusionFactor × surface area; X_j averages over a disc of radius about √(4js), weighted by area, whatever the sampling. Output m (nr + 1) components, scale-major. Pair it with the robust Laplacian Pyramid Signature. NumberOfRings does not apply. One process only.</Documentation>
+        <Documentation>Heat averages in surface units instead of hop rings (default off): D_0 = the signature, D_j = max(0, (M + sL)^-1 M D_j-1) for j = 1..RobustNumberOfScales, s = RobustDiffusionFactor × surface area; D_j averages over a disc of radius about √(4js), weighted by area, whatever the sampling; scale j ≥ 2 is the band between two discs (RobustBands). Output m (nr + 1) components, scale-major. Pair it with the robust Laplacian Pyramid Signature. NumberOfRings does not apply. One process only.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="RobustNumberOfScales" command="SetRobustNumberOfScales" number_of_elements="1" default_values="8" panel_visibility="advanced">
+      <IntVectorProperty name="RobustNumberOfScales" command="SetRobustNumberOfScales" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="50"/>
-        <Documentation>Robust mode: the number of averaging scales nr (≥ 0, default 8); the output has m (nr + 1) components.</Documentation>
+        <Documentation>Robust mode: the number of averaging scales nr (≥ 0, default 10, chosen by leave-one-class-out cross-validation on TOSCA); the output has m (nr + 1) components.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RobustDiffusionFactor" command="SetRobustDiffusionFactor" number_of_elements="1" default_values="4e-3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1e-7" max="1e-1"/>
         <Documentation>Robust mode: the time of one averaging step as a fraction of the surface area (> 0, default 4e-3, chosen by leave-one-class-out cross-validation on TOSCA).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RobustBands" command="SetRobustBands" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Robust mode: scale j ≥ 2 holds the band between the discs j − 1 and j, max(0, j D_j − (j−1) D_j-1), as the default mode's hop rings are rings (default on; chosen by leave-one-class-out cross-validation on TOSCA); off: the discs D_j.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Context">
         <Property name="SelectInputArray"/>
         <Property name="NumberOfRings"/>
@@ -230,6 +234,7 @@
         <Property name="Robust"/>
         <Property name="RobustNumberOfScales"/>
         <Property name="RobustDiffusionFactor"/>
+        <Property name="RobustBands"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Laplacian Pyramid"/>

@@ -117,6 +117,7 @@ TEST(RobustSignature, ContextOfAConstantIsThatConstantAndScaleZeroIsTheSignature
   }
   RobustContextOptions options;
   options.numberOfScales = 3;
+  options.bands = false; // the discs: each keeps the integral
   std::vector<double> context(n * 2 * 4);
   robustContextSignature(operators, signature.data(), 2, options, context.data());
   double spreadIntegral = 0.0;
@@ -133,6 +134,47 @@ TEST(RobustSignature, ContextOfAConstantIsThatConstantAndScaleZeroIsTheSignature
   }
   EXPECT_NEAR(spreadIntegral, operators.mass[0], 1e-9 * operators.mass[0]);
   EXPECT_LT(context[7], context[1]); // the spike got lower
+}
+
+TEST(RobustSignature, ContextBandsAreTheRingsBetweenConsecutiveDiscs)
+{
+  const test::Mesh sphere = test::icosphere(3);
+  const RobustOperators operators = buildRobustOperators(sphere.positions, sphere.triangles);
+  const std::size_t n = static_cast<std::size_t>(sphere.positions.rows());
+  std::vector<double> signature(2 * n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    signature[2 * i] = 3.0;                                           // constant: every band is 3 as well
+    signature[2 * i + 1] = std::max(sphere.positions(i, 2), 0.0) * 2; // a cap: bands differ from discs
+  }
+  const int nr = 4;
+  RobustContextOptions discOptions;
+  discOptions.numberOfScales = nr;
+  discOptions.bands = false;
+  RobustContextOptions bandOptions = discOptions;
+  bandOptions.bands = true;
+  const std::size_t width = 2 * (nr + 1);
+  std::vector<double> discs(n * width), bands(n * width);
+  robustContextSignature(operators, signature.data(), 2, discOptions, discs.data());
+  robustContextSignature(operators, signature.data(), 2, bandOptions, bands.data());
+  double largestGap = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      EXPECT_EQ(bands[i * width + k], signature[2 * i + k]);         // scale 0: the signature
+      EXPECT_EQ(bands[i * width + 2 + k], discs[i * width + 2 + k]); // scale 1: the first disc
+      EXPECT_NEAR(bands[i * width + 2 * 3 + 0], 3.0, 1e-9);
+      for (int j = 2; j <= nr; ++j)
+      {
+        const double outer = discs[i * width + 2 * j + k], inner = discs[i * width + 2 * (j - 1) + k];
+        EXPECT_NEAR(bands[i * width + 2 * j + k], std::max(j * outer - (j - 1) * inner, 0.0), 1e-12);
+        EXPECT_GE(bands[i * width + 2 * j + k], 0.0);
+        largestGap = std::max(largestGap, std::abs(bands[i * width + 2 * j + k] - outer));
+      }
+    }
+  }
+  EXPECT_GT(largestGap, 1e-3); // the cap's bands are not its discs
 }
 
 TEST(RobustSignature, IsolatedVertexGetsZero)

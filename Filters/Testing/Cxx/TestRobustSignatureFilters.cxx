@@ -44,12 +44,13 @@ TEST(RobustSignatureFilters, ArraysKeepTheirNamesAndFieldDataRecordsTheScales)
   EXPECT_EQ(lpsArray->GetNumberOfComponents(), 32); // 16 levels, a bulge and a hollow part each
   EXPECT_STREQ(lpsArray->GetComponentName(0), "S1+");
   EXPECT_STREQ(lpsArray->GetComponentName(1), "S1-");
-  EXPECT_EQ(context->GetNumberOfComponents(), 32 * 9);
+  EXPECT_EQ(context->GetNumberOfComponents(), 32 * 11); // the signature and 10 scales
   EXPECT_EQ(out->GetFieldData()->GetArray("LPSRobust")->GetTuple1(0), 1.0);
   EXPECT_EQ(out->GetFieldData()->GetArray("LPSDiffusionTimes")->GetNumberOfTuples(), 16);
   EXPECT_EQ(out->GetFieldData()->GetArray("LPSDiffusionTimes")->GetTuple1(0), 5e-5);
   EXPECT_EQ(out->GetFieldData()->GetArray("ContextRobust")->GetTuple1(0), 1.0);
   EXPECT_EQ(out->GetFieldData()->GetArray("ContextDiffusionTime")->GetTuple1(0), 4e-3);
+  EXPECT_EQ(out->GetFieldData()->GetArray("ContextBands")->GetTuple1(0), 1.0);
   for (vtkIdType i = 0; i < context->GetNumberOfValues(); ++i)
   {
     ASSERT_GE(context->GetVariantValue(i).ToDouble(), 0.0);
