@@ -83,11 +83,13 @@ using SegmentConnector = std::function<std::vector<std::int32_t>(const std::vect
 
 /// What happens to the face labels after the climb and merge: boundary smoothing (when reach > 0), then islands
 /// absorbed (when connect). Either one makes the point labels follow the faces.
+/// The steps after the merge, as the filter's ConnectSegments, BoundaryReach and BoundarySmoothness set them (the
+/// filter always sets all three: no defaults of its own here).
 struct LabelFinishing
 {
-  bool connect = true;
-  double reach = 0.0; ///< 0: no boundary smoothing
-  double smoothness = 2.0;
+  bool connect;
+  double reach; ///< 0: no boundary smoothing
+  double smoothness;
 
   bool any() const { return this->connect || this->reach > 0.0; }
 };
@@ -527,10 +529,7 @@ int vtkLabelSwopSegmentation::RequestData(
     return 1;
   }
   lps::SegmentationOptions options = this->SegmentationOptionsOf(input);
-  LabelFinishing finishing;
-  finishing.connect = this->ConnectSegments != 0;
-  finishing.reach = this->BoundaryReach;
-  finishing.smoothness = this->BoundarySmoothness;
+  const LabelFinishing finishing{ this->ConnectSegments != 0, this->BoundaryReach, this->BoundarySmoothness };
   int segments = 0;
   if (distributed)
   {
