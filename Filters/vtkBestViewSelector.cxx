@@ -202,17 +202,38 @@ Eigen::Vector3d referenceUpOf(vtkBestViewSelector* filter)
   return Eigen::Vector3d(up[0], up[1], up[2]);
 }
 
+/// Runs search(run), timed: lps::Cancelled ends it as Cancelled, any other exception is reported and ends it as
+/// Failed; otherwise search says how it ended.
+template<typename Search>
+ViewSearchRun timedSearch(vtkBestViewSelector* filter, const Search& search)
+{
+  const auto start = std::chrono::steady_clock::now();
+  ViewSearchRun run;
+  try
+  {
+    run.end = search(run);
+  }
+  catch (const lps::Cancelled&)
+  {
+    run.end = SearchEnd::Cancelled;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(filter, "Best-view selection failed: " << e.what());
+    run.end = SearchEnd::Failed;
+  }
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
 /// The serial search: the camera model, the visibility rule (ray cast or ID buffer), the seed views, the search,
 /// and the best view's vertices.
 ViewSearchRun searchSerial(
   vtkBestViewSelector* filter, const lps::adapters::TriangleMeshView& mesh, const std::vector<double>& f, int rule)
 {
-  const auto start = std::chrono::steady_clock::now();
-  ViewSearchRun run;
-  lps::CameraModel& model = run.model;
-  std::vector<unsigned char>& visible = run.visible;
-  try
-  {
+  return timedSearch(filter, [&](ViewSearchRun& run) {
+    lps::CameraModel& model = run.model;
+    std::vector<unsigned char>& visible = run.visible;
     model = lps::cameraModelOf(mesh.positions, filter->GetViewAngle(), referenceUpOf(filter));
     const bool seeded = !filter->GetExhaustive() && filter->GetNumberOfSeedViews() > 0;
     std::unique_ptr<lps::RayVisibility> rays; // the ray cast's hierarchy, and the seed views'
@@ -228,8 +249,7 @@ ViewSearchRun searchSerial(
       if (!renderer->canRender(why))
       {
         vtkErrorWithObjectMacro(filter, << why);
-        run.end = SearchEnd::Failed;
-        return run;
+        return SearchEnd::Failed;
       }
     }
     const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
@@ -261,20 +281,8 @@ ViewSearchRun searchSerial(
     }
     run.result = lps::searchBestView(score, options, lps::adapters::progressReporter(filter, 0.05, 0.95));
     see(run.result.bestDirection); // the best view's vertices
-  }
-  catch (const lps::Cancelled&)
-  {
-    run.end = SearchEnd::Cancelled;
-    return run;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorWithObjectMacro(filter, "Best-view selection failed: " << e.what());
-    run.end = SearchEnd::Failed;
-    return run;
-  }
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return run;
+    return SearchEnd::Done;
+  });
 }
 
 /// The search on a mesh spread over the processes (collective): every process evaluates the same views in the
@@ -286,12 +294,9 @@ ViewSearchRun searchDistributed(vtkBestViewSelector* filter, const lps::adapters
   const lps::adapters::ProcessGroup& group = surface.group();
   vtkMultiProcessController* controller = filter->GetController();
   const std::size_t owned = surface.ownedCount();
-  const auto start = std::chrono::steady_clock::now();
-  ViewSearchRun run;
-  lps::CameraModel& model = run.model;
-  std::vector<unsigned char>& visible = run.visible;
-  try
-  {
+  return timedSearch(filter, [&](ViewSearchRun& run) {
+    lps::CameraModel& model = run.model;
+    std::vector<unsigned char>& visible = run.visible;
     model = lps::adapters::distributedCameraModel(surface, filter->GetViewAngle(), referenceUpOf(filter));
     const bool seeded = !filter->GetExhaustive() && filter->GetNumberOfSeedViews() > 0;
     std::unique_ptr<lps::RayVisibility> rays; // over this process's triangles: the ray cast's and the seeds'
@@ -319,8 +324,7 @@ ViewSearchRun searchDistributed(vtkBestViewSelector* filter, const lps::adapters
       }
       if (!allCanGoOn(filter, group, renders))
       {
-        run.end = SearchEnd::Failed;
-        return run;
+        return SearchEnd::Failed;
       }
       // Near and far from the whole mesh's box, as the serial run fits them: the same depth for the same triangle
       // on every process, so that the depths compare.
@@ -375,20 +379,8 @@ ViewSearchRun searchDistributed(vtkBestViewSelector* filter, const lps::adapters
       return true; // stopping is decided together, in score
     });
     see(run.result.bestDirection); // the best view's vertices
-  }
-  catch (const lps::Cancelled&)
-  {
-    run.end = SearchEnd::Cancelled;
-    return run;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorWithObjectMacro(filter, "Best-view selection failed: " << e.what());
-    run.end = SearchEnd::Failed;
-    return run;
-  }
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return run;
+    return SearchEnd::Done;
+  });
 }
 
 /// The distributed outputs: port 0 on every process, where every point of the piece gets its owner's values
