@@ -510,7 +510,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
         }
       }
       const double change = energyChange(graph, candidates, faceLabel, label, trial, changed, lambda);
-      // Debug builds (make test-sanitize) check the local change against the whole energy.
+      // make test-sanitize builds with asserts on: it checks the local change against the whole energy.
       assert(std::abs(change - (energy(graph, candidates, faceLabel, trial, lambda) - current)) <=
         1e-9 * (1.0 + std::abs(current)));
       if (!(change < -1e-12 * std::abs(current)))
