@@ -37,21 +37,22 @@ def context(m, S, s, nr, bands):
     return np.concatenate(out, 1)
 
 
-part, parts = (int(sys.argv[1]), int(sys.argv[2])) if len(sys.argv) > 2 else (0, 1)
-combos = [(b, s, nr) for b in (0, 1) for s in (2e-3, 4e-3, 8e-3) for nr in (8, 10)][part::parts]
-setups = {(cls, kind): pair_setup(kind, a, b) for cls, (a, b) in CLASSES.items() for kind in ('shared', 'remeshed', 'cross')}
-signatures = {}
-for bands, s, nr in combos:
-    features, scores = {}, {}
-    for (cls, kind), (A_, B_, src, dist) in setups.items():
-        for name in (A_, B_):
-            if name not in features:
-                m = mesh(name)
-                if name not in signatures:
-                    signatures[name] = signature(m)
-                features[name] = context(m, signatures[name], s, nr, bands)
-        e = errors(kind, B_, chi2_top1(None, features[A_], None, features[B_], src), dist)
-        scores.setdefault(kind, []).append(float(np.mean(e <= 0.05)))
-        with open(f'res_bands_{part}.jsonl', 'a') as f:
-            f.write(json.dumps(dict(tf=bands, sf=s, nr=nr, cls=cls, kind=kind, e=e.tolist())) + '\n')
-    print('bands' if bands else 'discs', s, nr, {k: round(np.mean(v), 3) for k, v in scores.items()}, flush=True)
+if __name__ == '__main__':
+    part, parts = (int(sys.argv[1]), int(sys.argv[2])) if len(sys.argv) > 2 else (0, 1)
+    combos = [(b, s, nr) for b in (0, 1) for s in (2e-3, 4e-3, 8e-3) for nr in (8, 10)][part::parts]
+    setups = {(cls, kind): pair_setup(kind, a, b) for cls, (a, b) in CLASSES.items() for kind in ('shared', 'remeshed', 'cross')}
+    signatures = {}
+    for bands, s, nr in combos:
+        features, scores = {}, {}
+        for (cls, kind), (A_, B_, src, dist) in setups.items():
+            for name in (A_, B_):
+                if name not in features:
+                    m = mesh(name)
+                    if name not in signatures:
+                        signatures[name] = signature(m)
+                    features[name] = context(m, signatures[name], s, nr, bands)
+            e = errors(kind, B_, chi2_top1(None, features[A_], None, features[B_], src), dist)
+            scores.setdefault(kind, []).append(float(np.mean(e <= 0.05)))
+            with open(f'res_bands_{part}.jsonl', 'a') as f:
+                f.write(json.dumps(dict(tf=bands, sf=s, nr=nr, cls=cls, kind=kind, e=e.tolist())) + '\n')
+        print('bands' if bands else 'discs', s, nr, {k: round(np.mean(v), 3) for k, v in scores.items()}, flush=True)
