@@ -206,13 +206,8 @@ int vtkLaplacianPyramidSignature::RequestData(
     return 0;
   }
 
-  if (this->Robust)
-  {
-    return this->RequestRobust(input, output);
-  }
-
   lps::SignatureOptions options;
-  if (!this->CheckParameters(options))
+  if (this->Robust ? !this->CheckRobustParameters() : !this->CheckParameters(options))
   {
     return 0;
   }
@@ -225,6 +220,12 @@ int vtkLaplacianPyramidSignature::RequestData(
       return finishedWith;
     case lps::adapters::SurfaceStart::Distributed:
     {
+      if (this->Robust)
+      {
+        vtkErrorMacro("Robust runs on one process: its sparse factorisation spans the whole mesh. Turn Robust off "
+                      "(default), or gather the mesh onto one process.");
+        return 0;
+      }
       DistributedRun run;
       if (!distributedSignature(this, this->Controller, input, output, options, run))
       {
@@ -240,7 +241,7 @@ int vtkLaplacianPyramidSignature::RequestData(
     case lps::adapters::SurfaceStart::Serial:
       break;
   }
-  return this->ComputeSerial(mesh, input, output, options);
+  return this->Robust ? this->ComputeRobust(mesh, input, output) : this->ComputeSerial(mesh, input, output, options);
 }
 
 bool vtkLaplacianPyramidSignature::CheckParameters(lps::SignatureOptions& options)
@@ -360,25 +361,9 @@ int vtkLaplacianPyramidSignature::ComputeSerial(const lps::adapters::TriangleMes
   return 1;
 }
 
-int vtkLaplacianPyramidSignature::RequestRobust(vtkPolyData* input, vtkPolyData* output)
+int vtkLaplacianPyramidSignature::ComputeRobust(
+  const lps::adapters::TriangleMeshView& mesh, vtkPolyData* input, vtkPolyData* output)
 {
-  if (!this->CheckRobustParameters())
-  {
-    return 0;
-  }
-  lps::adapters::TriangleMeshView mesh;
-  int finishedWith = 0;
-  switch (lps::adapters::startSurface(this, this->Controller, input, output, "the signature", mesh, finishedWith))
-  {
-    case lps::adapters::SurfaceStart::Finished:
-      return finishedWith;
-    case lps::adapters::SurfaceStart::Distributed:
-      vtkErrorMacro("Robust runs on one process: its sparse factorisation spans the whole mesh. Turn Robust off "
-                    "(default), or gather the mesh onto one process.");
-      return 0;
-    case lps::adapters::SurfaceStart::Serial:
-      break;
-  }
   const vtkIdType n = input->GetNumberOfPoints();
   const int m = this->RobustNumberOfLevels;
   vtkSmartPointer<vtkDoubleArray> signature = newRobustSignatureArray(m, n);

@@ -200,7 +200,8 @@ protected:
   vtkIdType HaloVertices = 0;
 
 private:
-  int RequestRobust(vtkPolyData* input, vtkPolyData* output);
+  /// The robust mode on one process: the operators, the levels, the arrays and their field data.
+  int ComputeRobust(const lps::adapters::TriangleMeshView& mesh, vtkPolyData* input, vtkPolyData* output);
   /// RobustNumberOfLevels and RobustDiffusionFactor in range; false after reporting.
   bool CheckRobustParameters();
   /// The default mode on one process: G from the cache when it still fits, else built and kept, then the levels.
