@@ -17,6 +17,7 @@ add_library(LaplacianPyramidCore STATIC
   OffFormat.cxx
   PolygonTriangulation.cxx
   RayVisibility.cxx
+  BlockedLdltSolve.cxx
   RobustSignature.cxx
   SeedViews.cxx
   SegFormat.cxx

@@ -1,5 +1,6 @@
 #include "RobustSignature.h"
 
+#include "BlockedLdltSolve.h"
 #include "LaplaceBeltrami.h"
 
 #include <Eigen/SparseCholesky>
@@ -14,7 +15,7 @@ namespace lps
 namespace
 {
 using Clock = std::chrono::steady_clock;
-using Factor = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
+using Factor = LdltFactor;
 
 void requireFactor(const char* name, double factor)
 {
@@ -49,19 +50,13 @@ void factorise(const RobustOperators& operators, double time, Factor& factor, bo
   }
 }
 
-/// Solves (M + tL) X = M B for the columns of B (n×c, column-major), spread over the runner: one factor, many
-/// right-hand sides, each column independent.
+/// Solves (M + tL) X = M B for the columns of B (n×c, column-major): one factor, many right-hand sides, blocks of
+/// 16 columns per pass over the factor spread over the runner (BlockedLdltSolve.h).
 void heatStep(const Factor& factor, const Eigen::VectorXd& mass, const Eigen::MatrixXd& in, Eigen::MatrixXd& out,
   const ParallelFor& parallelFor)
 {
-  out.resize(in.rows(), in.cols());
-  parallelFor(static_cast<std::size_t>(in.cols()), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t c = begin; c < end; ++c)
-    {
-      const Eigen::Index column = static_cast<Eigen::Index>(c);
-      out.col(column) = factor.solve(mass.cwiseProduct(in.col(column)));
-    }
-  });
+  out = mass.asDiagonal() * in;
+  solveBlocked(factor, out, parallelFor, 16);
 }
 
 /// Unit area-weighted vertex normals of positions (n×3, column-major); zero where a vertex has no area.

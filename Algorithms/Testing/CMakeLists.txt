@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 add_executable(lpsCoreTests
   SyntheticMeshes.cxx
+  TestBlockedLdltSolve.cxx
   TestBoxUnion.cxx
   TestConnectedSegments.cxx
   TestContextSignature.cxx
