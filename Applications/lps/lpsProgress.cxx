@@ -8,7 +8,9 @@
 #include <vtkSmartPointer.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 
@@ -49,6 +51,21 @@ std::string workLabel(vtkAlgorithm* algorithm)
     { "vtkWaveKernelSignature", "wks" } };
   const auto it = labels.find(algorithm->GetClassName());
   return it != labels.end() ? it->second : "reading";
+}
+
+double ProgressDisplay::quietSeconds()
+{
+  const char* text = std::getenv("LPS_PROGRESS_DELAY");
+  if (text && *text)
+  {
+    char* end = nullptr;
+    const double seconds = std::strtod(text, &end);
+    if (end && *end == '\0' && seconds >= 0.0 && std::isfinite(seconds))
+    {
+      return seconds;
+    }
+  }
+  return 1.0;
 }
 
 ProgressDisplay::ProgressDisplay(vtkAlgorithm* algorithm, std::string label)
@@ -97,7 +114,7 @@ void ProgressDisplay::show(double fraction)
 {
   const std::lock_guard<std::mutex> guard(this->Lock);
   const double seconds = this->elapsed();
-  if (seconds < QuietSeconds)
+  if (seconds < this->Quiet)
   {
     return;
   }

@@ -24,8 +24,9 @@ public:
 
   void show(double fraction);
 
-  /// The seconds before anything is shown: shorter work stays silent.
-  static constexpr double QuietSeconds = 1.0;
+  /// The seconds before anything is shown, so that shorter work stays silent: 1, or LPS_PROGRESS_DELAY when it
+  /// holds a number ≥ 0 (0: progress from the start, for logs of short runs).
+  static double quietSeconds();
 
 private:
   using Clock = std::chrono::steady_clock;
@@ -40,6 +41,7 @@ private:
   int LastTenth = -1;
   double LastDrawn = -1.0;
   Clock::time_point Start = Clock::now();
+  double Quiet = quietSeconds();
   std::mutex Lock;
 };
 

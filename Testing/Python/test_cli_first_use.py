@@ -19,8 +19,8 @@ sphere = os.path.join(data, "sphere.off")
 failures = []
 
 
-def run(*args, timeout=300):
-    return subprocess.run([lps, *args], capture_output=True, text=True, timeout=timeout)
+def run(*args, timeout=300, env=None):
+    return subprocess.run([lps, *args], capture_output=True, text=True, timeout=timeout, env=env)
 
 
 def check(condition, what, result=None):
@@ -152,7 +152,9 @@ check(result.returncode == 1 and "broken.ply: failed" in result.stderr and "sphe
       "batch --quiet: the failed mesh only", result)
 
 # 5. Long work shows progress on stderr (plain lines when stderr is not a terminal) and warns first.
-result = run("signature", bunny, "-o", os.path.join(temp, "long.vtp"), "--levels", "2500")
+# LPS_PROGRESS_DELAY=0: progress from the start, so that the check does not depend on how fast this machine is.
+result = run("signature", bunny, "-o", os.path.join(temp, "long.vtp"), "--levels", "2500",
+             env=dict(os.environ, LPS_PROGRESS_DELAY="0"))
 progress = [line for line in result.stderr.splitlines() if line.startswith("lps: signature ") and "%" in line]
 check(result.returncode == 0 and len(progress) >= 2, "2,500 levels: progress lines on stderr", result)
 check(any(line.startswith("lps: warning: 2500 levels") and "about" in line for line in result.stderr.splitlines()),
