@@ -1,7 +1,8 @@
 #include "BlockedLdltSolve.h"
 
+#include <algorithm>
+#include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace lps
 {

@@ -1,5 +1,6 @@
 # The algorithms in plain C++17 + Eigen (namespace lps): no VTK types, unit-tested on their own.
 add_library(LaplacianPyramidCore STATIC
+  BlockedLdltSolve.cxx
   BoxUnion.cxx
   ChiSquareMatching.cxx
   ConnectedSegments.cxx
@@ -17,7 +18,6 @@ add_library(LaplacianPyramidCore STATIC
   OffFormat.cxx
   PolygonTriangulation.cxx
   RayVisibility.cxx
-  BlockedLdltSolve.cxx
   RobustSignature.cxx
   SeedViews.cxx
   SegFormat.cxx

@@ -56,8 +56,9 @@ vtkSmartPointer<vtkDoubleArray> newDeltaArray(int m, vtkIdType rows)
   return delta;
 }
 
-void attachSignature(vtkPolyData* input, vtkPolyData* output, vtkDoubleArray* signature, vtkDoubleArray* delta,
-  const lps::SignatureResult& result)
+/// The output of either mode: the input, LPS, LPSDelta when asked, field data LPSSigma and LPSScale.
+void attachSignature(
+  vtkPolyData* input, vtkPolyData* output, vtkDoubleArray* signature, vtkDoubleArray* delta, double sigma, double scale)
 {
   output->ShallowCopy(input);
   output->GetPointData()->AddArray(signature);
@@ -66,8 +67,8 @@ void attachSignature(vtkPolyData* input, vtkPolyData* output, vtkDoubleArray* si
   {
     output->GetPointData()->AddArray(delta);
   }
-  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSSigma", &result.sigma, 1));
-  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSScale", &result.scale, 1));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSSigma", &sigma, 1));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSScale", &scale, 1));
 }
 
 /// Robust mode's LPS: 2m components, S<k>+ and S<k>- for level k (Algorithms/RobustSignature.h).
@@ -87,20 +88,12 @@ vtkSmartPointer<vtkDoubleArray> newRobustSignatureArray(int m, vtkIdType rows)
 void attachRobustSignature(vtkPolyData* input, vtkPolyData* output, vtkDoubleArray* signature, vtkDoubleArray* delta,
   const lps::RobustSignatureResult& result, double diffusionFactor)
 {
-  output->ShallowCopy(input);
-  output->GetPointData()->AddArray(signature);
-  output->GetPointData()->SetActiveScalars("LPS");
-  if (delta)
-  {
-    output->GetPointData()->AddArray(delta);
-  }
-  const double robust = 1.0, scale = std::sqrt(result.area);
-  const double sigma = std::sqrt(2.0 * diffusionFactor * result.area);
+  attachSignature(
+    input, output, signature, delta, std::sqrt(2.0 * diffusionFactor * result.area), std::sqrt(result.area));
+  const double robust = 1.0;
   output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSRobust", &robust, 1));
   output->GetFieldData()->AddArray(lps::adapters::newDoubleArray(
     "LPSDiffusionTimes", result.levelTimes.data(), static_cast<vtkIdType>(result.levelTimes.size())));
-  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSSigma", &sigma, 1));
-  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSScale", &scale, 1));
 }
 
 /// What a distributed run tells the filter besides its output.
@@ -175,7 +168,7 @@ bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* contr
   }
   run.owned = static_cast<vtkIdType>(owned);
   run.halo = static_cast<vtkIdType>(surface.vertexCount() - owned);
-  attachSignature(input, output, signature, delta, result);
+  attachSignature(input, output, signature, delta, result.sigma, result.scale);
   return true;
 }
 } // namespace
@@ -357,7 +350,7 @@ int vtkLaplacianPyramidSignature::ComputeSerial(const lps::adapters::TriangleMes
 
   this->OperatorBuildSeconds = buildSeconds + result.operatorSeconds;
   this->LevelsSeconds = result.levelSeconds;
-  attachSignature(input, output, signature, delta, result);
+  attachSignature(input, output, signature, delta, result.sigma, result.scale);
   return 1;
 }
 
