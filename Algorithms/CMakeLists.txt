@@ -2,7 +2,9 @@
 add_library(LaplacianPyramidCore STATIC
   BlockedLdltSolve.cxx
   BoxUnion.cxx
+  ChebyshevHeatLadder.cxx
   ChiSquareMatching.cxx
+  CoarseHeatSpace.cxx
   ConnectedSegments.cxx
   ContextSignature.cxx
   CotangentLaplacian.cxx

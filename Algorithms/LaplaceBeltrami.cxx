@@ -5,8 +5,10 @@
 #include <Eigen/SparseCholesky>
 #include <Spectra/SymEigsShiftSolver.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace lps
 {
@@ -56,27 +58,90 @@ SparseMatrix cotangentStiffness(const Points& positions, const Triangles& triang
 {
   LargeVector<double> cot;
   cornerCotangents(positions, triangles, cot);
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<std::size_t>(triangles.rows()) * 12);
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  const Eigen::Index n = positions.rows();
+  // Compressed columns built directly (Eigen's setFromTriplets took 0.25 s of 2.4M triplets at 100k vertices):
+  // each weight lands in its column in triangle order, then each column is sorted by row, stably, and duplicates
+  // are summed in that order, as setFromTriplets sums them.
+  struct Entry
   {
-    for (int c = 0; c < 3; ++c)
+    int row;
+    double value;
+  };
+  auto forEachWeight = [&](const auto& body) {
+    for (Eigen::Index t = 0; t < triangles.rows(); ++t)
     {
-      // The cotangent at corner c weighs the opposite edge (c+1, c+2).
-      const int i = triangles(t, (c + 1) % 3), j = triangles(t, (c + 2) % 3);
-      const double w = 0.5 * cot[3 * t + c];
-      if (i == j || w == 0.0)
+      for (int c = 0; c < 3; ++c)
       {
-        continue;
+        // The cotangent at corner c weighs the opposite edge (c+1, c+2).
+        const int i = triangles(t, (c + 1) % 3), j = triangles(t, (c + 2) % 3);
+        const double w = 0.5 * cot[3 * t + c];
+        if (i != j && w != 0.0)
+        {
+          body(i, j, w);
+        }
       }
-      entries.emplace_back(i, j, -w);
-      entries.emplace_back(j, i, -w);
-      entries.emplace_back(i, i, w);
-      entries.emplace_back(j, j, w);
+    }
+  };
+  std::vector<int> start(static_cast<std::size_t>(n) + 1, 0);
+  forEachWeight([&](int i, int j, double) {
+    start[i + 1] += 2; // (j, i) and (i, i) in column i
+    start[j + 1] += 2;
+  });
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  LargeVector<Entry> entries(
+    static_cast<std::size_t>(start[n])); // huge pages: first-touch faults cost more than the fill
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  forEachWeight([&](int i, int j, double w) {
+    // The triplet order of the symmetric assembly: (i, j, −w), (j, i, −w), (i, i, w), (j, j, w).
+    entries[fill[j]++] = { i, -w };
+    entries[fill[i]++] = { j, -w };
+    entries[fill[i]++] = { i, w };
+    entries[fill[j]++] = { j, w };
+  });
+  std::vector<int> kept(static_cast<std::size_t>(n) + 1, 0);
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    Entry* first = entries.data() + start[v];
+    Entry* last = entries.data() + start[v + 1];
+    for (Entry* e = first + 1; e < last; ++e) // insertion sort: stable, and a column holds about 24 entries
+    {
+      const Entry moving = *e;
+      Entry* at = e;
+      for (; at > first && (at - 1)->row > moving.row; --at)
+      {
+        *at = *(at - 1);
+      }
+      *at = moving;
+    }
+    Entry* out = first;
+    for (Entry* e = first; e != last; ++e)
+    {
+      if (out != first && (out - 1)->row == e->row)
+      {
+        (out - 1)->value += e->value;
+      }
+      else
+      {
+        *out++ = *e;
+      }
+    }
+    kept[v + 1] = kept[v] + static_cast<int>(out - first);
+  }
+  SparseMatrix L(n, n);
+  L.resizeNonZeros(kept[n]);
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    L.outerIndexPtr()[v] = kept[v];
+    for (int e = 0; e < kept[v + 1] - kept[v]; ++e)
+    {
+      L.innerIndexPtr()[kept[v] + e] = entries[start[v] + e].row;
+      L.valuePtr()[kept[v] + e] = entries[start[v] + e].value;
     }
   }
-  SparseMatrix L(positions.rows(), positions.rows());
-  L.setFromTriplets(entries.begin(), entries.end());
+  L.outerIndexPtr()[n] = kept[n];
   return L;
 }
 

@@ -1,6 +1,8 @@
 #include "RobustSignature.h"
 
 #include "BlockedLdltSolve.h"
+#include "ChebyshevHeatLadder.h"
+#include "CoarseHeatSpace.h"
 #include "LaplaceBeltrami.h"
 
 #include <Eigen/SparseCholesky>
@@ -16,6 +18,8 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 using Factor = LdltFactor;
+/// Past this degree the factorisation is the cheaper road (Documentation/robustness.md, "Speed").
+constexpr int MaxChebyshevDegree = 200;
 
 void requireFactor(const char* name, double factor)
 {
@@ -80,12 +84,92 @@ void vertexNormals(const Eigen::MatrixXd& positions, const Triangles& triangles,
   }
 }
 
+int rungOf(const RobustSignatureOptions& options, int k, int m)
+{
+  return static_cast<int>(static_cast<long long>(k) * options.rungs / m);
+}
+
+/// t_k / A of level k (0-based): rung r steps with diffusionFactor × 4^r.
+double levelTime(const RobustSignatureOptions& options, int k, int m)
+{
+  return options.diffusionFactor * std::pow(4.0, rungOf(options, k, m));
+}
+
 void report(const ProgressCallback& progress, double fraction)
 {
   if (progress && !progress(fraction))
   {
     throw Cancelled();
   }
+}
+
+/// The support of the coarse space's weights, in seed spacings (Documentation/robustness.md, "Speed").
+constexpr double CoarseSupport = 1.5;
+
+/// The context's steps in the coarse space's coordinates: y_1 = (M_c + sL_c)⁻¹ PᵀM S, y_j = (M_c + sL_c)⁻¹ M_c
+/// y_{j−1}; D_j = max(0, P y_j) on the vertices, then scales as the exact path makes them.
+template<typename Value>
+void coarseContext(const RobustOperators& operators, const RobustContextOptions& options, int m,
+  const Eigen::MatrixXd& signature, Value* context, const ParallelFor& parallelFor, const ProgressCallback& progress)
+{
+  const CoarseHeatSpace space = buildCoarseHeatSpace(operators.positions, operators.triangles, operators.L,
+    operators.mass, options.coarseSpacing * std::sqrt(operators.area), CoarseSupport, parallelFor);
+  report(progress, 0.3);
+  const Eigen::SparseMatrix<double> system = space.mass + (options.diffusionFactor * operators.area) * space.stiffness;
+  Factor factor(system);
+  if (factor.info() != Eigen::Success)
+  {
+    throw std::runtime_error("the sparse LDLT factorisation of the coarse M + sL failed");
+  }
+  const int nr = options.numberOfScales;
+  const Eigen::SparseMatrix<double, Eigen::RowMajor>& P = space.prolongation;
+  // y_j for j = 1..nr side by side: coarse column (j−1)·m + k.
+  Eigen::MatrixXd coarse(P.cols(), static_cast<Eigen::Index>(m) * nr);
+  Eigen::MatrixXd y = P.transpose() * (operators.mass.asDiagonal() * signature);
+  for (int j = 1; j <= nr; ++j)
+  {
+    if (j > 1)
+    {
+      y = space.mass * y;
+    }
+    solveBlocked(factor, y, parallelFor, 8);
+    coarse.middleCols(static_cast<Eigen::Index>(j - 1) * m, m) = y;
+  }
+  report(progress, 0.5);
+  const std::size_t n = operators.vertexCount;
+  const std::size_t width = static_cast<std::size_t>(m) * (nr + 1);
+  const Eigen::Index columns = coarse.cols();
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = coarse;
+  parallelFor(n, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> disc(static_cast<std::size_t>(columns));
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      std::fill(disc.begin(), disc.end(), 0.0);
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(P, static_cast<Eigen::Index>(i)); it; ++it)
+      {
+        const double w = it.value();
+        const double* source = rows.data() + it.col() * columns;
+        for (Eigen::Index c = 0; c < columns; ++c)
+        {
+          disc[c] += w * source[c];
+        }
+      }
+      Value* out = context + i * width;
+      for (int j = 1; j <= nr; ++j)
+      {
+        const bool band = options.bands && j > 1;
+        for (int k = 0; k < m; ++k)
+        {
+          const double value = std::max(disc[static_cast<std::size_t>(j - 1) * m + k], 0.0);
+          // The previous disc, clamped as the exact path clamps it (bands start at j = 2).
+          const double inner = band ? std::max(disc[static_cast<std::size_t>(j - 2) * m + k], 0.0) : 0.0;
+          out[static_cast<std::size_t>(j) * m + k] =
+            static_cast<Value>(band ? std::max(j * value - (j - 1.0) * inner, 0.0) : value);
+        }
+      }
+    }
+  });
+  report(progress, 1.0);
 }
 } // namespace
 
@@ -101,6 +185,8 @@ RobustOperators buildRobustOperators(const Points& positions, const Triangles& t
   }
   RobustOperators operators;
   operators.vertexCount = static_cast<std::size_t>(positions.rows());
+  operators.positions = positions;
+  operators.triangles = triangles;
   operators.L = cotangentStiffness(positions, triangles);
   operators.mass = lumpedMass(positions, triangles);
   operators.area = operators.mass.sum();
@@ -137,6 +223,11 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
       "the number of rungs must be in [1, levels = " + std::to_string(m) + "], got " + std::to_string(options.rungs));
   }
   requireFactor("the robust diffusion factor", options.diffusionFactor);
+  if (!(options.solverTolerance >= 0.0) || !(options.solverTolerance < 1.0))
+  {
+    throw std::invalid_argument(
+      "the solver tolerance must be in [0, 1) (0: direct), got " + std::to_string(options.solverTolerance));
+  }
   const std::size_t n = static_cast<std::size_t>(positions.rows());
   if (operators.vertexCount != n || static_cast<std::size_t>(operators.L.rows()) != n)
   {
@@ -155,18 +246,46 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
   Eigen::MatrixXd next;
   Eigen::MatrixXd normals;
   Factor factor;
+  // Every level's step from one Chebyshev expansion when its degree is moderate, else one factorisation per rung.
+  std::vector<double> times;
+  LargeVector<double> steps;
+  for (int k = 0; k < m; ++k)
+  {
+    times.push_back(levelTime(options, k, m) * operators.area);
+  }
+  ChebyshevLadderResult ladder;
+  if (options.solverTolerance > 0.0)
+  {
+    ladder = chebyshevHeatLadder(operators.L, operators.mass, times, current,
+      elementSpectralBound(positions, triangles), options.solverTolerance, MaxChebyshevDegree, steps, parallelFor);
+  }
+  result.chebyshevDegree = ladder.done ? ladder.degree : 0;
   int rung = -1;
   const std::size_t width = 2 * static_cast<std::size_t>(m);
   for (int k = 0; k < m; ++k)
   {
-    const int levelRung = static_cast<int>(static_cast<long long>(k) * options.rungs / m);
-    const double relativeTime = options.diffusionFactor * std::pow(4.0, levelRung);
-    if (levelRung != rung)
+    const int levelRung = rungOf(options, k, m);
+    const double relativeTime = levelTime(options, k, m);
+    if (ladder.done)
     {
-      factorise(operators, relativeTime * operators.area, factor, rung >= 0);
-      rung = levelRung;
+      next.resize(current.rows(), 3);
+      for (Eigen::Index i = 0; i < current.rows(); ++i)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          next(i, a) = current(i, a) - steps[static_cast<std::size_t>(i) * 3 * m + 3 * k + a];
+        }
+      }
     }
-    heatStep(factor, operators.mass, current, next, parallelFor);
+    else
+    {
+      if (levelRung != rung)
+      {
+        factorise(operators, relativeTime * operators.area, factor, rung >= 0);
+        rung = levelRung;
+      }
+      heatStep(factor, operators.mass, current, next, parallelFor);
+    }
     vertexNormals(next, triangles, normals);
     parallelFor(n, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
@@ -197,9 +316,9 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
   return result;
 }
 
+template<typename Value>
 double robustContextSignature(const RobustOperators& operators, const double* signature, int m,
-  const RobustContextOptions& options, double* context, const ParallelFor& parallelFor,
-  const ProgressCallback& progress)
+  const RobustContextOptions& options, Value* context, const ParallelFor& parallelFor, const ProgressCallback& progress)
 {
   const int nr = options.numberOfScales;
   if (m < 1 || nr < 0)
@@ -208,6 +327,11 @@ double robustContextSignature(const RobustOperators& operators, const double* si
       ", nr = " + std::to_string(nr));
   }
   requireFactor("the robust context diffusion factor", options.diffusionFactor);
+  if (!(options.coarseSpacing >= 0.0) || !std::isfinite(options.coarseSpacing))
+  {
+    throw std::invalid_argument(
+      "the coarse spacing must be a finite number >= 0 (0: exact), got " + std::to_string(options.coarseSpacing));
+  }
   const std::size_t n = operators.vertexCount;
   const std::size_t width = static_cast<std::size_t>(m) * (nr + 1);
   report(progress, 0.0);
@@ -218,12 +342,17 @@ double robustContextSignature(const RobustOperators& operators, const double* si
       for (int k = 0; k < m; ++k)
       {
         current(static_cast<Eigen::Index>(i), k) = signature[i * m + k];
-        context[i * width + k] = signature[i * m + k]; // scale 0: the vertex itself
+        context[i * width + k] = static_cast<Value>(signature[i * m + k]); // scale 0: the vertex itself
       }
     }
   });
   if (nr == 0)
   {
+    return options.diffusionFactor;
+  }
+  if (options.coarseSpacing > 0.0)
+  {
+    coarseContext(operators, options, m, current, context, parallelFor, progress);
     return options.diffusionFactor;
   }
   Factor factor;
@@ -246,7 +375,7 @@ double robustContextSignature(const RobustOperators& operators, const double* si
           double& disc = next(v, k);
           disc = std::max(disc, 0.0);
           const double value = band ? std::max(outer * disc - inner * current(v, k), 0.0) : disc;
-          context[i * width + static_cast<std::size_t>(j) * m + k] = value;
+          context[i * width + static_cast<std::size_t>(j) * m + k] = static_cast<Value>(value);
         }
       }
     });
@@ -255,5 +384,10 @@ double robustContextSignature(const RobustOperators& operators, const double* si
   }
   return options.diffusionFactor;
 }
+
+template double robustContextSignature<double>(const RobustOperators&, const double*, int, const RobustContextOptions&,
+  double*, const ParallelFor&, const ProgressCallback&);
+template double robustContextSignature<float>(const RobustOperators&, const double*, int, const RobustContextOptions&,
+  float*, const ParallelFor&, const ProgressCallback&);
 
 } // namespace lps

@@ -43,6 +43,10 @@ struct RobustSignatureOptions
   double diffusionFactor = 5e-5; ///< time of one implicit step of the first rung, as a fraction of the area (> 0)
   int rungs = 1;                 ///< R ≥ 1, R ≤ m: rung r steps with diffusionFactor × 4^r × A
   bool keepDelta = false;        ///< also return the δ_k vectors
+  /// Every level from one Chebyshev expansion, its dropped coefficients summing to at most this fraction of the
+  /// mesh's extent (ChebyshevHeatLadder.h); where that needs a degree over 200 (badly shaped triangles), or at 0,
+  /// one sparse LDLᵀ factorisation per rung instead.
+  double solverTolerance = 1e-7;
 };
 
 struct RobustContextOptions
@@ -52,6 +56,10 @@ struct RobustContextOptions
   /// Scales j ≥ 2 hold the band between the discs of scales j − 1 and j, as the default mode's hop rings are rings,
   /// not discs (false: the discs themselves).
   bool bands = true;
+  /// The steps on a coarse space of aggregates this far apart, as a fraction of √A (CoarseHeatSpace.h): within
+  /// 1–3% of the exact averages at a fraction of the cost; 0: the exact steps on the vertices (one factorisation
+  /// of M + sL and nr·m solves).
+  double coarseSpacing = 0.015;
 };
 
 /// What the robust signature and context need of the mesh: built once, reused by both.
@@ -62,6 +70,8 @@ struct RobustOperators
   Eigen::SparseMatrix<double> L; ///< cotangent stiffness
   Eigen::VectorXd mass;          ///< lumped mass; vertices without area get 1 and no stiffness, so they stay put
   std::size_t masslessVertices = 0;
+  Points positions; ///< the mesh they were built on (the coarse context needs its edges)
+  Triangles triangles;
 };
 
 /// Builds L, M and A on the input positions.
@@ -77,6 +87,7 @@ struct RobustSignatureResult
   std::vector<double> levelTimes; ///< t_k / A, k = 1..m
   double area = 0.0;              ///< A (δ and S are divided by √A)
   double seconds = 0.0;           ///< wall time, factorisations included
+  int chebyshevDegree = 0;        ///< the Chebyshev expansion's degree (0: the levels were factorised)
 };
 
 /// The robust 3DLPS.
@@ -102,12 +113,17 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
 ///          m           values per vertex, ≥ 1
 ///          options     see RobustContextOptions
 ///          context     caller-allocated n×m(nr+1) row-major output: context[i*m(nr+1) + j*m + k] = X_j(i, k)
-///                      (bands or discs as options.bands says)
+///                      (bands or discs as options.bands says); double or float (computed in double either way)
 /// Output:  the averaging time s / A
 /// Throws std::invalid_argument for m < 1, nr < 0 or a diffusionFactor that is not finite and > 0;
 /// std::runtime_error when the factorisation fails; lps::Cancelled when progress returned false.
+template<typename Value>
 double robustContextSignature(const RobustOperators& operators, const double* signature, int m,
-  const RobustContextOptions& options, double* context, const ParallelFor& parallelFor = serialFor,
+  const RobustContextOptions& options, Value* context, const ParallelFor& parallelFor = serialFor,
   const ProgressCallback& progress = {});
+extern template double robustContextSignature<double>(const RobustOperators&, const double*, int,
+  const RobustContextOptions&, double*, const ParallelFor&, const ProgressCallback&);
+extern template double robustContextSignature<float>(const RobustOperators&, const double*, int,
+  const RobustContextOptions&, float*, const ParallelFor&, const ProgressCallback&);
 
 } // namespace lps

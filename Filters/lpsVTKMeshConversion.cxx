@@ -9,6 +9,7 @@
 #include <vtkDataArrayRange.h>
 #include <vtkDataSet.h>
 #include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
@@ -203,6 +204,17 @@ vtkSmartPointer<vtkDoubleArray> newLargeDoubleArray(const char* name, int compon
   const vtkIdType values = tuples * components;
   double* storage = LargePageAllocator<double>().allocate(static_cast<std::size_t>(values));
   array->SetArray(storage, values, /*save=*/0, vtkDoubleArray::VTK_DATA_ARRAY_FREE);
+  return array;
+}
+
+vtkSmartPointer<vtkFloatArray> newLargeFloatArray(const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  const vtkIdType values = tuples * components;
+  float* storage = LargePageAllocator<float>().allocate(static_cast<std::size_t>(values));
+  array->SetArray(storage, values, /*save=*/0, vtkFloatArray::VTK_DATA_ARRAY_FREE);
   return array;
 }
 

@@ -11,6 +11,7 @@ class vtkAlgorithm;
 class vtkDataArray;
 class vtkDataSet;
 class vtkDoubleArray;
+class vtkFloatArray;
 class vtkPolyData;
 template<class T>
 class vtkSmartPointer;
@@ -79,6 +80,9 @@ ProgressCallback progressReporter(vtkAlgorithm* algorithm, double start = 0.0, d
 /// A double array of tuples × components whose storage is advised as huge pages (see LargePageAllocator.h):
 /// at a million vertices a 30-level signature is 240 MB, and 4 KiB page faults would cost about 0.4 s.
 vtkSmartPointer<vtkDoubleArray> newLargeDoubleArray(const char* name, int components, vtkIdType tuples);
+
+/// The same in single precision, for descriptors whose accuracy is far below a float's (the robust context).
+vtkSmartPointer<vtkFloatArray> newLargeFloatArray(const char* name, int components, vtkIdType tuples);
 
 /// A one-component double array named `name` holding values[0 .. count).
 vtkSmartPointer<vtkDoubleArray> newDoubleArray(const char* name, const double* values, vtkIdType count);

@@ -9,6 +9,7 @@
 #include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkFloatArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMultiProcessController.h>
@@ -116,6 +117,12 @@ int vtkContextSignature::RequestData(
                                               << "; set a finite fraction of the area > 0 (default 4e-3).");
     return 0;
   }
+  if (this->Robust && (!(this->RobustCoarseSpacing >= 0.0) || !std::isfinite(this->RobustCoarseSpacing)))
+  {
+    vtkErrorMacro("RobustCoarseSpacing is " << this->RobustCoarseSpacing
+                                            << "; set a fraction of √area >= 0 (default 0.015; 0 = exact).");
+    return 0;
+  }
   lps::adapters::TriangleMeshView mesh;
   int finishedWith = 0;
   const lps::adapters::SurfaceStart start =
@@ -168,9 +175,13 @@ int vtkContextSignature::RequestData(
 
   const std::string name = std::string("Context") + (signature->GetName() ? signature->GetName() : "Signature");
   const int scales = this->Robust ? this->RobustNumberOfScales : this->NumberOfRings;
-  vtkSmartPointer<vtkDoubleArray> context = lps::adapters::newLargeDoubleArray(name.c_str(), m * (scales + 1), n);
+  // The robust context is single precision: its averages are accurate to about 1e-3 (the coarse space), far from
+  // a float's 6e-8, and the array is the run's largest (352 values per vertex): half the memory, file and time.
+  vtkSmartPointer<vtkDataArray> context;
   if (this->Robust)
   {
+    vtkSmartPointer<vtkFloatArray> floats = lps::adapters::newLargeFloatArray(name.c_str(), m * (scales + 1), n);
+    context = floats;
     if (std::any_of(values, values + n * m, [](double v) { return v < 0.0; }))
     {
       vtkErrorMacro("The array '" << signature->GetName()
@@ -186,8 +197,9 @@ int vtkContextSignature::RequestData(
       options.numberOfScales = this->RobustNumberOfScales;
       options.diffusionFactor = this->RobustDiffusionFactor;
       options.bands = this->RobustBands;
-      lps::robustContextSignature(operators, values, m, options, context->GetPointer(0),
-        lps::adapters::smpParallelFor(), lps::adapters::progressReporter(this, 0.1));
+      options.coarseSpacing = this->RobustCoarseSpacing;
+      lps::robustContextSignature(operators, values, m, options, floats->GetPointer(0), lps::adapters::smpParallelFor(),
+        lps::adapters::progressReporter(this, 0.1));
     }
     catch (const lps::Cancelled&)
     {
@@ -201,7 +213,9 @@ int vtkContextSignature::RequestData(
   }
   else if (distributed)
   {
-    if (!distributedContext(this, this->Controller, input, values, m, this->NumberOfRings, context->GetPointer(0),
+    vtkSmartPointer<vtkDoubleArray> doubles = lps::adapters::newLargeDoubleArray(name.c_str(), m * (scales + 1), n);
+    context = doubles;
+    if (!distributedContext(this, this->Controller, input, values, m, this->NumberOfRings, doubles->GetPointer(0),
           this->OwnedVertices, this->HaloVertices))
     {
       return 0;
@@ -209,6 +223,8 @@ int vtkContextSignature::RequestData(
   }
   else
   {
+    vtkSmartPointer<vtkDoubleArray> doubles = lps::adapters::newLargeDoubleArray(name.c_str(), m * (scales + 1), n);
+    context = doubles;
     try
     {
       const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
@@ -219,7 +235,7 @@ int vtkContextSignature::RequestData(
       {
         return 1;
       }
-      lps::contextSignature(rings, &mesh.positions, values, m, this->NumberOfRings, context->GetPointer(0), parallel,
+      lps::contextSignature(rings, &mesh.positions, values, m, this->NumberOfRings, doubles->GetPointer(0), parallel,
         lps::adapters::progressReporter(this, 0.1));
     }
     catch (const lps::Cancelled&)
@@ -243,6 +259,8 @@ int vtkContextSignature::RequestData(
       lps::adapters::newDoubleArray("ContextDiffusionTime", &this->RobustDiffusionFactor, 1));
     const double bands = this->RobustBands ? 1.0 : 0.0;
     output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextBands", &bands, 1));
+    output->GetFieldData()->AddArray(
+      lps::adapters::newDoubleArray("ContextCoarseSpacing", &this->RobustCoarseSpacing, 1));
   }
   return 1;
 }
@@ -255,5 +273,6 @@ void vtkContextSignature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RobustNumberOfScales: " << this->RobustNumberOfScales << "\n";
   os << indent << "RobustDiffusionFactor: " << this->RobustDiffusionFactor << "\n";
   os << indent << "RobustBands: " << this->RobustBands << "\n";
+  os << indent << "RobustCoarseSpacing: " << this->RobustCoarseSpacing << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
 }

@@ -71,6 +71,14 @@ public:
   ///@}
 
   ///@{
+  /// Robust mode: the averaging steps on a coarse space of aggregates this far apart, as a fraction of √area
+  /// (≥ 0, default 0.015): within 1–3% of the exact averages at a fraction of the cost
+  /// (Algorithms/CoarseHeatSpace.h); 0: the exact steps on the vertices (one more sparse factorisation).
+  vtkSetMacro(RobustCoarseSpacing, double);
+  vtkGetMacro(RobustCoarseSpacing, double);
+  ///@}
+
+  ///@{
   /// The processes a partitioned mesh is spread over; default: the global controller (pvbatch's MPI controller).
   virtual void SetController(vtkMultiProcessController*);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
@@ -93,6 +101,7 @@ protected:
   int RobustNumberOfScales = 10;
   double RobustDiffusionFactor = 4e-3;
   bool RobustBands = true;
+  double RobustCoarseSpacing = 0.015;
   vtkMultiProcessController* Controller = nullptr;
   vtkIdType OwnedVertices = 0;
   vtkIdType HaloVertices = 0;

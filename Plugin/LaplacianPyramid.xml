@@ -226,6 +226,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Robust mode: scale j ≥ 2 holds the band between the discs j − 1 and j, max(0, j D_j − (j−1) D_j-1), as the default mode's hop rings are rings (default on; chosen by leave-one-class-out cross-validation on TOSCA); off: the discs D_j.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="RobustCoarseSpacing" command="SetRobustCoarseSpacing" number_of_elements="1" default_values="0.015" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.2"/>
+        <Documentation>Robust mode: the averaging steps on a coarse space of aggregates this far apart along edges, as a fraction of √area (default 0.015): within 1–3% of the exact averages on TOSCA at a fraction of the cost; 0: the exact steps on every vertex (slower: one more sparse factorisation and 10 m solves).</Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Context">
         <Property name="SelectInputArray"/>
         <Property name="NumberOfRings"/>
@@ -235,6 +239,7 @@
         <Property name="RobustNumberOfScales"/>
         <Property name="RobustDiffusionFactor"/>
         <Property name="RobustBands"/>
+        <Property name="RobustCoarseSpacing"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Laplacian Pyramid"/>

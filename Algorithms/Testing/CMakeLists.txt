@@ -3,6 +3,8 @@ add_executable(lpsCoreTests
   SyntheticMeshes.cxx
   TestBlockedLdltSolve.cxx
   TestBoxUnion.cxx
+  TestChebyshevHeatLadder.cxx
+  TestCoarseHeatSpace.cxx
   TestConnectedSegments.cxx
   TestContextSignature.cxx
   TestCotangentLaplacian.cxx

@@ -177,6 +177,65 @@ TEST(RobustSignature, ContextBandsAreTheRingsBetweenConsecutiveDiscs)
   EXPECT_GT(largestGap, 1e-3); // the cap's bands are not its discs
 }
 
+TEST(RobustSignature, ChebyshevLevelsMatchTheFactorisedOnes)
+{
+  // A bumpy sphere, so that the levels differ from vertex to vertex and both signs occur.
+  test::Mesh mesh = test::icosphere(4);
+  for (Eigen::Index i = 0; i < mesh.positions.rows(); ++i)
+  {
+    const Eigen::RowVector3d p = mesh.positions.row(i);
+    mesh.positions.row(i) *= 1.0 + 0.1 * std::sin(4.0 * p[0]) * std::cos(3.0 * p[1] + p[2]);
+  }
+  const RobustOperators operators = buildRobustOperators(mesh.positions, mesh.triangles);
+  RobustSignatureOptions chebyshev, factorised;
+  factorised.solverTolerance = 0.0;
+  const std::size_t values = static_cast<std::size_t>(mesh.positions.rows()) * 2 * chebyshev.numberOfLevels;
+  std::vector<double> a(values), b(values);
+  const RobustSignatureResult ra =
+    robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, chebyshev, a.data());
+  const RobustSignatureResult rb =
+    robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, factorised, b.data());
+  EXPECT_GT(ra.chebyshevDegree, 0);
+  EXPECT_EQ(rb.chebyshevDegree, 0);
+  double difference = 0.0, norm = 0.0;
+  for (std::size_t v = 0; v < values; ++v)
+  {
+    difference += (a[v] - b[v]) * (a[v] - b[v]);
+    norm += b[v] * b[v];
+  }
+  EXPECT_LT(std::sqrt(difference / norm), 1e-4);
+}
+
+TEST(RobustSignature, CoarseContextIsCloseToTheExactOne)
+{
+  test::Mesh mesh = test::icosphere(5); // 10242 vertices: aggregates of about 5 vertices across
+  for (Eigen::Index i = 0; i < mesh.positions.rows(); ++i)
+  {
+    const Eigen::RowVector3d p = mesh.positions.row(i);
+    mesh.positions.row(i) *= 1.0 + 0.1 * std::sin(4.0 * p[0]) * std::cos(3.0 * p[1] + p[2]);
+  }
+  const RobustOperators operators = buildRobustOperators(mesh.positions, mesh.triangles);
+  RobustSignatureOptions signatureOptions;
+  signatureOptions.numberOfLevels = 4;
+  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
+  std::vector<double> signature(n * 8);
+  robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, signatureOptions, signature.data());
+  RobustContextOptions coarse, exact;
+  exact.coarseSpacing = 0.0;
+  const std::size_t width = 8 * (coarse.numberOfScales + 1);
+  std::vector<double> a(n * width), b(n * width);
+  robustContextSignature(operators, signature.data(), 8, coarse, a.data());
+  robustContextSignature(operators, signature.data(), 8, exact, b.data());
+  double difference = 0.0, norm = 0.0;
+  for (std::size_t v = 0; v < n * width; ++v)
+  {
+    difference += (a[v] - b[v]) * (a[v] - b[v]);
+    norm += b[v] * b[v];
+  }
+  EXPECT_LT(std::sqrt(difference / norm), 0.03);
+  EXPECT_GT(std::sqrt(difference / norm), 0.0); // the coarse path ran: it is close, not equal
+}
+
 TEST(RobustSignature, IsolatedVertexGetsZero)
 {
   test::Mesh sphere = test::icosphere(2);
@@ -227,6 +286,16 @@ TEST(RobustSignature, BadInputAndParametersThrowNamingTheProblem)
   RobustContextOptions context;
   context.numberOfScales = -1;
   EXPECT_THROW(robustContextSignature(operators, out.data(), 1, context, out.data()), std::invalid_argument);
+  for (const double bad : { -1e-3, 1.0, std::numeric_limits<double>::quiet_NaN() })
+  {
+    RobustSignatureOptions tolerance;
+    tolerance.solverTolerance = bad;
+    EXPECT_THROW(robustLaplacianPyramidSignature(sphere.positions, sphere.triangles, operators, tolerance, out.data()),
+      std::invalid_argument);
+    RobustContextOptions spacing;
+    spacing.coarseSpacing = bad == 1.0 ? std::numeric_limits<double>::infinity() : bad;
+    EXPECT_THROW(robustContextSignature(operators, out.data(), 1, spacing, out.data()), std::invalid_argument);
+  }
 }
 
 } // namespace

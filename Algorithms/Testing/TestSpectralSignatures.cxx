@@ -1,5 +1,8 @@
 #include "SpectralSignatures.h"
 
+#include "CotangentLaplacian.h"
+#include "LaplaceBeltrami.h"
+
 #include "SyntheticMeshes.h"
 
 #include <gtest/gtest.h>
@@ -145,6 +148,64 @@ TEST(SpectralSignatures, RejectsBadCounts)
   withIsolated.positions.conservativeResize(mesh.positions.rows() + 1, 3);
   withIsolated.positions.row(mesh.positions.rows()).setZero();
   EXPECT_THROW(smallestEigenpairs(withIsolated.positions, withIsolated.triangles, 5), std::invalid_argument);
+}
+
+TEST(LaplaceBeltrami, StiffnessEqualsTheSymmetricTripletAssembly)
+{
+  // A jittered grid (obtuse angles: negative weights) plus a right angle (a zero weight, left out), a
+  // degenerate triangle and one with a repeated corner (both add nothing), and an isolated vertex.
+  test::Mesh mesh = test::planarGrid(6, 0.3);
+  const Eigen::Index n = mesh.positions.rows();
+  mesh.positions.conservativeResize(n + 4, 3);
+  mesh.positions.row(n) << 10.0, 0.0, 0.0;
+  mesh.positions.row(n + 1) << 11.0, 0.0, 0.0;
+  mesh.positions.row(n + 2) << 10.0, 1.0, 0.0;   // right angle at n
+  mesh.positions.row(n + 3) << 20.0, 20.0, 20.0; // isolated
+  const Eigen::Index f = mesh.triangles.rows();
+  mesh.triangles.conservativeResize(f + 3, 3);
+  mesh.triangles.row(f) << static_cast<int>(n), static_cast<int>(n + 1), static_cast<int>(n + 2);
+  mesh.triangles.row(f + 1) << 0, 1, 1;                                                           // repeated corner
+  mesh.triangles.row(f + 2) << static_cast<int>(n), static_cast<int>(n + 1), static_cast<int>(n); // degenerate
+  LargeVector<double> cot;
+  cornerCotangents(mesh.positions, mesh.triangles, cot);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int i = mesh.triangles(t, (c + 1) % 3), j = mesh.triangles(t, (c + 2) % 3);
+      const double w = 0.5 * cot[3 * t + c];
+      if (i != j && w != 0.0)
+      {
+        entries.emplace_back(i, j, -w);
+        entries.emplace_back(j, i, -w);
+        entries.emplace_back(i, i, w);
+        entries.emplace_back(j, j, w);
+      }
+    }
+  }
+  SparseMatrix expected(mesh.positions.rows(), mesh.positions.rows());
+  expected.setFromTriplets(entries.begin(), entries.end());
+  const SparseMatrix L = cotangentStiffness(mesh.positions, mesh.triangles);
+  ASSERT_EQ(L.nonZeros(), expected.nonZeros());
+  ASSERT_TRUE(L.isCompressed());
+  for (Eigen::Index col = 0; col < L.outerSize(); ++col)
+  {
+    SparseMatrix::InnerIterator a(L, col), b(expected, col);
+    for (; a && b; ++a, ++b)
+    {
+      EXPECT_EQ(a.row(), b.row());
+      EXPECT_EQ(a.value(), b.value()) << "(" << a.row() << ", " << col << ")"; // the same sums in the same order
+    }
+    EXPECT_FALSE(a || b) << "column " << col;
+  }
+  EXPECT_EQ(L.coeff(n, n + 1), -0.5 * 1.0); // cot 45° at n + 2 weighs the edge (n, n + 1): ½·1
+  bool stored = false;                      // the right angle at n weighs (n + 1, n + 2) with 0: not stored
+  for (SparseMatrix::InnerIterator it(L, n + 2); it; ++it)
+  {
+    stored = stored || it.row() == n + 1;
+  }
+  EXPECT_FALSE(stored);
 }
 
 } // namespace

@@ -66,7 +66,8 @@ const std::vector<OptionSpec> RingsOption = { { "--rings", "NR",
 const CommandSpec ContextCommand = { "context", "IN -o OUT.vtp [options]",
   "Context 3DLPS: point array ContextLPS, the signature averaged over each BFS ring 0..nr (LPS computed first "
   "when IN has none).",
-  lps::cli::with(lps::cli::with({ MeshOutput }, RingsOption), lps::cli::with(SignatureOptionSpecs, CommonOptionSpecs)),
+  lps::cli::with(lps::cli::with({ MeshOutput }, RingsOption),
+    lps::cli::with(SignatureOptionSpecs, lps::cli::with({ lps::cli::TimingOption }, CommonOptionSpecs))),
   "" };
 
 const CommandSpec MatchCommand = { "match", "TARGET --point ID -o OUT.vtp [options]",
@@ -309,18 +310,22 @@ int runContext(int argc, char** argv)
   }
   checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
   setUpThreads(args);
+  StageTimer timer(args.flag("--timing"));
   vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
   if (!mesh)
   {
     return EXIT_FAILURE;
   }
-  vtkSmartPointer<vtkPolyData> result = withContext(mesh, args, args.positional[0]);
+  timer.stage("read");
+  vtkSmartPointer<vtkPolyData> result = withContext(mesh, args, args.positional[0], &timer);
   const std::string outputPath = *args.get("--output");
   if (!result || !lps::cli::writePolyData(result, outputPath))
   {
     return EXIT_FAILURE;
   }
   reportWritten(outputPath, meshContents(result, outputPath, { "LPS", "ContextLPS" }));
+  timer.stage("write");
+  timer.total();
   return EXIT_SUCCESS;
 }
 

@@ -198,12 +198,17 @@ vtkSmartPointer<vtkPolyData> withSignature(
   return signature->GetOutput();
 }
 
-vtkSmartPointer<vtkPolyData> withContext(vtkPolyData* mesh, const Arguments& args, const std::string& name)
+vtkSmartPointer<vtkPolyData> withContext(
+  vtkPolyData* mesh, const Arguments& args, const std::string& name, StageTimer* timer)
 {
   vtkSmartPointer<vtkPolyData> current = withSignature(mesh, args, name);
   if (!current)
   {
     return nullptr;
+  }
+  if (timer)
+  {
+    timer->stage("signature");
   }
   if (mesh->GetPointData()->GetArray("ContextLPS") && current == mesh && !args.get("--rings"))
   {
@@ -216,6 +221,10 @@ vtkSmartPointer<vtkPolyData> withContext(vtkPolyData* mesh, const Arguments& arg
   if (!updateToNonEmptyOutput(context, std::string("the context signature of '") + name + "'"))
   {
     return nullptr;
+  }
+  if (timer)
+  {
+    timer->stage("context");
   }
   return context->GetOutput();
 }

@@ -37,8 +37,10 @@ void reportWritten(const std::string& path, const std::string& what);
 std::string meshContents(vtkPolyData* mesh, const std::string& path, const std::vector<std::string>& arrays);
 
 /// The mesh with its context signature (--rings, default 10): LPS computed first, with the signature options,
-/// when the mesh has none. nullptr (message on stderr naming `name`) on failure.
-vtkSmartPointer<vtkPolyData> withContext(vtkPolyData* mesh, const Arguments& args, const std::string& name);
+/// when the mesh has none. nullptr (message on stderr naming `name`) on failure. With a timer, the signature and
+/// the context are its stages.
+vtkSmartPointer<vtkPolyData> withContext(
+  vtkPolyData* mesh, const Arguments& args, const std::string& name, StageTimer* timer = nullptr);
 
 /// A vtkLabelSwopSegmentation set from the options of lps segment: -n (default 2), --level 15, --rings 3,
 /// --density-sigma 0, --exemplars minima|maxima, --merge ward|boundary. Throws UsageError on a bad choice.

@@ -27,7 +27,7 @@ ADVANCED = {
                                   "RobustNumberOfLevels", "RobustDiffusionFactor"},
     "HeatKernelSignature": set(),
     "WaveKernelSignature": set(),
-    "ContextSignature": {"RobustNumberOfScales", "RobustDiffusionFactor", "RobustBands"},
+    "ContextSignature": {"RobustNumberOfScales", "RobustDiffusionFactor", "RobustBands", "RobustCoarseSpacing"},
     "LabelSwopSegmentation": {"SelectInputArray", "Sigma", "ExemplarMode", "MergeCriterion", "CreaseWeight",
                               "BoundarySmoothness"},
     "SignatureMatcher": {"SourcePointIds", "IncludeSource"},

@@ -45,12 +45,22 @@ TEST(RobustSignatureFilters, ArraysKeepTheirNamesAndFieldDataRecordsTheScales)
   EXPECT_STREQ(lpsArray->GetComponentName(0), "S1+");
   EXPECT_STREQ(lpsArray->GetComponentName(1), "S1-");
   EXPECT_EQ(context->GetNumberOfComponents(), 32 * 11); // the signature and 10 scales
+  EXPECT_EQ(context->GetDataType(), VTK_FLOAT);         // single precision: half the memory and file
+  EXPECT_EQ(lpsArray->GetDataType(), VTK_DOUBLE);
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); i += 97)
+  {
+    for (int k = 0; k < 32; ++k) // scale 0 is the signature itself, rounded to a float
+    {
+      EXPECT_EQ(context->GetComponent(i, k), static_cast<double>(static_cast<float>(lpsArray->GetComponent(i, k))));
+    }
+  }
   EXPECT_EQ(out->GetFieldData()->GetArray("LPSRobust")->GetTuple1(0), 1.0);
   EXPECT_EQ(out->GetFieldData()->GetArray("LPSDiffusionTimes")->GetNumberOfTuples(), 16);
   EXPECT_EQ(out->GetFieldData()->GetArray("LPSDiffusionTimes")->GetTuple1(0), 5e-5);
   EXPECT_EQ(out->GetFieldData()->GetArray("ContextRobust")->GetTuple1(0), 1.0);
   EXPECT_EQ(out->GetFieldData()->GetArray("ContextDiffusionTime")->GetTuple1(0), 4e-3);
   EXPECT_EQ(out->GetFieldData()->GetArray("ContextBands")->GetTuple1(0), 1.0);
+  EXPECT_EQ(out->GetFieldData()->GetArray("ContextCoarseSpacing")->GetTuple1(0), 0.015);
   for (vtkIdType i = 0; i < context->GetNumberOfValues(); ++i)
   {
     ASSERT_GE(context->GetVariantValue(i).ToDouble(), 0.0);
@@ -61,6 +71,10 @@ TEST(RobustSignatureFilters, ArraysKeepTheirNamesAndFieldDataRecordsTheScales)
   defaults->Update();
   EXPECT_EQ(defaults->GetOutput()->GetFieldData()->GetArray("LPSRobust"), nullptr);
   EXPECT_EQ(defaults->GetOutput()->GetPointData()->GetArray("LPS")->GetNumberOfComponents(), 30);
+  auto defaultContext = vtkSmartPointer<vtkContextSignature>::New();
+  defaultContext->SetInputConnection(defaults->GetOutputPort());
+  defaultContext->Update();
+  EXPECT_EQ(defaultContext->GetOutput()->GetPointData()->GetArray("ContextLPS")->GetDataType(), VTK_DOUBLE);
 }
 
 TEST(RobustSignatureFilters, TwoResolutionsOfASphereGiveTheSameValues)
@@ -127,6 +141,13 @@ TEST(RobustSignatureFilters, BadParametersAndInputGiveAnErrorAndAnEmptyOutput)
   scales->RobustOn();
   scales->SetRobustNumberOfScales(-1);
   expectFails(scales, robustContextOf(bunny), "RobustNumberOfScales");
+  for (const double bad : { -0.01, std::numeric_limits<double>::quiet_NaN() })
+  {
+    auto spacing = vtkSmartPointer<vtkContextSignature>::New();
+    spacing->RobustOn();
+    spacing->SetRobustCoarseSpacing(bad);
+    expectFails(spacing, robustContextOf(bunny), "RobustCoarseSpacing");
+  }
 
   // Zero area: every point at the origin.
   auto flat = vtkSmartPointer<vtkPolyData>::New();

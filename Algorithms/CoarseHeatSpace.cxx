@@ -1,0 +1,214 @@
+#include "CoarseHeatSpace.h"
+
+#include "MeshTopology.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace lps
+{
+namespace
+{
+using Entry = std::pair<double, std::int32_t>; // (distance, vertex)
+using MinQueue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+
+/// The greedy cover: seeds in index order, each grown by Dijkstra to `spacing` where it is nearer than every
+/// earlier seed. A vertex's nearest seed lies within spacing of it, so the limited growth finds it: owner = the
+/// nearest seed along edges (ties: the earlier seed).
+std::vector<std::int32_t> nearestSeeds(
+  const Points& positions, const SparseRows& rings, double spacing, std::int32_t& seedCount)
+{
+  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+  std::vector<std::int32_t> owner(n, -1);
+  seedCount = 0;
+  MinQueue queue;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    if (distance[v] <= spacing)
+    {
+      continue;
+    }
+    const std::int32_t seed = seedCount++;
+    distance[v] = 0.0;
+    owner[v] = seed;
+    queue.emplace(0.0, static_cast<std::int32_t>(v));
+    while (!queue.empty())
+    {
+      const auto [d, u] = queue.top();
+      queue.pop();
+      if (d > distance[u] || owner[u] != seed)
+      {
+        continue; // stale entry
+      }
+      for (std::int64_t e = rings.rowStart[u]; e < rings.rowStart[u + 1]; ++e)
+      {
+        const std::int32_t w = rings.column[e];
+        const double through = d + (positions.row(u) - positions.row(w)).norm();
+        if (through <= spacing && through < distance[w])
+        {
+          distance[w] = through;
+          owner[w] = seed;
+          queue.emplace(through, w);
+        }
+      }
+    }
+  }
+  return owner;
+}
+
+using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+/// PᵀMP and PᵀLP, a coarse row at a time: row a = Σ_i P_ia (M_i P_i + (LP)_i) over the vertices i in the support of
+/// aggregate a, gathered in a dense scratch row (faster here than Eigen's general sparse products, which sort).
+void galerkin(const RowSparse& P, const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& mass,
+  Eigen::SparseMatrix<double>& coarseMass, Eigen::SparseMatrix<double>& coarseStiffness, const ParallelFor& parallelFor)
+{
+  const Eigen::Index n = P.rows(), nc = P.cols();
+  const RowSparse LP = L * P; // row i of LP: Σ_j L_ij P_j (L symmetric: its columns are its rows)
+  const Eigen::SparseMatrix<double> byAggregate = P; // column-major: the support of each aggregate
+  std::vector<std::vector<Eigen::Triplet<double>>> massRows(static_cast<std::size_t>(nc)),
+    stiffnessRows(static_cast<std::size_t>(nc));
+  parallelFor(static_cast<std::size_t>(nc), [&](std::size_t begin, std::size_t end) {
+    std::vector<double> massScratch(static_cast<std::size_t>(nc), 0.0),
+      stiffnessScratch(static_cast<std::size_t>(nc), 0.0);
+    std::vector<char> seen(static_cast<std::size_t>(nc), 0);
+    std::vector<Eigen::Index> touched;
+    for (std::size_t a = begin; a < end; ++a)
+    {
+      touched.clear();
+      auto add = [&](Eigen::Index b) {
+        if (!seen[b])
+        {
+          seen[b] = 1;
+          touched.push_back(b);
+        }
+      };
+      for (Eigen::SparseMatrix<double>::InnerIterator vertex(byAggregate, static_cast<Eigen::Index>(a)); vertex;
+           ++vertex)
+      {
+        const Eigen::Index i = vertex.row();
+        const double pia = vertex.value();
+        for (RowSparse::InnerIterator it(P, i); it; ++it)
+        {
+          add(it.col());
+          massScratch[it.col()] += pia * mass[i] * it.value();
+        }
+        for (RowSparse::InnerIterator it(LP, i); it; ++it)
+        {
+          add(it.col());
+          stiffnessScratch[it.col()] += pia * it.value();
+        }
+      }
+      std::sort(touched.begin(), touched.end());
+      for (const Eigen::Index b : touched)
+      {
+        massRows[a].emplace_back(static_cast<Eigen::Index>(a), b, massScratch[b]);
+        stiffnessRows[a].emplace_back(static_cast<Eigen::Index>(a), b, stiffnessScratch[b]);
+        massScratch[b] = stiffnessScratch[b] = 0.0;
+        seen[b] = 0;
+      }
+    }
+  });
+  auto assemble = [&](const std::vector<std::vector<Eigen::Triplet<double>>>& rows, Eigen::SparseMatrix<double>& out) {
+    std::vector<Eigen::Triplet<double>> all;
+    for (const auto& row : rows)
+    {
+      all.insert(all.end(), row.begin(), row.end());
+    }
+    out.resize(nc, nc);
+    out.setFromTriplets(all.begin(), all.end());
+  };
+  assemble(massRows, coarseMass);
+  assemble(stiffnessRows, coarseStiffness);
+  (void)n;
+}
+} // namespace
+
+CoarseHeatSpace buildCoarseHeatSpace(const Points& positions, const Triangles& triangles,
+  const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& mass, double spacing, double radius,
+  const ParallelFor& parallelFor)
+{
+  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  if (!(spacing > 0.0) || !std::isfinite(spacing) || !(radius >= 1.0) || !std::isfinite(radius))
+  {
+    throw std::invalid_argument("the coarse space needs a spacing > 0 and a radius >= 1, got " +
+      std::to_string(spacing) + " and " + std::to_string(radius));
+  }
+  if (static_cast<std::size_t>(L.rows()) != n || static_cast<std::size_t>(mass.size()) != n)
+  {
+    throw std::invalid_argument("the coarse space's stiffness and masses belong to another mesh");
+  }
+  const SparseRows rings = buildOneRings(triangles, buildMeshTopology(n, triangles, parallelFor), parallelFor);
+  CoarseHeatSpace space;
+  std::int32_t nc = 0;
+  space.aggregateOf = nearestSeeds(positions, rings, spacing, nc);
+  const std::vector<std::int32_t>& aggregate = space.aggregateOf;
+
+  // Centroids and the aggregates' adjacency (sorted, unique, self included).
+  Eigen::MatrixXd centroid = Eigen::MatrixXd::Zero(nc, 3);
+  Eigen::VectorXd weight = Eigen::VectorXd::Zero(nc);
+  std::vector<std::vector<std::int32_t>> neighbours(static_cast<std::size_t>(nc));
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    const std::int32_t a = aggregate[v];
+    centroid.row(a) += mass[static_cast<Eigen::Index>(v)] * positions.row(static_cast<Eigen::Index>(v));
+    weight[a] += mass[static_cast<Eigen::Index>(v)];
+    neighbours[a].push_back(a);
+    for (std::int64_t e = rings.rowStart[v]; e < rings.rowStart[v + 1]; ++e)
+    {
+      const std::int32_t b = aggregate[rings.column[e]];
+      if (b != a)
+      {
+        neighbours[a].push_back(b);
+      }
+    }
+  }
+  for (std::int32_t a = 0; a < nc; ++a)
+  {
+    centroid.row(a) /= weight[a];
+    std::sort(neighbours[a].begin(), neighbours[a].end());
+    neighbours[a].erase(std::unique(neighbours[a].begin(), neighbours[a].end()), neighbours[a].end());
+  }
+
+  // P: compactly supported weights over the own and neighbouring aggregates. The own aggregate keeps a floor, so
+  // that every row has a positive entry even where a seed's centroid lies past the support.
+  const double support = radius * spacing;
+  std::vector<Eigen::Triplet<double, std::int32_t>> entries;
+  entries.reserve(8 * n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    const std::int32_t own = aggregate[v];
+    const std::size_t first = entries.size();
+    double total = 0.0;
+    for (const std::int32_t b : neighbours[own])
+    {
+      const double r = (positions.row(static_cast<Eigen::Index>(v)) - centroid.row(b)).norm() / support;
+      double w = r < 1.0 ? (1.0 - r * r) * (1.0 - r * r) : 0.0;
+      if (b == own)
+      {
+        w = std::max(w, 1e-6);
+      }
+      if (w > 0.0)
+      {
+        entries.emplace_back(static_cast<std::int32_t>(v), b, w);
+        total += w;
+      }
+    }
+    for (std::size_t e = first; e < entries.size(); ++e)
+    {
+      entries[e] = Eigen::Triplet<double, std::int32_t>(entries[e].row(), entries[e].col(), entries[e].value() / total);
+    }
+  }
+  space.prolongation.resize(static_cast<Eigen::Index>(n), nc);
+  space.prolongation.setFromTriplets(entries.begin(), entries.end());
+  galerkin(space.prolongation, L, mass, space.mass, space.stiffness, parallelFor);
+  return space;
+}
+
+} // namespace lps
