@@ -10,6 +10,7 @@ add_library(LaplacianPyramidCore STATIC
   CotangentLaplacian.cxx
   GaussianOperator.cxx
   GeodesicBall.cxx
+  Handedness.cxx
   IdBufferVisibility.cxx
   LabelSwopSegmentation.cxx
   LaplaceBeltrami.cxx

@@ -3,6 +3,7 @@
 #include "BlockedLdltSolve.h"
 #include "ChebyshevHeatLadder.h"
 #include "CoarseHeatSpace.h"
+#include "Handedness.h"
 #include "LaplaceBeltrami.h"
 
 #include <Eigen/SparseCholesky>
@@ -106,70 +107,191 @@ void report(const ProgressCallback& progress, double fraction)
 /// The support of the coarse space's weights, in seed spacings (Documentation/robustness.md, "Speed").
 constexpr double CoarseSupport = 1.5;
 
-/// The context's steps in the coarse space's coordinates: y_1 = (M_c + sL_c)⁻¹ PᵀM S, y_j = (M_c + sL_c)⁻¹ M_c
-/// y_{j−1}; D_j = max(0, P y_j) on the vertices, then scales as the exact path makes them.
-template<typename Value>
-void coarseContext(const RobustOperators& operators, const RobustContextOptions& options, int m,
-  const Eigen::MatrixXd& signature, Value* context, const ParallelFor& parallelFor, const ProgressCallback& progress)
+/// The context's averaging step H = (M + sL)⁻¹M, built once and applied to any columns: on the coarse space
+/// (CoarseHeatSpace.h: H ≈ P (M_c + sL_c)⁻¹ PᵀM, and the steps stay in coarse coordinates) or exactly on the
+/// vertices.
+class HeatAverages
 {
-  const CoarseHeatSpace space = buildCoarseHeatSpace(operators.positions, operators.triangles, operators.L,
-    operators.mass, options.coarseSpacing * std::sqrt(operators.area), CoarseSupport, parallelFor);
-  report(progress, 0.3);
-  const Eigen::SparseMatrix<double> system = space.mass + (options.diffusionFactor * operators.area) * space.stiffness;
-  Factor factor(system);
-  if (factor.info() != Eigen::Success)
+public:
+  HeatAverages(const RobustOperators& operators, const RobustContextOptions& options, const ParallelFor& parallelFor)
+    : Operators(operators)
+    , Run(parallelFor)
+    , Coarse(options.coarseSpacing > 0.0)
   {
-    throw std::runtime_error("the sparse LDLT factorisation of the coarse M + sL failed");
-  }
-  const int nr = options.numberOfScales;
-  const Eigen::SparseMatrix<double, Eigen::RowMajor>& P = space.prolongation;
-  // y_j for j = 1..nr side by side: coarse column (j−1)·m + k.
-  Eigen::MatrixXd coarse(P.cols(), static_cast<Eigen::Index>(m) * nr);
-  Eigen::MatrixXd y = P.transpose() * (operators.mass.asDiagonal() * signature);
-  for (int j = 1; j <= nr; ++j)
-  {
-    if (j > 1)
+    const double time = options.diffusionFactor * operators.area;
+    if (this->Coarse)
     {
-      y = space.mass * y;
-    }
-    solveBlocked(factor, y, parallelFor, 8);
-    coarse.middleCols(static_cast<Eigen::Index>(j - 1) * m, m) = y;
-  }
-  report(progress, 0.5);
-  const std::size_t n = operators.vertexCount;
-  const std::size_t width = static_cast<std::size_t>(m) * (nr + 1);
-  const Eigen::Index columns = coarse.cols();
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = coarse;
-  parallelFor(n, [&](std::size_t begin, std::size_t end) {
-    std::vector<double> disc(static_cast<std::size_t>(columns));
-    for (std::size_t i = begin; i < end; ++i)
-    {
-      std::fill(disc.begin(), disc.end(), 0.0);
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(P, static_cast<Eigen::Index>(i)); it; ++it)
+      this->Space = buildCoarseHeatSpace(operators.positions, operators.triangles, operators.L, operators.mass,
+        options.coarseSpacing * std::sqrt(operators.area), CoarseSupport, parallelFor);
+      this->Solver.compute(this->Space.mass + time * this->Space.stiffness);
+      if (this->Solver.info() != Eigen::Success)
       {
-        const double w = it.value();
-        const double* source = rows.data() + it.col() * columns;
-        for (Eigen::Index c = 0; c < columns; ++c)
-        {
-          disc[c] += w * source[c];
-        }
-      }
-      Value* out = context + i * width;
-      for (int j = 1; j <= nr; ++j)
-      {
-        const bool band = options.bands && j > 1;
-        for (int k = 0; k < m; ++k)
-        {
-          const double value = std::max(disc[static_cast<std::size_t>(j - 1) * m + k], 0.0);
-          // The previous disc, clamped as the exact path clamps it (bands start at j = 2).
-          const double inner = band ? std::max(disc[static_cast<std::size_t>(j - 2) * m + k], 0.0) : 0.0;
-          out[static_cast<std::size_t>(j) * m + k] =
-            static_cast<Value>(band ? std::max(j * value - (j - 1.0) * inner, 0.0) : value);
-        }
+        throw std::runtime_error("the sparse LDLT factorisation of the coarse M + sL failed");
       }
     }
-  });
-  report(progress, 1.0);
+    else
+    {
+      factorise(operators, time, this->Solver, false);
+    }
+  }
+
+  /// H^steps u, unclamped.
+  Eigen::MatrixXd smooth(const Eigen::MatrixXd& u, int steps) const
+  {
+    if (this->Coarse)
+    {
+      const Eigen::SparseMatrix<double, Eigen::RowMajor>& P = this->Space.prolongation;
+      Eigen::MatrixXd y = P.transpose() * (this->Operators.mass.asDiagonal() * u);
+      for (int j = 1; j <= steps; ++j)
+      {
+        if (j > 1)
+        {
+          y = this->Space.mass * y;
+        }
+        solveBlocked(this->Solver, y, this->Run, 8);
+      }
+      return P * y;
+    }
+    Eigen::MatrixXd current = u, next;
+    for (int j = 1; j <= steps; ++j)
+    {
+      heatStep(this->Solver, this->Operators.mass, current, next, this->Run);
+      current.swap(next);
+    }
+    return current;
+  }
+
+  /// Scales 0..nr of the c columns of u (X_0 = u, X_1 = D_1, X_j = band or disc j) into
+  /// context[i*width + j*stride + offset + k], k < c, with D_j = max(0, H D_{j−1}), D_0 = u.
+  template<typename Value>
+  void scales(const Eigen::MatrixXd& u, int nr, bool bands, Value* context, std::size_t width, std::size_t stride,
+    std::size_t offset, const ProgressCallback& progress) const
+  {
+    const std::size_t n = this->Operators.vertexCount;
+    const Eigen::Index c = u.cols();
+    this->Run(n, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        for (Eigen::Index k = 0; k < c; ++k)
+        {
+          context[i * width + offset + k] = static_cast<Value>(u(static_cast<Eigen::Index>(i), k));
+        }
+      }
+    });
+    if (nr == 0)
+    {
+      return;
+    }
+    auto write = [&](std::size_t i, int j, Eigen::Index k, double disc, double previous) {
+      const bool band = bands && j > 1;
+      // Band j between the discs D_{j−1} and D_j, whose heat "areas" grow as j·s: (j D_j − (j−1) D_{j−1}).
+      context[i * width + static_cast<std::size_t>(j) * stride + offset + k] =
+        static_cast<Value>(band ? std::max(j * disc - (j - 1.0) * previous, 0.0) : disc);
+    };
+    if (this->Coarse)
+    {
+      this->coarseScales(u, nr, write, progress);
+      return;
+    }
+    Eigen::MatrixXd current = u, next;
+    for (int j = 1; j <= nr; ++j)
+    {
+      heatStep(this->Solver, this->Operators.mass, current, next, this->Run);
+      this->Run(n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+        {
+          for (Eigen::Index k = 0; k < c; ++k)
+          {
+            // An obtuse triangle's negative cotangent can undershoot 0 by rounding-sized amounts; χ² needs ≥ 0.
+            const Eigen::Index v = static_cast<Eigen::Index>(i);
+            next(v, k) = std::max(next(v, k), 0.0);
+            write(i, j, k, next(v, k), current(v, k));
+          }
+        }
+      });
+      current.swap(next);
+      report(progress, static_cast<double>(j) / nr);
+    }
+  }
+
+private:
+  /// y_1 = (M_c + sL_c)⁻¹ PᵀM u, y_j = (M_c + sL_c)⁻¹ M_c y_{j−1}; D_j = max(0, P y_j) back on the vertices.
+  template<typename Write>
+  void coarseScales(const Eigen::MatrixXd& u, int nr, const Write& write, const ProgressCallback& progress) const
+  {
+    const Eigen::SparseMatrix<double, Eigen::RowMajor>& P = this->Space.prolongation;
+    const Eigen::Index c = u.cols();
+    // y_j for j = 1..nr side by side: coarse column (j−1)·c + k.
+    Eigen::MatrixXd coarse(P.cols(), c * nr);
+    Eigen::MatrixXd y = P.transpose() * (this->Operators.mass.asDiagonal() * u);
+    for (int j = 1; j <= nr; ++j)
+    {
+      if (j > 1)
+      {
+        y = this->Space.mass * y;
+      }
+      solveBlocked(this->Solver, y, this->Run, 8);
+      coarse.middleCols((j - 1) * c, c) = y;
+    }
+    report(progress, 0.5);
+    const Eigen::Index columns = coarse.cols();
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = coarse;
+    this->Run(this->Operators.vertexCount, [&](std::size_t begin, std::size_t end) {
+      std::vector<double> disc(static_cast<std::size_t>(columns));
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        std::fill(disc.begin(), disc.end(), 0.0);
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(P, static_cast<Eigen::Index>(i)); it; ++it)
+        {
+          const double w = it.value();
+          const double* source = rows.data() + it.col() * columns;
+          for (Eigen::Index k = 0; k < columns; ++k)
+          {
+            disc[k] += w * source[k];
+          }
+        }
+        for (int j = 1; j <= nr; ++j)
+        {
+          for (Eigen::Index k = 0; k < c; ++k)
+          {
+            const double value = std::max(disc[(j - 1) * c + k], 0.0);
+            // The previous disc, clamped as the exact path clamps it (bands start at j = 2).
+            const double previous = j > 1 ? std::max(disc[(j - 2) * c + k], 0.0) : 0.0;
+            write(i, j, k, value, previous);
+          }
+        }
+      }
+    });
+  }
+
+  const RobustOperators& Operators;
+  const ParallelFor& Run;
+  bool Coarse;
+  CoarseHeatSpace Space;
+  Factor Solver;
+};
+
+/// The handedness part of the context: χ = n · (∇f × ∇g) of f = H² (Σ even columns), g = H² (Σ odd columns)
+/// (for the robust signature: its bulges and its hollows, each averaged over two steps), scaled so that its
+/// area-weighted mean |χ| is `weight` × the signature's area-weighted mean value; columns max(χ, 0), max(−χ, 0).
+Eigen::MatrixXd handednessColumns(
+  const RobustOperators& operators, const HeatAverages& averages, const Eigen::MatrixXd& signature, double weight)
+{
+  const Eigen::Index n = signature.rows(), m = signature.cols();
+  Eigen::MatrixXd parts = Eigen::MatrixXd::Zero(n, 2);
+  for (Eigen::Index k = 0; k < m; ++k)
+  {
+    parts.col(k % 2) += signature.col(k);
+  }
+  const Eigen::MatrixXd smooth = averages.smooth(parts, 2);
+  const Eigen::VectorXd chi = handedness(operators.positions, operators.triangles, smooth.col(0), smooth.col(1));
+  const double meanValue = (operators.mass.transpose() * signature).sum() / (operators.area * m);
+  const double meanChi = operators.mass.dot(chi.cwiseAbs()) / operators.area;
+  const double scale = meanChi > 0.0 ? weight * meanValue / meanChi : 0.0;
+  Eigen::MatrixXd columns(n, 2);
+  columns.col(0) = (scale * chi).cwiseMax(0.0);
+  columns.col(1) = (-scale * chi).cwiseMax(0.0);
+  return columns;
 }
 } // namespace
 
@@ -332,56 +454,31 @@ double robustContextSignature(const RobustOperators& operators, const double* si
     throw std::invalid_argument(
       "the coarse spacing must be a finite number >= 0 (0: exact), got " + std::to_string(options.coarseSpacing));
   }
+  if (!(options.handednessWeight >= 0.0) || !std::isfinite(options.handednessWeight))
+  {
+    throw std::invalid_argument(
+      "the handedness weight must be a finite number >= 0, got " + std::to_string(options.handednessWeight));
+  }
   const std::size_t n = operators.vertexCount;
-  const std::size_t width = static_cast<std::size_t>(m) * (nr + 1);
+  const std::size_t stride = static_cast<std::size_t>(robustContextValuesPerScale(m, options));
+  const std::size_t width = stride * (nr + 1);
   report(progress, 0.0);
-  Eigen::MatrixXd current(static_cast<Eigen::Index>(n), m);
-  parallelFor(n, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-    {
-      for (int k = 0; k < m; ++k)
-      {
-        current(static_cast<Eigen::Index>(i), k) = signature[i * m + k];
-        context[i * width + k] = static_cast<Value>(signature[i * m + k]); // scale 0: the vertex itself
-      }
-    }
-  });
-  if (nr == 0)
-  {
-    return options.diffusionFactor;
-  }
-  if (options.coarseSpacing > 0.0)
-  {
-    coarseContext(operators, options, m, current, context, parallelFor, progress);
-    return options.diffusionFactor;
-  }
-  Factor factor;
-  factorise(operators, options.diffusionFactor * operators.area, factor, false);
+  const Eigen::MatrixXd values =
+    Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      signature, static_cast<Eigen::Index>(n), m);
+  const HeatAverages averages(operators, options, parallelFor);
   report(progress, 0.2);
-  Eigen::MatrixXd next;
-  for (int j = 1; j <= nr; ++j)
+  const bool hand = options.handedness;
+  const double share = hand ? 0.6 : 0.8;
+  averages.scales(values, nr, options.bands, context, width, stride, 0,
+    [&](double f) { return !progress || progress(0.2 + share * f); });
+  if (hand)
   {
-    heatStep(factor, operators.mass, current, next, parallelFor);
-    // Band j between the discs D_{j−1} and D_j, whose heat "areas" grow as j·s: (j D_j − (j−1) D_{j−1}).
-    const bool band = options.bands && j > 1;
-    const double outer = j, inner = j - 1.0;
-    parallelFor(n, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
-      {
-        for (int k = 0; k < m; ++k)
-        {
-          // An obtuse triangle's negative cotangent can undershoot 0 by rounding-sized amounts; χ² needs ≥ 0.
-          const Eigen::Index v = static_cast<Eigen::Index>(i);
-          double& disc = next(v, k);
-          disc = std::max(disc, 0.0);
-          const double value = band ? std::max(outer * disc - inner * current(v, k), 0.0) : disc;
-          context[i * width + static_cast<std::size_t>(j) * m + k] = static_cast<Value>(value);
-        }
-      }
-    });
-    current.swap(next);
-    report(progress, 0.2 + 0.8 * j / nr);
+    const Eigen::MatrixXd columns = handednessColumns(operators, averages, values, options.handednessWeight);
+    averages.scales(columns, nr, options.bands, context, width, stride, static_cast<std::size_t>(m),
+      [&](double f) { return !progress || progress(0.8 + 0.2 * f); });
   }
+  report(progress, 1.0);
   return options.diffusionFactor;
 }
 

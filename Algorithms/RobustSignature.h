@@ -60,7 +60,19 @@ struct RobustContextOptions
   /// 1–3% of the exact averages at a fraction of the cost; 0: the exact steps on the vertices (one factorisation
   /// of M + sL and nr·m solves).
   double coarseSpacing = 0.015;
+  /// Two more values per scale that a reflection swaps: the handedness χ = n·(∇f × ∇g) of the signature's two
+  /// halves averaged (Handedness.h; for the robust signature its bulges and its hollows), split into max(χ, 0)
+  /// and max(−χ, 0), so that a point and its mirror twin on a symmetric shape differ.
+  bool handedness = true;
+  /// The handedness values' area-weighted mean as a multiple of the signature's (≥ 0).
+  double handednessWeight = 1.0;
 };
+
+/// Values per scale of the robust context: m, plus 2 with handedness.
+inline int robustContextValuesPerScale(int m, const RobustContextOptions& options)
+{
+  return m + (options.handedness ? 2 : 0);
+}
 
 /// What the robust signature and context need of the mesh: built once, reused by both.
 struct RobustOperators
@@ -112,8 +124,10 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
 ///          signature   n×m row-major values
 ///          m           values per vertex, ≥ 1
 ///          options     see RobustContextOptions
-///          context     caller-allocated n×m(nr+1) row-major output: context[i*m(nr+1) + j*m + k] = X_j(i, k)
-///                      (bands or discs as options.bands says); double or float (computed in double either way)
+///          context     caller-allocated n×w(nr+1) row-major output, w = robustContextValuesPerScale(m, options):
+///                      context[i*w(nr+1) + j*w + k] = X_j(i, k) (bands or discs as options.bands says), the
+///                      signature's m values then, with handedness, χ⁺ and χ⁻ at k = m, m + 1; double or float
+///                      (computed in double either way)
 /// Output:  the averaging time s / A
 /// Throws std::invalid_argument for m < 1, nr < 0 or a diffusionFactor that is not finite and > 0;
 /// std::runtime_error when the factorisation fails; lps::Cancelled when progress returned false.

@@ -123,6 +123,12 @@ int vtkContextSignature::RequestData(
                                             << "; set a fraction of √area >= 0 (default 0.015; 0 = exact).");
     return 0;
   }
+  if (this->Robust && (!(this->RobustHandednessWeight >= 0.0) || !std::isfinite(this->RobustHandednessWeight)))
+  {
+    vtkErrorMacro(
+      "RobustHandednessWeight is " << this->RobustHandednessWeight << "; set a finite multiple >= 0 (default 1).");
+    return 0;
+  }
   lps::adapters::TriangleMeshView mesh;
   int finishedWith = 0;
   const lps::adapters::SurfaceStart start =
@@ -175,12 +181,20 @@ int vtkContextSignature::RequestData(
 
   const std::string name = std::string("Context") + (signature->GetName() ? signature->GetName() : "Signature");
   const int scales = this->Robust ? this->RobustNumberOfScales : this->NumberOfRings;
+  lps::RobustContextOptions robustOptions;
+  robustOptions.numberOfScales = this->RobustNumberOfScales;
+  robustOptions.diffusionFactor = this->RobustDiffusionFactor;
+  robustOptions.bands = this->RobustBands;
+  robustOptions.coarseSpacing = this->RobustCoarseSpacing;
+  robustOptions.handedness = this->RobustHandedness;
+  robustOptions.handednessWeight = this->RobustHandednessWeight;
   // The robust context is single precision: its averages are accurate to about 1e-3 (the coarse space), far from
   // a float's 6e-8, and the array is the run's largest (352 values per vertex): half the memory, file and time.
   vtkSmartPointer<vtkDataArray> context;
   if (this->Robust)
   {
-    vtkSmartPointer<vtkFloatArray> floats = lps::adapters::newLargeFloatArray(name.c_str(), m * (scales + 1), n);
+    vtkSmartPointer<vtkFloatArray> floats = lps::adapters::newLargeFloatArray(
+      name.c_str(), lps::robustContextValuesPerScale(m, robustOptions) * (scales + 1), n);
     context = floats;
     if (std::any_of(values, values + n * m, [](double v) { return v < 0.0; }))
     {
@@ -193,13 +207,8 @@ int vtkContextSignature::RequestData(
     {
       const lps::RobustOperators operators = lps::buildRobustOperators(mesh.positions, mesh.triangles);
       this->UpdateProgress(0.1);
-      lps::RobustContextOptions options;
-      options.numberOfScales = this->RobustNumberOfScales;
-      options.diffusionFactor = this->RobustDiffusionFactor;
-      options.bands = this->RobustBands;
-      options.coarseSpacing = this->RobustCoarseSpacing;
-      lps::robustContextSignature(operators, values, m, options, floats->GetPointer(0), lps::adapters::smpParallelFor(),
-        lps::adapters::progressReporter(this, 0.1));
+      lps::robustContextSignature(operators, values, m, robustOptions, floats->GetPointer(0),
+        lps::adapters::smpParallelFor(), lps::adapters::progressReporter(this, 0.1));
     }
     catch (const lps::Cancelled&)
     {
@@ -261,6 +270,8 @@ int vtkContextSignature::RequestData(
     output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextBands", &bands, 1));
     output->GetFieldData()->AddArray(
       lps::adapters::newDoubleArray("ContextCoarseSpacing", &this->RobustCoarseSpacing, 1));
+    const double handedness = this->RobustHandedness ? this->RobustHandednessWeight : 0.0;
+    output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextHandedness", &handedness, 1));
   }
   return 1;
 }
@@ -274,5 +285,7 @@ void vtkContextSignature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RobustDiffusionFactor: " << this->RobustDiffusionFactor << "\n";
   os << indent << "RobustBands: " << this->RobustBands << "\n";
   os << indent << "RobustCoarseSpacing: " << this->RobustCoarseSpacing << "\n";
+  os << indent << "RobustHandedness: " << this->RobustHandedness << "\n";
+  os << indent << "RobustHandednessWeight: " << this->RobustHandednessWeight << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
 }

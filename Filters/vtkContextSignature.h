@@ -79,6 +79,22 @@ public:
   ///@}
 
   ///@{
+  /// Robust mode: two more values per scale that a reflection swaps (default on): the handedness
+  /// χ = n·(∇f × ∇g) of the signature's bulges and hollows, each averaged (Algorithms/Handedness.h), split into
+  /// max(χ, 0) and max(−χ, 0). The signature and its context do not change under a reflection, so without it the
+  /// left and the right of a symmetric shape look alike. The output gets (m + 2)(nr + 1) components.
+  vtkSetMacro(RobustHandedness, bool);
+  vtkGetMacro(RobustHandedness, bool);
+  vtkBooleanMacro(RobustHandedness, bool);
+  ///@}
+
+  ///@{
+  /// Robust mode: the handedness values' area-weighted mean as a multiple of the signature's (≥ 0, default 1).
+  vtkSetMacro(RobustHandednessWeight, double);
+  vtkGetMacro(RobustHandednessWeight, double);
+  ///@}
+
+  ///@{
   /// The processes a partitioned mesh is spread over; default: the global controller (pvbatch's MPI controller).
   virtual void SetController(vtkMultiProcessController*);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
@@ -102,6 +118,8 @@ protected:
   double RobustDiffusionFactor = 4e-3;
   bool RobustBands = true;
   double RobustCoarseSpacing = 0.015;
+  bool RobustHandedness = true;
+  double RobustHandednessWeight = 1.0;
   vtkMultiProcessController* Controller = nullptr;
   vtkIdType OwnedVertices = 0;
   vtkIdType HaloVertices = 0;

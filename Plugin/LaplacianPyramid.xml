@@ -230,6 +230,14 @@
         <DoubleRangeDomain name="range" min="0" max="0.2"/>
         <Documentation>Robust mode: the averaging steps on a coarse space of aggregates this far apart along edges, as a fraction of √area (default 0.015): within 1–3% of the exact averages on TOSCA at a fraction of the cost; 0: the exact steps on every vertex (slower: one more sparse factorisation and 10 m solves).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RobustHandedness" command="SetRobustHandedness" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Robust mode: two more values per scale that a reflection swaps (default on): the handedness χ = n·(∇f × ∇g) of the signature's bulges and hollows, each averaged, split into max(χ, 0) and max(−χ, 0). Without it a point and its mirror twin on a symmetric shape (a left and a right leg) look alike. Output (m + 2)(nr + 1) components.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RobustHandednessWeight" command="SetRobustHandednessWeight" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Robust mode: the handedness values' area-weighted mean as a multiple of the signature's (default 1).</Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Context">
         <Property name="SelectInputArray"/>
         <Property name="NumberOfRings"/>
@@ -240,6 +248,8 @@
         <Property name="RobustDiffusionFactor"/>
         <Property name="RobustBands"/>
         <Property name="RobustCoarseSpacing"/>
+        <Property name="RobustHandedness"/>
+        <Property name="RobustHandednessWeight"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Laplacian Pyramid"/>

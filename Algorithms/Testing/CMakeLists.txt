@@ -11,6 +11,7 @@ add_executable(lpsCoreTests
   TestDistributedLaplacianPyramid.cxx
   TestGaussianOperator.cxx
   TestGeodesicBall.cxx
+  TestHandedness.cxx
   TestIdBufferVisibility.cxx
   TestLabelSwopSegmentation.cxx
   TestLaplacianPyramidSignature.cxx

@@ -118,6 +118,7 @@ TEST(RobustSignature, ContextOfAConstantIsThatConstantAndScaleZeroIsTheSignature
   RobustContextOptions options;
   options.numberOfScales = 3;
   options.bands = false; // the discs: each keeps the integral
+  options.handedness = false;
   std::vector<double> context(n * 2 * 4);
   robustContextSignature(operators, signature.data(), 2, options, context.data());
   double spreadIntegral = 0.0;
@@ -151,6 +152,7 @@ TEST(RobustSignature, ContextBandsAreTheRingsBetweenConsecutiveDiscs)
   RobustContextOptions discOptions;
   discOptions.numberOfScales = nr;
   discOptions.bands = false;
+  discOptions.handedness = false;
   RobustContextOptions bandOptions = discOptions;
   bandOptions.bands = true;
   const std::size_t width = 2 * (nr + 1);
@@ -221,6 +223,7 @@ TEST(RobustSignature, CoarseContextIsCloseToTheExactOne)
   std::vector<double> signature(n * 8);
   robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, signatureOptions, signature.data());
   RobustContextOptions coarse, exact;
+  coarse.handedness = exact.handedness = false;
   exact.coarseSpacing = 0.0;
   const std::size_t width = 8 * (coarse.numberOfScales + 1);
   std::vector<double> a(n * width), b(n * width);

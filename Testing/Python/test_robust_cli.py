@@ -53,7 +53,7 @@ for mode in ("robust", "default"):
         out = os.path.join(temp, f"context_{mode}_{name}.vtp")
         run("context", path, "-o", out, "--quiet", *(["--robust"] if mode == "robust" else []))
         contexts[mode, name] = vtk_to_numpy(read(out).GetPointData().GetArray("ContextLPS"))
-assert contexts["robust", "x1"].shape == (1839, 32 * 11), contexts["robust", "x1"].shape
+assert contexts["robust", "x1"].shape == (1839, 34 * 11), contexts["robust", "x1"].shape  # 32 values and 2 of handedness
 assert field(read(os.path.join(temp, "context_robust_x1.vtp")), "ContextRobust") == 1.0
 assert field(read(os.path.join(temp, "context_robust_x1.vtp")), "ContextBands") == 1.0
 

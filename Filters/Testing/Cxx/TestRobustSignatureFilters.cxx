@@ -44,7 +44,7 @@ TEST(RobustSignatureFilters, ArraysKeepTheirNamesAndFieldDataRecordsTheScales)
   EXPECT_EQ(lpsArray->GetNumberOfComponents(), 32); // 16 levels, a bulge and a hollow part each
   EXPECT_STREQ(lpsArray->GetComponentName(0), "S1+");
   EXPECT_STREQ(lpsArray->GetComponentName(1), "S1-");
-  EXPECT_EQ(context->GetNumberOfComponents(), 32 * 11); // the signature and 10 scales
+  EXPECT_EQ(context->GetNumberOfComponents(), 34 * 11); // the signature and handedness, 10 scales
   EXPECT_EQ(context->GetDataType(), VTK_FLOAT);         // single precision: half the memory and file
   EXPECT_EQ(lpsArray->GetDataType(), VTK_DOUBLE);
   for (vtkIdType i = 0; i < out->GetNumberOfPoints(); i += 97)
@@ -53,6 +53,7 @@ TEST(RobustSignatureFilters, ArraysKeepTheirNamesAndFieldDataRecordsTheScales)
     {
       EXPECT_EQ(context->GetComponent(i, k), static_cast<double>(static_cast<float>(lpsArray->GetComponent(i, k))));
     }
+    EXPECT_EQ(std::min(context->GetComponent(i, 32), context->GetComponent(i, 33)), 0.0); // χ⁺ or χ⁻
   }
   EXPECT_EQ(out->GetFieldData()->GetArray("LPSRobust")->GetTuple1(0), 1.0);
   EXPECT_EQ(out->GetFieldData()->GetArray("LPSDiffusionTimes")->GetNumberOfTuples(), 16);
@@ -61,6 +62,7 @@ TEST(RobustSignatureFilters, ArraysKeepTheirNamesAndFieldDataRecordsTheScales)
   EXPECT_EQ(out->GetFieldData()->GetArray("ContextDiffusionTime")->GetTuple1(0), 4e-3);
   EXPECT_EQ(out->GetFieldData()->GetArray("ContextBands")->GetTuple1(0), 1.0);
   EXPECT_EQ(out->GetFieldData()->GetArray("ContextCoarseSpacing")->GetTuple1(0), 0.015);
+  EXPECT_EQ(out->GetFieldData()->GetArray("ContextHandedness")->GetTuple1(0), 1.0);
   for (vtkIdType i = 0; i < context->GetNumberOfValues(); ++i)
   {
     ASSERT_GE(context->GetVariantValue(i).ToDouble(), 0.0);
@@ -147,6 +149,10 @@ TEST(RobustSignatureFilters, BadParametersAndInputGiveAnErrorAndAnEmptyOutput)
     spacing->RobustOn();
     spacing->SetRobustCoarseSpacing(bad);
     expectFails(spacing, robustContextOf(bunny), "RobustCoarseSpacing");
+    auto weight = vtkSmartPointer<vtkContextSignature>::New();
+    weight->RobustOn();
+    weight->SetRobustHandednessWeight(bad);
+    expectFails(weight, robustContextOf(bunny), "RobustHandednessWeight");
   }
 
   // Zero area: every point at the origin.
