@@ -288,9 +288,9 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
     std::printf("  chi-square query against all %lld vertices: %.3f s (best of %d)\n", static_cast<long long>(n),
       bestQuery, options.repeat);
   }
-  // The robust mode beside the default (its own defaults: 16 implicit heat steps, 8 context scales), as the filters
-  // run it: the signature builds and factors its operators, the context then reuses nothing. One run each, for
-  // they take seconds at 100k vertices.
+  // The robust mode beside the default (its own defaults: 16 levels, 10 context scales with handedness), as the
+  // filters run it: the signature builds its operators, the context builds them again and its coarse space. One run
+  // each.
   if (static_cast<std::size_t>(n) <= options.robustLimit)
   {
     auto robust = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
