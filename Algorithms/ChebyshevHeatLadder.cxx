@@ -10,10 +10,11 @@ namespace lps
 {
 namespace
 {
-/// Quadrature nodes for the coefficients: well past any degree allowed, so that aliasing stays below rounding.
+/// Quadrature nodes for the coefficients: past twice any degree allowed, so that the aliased terms (those of degree
+/// 2N − j) are far below the tolerance.
 int nodeCount(int maxDegree)
 {
-  return std::max(256, 4 * maxDegree);
+  return std::max(256, 2 * maxDegree + 64);
 }
 } // namespace
 
@@ -42,15 +43,24 @@ int chebyshevLadderCoefficients(const std::vector<double>& times, double spectra
       previous = next;
     }
   }
+  // c_j = (2 − [j = 0]) / N Σ_i cos(j θ_i) g(λ_i), the cosines by cos((j+1)θ) = 2 cos θ cos(jθ) − cos((j−1)θ).
   Eigen::MatrixXd all(maxDegree + 1, m);
+  Eigen::RowVectorXd previous = Eigen::RowVectorXd::Ones(nodes), current(nodes), next(nodes);
+  for (int i = 0; i < nodes; ++i)
+  {
+    current[i] = std::cos(theta[i]);
+  }
+  const Eigen::RowVectorXd twiceCos = 2.0 * current;
   for (int j = 0; j <= maxDegree; ++j)
   {
-    Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(m);
-    for (int i = 0; i < nodes; ++i)
+    const Eigen::RowVectorXd& cosine = j == 0 ? previous : current;
+    all.row(j) = (j == 0 ? 1.0 : 2.0) / nodes * (cosine * g);
+    if (j > 0)
     {
-      sum += std::cos(j * theta[i]) * g.row(i);
+      next = twiceCos.cwiseProduct(current) - previous;
+      previous.swap(current);
+      current.swap(next);
     }
-    all.row(j) = (j == 0 ? 1.0 : 2.0) / nodes * sum;
   }
   // The smallest degree whose dropped tail is below the tolerance for every level.
   Eigen::RowVectorXd tail = Eigen::RowVectorXd::Zero(m);

@@ -19,8 +19,13 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 using Factor = LdltFactor;
-/// Past this degree the factorisation is the cheaper road (Documentation/robustness.md, "Speed").
-constexpr int MaxChebyshevDegree = 200;
+/// Past this degree the factorisation is the cheaper road: its cost grows about as n^1.5 on a surface (1.75 s at
+/// 100k vertices, 57 s at 1M), the expansion's as degree × n (2.9 ms per term at 100k), and they break even near
+/// 1.2 √n terms on the benchmark spheres; never below 200 (Documentation/robustness.md, "Speed").
+int maxChebyshevDegree(std::size_t vertices)
+{
+  return std::max(200, static_cast<int>(1.2 * std::sqrt(static_cast<double>(vertices))));
+}
 
 void requireFactor(const char* name, double factor)
 {
@@ -379,7 +384,7 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
   if (options.solverTolerance > 0.0)
   {
     ladder = chebyshevHeatLadder(operators.L, operators.mass, times, current,
-      elementSpectralBound(positions, triangles), options.solverTolerance, MaxChebyshevDegree, steps, parallelFor);
+      elementSpectralBound(positions, triangles), options.solverTolerance, maxChebyshevDegree(n), steps, parallelFor);
   }
   result.chebyshevDegree = ladder.done ? ladder.degree : 0;
   int rung = -1;
