@@ -27,7 +27,10 @@ int chebyshevLadderCoefficients(const std::vector<double>& times, double spectra
     throw std::invalid_argument("chebyshevLadderCoefficients: needs levels, a bound > 0, a tolerance > 0 and a "
                                 "maximum degree >= 1");
   }
-  const int nodes = nodeCount(maxDegree);
+  // The tail beyond a degree is summed over coefficients up to 1.5 maxDegree: past that, at a degree the cap
+  // admits, they have decayed by ρ^{−maxDegree/2} more.
+  const int computed = maxDegree + std::max(32, maxDegree / 2);
+  const int nodes = nodeCount(computed);
   // g_k at the Chebyshev nodes λ_i = λ̂ (1 + cos θ_i) / 2.
   Eigen::MatrixXd g(nodes, m);
   Eigen::VectorXd theta(nodes);
@@ -44,14 +47,14 @@ int chebyshevLadderCoefficients(const std::vector<double>& times, double spectra
     }
   }
   // c_j = (2 − [j = 0]) / N Σ_i cos(j θ_i) g(λ_i), the cosines by cos((j+1)θ) = 2 cos θ cos(jθ) − cos((j−1)θ).
-  Eigen::MatrixXd all(maxDegree + 1, m);
+  Eigen::MatrixXd all(computed + 1, m);
   Eigen::RowVectorXd previous = Eigen::RowVectorXd::Ones(nodes), current(nodes), next(nodes);
   for (int i = 0; i < nodes; ++i)
   {
     current[i] = std::cos(theta[i]);
   }
   const Eigen::RowVectorXd twiceCos = 2.0 * current;
-  for (int j = 0; j <= maxDegree; ++j)
+  for (int j = 0; j <= computed; ++j)
   {
     const Eigen::RowVectorXd& cosine = j == 0 ? previous : current;
     all.row(j) = (j == 0 ? 1.0 : 2.0) / nodes * (cosine * g);
@@ -62,10 +65,10 @@ int chebyshevLadderCoefficients(const std::vector<double>& times, double spectra
       current.swap(next);
     }
   }
-  // The smallest degree whose dropped tail is below the tolerance for every level.
+  // The smallest degree whose dropped tail (up to `computed`) is below the tolerance for every level.
   Eigen::RowVectorXd tail = Eigen::RowVectorXd::Zero(m);
-  int degree = maxDegree;
-  for (int j = maxDegree; j >= 0; --j)
+  int degree = -1;
+  for (int j = computed; j >= 0; --j)
   {
     if ((tail.array() + all.row(j).array().abs()).maxCoeff() > tolerance)
     {
@@ -73,11 +76,10 @@ int chebyshevLadderCoefficients(const std::vector<double>& times, double spectra
       break;
     }
     tail.array() += all.row(j).array().abs();
-    degree = j - 1;
   }
-  if (tail.maxCoeff() > tolerance || degree >= maxDegree)
+  if (degree > maxDegree)
   {
-    return -1; // the coefficients at maxDegree have not decayed: the expansion would be cut off too early
+    return -1;
   }
   degree = std::max(degree, 1);
   coefficients = all.topRows(degree + 1);

@@ -2,9 +2,9 @@
 //
 // The robust signature's levels are C_k = f_k(B) V with B = M⁻¹L and f_k(λ) = Π_{l ≤ k} 1 / (1 + t_l λ), so its
 // steps δ_k = C_{k−1} − C_k = g_k(B) V with g_k = f_{k−1} − f_k. All the g_k are smooth on B's spectrum
-// [0, λ̂] (λ̂ a Gershgorin bound), so one three-term recurrence T_{j+1}(B)V = 2 B̃ T_j(B)V − T_{j−1}(B)V,
-// B̃ = 2B/λ̂ − I, serves every level: δ_k = Σ_j c_kj T_j(B)V, each degree one sparse product of L with the n×3
-// block. The coefficients decay as ρ^{−j}, ρ = x + √(x² − 1), x = 1 + 2/(t λ̂): about 40 terms for the
+// [0, λ̂] (λ̂ the smallest of two Gershgorin bounds and elementSpectralBound), so one three-term recurrence T_{j+1}(B)V =
+// 2 B̃ T_j(B)V − T_{j−1}(B)V, B̃ = 2B/λ̂ − I, serves every level: δ_k = Σ_j c_kj T_j(B)V, each degree one sparse product
+// of L with the n×3 block. The coefficients decay as ρ^{−j}, ρ = x + √(x² − 1), x = 1 + 2/(t λ̂): about 40 terms for the
 // robust defaults on a uniform 100k-vertex mesh, against an LDLᵀ factor and 16 solves. Badly shaped triangles
 // raise λ̂ and with it the degree; past maxDegree the caller factorises instead (Documentation/robustness.md,
 // "Speed").
@@ -32,7 +32,8 @@ struct ChebyshevLadderResult
 ///          tolerance    the sum of the dropped coefficients' magnitudes, per level, at most this (> 0)
 ///          maxDegree    ≥ 1
 ///          coefficients on return (degree+1)×m, column k−1 the coefficients of g_k (the j = 0 term halved)
-/// Output:  the degree needed, or −1 when it exceeds maxDegree
+/// Output:  the degree needed, or −1 when it is more than maxDegree (the tail is summed past maxDegree, over
+///          coefficients computed up to 1.5 maxDegree, so a degree just below the cap still meets the tolerance)
 int chebyshevLadderCoefficients(const std::vector<double>& times, double spectralBound, double tolerance, int maxDegree,
   Eigen::MatrixXd& coefficients);
 

@@ -22,10 +22,14 @@
 //             does not depend on how many vertices the disc holds);
 //             X_0 = S, X_1 = D_1, X_j = max(0, j D_j − (j−1) D_{j−1}) for j ≥ 2 (bands, the default: the average
 //             over the ring between two discs, whose heat "areas" grow as j s, as the default mode's hop rings are
-//             rings, not discs) or X_j = D_j (bands off); values (X_0, ..., X_nr), scale-major.
+//             rings, not discs) or X_j = D_j (bands off); then, with handedness, the same scales of two more
+//             columns (Handedness.h); values (X_0, ..., X_nr), scale-major.
 //
-// No eigendecomposition: each distinct time is one sparse LDLᵀ factorisation (Eigen's SimplicialLDLT), reused by
-// every level and every column that needs it.
+// No eigendecomposition. The signature's levels come from one Chebyshev expansion (ChebyshevHeatLadder.h), or,
+// where its degree would pass about 1.2 √n, from one sparse LDLᵀ factorisation per rung; the context's steps run on
+// a coarse space (CoarseHeatSpace.h), where they stay linear in coarse coordinates and only the outputs D_j are
+// clamped at 0 (the steps of a non-negative signature undershoot 0 by rounding-sized amounts only), or exactly on
+// the vertices with one factorisation of M + sL.
 #pragma once
 
 #include "Types.h"
@@ -44,8 +48,8 @@ struct RobustSignatureOptions
   int rungs = 1;                 ///< R ≥ 1, R ≤ m: rung r steps with diffusionFactor × 4^r × A
   bool keepDelta = false;        ///< also return the δ_k vectors
   /// Every level from one Chebyshev expansion, its dropped coefficients summing to at most this fraction of the
-  /// mesh's extent (ChebyshevHeatLadder.h); where that needs a degree over 200 (badly shaped triangles), or at 0,
-  /// one sparse LDLᵀ factorisation per rung instead.
+  /// mesh's extent (ChebyshevHeatLadder.h); where that needs a degree over max(200, 1.2 √n) (badly shaped
+  /// triangles, or very fine meshes), or at 0, one sparse LDLᵀ factorisation per rung instead.
   double solverTolerance = 1e-7;
 };
 

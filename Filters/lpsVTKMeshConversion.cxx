@@ -196,26 +196,31 @@ ProgressCallback progressReporter(vtkAlgorithm* algorithm, double start, double 
   };
 }
 
-vtkSmartPointer<vtkDoubleArray> newLargeDoubleArray(const char* name, int components, vtkIdType tuples)
+namespace
 {
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+/// An array whose storage comes from LargePageAllocator (malloc memory: VTK frees it with free()).
+template<typename ArrayType>
+vtkSmartPointer<ArrayType> newLargeArray(const char* name, int components, vtkIdType tuples)
+{
+  using Value = typename ArrayType::ValueType;
+  auto array = vtkSmartPointer<ArrayType>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
   const vtkIdType values = tuples * components;
-  double* storage = LargePageAllocator<double>().allocate(static_cast<std::size_t>(values));
-  array->SetArray(storage, values, /*save=*/0, vtkDoubleArray::VTK_DATA_ARRAY_FREE);
+  Value* storage = LargePageAllocator<Value>().allocate(static_cast<std::size_t>(values));
+  array->SetArray(storage, values, /*save=*/0, ArrayType::VTK_DATA_ARRAY_FREE);
   return array;
+}
+} // namespace
+
+vtkSmartPointer<vtkDoubleArray> newLargeDoubleArray(const char* name, int components, vtkIdType tuples)
+{
+  return newLargeArray<vtkDoubleArray>(name, components, tuples);
 }
 
 vtkSmartPointer<vtkFloatArray> newLargeFloatArray(const char* name, int components, vtkIdType tuples)
 {
-  auto array = vtkSmartPointer<vtkFloatArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  const vtkIdType values = tuples * components;
-  float* storage = LargePageAllocator<float>().allocate(static_cast<std::size_t>(values));
-  array->SetArray(storage, values, /*save=*/0, vtkFloatArray::VTK_DATA_ARRAY_FREE);
-  return array;
+  return newLargeArray<vtkFloatArray>(name, components, tuples);
 }
 
 vtkSmartPointer<vtkDoubleArray> newDoubleArray(const char* name, const double* values, vtkIdType count)

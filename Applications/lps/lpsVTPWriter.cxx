@@ -17,6 +17,8 @@
 #include <future>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <system_error>
 #include <vector>
 
 namespace lps
@@ -132,19 +134,25 @@ public:
   /// overlap (each took about half of the 0.46 s a 421 MB robust context file took one after the other).
   bool flush()
   {
+    const std::size_t used = this->Used;
+    this->Used = 0; // after a failed write too: encode() goes on (into the void) and the caller sees the failure
     if (!this->finish())
     {
       return false;
     }
     std::swap(this->Buffer, this->Writing);
-    const std::size_t used = this->Used;
-    this->Used = 0;
-    this->Pending = std::async(
-      std::launch::async, [this, used] { return std::fwrite(this->Writing.data(), 1, used, this->File) == used; });
-    return true;
+    try
+    {
+      this->Pending = std::async(std::launch::async, [this, used] { return this->writeOut(used); });
+    }
+    catch (const std::system_error&) // no thread to be had: write here
+    {
+      this->Ok = this->writeOut(used);
+    }
+    return this->Ok;
   }
 
-  /// Waits for the bytes handed over; false when a write failed.
+  /// Waits for the bytes handed over; false when a write failed (error() then says why).
   bool finish()
   {
     if (this->Pending.valid())
@@ -153,6 +161,9 @@ public:
     }
     return this->Ok;
   }
+
+  /// The failed write's errno text ("" when none failed).
+  const std::string& error() const { return this->Error; }
 
 private:
   /// Encodes bytes; only the last call of a block may end with a partial triple (padded with '=').
@@ -196,7 +207,19 @@ private:
     }
   }
 
+  /// fwrite of the handed-over buffer; keeps its errno, which belongs to the thread that wrote.
+  bool writeOut(std::size_t used)
+  {
+    if (std::fwrite(this->Writing.data(), 1, used, this->File) == used)
+    {
+      return true;
+    }
+    this->Error = std::strerror(errno);
+    return false;
+  }
+
   FILE* File;
+  std::string Error;
   std::vector<char> Buffer = std::vector<char>(std::size_t(4) << 20);
   std::vector<char> Writing = std::vector<char>(std::size_t(4) << 20);
   std::size_t Used = 0;
@@ -359,7 +382,7 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
   ok = (std::fclose(file.release()) == 0) && ok;
   if (!ok)
   {
-    error = std::string("write failed: ") + std::strerror(errno);
+    error = std::string("write failed: ") + (encoder.error().empty() ? std::strerror(errno) : encoder.error());
     return FastWrite::Failed;
   }
   return FastWrite::Written;

@@ -2,6 +2,7 @@
 the mode in field data, the robust context does not change when the mesh is scaled (its scales are in surface
 units) while the default's does, and match and segment run on it; bad input still exits non-zero."""
 import os
+import subprocess
 
 from lps_cli import run
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
@@ -85,4 +86,15 @@ nan = os.path.join(temp, "nan.off")
 with open(nan, "w") as f:
     f.write("OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n")
 run("signature", nan, "--robust", "-o", os.path.join(temp, "x.vtp"), expect="fail")
+
+# A full disk while the context (6.5 MB for wolf0: several of the writer's 4 MB buffers) is written: one error line
+# naming the cause, no hang.
+if os.path.exists("/dev/full"):
+    full = os.path.join(temp, "full.vtp")
+    if os.path.lexists(full):
+        os.remove(full)
+    os.symlink("/dev/full", full)
+    result = subprocess.run([lps, "context", os.path.join(data, "wolf0.off"), "--robust", "-o", full, "--quiet"],
+                            capture_output=True, text=True, timeout=120)
+    assert result.returncode == 1 and "No space left on device" in result.stderr, (result.returncode, result.stderr)
 print("robust CLI ok")
