@@ -64,31 +64,35 @@ std::vector<std::int32_t> nearestSeeds(
 
 using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
-/// PᵀMP and PᵀLP, a coarse row at a time: row a = Σ_i P_ia (M_i P_i + (LP)_i) over the vertices i in the support of
-/// aggregate a, gathered in a dense scratch row (faster here than Eigen's general sparse products, which sort).
+/// PᵀMP and PᵀLP, a coarse row at a time: row a = Σ_i P_ia (M_i P_i + Σ_j L_ij P_j) over the vertices i in the
+/// support of aggregate a, gathered in a dense scratch row; both are symmetric, so row a is stored as column a.
+/// (Faster here than Eigen's general sparse products, which sort and convert.)
 void galerkin(const RowSparse& P, const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& mass,
   Eigen::SparseMatrix<double>& coarseMass, Eigen::SparseMatrix<double>& coarseStiffness, const ParallelFor& parallelFor)
 {
-  const Eigen::Index n = P.rows(), nc = P.cols();
-  const RowSparse LP = L * P; // row i of LP: Σ_j L_ij P_j (L symmetric: its columns are its rows)
+  const Eigen::Index nc = P.cols();
   const Eigen::SparseMatrix<double> byAggregate = P; // column-major: the support of each aggregate
-  std::vector<std::vector<Eigen::Triplet<double>>> massRows(static_cast<std::size_t>(nc)),
-    stiffnessRows(static_cast<std::size_t>(nc));
+  struct Entry
+  {
+    int column;
+    double mass, stiffness;
+  };
+  std::vector<std::vector<Entry>> rows(static_cast<std::size_t>(nc));
   parallelFor(static_cast<std::size_t>(nc), [&](std::size_t begin, std::size_t end) {
     std::vector<double> massScratch(static_cast<std::size_t>(nc), 0.0),
       stiffnessScratch(static_cast<std::size_t>(nc), 0.0);
     std::vector<char> seen(static_cast<std::size_t>(nc), 0);
-    std::vector<Eigen::Index> touched;
+    std::vector<int> touched;
+    auto add = [&](int b) {
+      if (!seen[b])
+      {
+        seen[b] = 1;
+        touched.push_back(b);
+      }
+    };
     for (std::size_t a = begin; a < end; ++a)
     {
       touched.clear();
-      auto add = [&](Eigen::Index b) {
-        if (!seen[b])
-        {
-          seen[b] = 1;
-          touched.push_back(b);
-        }
-      };
       for (Eigen::SparseMatrix<double>::InnerIterator vertex(byAggregate, static_cast<Eigen::Index>(a)); vertex;
            ++vertex)
       {
@@ -96,37 +100,50 @@ void galerkin(const RowSparse& P, const Eigen::SparseMatrix<double>& L, const Ei
         const double pia = vertex.value();
         for (RowSparse::InnerIterator it(P, i); it; ++it)
         {
-          add(it.col());
+          add(static_cast<int>(it.col()));
           massScratch[it.col()] += pia * mass[i] * it.value();
         }
-        for (RowSparse::InnerIterator it(LP, i); it; ++it)
+        for (Eigen::SparseMatrix<double>::InnerIterator l(L, i); l; ++l) // column i of L is its row i
         {
-          add(it.col());
-          stiffnessScratch[it.col()] += pia * it.value();
+          const double weight = pia * l.value();
+          for (RowSparse::InnerIterator it(P, l.row()); it; ++it)
+          {
+            add(static_cast<int>(it.col()));
+            stiffnessScratch[it.col()] += weight * it.value();
+          }
         }
       }
       std::sort(touched.begin(), touched.end());
-      for (const Eigen::Index b : touched)
+      rows[a].reserve(touched.size());
+      for (const int b : touched)
       {
-        massRows[a].emplace_back(static_cast<Eigen::Index>(a), b, massScratch[b]);
-        stiffnessRows[a].emplace_back(static_cast<Eigen::Index>(a), b, stiffnessScratch[b]);
+        rows[a].push_back({ b, massScratch[b], stiffnessScratch[b] });
         massScratch[b] = stiffnessScratch[b] = 0.0;
         seen[b] = 0;
       }
     }
   });
-  auto assemble = [&](const std::vector<std::vector<Eigen::Triplet<double>>>& rows, Eigen::SparseMatrix<double>& out) {
-    std::vector<Eigen::Triplet<double>> all;
-    for (const auto& row : rows)
+  std::vector<int> start(static_cast<std::size_t>(nc) + 1, 0);
+  for (Eigen::Index a = 0; a < nc; ++a)
+  {
+    start[a + 1] = start[a] + static_cast<int>(rows[a].size());
+  }
+  for (Eigen::SparseMatrix<double>* out : { &coarseMass, &coarseStiffness })
+  {
+    out->resize(nc, nc);
+    out->resizeNonZeros(start[nc]);
+    std::copy(start.begin(), start.end(), out->outerIndexPtr());
+  }
+  for (Eigen::Index a = 0; a < nc; ++a)
+  {
+    for (std::size_t e = 0; e < rows[a].size(); ++e)
     {
-      all.insert(all.end(), row.begin(), row.end());
+      const int at = start[a] + static_cast<int>(e);
+      coarseMass.innerIndexPtr()[at] = coarseStiffness.innerIndexPtr()[at] = rows[a][e].column;
+      coarseMass.valuePtr()[at] = rows[a][e].mass;
+      coarseStiffness.valuePtr()[at] = rows[a][e].stiffness;
     }
-    out.resize(nc, nc);
-    out.setFromTriplets(all.begin(), all.end());
-  };
-  assemble(massRows, coarseMass);
-  assemble(stiffnessRows, coarseStiffness);
-  (void)n;
+  }
 }
 } // namespace
 
@@ -179,14 +196,16 @@ CoarseHeatSpace buildCoarseHeatSpace(const Points& positions, const Triangles& t
   // P: compactly supported weights over the own and neighbouring aggregates. The own aggregate keeps a floor, so
   // that every row has a positive entry even where a seed's centroid lies past the support.
   const double support = radius * spacing;
-  std::vector<Eigen::Triplet<double, std::int32_t>> entries;
-  entries.reserve(8 * n);
+  std::vector<int> rowStart(n + 1, 0), column;
+  std::vector<double> value;
+  column.reserve(8 * n);
+  value.reserve(8 * n);
   for (std::size_t v = 0; v < n; ++v)
   {
     const std::int32_t own = aggregate[v];
-    const std::size_t first = entries.size();
+    const std::size_t first = value.size();
     double total = 0.0;
-    for (const std::int32_t b : neighbours[own])
+    for (const std::int32_t b : neighbours[own]) // ascending: the row's columns come out sorted
     {
       const double r = (positions.row(static_cast<Eigen::Index>(v)) - centroid.row(b)).norm() / support;
       double w = r < 1.0 ? (1.0 - r * r) * (1.0 - r * r) : 0.0;
@@ -196,17 +215,23 @@ CoarseHeatSpace buildCoarseHeatSpace(const Points& positions, const Triangles& t
       }
       if (w > 0.0)
       {
-        entries.emplace_back(static_cast<std::int32_t>(v), b, w);
+        column.push_back(b);
+        value.push_back(w);
         total += w;
       }
     }
-    for (std::size_t e = first; e < entries.size(); ++e)
+    for (std::size_t e = first; e < value.size(); ++e)
     {
-      entries[e] = Eigen::Triplet<double, std::int32_t>(entries[e].row(), entries[e].col(), entries[e].value() / total);
+      value[e] /= total;
     }
+    rowStart[v + 1] = static_cast<int>(value.size());
   }
-  space.prolongation.resize(static_cast<Eigen::Index>(n), nc);
-  space.prolongation.setFromTriplets(entries.begin(), entries.end());
+  RowSparse& P = space.prolongation;
+  P.resize(static_cast<Eigen::Index>(n), nc);
+  P.resizeNonZeros(static_cast<Eigen::Index>(value.size()));
+  std::copy(rowStart.begin(), rowStart.end(), P.outerIndexPtr());
+  std::copy(column.begin(), column.end(), P.innerIndexPtr());
+  std::copy(value.begin(), value.end(), P.valuePtr());
   galerkin(space.prolongation, L, mass, space.mass, space.stiffness, parallelFor);
   return space;
 }

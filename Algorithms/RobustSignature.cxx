@@ -5,6 +5,7 @@
 #include "CoarseHeatSpace.h"
 #include "Handedness.h"
 #include "LaplaceBeltrami.h"
+#include "MeshTopology.h"
 
 #include <Eigen/SparseCholesky>
 
@@ -69,25 +70,28 @@ void heatStep(const Factor& factor, const Eigen::VectorXd& mass, const Eigen::Ma
   solveBlocked(factor, out, parallelFor, 16);
 }
 
-/// Unit area-weighted vertex normals of positions (n×3, column-major); zero where a vertex has no area.
-void vertexNormals(const Eigen::MatrixXd& positions, const Triangles& triangles, Eigen::MatrixXd& normals)
+/// Unit area-weighted vertex normals of positions (n×3, column-major); zero where a vertex has no area. Each
+/// vertex sums its triangles' cross products in triangle order (the incidence table's order), over the runner.
+void vertexNormals(const Eigen::MatrixXd& positions, const Triangles& triangles, const MeshTopology& topology,
+  Eigen::MatrixXd& normals, const ParallelFor& parallelFor)
 {
-  normals.setZero(positions.rows(), 3);
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
-  {
-    const Eigen::RowVector3d a = positions.row(triangles(t, 0));
-    const Eigen::RowVector3d b = positions.row(triangles(t, 1)), c = positions.row(triangles(t, 2));
-    const Eigen::RowVector3d twiceArea = (b - a).cross(c - a);
-    for (int c = 0; c < 3; ++c)
+  normals.resize(positions.rows(), 3);
+  const SparseRows& incident = topology.vertexTriangles;
+  parallelFor(static_cast<std::size_t>(positions.rows()), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v)
     {
-      normals.row(triangles(t, c)) += twiceArea;
+      Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
+      for (std::int64_t e = incident.rowStart[v]; e < incident.rowStart[v + 1]; ++e)
+      {
+        const Eigen::Index t = incident.column[e];
+        const Eigen::RowVector3d a = positions.row(triangles(t, 0));
+        const Eigen::RowVector3d b = positions.row(triangles(t, 1)), c = positions.row(triangles(t, 2));
+        sum += (b - a).cross(c - a);
+      }
+      const double length = sum.norm();
+      normals.row(static_cast<Eigen::Index>(v)) = length > 0.0 ? Eigen::RowVector3d(sum / length) : sum;
     }
-  }
-  for (Eigen::Index i = 0; i < normals.rows(); ++i)
-  {
-    const double length = normals.row(i).norm();
-    normals.row(i) = length > 0.0 ? Eigen::RowVector3d(normals.row(i) / length) : Eigen::RowVector3d::Zero();
-  }
+  });
 }
 
 int rungOf(const RobustSignatureOptions& options, int k, int m)
@@ -373,6 +377,7 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
   Eigen::MatrixXd next;
   Eigen::MatrixXd normals;
   Factor factor;
+  const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
   // Every level's step from one Chebyshev expansion when its degree is moderate, else one factorisation per rung.
   std::vector<double> times;
   LargeVector<double> steps;
@@ -413,7 +418,7 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
       }
       heatStep(factor, operators.mass, current, next, parallelFor);
     }
-    vertexNormals(next, triangles, normals);
+    vertexNormals(next, triangles, topology, normals, parallelFor);
     parallelFor(n, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
       {
