@@ -1,25 +1,22 @@
 #include "CoarseHeatSpace.h"
 
+#include "GeodesicBall.h"
 #include "MeshTopology.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 #include <string>
-#include <utility>
 
 namespace lps
 {
 namespace
 {
-using Entry = std::pair<double, std::int32_t>; // (distance, vertex)
-using MinQueue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
-
-/// The greedy cover: seeds in index order, each grown by Dijkstra to `spacing` where it is nearer than every
-/// earlier seed. A vertex's nearest seed lies within spacing of it, so the limited growth finds it: owner = the
-/// nearest seed along edges (ties: the earlier seed).
+/// The greedy cover: seeds in index order, each a vertex farther than `spacing` from every earlier seed; each
+/// seed's geodesic ball of that radius (GeodesicBall.h) claims the vertices it is strictly nearer to than every
+/// earlier seed. A vertex's nearest seed lies within spacing of it, so owner = the nearest seed along edges (ties:
+/// the earlier seed).
 std::vector<std::int32_t> nearestSeeds(
   const Points& positions, const SparseRows& rings, double spacing, std::int32_t& seedCount)
 {
@@ -27,7 +24,6 @@ std::vector<std::int32_t> nearestSeeds(
   std::vector<double> distance(n, std::numeric_limits<double>::infinity());
   std::vector<std::int32_t> owner(n, -1);
   seedCount = 0;
-  MinQueue queue;
   for (std::size_t v = 0; v < n; ++v)
   {
     if (distance[v] <= spacing)
@@ -35,27 +31,12 @@ std::vector<std::int32_t> nearestSeeds(
       continue;
     }
     const std::int32_t seed = seedCount++;
-    distance[v] = 0.0;
-    owner[v] = seed;
-    queue.emplace(0.0, static_cast<std::int32_t>(v));
-    while (!queue.empty())
+    for (const BallVertex& reached : geodesicBall(positions, rings, v, spacing))
     {
-      const auto [d, u] = queue.top();
-      queue.pop();
-      if (d > distance[u] || owner[u] != seed)
+      if (reached.distance < distance[reached.vertex])
       {
-        continue; // stale entry
-      }
-      for (std::int64_t e = rings.rowStart[u]; e < rings.rowStart[u + 1]; ++e)
-      {
-        const std::int32_t w = rings.column[e];
-        const double through = d + (positions.row(u) - positions.row(w)).norm();
-        if (through <= spacing && through < distance[w])
-        {
-          distance[w] = through;
-          owner[w] = seed;
-          queue.emplace(through, w);
-        }
+        distance[reached.vertex] = reached.distance;
+        owner[reached.vertex] = seed;
       }
     }
   }

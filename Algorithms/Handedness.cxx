@@ -2,6 +2,7 @@
 
 #include "CotangentLaplacian.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace lps

@@ -149,17 +149,7 @@ public:
   {
     if (this->Coarse)
     {
-      const Eigen::SparseMatrix<double, Eigen::RowMajor>& P = this->Space.prolongation;
-      Eigen::MatrixXd y = P.transpose() * (this->Operators.mass.asDiagonal() * u);
-      for (int j = 1; j <= steps; ++j)
-      {
-        if (j > 1)
-        {
-          y = this->Space.mass * y;
-        }
-        solveBlocked(this->Solver, y, this->Run, 8);
-      }
-      return P * y;
+      return this->Space.prolongation * this->coarseSteps(u, steps, [](int, const Eigen::MatrixXd&) {});
     }
     Eigen::MatrixXd current = u, next;
     for (int j = 1; j <= steps; ++j)
@@ -224,7 +214,25 @@ public:
   }
 
 private:
-  /// y_1 = (M_c + sL_c)⁻¹ PᵀM u, y_j = (M_c + sL_c)⁻¹ M_c y_{j−1}; D_j = max(0, P y_j) back on the vertices.
+  /// The coarse coordinates y_1 = (M_c + sL_c)⁻¹ PᵀM u, y_j = (M_c + sL_c)⁻¹ M_c y_{j−1}, j = 1..steps, each
+  /// handed to each(j, y_j); returns y_steps.
+  template<typename Each>
+  Eigen::MatrixXd coarseSteps(const Eigen::MatrixXd& u, int steps, const Each& each) const
+  {
+    Eigen::MatrixXd y = this->Space.prolongation.transpose() * (this->Operators.mass.asDiagonal() * u);
+    for (int j = 1; j <= steps; ++j)
+    {
+      if (j > 1)
+      {
+        y = this->Space.mass * y;
+      }
+      solveBlocked(this->Solver, y, this->Run, 8);
+      each(j, y);
+    }
+    return y;
+  }
+
+  /// D_j = max(0, P y_j) back on the vertices, for j = 1..nr.
   template<typename Write>
   void coarseScales(const Eigen::MatrixXd& u, int nr, const Write& write, const ProgressCallback& progress) const
   {
@@ -232,16 +240,7 @@ private:
     const Eigen::Index c = u.cols();
     // y_j for j = 1..nr side by side: coarse column (j−1)·c + k.
     Eigen::MatrixXd coarse(P.cols(), c * nr);
-    Eigen::MatrixXd y = P.transpose() * (this->Operators.mass.asDiagonal() * u);
-    for (int j = 1; j <= nr; ++j)
-    {
-      if (j > 1)
-      {
-        y = this->Space.mass * y;
-      }
-      solveBlocked(this->Solver, y, this->Run, 8);
-      coarse.middleCols((j - 1) * c, c) = y;
-    }
+    this->coarseSteps(u, nr, [&](int j, const Eigen::MatrixXd& y) { coarse.middleCols((j - 1) * c, c) = y; });
     report(progress, 0.5);
     const Eigen::Index columns = coarse.cols();
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = coarse;

@@ -133,7 +133,8 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
 ///                      signature's m values then, with handedness, χ⁺ and χ⁻ at k = m, m + 1; double or float
 ///                      (computed in double either way)
 /// Output:  the averaging time s / A
-/// Throws std::invalid_argument for m < 1, nr < 0 or a diffusionFactor that is not finite and > 0;
+/// Throws std::invalid_argument for m < 1, nr < 0, a diffusionFactor that is not finite and > 0, or a
+/// coarseSpacing or handednessWeight that is not finite and ≥ 0;
 /// std::runtime_error when the factorisation fails; lps::Cancelled when progress returned false.
 template<typename Value>
 double robustContextSignature(const RobustOperators& operators, const double* signature, int m,

@@ -189,7 +189,7 @@ int vtkContextSignature::RequestData(
   robustOptions.handedness = this->RobustHandedness;
   robustOptions.handednessWeight = this->RobustHandednessWeight;
   // The robust context is single precision: its averages are accurate to about 1e-3 (the coarse space), far from
-  // a float's 6e-8, and the array is the run's largest (352 values per vertex): half the memory, file and time.
+  // a float's 6e-8, and the array is the run's largest (374 values per vertex): half the memory, file and time.
   vtkSmartPointer<vtkDataArray> context;
   if (this->Robust)
   {

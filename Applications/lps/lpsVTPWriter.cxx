@@ -130,8 +130,8 @@ public:
 
   ~Base64File() { this->finish(); }
 
-  /// Hands the encoded bytes to a writer thread and goes on encoding into the other buffer: encoding and writing
-  /// overlap (each took about half of the 0.46 s a 421 MB robust context file took one after the other).
+  /// Hands the encoded bytes to a writer thread and goes on encoding into the other buffer, so that encoding and
+  /// writing overlap.
   bool flush()
   {
     const std::size_t used = this->Used;
