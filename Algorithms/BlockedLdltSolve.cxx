@@ -11,18 +11,29 @@ namespace
 using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// L Y = Y (L unit lower, column-compressed: its diagonal is implicit), then Y ← D⁻¹ Y, then Lᵀ Y = Y, on the rows
-/// of a row-major block: the order of Eigen's solveInPlace for each column.
+/// of a row-major block: the order of Eigen's solveInPlace for each column. Width > 0 fixes the block's width at
+/// compile time, so that the row updates unroll and vectorise (the coarse context's solves: 1.4× faster).
+template<int Width>
 void solveBlock(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& inverseD, RowBlock& y)
 {
-  const Eigen::Index n = L.outerSize(), c = y.cols();
+  const Eigen::Index n = L.outerSize(), c = Width > 0 ? Width : y.cols();
   const int* start = L.outerIndexPtr();
   const int* row = L.innerIndexPtr();
   const double* value = L.valuePtr();
   const int* count = L.innerNonZeroPtr(); // nullptr when compressed
   double* data = y.data();
+  // Row j held in a local copy: yi and yj are rows of one array, and without the copy the compiler must assume they
+  // overlap and cannot vectorise the update.
+  constexpr int LocalWidth = Width > 0 ? Width : 1;
+  double local[LocalWidth];
   for (Eigen::Index j = 0; j < n; ++j)
   {
     const double* yj = data + j * c;
+    if (Width > 0)
+    {
+      std::copy(yj, yj + LocalWidth, local);
+      yj = local;
+    }
     const int end = count ? start[j] + count[j] : start[j + 1];
     for (int p = start[j]; p < end; ++p)
     {
@@ -49,6 +60,11 @@ void solveBlock(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& inv
   for (Eigen::Index j = n - 1; j >= 0; --j)
   {
     double* yj = data + j * c;
+    double* target = Width > 0 ? local : yj; // accumulated locally, for the same reason
+    if (Width > 0)
+    {
+      std::copy(yj, yj + LocalWidth, local);
+    }
     const int end = count ? start[j] + count[j] : start[j + 1];
     for (int p = start[j]; p < end; ++p)
     {
@@ -60,10 +76,30 @@ void solveBlock(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& inv
       const double l = value[p];
       for (Eigen::Index k = 0; k < c; ++k)
       {
-        yj[k] -= l * yi[k];
+        target[k] -= l * yi[k];
       }
     }
+    if (Width > 0)
+    {
+      std::copy(local, local + LocalWidth, yj);
+    }
   }
+}
+
+/// solveBlock for a block padded to an even width ≤ 32, the width fixed at compile time; false for other widths.
+template<int Width = 2>
+bool solveFixedWidth(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& inverseD, RowBlock& y)
+{
+  if (y.cols() == Width)
+  {
+    solveBlock<Width>(L, inverseD, y);
+    return true;
+  }
+  if constexpr (Width < 32)
+  {
+    return solveFixedWidth<Width + 2>(L, inverseD, y);
+  }
+  return false;
 }
 } // namespace
 
@@ -78,25 +114,50 @@ void solveBlocked(const LdltFactor& factor, Eigen::MatrixXd& columns, const Para
   }
   const Eigen::VectorXd inverseD = factor.vectorD().cwiseInverse();
   const Eigen::Index c = columns.cols();
-  const std::size_t blocks = static_cast<std::size_t>((c + blockColumns - 1) / blockColumns);
+  if (c == 0)
+  {
+    return;
+  }
+  // As few blocks as blockColumns allows, of equal widths (34 columns in blocks of up to 18: 17 and 17, not 18 and
+  // 16), each padded with zero columns to an even width that a fixed-width kernel serves.
+  const Eigen::Index blocks = (c + blockColumns - 1) / blockColumns;
+  const Eigen::Index balanced = (c + blocks - 1) / blocks;
+  const Eigen::Index padded = balanced + (balanced % 2);
   const auto& P = factor.permutationP();
   const auto& Pinv = factor.permutationPinv();
-  parallelFor(blocks, [&](std::size_t begin, std::size_t end) {
+  parallelFor(static_cast<std::size_t>(blocks), [&](std::size_t begin, std::size_t end) {
     for (std::size_t b = begin; b < end; ++b)
     {
-      const Eigen::Index first = static_cast<Eigen::Index>(b) * blockColumns;
-      const Eigen::Index width = std::min<Eigen::Index>(blockColumns, c - first);
-      RowBlock y =
-        P.size() > 0 ? RowBlock(P * columns.middleCols(first, width)) : RowBlock(columns.middleCols(first, width));
+      const Eigen::Index first = static_cast<Eigen::Index>(b) * balanced;
+      const Eigen::Index width = std::min<Eigen::Index>(balanced, c - first);
+      RowBlock y = RowBlock::Zero(n, padded);
+      if (P.size() > 0)
+      {
+        y.leftCols(width) = P * columns.middleCols(first, width);
+      }
+      else
+      {
+        y.leftCols(width) = columns.middleCols(first, width);
+      }
       if (L.nonZeros() > 0)
       {
-        solveBlock(L, inverseD, y);
+        if (!solveFixedWidth(L, inverseD, y))
+        {
+          solveBlock<0>(L, inverseD, y);
+        }
       }
       else
       {
         y = inverseD.asDiagonal() * y;
       }
-      columns.middleCols(first, width) = P.size() > 0 ? Eigen::MatrixXd(Pinv * y) : Eigen::MatrixXd(y);
+      if (P.size() > 0)
+      {
+        columns.middleCols(first, width) = Pinv * y.leftCols(width);
+      }
+      else
+      {
+        columns.middleCols(first, width) = y.leftCols(width);
+      }
     }
   });
 }

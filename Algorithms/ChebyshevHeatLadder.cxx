@@ -1,6 +1,7 @@
 #include "ChebyshevHeatLadder.h"
 
 #include "CotangentLaplacian.h"
+#include "Vectorised.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,74 @@ namespace
 int nodeCount(int maxDegree)
 {
   return std::max(256, 2 * maxDegree + 64);
+}
+
+/// Term j of the recurrence on rows [begin, end): out = factor (rowScale ⊙ (L in) − in) − subtract (subtract may be
+/// nullptr), the terms n×3 row-major, L column-compressed and symmetric (its column i is row i).
+LPS_VECTORISED
+void chebyshevTerm(const int* start, const int* inner, const double* value, const int* count, const double* rowScale,
+  const double* in, const double* subtract, double factor, double* out, std::size_t begin, std::size_t end)
+{
+  for (std::size_t i = begin; i < end; ++i)
+  {
+    double sum[3] = { 0.0, 0.0, 0.0 };
+    const int last = count ? start[i] + count[i] : start[i + 1];
+    for (int e = start[i]; e < last; ++e)
+    {
+      const double* x = in + 3 * static_cast<std::size_t>(inner[e]);
+      sum[0] += value[e] * x[0];
+      sum[1] += value[e] * x[1];
+      sum[2] += value[e] * x[2];
+    }
+    const double w = rowScale[i];
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      double y = factor * (w * sum[a] - in[3 * i + a]);
+      if (subtract)
+      {
+        y -= subtract[3 * i + a];
+      }
+      out[3 * i + a] = y;
+    }
+  }
+}
+
+/// levels(r, k) += Σ_s weights(s, k) terms(r, s), s in order, for the rows r in [first, last) of levels (values×m)
+/// and terms (values×b), weights b×m, all column-major: each sum in the order of adding the terms one at a time.
+LPS_VECTORISED
+void accumulateTerms(double* __restrict levels, const double* __restrict terms, const double* __restrict weights,
+  std::ptrdiff_t values, int b, int m, std::ptrdiff_t first, std::ptrdiff_t last)
+{
+  constexpr std::ptrdiff_t Chunk = 256; // rows whose b terms stay in the L1/L2 cache while every level takes them
+  for (std::ptrdiff_t r0 = first; r0 < last; r0 += Chunk)
+  {
+    const std::ptrdiff_t r1 = std::min(r0 + Chunk, last);
+    for (int k = 0; k < m; ++k)
+    {
+      double* __restrict out = levels + k * values;
+      const double* w = weights + static_cast<std::ptrdiff_t>(k) * b;
+      int s = 0;
+      for (; s + 4 <= b; s += 4) // four terms per pass over the rows, each added in turn
+      {
+        const double* t0 = terms + s * values;
+        const double* t1 = t0 + values;
+        const double* t2 = t1 + values;
+        const double* t3 = t2 + values;
+        for (std::ptrdiff_t r = r0; r < r1; ++r)
+        {
+          out[r] = (((out[r] + w[s] * t0[r]) + w[s + 1] * t1[r]) + w[s + 2] * t2[r]) + w[s + 3] * t3[r];
+        }
+      }
+      for (; s < b; ++s)
+      {
+        const double* t = terms + s * values;
+        for (std::ptrdiff_t r = r0; r < r1; ++r)
+        {
+          out[r] += w[s] * t[r];
+        }
+      }
+    }
+  }
 }
 } // namespace
 
@@ -151,95 +220,48 @@ ChebyshevLadderResult chebyshevHeatLadder(const Eigen::SparseMatrix<double>& L, 
     return result;
   }
   const int m = static_cast<int>(times.size());
-  const std::size_t width = 3 * static_cast<std::size_t>(m);
-  // T_0 = V − its mass-weighted centroid: L annihilates constants, and the expansion's error scales with |V|.
-  const Eigen::RowVector3d centroid = (mass.asDiagonal() * positions).colwise().sum() / mass.sum();
-  using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
-  RowBlock previous = positions.rowwise() - centroid, current(n, 3), next(n, 3);
-  steps.assign(static_cast<std::size_t>(n) * width, 0.0);
+  steps.assign(static_cast<std::size_t>(n) * 3 * m, 0.0);
   const double scale = 2.0 / result.spectralBound;
-  // The recurrence's next term on rows [begin, end): out = factor (2/λ̂ M⁻¹L − I) in − subtract.
-  auto advance = [&](const RowBlock& in, const RowBlock* subtract, double factor, RowBlock& out, std::size_t begin,
-                   std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-    {
-      const Eigen::Index v = static_cast<Eigen::Index>(i);
-      double sum[3] = { 0.0, 0.0, 0.0 };
-      const int last = count ? start[i] + count[i] : start[i + 1];
-      for (int e = start[i]; e < last; ++e)
-      {
-        const double* x = in.data() + 3 * static_cast<std::size_t>(inner[e]);
-        sum[0] += value[e] * x[0];
-        sum[1] += value[e] * x[1];
-        sum[2] += value[e] * x[2];
-      }
-      const double w = scale / mass[v];
-      for (int a = 0; a < 3; ++a)
-      {
-        double y = factor * (w * sum[a] - in(v, a));
-        if (subtract)
-        {
-          y -= (*subtract)(v, a);
-        }
-        out(v, a) = y;
-      }
-    }
-  };
-  // The terms go to the steps a block at a time: one pass over the n×3m steps per block of terms, not per term
-  // (that pass, not the sparse product, bounded the speed).
-  constexpr int TermsPerBlock = 16;
-  LargeVector<double> block(static_cast<std::size_t>(TermsPerBlock) * n * 3);
-  int blockStart = 0, blockTerms = 0;
+  Eigen::VectorXd rowScale(n); // 2/λ̂ M⁻¹, row by row
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    rowScale[i] = scale / mass[i];
+  }
   const std::size_t rows = static_cast<std::size_t>(n);
-  auto keep = [&](const RowBlock& term, std::size_t begin, std::size_t end) {
-    double* slot = block.data() + static_cast<std::size_t>(blockTerms) * rows * 3;
-    std::copy(term.data() + 3 * begin, term.data() + 3 * end, slot + 3 * begin);
+  // Term j lives in slot j mod TermsPerBlock of the block (n×3 row-major each), where the recurrence writes it and
+  // reads it back for terms j + 1 and j + 2; a full block goes to the steps, as one dense product steps (3n×m) +=
+  // terms (3n×b) × coefficients (b×m), before its first slot is written again: one pass over the steps per block
+  // of terms, not per term (that pass, not the sparse product, bounded the speed).
+  constexpr int TermsPerBlock = 16;
+  const Eigen::Index values = 3 * n;
+  LargeVector<double> block(static_cast<std::size_t>(TermsPerBlock) * static_cast<std::size_t>(values));
+  auto slot = [&](int j) { return block.data() + static_cast<std::size_t>(j % TermsPerBlock) * values; };
+  // Term j on rows [begin, end): T_1 = A T_0, T_j = 2 A T_{j−1} − T_{j−2}, A = 2/λ̂ M⁻¹L − I.
+  auto advance = [&](int j, std::size_t begin, std::size_t end) {
+    chebyshevTerm(start, inner, value, count, rowScale.data(), slot(j - 1), j >= 2 ? slot(j - 2) : nullptr,
+      j >= 2 ? 2.0 : 1.0, slot(j), begin, end);
   };
-  auto flush = [&]() {
+  int blockStart = 0;
+  auto flush = [&](int blockTerms) {
+    const Eigen::MatrixXd weights = coefficients.middleRows(blockStart, blockTerms); // b×m, column-major
     parallelFor(rows, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
-      {
-        double* out = steps.data() + i * width;
-        for (int s = 0; s < blockTerms; ++s)
-        {
-          const double* t = block.data() + (static_cast<std::size_t>(s) * rows + i) * 3;
-          for (int k = 0; k < m; ++k)
-          {
-            const double c = coefficients(blockStart + s, k);
-            out[3 * k] += c * t[0];
-            out[3 * k + 1] += c * t[1];
-            out[3 * k + 2] += c * t[2];
-          }
-        }
-      }
+      accumulateTerms(steps.data(), block.data(), weights.data(), values, blockTerms, m,
+        3 * static_cast<std::ptrdiff_t>(begin), 3 * static_cast<std::ptrdiff_t>(end));
     });
     blockStart += blockTerms;
-    blockTerms = 0;
   };
-  parallelFor(rows, [&](std::size_t begin, std::size_t end) {
-    keep(previous, begin, end);
-    advance(previous, nullptr, 1.0, current, begin, end);
-  });
-  ++blockTerms;
+  // T_0 = V − its mass-weighted centroid: L annihilates constants, and the expansion's error scales with |V|.
+  const Eigen::RowVector3d centroid = (mass.asDiagonal() * positions).colwise().sum() / mass.sum();
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(slot(0), n, 3) = positions.rowwise() - centroid;
   for (int j = 1; j <= result.degree; ++j)
   {
-    if (blockTerms == TermsPerBlock)
+    if (j % TermsPerBlock == 0)
     {
-      flush();
+      flush(TermsPerBlock);
     }
-    const bool last = j == result.degree;
-    parallelFor(rows, [&](std::size_t begin, std::size_t end) {
-      keep(current, begin, end);
-      if (!last)
-      {
-        advance(current, &previous, 2.0, next, begin, end);
-      }
-    });
-    ++blockTerms;
-    std::swap(previous, current);
-    std::swap(current, next);
+    parallelFor(rows, [&](std::size_t begin, std::size_t end) { advance(j, begin, end); });
   }
-  flush();
+  flush(result.degree + 1 - blockStart);
   result.done = true;
   return result;
 }

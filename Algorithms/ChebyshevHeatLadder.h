@@ -52,7 +52,8 @@ double elementSpectralBound(const Points& positions, const Triangles& triangles)
 ///          spectralBound a known upper bound of λ_max(M⁻¹L) (elementSpectralBound), or 0; the smaller of it and
 ///                       the Gershgorin bounds is used
 ///          tolerance, maxDegree  as chebyshevLadderCoefficients
-///          steps        on return, when done: n×3m row-major, steps[i*3m + 3(k−1) + a] = δ_k(i, a)
+///          steps        on return, when done: level-major, steps[(k−1)·3n + 3i + a] = δ_k(i, a) (a 3n×m
+///                       column-major matrix)
 ///          parallelFor  runs row ranges concurrently
 /// Output:  ChebyshevLadderResult
 ChebyshevLadderResult chebyshevHeatLadder(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& mass,

@@ -24,6 +24,7 @@ std::vector<std::int32_t> nearestSeeds(
   std::vector<double> distance(n, std::numeric_limits<double>::infinity());
   std::vector<std::int32_t> owner(n, -1);
   seedCount = 0;
+  GeodesicBalls balls(positions, rings);
   for (std::size_t v = 0; v < n; ++v)
   {
     if (distance[v] <= spacing)
@@ -31,7 +32,7 @@ std::vector<std::int32_t> nearestSeeds(
       continue;
     }
     const std::int32_t seed = seedCount++;
-    for (const BallVertex& reached : geodesicBall(positions, rings, v, spacing))
+    for (const BallVertex& reached : balls.ball(v, spacing))
     {
       if (reached.distance < distance[reached.vertex])
       {
@@ -177,42 +178,59 @@ CoarseHeatSpace buildCoarseHeatSpace(const Points& positions, const Triangles& t
   // P: compactly supported weights over the own and neighbouring aggregates. The own aggregate keeps a floor, so
   // that every row has a positive entry even where a seed's centroid lies past the support.
   const double support = radius * spacing;
-  std::vector<int> rowStart(n + 1, 0), column;
-  std::vector<double> value;
-  column.reserve(8 * n);
-  value.reserve(8 * n);
+  // Row v's columns are among neighbours[own]: rows are filled concurrently into that much room, then packed.
+  std::vector<int> room(n + 1, 0);
   for (std::size_t v = 0; v < n; ++v)
   {
-    const std::int32_t own = aggregate[v];
-    const std::size_t first = value.size();
-    double total = 0.0;
-    for (const std::int32_t b : neighbours[own]) // ascending: the row's columns come out sorted
+    room[v + 1] = room[v] + static_cast<int>(neighbours[aggregate[v]].size());
+  }
+  std::vector<int> roomyColumn(static_cast<std::size_t>(room[n])), rowStart(n + 1, 0);
+  std::vector<double> roomyValue(static_cast<std::size_t>(room[n]));
+  parallelFor(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v)
     {
-      const double r = (positions.row(static_cast<Eigen::Index>(v)) - centroid.row(b)).norm() / support;
-      double w = r < 1.0 ? (1.0 - r * r) * (1.0 - r * r) : 0.0;
-      if (b == own)
+      const std::int32_t own = aggregate[v];
+      int* column = roomyColumn.data() + room[v];
+      double* value = roomyValue.data() + room[v];
+      int count = 0;
+      double total = 0.0;
+      for (const std::int32_t b : neighbours[own]) // ascending: the row's columns come out sorted
       {
-        w = std::max(w, 1e-6);
+        const double r = (positions.row(static_cast<Eigen::Index>(v)) - centroid.row(b)).norm() / support;
+        double w = r < 1.0 ? (1.0 - r * r) * (1.0 - r * r) : 0.0;
+        if (b == own)
+        {
+          w = std::max(w, 1e-6);
+        }
+        if (w > 0.0)
+        {
+          column[count] = b;
+          value[count++] = w;
+          total += w;
+        }
       }
-      if (w > 0.0)
+      for (int e = 0; e < count; ++e)
       {
-        column.push_back(b);
-        value.push_back(w);
-        total += w;
+        value[e] /= total;
       }
+      rowStart[v + 1] = count; // a count here, the row's end after the sum below
     }
-    for (std::size_t e = first; e < value.size(); ++e)
-    {
-      value[e] /= total;
-    }
-    rowStart[v + 1] = static_cast<int>(value.size());
+  });
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    rowStart[v + 1] += rowStart[v];
   }
   RowSparse& P = space.prolongation;
   P.resize(static_cast<Eigen::Index>(n), nc);
-  P.resizeNonZeros(static_cast<Eigen::Index>(value.size()));
+  P.resizeNonZeros(rowStart[n]);
   std::copy(rowStart.begin(), rowStart.end(), P.outerIndexPtr());
-  std::copy(column.begin(), column.end(), P.innerIndexPtr());
-  std::copy(value.begin(), value.end(), P.valuePtr());
+  parallelFor(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v)
+    {
+      std::copy_n(roomyColumn.data() + room[v], rowStart[v + 1] - rowStart[v], P.innerIndexPtr() + rowStart[v]);
+      std::copy_n(roomyValue.data() + room[v], rowStart[v + 1] - rowStart[v], P.valuePtr() + rowStart[v]);
+    }
+  });
   galerkin(space.prolongation, L, mass, space.mass, space.stiffness, parallelFor);
   return space;
 }

@@ -5,6 +5,9 @@
 
 #include "Types.h"
 
+#include <memory>
+#include <utility>
+
 namespace lps
 {
 
@@ -27,5 +30,30 @@ struct BallVertex
 /// one row per position.
 std::vector<BallVertex> geodesicBall(
   const Points& positions, const SparseRows& oneRings, std::size_t source, double radius);
+
+/// Many balls on one mesh, each exactly geodesicBall's, from a workspace of one entry per vertex allocated once:
+/// for callers that grow thousands of small balls (the coarse context's seeds), where geodesicBall's per-ball hash
+/// map would cost more than the search.
+class GeodesicBalls
+{
+public:
+  /// positions and oneRings as geodesicBall's, kept by reference: they must outlive this object.
+  /// Throws std::invalid_argument when oneRings does not have one row per position.
+  GeodesicBalls(const Points& positions, const SparseRows& oneRings);
+  ~GeodesicBalls();
+  GeodesicBalls(const GeodesicBalls&) = delete;
+  GeodesicBalls& operator=(const GeodesicBalls&) = delete;
+
+  /// geodesicBall(positions, oneRings, source, radius), valid until the next call; throws as it does.
+  const std::vector<BallVertex>& ball(std::size_t source, double radius);
+
+private:
+  struct DenseStore;
+  const Points& Positions;
+  const SparseRows& OneRings;
+  std::unique_ptr<DenseStore> Store;
+  std::vector<std::pair<double, std::int32_t>> Front;
+  std::vector<BallVertex> Ball;
+};
 
 } // namespace lps

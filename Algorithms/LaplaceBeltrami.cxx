@@ -54,14 +54,15 @@ private:
 };
 } // namespace
 
-SparseMatrix cotangentStiffness(const Points& positions, const Triangles& triangles)
+SparseMatrix cotangentStiffness(const Points& positions, const Triangles& triangles, const ParallelFor& parallelFor)
 {
   LargeVector<double> cot;
-  cornerCotangents(positions, triangles, cot);
+  cornerCotangents(positions, triangles, cot, parallelFor);
   const Eigen::Index n = positions.rows();
   // Compressed columns built directly (Eigen's setFromTriplets took 0.25 s of 2.4M triplets at 100k vertices):
-  // each weight lands in its column in triangle order, then each column is sorted by row, stably, and duplicates
-  // are summed in that order, as setFromTriplets sums them.
+  // each off-diagonal weight lands in its column in triangle order, then each column is sorted by row, stably, and
+  // duplicates are summed in that order, as setFromTriplets sums them. The diagonal is summed on its own, in the
+  // same order (its first term added to 0 is exact), and placed where its row falls: half the entries to sort.
   struct Entry
   {
     int row;
@@ -84,8 +85,8 @@ SparseMatrix cotangentStiffness(const Points& positions, const Triangles& triang
   };
   std::vector<int> start(static_cast<std::size_t>(n) + 1, 0);
   forEachWeight([&](int i, int j, double) {
-    start[i + 1] += 2; // (j, i) and (i, i) in column i
-    start[j + 1] += 2;
+    ++start[i + 1]; // (j, i) in column i
+    ++start[j + 1];
   });
   for (Eigen::Index v = 0; v < n; ++v)
   {
@@ -93,54 +94,81 @@ SparseMatrix cotangentStiffness(const Points& positions, const Triangles& triang
   }
   LargeVector<Entry> entries(
     static_cast<std::size_t>(start[n])); // huge pages: first-touch faults cost more than the fill
+  std::vector<double> diagonal(static_cast<std::size_t>(n), 0.0);
   std::vector<int> fill(start.begin(), start.end() - 1);
   forEachWeight([&](int i, int j, double w) {
     // The triplet order of the symmetric assembly: (i, j, −w), (j, i, −w), (i, i, w), (j, j, w).
     entries[fill[j]++] = { i, -w };
     entries[fill[i]++] = { j, -w };
-    entries[fill[i]++] = { i, w };
-    entries[fill[j]++] = { j, w };
+    diagonal[i] += w;
+    diagonal[j] += w;
   });
+  // A column with any weight has its diagonal too: one more entry than its distinct off-diagonal rows.
   std::vector<int> kept(static_cast<std::size_t>(n) + 1, 0);
+  const std::size_t columns = static_cast<std::size_t>(n);
+  parallelFor(columns, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v)
+    {
+      Entry* first = entries.data() + start[v];
+      Entry* last = entries.data() + start[v + 1];
+      for (Entry* e = first + 1; e < last; ++e) // insertion sort: stable, and a column holds about 12 entries
+      {
+        const Entry moving = *e;
+        Entry* at = e;
+        for (; at > first && (at - 1)->row > moving.row; --at)
+        {
+          *at = *(at - 1);
+        }
+        *at = moving;
+      }
+      Entry* out = first;
+      for (Entry* e = first; e != last; ++e)
+      {
+        if (out != first && (out - 1)->row == e->row)
+        {
+          (out - 1)->value += e->value;
+        }
+        else
+        {
+          *out++ = *e;
+        }
+      }
+      // a count here (the diagonal included), the column's end after the sum below
+      kept[v + 1] = static_cast<int>(out - first) + (out != first ? 1 : 0);
+    }
+  });
   for (Eigen::Index v = 0; v < n; ++v)
   {
-    Entry* first = entries.data() + start[v];
-    Entry* last = entries.data() + start[v + 1];
-    for (Entry* e = first + 1; e < last; ++e) // insertion sort: stable, and a column holds about 24 entries
-    {
-      const Entry moving = *e;
-      Entry* at = e;
-      for (; at > first && (at - 1)->row > moving.row; --at)
-      {
-        *at = *(at - 1);
-      }
-      *at = moving;
-    }
-    Entry* out = first;
-    for (Entry* e = first; e != last; ++e)
-    {
-      if (out != first && (out - 1)->row == e->row)
-      {
-        (out - 1)->value += e->value;
-      }
-      else
-      {
-        *out++ = *e;
-      }
-    }
-    kept[v + 1] = kept[v] + static_cast<int>(out - first);
+    kept[v + 1] += kept[v];
   }
   SparseMatrix L(n, n);
   L.resizeNonZeros(kept[n]);
-  for (Eigen::Index v = 0; v < n; ++v)
-  {
-    L.outerIndexPtr()[v] = kept[v];
-    for (int e = 0; e < kept[v + 1] - kept[v]; ++e)
+  parallelFor(columns, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v)
     {
-      L.innerIndexPtr()[kept[v] + e] = entries[start[v] + e].row;
-      L.valuePtr()[kept[v] + e] = entries[start[v] + e].value;
+      L.outerIndexPtr()[v] = kept[v];
+      int* row = L.innerIndexPtr() + kept[v];
+      double* value = L.valuePtr() + kept[v];
+      const int offDiagonal = kept[v + 1] - kept[v] - 1;
+      const Entry* e = entries.data() + start[v];
+      int k = 0;
+      for (; k < offDiagonal && e[k].row < static_cast<int>(v); ++k)
+      {
+        *row++ = e[k].row;
+        *value++ = e[k].value;
+      }
+      if (offDiagonal >= 0)
+      {
+        *row++ = static_cast<int>(v);
+        *value++ = diagonal[v];
+      }
+      for (; k < offDiagonal; ++k)
+      {
+        *row++ = e[k].row;
+        *value++ = e[k].value;
+      }
     }
-  }
+  });
   L.outerIndexPtr()[n] = kept[n];
   return L;
 }

@@ -16,8 +16,10 @@ namespace lps
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-/// The cotangent stiffness matrix L (n×n).
-SparseMatrix cotangentStiffness(const Points& positions, const Triangles& triangles);
+/// The cotangent stiffness matrix L (n×n); parallelFor runs the cotangents and the columns' sorting concurrently
+/// (the result does not depend on it).
+SparseMatrix cotangentStiffness(
+  const Points& positions, const Triangles& triangles, const ParallelFor& parallelFor = serialFor);
 
 /// The lumped (barycentric) mass: one third of the incident triangles' areas per vertex.
 Eigen::VectorXd lumpedMass(const Points& positions, const Triangles& triangles);

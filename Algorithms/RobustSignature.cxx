@@ -6,6 +6,7 @@
 #include "Handedness.h"
 #include "LaplaceBeltrami.h"
 #include "MeshTopology.h"
+#include "Vectorised.h"
 
 #include <Eigen/SparseCholesky>
 
@@ -116,13 +117,91 @@ void report(const ProgressCallback& progress, double fraction)
 /// The support of the coarse space's weights, in seed spacings (Documentation/robustness.md, "Speed").
 constexpr double CoarseSupport = 1.5;
 
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// The signature's columns and, when given, more columns beside them (the handedness) as one n×c matrix to read,
+/// without copying them into one: all of them then share each pass of the solves over the factor.
+struct SideBySide
+{
+  const Eigen::Map<const RowMajorMatrix>& left;
+  const Eigen::MatrixXd* right = nullptr;
+
+  Eigen::Index rows() const { return this->left.rows(); }
+  Eigen::Index cols() const { return this->left.cols() + (this->right ? this->right->cols() : 0); }
+  double operator()(Eigen::Index i, Eigen::Index k) const
+  {
+    return k < this->left.cols() ? this->left(i, k) : (*this->right)(i, k - this->left.cols());
+  }
+  Eigen::MatrixXd dense() const
+  {
+    Eigen::MatrixXd out(this->rows(), this->cols());
+    out.leftCols(this->left.cols()) = this->left;
+    if (this->right)
+    {
+      out.rightCols(this->right->cols()) = *this->right;
+    }
+    return out;
+  }
+};
+
+/// Scales 1..nr of the vertices [begin, end) from the coarse steps y_1..y_nr (coarse: one row per aggregate, its
+/// c·nr values y_j(k) at (j−1)·c + k): D_j = max(0, P y_j), P's rows compressed (rowStart, column, weight), written
+/// as HeatAverages::scales writes them (bands from j = 2 when bands is set). disc: room for c·nr values.
+template<typename Value>
+LPS_VECTORISED void prolongScales(const int* rowStart, const int* column, const double* weight, const double* coarse,
+  int c, int nr, bool bands, Value* context, std::size_t width, std::size_t stride, std::size_t offset,
+  std::size_t begin, std::size_t end, double* __restrict disc)
+{
+  const std::ptrdiff_t columns = static_cast<std::ptrdiff_t>(c) * nr;
+  for (std::size_t i = begin; i < end; ++i)
+  {
+    for (std::ptrdiff_t k = 0; k < columns; ++k)
+    {
+      disc[k] = 0.0;
+    }
+    for (int e = rowStart[i]; e < rowStart[i + 1]; ++e)
+    {
+      const double w = weight[e];
+      const double* __restrict source = coarse + static_cast<std::ptrdiff_t>(column[e]) * columns;
+      for (std::ptrdiff_t k = 0; k < columns; ++k)
+      {
+        disc[k] += w * source[k];
+      }
+    }
+    for (int j = 1; j <= nr; ++j)
+    {
+      const double* current = disc + static_cast<std::ptrdiff_t>(j - 1) * c;
+      Value* out = context + i * width + static_cast<std::size_t>(j) * stride + offset;
+      if (bands && j > 1)
+      {
+        // Band j between the discs D_{j−1} and D_j, whose heat "areas" grow as j·s; the previous disc clamped as
+        // the exact path clamps it.
+        const double* previous = current - c;
+        for (int k = 0; k < c; ++k)
+        {
+          const double band = j * std::max(current[k], 0.0) - (j - 1.0) * std::max(previous[k], 0.0);
+          out[k] = static_cast<Value>(std::max(band, 0.0));
+        }
+      }
+      else
+      {
+        for (int k = 0; k < c; ++k)
+        {
+          out[k] = static_cast<Value>(std::max(current[k], 0.0));
+        }
+      }
+    }
+  }
+}
+
 /// The context's averaging step H = (M + sL)⁻¹M, built once and applied to any columns: on the coarse space
 /// (CoarseHeatSpace.h: H ≈ P (M_c + sL_c)⁻¹ PᵀM, and the steps stay in coarse coordinates) or exactly on the
 /// vertices.
 class HeatAverages
 {
 public:
-  HeatAverages(const RobustOperators& operators, const RobustContextOptions& options, const ParallelFor& parallelFor)
+  HeatAverages(const Points& positions, const Triangles& triangles, const RobustOperators& operators,
+    const RobustContextOptions& options, const ParallelFor& parallelFor)
     : Operators(operators)
     , Run(parallelFor)
     , Coarse(options.coarseSpacing > 0.0)
@@ -130,7 +209,7 @@ public:
     const double time = options.diffusionFactor * operators.area;
     if (this->Coarse)
     {
-      this->Space = buildCoarseHeatSpace(operators.positions, operators.triangles, operators.L, operators.mass,
+      this->Space = buildCoarseHeatSpace(positions, triangles, operators.L, operators.mass,
         options.coarseSpacing * std::sqrt(operators.area), CoarseSupport, parallelFor);
       this->Solver.compute(this->Space.mass + time * this->Space.stiffness);
       if (this->Solver.info() != Eigen::Success)
@@ -145,7 +224,8 @@ public:
   }
 
   /// H^steps u, unclamped.
-  Eigen::MatrixXd smooth(const Eigen::MatrixXd& u, int steps) const
+  template<typename Matrix>
+  Eigen::MatrixXd smooth(const Matrix& u, int steps) const
   {
     if (this->Coarse)
     {
@@ -163,7 +243,7 @@ public:
   /// Scales 0..nr of the c columns of u (X_0 = u, X_1 = D_1, X_j = band or disc j) into
   /// context[i*width + j*stride + offset + k], k < c, with D_j = max(0, H D_{j−1}), D_0 = u.
   template<typename Value>
-  void scales(const Eigen::MatrixXd& u, int nr, bool bands, Value* context, std::size_t width, std::size_t stride,
+  void scales(const SideBySide& u, int nr, bool bands, Value* context, std::size_t width, std::size_t stride,
     std::size_t offset, const ProgressCallback& progress) const
   {
     const std::size_t n = this->Operators.vertexCount;
@@ -189,10 +269,10 @@ public:
     };
     if (this->Coarse)
     {
-      this->coarseScales(u, nr, write, progress);
+      this->coarseScales(u, nr, bands, context, width, stride, offset, progress);
       return;
     }
-    Eigen::MatrixXd current = u, next;
+    Eigen::MatrixXd current = u.dense(), next;
     for (int j = 1; j <= nr; ++j)
     {
       heatStep(this->Solver, this->Operators.mass, current, next, this->Run);
@@ -214,61 +294,65 @@ public:
   }
 
 private:
+  /// PᵀM u, in the order and rounding of Eigen's Pᵀ (M u) without its n×c temporary.
+  template<typename Matrix>
+  Eigen::MatrixXd restricted(const Matrix& u) const
+  {
+    const Eigen::SparseMatrix<double, Eigen::RowMajor>& P = this->Space.prolongation;
+    const Eigen::VectorXd& mass = this->Operators.mass;
+    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(P.cols(), u.cols());
+    for (Eigen::Index i = 0; i < P.rows(); ++i)
+    {
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(P, i); it; ++it)
+      {
+        for (Eigen::Index k = 0; k < u.cols(); ++k)
+        {
+          y(it.col(), k) += it.value() * (mass[i] * u(i, k));
+        }
+      }
+    }
+    return y;
+  }
+
   /// The coarse coordinates y_1 = (M_c + sL_c)⁻¹ PᵀM u, y_j = (M_c + sL_c)⁻¹ M_c y_{j−1}, j = 1..steps, each
   /// handed to each(j, y_j); returns y_steps.
-  template<typename Each>
-  Eigen::MatrixXd coarseSteps(const Eigen::MatrixXd& u, int steps, const Each& each) const
+  template<typename Matrix, typename Each>
+  Eigen::MatrixXd coarseSteps(const Matrix& u, int steps, const Each& each) const
   {
-    Eigen::MatrixXd y = this->Space.prolongation.transpose() * (this->Operators.mass.asDiagonal() * u);
+    Eigen::MatrixXd y = this->restricted(u);
     for (int j = 1; j <= steps; ++j)
     {
       if (j > 1)
       {
         y = this->Space.mass * y;
       }
-      solveBlocked(this->Solver, y, this->Run, 8);
+      solveBlocked(this->Solver, y, this->Run, 18);
       each(j, y);
     }
     return y;
   }
 
-  /// D_j = max(0, P y_j) back on the vertices, for j = 1..nr.
-  template<typename Write>
-  void coarseScales(const Eigen::MatrixXd& u, int nr, const Write& write, const ProgressCallback& progress) const
+  /// D_j = max(0, P y_j) back on the vertices, for j = 1..nr, written as scales writes them.
+  template<typename Matrix, typename Value>
+  void coarseScales(const Matrix& u, int nr, bool bands, Value* context, std::size_t width, std::size_t stride,
+    std::size_t offset, const ProgressCallback& progress) const
   {
     const Eigen::SparseMatrix<double, Eigen::RowMajor>& P = this->Space.prolongation;
     const Eigen::Index c = u.cols();
-    // y_j for j = 1..nr side by side: coarse column (j−1)·c + k.
-    Eigen::MatrixXd coarse(P.cols(), c * nr);
-    this->coarseSteps(u, nr, [&](int j, const Eigen::MatrixXd& y) { coarse.middleCols((j - 1) * c, c) = y; });
+    // y_j for j = 1..nr side by side, row-major for the prolongation: coarse column (j−1)·c + k.
+    const Eigen::Index columns = c * nr;
+    LargeVector<double> storage(static_cast<std::size_t>(P.cols() * columns)); // huge pages: 10 MB at any n
+    Eigen::Map<RowMajorMatrix> rows(storage.data(), P.cols(), columns);
+    this->coarseSteps(u, nr, [&](int j, const Eigen::MatrixXd& y) { rows.middleCols((j - 1) * c, c) = y; });
     report(progress, 0.5);
-    const Eigen::Index columns = coarse.cols();
-    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = coarse;
+    if (!P.isCompressed())
+    {
+      throw std::logic_error("the coarse space's prolongation is not compressed");
+    }
     this->Run(this->Operators.vertexCount, [&](std::size_t begin, std::size_t end) {
       std::vector<double> disc(static_cast<std::size_t>(columns));
-      for (std::size_t i = begin; i < end; ++i)
-      {
-        std::fill(disc.begin(), disc.end(), 0.0);
-        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(P, static_cast<Eigen::Index>(i)); it; ++it)
-        {
-          const double w = it.value();
-          const double* source = rows.data() + it.col() * columns;
-          for (Eigen::Index k = 0; k < columns; ++k)
-          {
-            disc[k] += w * source[k];
-          }
-        }
-        for (int j = 1; j <= nr; ++j)
-        {
-          for (Eigen::Index k = 0; k < c; ++k)
-          {
-            const double value = std::max(disc[(j - 1) * c + k], 0.0);
-            // The previous disc, clamped as the exact path clamps it (bands start at j = 2).
-            const double previous = j > 1 ? std::max(disc[(j - 2) * c + k], 0.0) : 0.0;
-            write(i, j, k, value, previous);
-          }
-        }
-      }
+      prolongScales(P.outerIndexPtr(), P.innerIndexPtr(), P.valuePtr(), storage.data(), static_cast<int>(c), nr, bands,
+        context, width, stride, offset, begin, end, disc.data());
     });
   }
 
@@ -282,8 +366,9 @@ private:
 /// The handedness part of the context: χ = n · (∇f × ∇g) of f = H² (Σ even columns), g = H² (Σ odd columns)
 /// (for the robust signature: its bulges and its hollows, each averaged over two steps), scaled so that its
 /// area-weighted mean |χ| is `weight` × the signature's area-weighted mean value; columns max(χ, 0), max(−χ, 0).
-Eigen::MatrixXd handednessColumns(
-  const RobustOperators& operators, const HeatAverages& averages, const Eigen::MatrixXd& signature, double weight)
+template<typename Matrix>
+Eigen::MatrixXd handednessColumns(const Points& positions, const Triangles& triangles, const RobustOperators& operators,
+  const HeatAverages& averages, const Matrix& signature, double weight)
 {
   const Eigen::Index n = signature.rows(), m = signature.cols();
   Eigen::MatrixXd parts = Eigen::MatrixXd::Zero(n, 2);
@@ -292,7 +377,7 @@ Eigen::MatrixXd handednessColumns(
     parts.col(k % 2) += signature.col(k);
   }
   const Eigen::MatrixXd smooth = averages.smooth(parts, 2);
-  const Eigen::VectorXd chi = handedness(operators.positions, operators.triangles, smooth.col(0), smooth.col(1));
+  const Eigen::VectorXd chi = handedness(positions, triangles, smooth.col(0), smooth.col(1));
   const double meanValue = (operators.mass.transpose() * signature).sum() / (operators.area * m);
   const double meanChi = operators.mass.dot(chi.cwiseAbs()) / operators.area;
   const double scale = meanChi > 0.0 ? weight * meanValue / meanChi : 0.0;
@@ -303,7 +388,8 @@ Eigen::MatrixXd handednessColumns(
 }
 } // namespace
 
-RobustOperators buildRobustOperators(const Points& positions, const Triangles& triangles)
+RobustOperators buildRobustOperators(
+  const Points& positions, const Triangles& triangles, const ParallelFor& parallelFor)
 {
   if (triangles.rows() == 0)
   {
@@ -315,9 +401,7 @@ RobustOperators buildRobustOperators(const Points& positions, const Triangles& t
   }
   RobustOperators operators;
   operators.vertexCount = static_cast<std::size_t>(positions.rows());
-  operators.positions = positions;
-  operators.triangles = triangles;
-  operators.L = cotangentStiffness(positions, triangles);
+  operators.L = cotangentStiffness(positions, triangles, parallelFor);
   operators.mass = lumpedMass(positions, triangles);
   operators.area = operators.mass.sum();
   if (!(operators.area > 0.0) || !std::isfinite(operators.area))
@@ -404,7 +488,7 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
       {
         for (int a = 0; a < 3; ++a)
         {
-          next(i, a) = current(i, a) - steps[static_cast<std::size_t>(i) * 3 * m + 3 * k + a];
+          next(i, a) = current(i, a) - steps[(static_cast<std::size_t>(k) * n + static_cast<std::size_t>(i)) * 3 + a];
         }
       }
     }
@@ -448,8 +532,9 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
 }
 
 template<typename Value>
-double robustContextSignature(const RobustOperators& operators, const double* signature, int m,
-  const RobustContextOptions& options, Value* context, const ParallelFor& parallelFor, const ProgressCallback& progress)
+double robustContextSignature(const Points& positions, const Triangles& triangles, const RobustOperators& operators,
+  const double* signature, int m, const RobustContextOptions& options, Value* context, const ParallelFor& parallelFor,
+  const ProgressCallback& progress)
 {
   const int nr = options.numberOfScales;
   if (m < 1 || nr < 0)
@@ -469,31 +554,32 @@ double robustContextSignature(const RobustOperators& operators, const double* si
       "the handedness weight must be a finite number >= 0, got " + std::to_string(options.handednessWeight));
   }
   const std::size_t n = operators.vertexCount;
+  if (static_cast<std::size_t>(positions.rows()) != n || static_cast<std::size_t>(operators.L.rows()) != n)
+  {
+    throw std::invalid_argument("the robust operators belong to another mesh");
+  }
   const std::size_t stride = static_cast<std::size_t>(robustContextValuesPerScale(m, options));
   const std::size_t width = stride * (nr + 1);
   report(progress, 0.0);
-  const Eigen::MatrixXd values =
-    Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      signature, static_cast<Eigen::Index>(n), m);
-  const HeatAverages averages(operators, options, parallelFor);
+  const Eigen::Map<const RowMajorMatrix> values(signature, static_cast<Eigen::Index>(n), m);
+  const HeatAverages averages(positions, triangles, operators, options, parallelFor);
   report(progress, 0.2);
-  const bool hand = options.handedness;
-  const double share = hand ? 0.6 : 0.8;
-  averages.scales(values, nr, options.bands, context, width, stride, 0,
-    [&](double f) { return !progress || progress(0.2 + share * f); });
-  if (hand)
+  // The handedness columns go beside the signature's (at k = m, m + 1), through the same solves.
+  Eigen::MatrixXd columns;
+  if (options.handedness)
   {
-    const Eigen::MatrixXd columns = handednessColumns(operators, averages, values, options.handednessWeight);
-    averages.scales(columns, nr, options.bands, context, width, stride, static_cast<std::size_t>(m),
-      [&](double f) { return !progress || progress(0.8 + 0.2 * f); });
+    columns = handednessColumns(positions, triangles, operators, averages, values, options.handednessWeight);
   }
+  report(progress, 0.25);
+  averages.scales(SideBySide{ values, options.handedness ? &columns : nullptr }, nr, options.bands, context, width,
+    stride, 0, [&](double f) { return !progress || progress(0.25 + 0.75 * f); });
   report(progress, 1.0);
   return options.diffusionFactor;
 }
 
-template double robustContextSignature<double>(const RobustOperators&, const double*, int, const RobustContextOptions&,
-  double*, const ParallelFor&, const ProgressCallback&);
-template double robustContextSignature<float>(const RobustOperators&, const double*, int, const RobustContextOptions&,
-  float*, const ParallelFor&, const ProgressCallback&);
+template double robustContextSignature<double>(const Points&, const Triangles&, const RobustOperators&, const double*,
+  int, const RobustContextOptions&, double*, const ParallelFor&, const ProgressCallback&);
+template double robustContextSignature<float>(const Points&, const Triangles&, const RobustOperators&, const double*,
+  int, const RobustContextOptions&, float*, const ParallelFor&, const ProgressCallback&);
 
 } // namespace lps

@@ -86,17 +86,17 @@ struct RobustOperators
   Eigen::SparseMatrix<double> L; ///< cotangent stiffness
   Eigen::VectorXd mass;          ///< lumped mass; vertices without area get 1 and no stiffness, so they stay put
   std::size_t masslessVertices = 0;
-  Points positions; ///< the mesh they were built on (the coarse context needs its edges)
-  Triangles triangles;
 };
 
 /// Builds L, M and A on the input positions.
-/// Inputs:  positions  n×3 finite vertex positions
-///          triangles  f×3 corner indices, f ≥ 1
+/// Inputs:  positions    n×3 finite vertex positions
+///          triangles    f×3 corner indices, f ≥ 1
+///          parallelFor  runs L's assembly concurrently (the result does not depend on it)
 /// Output:  RobustOperators
 /// Throws std::invalid_argument when there are no triangles, a coordinate is NaN or infinite, or the total area is
 /// 0 (every triangle degenerate). Isolated vertices and vertices of degenerate triangles only: S = 0 there.
-RobustOperators buildRobustOperators(const Points& positions, const Triangles& triangles);
+RobustOperators buildRobustOperators(
+  const Points& positions, const Triangles& triangles, const ParallelFor& parallelFor = serialFor);
 
 struct RobustSignatureResult
 {
@@ -124,7 +124,8 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
   const ProgressCallback& progress = {});
 
 /// The robust context of any per-vertex non-negative signature (robust 3DLPS, HKS, WKS, ...).
-/// Inputs:  operators   buildRobustOperators of the mesh
+/// Inputs:  positions, triangles   the mesh (the coarse space follows its edges; handedness needs its normals)
+///          operators   buildRobustOperators(positions, triangles)
 ///          signature   n×m row-major values
 ///          m           values per vertex, ≥ 1
 ///          options     see RobustContextOptions
@@ -133,16 +134,16 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
 ///                      signature's m values then, with handedness, χ⁺ and χ⁻ at k = m, m + 1; double or float
 ///                      (computed in double either way)
 /// Output:  the averaging time s / A
-/// Throws std::invalid_argument for m < 1, nr < 0, a diffusionFactor that is not finite and > 0, or a
-/// coarseSpacing or handednessWeight that is not finite and ≥ 0;
+/// Throws std::invalid_argument for m < 1, nr < 0, a diffusionFactor that is not finite and > 0, a
+/// coarseSpacing or handednessWeight that is not finite and ≥ 0, or operators of another mesh;
 /// std::runtime_error when the factorisation fails; lps::Cancelled when progress returned false.
 template<typename Value>
-double robustContextSignature(const RobustOperators& operators, const double* signature, int m,
-  const RobustContextOptions& options, Value* context, const ParallelFor& parallelFor = serialFor,
-  const ProgressCallback& progress = {});
-extern template double robustContextSignature<double>(const RobustOperators&, const double*, int,
-  const RobustContextOptions&, double*, const ParallelFor&, const ProgressCallback&);
-extern template double robustContextSignature<float>(const RobustOperators&, const double*, int,
-  const RobustContextOptions&, float*, const ParallelFor&, const ProgressCallback&);
+double robustContextSignature(const Points& positions, const Triangles& triangles, const RobustOperators& operators,
+  const double* signature, int m, const RobustContextOptions& options, Value* context,
+  const ParallelFor& parallelFor = serialFor, const ProgressCallback& progress = {});
+extern template double robustContextSignature<double>(const Points&, const Triangles&, const RobustOperators&,
+  const double*, int, const RobustContextOptions&, double*, const ParallelFor&, const ProgressCallback&);
+extern template double robustContextSignature<float>(const Points&, const Triangles&, const RobustOperators&,
+  const double*, int, const RobustContextOptions&, float*, const ParallelFor&, const ProgressCallback&);
 
 } // namespace lps

@@ -16,12 +16,14 @@ vtk_module_add_module(LaplacianPyramid::Filters
     lpsDistributedSurface.cxx
     lpsDistributedVisibility.cxx
     lpsIdBufferRenderer.cxx
+    lpsSharedOperators.cxx
     lpsVTKMeshConversion.cxx
     lpsVTKSelection.cxx
   PRIVATE_HEADERS
     lpsDistributedSurface.h
     lpsDistributedVisibility.h
     lpsIdBufferRenderer.h
+    lpsSharedOperators.h
     lpsVTKMeshConversion.h
     lpsVTKSelection.h)
 vtk_module_link(LaplacianPyramid::Filters PRIVATE LaplacianPyramid::Core)

@@ -62,6 +62,7 @@ struct GeometryKey
   vtkMTimeType points = 0, polys = 0, strips = 0;
   vtkIdType pointCount = -1, polyCount = -1, stripCount = -1;
 
+  GeometryKey() = default; ///< matches no mesh's key
   explicit GeometryKey(vtkPolyData* input);
   bool operator==(const GeometryKey& o) const
   {

@@ -3,6 +3,7 @@
 #include "ContextSignature.h"
 #include "RobustSignature.h"
 #include "lpsDistributedSurface.h"
+#include "lpsSharedOperators.h"
 #include "lpsVTKMeshConversion.h"
 
 #include <vtkDataObject.h>
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 vtkStandardNewMacro(vtkContextSignature);
@@ -129,6 +131,7 @@ int vtkContextSignature::RequestData(
       "RobustHandednessWeight is " << this->RobustHandednessWeight << "; set a finite multiple >= 0 (default 1).");
     return 0;
   }
+  this->ReusedRobustOperators = false;
   lps::adapters::TriangleMeshView mesh;
   int finishedWith = 0;
   const lps::adapters::SurfaceStart start =
@@ -205,10 +208,16 @@ int vtkContextSignature::RequestData(
     }
     try
     {
-      const lps::RobustOperators operators = lps::buildRobustOperators(mesh.positions, mesh.triangles);
+      std::shared_ptr<const lps::RobustOperators> operators = lps::adapters::attachedRobustOperators(input);
+      this->ReusedRobustOperators = operators != nullptr;
+      if (!operators)
+      {
+        operators = std::make_shared<const lps::RobustOperators>(
+          lps::buildRobustOperators(mesh.positions, mesh.triangles, lps::adapters::smpParallelFor()));
+      }
       this->UpdateProgress(0.1);
-      lps::robustContextSignature(operators, values, m, robustOptions, floats->GetPointer(0),
-        lps::adapters::smpParallelFor(), lps::adapters::progressReporter(this, 0.1));
+      lps::robustContextSignature(mesh.positions, mesh.triangles, *operators, values, m, robustOptions,
+        floats->GetPointer(0), lps::adapters::smpParallelFor(), lps::adapters::progressReporter(this, 0.1));
     }
     catch (const lps::Cancelled&)
     {

@@ -20,7 +20,8 @@
  * The output array keeps its name, m·(RobustNumberOfScales+1) components, scale-major; field data "ContextRobust"
  * (1), "ContextDiffusionTime" (s / area) and "ContextBands" (1 or 0). NumberOfRings does not apply. One process
  * only. Pair it with the robust signature (vtkLaplacianPyramidSignature::Robust): Documentation/robustness.md
- * measures the pair.
+ * measures the pair. Fed the robust signature's output directly, it uses the L and M that filter built (they travel
+ * with its output while its points and cells are unchanged) instead of building them again.
  */
 #ifndef vtkContextSignature_h
 #define vtkContextSignature_h
@@ -100,6 +101,9 @@ public:
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
+  /// Did the last robust run use the L and M attached to its input by a robust vtkLaplacianPyramidSignature?
+  vtkGetMacro(ReusedRobustOperators, bool);
+
   ///@{
   /// Of the last distributed run on this process: the vertices it owns, and the halo copies it fetched.
   vtkGetMacro(OwnedVertices, vtkIdType);
@@ -123,6 +127,7 @@ protected:
   vtkMultiProcessController* Controller = nullptr;
   vtkIdType OwnedVertices = 0;
   vtkIdType HaloVertices = 0;
+  bool ReusedRobustOperators = false;
 
 private:
   vtkContextSignature(const vtkContextSignature&) = delete;

@@ -4,6 +4,7 @@
 #include "LaplacianPyramidSignature.h"
 #include "RobustSignature.h"
 #include "lpsDistributedSurface.h"
+#include "lpsSharedOperators.h"
 #include "lpsVTKMeshConversion.h"
 
 #include <vtkDoubleArray.h>
@@ -16,6 +17,7 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -28,6 +30,12 @@ struct vtkLaplacianPyramidSignature::OperatorCache
 {
   lps::adapters::GeometryKey key;
   lps::SignatureOperators operators;
+};
+
+struct vtkLaplacianPyramidSignature::RobustOperatorCache
+{
+  lps::adapters::GeometryKey key;
+  std::shared_ptr<const lps::RobustOperators> operators; // shared with the output (lpsSharedOperators.h)
 };
 
 namespace
@@ -186,6 +194,7 @@ vtkLaplacianPyramidSignature::~vtkLaplacianPyramidSignature()
 void vtkLaplacianPyramidSignature::ReleaseOperatorCache()
 {
   this->Cache.reset();
+  this->RobustCache.reset();
 }
 
 int vtkLaplacianPyramidSignature::RequestData(
@@ -198,6 +207,7 @@ int vtkLaplacianPyramidSignature::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
+  lps::adapters::detachRobustOperators(output); // those of an earlier run; a robust run attaches its own
 
   lps::SignatureOptions options;
   if (this->Robust ? !this->CheckRobustParameters() : !this->CheckParameters(options))
@@ -362,10 +372,22 @@ int vtkLaplacianPyramidSignature::ComputeRobust(
   vtkSmartPointer<vtkDoubleArray> signature = newRobustSignatureArray(m, n);
   vtkSmartPointer<vtkDoubleArray> delta = this->OutputDeltaCoordinates ? newDeltaArray(m, n) : nullptr;
   lps::RobustSignatureResult result;
+  double buildSeconds = 0.0;
+  const lps::adapters::GeometryKey key(input);
   try
   {
     this->UpdateProgress(0.0);
-    const lps::RobustOperators operators = lps::buildRobustOperators(mesh.positions, mesh.triangles);
+    this->ReusedOperators = this->RobustCache && this->RobustCache->key == key;
+    if (!this->ReusedOperators)
+    {
+      this->RobustCache.reset();
+      const auto start = std::chrono::steady_clock::now();
+      auto operators = std::make_shared<const lps::RobustOperators>(
+        lps::buildRobustOperators(mesh.positions, mesh.triangles, lps::adapters::smpParallelFor()));
+      buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      this->RobustCache.reset(new RobustOperatorCache{ key, std::move(operators) });
+    }
+    const lps::RobustOperators& operators = *this->RobustCache->operators;
     lps::RobustSignatureOptions options;
     options.numberOfLevels = m;
     options.diffusionFactor = this->RobustDiffusionFactor;
@@ -383,10 +405,10 @@ int vtkLaplacianPyramidSignature::ComputeRobust(
     vtkErrorMacro("Robust 3DLPS failed: " << e.what());
     return 0;
   }
-  this->OperatorBuildSeconds = 0.0;
+  this->OperatorBuildSeconds = buildSeconds;
   this->LevelsSeconds = result.seconds;
-  this->ReusedOperators = false;
   attachRobustSignature(input, output, signature, delta, result, this->RobustDiffusionFactor);
+  lps::adapters::attachRobustOperators(output, this->RobustCache->operators, key);
   return 1;
 }
 

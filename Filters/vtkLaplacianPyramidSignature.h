@@ -33,6 +33,8 @@
  * data: "LPSRobust" (1; absent in the default mode), "LPSDiffusionTimes" (t_k / A per level), "LPSSigma" (√(2t), the
  * width of the Gaussian one step smooths like, mesh units) and "LPSScale" (√A). One process only: a mesh spread over
  * several processes is refused. Documentation/robustness.md has the measurements that chose the defaults.
+ * L and M are kept between runs as G is (while the points and cells stay the same), and the output carries them
+ * (about 100 bytes per vertex) for a robust vtkContextSignature fed this output, which then does not build them again.
  */
 #ifndef vtkLaplacianPyramidSignature_h
 #define vtkLaplacianPyramidSignature_h
@@ -154,8 +156,8 @@ public:
   vtkGetMacro(LevelsSeconds, double);
   ///@}
 
-  /// Did the last run reuse the operators of an earlier run (OperatorBuildSeconds then counts only the fixed
-  /// cotangents, if any)?
+  /// Did the last run reuse the operators of an earlier run (G; in robust mode L and M)? OperatorBuildSeconds then
+  /// counts only the fixed cotangents, if any.
   vtkGetMacro(ReusedOperators, bool);
 
   /// Frees the kept operators; the next run rebuilds them.
@@ -210,6 +212,9 @@ private:
 
   struct OperatorCache;
   std::unique_ptr<OperatorCache> Cache;
+  /// Robust mode's L and M, kept as G is and attached to the output for a robust vtkContextSignature.
+  struct RobustOperatorCache;
+  std::unique_ptr<RobustOperatorCache> RobustCache;
 
   vtkLaplacianPyramidSignature(const vtkLaplacianPyramidSignature&) = delete;
   void operator=(const vtkLaplacianPyramidSignature&) = delete;

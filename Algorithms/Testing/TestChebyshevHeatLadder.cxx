@@ -52,6 +52,7 @@ TEST(ChebyshevHeatLadder, StepsMatchTheFactorisedLadder)
   EXPECT_GT(result.degree, 5);
   const std::vector<Eigen::MatrixXd> exact = factorisedSteps(L, mass, times, mesh.positions);
   const int m = static_cast<int>(times.size());
+  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
   for (int k = 0; k < m; ++k)
   {
     double difference = 0.0, norm = 0.0;
@@ -59,7 +60,7 @@ TEST(ChebyshevHeatLadder, StepsMatchTheFactorisedLadder)
     {
       for (int a = 0; a < 3; ++a)
       {
-        const double value = steps[static_cast<std::size_t>(i) * 3 * m + 3 * k + a];
+        const double value = steps[(static_cast<std::size_t>(k) * n + static_cast<std::size_t>(i)) * 3 + a];
         difference += (value - exact[k](i, a)) * (value - exact[k](i, a));
         norm += exact[k](i, a) * exact[k](i, a);
       }

@@ -156,6 +156,34 @@ TEST(GeodesicBall, RejectsBadArguments)
   EXPECT_THROW(geodesicBall(fewer, rings, 0, 1.0), std::invalid_argument);
 }
 
+TEST(GeodesicBall, ReusedWorkspaceGivesEachBallExactly)
+{
+  // Balls of every size one after another (the workspace keeps stale states of the earlier ones) equal the one-off
+  // search vertex by vertex, in the same order; the edge cases too.
+  const test::Mesh grid = test::planarGrid(7, 0.3);
+  const SparseRows rings = oneRingsOf(grid);
+  GeodesicBalls balls(grid.positions, rings);
+  for (const double radius : { 3.0, 0.5, 0.0, 1.5, std::numeric_limits<double>::infinity(), 1.0 })
+  {
+    for (std::size_t source = 0; source < static_cast<std::size_t>(grid.positions.rows()); source += 3)
+    {
+      const std::vector<BallVertex> once = geodesicBall(grid.positions, rings, source, radius);
+      const std::vector<BallVertex>& reused = balls.ball(source, radius);
+      ASSERT_EQ(reused.size(), once.size()) << "source " << source << ", radius " << radius;
+      for (std::size_t k = 0; k < once.size(); ++k)
+      {
+        EXPECT_EQ(reused[k].vertex, once[k].vertex);
+        EXPECT_EQ(reused[k].distance, once[k].distance);
+      }
+    }
+  }
+  EXPECT_THROW(balls.ball(static_cast<std::size_t>(grid.positions.rows()), 1.0), std::invalid_argument);
+  EXPECT_THROW(balls.ball(0, -1.0), std::invalid_argument);
+  EXPECT_EQ(balls.ball(0, 0.0).size(), 1u); // still usable after a refused call
+  const Points fewer = grid.positions.topRows(4);
+  EXPECT_THROW(GeodesicBalls(fewer, rings), std::invalid_argument);
+}
+
 TEST(ChiSquare, CandidatesSkipAnExcludedSet)
 {
   Points p(5, 3);

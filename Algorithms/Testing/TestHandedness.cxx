@@ -107,7 +107,7 @@ TEST(Handedness, RobustContextTellsMirrorTwinsApart)
   const int w = robustContextValuesPerScale(m, options);
   ASSERT_EQ(w, m + 2);
   std::vector<double> context(n * w * 4);
-  robustContextSignature(operators, signature.data(), m, options, context.data());
+  robustContextSignature(mesh.positions, mesh.triangles, operators, signature.data(), m, options, context.data());
   double largest = 0.0;
   for (std::size_t i = 0; i < n; ++i)
   {

@@ -120,7 +120,7 @@ TEST(RobustSignature, ContextOfAConstantIsThatConstantAndScaleZeroIsTheSignature
   options.bands = false; // the discs: each keeps the integral
   options.handedness = false;
   std::vector<double> context(n * 2 * 4);
-  robustContextSignature(operators, signature.data(), 2, options, context.data());
+  robustContextSignature(sphere.positions, sphere.triangles, operators, signature.data(), 2, options, context.data());
   double spreadIntegral = 0.0;
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -157,8 +157,8 @@ TEST(RobustSignature, ContextBandsAreTheRingsBetweenConsecutiveDiscs)
   bandOptions.bands = true;
   const std::size_t width = 2 * (nr + 1);
   std::vector<double> discs(n * width), bands(n * width);
-  robustContextSignature(operators, signature.data(), 2, discOptions, discs.data());
-  robustContextSignature(operators, signature.data(), 2, bandOptions, bands.data());
+  robustContextSignature(sphere.positions, sphere.triangles, operators, signature.data(), 2, discOptions, discs.data());
+  robustContextSignature(sphere.positions, sphere.triangles, operators, signature.data(), 2, bandOptions, bands.data());
   double largestGap = 0.0;
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -227,8 +227,8 @@ TEST(RobustSignature, CoarseContextIsCloseToTheExactOne)
   exact.coarseSpacing = 0.0;
   const std::size_t width = 8 * (coarse.numberOfScales + 1);
   std::vector<double> a(n * width), b(n * width);
-  robustContextSignature(operators, signature.data(), 8, coarse, a.data());
-  robustContextSignature(operators, signature.data(), 8, exact, b.data());
+  robustContextSignature(mesh.positions, mesh.triangles, operators, signature.data(), 8, coarse, a.data());
+  robustContextSignature(mesh.positions, mesh.triangles, operators, signature.data(), 8, exact, b.data());
   double difference = 0.0, norm = 0.0;
   for (std::size_t v = 0; v < n * width; ++v)
   {
@@ -276,7 +276,9 @@ TEST(RobustSignature, BadInputAndParametersThrowNamingTheProblem)
       std::invalid_argument);
     RobustContextOptions context;
     context.diffusionFactor = bad;
-    EXPECT_THROW(robustContextSignature(operators, out.data(), 1, context, out.data()), std::invalid_argument);
+    EXPECT_THROW(
+      robustContextSignature(sphere.positions, sphere.triangles, operators, out.data(), 1, context, out.data()),
+      std::invalid_argument);
   }
   RobustSignatureOptions options;
   options.numberOfLevels = 0;
@@ -288,7 +290,9 @@ TEST(RobustSignature, BadInputAndParametersThrowNamingTheProblem)
     std::invalid_argument);
   RobustContextOptions context;
   context.numberOfScales = -1;
-  EXPECT_THROW(robustContextSignature(operators, out.data(), 1, context, out.data()), std::invalid_argument);
+  EXPECT_THROW(
+    robustContextSignature(sphere.positions, sphere.triangles, operators, out.data(), 1, context, out.data()),
+    std::invalid_argument);
   for (const double bad : { -1e-3, 1.0, std::numeric_limits<double>::quiet_NaN() })
   {
     RobustSignatureOptions tolerance;
@@ -297,8 +301,14 @@ TEST(RobustSignature, BadInputAndParametersThrowNamingTheProblem)
       std::invalid_argument);
     RobustContextOptions spacing;
     spacing.coarseSpacing = bad == 1.0 ? std::numeric_limits<double>::infinity() : bad;
-    EXPECT_THROW(robustContextSignature(operators, out.data(), 1, spacing, out.data()), std::invalid_argument);
+    EXPECT_THROW(
+      robustContextSignature(sphere.positions, sphere.triangles, operators, out.data(), 1, spacing, out.data()),
+      std::invalid_argument);
   }
+  const Points fewer = sphere.positions.topRows(sphere.positions.rows() - 1);
+  EXPECT_THROW(
+    robustContextSignature(fewer, sphere.triangles, operators, out.data(), 1, RobustContextOptions(), out.data()),
+    std::invalid_argument); // operators of another mesh
 }
 
 } // namespace

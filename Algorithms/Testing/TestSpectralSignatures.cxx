@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <thread>
 
 namespace lps
 {
@@ -186,19 +187,31 @@ TEST(LaplaceBeltrami, StiffnessEqualsTheSymmetricTripletAssembly)
   }
   SparseMatrix expected(mesh.positions.rows(), mesh.positions.rows());
   expected.setFromTriplets(entries.begin(), entries.end());
-  const SparseMatrix L = cotangentStiffness(mesh.positions, mesh.triangles);
-  ASSERT_EQ(L.nonZeros(), expected.nonZeros());
-  ASSERT_TRUE(L.isCompressed());
-  for (Eigen::Index col = 0; col < L.outerSize(); ++col)
+  // Serially and over three threads (uneven ranges): the columns are sorted and summed alike either way.
+  const ParallelFor threeThreads = [](std::size_t count, const RangeBody& body) {
+    std::thread first([&] { body(0, count / 5); });
+    std::thread second([&] { body(count / 5, count / 2); });
+    body(count / 2, count);
+    first.join();
+    second.join();
+  };
+  for (const ParallelFor& run : { ParallelFor(serialFor), threeThreads })
   {
-    SparseMatrix::InnerIterator a(L, col), b(expected, col);
-    for (; a && b; ++a, ++b)
+    const SparseMatrix assembled = cotangentStiffness(mesh.positions, mesh.triangles, run);
+    ASSERT_EQ(assembled.nonZeros(), expected.nonZeros());
+    ASSERT_TRUE(assembled.isCompressed());
+    for (Eigen::Index col = 0; col < assembled.outerSize(); ++col)
     {
-      EXPECT_EQ(a.row(), b.row());
-      EXPECT_EQ(a.value(), b.value()) << "(" << a.row() << ", " << col << ")"; // the same sums in the same order
+      SparseMatrix::InnerIterator a(assembled, col), b(expected, col);
+      for (; a && b; ++a, ++b)
+      {
+        EXPECT_EQ(a.row(), b.row());
+        EXPECT_EQ(a.value(), b.value()) << "(" << a.row() << ", " << col << ")"; // the same sums, same order
+      }
+      EXPECT_FALSE(a || b) << "column " << col;
     }
-    EXPECT_FALSE(a || b) << "column " << col;
   }
+  const SparseMatrix L = cotangentStiffness(mesh.positions, mesh.triangles);
   EXPECT_EQ(L.coeff(n, n + 1), -0.5 * 1.0); // cot 45° at n + 2 weighs the edge (n, n + 1): ½·1
   bool stored = false;                      // the right angle at n weighs (n + 1, n + 2) with 0: not stored
   for (SparseMatrix::InnerIterator it(L, n + 2); it; ++it)

@@ -103,6 +103,70 @@ TEST(RobustSignatureFilters, TwoResolutionsOfASphereGiveTheSameValues)
   EXPECT_LT(std::sqrt(difference / norm), 0.05);
 }
 
+TEST(RobustSignatureFilters, TheContextUsesTheSignaturesOperatorsWhileTheGeometryIsTheirs)
+{
+  vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
+  auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  signature->RobustOn();
+  signature->SetInputData(bunny);
+  auto context = vtkSmartPointer<vtkContextSignature>::New();
+  context->RobustOn();
+  context->SetInputConnection(signature->GetOutputPort());
+  context->Update();
+  EXPECT_FALSE(signature->GetReusedOperators()); // built on the first run
+  EXPECT_TRUE(context->GetReusedRobustOperators());
+  auto handedOver =
+    vtkSmartPointer<vtkDataArray>::Take(context->GetOutput()->GetPointData()->GetArray("ContextLPS")->NewInstance());
+  handedOver->DeepCopy(context->GetOutput()->GetPointData()->GetArray("ContextLPS"));
+
+  // The same signature in a new data object (a copy does not carry the operators): built again, the same values.
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(signature->GetOutput());
+  auto alone = vtkSmartPointer<vtkContextSignature>::New();
+  alone->RobustOn();
+  alone->SetInputData(copy);
+  alone->Update();
+  EXPECT_FALSE(alone->GetReusedRobustOperators());
+  vtkDataArray* built = alone->GetOutput()->GetPointData()->GetArray("ContextLPS");
+  ASSERT_EQ(built->GetNumberOfValues(), handedOver->GetNumberOfValues());
+  for (vtkIdType i = 0; i < built->GetNumberOfValues(); ++i)
+  {
+    ASSERT_EQ(built->GetVariantValue(i).ToDouble(), handedOver->GetVariantValue(i).ToDouble()) << "value " << i;
+  }
+
+  // A re-run with a changed parameter keeps the signature's own operators, and hands them on again.
+  signature->SetRobustDiffusionFactor(1e-4);
+  context->Update();
+  EXPECT_TRUE(signature->GetReusedOperators());
+  EXPECT_TRUE(context->GetReusedRobustOperators());
+
+  // Moved points: the attached operators no longer describe the geometry, so both filters build new ones.
+  auto moved = vtkSmartPointer<vtkPolyData>::New();
+  moved->DeepCopy(bunny);
+  signature->SetInputData(moved);
+  context->Update();
+  EXPECT_FALSE(signature->GetReusedOperators());
+  moved->GetPoints()->SetPoint(0, 0.5, 0.5, 0.5);
+  moved->GetPoints()->Modified();
+  context->Update(); // the input changed: the signature re-runs on it, with fresh operators it hands on
+  EXPECT_FALSE(signature->GetReusedOperators());
+  EXPECT_TRUE(context->GetReusedRobustOperators());
+  // New points put into the signature's output behind its back: the context, re-run alone, sees geometry the
+  // attached operators were not built on.
+  auto edited = vtkSmartPointer<vtkPoints>::New();
+  edited->DeepCopy(signature->GetOutput()->GetPoints());
+  edited->SetPoint(1, 0.25, 0.25, 0.25);
+  signature->GetOutput()->SetPoints(edited);
+  context->Modified();
+  context->Update();
+  EXPECT_FALSE(context->GetReusedRobustOperators());
+
+  // The default mode attaches nothing.
+  signature->RobustOff();
+  context->Update();
+  EXPECT_FALSE(context->GetReusedRobustOperators());
+}
+
 TEST(RobustSignatureFilters, RobustContextMatchesThroughTheMatcher)
 {
   vtkSmartPointer<vtkPolyData> out = robustContextOf(readBundled("bunny_npm.off"));
