@@ -1,5 +1,7 @@
 #include "BlockedLdltSolve.h"
 
+#include "Vectorised.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -10,18 +12,13 @@ namespace
 {
 using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-/// L Y = Y (L unit lower, column-compressed: its diagonal is implicit), then Y ← D⁻¹ Y, then Lᵀ Y = Y, on the rows
-/// of a row-major block: the order of Eigen's solveInPlace for each column. Width > 0 fixes the block's width at
+/// L Y = Y (L unit lower, column-compressed: its diagonal is implicit), then Y ← D⁻¹ Y, then Lᵀ Y = Y, on the n
+/// rows of c values of a row-major block: the order of Eigen's solveInPlace for each column. Width > 0 fixes c at
 /// compile time, so that the row updates unroll and vectorise (the coarse context's solves: 1.4× faster).
 template<int Width>
-void solveBlock(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& inverseD, RowBlock& y)
+LPS_VECTORISED void solveRows(Eigen::Index n, Eigen::Index c, const int* start, const int* row, const double* value,
+  const int* count, const double* inverseD, double* data)
 {
-  const Eigen::Index n = L.outerSize(), c = Width > 0 ? Width : y.cols();
-  const int* start = L.outerIndexPtr();
-  const int* row = L.innerIndexPtr();
-  const double* value = L.valuePtr();
-  const int* count = L.innerNonZeroPtr(); // nullptr when compressed
-  double* data = y.data();
   // Row j held in a local copy: yi and yj are rows of one array, and without the copy the compiler must assume they
   // overlap and cannot vectorise the update.
   constexpr int LocalWidth = Width > 0 ? Width : 1;
@@ -84,6 +81,14 @@ void solveBlock(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& inv
       std::copy(local, local + LocalWidth, yj);
     }
   }
+}
+
+/// solveRows on L's arrays (innerNonZeroPtr is nullptr when L is compressed).
+template<int Width>
+void solveBlock(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& inverseD, RowBlock& y)
+{
+  solveRows<Width>(L.outerSize(), Width > 0 ? Width : y.cols(), L.outerIndexPtr(), L.innerIndexPtr(), L.valuePtr(),
+    L.innerNonZeroPtr(), inverseD.data(), y.data());
 }
 
 /// solveBlock for a block padded to an even width ≤ 32, the width fixed at compile time; false for other widths.

@@ -49,11 +49,11 @@ using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 /// PᵀMP and PᵀLP, a coarse row at a time: row a = Σ_i P_ia (M_i P_i + Σ_j L_ij P_j) over the vertices i in the
 /// support of aggregate a, gathered in a dense scratch row; both are symmetric, so row a is stored as column a.
 /// (Faster here than Eigen's general sparse products, which sort and convert.)
-void galerkin(const RowSparse& P, const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& mass,
-  Eigen::SparseMatrix<double>& coarseMass, Eigen::SparseMatrix<double>& coarseStiffness, const ParallelFor& parallelFor)
+void galerkin(const RowSparse& P, const Eigen::SparseMatrix<double>& byAggregate, const Eigen::SparseMatrix<double>& L,
+  const Eigen::VectorXd& mass, Eigen::SparseMatrix<double>& coarseMass, Eigen::SparseMatrix<double>& coarseStiffness,
+  const ParallelFor& parallelFor)
 {
   const Eigen::Index nc = P.cols();
-  const Eigen::SparseMatrix<double> byAggregate = P; // column-major: the support of each aggregate
   struct Entry
   {
     int column;
@@ -231,7 +231,8 @@ CoarseHeatSpace buildCoarseHeatSpace(const Points& positions, const Triangles& t
       std::copy_n(roomyValue.data() + room[v], rowStart[v + 1] - rowStart[v], P.valuePtr() + rowStart[v]);
     }
   });
-  galerkin(space.prolongation, L, mass, space.mass, space.stiffness, parallelFor);
+  space.prolongationByAggregate = P; // column-major: the support of each aggregate
+  galerkin(space.prolongation, space.prolongationByAggregate, L, mass, space.mass, space.stiffness, parallelFor);
   return space;
 }
 

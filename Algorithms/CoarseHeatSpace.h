@@ -25,6 +25,9 @@ struct CoarseHeatSpace
 {
   /// n×nc prolongation, rows summing to 1, non-negative.
   Eigen::SparseMatrix<double, Eigen::RowMajor> prolongation;
+  /// The same n×nc matrix column by column (aggregate a's vertices ascending): Pᵀ's rows, for restrictions that
+  /// run over the aggregates concurrently.
+  Eigen::SparseMatrix<double> prolongationByAggregate;
   Eigen::SparseMatrix<double> mass;      ///< PᵀMP
   Eigen::SparseMatrix<double> stiffness; ///< PᵀLP
   std::vector<std::int32_t> aggregateOf; ///< the aggregate of each vertex

@@ -72,11 +72,23 @@ void heatStep(const Factor& factor, const Eigen::VectorXd& mass, const Eigen::Ma
 }
 
 /// Unit area-weighted vertex normals of positions (n×3, column-major); zero where a vertex has no area. Each
-/// vertex sums its triangles' cross products in triangle order (the incidence table's order), over the runner.
+/// triangle's cross product is computed once (into crosses, f×3), then each vertex sums its triangles' in triangle
+/// order (the incidence table's order), both over the runner.
 void vertexNormals(const Eigen::MatrixXd& positions, const Triangles& triangles, const MeshTopology& topology,
-  Eigen::MatrixXd& normals, const ParallelFor& parallelFor)
+  Eigen::MatrixXd& normals, Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& crosses,
+  const ParallelFor& parallelFor)
 {
   normals.resize(positions.rows(), 3);
+  crosses.resize(triangles.rows(), 3);
+  parallelFor(static_cast<std::size_t>(triangles.rows()), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t f = begin; f < end; ++f)
+    {
+      const Eigen::Index t = static_cast<Eigen::Index>(f);
+      const Eigen::RowVector3d a = positions.row(triangles(t, 0));
+      const Eigen::RowVector3d b = positions.row(triangles(t, 1)), c = positions.row(triangles(t, 2));
+      crosses.row(t) = (b - a).cross(c - a);
+    }
+  });
   const SparseRows& incident = topology.vertexTriangles;
   parallelFor(static_cast<std::size_t>(positions.rows()), [&](std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v)
@@ -84,10 +96,7 @@ void vertexNormals(const Eigen::MatrixXd& positions, const Triangles& triangles,
       Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
       for (std::int64_t e = incident.rowStart[v]; e < incident.rowStart[v + 1]; ++e)
       {
-        const Eigen::Index t = incident.column[e];
-        const Eigen::RowVector3d a = positions.row(triangles(t, 0));
-        const Eigen::RowVector3d b = positions.row(triangles(t, 1)), c = positions.row(triangles(t, 2));
-        sum += (b - a).cross(c - a);
+        sum += crosses.row(incident.column[e]);
       }
       const double length = sum.norm();
       normals.row(static_cast<Eigen::Index>(v)) = length > 0.0 ? Eigen::RowVector3d(sum / length) : sum;
@@ -294,23 +303,29 @@ public:
   }
 
 private:
-  /// PᵀM u, in the order and rounding of Eigen's Pᵀ (M u) without its n×c temporary.
+  /// PᵀM u, in the order and rounding of Eigen's Pᵀ (M u) (each coarse value summed over its vertices ascending)
+  /// without its n×c temporary, the aggregates over the runner.
   template<typename Matrix>
   Eigen::MatrixXd restricted(const Matrix& u) const
   {
-    const Eigen::SparseMatrix<double, Eigen::RowMajor>& P = this->Space.prolongation;
+    const Eigen::SparseMatrix<double>& byAggregate = this->Space.prolongationByAggregate;
     const Eigen::VectorXd& mass = this->Operators.mass;
-    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(P.cols(), u.cols());
-    for (Eigen::Index i = 0; i < P.rows(); ++i)
-    {
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(P, i); it; ++it)
+    const Eigen::Index c = u.cols();
+    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(byAggregate.cols(), c);
+    this->Run(static_cast<std::size_t>(byAggregate.cols()), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t a = begin; a < end; ++a)
       {
-        for (Eigen::Index k = 0; k < u.cols(); ++k)
+        const Eigen::Index column = static_cast<Eigen::Index>(a);
+        for (Eigen::SparseMatrix<double>::InnerIterator it(byAggregate, column); it; ++it)
         {
-          y(it.col(), k) += it.value() * (mass[i] * u(i, k));
+          const Eigen::Index i = it.row();
+          for (Eigen::Index k = 0; k < c; ++k)
+          {
+            y(column, k) += it.value() * (mass[i] * u(i, k));
+          }
         }
       }
-    }
+    });
     return y;
   }
 
@@ -459,6 +474,7 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
   Eigen::MatrixXd current = positions; // column-major n×3: one column per solve
   Eigen::MatrixXd next;
   Eigen::MatrixXd normals;
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> crosses;
   Factor factor;
   const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
   // Every level's step from one Chebyshev expansion when its degree is moderate, else one factorisation per rung.
@@ -484,13 +500,17 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
     if (ladder.done)
     {
       next.resize(current.rows(), 3);
-      for (Eigen::Index i = 0; i < current.rows(); ++i)
-      {
-        for (int a = 0; a < 3; ++a)
+      const double* step = steps.data() + static_cast<std::size_t>(k) * n * 3;
+      parallelFor(n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
         {
-          next(i, a) = current(i, a) - steps[(static_cast<std::size_t>(k) * n + static_cast<std::size_t>(i)) * 3 + a];
+          for (int a = 0; a < 3; ++a)
+          {
+            const Eigen::Index v = static_cast<Eigen::Index>(i);
+            next(v, a) = current(v, a) - step[3 * i + static_cast<std::size_t>(a)];
+          }
         }
-      }
+      });
     }
     else
     {
@@ -501,7 +521,7 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
       }
       heatStep(factor, operators.mass, current, next, parallelFor);
     }
-    vertexNormals(next, triangles, topology, normals, parallelFor);
+    vertexNormals(next, triangles, topology, normals, crosses, parallelFor);
     parallelFor(n, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
       {

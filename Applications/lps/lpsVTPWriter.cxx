@@ -10,6 +10,7 @@
 #include <vtkType.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -19,7 +20,11 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace lps
 {
@@ -166,10 +171,26 @@ public:
   const std::string& error() const { return this->Error; }
 
 private:
+  /// The two characters of every 12-bit value: two lookups per 3 bytes instead of four.
+  static const std::array<std::array<char, 2>, 4096>& pairs()
+  {
+    static const std::array<std::array<char, 2>, 4096> table = [] {
+      static const char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+      std::array<std::array<char, 2>, 4096> t{};
+      for (int v = 0; v < 4096; ++v)
+      {
+        t[v] = { alphabet[v >> 6], alphabet[v & 63] };
+      }
+      return t;
+    }();
+    return table;
+  }
+
   /// Encodes bytes; only the last call of a block may end with a partial triple (padded with '=').
   void encode(const unsigned char* in, std::uint64_t count, bool last)
   {
     static const char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const std::array<std::array<char, 2>, 4096>& pair = pairs();
     std::uint64_t i = 0;
     while (i + 3 <= count)
     {
@@ -184,10 +205,8 @@ private:
       for (std::uint64_t t = 0; t < triples; ++t, i += 3, out += 4)
       {
         const std::uint32_t v = (std::uint32_t(in[i]) << 16) | (std::uint32_t(in[i + 1]) << 8) | in[i + 2];
-        out[0] = alphabet[(v >> 18) & 63];
-        out[1] = alphabet[(v >> 12) & 63];
-        out[2] = alphabet[(v >> 6) & 63];
-        out[3] = alphabet[v & 63];
+        std::memcpy(out, pair[v >> 12].data(), 2);
+        std::memcpy(out + 2, pair[v & 4095].data(), 2);
       }
       this->Used += 4 * triples;
     }
@@ -225,6 +244,88 @@ private:
   std::size_t Used = 0;
   std::future<bool> Pending;
   bool Ok = true;
+};
+
+/// Where the bytes go. A new file, or a regular file of one link that is ours, is written as a temporary file
+/// beside it that takes the name once complete: a failed write leaves the old file whole. The old file is removed
+/// just before the rename, not renamed over: ext4 starts writing the new data back, in the caller's time, when a
+/// file replaces another by rename or by truncation and rewriting. Anything else (a symlink, a device such as
+/// /dev/null, a file of several links or of another owner, a directory without write permission) is opened and
+/// written in place.
+class OutputFile
+{
+public:
+  explicit OutputFile(std::string path)
+    : Path(std::move(path))
+  {
+  }
+  ~OutputFile()
+  {
+    if (!this->Temporary.empty())
+    {
+      std::remove(this->Temporary.c_str()); // not committed: the write failed
+    }
+  }
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  /// The stream to write to, or nullptr (errno says why).
+  FILE* open()
+  {
+    struct stat existing;
+    const bool exists = ::lstat(this->Path.c_str(), &existing) == 0;
+    const bool replaceable =
+      !exists || (S_ISREG(existing.st_mode) && existing.st_nlink == 1 && existing.st_uid == ::geteuid());
+    if (replaceable)
+    {
+      std::string name = this->Path + ".lps-XXXXXX";
+      const int fd = ::mkstemp(name.data());
+      if (fd >= 0)
+      {
+        mode_t mode = existing.st_mode & 07777;
+        if (!exists)
+        {
+          const mode_t mask = ::umask(0);
+          ::umask(mask);
+          mode = 0666 & ~mask;
+        }
+        ::fchmod(fd, mode);
+        if (FILE* file = ::fdopen(fd, "wb"))
+        {
+          this->Temporary = name;
+          this->Replaces = exists;
+          return file;
+        }
+        ::close(fd);
+        std::remove(name.c_str());
+      }
+    }
+    return std::fopen(this->Path.c_str(), "wb");
+  }
+
+  /// Puts a temporary file in place (after the stream was closed); false with errno set when that failed.
+  bool commit()
+  {
+    if (this->Temporary.empty())
+    {
+      return true;
+    }
+    if (this->Replaces && std::remove(this->Path.c_str()) != 0 && errno != ENOENT)
+    {
+      return false;
+    }
+    if (std::rename(this->Temporary.c_str(), this->Path.c_str()) != 0)
+    {
+      return false;
+    }
+    this->Temporary.clear();
+    return true;
+  }
+
+private:
+  std::string Path;
+  std::string Temporary;
+  bool Replaces = false;
 };
 
 struct ArrayEntry
@@ -363,7 +464,8 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
   }
   xml << "    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"base64\">\n   _";
 
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
+  OutputFile output(path);
+  std::unique_ptr<FILE, int (*)(FILE*)> file(output.open(), &std::fclose);
   if (!file)
   {
     error = std::string("cannot open for writing: ") + std::strerror(errno);
@@ -383,6 +485,11 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
   if (!ok)
   {
     error = std::string("write failed: ") + (encoder.error().empty() ? std::strerror(errno) : encoder.error());
+    return FastWrite::Failed;
+  }
+  if (!output.commit())
+  {
+    error = std::string("cannot put the written file in place: ") + std::strerror(errno);
     return FastWrite::Failed;
   }
   return FastWrite::Written;

@@ -1,0 +1,72 @@
+"""How lps puts a .vtp file in place: a regular file is replaced whole (its permissions kept, no temporary file left
+behind), a write that fails leaves the old file as it was, and a symlink or a second hard link is written through,
+in place."""
+import os
+import resource
+import signal
+import stat
+import subprocess
+
+from lps_cli import run
+
+lps = os.environ["LPS_BINARY"]
+data = os.environ["LPS_TEST_DATA"]
+temp = os.path.join(os.environ["LPS_TEST_TEMP"], "output_files")
+os.makedirs(temp, exist_ok=True)
+for name in os.listdir(temp):
+    os.remove(os.path.join(temp, name))
+bunny = os.path.join(data, "bunny_npm.off")
+wolf = os.path.join(data, "wolf0.off")
+
+
+def content(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def leftovers():
+    return [name for name in os.listdir(temp) if ".lps-" in name]
+
+
+# A new file gets the usual permissions (0666 less the umask); an existing one keeps its own.
+out = os.path.join(temp, "out.vtp")
+run("signature", bunny, "-o", out, "--quiet")
+mask = os.umask(0)
+os.umask(mask)
+assert stat.S_IMODE(os.stat(out).st_mode) == 0o666 & ~mask, oct(os.stat(out).st_mode)
+first = content(out)
+os.chmod(out, 0o640)
+run("signature", wolf, "-o", out, "--quiet")
+assert stat.S_IMODE(os.stat(out).st_mode) == 0o640
+assert content(out) != first and content(out).startswith(b"<?xml")
+assert leftovers() == [], leftovers()
+
+# A write that fails (the file size limit, as a full disk would) exits 1 and leaves the old file whole.
+before = content(out)
+
+
+def small_files():
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # the write then fails with EFBIG instead of killing lps
+    resource.setrlimit(resource.RLIMIT_FSIZE, (200000, 200000))
+
+
+result = subprocess.run([lps, "signature", bunny, "-o", out, "--quiet"], capture_output=True, text=True,
+                        preexec_fn=small_files, timeout=120)
+assert result.returncode == 1 and "lps: error: cannot write" in result.stderr, (result.returncode, result.stderr)
+assert content(out) == before
+assert leftovers() == [], leftovers()
+
+# Through a symlink and beside a second hard link: written in place, both names see the new file.
+target = os.path.join(temp, "target.vtp")
+link = os.path.join(temp, "link.vtp")
+with open(target, "w") as f:
+    f.write("old")
+os.symlink(target, link)
+run("signature", bunny, "-o", link, "--quiet")
+assert os.path.islink(link) and content(target).startswith(b"<?xml")
+twin = os.path.join(temp, "twin.vtp")
+os.link(target, twin)
+run("signature", wolf, "-o", target, "--quiet")
+assert os.stat(target).st_ino == os.stat(twin).st_ino and content(twin) == content(target)
+assert leftovers() == [], leftovers()
+print("cli output files ok")
