@@ -155,8 +155,8 @@ add_test(NAME cli.robust_mode
 set_tests_properties(cli.robust_mode PROPERTIES
   ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "robust CLI ok" TIMEOUT 120)
 
-# How a .vtp output is put in place: a regular file replaced whole (permissions kept), the old file kept when a write
-# fails, symlinks and hard links written through.
+# How a .vtp output is put in place: an existing regular file replaced whole (permissions kept), the old file kept
+# when a write fails, symlinks and hard links written through.
 add_test(NAME cli.output_files
   COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli_output_files.py")
 set_tests_properties(cli.output_files PROPERTIES

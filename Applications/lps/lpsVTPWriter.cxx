@@ -246,12 +246,12 @@ private:
   bool Ok = true;
 };
 
-/// Where the bytes go. A new file, or a regular file of one link that is ours, is written as a temporary file
-/// beside it that takes the name once complete: a failed write leaves the old file whole. The old file is removed
-/// just before the rename, not renamed over: ext4 starts writing the new data back, in the caller's time, when a
-/// file replaces another by rename or by truncation and rewriting. Anything else (a symlink, a device such as
+/// Where the bytes go. A regular file of one link that is ours is replaced by a temporary file written beside it,
+/// which takes the name once complete: a failed write leaves the old file whole. The old file is removed just
+/// before the rename, not renamed over: ext4 starts writing the new data back, in the caller's time, when a file
+/// replaces another by rename or by truncation and rewriting. Anything else (a new name, a symlink, a device such as
 /// /dev/null, a file of several links or of another owner, a directory without write permission) is opened and
-/// written in place.
+/// written in place; lps batch writes its own temporary names and renames them itself.
 class OutputFile
 {
 public:
@@ -274,26 +274,16 @@ public:
   {
     struct stat existing;
     const bool exists = ::lstat(this->Path.c_str(), &existing) == 0;
-    const bool replaceable =
-      !exists || (S_ISREG(existing.st_mode) && existing.st_nlink == 1 && existing.st_uid == ::geteuid());
-    if (replaceable)
+    if (exists && S_ISREG(existing.st_mode) && existing.st_nlink == 1 && existing.st_uid == ::geteuid())
     {
       std::string name = this->Path + ".lps-XXXXXX";
       const int fd = ::mkstemp(name.data());
       if (fd >= 0)
       {
-        mode_t mode = existing.st_mode & 07777;
-        if (!exists)
-        {
-          const mode_t mask = ::umask(0);
-          ::umask(mask);
-          mode = 0666 & ~mask;
-        }
-        ::fchmod(fd, mode);
+        ::fchmod(fd, existing.st_mode & 07777);
         if (FILE* file = ::fdopen(fd, "wb"))
         {
           this->Temporary = name;
-          this->Replaces = exists;
           return file;
         }
         ::close(fd);
@@ -310,7 +300,7 @@ public:
     {
       return true;
     }
-    if (this->Replaces && std::remove(this->Path.c_str()) != 0 && errno != ENOENT)
+    if (std::remove(this->Path.c_str()) != 0 && errno != ENOENT)
     {
       return false;
     }
@@ -325,7 +315,6 @@ public:
 private:
   std::string Path;
   std::string Temporary;
-  bool Replaces = false;
 };
 
 struct ArrayEntry

@@ -1,6 +1,6 @@
-"""How lps puts a .vtp file in place: a regular file is replaced whole (its permissions kept, no temporary file left
-behind), a write that fails leaves the old file as it was, and a symlink or a second hard link is written through,
-in place."""
+"""How lps puts a .vtp file in place: an existing regular file is replaced whole (its permissions kept, no temporary
+file left behind), a write that fails leaves the old file as it was, and a symlink or a second hard link is written
+through, in place."""
 import os
 import resource
 import signal
