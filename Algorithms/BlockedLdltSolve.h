@@ -18,8 +18,9 @@ using LdltFactor = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
 /// Solves A X = B for every column of B in place, A = the matrix factor was computed on.
 /// Inputs:  factor       a successful SimplicialLDLT factorisation of an n×n matrix
 ///          columns      n×c right-hand sides (column-major); on return the solutions
-///          parallelFor  runs blocks of up to blockColumns columns concurrently
-///          blockColumns the columns one pass over the factor serves, ≥ 1
+///          parallelFor  runs the blocks concurrently: as few as blockColumns allows, of equal widths (each padded
+///                       inside with a zero column to an even width, for the fixed-width kernels)
+///          blockColumns the most columns of B one pass over the factor serves, ≥ 1
 /// Throws std::invalid_argument when columns has another row count than the factor or blockColumns < 1.
 void solveBlocked(const LdltFactor& factor, Eigen::MatrixXd& columns, const ParallelFor& parallelFor = serialFor,
   int blockColumns = 16);

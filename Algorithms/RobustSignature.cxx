@@ -63,7 +63,7 @@ void factorise(const RobustOperators& operators, double time, Factor& factor, bo
 }
 
 /// Solves (M + tL) X = M B for the columns of B (n×c, column-major): one factor, many right-hand sides, blocks of
-/// 16 columns per pass over the factor spread over the runner (BlockedLdltSolve.h).
+/// at most 16 columns per pass over the factor spread over the runner (BlockedLdltSolve.h).
 void heatStep(const Factor& factor, const Eigen::VectorXd& mass, const Eigen::MatrixXd& in, Eigen::MatrixXd& out,
   const ParallelFor& parallelFor)
 {
@@ -577,6 +577,10 @@ double robustContextSignature(const Points& positions, const Triangles& triangle
   if (static_cast<std::size_t>(positions.rows()) != n || static_cast<std::size_t>(operators.L.rows()) != n)
   {
     throw std::invalid_argument("the robust operators belong to another mesh");
+  }
+  if (triangles.size() > 0 && (triangles.minCoeff() < 0 || static_cast<std::size_t>(triangles.maxCoeff()) >= n))
+  {
+    throw std::invalid_argument("a triangle's corner is not one of the " + std::to_string(n) + " vertices");
   }
   const std::size_t stride = static_cast<std::size_t>(robustContextValuesPerScale(m, options));
   const std::size_t width = stride * (nr + 1);

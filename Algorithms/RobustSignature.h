@@ -135,7 +135,8 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
 ///                      (computed in double either way)
 /// Output:  the averaging time s / A
 /// Throws std::invalid_argument for m < 1, nr < 0, a diffusionFactor that is not finite and > 0, a
-/// coarseSpacing or handednessWeight that is not finite and ≥ 0, or operators of another mesh;
+/// coarseSpacing or handednessWeight that is not finite and ≥ 0, operators of another vertex count or a triangle
+/// corner outside the vertices (operators built on other triangles of as many vertices are not detected);
 /// std::runtime_error when the factorisation fails; lps::Cancelled when progress returned false.
 template<typename Value>
 double robustContextSignature(const Points& positions, const Triangles& triangles, const RobustOperators& operators,

@@ -1,8 +1,8 @@
 // Robust operators (L, M, A) handed from one filter to the next with the data: vtkLaplacianPyramidSignature
 // attaches the ones it built to its output's information, and vtkContextSignature, fed that output, uses them
 // instead of building them again while the geometry is still the one they were built on (its GeometryKey). The
-// information of a data object is not copied by ShallowCopy or DeepCopy, so only the filter directly downstream
-// sees them, and any filter in between that makes a new data object drops them.
+// information of a data object is not copied by ShallowCopy or DeepCopy, so only filters fed this very output object
+// see them, and any filter in between that makes a new data object drops them.
 #pragma once
 
 #include "RobustSignature.h"

@@ -160,7 +160,8 @@ public:
   /// counts only the fixed cotangents, if any.
   vtkGetMacro(ReusedOperators, bool);
 
-  /// Frees the kept operators; the next run rebuilds them.
+  /// Frees the kept operators; the next run rebuilds them. (Robust mode's L and M also travel with the last output
+  /// until the next run replaces it.)
   void ReleaseOperatorCache();
 
   ///@{

@@ -309,6 +309,11 @@ TEST(RobustSignature, BadInputAndParametersThrowNamingTheProblem)
   EXPECT_THROW(
     robustContextSignature(fewer, sphere.triangles, operators, out.data(), 1, RobustContextOptions(), out.data()),
     std::invalid_argument); // operators of another mesh
+  Triangles outside = sphere.triangles;
+  outside(0, 1) = static_cast<int>(sphere.positions.rows());
+  EXPECT_THROW(
+    robustContextSignature(sphere.positions, outside, operators, out.data(), 1, RobustContextOptions(), out.data()),
+    std::invalid_argument); // a corner past the last vertex
 }
 
 } // namespace

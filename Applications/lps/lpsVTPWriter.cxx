@@ -24,6 +24,7 @@
 #include <vector>
 
 #include <sys/stat.h>
+#include <sys/xattr.h>
 #include <unistd.h>
 
 namespace lps
@@ -246,12 +247,14 @@ private:
   bool Ok = true;
 };
 
-/// Where the bytes go. A regular file of one link that is ours is replaced by a temporary file written beside it,
-/// which takes the name once complete: a failed write leaves the old file whole. The old file is removed just
-/// before the rename, not renamed over: ext4 starts writing the new data back, in the caller's time, when a file
-/// replaces another by rename or by truncation and rewriting. Anything else (a new name, a symlink, a device such as
-/// /dev/null, a file of several links or of another owner, a directory without write permission) is opened and
-/// written in place; lps batch writes its own temporary names and renames them itself.
+/// Where the bytes go. A regular file that is ours alone (one link, our user and group, writable, no set-id bits, no
+/// extended attributes such as ACLs or security labels, which a new file would not inherit) is replaced by a
+/// temporary file written beside it, which takes the name once complete: a write that fails leaves the old file
+/// whole. The old file is removed just before the rename, not renamed over: ext4 starts writing the new data back,
+/// in the caller's time, when a file replaces another by rename or by truncation and rewriting (and so, after a
+/// power loss, the new name may hold nothing, as after truncating in place without that flush). Anything else (a new
+/// name, a symlink, a device such as /dev/null, a file we may not write, a directory we may not write in) is opened
+/// and written in place; lps batch writes its own temporary names and renames them itself.
 class OutputFile
 {
 public:
@@ -263,7 +266,7 @@ public:
   {
     if (!this->Temporary.empty())
     {
-      std::remove(this->Temporary.c_str()); // not committed: the write failed
+      std::remove(this->Temporary.c_str()); // not committed: the write failed, the old file is untouched
     }
   }
   OutputFile(const OutputFile&) = delete;
@@ -272,16 +275,14 @@ public:
   /// The stream to write to, or nullptr (errno says why).
   FILE* open()
   {
-    struct stat existing;
-    const bool exists = ::lstat(this->Path.c_str(), &existing) == 0;
-    if (exists && S_ISREG(existing.st_mode) && existing.st_nlink == 1 && existing.st_uid == ::geteuid())
+    if (this->replaceable())
     {
       std::string name = this->Path + ".lps-XXXXXX";
       const int fd = ::mkstemp(name.data());
       if (fd >= 0)
       {
-        ::fchmod(fd, existing.st_mode & 07777);
-        if (FILE* file = ::fdopen(fd, "wb"))
+        FILE* file = ::fchmod(fd, this->Mode) == 0 ? ::fdopen(fd, "wb") : nullptr;
+        if (file)
         {
           this->Temporary = name;
           return file;
@@ -293,8 +294,8 @@ public:
     return std::fopen(this->Path.c_str(), "wb");
   }
 
-  /// Puts a temporary file in place (after the stream was closed); false with errno set when that failed.
-  bool commit()
+  /// Puts a temporary file in place (after the stream was closed); false with error set when that failed.
+  bool commit(std::string& error)
   {
     if (this->Temporary.empty())
     {
@@ -302,10 +303,15 @@ public:
     }
     if (std::remove(this->Path.c_str()) != 0 && errno != ENOENT)
     {
-      return false;
+      error = std::string("cannot replace the old file: ") + std::strerror(errno);
+      return false; // the old file is still there; the destructor removes the temporary
     }
     if (std::rename(this->Temporary.c_str(), this->Path.c_str()) != 0)
     {
+      // The old file is gone: keep the new one where it is, and say where.
+      error = std::string("cannot rename '") + this->Temporary + "' to it: " + std::strerror(errno) +
+        "; the new file is kept under that name";
+      this->Temporary.clear();
       return false;
     }
     this->Temporary.clear();
@@ -313,8 +319,27 @@ public:
   }
 
 private:
+  bool replaceable()
+  {
+    struct stat existing;
+    if (::lstat(this->Path.c_str(), &existing) != 0 || !S_ISREG(existing.st_mode) || existing.st_nlink != 1 ||
+      existing.st_uid != ::geteuid() || existing.st_gid != ::getegid() ||
+      (existing.st_mode & (S_ISUID | S_ISGID)) != 0 || ::access(this->Path.c_str(), W_OK) != 0)
+    {
+      return false;
+    }
+    const ssize_t attributes = ::listxattr(this->Path.c_str(), nullptr, 0);
+    if (attributes != 0) // some (ACLs, labels), or no way to know
+    {
+      return false;
+    }
+    this->Mode = existing.st_mode & 0777;
+    return true;
+  }
+
   std::string Path;
   std::string Temporary;
+  mode_t Mode = 0;
 };
 
 struct ArrayEntry
@@ -476,9 +501,8 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
     error = std::string("write failed: ") + (encoder.error().empty() ? std::strerror(errno) : encoder.error());
     return FastWrite::Failed;
   }
-  if (!output.commit())
+  if (!output.commit(error))
   {
-    error = std::string("cannot put the written file in place: ") + std::strerror(errno);
     return FastWrite::Failed;
   }
   return FastWrite::Written;

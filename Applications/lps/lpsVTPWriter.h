@@ -4,8 +4,9 @@
 // for a 1M-vertex, 30-level signature. This writer encodes whole blocks with a table and writes them in large
 // chunks. It handles polydata whose arrays are all numeric vtkDataArrays in VTK's standard memory layout; for
 // anything else (string arrays, say) it declines and the caller uses vtkXMLPolyDataWriter. Raw (unencoded)
-// appended data is avoided on purpose: this ParaView 5.11's expat rejects it on reading. An existing regular file is
-// replaced by a file written beside it and renamed into place when complete, so that a failed write leaves it whole.
+// appended data is avoided on purpose: this ParaView 5.11's expat rejects it on reading. An existing regular file of
+// ours is replaced by a file written beside it and renamed into place when complete, so that a failed write leaves
+// it whole (the other formats, and vtkXMLPolyDataWriter where this writer declines, overwrite in place).
 #pragma once
 
 #include <string>

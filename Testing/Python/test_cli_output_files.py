@@ -56,6 +56,14 @@ assert result.returncode == 1 and "lps: error: cannot write" in result.stderr, (
 assert content(out) == before
 assert leftovers() == [], leftovers()
 
+# A file we may not write is not replaced behind its permissions: lps says it cannot write it (root may write
+# anything, so this part runs for other users only).
+if os.geteuid() != 0:
+    os.chmod(out, 0o444)
+    run("signature", bunny, "-o", out, "--quiet", expect="fail")
+    assert content(out) == before and stat.S_IMODE(os.stat(out).st_mode) == 0o444
+    os.chmod(out, 0o640)
+
 # Through a symlink and beside a second hard link: written in place, both names see the new file.
 target = os.path.join(temp, "target.vtp")
 link = os.path.join(temp, "link.vtp")
