@@ -153,6 +153,13 @@ struct SideBySide
   }
 };
 
+/// Scale j's value from the clamped discs D_j and D_{j−1}: with bands, from j = 2, the band between them, whose heat
+/// "areas" grow as j·s, max(0, j D_j − (j−1) D_{j−1}); else the disc D_j.
+inline double scaleValue(bool bands, int j, double disc, double previous)
+{
+  return bands && j > 1 ? std::max(j * disc - (j - 1.0) * previous, 0.0) : disc;
+}
+
 /// Scales 1..nr of the vertices [begin, end) from the coarse steps y_1..y_nr (coarse: one row per aggregate, its
 /// c·nr values y_j(k) at (j−1)·c + k): D_j = max(0, P y_j), P's rows compressed (rowStart, column, weight), written
 /// as HeatAverages::scales writes them (bands from j = 2 when bands is set). disc: room for c·nr values.
@@ -180,24 +187,11 @@ LPS_VECTORISED void prolongScales(const int* rowStart, const int* column, const 
     for (int j = 1; j <= nr; ++j)
     {
       const double* current = disc + static_cast<std::ptrdiff_t>(j - 1) * c;
+      const double* previous = j > 1 ? current - c : current; // D_{j−1}, clamped as the exact path clamps it
       Value* out = context + i * width + static_cast<std::size_t>(j) * stride + offset;
-      if (bands && j > 1)
+      for (int k = 0; k < c; ++k)
       {
-        // Band j between the discs D_{j−1} and D_j, whose heat "areas" grow as j·s; the previous disc clamped as
-        // the exact path clamps it.
-        const double* previous = current - c;
-        for (int k = 0; k < c; ++k)
-        {
-          const double band = j * std::max(current[k], 0.0) - (j - 1.0) * std::max(previous[k], 0.0);
-          out[k] = static_cast<Value>(std::max(band, 0.0));
-        }
-      }
-      else
-      {
-        for (int k = 0; k < c; ++k)
-        {
-          out[k] = static_cast<Value>(std::max(current[k], 0.0));
-        }
+        out[k] = static_cast<Value>(scaleValue(bands, j, std::max(current[k], 0.0), std::max(previous[k], 0.0)));
       }
     }
   }
@@ -255,7 +249,7 @@ public:
   void scales(const SideBySide& u, int nr, bool bands, Value* context, std::size_t width, std::size_t stride,
     std::size_t offset, const ProgressCallback& progress) const
   {
-    const std::size_t n = this->Operators.vertexCount;
+    const std::size_t n = this->Operators.vertexCount();
     const Eigen::Index c = u.cols();
     this->Run(n, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
@@ -270,12 +264,6 @@ public:
     {
       return;
     }
-    auto write = [&](std::size_t i, int j, Eigen::Index k, double disc, double previous) {
-      const bool band = bands && j > 1;
-      // Band j between the discs D_{j−1} and D_j, whose heat "areas" grow as j·s: (j D_j − (j−1) D_{j−1}).
-      context[i * width + static_cast<std::size_t>(j) * stride + offset + k] =
-        static_cast<Value>(band ? std::max(j * disc - (j - 1.0) * previous, 0.0) : disc);
-    };
     if (this->Coarse)
     {
       this->coarseScales(u, nr, bands, context, width, stride, offset, progress);
@@ -293,7 +281,8 @@ public:
             // An obtuse triangle's negative cotangent can undershoot 0 by rounding-sized amounts; χ² needs ≥ 0.
             const Eigen::Index v = static_cast<Eigen::Index>(i);
             next(v, k) = std::max(next(v, k), 0.0);
-            write(i, j, k, next(v, k), current(v, k));
+            context[i * width + static_cast<std::size_t>(j) * stride + offset + static_cast<std::size_t>(k)] =
+              static_cast<Value>(scaleValue(bands, j, next(v, k), current(v, k)));
           }
         }
       });
@@ -364,7 +353,7 @@ private:
     {
       throw std::logic_error("the coarse space's prolongation is not compressed");
     }
-    this->Run(this->Operators.vertexCount, [&](std::size_t begin, std::size_t end) {
+    this->Run(this->Operators.vertexCount(), [&](std::size_t begin, std::size_t end) {
       std::vector<double> disc(static_cast<std::size_t>(columns));
       prolongScales(P.outerIndexPtr(), P.innerIndexPtr(), P.valuePtr(), storage.data(), static_cast<int>(c), nr, bands,
         context, width, stride, offset, begin, end, disc.data());
@@ -415,7 +404,6 @@ RobustOperators buildRobustOperators(
     throw std::invalid_argument("the mesh has NaN or infinite point coordinates");
   }
   RobustOperators operators;
-  operators.vertexCount = static_cast<std::size_t>(positions.rows());
   operators.L = cotangentStiffness(positions, triangles, parallelFor);
   operators.mass = lumpedMass(positions, triangles);
   operators.area = operators.mass.sum();
@@ -458,7 +446,7 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
       "the solver tolerance must be in [0, 1) (0: direct), got " + std::to_string(options.solverTolerance));
   }
   const std::size_t n = static_cast<std::size_t>(positions.rows());
-  if (operators.vertexCount != n || static_cast<std::size_t>(operators.L.rows()) != n)
+  if (operators.vertexCount() != n)
   {
     throw std::invalid_argument("the robust operators belong to another mesh");
   }
@@ -573,8 +561,8 @@ double robustContextSignature(const Points& positions, const Triangles& triangle
     throw std::invalid_argument(
       "the handedness weight must be a finite number >= 0, got " + std::to_string(options.handednessWeight));
   }
-  const std::size_t n = operators.vertexCount;
-  if (static_cast<std::size_t>(positions.rows()) != n || static_cast<std::size_t>(operators.L.rows()) != n)
+  const std::size_t n = operators.vertexCount();
+  if (static_cast<std::size_t>(positions.rows()) != n)
   {
     throw std::invalid_argument("the robust operators belong to another mesh");
   }

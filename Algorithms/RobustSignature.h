@@ -81,11 +81,13 @@ inline int robustContextValuesPerScale(int m, const RobustContextOptions& option
 /// What the robust signature and context need of the mesh: built once, reused by both.
 struct RobustOperators
 {
-  std::size_t vertexCount = 0;
   double area = 0.0;             ///< A, the total area of the non-degenerate triangles
   Eigen::SparseMatrix<double> L; ///< cotangent stiffness
   Eigen::VectorXd mass;          ///< lumped mass; vertices without area get 1 and no stiffness, so they stay put
   std::size_t masslessVertices = 0;
+
+  /// n, the vertices L and M were built on.
+  std::size_t vertexCount() const { return static_cast<std::size_t>(this->mass.size()); }
 };
 
 /// Builds L, M and A on the input positions.

@@ -107,6 +107,8 @@ struct Block
   std::uint64_t encodedLength() const { return 4 * ((8 + this->bytes + 2) / 3); }
 };
 
+constexpr char Alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
 class Base64File
 {
 public:
@@ -176,11 +178,10 @@ private:
   static const std::array<std::array<char, 2>, 4096>& pairs()
   {
     static const std::array<std::array<char, 2>, 4096> table = [] {
-      static const char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
       std::array<std::array<char, 2>, 4096> t{};
       for (int v = 0; v < 4096; ++v)
       {
-        t[v] = { alphabet[v >> 6], alphabet[v & 63] };
+        t[v] = { Alphabet[v >> 6], Alphabet[v & 63] };
       }
       return t;
     }();
@@ -190,7 +191,7 @@ private:
   /// Encodes bytes; only the last call of a block may end with a partial triple (padded with '=').
   void encode(const unsigned char* in, std::uint64_t count, bool last)
   {
-    static const char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const char* alphabet = Alphabet;
     const std::array<std::array<char, 2>, 4096>& pair = pairs();
     std::uint64_t i = 0;
     while (i + 3 <= count)

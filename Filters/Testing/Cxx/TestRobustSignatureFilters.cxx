@@ -20,16 +20,25 @@
 namespace
 {
 
+/// The robust signature of mesh and, fed its output, the robust context: both filters, the context updated.
+struct RobustPipeline
+{
+  vtkSmartPointer<vtkLaplacianPyramidSignature> signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  vtkSmartPointer<vtkContextSignature> context = vtkSmartPointer<vtkContextSignature>::New();
+
+  explicit RobustPipeline(vtkPolyData* mesh)
+  {
+    this->signature->RobustOn();
+    this->signature->SetInputData(mesh);
+    this->context->RobustOn();
+    this->context->SetInputConnection(this->signature->GetOutputPort());
+    this->context->Update();
+  }
+};
+
 vtkSmartPointer<vtkPolyData> robustContextOf(vtkPolyData* mesh)
 {
-  auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
-  signature->RobustOn();
-  signature->SetInputData(mesh);
-  auto context = vtkSmartPointer<vtkContextSignature>::New();
-  context->RobustOn();
-  context->SetInputConnection(signature->GetOutputPort());
-  context->Update();
-  return context->GetOutput();
+  return RobustPipeline(mesh).context->GetOutput();
 }
 
 TEST(RobustSignatureFilters, ArraysKeepTheirNamesAndFieldDataRecordsTheScales)
@@ -106,13 +115,9 @@ TEST(RobustSignatureFilters, TwoResolutionsOfASphereGiveTheSameValues)
 TEST(RobustSignatureFilters, TheContextUsesTheSignaturesOperatorsWhileTheGeometryIsTheirs)
 {
   vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
-  auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
-  signature->RobustOn();
-  signature->SetInputData(bunny);
-  auto context = vtkSmartPointer<vtkContextSignature>::New();
-  context->RobustOn();
-  context->SetInputConnection(signature->GetOutputPort());
-  context->Update();
+  const RobustPipeline pipeline(bunny);
+  vtkLaplacianPyramidSignature* signature = pipeline.signature;
+  vtkContextSignature* context = pipeline.context;
   EXPECT_FALSE(signature->GetReusedOperators()); // built on the first run
   EXPECT_TRUE(context->GetReusedRobustOperators());
   auto handedOver =
