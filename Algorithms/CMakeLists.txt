@@ -1,5 +1,6 @@
 # The algorithms in plain C++17 + Eigen (namespace lps): no VTK types, unit-tested on their own.
 add_library(LaplacianPyramidCore STATIC
+  Base64.cxx
   BlockedLdltSolve.cxx
   BoxUnion.cxx
   ChebyshevHeatLadder.cxx
@@ -27,14 +28,16 @@ add_library(LaplacianPyramidCore STATIC
   SegmentBoundaries.cxx
   SegmentationMetrics.cxx
   SpectralSignatures.cxx
-  ViewSphere.cxx)
+  ViewSphere.cxx
+  WorkerPool.cxx)
 add_library(LaplacianPyramid::Core ALIAS LaplacianPyramidCore)
 target_include_directories(LaplacianPyramidCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/LaplacianPyramid/Core>")
 find_package(Spectra 1.0 REQUIRED) # header-only; Debian libspectra-dev
 # Spectra is used in the .cpp files only: users of the installed library need not have it.
-target_link_libraries(LaplacianPyramidCore PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:Spectra::Spectra>)
+find_package(Threads REQUIRED)
+target_link_libraries(LaplacianPyramidCore PUBLIC Eigen3::Eigen Threads::Threads PRIVATE $<BUILD_INTERFACE:Spectra::Spectra>)
 target_compile_features(LaplacianPyramidCore PUBLIC cxx_std_17)
 set_target_properties(LaplacianPyramidCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(LaplacianPyramidCore PRIVATE

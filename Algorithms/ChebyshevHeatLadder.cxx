@@ -50,9 +50,10 @@ void chebyshevTerm(const int* start, const int* inner, const double* value, cons
 
 /// levels(r, k) += Σ_s weights(s, k) terms(r, s), s in order, for the rows r in [first, last) of levels (values×m)
 /// and terms (values×b), weights b×m, all column-major: each sum in the order of adding the terms one at a time.
+/// fresh: levels holds nothing yet (its memory is untouched) and each sum starts from 0.0, as if it had been zeroed.
 LPS_VECTORISED
 void accumulateTerms(double* __restrict levels, const double* __restrict terms, const double* __restrict weights,
-  std::ptrdiff_t values, int b, int m, std::ptrdiff_t first, std::ptrdiff_t last)
+  std::ptrdiff_t values, int b, int m, std::ptrdiff_t first, std::ptrdiff_t last, bool fresh)
 {
   constexpr std::ptrdiff_t Chunk = 256; // rows whose b terms stay in the L1/L2 cache while every level takes them
   for (std::ptrdiff_t r0 = first; r0 < last; r0 += Chunk)
@@ -62,24 +63,33 @@ void accumulateTerms(double* __restrict levels, const double* __restrict terms, 
     {
       double* __restrict out = levels + k * values;
       const double* w = weights + static_cast<std::ptrdiff_t>(k) * b;
+      bool start = fresh; // this pass starts the sums from 0.0 (0.0 + x, not x: the sign of a zero x is kept alike)
       int s = 0;
-      for (; s + 4 <= b; s += 4) // four terms per pass over the rows, each added in turn
+      for (; s + 4 <= b; s += 4, start = false) // four terms per pass over the rows, each added in turn
       {
         const double* t0 = terms + s * values;
         const double* t1 = t0 + values;
         const double* t2 = t1 + values;
         const double* t3 = t2 + values;
+        if (start)
+        {
+          for (std::ptrdiff_t r = r0; r < r1; ++r)
+          {
+            out[r] = (((0.0 + w[s] * t0[r]) + w[s + 1] * t1[r]) + w[s + 2] * t2[r]) + w[s + 3] * t3[r];
+          }
+          continue;
+        }
         for (std::ptrdiff_t r = r0; r < r1; ++r)
         {
           out[r] = (((out[r] + w[s] * t0[r]) + w[s + 1] * t1[r]) + w[s + 2] * t2[r]) + w[s + 3] * t3[r];
         }
       }
-      for (; s < b; ++s)
+      for (; s < b; ++s, start = false)
       {
         const double* t = terms + s * values;
         for (std::ptrdiff_t r = r0; r < r1; ++r)
         {
-          out[r] += w[s] * t[r];
+          out[r] = (start ? 0.0 : out[r]) + w[s] * t[r];
         }
       }
     }
@@ -177,7 +187,7 @@ double elementSpectralBound(const Points& positions, const Triangles& triangles)
 
 ChebyshevLadderResult chebyshevHeatLadder(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& mass,
   const std::vector<double>& times, const Eigen::MatrixXd& positions, double spectralBound, double tolerance,
-  int maxDegree, LargeVector<double>& steps, const ParallelFor& parallelFor)
+  int maxDegree, LargeBuffer<double>& steps, const ParallelFor& parallelFor)
 {
   const Eigen::Index n = L.rows();
   if (L.cols() != n || mass.size() != n || positions.rows() != n || positions.cols() != 3)
@@ -220,7 +230,7 @@ ChebyshevLadderResult chebyshevHeatLadder(const Eigen::SparseMatrix<double>& L, 
     return result;
   }
   const int m = static_cast<int>(times.size());
-  steps.assign(static_cast<std::size_t>(n) * 3 * m, 0.0);
+  steps = LargeBuffer<double>(static_cast<std::size_t>(n) * 3 * m); // the first block's pass writes it
   const double scale = 2.0 / result.spectralBound;
   Eigen::VectorXd rowScale(n); // 2/λ̂ M⁻¹, row by row
   for (Eigen::Index i = 0; i < n; ++i)
@@ -234,7 +244,7 @@ ChebyshevLadderResult chebyshevHeatLadder(const Eigen::SparseMatrix<double>& L, 
   // of terms, not per term (that pass, not the sparse product, bounded the speed).
   constexpr int TermsPerBlock = 16;
   const Eigen::Index values = 3 * n;
-  LargeVector<double> block(static_cast<std::size_t>(TermsPerBlock) * static_cast<std::size_t>(values));
+  LargeBuffer<double> block(static_cast<std::size_t>(TermsPerBlock) * static_cast<std::size_t>(values));
   auto slot = [&](int j) { return block.data() + static_cast<std::size_t>(j % TermsPerBlock) * values; };
   // Term j on rows [begin, end): T_1 = A T_0, T_j = 2 A T_{j−1} − T_{j−2}, A = 2/λ̂ M⁻¹L − I.
   auto advance = [&](int j, std::size_t begin, std::size_t end) {
@@ -246,7 +256,7 @@ ChebyshevLadderResult chebyshevHeatLadder(const Eigen::SparseMatrix<double>& L, 
     const Eigen::MatrixXd weights = coefficients.middleRows(blockStart, blockTerms); // b×m, column-major
     parallelFor(rows, [&](std::size_t begin, std::size_t end) {
       accumulateTerms(steps.data(), block.data(), weights.data(), values, blockTerms, m,
-        3 * static_cast<std::ptrdiff_t>(begin), 3 * static_cast<std::ptrdiff_t>(end));
+        3 * static_cast<std::ptrdiff_t>(begin), 3 * static_cast<std::ptrdiff_t>(end), blockStart == 0);
     });
     blockStart += blockTerms;
   };

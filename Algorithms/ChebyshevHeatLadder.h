@@ -58,6 +58,6 @@ double elementSpectralBound(const Points& positions, const Triangles& triangles)
 /// Output:  ChebyshevLadderResult
 ChebyshevLadderResult chebyshevHeatLadder(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXd& mass,
   const std::vector<double>& times, const Eigen::MatrixXd& positions, double spectralBound, double tolerance,
-  int maxDegree, LargeVector<double>& steps, const ParallelFor& parallelFor = serialFor);
+  int maxDegree, LargeBuffer<double>& steps, const ParallelFor& parallelFor = serialFor);
 
 } // namespace lps

@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #if defined(__linux__)
@@ -77,5 +79,60 @@ struct LargePageAllocator
 /// std::vector whose storage comes from LargePageAllocator.
 template<typename T>
 using LargeVector = std::vector<T, LargePageAllocator<T>>;
+
+/// Storage of `size` values from LargePageAllocator, left uninitialised: for buffers whose every value is written
+/// before it is read, so that their pages are first touched (the cost, above) where they are first written, by every
+/// thread of a parallel loop, not by one thread zeroing them all.
+template<typename T>
+class LargeBuffer
+{
+  static_assert(std::is_trivially_default_constructible<T>::value && std::is_trivially_destructible<T>::value,
+    "LargeBuffer holds plain values");
+
+public:
+  LargeBuffer() = default;
+  explicit LargeBuffer(std::size_t size)
+    : Data(size > 0 ? LargePageAllocator<T>().allocate(size) : nullptr)
+    , Size(size)
+  {
+  }
+  ~LargeBuffer() { this->release(); }
+  LargeBuffer(LargeBuffer&& other) noexcept
+    : Data(std::exchange(other.Data, nullptr))
+    , Size(std::exchange(other.Size, 0))
+  {
+  }
+  LargeBuffer& operator=(LargeBuffer&& other) noexcept
+  {
+    if (this != &other)
+    {
+      this->release();
+      this->Data = std::exchange(other.Data, nullptr);
+      this->Size = std::exchange(other.Size, 0);
+    }
+    return *this;
+  }
+  LargeBuffer(const LargeBuffer&) = delete;
+  LargeBuffer& operator=(const LargeBuffer&) = delete;
+
+  T* data() { return this->Data; }
+  const T* data() const { return this->Data; }
+  std::size_t size() const { return this->Size; }
+  bool empty() const { return this->Size == 0; }
+  T& operator[](std::size_t i) { return this->Data[i]; }
+  const T& operator[](std::size_t i) const { return this->Data[i]; }
+
+private:
+  void release()
+  {
+    if (this->Data)
+    {
+      LargePageAllocator<T>().deallocate(this->Data, this->Size);
+    }
+  }
+
+  T* Data = nullptr;
+  std::size_t Size = 0;
+};
 
 } // namespace lps

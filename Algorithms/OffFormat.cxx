@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <sstream>
 #include <string_view>
@@ -139,70 +140,12 @@ bool parseKeyword(std::string_view word, Header& header)
   return true;
 }
 
-} // namespace
-
-OffMesh parseOff(std::istream& in)
+/// The vertex lines after the header: coordinates (and colours) into mesh.
+void parseVertices(LineReader reader, const Header& header, std::int64_t vertexCount, OffMesh& mesh)
 {
-  std::ostringstream all;
-  all << in.rdbuf();
-  return parseOff(std::string_view(all.str()));
-}
-
-OffMesh parseOff(std::string_view text)
-{
-  const std::uint64_t size = text.size();
-  LineReader reader(text);
   std::string_view line;
   std::vector<std::string_view> tokens;
-  if (!reader.next(line))
-  {
-    throw OffFormatError("OFF file is empty");
-  }
-  splitTokens(line, tokens);
-  Header header;
-  std::size_t countsAt = 0;
-  if (parseKeyword(tokens[0], header))
-  {
-    countsAt = 1;
-  }
-  else if (std::int64_t probe; !parseNumber(tokens[0], probe))
-  {
-    reader.fail(
-      "expected the OFF header keyword or the vertex and face counts, found '" + printableBytes(tokens[0]) + "'");
-  }
-  if (countsAt == tokens.size())
-  {
-    if (!reader.next(line))
-    {
-      reader.fail("the file ends before the vertex and face counts");
-    }
-    splitTokens(line, tokens);
-    countsAt = 0;
-  }
-  std::int64_t vertexCount = 0;
-  std::int64_t faceCount = 0;
-  if (tokens.size() < countsAt + 2 || !parseNumber(tokens[countsAt], vertexCount) ||
-    !parseNumber(tokens[countsAt + 1], faceCount))
-  {
-    reader.fail("expected the counts 'vertices faces [edges]'");
-  }
-  constexpr std::int64_t maxCount = std::numeric_limits<std::int32_t>::max();
-  if (vertexCount < 0 || faceCount < 0 || vertexCount > maxCount || faceCount > maxCount)
-  {
-    reader.fail("the counts " + std::to_string(vertexCount) + " vertices, " + std::to_string(faceCount) +
-      " faces are negative or exceed 2^31-1");
-  }
-  // Each vertex line takes at least 6 bytes ("0 0 0\n"), each face line at least 8 ("3 0 1 2\n").
-  if (static_cast<std::uint64_t>(vertexCount) * 6 + static_cast<std::uint64_t>(faceCount) * 8 > size)
-  {
-    reader.fail("the header declares " + std::to_string(vertexCount) + " vertices and " + std::to_string(faceCount) +
-      " faces, more than a file of " + std::to_string(size) + " bytes can hold");
-  }
-
-  // The counts passed the size check, so reserving for them is bounded by the text's size.
   const std::size_t vertexReserve = static_cast<std::size_t>(vertexCount);
-  const std::size_t faceReserve = static_cast<std::size_t>(faceCount);
-  OffMesh mesh;
   mesh.points.reserve(3 * vertexReserve);
   const std::size_t skipped = (header.normal ? 3 : 0);
   for (std::int64_t v = 0; v < vertexCount; ++v)
@@ -253,7 +196,22 @@ OffMesh parseOff(std::string_view text)
       }
     }
   }
+}
 
+/// The face lines after the vertex lines: corners (and colours when every face has the same count) into mesh.
+void parseFaces(LineReader reader, std::int64_t vertexCount, std::int64_t faceCount, OffMesh& mesh)
+{
+  std::string_view line;
+  std::vector<std::string_view> tokens;
+  for (std::int64_t v = 0; v < vertexCount; ++v)
+  {
+    if (!reader.next(line))
+    {
+      reader.fail(
+        "the file ends after " + std::to_string(v) + " of " + std::to_string(vertexCount) + " vertices (truncated?)");
+    }
+  }
+  const std::size_t faceReserve = static_cast<std::size_t>(faceCount);
   mesh.faceOffsets.reserve(faceReserve + 1);
   mesh.faceOffsets.push_back(0);
   mesh.faceIndices.reserve(3 * faceReserve);
@@ -318,6 +276,100 @@ OffMesh parseOff(std::string_view text)
   else
   {
     mesh.faceColorComponents = 0;
+  }
+}
+
+} // namespace
+
+OffMesh parseOff(std::istream& in, const ParallelFor& parallelFor)
+{
+  std::ostringstream all;
+  all << in.rdbuf();
+  return parseOff(std::string_view(all.str()), parallelFor);
+}
+
+OffMesh parseOff(std::string_view text, const ParallelFor& parallelFor)
+{
+  const std::uint64_t size = text.size();
+  LineReader reader(text);
+  std::string_view line;
+  std::vector<std::string_view> tokens;
+  if (!reader.next(line))
+  {
+    throw OffFormatError("OFF file is empty");
+  }
+  splitTokens(line, tokens);
+  Header header;
+  std::size_t countsAt = 0;
+  if (parseKeyword(tokens[0], header))
+  {
+    countsAt = 1;
+  }
+  else if (std::int64_t probe; !parseNumber(tokens[0], probe))
+  {
+    reader.fail(
+      "expected the OFF header keyword or the vertex and face counts, found '" + printableBytes(tokens[0]) + "'");
+  }
+  if (countsAt == tokens.size())
+  {
+    if (!reader.next(line))
+    {
+      reader.fail("the file ends before the vertex and face counts");
+    }
+    splitTokens(line, tokens);
+    countsAt = 0;
+  }
+  std::int64_t vertexCount = 0;
+  std::int64_t faceCount = 0;
+  if (tokens.size() < countsAt + 2 || !parseNumber(tokens[countsAt], vertexCount) ||
+    !parseNumber(tokens[countsAt + 1], faceCount))
+  {
+    reader.fail("expected the counts 'vertices faces [edges]'");
+  }
+  constexpr std::int64_t maxCount = std::numeric_limits<std::int32_t>::max();
+  if (vertexCount < 0 || faceCount < 0 || vertexCount > maxCount || faceCount > maxCount)
+  {
+    reader.fail("the counts " + std::to_string(vertexCount) + " vertices, " + std::to_string(faceCount) +
+      " faces are negative or exceed 2^31-1");
+  }
+  // Each vertex line takes at least 6 bytes ("0 0 0\n"), each face line at least 8 ("3 0 1 2\n").
+  if (static_cast<std::uint64_t>(vertexCount) * 6 + static_cast<std::uint64_t>(faceCount) * 8 > size)
+  {
+    reader.fail("the header declares " + std::to_string(vertexCount) + " vertices and " + std::to_string(faceCount) +
+      " faces, more than a file of " + std::to_string(size) + " bytes can hold");
+  }
+
+  // The counts passed the size check, so reserving for them is bounded by the text's size. The vertex and the face
+  // lines are parsed side by side (the faces' reader skips the vertex lines first); a vertex error is the one
+  // reported when both sections have one, as reading in order would.
+  OffMesh mesh;
+  std::exception_ptr failed[2];
+  parallelFor(2, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t section = begin; section < end; ++section)
+    {
+      try
+      {
+        if (section == 0)
+        {
+          parseVertices(reader, header, vertexCount, mesh);
+        }
+        else
+        {
+          parseFaces(reader, vertexCount, faceCount, mesh);
+        }
+      }
+      catch (...)
+      {
+        failed[section] = std::current_exception();
+      }
+    }
+  });
+  for (const std::exception_ptr& failure : failed)
+  {
+    if (failure)
+    {
+      std::rethrow_exception(failure);
+    }
   }
   return mesh;
 }

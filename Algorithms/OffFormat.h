@@ -7,6 +7,8 @@
 // numbers, truncated files, faces with < 3 corners or out-of-range indices.
 #pragma once
 
+#include "Types.h"
+
 #include <cstdint>
 #include <istream>
 #include <stdexcept>
@@ -36,10 +38,10 @@ struct OffFormatError : std::runtime_error
 
 /// Parses OFF text held in memory (e.g. a memory-mapped file). Declared counts that the text's size could not hold
 /// are rejected before anything is allocated, so a file that lies about its counts cannot make the parser
-/// allocate more than its own size allows.
-OffMesh parseOff(std::string_view text);
+/// allocate more than its own size allows. The vertex and the face lines may be parsed side by side on parallelFor.
+OffMesh parseOff(std::string_view text, const ParallelFor& parallelFor = serialFor);
 
 /// Parses an OFF stream (read whole, then parsed as text).
-OffMesh parseOff(std::istream& in);
+OffMesh parseOff(std::istream& in, const ParallelFor& parallelFor = serialFor);
 
 } // namespace lps

@@ -467,7 +467,7 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
   const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
   // Every level's step from one Chebyshev expansion when its degree is moderate, else one factorisation per rung.
   std::vector<double> times;
-  LargeVector<double> steps;
+  LargeBuffer<double> steps;
   for (int k = 0; k < m; ++k)
   {
     times.push_back(levelTime(options, k, m) * operators.area);

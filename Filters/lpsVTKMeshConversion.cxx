@@ -2,6 +2,7 @@
 
 #include "LargePageAllocator.h"
 #include "PolygonTriangulation.h"
+#include "WorkerPool.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
@@ -13,14 +14,78 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
+#include <vtkVersionMacros.h>
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
+#include <mutex>
 
 namespace lps
 {
 namespace adapters
 {
+namespace
+{
+/// Double coordinates: copied as they are (Points is row-major x y z, as a vtkDoubleArray's tuples), on the SMP
+/// threads (the copy's cost is the first touch of its pages). False for other point types.
+bool copyDoublePositions(vtkPolyData* input, Points& positions)
+{
+  vtkDoubleArray* coordinates = vtkDoubleArray::FastDownCast(input->GetPoints()->GetData());
+  if (!coordinates || coordinates->GetNumberOfComponents() != 3)
+  {
+    return false;
+  }
+  static_assert(Points::IsRowMajor, "positions are copied tuple by tuple");
+  const double* from = coordinates->GetPointer(0);
+  double* to = positions.data();
+  smpParallelFor()(static_cast<std::size_t>(positions.rows()),
+    [&](std::size_t begin, std::size_t end) { std::copy(from + 3 * begin, from + 3 * end, to + 3 * begin); });
+  return true;
+}
+
+/// Triangles alone (no larger polygon, no strip): their corners copied on the SMP threads. False when the mesh has
+/// other cells or a corner outside [0, n), which the general path handles and reports.
+bool copyTriangles(vtkPolyData* input, vtkIdType n, TriangleMeshView& mesh)
+{
+  vtkCellArray* polys = input->GetPolys();
+  vtkCellArray* strips = input->GetStrips();
+  if (!polys || polys->GetNumberOfCells() == 0 || (strips && strips->GetNumberOfCells() > 0) ||
+    polys->IsHomogeneous() != 3)
+  {
+    return false;
+  }
+  const vtkIdType count = polys->GetNumberOfCells();
+  mesh.triangles.resize(count, 3);
+  std::int32_t* to = mesh.triangles.data();
+  bool outside = false;
+  std::mutex found;
+  auto copy = [&](const auto* ids) {
+    smpParallelFor()(static_cast<std::size_t>(count), [&](std::size_t begin, std::size_t end) {
+      bool bad = false;
+      for (std::size_t k = 3 * begin; k < 3 * end; ++k)
+      {
+        bad = bad || ids[k] < 0 || ids[k] >= n;
+        to[k] = static_cast<std::int32_t>(ids[k]);
+      }
+      if (bad)
+      {
+        std::lock_guard<std::mutex> lock(found);
+        outside = true;
+      }
+    });
+  };
+  if (polys->IsStorage64Bit())
+  {
+    copy(polys->GetConnectivityArray64()->GetPointer(0));
+  }
+  else
+  {
+    copy(polys->GetConnectivityArray32()->GetPointer(0));
+  }
+  return !outside;
+}
+} // namespace
 
 TriangleMeshView toTriangleMesh(vtkPolyData* input)
 {
@@ -31,7 +96,7 @@ TriangleMeshView toTriangleMesh(vtkPolyData* input)
     throw std::invalid_argument("the mesh has more than 2^31-1 points");
   }
   mesh.positions.resize(n, 3);
-  if (n > 0)
+  if (n > 0 && !copyDoublePositions(input, mesh.positions))
   {
     const auto range = vtk::DataArrayTupleRange<3>(input->GetPoints()->GetData());
     vtkIdType i = 0;
@@ -44,6 +109,11 @@ TriangleMeshView toTriangleMesh(vtkPolyData* input)
     }
   }
 
+  mesh.skippedLinesAndVertices = input->GetNumberOfLines() + input->GetNumberOfVerts();
+  if (copyTriangles(input, n, mesh))
+  {
+    return mesh;
+  }
   std::vector<std::int64_t> offsets{ 0 };
   std::vector<std::int64_t> connectivity;
   vtkCellArray* polys = input->GetPolys();
@@ -88,7 +158,6 @@ TriangleMeshView toTriangleMesh(vtkPolyData* input)
     }
   }
   mesh.triangles = fanTriangulate(offsets, connectivity);
-  mesh.skippedLinesAndVertices = input->GetNumberOfLines() + input->GetNumberOfVerts();
   return mesh;
 }
 
@@ -182,6 +251,17 @@ GeometryKey::GeometryKey(vtkPolyData* input)
 ParallelFor smpParallelFor()
 {
   return [](std::size_t n, const RangeBody& body) {
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 3, 0)
+    // VTK 9.2's STDThread backend starts and joins its threads in every For; the robust signature runs hundreds of
+    // millisecond loops, and a pool cut its 100k-vertex run by 0.2 s (Documentation/robustness.md, "Speed"). Same
+    // chunks and the same serial fallback inside a parallel scope, so results do not change.
+    if (std::strcmp(vtkSMPTools::GetBackend(), "STDThread") == 0 &&
+      !(vtkSMPTools::IsParallelScope() && !vtkSMPTools::GetNestedParallelism()))
+    {
+      sharedWorkerPool(vtkSMPTools::GetEstimatedNumberOfThreads())->run(n, body);
+      return;
+    }
+#endif
     vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&body](vtkIdType begin, vtkIdType end) {
       body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
     });

@@ -1,6 +1,7 @@
 #include "vtkOFFMeshReader.h"
 
 #include "OffFormat.h"
+#include "lpsVTKMeshConversion.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -158,7 +159,7 @@ int vtkOFFMeshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkIn
   lps::OffMesh mesh;
   try
   {
-    mesh = lps::parseOff(file.text());
+    mesh = lps::parseOff(file.text(), lps::adapters::smpParallelFor());
   }
   catch (const std::exception& e)
   {

@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 add_executable(lpsCoreTests
   SyntheticMeshes.cxx
+  TestBase64.cxx
   TestBlockedLdltSolve.cxx
   TestBoxUnion.cxx
   TestChebyshevHeatLadder.cxx
@@ -27,7 +28,8 @@ add_executable(lpsCoreTests
   TestSegmentBoundaries.cxx
   TestSegmentationMetrics.cxx
   TestSpectralSignatures.cxx
-  TestViewSphere.cxx)
+  TestViewSphere.cxx
+  TestWorkerPool.cxx)
 find_package(Threads REQUIRED)
 target_link_libraries(lpsCoreTests PRIVATE LaplacianPyramid::Core GTest::gtest_main Threads::Threads)
 target_compile_definitions(lpsCoreTests PRIVATE LPS_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions"

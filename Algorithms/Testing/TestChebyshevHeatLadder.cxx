@@ -45,7 +45,7 @@ TEST(ChebyshevHeatLadder, StepsMatchTheFactorisedLadder)
   const Eigen::VectorXd mass = lumpedMass(mesh.positions, mesh.triangles);
   const double area = mass.sum();
   const std::vector<double> times(8, 2e-3 * area); // 8 levels of one step each
-  LargeVector<double> steps;
+  LargeBuffer<double> steps;
   const ChebyshevLadderResult result = chebyshevHeatLadder(
     L, mass, times, mesh.positions, elementSpectralBound(mesh.positions, mesh.triangles), 1e-9, 400, steps);
   ASSERT_TRUE(result.done);
@@ -123,7 +123,7 @@ TEST(ChebyshevHeatLadder, ASliverLeavesTheLadderToTheFactorisation)
   mesh.positions.row(40) << 4.5, 3.0 + 1e-7, 0.0;
   const SparseMatrix L = cotangentStiffness(mesh.positions, mesh.triangles);
   const Eigen::VectorXd mass = lumpedMass(mesh.positions, mesh.triangles);
-  LargeVector<double> steps;
+  LargeBuffer<double> steps;
   const ChebyshevLadderResult result = chebyshevHeatLadder(L, mass, std::vector<double>(4, 1e-2 * mass.sum()),
     mesh.positions, elementSpectralBound(mesh.positions, mesh.triangles), 1e-7, 200, steps);
   EXPECT_FALSE(result.done);

@@ -1,4 +1,5 @@
 #include "OffFormat.h"
+#include "WorkerPool.h"
 
 #include <gtest/gtest.h>
 
@@ -17,11 +18,11 @@ OffMesh parse(const std::string& text)
   return parseOff(in);
 }
 
-std::string errorOf(const std::string& text)
+std::string errorOf(const std::string& text, const ParallelFor& parallelFor = serialFor)
 {
   try
   {
-    parse(text);
+    parseOff(std::string_view(text), parallelFor);
   }
   catch (const OffFormatError& e)
   {
@@ -91,6 +92,34 @@ TEST(OffFormat, RejectsTruncatedAndLyingFiles)
   EXPECT_NE(errorOf("4OFF\n3 1 0\n").find("not supported"), std::string::npos);
   EXPECT_NE(errorOf("PLY\n3 1 0\n").find("header keyword"), std::string::npos);
   EXPECT_NE(errorOf("\x7f\x45\x4c\x46\x02\x01\x01\n").find("header keyword"), std::string::npos);
+}
+
+TEST(OffFormat, SectionsParsedSideBySideGiveTheSerialMeshAndTheFirstErrorInFileOrder)
+{
+  const ParallelFor pooled = [](std::size_t n, const RangeBody& body) { sharedWorkerPool(2)->run(n, body); };
+  for (const std::string text : { std::string(Square),
+         std::string("COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n"
+                     "0 1 0 0 0 255 255\n3 0 1 2 0.5 0.5 0.5\n") })
+  {
+    const OffMesh serial = parseOff(std::string_view(text));
+    const OffMesh sideBySide = parseOff(std::string_view(text), pooled);
+    EXPECT_EQ(sideBySide.points, serial.points);
+    EXPECT_EQ(sideBySide.faceOffsets, serial.faceOffsets);
+    EXPECT_EQ(sideBySide.faceIndices, serial.faceIndices);
+    EXPECT_EQ(sideBySide.vertexColors, serial.vertexColors);
+    EXPECT_EQ(sideBySide.faceColors, serial.faceColors);
+  }
+  // A bad vertex (line 5) and a bad face (line 7): the vertex's error, on both runners; the face's alone otherwise.
+  const std::string both = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 y 0\n# faces\n3 0 1 9\n";
+  const std::string face = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n# faces\n3 0 1 9\n";
+  for (const ParallelFor& runner : { ParallelFor(serialFor), pooled })
+  {
+    EXPECT_EQ(errorOf(both, runner), "OFF line 5: 'y' is not a number (vertex 2)");
+    EXPECT_EQ(errorOf(face, runner), "OFF line 7: face 0 refers to vertex 9, outside [0, 3)");
+    EXPECT_NE(errorOf("OFF\n# long enough for the size check: 4 * 6 + 2 * 8 bytes\n4 2 0\n0 0 0\n1 0 0\n", runner)
+                .find("after 2 of 4 vertices"),
+      std::string::npos);
+  }
 }
 
 TEST(OffFormat, HugeDeclaredCountsFailFastWithoutAllocating)

@@ -23,6 +23,7 @@
 #include <vtkSmartPointer.h>
 
 #include <chrono>
+#include <climits>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -33,6 +34,10 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace
 {
@@ -524,10 +529,22 @@ int runRender(int argc, char** argv)
   return EXIT_SUCCESS;
 }
 
+/// glibc gives blocks of 32 MiB and more back to the kernel when they are freed, and a new one costs its page faults
+/// again; the robust signature and context free and allocate some 100 MB of level buffers. Kept in the heap for reuse
+/// instead, the robust 100k-vertex run took 0.1 s less (Documentation/robustness.md, "Speed"). The process then holds
+/// its peak memory until it exits.
+void reuseFreedMemory()
+{
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);
+#endif
+}
 } // namespace
 
 int main(int argc, char** argv)
 {
+  reuseFreedMemory();
   if (argc < 2)
   {
     std::cerr << generalHelp();

@@ -64,6 +64,10 @@ std::string duration(double seconds)
 
 void warnAboutSignatureCost(vtkPolyData* mesh, vtkLaplacianPyramidSignature* signature)
 {
+  if (signature->GetRobust())
+  {
+    return; // no Gaussian: the robust signature's cost grows with the vertex count alone
+  }
   // Area and mean edge over the triangles' sides (inner edges counted twice: fine for an estimate).
   double area = 0.0, edges = 0.0;
   long long sides = 0;

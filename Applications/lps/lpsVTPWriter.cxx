@@ -1,5 +1,7 @@
 #include "lpsVTPWriter.h"
 
+#include "Base64.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -12,17 +14,21 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <future>
 #include <memory>
+#include <new>
 #include <sstream>
 #include <string>
 #include <system_error>
 #include <utility>
 #include <vector>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/xattr.h>
 #include <unistd.h>
@@ -107,17 +113,72 @@ struct Block
   std::uint64_t encodedLength() const { return 4 * ((8 + this->bytes + 2) / 3); }
 };
 
-constexpr char Alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+/// How the file's bytes reach the disk. A large file (64 MiB or more) is written with O_DIRECT, bypassing the page
+/// cache, while the disk takes it at 1 GiB/s or more (the faster of its first two buffers decides; a slower disk gets
+/// the rest through the cache, which then returns at memory speed). Where filling the page cache is slow, as on this
+/// project's virtual machines, that was the larger part of the write: 245 MB cold took 0.38–0.41 s through the cache,
+/// 0.08–0.10 s direct (dd). LPS_DIRECT_WRITE=0 or 1 forces either way.
+enum class DirectWrites
+{
+  Never,
+  Try,   ///< the first two whole buffers direct, then direct while that was fast
+  Always ///< every whole buffer (the last, partial one goes through the cache)
+};
 
+DirectWrites directWrites(int fd, std::uint64_t totalBytes)
+{
+  struct stat info;
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
+  {
+    return DirectWrites::Never;
+  }
+  if (const char* forced = std::getenv("LPS_DIRECT_WRITE"))
+  {
+    if (std::strcmp(forced, "0") == 0)
+    {
+      return DirectWrites::Never;
+    }
+    if (std::strcmp(forced, "1") == 0)
+    {
+      return DirectWrites::Always;
+    }
+  }
+  return totalBytes >= (std::uint64_t(64) << 20) ? DirectWrites::Try : DirectWrites::Never;
+}
+
+/// Bytes (the XML, base64-encoded blocks) into 4 MiB buffers; a full buffer goes to a writer thread while the next
+/// one fills, so that encoding and writing overlap. Every buffer but the last is whole and 4 KiB-aligned in memory
+/// and in the file, as direct I/O needs.
 class Base64File
 {
 public:
-  explicit Base64File(FILE* file)
-    : File(file)
+  Base64File(int fd, DirectWrites direct)
+    : File(fd)
+    , Direct(direct)
   {
   }
 
-  bool write(const Block& block)
+  ~Base64File() { this->finish(); }
+
+  /// Appends bytes as they are.
+  void raw(const char* data, std::size_t count)
+  {
+    while (count > 0)
+    {
+      const std::size_t take = std::min(count, BufferBytes - this->Used);
+      std::memcpy(this->Buffer.get() + this->Used, data, take);
+      this->Used += take;
+      data += take;
+      count -= take;
+      if (this->Used == BufferBytes)
+      {
+        this->handOver();
+      }
+    }
+  }
+
+  /// Appends one appended-data block: its UInt64 byte count and its bytes, encoded as one base64 stream.
+  void write(const Block& block)
   {
     // The 8-byte header plus the first data byte make 9 bytes (a multiple of 3), so the rest of the data can be
     // encoded straight from the array.
@@ -133,20 +194,87 @@ public:
     {
       this->encode(block.data + lead, block.bytes - lead, true);
     }
-    return this->flush();
   }
 
-  ~Base64File() { this->finish(); }
+  /// Writes what is left and waits for the writer; false when a write failed (error() then says why).
+  bool finish()
+  {
+    if (this->Used > 0)
+    {
+      this->handOver();
+    }
+    this->wait();
+    return this->Ok;
+  }
 
-  /// Hands the encoded bytes to a writer thread and goes on encoding into the other buffer, so that encoding and
-  /// writing overlap.
-  bool flush()
+  /// The failed write's errno text ("" when none failed).
+  const std::string& error() const { return this->Error; }
+
+private:
+  static constexpr std::size_t BufferBytes = std::size_t(4) << 20;
+  static constexpr std::size_t Alignment = 4096; // of memory, file offsets and lengths for O_DIRECT
+
+  using Storage = std::unique_ptr<char, decltype(&std::free)>;
+  static Storage allocate()
+  {
+    Storage storage(static_cast<char*>(std::aligned_alloc(Alignment, BufferBytes)), &std::free);
+    if (!storage)
+    {
+      throw std::bad_alloc();
+    }
+    return storage;
+  }
+
+  /// Encodes bytes; only the last call of a block may end with a partial triple (padded with '=').
+  void encode(const unsigned char* in, std::uint64_t count, bool last)
+  {
+    std::uint64_t i = 0;
+    while (i + 3 <= count)
+    {
+      if (BufferBytes - this->Used < 4) // a group across two buffers
+      {
+        char group[4];
+        encodeBase64Triples(in + i, 1, group, 3);
+        this->raw(group, 4);
+        i += 3;
+        continue;
+      }
+      // As many whole triples as fit in the buffer at once.
+      const std::uint64_t triples = std::min<std::uint64_t>((BufferBytes - this->Used) / 4, (count - i) / 3);
+      encodeBase64Triples(in + i, triples, this->Buffer.get() + this->Used, count - i);
+      i += 3 * triples;
+      this->Used += 4 * triples;
+      if (this->Used == BufferBytes)
+      {
+        this->handOver();
+      }
+    }
+    if (i < count && last)
+    {
+      const std::uint32_t b0 = in[i], b1 = i + 1 < count ? in[i + 1] : 0;
+      const char group[4] = { Base64Alphabet[b0 >> 2], Base64Alphabet[((b0 & 3) << 4) | (b1 >> 4)],
+        i + 1 < count ? Base64Alphabet[(b1 & 15) << 2] : '=', '=' };
+      this->raw(group, 4);
+    }
+  }
+
+  void wait()
+  {
+    if (this->Pending.valid())
+    {
+      this->Ok = this->Pending.get() && this->Ok;
+    }
+  }
+
+  /// Gives the filled buffer to the writer thread (after the previous one is written) and goes on in the other.
+  void handOver()
   {
     const std::size_t used = this->Used;
-    this->Used = 0; // after a failed write too: encode() goes on (into the void) and the caller sees the failure
-    if (!this->finish())
+    this->Used = 0; // after a failed write too: encoding goes on (into the void) and the caller sees the failure
+    this->wait();
+    if (!this->Ok)
     {
-      return false;
+      return;
     }
     std::swap(this->Buffer, this->Writing);
     try
@@ -157,92 +285,91 @@ public:
     {
       this->Ok = this->writeOut(used);
     }
-    return this->Ok;
   }
 
-  /// Waits for the bytes handed over; false when a write failed (error() then says why).
-  bool finish()
+  /// Sets or clears O_DIRECT; false when the file system refuses it.
+  bool setDirect(bool on)
   {
-    if (this->Pending.valid())
-    {
-      this->Ok = this->Pending.get() && this->Ok;
-    }
-    return this->Ok;
-  }
-
-  /// The failed write's errno text ("" when none failed).
-  const std::string& error() const { return this->Error; }
-
-private:
-  /// The two characters of every 12-bit value: two lookups per 3 bytes instead of four.
-  static const std::array<std::array<char, 2>, 4096>& pairs()
-  {
-    static const std::array<std::array<char, 2>, 4096> table = [] {
-      std::array<std::array<char, 2>, 4096> t{};
-      for (int v = 0; v < 4096; ++v)
-      {
-        t[v] = { Alphabet[v >> 6], Alphabet[v & 63] };
-      }
-      return t;
-    }();
-    return table;
-  }
-
-  /// Encodes bytes; only the last call of a block may end with a partial triple (padded with '=').
-  void encode(const unsigned char* in, std::uint64_t count, bool last)
-  {
-    const char* alphabet = Alphabet;
-    const std::array<std::array<char, 2>, 4096>& pair = pairs();
-    std::uint64_t i = 0;
-    while (i + 3 <= count)
-    {
-      if (this->Used + 4 > this->Buffer.size())
-      {
-        this->flush();
-      }
-      // Encode as many whole triples as fit in the buffer in one tight loop.
-      const std::uint64_t room = (this->Buffer.size() - this->Used) / 4;
-      const std::uint64_t triples = std::min<std::uint64_t>(room, (count - i) / 3);
-      char* out = this->Buffer.data() + this->Used;
-      for (std::uint64_t t = 0; t < triples; ++t, i += 3, out += 4)
-      {
-        const std::uint32_t v = (std::uint32_t(in[i]) << 16) | (std::uint32_t(in[i + 1]) << 8) | in[i + 2];
-        std::memcpy(out, pair[v >> 12].data(), 2);
-        std::memcpy(out + 2, pair[v & 4095].data(), 2);
-      }
-      this->Used += 4 * triples;
-    }
-    if (i < count && last)
-    {
-      if (this->Used + 4 > this->Buffer.size())
-      {
-        this->flush();
-      }
-      const std::uint32_t b0 = in[i], b1 = i + 1 < count ? in[i + 1] : 0;
-      char* out = this->Buffer.data() + this->Used;
-      out[0] = alphabet[b0 >> 2];
-      out[1] = alphabet[((b0 & 3) << 4) | (b1 >> 4)];
-      out[2] = i + 1 < count ? alphabet[(b1 & 15) << 2] : '=';
-      out[3] = '=';
-      this->Used += 4;
-    }
-  }
-
-  /// fwrite of the handed-over buffer; keeps its errno, which belongs to the thread that wrote.
-  bool writeOut(std::size_t used)
-  {
-    if (std::fwrite(this->Writing.data(), 1, used, this->File) == used)
+    if (on == this->DirectOn)
     {
       return true;
     }
-    this->Error = std::strerror(errno);
-    return false;
+    const int flags = ::fcntl(this->File, F_GETFL);
+    if (flags < 0 || ::fcntl(this->File, F_SETFL, on ? (flags | O_DIRECT) : (flags & ~O_DIRECT)) != 0)
+    {
+      return false;
+    }
+    this->DirectOn = on;
+    return true;
   }
 
-  FILE* File;
+  /// Writes the handed-over buffer (on the writer thread, one buffer at a time); keeps errno's text.
+  bool writeOut(std::size_t used)
+  {
+    const bool whole = used == BufferBytes;
+    bool direct = whole && this->Direct != DirectWrites::Never;
+    if (!this->setDirect(direct))
+    {
+      direct = false;
+      this->Direct = DirectWrites::Never; // refused: the cache from here on
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const char* data = this->Writing.get();
+    std::size_t left = used;
+    while (left > 0)
+    {
+      const ssize_t written = ::write(this->File, data, left);
+      if (written < 0 && errno == EINTR)
+      {
+        continue;
+      }
+      if (written < 0 && errno == EINVAL && this->DirectOn)
+      {
+        this->Direct = DirectWrites::Never; // this file system takes no direct writes after all
+        if (this->setDirect(false))
+        {
+          continue;
+        }
+        errno = EINVAL;
+      }
+      if (written <= 0)
+      {
+        this->Error = written < 0 ? std::strerror(errno) : "nothing written";
+        return false;
+      }
+      data += written;
+      left -= static_cast<std::size_t>(written);
+      if (left > 0 && this->DirectOn) // a short direct write leaves the offset unaligned: the cache for the rest
+      {
+        this->Direct = DirectWrites::Never;
+        this->setDirect(false);
+      }
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (direct && this->Direct == DirectWrites::Try)
+    {
+      constexpr double FastDisk = double(std::size_t(1) << 30); // bytes per second
+      this->FastestTrial = std::min(this->FastestTrial, seconds);
+      if (++this->Trials == 2 && this->FastestTrial * FastDisk > static_cast<double>(BufferBytes))
+      {
+        this->Direct = DirectWrites::Never; // a slow disk: the page cache takes the rest faster
+      }
+      else if (this->Trials == 2)
+      {
+        this->Direct = DirectWrites::Always;
+      }
+    }
+    return true;
+  }
+
+  const int File;
+  DirectWrites Direct;
+  bool DirectOn = false;
+  int Trials = 0;
+  double FastestTrial = 1e300;
   std::string Error;
-  std::vector<char> Buffer = std::vector<char>(std::size_t(4) << 20);
-  std::vector<char> Writing = std::vector<char>(std::size_t(4) << 20);
+  Storage Buffer = allocate();
+  Storage Writing = allocate();
   std::size_t Used = 0;
   std::future<bool> Pending;
   bool Ok = true;
@@ -273,26 +400,25 @@ public:
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
 
-  /// The stream to write to, or nullptr (errno says why).
-  FILE* open()
+  /// The descriptor to write to, or −1 (errno says why).
+  int open()
   {
     if (this->replaceable())
     {
       std::string name = this->Path + ".lps-XXXXXX";
-      const int fd = ::mkstemp(name.data());
+      const int fd = ::mkostemp(name.data(), O_CLOEXEC);
       if (fd >= 0)
       {
-        FILE* file = ::fchmod(fd, this->Mode) == 0 ? ::fdopen(fd, "wb") : nullptr;
-        if (file)
+        if (::fchmod(fd, this->Mode) == 0)
         {
           this->Temporary = name;
-          return file;
+          return fd;
         }
         ::close(fd);
         std::remove(name.c_str());
       }
     }
-    return std::fopen(this->Path.c_str(), "wb");
+    return ::open(this->Path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   }
 
   /// Puts a temporary file in place (after the stream was closed); false with error set when that failed.
@@ -480,23 +606,33 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
   xml << "    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"base64\">\n   _";
 
   OutputFile output(path);
-  std::unique_ptr<FILE, int (*)(FILE*)> file(output.open(), &std::fclose);
-  if (!file)
+  struct Descriptor
+  {
+    int fd;
+    ~Descriptor()
+    {
+      if (fd >= 0)
+      {
+        ::close(fd);
+      }
+    }
+  } file{ output.open() };
+  if (file.fd < 0)
   {
     error = std::string("cannot open for writing: ") + std::strerror(errno);
     return FastWrite::Failed;
   }
   const std::string header = xml.str();
-  bool ok = std::fwrite(header.data(), 1, header.size(), file.get()) == header.size();
-  Base64File encoder(file.get());
+  const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
+  Base64File encoder(file.fd, directWrites(file.fd, header.size() + offset + tail.size()));
+  encoder.raw(header.data(), header.size());
   for (const ArrayEntry& entry : entries)
   {
-    ok = ok && encoder.write(entry.block);
+    encoder.write(entry.block);
   }
-  ok = encoder.finish() && ok;
-  const char* const tail = "\n  </AppendedData>\n</VTKFile>\n";
-  ok = ok && std::fwrite(tail, 1, std::strlen(tail), file.get()) == std::strlen(tail);
-  ok = (std::fclose(file.release()) == 0) && ok;
+  encoder.raw(tail.data(), tail.size());
+  bool ok = encoder.finish();
+  ok = ::close(std::exchange(file.fd, -1)) == 0 && ok;
   if (!ok)
   {
     error = std::string("write failed: ") + (encoder.error().empty() ? std::strerror(errno) : encoder.error());

@@ -77,4 +77,38 @@ os.link(target, twin)
 run("signature", wolf, "-o", target, "--quiet")
 assert os.stat(target).st_ino == os.stat(twin).st_ino and content(twin) == content(target)
 assert leftovers() == [], leftovers()
+
+# A large file goes to disk with direct I/O where the disk takes it fast (LPS_DIRECT_WRITE=1 or 0 forces either
+# way): the same bytes each way, and a direct write that fails leaves the old file whole too.
+cup = os.path.join(data, "psb_cup_21.off")
+
+
+def context_of(path, mode, preexec_fn=None):
+    env = {k: v for k, v in os.environ.items() if k != "LPS_DIRECT_WRITE"}
+    if mode is not None:
+        env["LPS_DIRECT_WRITE"] = mode
+    return subprocess.run([lps, "context", cup, "--robust", "-o", path, "--quiet"], env=env, capture_output=True,
+                          text=True, preexec_fn=preexec_fn, timeout=300)
+
+
+written = {}
+for mode in ("0", "1", None):
+    path = os.path.join(temp, "direct-%s.vtp" % mode)
+    result = context_of(path, mode)
+    assert result.returncode == 0, result.stderr
+    written[mode] = content(path)
+assert len(written["1"]) > 3 * (4 << 20), len(written["1"])  # several whole 4 MiB buffers
+assert written["0"] == written["1"] == written[None]
+
+
+def ten_megabytes():
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    resource.setrlimit(resource.RLIMIT_FSIZE, (10 << 20, 10 << 20))
+
+
+old = os.path.join(temp, "direct-1.vtp")
+result = context_of(old, "1", ten_megabytes)
+assert result.returncode == 1 and "lps: error: cannot write" in result.stderr, (result.returncode, result.stderr)
+assert content(old) == written["1"]
+assert leftovers() == [], leftovers()
 print("cli output files ok")

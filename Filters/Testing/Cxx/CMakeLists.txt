@@ -4,6 +4,7 @@ add_executable(lpsFilterTests
   TestFilterPipeline.cxx
   TestLabelSwopSegmentationFilter.cxx
   TestLaplacianPyramidSignatureFilter.cxx
+  TestMeshConversion.cxx
   TestOFFMeshReader.cxx
   TestSignatureCurves.cxx
   TestSignatureMatcher.cxx
