@@ -9,6 +9,7 @@ add_library(LaplacianPyramidCore STATIC
   ConnectedSegments.cxx
   ContextSignature.cxx
   CotangentLaplacian.cxx
+  FaultAhead.cxx
   GaussianOperator.cxx
   GeodesicBall.cxx
   Handedness.cxx

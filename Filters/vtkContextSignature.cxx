@@ -1,6 +1,7 @@
 #include "vtkContextSignature.h"
 
 #include "ContextSignature.h"
+#include "FaultAhead.h"
 #include "RobustSignature.h"
 #include "lpsDistributedSurface.h"
 #include "lpsSharedOperators.h"
@@ -17,6 +18,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 
 #include <algorithm>
 #include <cmath>
@@ -199,6 +201,9 @@ int vtkContextSignature::RequestData(
     vtkSmartPointer<vtkFloatArray> floats = lps::adapters::newLargeFloatArray(
       name.c_str(), lps::robustContextValuesPerScale(m, robustOptions) * (scales + 1), n);
     context = floats;
+    const lps::FaultAhead ahead(floats->GetPointer(0),
+      static_cast<std::size_t>(floats->GetNumberOfValues()) * sizeof(float),
+      vtkSMPTools::GetEstimatedNumberOfThreads());
     if (std::any_of(values, values + n * m, [](double v) { return v < 0.0; }))
     {
       vtkErrorMacro("The array '" << signature->GetName()

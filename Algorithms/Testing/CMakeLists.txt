@@ -9,6 +9,7 @@ add_executable(lpsCoreTests
   TestConnectedSegments.cxx
   TestContextSignature.cxx
   TestCotangentLaplacian.cxx
+  TestFaultAhead.cxx
   TestDistributedLaplacianPyramid.cxx
   TestGaussianOperator.cxx
   TestGeodesicBall.cxx
