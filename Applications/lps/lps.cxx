@@ -24,6 +24,7 @@
 
 #include <chrono>
 #include <climits>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -37,6 +38,10 @@
 
 #if defined(__GLIBC__)
 #include <malloc.h>
+#endif
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 namespace
@@ -529,15 +534,40 @@ int runRender(int argc, char** argv)
   return EXIT_SUCCESS;
 }
 
-/// glibc gives blocks of 32 MiB and more back to the kernel when they are freed, and a new one costs its page faults
-/// again; the robust signature and context free and allocate some 100 MB of level buffers. Kept in the heap for reuse
-/// instead, the robust 100k-vertex run took 0.1 s less (Documentation/robustness.md, "Speed"). The process then holds
-/// its peak memory until it exits.
+/// The heap set up for few page faults: glibc gives blocks of 32 MiB and more back to the kernel when they are freed,
+/// and a new one costs its page faults again (the robust signature and context free and allocate some 100 MB of level
+/// buffers), so freed memory stays in the heap for reuse; and the heap's first GiB (address space only, until it is
+/// used) is advised as transparent huge pages, as glibc's glibc.malloc.hugetlb=1 tunable would (which can only be set
+/// before the program starts): the many arrays of a few MB (positions, normals, VTK's arrays) then fault 2 MiB at a
+/// time. The robust 100k-vertex run: 0.73–0.77 s → 0.56–0.62 s (Documentation/robustness.md, "Speed"). The process
+/// holds its peak memory until it exits; LPS_NO_HUGEPAGES=1 skips the advice.
 void reuseFreedMemory()
 {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, INT_MAX);
+#if defined(__linux__)
+  if (!std::getenv("LPS_NO_HUGEPAGES"))
+  {
+    constexpr std::size_t Reserve = std::size_t(1) << 30;
+    constexpr std::uintptr_t HugePage = std::uintptr_t(2) << 20;
+    const std::uintptr_t before = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    mallopt(M_TOP_PAD, static_cast<int>(Reserve));
+    void* probe = std::malloc(std::size_t(1) << 20); // grows the heap by the reserve now
+    if (probe)
+    {
+      *static_cast<volatile char*>(probe) = 0; // used: the compiler may not drop the allocation
+    }
+    const std::uintptr_t after = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    const std::uintptr_t first = (before + HugePage - 1) / HugePage * HugePage;
+    if (after > first)
+    {
+      madvise(reinterpret_cast<void*>(first), after - first, MADV_HUGEPAGE);
+    }
+    std::free(probe);
+    mallopt(M_TOP_PAD, 128 * 1024); // glibc's default again
+  }
+#endif
 #endif
 }
 } // namespace
