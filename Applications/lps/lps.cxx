@@ -539,7 +539,7 @@ int runRender(int argc, char** argv)
 /// buffers), so freed memory stays in the heap for reuse; and the heap's first GiB (address space only, until it is
 /// used) is advised as transparent huge pages, as glibc's glibc.malloc.hugetlb=1 tunable would (which can only be set
 /// before the program starts): the many arrays of a few MB (positions, normals, VTK's arrays) then fault 2 MiB at a
-/// time. The robust 100k-vertex run: 0.73–0.77 s → 0.56–0.62 s (Documentation/robustness.md, "Speed"). The process
+/// time. The robust 100k-vertex run: 0.73–0.77 s → 0.57–0.61 s (Documentation/robustness.md, "Speed"). The process
 /// holds its peak memory until it exits; LPS_NO_HUGEPAGES=1 skips the advice.
 void reuseFreedMemory()
 {
