@@ -32,7 +32,7 @@ public:
   int threads() const { return this->Threads; }
 
   /// Runs body over [0, n) in chunks and returns when every chunk is done; rethrows the first exception a chunk
-  /// threw (the chunks not yet started are then skipped). A loop started from inside one of this pool's chunks, or
+  /// threw (the chunks not yet started are then skipped). A loop started from inside a chunk (of any pool), or
   /// while another thread's loop holds the pool, runs on the calling thread as one range.
   void run(std::size_t n, const RangeBody& body);
 
