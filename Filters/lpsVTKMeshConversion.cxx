@@ -17,9 +17,9 @@
 #include <vtkVersionMacros.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <limits>
-#include <mutex>
 
 namespace lps
 {
@@ -58,8 +58,7 @@ bool copyTriangles(vtkPolyData* input, vtkIdType n, TriangleMeshView& mesh)
   const vtkIdType count = polys->GetNumberOfCells();
   mesh.triangles.resize(count, 3);
   std::int32_t* to = mesh.triangles.data();
-  bool outside = false;
-  std::mutex found;
+  std::atomic<bool> outside{ false };
   auto copy = [&](const auto* ids) {
     smpParallelFor()(static_cast<std::size_t>(count), [&](std::size_t begin, std::size_t end) {
       bool bad = false;
@@ -70,7 +69,6 @@ bool copyTriangles(vtkPolyData* input, vtkIdType n, TriangleMeshView& mesh)
       }
       if (bad)
       {
-        std::lock_guard<std::mutex> lock(found);
         outside = true;
       }
     });
@@ -253,8 +251,9 @@ ParallelFor smpParallelFor()
   return [](std::size_t n, const RangeBody& body) {
 #if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 3, 0)
     // VTK 9.2's STDThread backend starts and joins its threads in every For; the robust signature runs hundreds of
-    // millisecond loops, and a pool cut its 100k-vertex run by 0.2 s (Documentation/robustness.md, "Speed"). Same
-    // chunks and the same serial fallback inside a parallel scope, so results do not change.
+    // millisecond loops, and a pool took its 100k-vertex signature stage from 0.30–0.41 s to 0.24–0.36 s
+    // (Documentation/robustness.md, "Speed"). Same chunks and the same serial fallback inside a parallel scope, so
+    // results do not change.
     if (std::strcmp(vtkSMPTools::GetBackend(), "STDThread") == 0 &&
       !(vtkSMPTools::IsParallelScope() && !vtkSMPTools::GetNestedParallelism()))
     {
