@@ -80,9 +80,11 @@ struct LargePageAllocator
 template<typename T>
 using LargeVector = std::vector<T, LargePageAllocator<T>>;
 
-/// Storage of `size` values from LargePageAllocator, left uninitialised: for buffers whose every value is written
-/// before it is read, so that their pages are first touched (the cost, above) where they are first written, by every
-/// thread of a parallel loop, not by one thread zeroing them all.
+/// Storage of `size` values, left uninitialised: for buffers whose every value is written before it is read, so that
+/// their pages are first touched (the cost, above) where they are first written, by every thread of a parallel loop,
+/// not by one thread zeroing them all. From LargePageAllocator; on Linux a buffer of 32 MiB or more is a mapping of
+/// its own, handed back to the kernel when released: a work buffer freed inside a heap that keeps what it frees (as
+/// the lps program's does) would leave a hole that a larger allocation after it could not use.
 template<typename T>
 class LargeBuffer
 {
@@ -92,14 +94,39 @@ class LargeBuffer
 public:
   LargeBuffer() = default;
   explicit LargeBuffer(std::size_t size)
-    : Data(size > 0 ? LargePageAllocator<T>().allocate(size) : nullptr)
-    , Size(size)
+    : Size(size)
   {
+    if (size == 0)
+    {
+      return;
+    }
+#if defined(__linux__)
+    const std::size_t bytes = size * sizeof(T);
+    if (bytes >= (std::size_t(32) << 20))
+    {
+      void* block = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if (block != MAP_FAILED)
+      {
+        if (!std::getenv("LPS_NO_HUGEPAGES"))
+        {
+          madvise(block, bytes, MADV_HUGEPAGE);
+        }
+        this->Data = static_cast<T*>(block);
+        this->Mapped = true;
+        return;
+      }
+    }
+#endif
+    this->Data = LargePageAllocator<T>().allocate(size);
   }
-  ~LargeBuffer() { this->release(); }
+  ~LargeBuffer()
+  {
+    this->release();
+  }
   LargeBuffer(LargeBuffer&& other) noexcept
     : Data(std::exchange(other.Data, nullptr))
     , Size(std::exchange(other.Size, 0))
+    , Mapped(std::exchange(other.Mapped, false))
   {
   }
   LargeBuffer& operator=(LargeBuffer&& other) noexcept
@@ -109,22 +136,48 @@ public:
       this->release();
       this->Data = std::exchange(other.Data, nullptr);
       this->Size = std::exchange(other.Size, 0);
+      this->Mapped = std::exchange(other.Mapped, false);
     }
     return *this;
   }
   LargeBuffer(const LargeBuffer&) = delete;
   LargeBuffer& operator=(const LargeBuffer&) = delete;
 
-  T* data() { return this->Data; }
-  const T* data() const { return this->Data; }
-  std::size_t size() const { return this->Size; }
-  bool empty() const { return this->Size == 0; }
-  T& operator[](std::size_t i) { return this->Data[i]; }
-  const T& operator[](std::size_t i) const { return this->Data[i]; }
+  T* data()
+  {
+    return this->Data;
+  }
+  const T* data() const
+  {
+    return this->Data;
+  }
+  std::size_t size() const
+  {
+    return this->Size;
+  }
+  bool empty() const
+  {
+    return this->Size == 0;
+  }
+  T& operator[](std::size_t i)
+  {
+    return this->Data[i];
+  }
+  const T& operator[](std::size_t i) const
+  {
+    return this->Data[i];
+  }
 
 private:
   void release()
   {
+#if defined(__linux__)
+    if (this->Mapped)
+    {
+      munmap(this->Data, this->Size * sizeof(T));
+      return;
+    }
+#endif
     if (this->Data)
     {
       LargePageAllocator<T>().deallocate(this->Data, this->Size);
@@ -133,6 +186,7 @@ private:
 
   T* Data = nullptr;
   std::size_t Size = 0;
+  bool Mapped = false; ///< a mapping of its own (munmap), else LargePageAllocator's
 };
 
 } // namespace lps

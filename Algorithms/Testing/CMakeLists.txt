@@ -16,6 +16,7 @@ add_executable(lpsCoreTests
   TestHandedness.cxx
   TestIdBufferVisibility.cxx
   TestLabelSwopSegmentation.cxx
+  TestLargeBuffer.cxx
   TestLaplacianPyramidSignature.cxx
   TestMeshFileCheck.cxx
   TestMeshTopology.cxx
