@@ -18,6 +18,27 @@
 namespace lps
 {
 
+/// Whether memory is advised as huge pages: unless LPS_NO_HUGEPAGES is set in the environment (to measure).
+inline bool hugePagesAdvised()
+{
+  return !std::getenv("LPS_NO_HUGEPAGES");
+}
+
+/// Advises [block, block + bytes) as transparent huge pages on Linux (advice only: ignored where they are off),
+/// when hugePagesAdvised().
+inline void adviseHugePages(void* block, std::size_t bytes)
+{
+#if defined(__linux__)
+  if (block && bytes > 0 && hugePagesAdvised())
+  {
+    madvise(block, bytes, MADV_HUGEPAGE);
+  }
+#else
+  (void)block;
+  (void)bytes;
+#endif
+}
+
 template<typename T>
 struct LargePageAllocator
 {
@@ -38,14 +59,7 @@ struct LargePageAllocator
     if (bytes >= 2 * hugePage)
     {
       block = std::aligned_alloc(hugePage, (bytes + hugePage - 1) / hugePage * hugePage);
-      if (block)
-      {
-        // Advice only (ignored where transparent huge pages are off); LPS_NO_HUGEPAGES=1 skips it, to measure.
-        if (!std::getenv("LPS_NO_HUGEPAGES"))
-        {
-          madvise(block, bytes, MADV_HUGEPAGE);
-        }
-      }
+      adviseHugePages(block, bytes);
     }
 #endif
     if (!block)
@@ -107,10 +121,7 @@ public:
       void* block = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
       if (block != MAP_FAILED)
       {
-        if (!std::getenv("LPS_NO_HUGEPAGES"))
-        {
-          madvise(block, bytes, MADV_HUGEPAGE);
-        }
+        adviseHugePages(block, bytes);
         this->Data = static_cast<T*>(block);
         this->Mapped = true;
         return;

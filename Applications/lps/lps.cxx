@@ -10,6 +10,8 @@
 #include "lpsRender.h"
 #include "lpsSteps.h"
 
+#include "LargePageAllocator.h"
+
 #include "vtkHeatKernelSignature.h"
 #include "vtkLaplacianPyramidSignature.h"
 #include "vtkSignatureMatcher.h"
@@ -40,7 +42,6 @@
 #include <malloc.h>
 #endif
 #if defined(__linux__)
-#include <sys/mman.h>
 #include <unistd.h>
 #endif
 
@@ -547,7 +548,7 @@ void reuseFreedMemory()
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, INT_MAX);
 #if defined(__linux__)
-  if (!std::getenv("LPS_NO_HUGEPAGES"))
+  if (lps::hugePagesAdvised())
   {
     constexpr std::size_t Reserve = std::size_t(1) << 30;
     constexpr std::uintptr_t HugePage = std::uintptr_t(2) << 20;
@@ -562,7 +563,7 @@ void reuseFreedMemory()
     const std::uintptr_t first = (before + HugePage - 1) / HugePage * HugePage;
     if (after > first)
     {
-      madvise(reinterpret_cast<void*>(first), after - first, MADV_HUGEPAGE);
+      lps::adviseHugePages(reinterpret_cast<void*>(first), after - first);
     }
     std::free(probe);
     mallopt(M_TOP_PAD, 128 * 1024); // glibc's default again

@@ -12,7 +12,6 @@
 #include <vtkType.h>
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
