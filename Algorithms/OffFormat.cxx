@@ -53,6 +53,17 @@ public:
     return false;
   }
 
+  /// Next line with content, the one after `done` of `count` vertices or faces (`what`); fails as truncated at the
+  /// end of the text.
+  void nextOf(std::string_view& line, std::int64_t done, std::int64_t count, const char* what)
+  {
+    if (!this->next(line))
+    {
+      this->fail(
+        "the file ends after " + std::to_string(done) + " of " + std::to_string(count) + " " + what + " (truncated?)");
+    }
+  }
+
   [[noreturn]] void fail(const std::string& what) const
   {
     throw OffFormatError("OFF line " + std::to_string(this->Number) + ": " + what);
@@ -150,11 +161,7 @@ void parseVertices(LineReader reader, const Header& header, std::int64_t vertexC
   const std::size_t skipped = (header.normal ? 3 : 0);
   for (std::int64_t v = 0; v < vertexCount; ++v)
   {
-    if (!reader.next(line))
-    {
-      reader.fail(
-        "the file ends after " + std::to_string(v) + " of " + std::to_string(vertexCount) + " vertices (truncated?)");
-    }
+    reader.nextOf(line, v, vertexCount, "vertices");
     splitTokens(line, tokens);
     if (tokens.size() < 3)
     {
@@ -205,11 +212,7 @@ void parseFaces(LineReader reader, std::int64_t vertexCount, std::int64_t faceCo
   std::vector<std::string_view> tokens;
   for (std::int64_t v = 0; v < vertexCount; ++v)
   {
-    if (!reader.next(line))
-    {
-      reader.fail(
-        "the file ends after " + std::to_string(v) + " of " + std::to_string(vertexCount) + " vertices (truncated?)");
-    }
+    reader.nextOf(line, v, vertexCount, "vertices");
   }
   const std::size_t faceReserve = static_cast<std::size_t>(faceCount);
   mesh.faceOffsets.reserve(faceReserve + 1);
@@ -219,11 +222,7 @@ void parseFaces(LineReader reader, std::int64_t vertexCount, std::int64_t faceCo
   std::vector<float> faceColors;
   for (std::int64_t f = 0; f < faceCount; ++f)
   {
-    if (!reader.next(line))
-    {
-      reader.fail(
-        "the file ends after " + std::to_string(f) + " of " + std::to_string(faceCount) + " faces (truncated?)");
-    }
+    reader.nextOf(line, f, faceCount, "faces");
     splitTokens(line, tokens);
     std::int64_t corners = 0;
     if (!parseNumber(tokens[0], corners))
