@@ -45,13 +45,16 @@ assert leftovers() == [], leftovers()
 before = content(out)
 
 
-def small_files():
-    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # the write then fails with EFBIG instead of killing lps
-    resource.setrlimit(resource.RLIMIT_FSIZE, (200000, 200000))
+def files_of_at_most(size):
+    """A preexec_fn: the child's files limited to size bytes, as a full disk would limit them."""
+    def limit():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # the write then fails with EFBIG instead of killing lps
+        resource.setrlimit(resource.RLIMIT_FSIZE, (size, size))
+    return limit
 
 
 result = subprocess.run([lps, "signature", bunny, "-o", out, "--quiet"], capture_output=True, text=True,
-                        preexec_fn=small_files, timeout=120)
+                        preexec_fn=files_of_at_most(200000), timeout=120)
 assert result.returncode == 1 and "lps: error: cannot write" in result.stderr, (result.returncode, result.stderr)
 assert content(out) == before
 assert leftovers() == [], leftovers()
@@ -101,13 +104,8 @@ assert len(written["1"]) > 3 * (4 << 20), len(written["1"])  # several whole 4 M
 assert written["0"] == written["1"] == written[None]
 
 
-def ten_megabytes():
-    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
-    resource.setrlimit(resource.RLIMIT_FSIZE, (10 << 20, 10 << 20))
-
-
 old = os.path.join(temp, "direct-1.vtp")
-result = context_of(old, "1", ten_megabytes)
+result = context_of(old, "1", files_of_at_most(10 << 20))
 assert result.returncode == 1 and "lps: error: cannot write" in result.stderr, (result.returncode, result.stderr)
 assert content(old) == written["1"]
 assert leftovers() == [], leftovers()
