@@ -3,6 +3,7 @@ vtk_module_add_module(LaplacianPyramid::Filters
   CLASSES
     vtkBestViewSelector
     vtkContextSignature
+    vtkExpatSafeXMLPolyDataReader
     vtkHeatKernelSignature
     vtkLabelSwopSegmentation
     vtkLaplacianPyramidSignature
@@ -26,4 +27,4 @@ vtk_module_add_module(LaplacianPyramid::Filters
     lpsSharedOperators.h
     lpsVTKMeshConversion.h
     lpsVTKSelection.h)
-vtk_module_link(LaplacianPyramid::Filters PRIVATE LaplacianPyramid::Core)
+vtk_module_link(LaplacianPyramid::Filters PRIVATE LaplacianPyramid::Core ${CMAKE_DL_LIBS})

@@ -1,6 +1,7 @@
 #include "vtkMeshFileReader.h"
 
 #include "MeshFileCheck.h"
+#include "vtkExpatSafeXMLPolyDataReader.h"
 #include "vtkOFFMeshReader.h"
 
 #include <vtkCallbackCommand.h>
@@ -14,7 +15,6 @@
 #include <vtkPolyDataReader.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
 #include <cctype>
@@ -54,7 +54,7 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& extension, const std:
   }
   if (extension == ".vtp")
   {
-    return set(vtkSmartPointer<vtkXMLPolyDataReader>::New());
+    return set(vtkSmartPointer<vtkExpatSafeXMLPolyDataReader>::New());
   }
   return nullptr;
 }

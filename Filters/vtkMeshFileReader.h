@@ -6,8 +6,8 @@
  * vtkSTLReader reads a cut binary STL without a word. This reader runs lps::checkMeshFile
  * (Algorithms/MeshFileCheck.h) on .ply and .stl files before handing them to VTK's reader, so a broken file is
  * one vtkErrorMacro line saying what is wrong, and an empty output, in Python as on the command line. The other
- * formats go to vtkOFFMeshReader, vtkOBJReader, vtkPolyDataReader and vtkXMLPolyDataReader; their errors are
- * reported as this reader's.
+ * formats go to vtkOFFMeshReader, vtkOBJReader, vtkPolyDataReader and vtkExpatSafeXMLPolyDataReader (which reads
+ * appended .vtp files under Debian's current libexpat as well); their errors are reported as this reader's.
  */
 #ifndef vtkMeshFileReader_h
 #define vtkMeshFileReader_h

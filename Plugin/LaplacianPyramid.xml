@@ -653,5 +653,24 @@
         <ReaderFactory extensions="off" file_description="Object File Format mesh"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="ExpatSafeXMLPolyDataReader" class="vtkExpatSafeXMLPolyDataReader"
+                 label="VTK PolyData Reader (any libexpat)">
+      <Documentation
+        long_help="Reads VTK XML PolyData (.vtp) files, appended data included, under every libexpat of Debian 12."
+        short_help="Reads .vtp files that ParaView's own reader rejects.">
+        ParaView 5.11's own .vtp reader cannot read appended data (VTK's default output, ParaView's own saves) once
+        Debian's libexpat security update (2.5.0-1+deb12u2 or later) is installed: it reports "not well-formed
+        (invalid token)". This reader is VTK's XML PolyData reader with expat's reparse deferral turned off, which
+        reads them. Pick it in the dialog ParaView shows when a .vtp file has several readers. Files written by
+        this project read with either reader.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The .vtp file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="vtp" file_description="VTK PolyData files (any libexpat)"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

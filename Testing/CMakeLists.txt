@@ -162,6 +162,13 @@ add_test(NAME cli.output_files
 set_tests_properties(cli.output_files PROPERTIES
   ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "cli output files ok" TIMEOUT 120)
 
+# .vtp files under every libexpat of Debian 12: VTK's appended layouts read through the project, every .vtp the
+# project writes read through plain VTK (bestview renders: X display).
+add_test(NAME cli.vtp_files_any_expat
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_vtp_files.py")
+set_tests_properties(cli.vtp_files_any_expat PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "vtp files ok" TIMEOUT 300 RESOURCE_LOCK x_display)
+
 # lps batch over a folder of good and bad meshes: statuses and summary.csv, SIGKILL and resume, a finished batch
 # rerun, two ranks by environment and by mpiexec (when installed), the bestview step (X display), bad arguments.
 add_test(NAME cli.batch

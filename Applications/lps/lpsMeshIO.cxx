@@ -161,11 +161,10 @@ bool writePolyData(vtkPolyData* mesh, const std::string& path, const std::string
   auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   writer->SetFileName(path.c_str());
   writer->SetInputData(mesh);
-  // Appended data, base64-encoded, LZ4-compressed. Raw appended data (ParaView's usual layout) does not read back
-  // in this ParaView 5.11 (Debian's expat); zlib took 14.6 s for a 1M-vertex, 30-level signature where LZ4 takes
-  // 2.7 s (file 332 vs 389 MB).
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOn();
+  // Inline binary data (base64), LZ4-compressed: ParaView 5.11 (VTK 9.2) reads no appended data, raw or base64,
+  // under Debian 12's current libexpat; zlib took 14.6 s for a 1M-vertex, 30-level signature where LZ4 takes 2.7 s
+  // (file 332 vs 389 MB).
+  writer->SetDataModeToBinary();
   writer->SetCompressorTypeToLZ4();
   if (!writer->Write() || writer->GetErrorCode() != 0)
   {

@@ -104,7 +104,7 @@ std::string escaped(const char* text)
   return out;
 }
 
-/// One appended block: the UInt64 byte count followed by the array's bytes, base64-encoded as one stream.
+/// One array's data: the UInt64 byte count followed by the array's bytes, base64-encoded as one stream.
 struct Block
 {
   const unsigned char* data = nullptr;
@@ -176,7 +176,7 @@ public:
     }
   }
 
-  /// Appends one appended-data block: its UInt64 byte count and its bytes, encoded as one base64 stream.
+  /// Appends one array's data: its UInt64 byte count and its bytes, encoded as one base64 stream.
   void write(const Block& block)
   {
     // The 8-byte header plus the first data byte make 9 bytes (a multiple of 3), so the rest of the data can be
@@ -468,17 +468,18 @@ private:
   mode_t Mode = 0;
 };
 
+/// One inline DataArray: the XML before its data (the element's start tag, and whatever precedes it), then its block.
 struct ArrayEntry
 {
-  vtkDataArray* array;
-  std::string name;
+  std::string textBefore;
   Block block;
 };
 
-/// Adds a DataArray element and its block; false when the array is not a plain numeric one in standard layout.
+/// Adds a DataArray element with its data inline (format="binary"), the XML so far ending before its data; false
+/// when the array is not a plain numeric one in standard layout.
 /// skipFirst drops the first value: vtkCellArray's offsets start with a 0 that the file format leaves out (its
 /// offsets are the cells' end positions).
-bool describe(vtkAbstractArray* abstract, const char* forcedName, bool withTuples, std::uint64_t& offset,
+bool describe(vtkAbstractArray* abstract, const char* forcedName, bool withTuples, std::uint64_t& encodedBytes,
   std::ostringstream& xml, const char* indent, std::vector<ArrayEntry>& entries, bool skipFirst = false)
 {
   vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
@@ -508,13 +509,15 @@ bool describe(vtkAbstractArray* abstract, const char* forcedName, bool withTuple
       xml << " ComponentName" << c << "=\"" << escaped(component) << "\"";
     }
   }
-  xml << " format=\"appended\" offset=\"" << offset << "\"/>\n";
-  offset += block.encodedLength();
-  entries.push_back({ array, name, block });
+  xml << " format=\"binary\">\n" << indent << "  ";
+  encodedBytes += block.encodedLength();
+  entries.push_back({ xml.str(), block });
+  xml.str("");
+  xml << "\n" << indent << "</DataArray>\n";
   return true;
 }
 
-bool describeAttributes(vtkDataSetAttributes* attributes, const char* element, std::uint64_t& offset,
+bool describeAttributes(vtkDataSetAttributes* attributes, const char* element, std::uint64_t& encodedBytes,
   std::ostringstream& xml, std::vector<ArrayEntry>& entries)
 {
   xml << "      <" << element;
@@ -535,7 +538,7 @@ bool describeAttributes(vtkDataSetAttributes* attributes, const char* element, s
   xml << ">\n";
   for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
   {
-    if (!describe(attributes->GetAbstractArray(i), nullptr, false, offset, xml, "        ", entries))
+    if (!describe(attributes->GetAbstractArray(i), nullptr, false, encodedBytes, xml, "        ", entries))
     {
       return false;
     }
@@ -554,7 +557,7 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
   }
   std::ostringstream xml;
   std::vector<ArrayEntry> entries;
-  std::uint64_t offset = 0;
+  std::uint64_t encodedBytes = 0;
   xml << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
       << "  <PolyData>\n";
@@ -564,7 +567,7 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
     xml << "    <FieldData>\n";
     for (int i = 0; i < field->GetNumberOfArrays(); ++i)
     {
-      if (!describe(field->GetAbstractArray(i), nullptr, true, offset, xml, "      ", entries))
+      if (!describe(field->GetAbstractArray(i), nullptr, true, encodedBytes, xml, "      ", entries))
       {
         return FastWrite::Unsupported;
       }
@@ -574,13 +577,14 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
   xml << "    <Piece NumberOfPoints=\"" << mesh->GetNumberOfPoints() << "\" NumberOfVerts=\""
       << mesh->GetNumberOfVerts() << "\" NumberOfLines=\"" << mesh->GetNumberOfLines() << "\" NumberOfStrips=\""
       << mesh->GetNumberOfStrips() << "\" NumberOfPolys=\"" << mesh->GetNumberOfPolys() << "\">\n";
-  if (!describeAttributes(mesh->GetPointData(), "PointData", offset, xml, entries) ||
-    !describeAttributes(mesh->GetCellData(), "CellData", offset, xml, entries))
+  if (!describeAttributes(mesh->GetPointData(), "PointData", encodedBytes, xml, entries) ||
+    !describeAttributes(mesh->GetCellData(), "CellData", encodedBytes, xml, entries))
   {
     return FastWrite::Unsupported;
   }
   xml << "      <Points>\n";
-  if (mesh->GetPoints() && !describe(mesh->GetPoints()->GetData(), "Points", false, offset, xml, "        ", entries))
+  if (mesh->GetPoints() &&
+    !describe(mesh->GetPoints()->GetData(), "Points", false, encodedBytes, xml, "        ", entries))
   {
     return FastWrite::Unsupported;
   }
@@ -595,14 +599,14 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
   {
     xml << "      <" << c.element << ">\n";
     if (c.cells && c.cells->GetNumberOfCells() > 0 &&
-      (!describe(c.cells->GetConnectivityArray(), "connectivity", false, offset, xml, "        ", entries) ||
-        !describe(c.cells->GetOffsetsArray(), "offsets", false, offset, xml, "        ", entries, true)))
+      (!describe(c.cells->GetConnectivityArray(), "connectivity", false, encodedBytes, xml, "        ", entries) ||
+        !describe(c.cells->GetOffsetsArray(), "offsets", false, encodedBytes, xml, "        ", entries, true)))
     {
       return FastWrite::Unsupported;
     }
     xml << "      </" << c.element << ">\n";
   }
-  xml << "    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"base64\">\n   _";
+  xml << "    </Piece>\n  </PolyData>\n</VTKFile>\n";
 
   OutputFile output(path);
   struct Descriptor
@@ -621,12 +625,16 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
     error = std::string("cannot open for writing: ") + std::strerror(errno);
     return FastWrite::Failed;
   }
-  const std::string header = xml.str();
-  const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
-  Base64File encoder(file.fd, directWrites(file.fd, header.size() + offset + tail.size()));
-  encoder.raw(header.data(), header.size());
+  const std::string tail = xml.str();
+  std::uint64_t totalBytes = encodedBytes + tail.size();
   for (const ArrayEntry& entry : entries)
   {
+    totalBytes += entry.textBefore.size();
+  }
+  Base64File encoder(file.fd, directWrites(file.fd, totalBytes));
+  for (const ArrayEntry& entry : entries)
+  {
+    encoder.raw(entry.textBefore.data(), entry.textBefore.size());
     encoder.write(entry.block);
   }
   encoder.raw(tail.data(), tail.size());

@@ -1,13 +1,16 @@
-// A fast writer of standard .vtp files (appended data, base64, uncompressed, UInt64 headers) for the command line.
+// A fast writer of standard .vtp files (inline binary data: base64, uncompressed, UInt64 headers) for the command
+// line.
 //
 // vtkXMLPolyDataWriter spends most of its time in its byte-at-a-time base64 stream: 2.7 s (LZ4) to 14.6 s (zlib)
 // for a 1M-vertex, 30-level signature. This writer encodes whole blocks (AVX2 where the CPU has it) and writes them
 // in 4 MiB chunks, a large file with direct I/O while the disk takes it fast (see DirectWrites in the .cxx). It handles
 // polydata whose arrays are all numeric vtkDataArrays in VTK's standard memory layout; for anything else (string
-// arrays, say) it declines and the caller uses vtkXMLPolyDataWriter. Raw (unencoded) appended data is avoided on
-// purpose: this ParaView 5.11's expat rejects it on reading. An existing regular file of ours is replaced by a file
-// written beside it and renamed into place when complete, so that a failed write leaves it whole (the other formats,
-// and vtkXMLPolyDataWriter where this writer declines, overwrite in place).
+// arrays, say) it declines and the caller uses vtkXMLPolyDataWriter. Each array's data sits inside its DataArray
+// element (format="binary"), not in an <AppendedData> section: VTK 9.1-9.2.6 (ParaView 5.11) cannot read appended
+// data, raw or base64, under Debian 12's current libexpat (2.5.0-1+deb12u2 and later), and reads inline data under
+// every version. An existing regular file of ours is replaced by a file written beside it and renamed into place
+// when complete, so that a failed write leaves it whole (the other formats, and vtkXMLPolyDataWriter where this
+// writer declines, overwrite in place).
 #pragma once
 
 #include <string>

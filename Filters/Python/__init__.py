@@ -10,7 +10,10 @@ import os as _os
 import sys as _sys
 
 try:
-    import vtkmodules.vtkCommonExecutionModel  # noqa: F401  (the base classes, so the wrapped module can load)
+    # The base classes, so that the wrapped module can load: vtkPolyDataAlgorithm, and vtkXMLPolyDataReader for
+    # vtkExpatSafeXMLPolyDataReader.
+    import vtkmodules.vtkCommonExecutionModel  # noqa: F401
+    import vtkmodules.vtkIOXML  # noqa: F401
     from vtkmodules.vtkCommonCore import vtkSMPTools as _vtkSMPTools
 except ImportError as _error:
     raise ImportError(

@@ -36,6 +36,7 @@ ADVANCED = {
     "BestViewSelector": {"ArrayComponent", "Exhaustive", "NumberOfSeedViews", "ImageSize", "ViewAngle", "SearchTolerance",
                          "ReferenceUp"},
     "OFFMeshReader": set(),
+    "ExpatSafeXMLPolyDataReader": set(),
 }
 # Filter classes of the module without a proxy of their own.
 NO_PROXY = {"vtkSpectralSignatureFilter",  # the common base of the HKS and WKS filters
