@@ -654,7 +654,7 @@
       </Hints>
     </SourceProxy>
     <SourceProxy name="ExpatSafeXMLPolyDataReader" class="vtkExpatSafeXMLPolyDataReader"
-                 label="VTK PolyData Reader (any libexpat)">
+                 label="Expat-Safe VTP Reader">
       <Documentation
         long_help="Reads VTK XML PolyData (.vtp) files, appended data included, under every libexpat of Debian 12."
         short_help="Reads .vtp files that ParaView's own reader rejects.">

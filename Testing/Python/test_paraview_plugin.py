@@ -14,6 +14,20 @@ reader = OpenDataFile(mesh_path)  # the plugin registers OFFMeshReader for .off
 assert reader is not None, "ParaView found no reader for .off files"
 assert reader.GetXMLName() == "OFFMeshReader", reader.GetXMLName()
 
+# An appended .vtp (ParaView's own Save Data layout) opens with the plugin's reader under every libexpat; ParaView's
+# own XMLPolyDataReader reads it only where libexpat has no reparse deferral.
+import tempfile  # noqa: E402
+
+from paraview.simple import SaveData  # noqa: E402
+
+appended = os.path.join(tempfile.mkdtemp(prefix="lps_pv_"), "bunny_appended.vtp")
+SaveData(appended, proxy=reader, DataMode="Appended", EncodeAppendedData=0)
+with open(appended, "rb") as saved:
+    assert b"<AppendedData" in saved.read()
+vtp = ExpatSafeVTPReader(FileName=appended)  # noqa: F821 (defined by LoadPlugin)
+vtp.UpdatePipeline()
+assert vtp.GetDataInformation().GetNumberOfPoints() == 1839, vtp.GetDataInformation().GetNumberOfPoints()
+
 signature = LaplacianPyramidSignature(Input=reader)  # noqa: F821 (defined by LoadPlugin)
 signature.NumberOfLevels = 10
 signature.ScaleNormalization = "Mean Edge Length"
