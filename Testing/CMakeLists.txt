@@ -169,6 +169,13 @@ add_test(NAME cli.vtp_files_any_expat
 set_tests_properties(cli.vtp_files_any_expat PROPERTIES
   ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "vtp files ok" TIMEOUT 300 RESOURCE_LOCK x_display)
 
+# The signature arrays in single precision by default (half the file), the same match candidates, sizes in the
+# 'wrote' lines, --precision double.
+add_test(NAME cli.output_precision
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli_output_precision.py")
+set_tests_properties(cli.output_precision PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "cli output precision ok" TIMEOUT 300)
+
 # lps batch over a folder of good and bad meshes: statuses and summary.csv, SIGKILL and resume, a finished batch
 # rerun, two ranks by environment and by mpiexec (when installed), the bestview step (X display), bad arguments.
 add_test(NAME cli.batch

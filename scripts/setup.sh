@@ -48,7 +48,7 @@ outdated=()
 for p in "${CURRENT[@]}"; do
   installed=$(dpkg-query -W -f='${Version}' "$p" 2>/dev/null || true)
   candidate=$(apt-cache policy "$p" 2>/dev/null | awk '/Candidate:/ {print $2}')
-  if [ -n "$candidate" ] && [ "$candidate" != "(none)" ] && [ "$installed" != "$candidate" ]; then
+  if [ -n "$installed" ] && [ -n "$candidate" ] && [ "$candidate" != "(none)" ] && [ "$installed" != "$candidate" ]; then
     outdated+=("$p")
   fi
 done

@@ -65,7 +65,8 @@ const CommandSpec SignatureCommand = { "signature", "IN -o OUT.vtp [options]",
   "The 3D Laplacian Pyramid Signature: point array LPS, one component |delta_k| per level.",
   lps::cli::with(
     lps::cli::with(
-      { MeshOutput, { "--delta", "", "also write the delta_k vectors as point array LPSDelta (default off)" },
+      { MeshOutput, lps::cli::PrecisionOption,
+        { "--delta", "", "also write the delta_k vectors as point array LPSDelta (default off)" },
         { "--png-level", "K", "the level the --png picture shows, 1..levels (default 1)" }, lps::cli::TimingOption },
       lps::cli::with(SignatureOptionSpecs, PictureOptions)),
     CommonOptionSpecs),
@@ -77,7 +78,7 @@ const std::vector<OptionSpec> RingsOption = { { "--rings", "NR",
 const CommandSpec ContextCommand = { "context", "IN -o OUT.vtp [options]",
   "Context 3DLPS: point array ContextLPS, the signature averaged over each BFS ring 0..nr (LPS computed first "
   "when IN has none).",
-  lps::cli::with(lps::cli::with({ MeshOutput }, RingsOption),
+  lps::cli::with(lps::cli::with({ MeshOutput, lps::cli::PrecisionOption }, RingsOption),
     lps::cli::with(SignatureOptionSpecs, lps::cli::with({ lps::cli::TimingOption }, CommonOptionSpecs))),
   "" };
 
@@ -86,7 +87,8 @@ const CommandSpec MatchCommand = { "match", "TARGET --point ID -o OUT.vtp [optio
   "candidate table is printed on stdout (CSV).",
   lps::cli::with(
     lps::cli::with(
-      { MeshOutput, { "--point", "ID", "the source point, 0..points-1 of the source mesh (required)" },
+      { MeshOutput, lps::cli::PrecisionOption,
+        { "--point", "ID", "the source point, 0..points-1 of the source mesh (required)" },
         { "--source", "SOURCE", "the mesh the source point is on (default: TARGET itself)" },
         { "-k", "K", "candidates kept, >= 1 (default 3)" },
         { "--merge-factor", "F", "candidates closer than F x mean edge length merge into one, >= 0 (default 10)" },
@@ -104,6 +106,7 @@ const CommandSpec MatchCommand = { "match", "TARGET --point ID -o OUT.vtp [optio
 
 const std::vector<OptionSpec> SpectralOptions = {
   MeshOutput,
+  lps::cli::PrecisionOption,
   { "--eigenpairs", "K", "the K smallest Laplace-Beltrami eigenpairs used, 2..points-1 (default 100)" },
   lps::cli::TimingOption,
 };
@@ -125,7 +128,7 @@ const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
   "none).",
   lps::cli::with(
     lps::cli::with(
-      { MeshOutput, { "-n", "N", "the segments wanted, >= 1 (required)" },
+      { MeshOutput, lps::cli::PrecisionOption, { "-n", "N", "the segments wanted, >= 1 (required)" },
         { "--level", "H", "h, the signature level used, 1..levels (default 10)" },
         { "--rings", "NR", "ring radius of the variation and density, >= 0 (default 3)" },
         { "--density-sigma", "S", "sigma of the density kernel, >= 0; 0 = the signature's sigma (default 0)" },
@@ -257,7 +260,7 @@ int runSignature(int argc, char** argv)
   {
     return EXIT_FAILURE;
   }
-  reportWritten(outputPath, meshContents(output, outputPath, { "LPS", "LPSDelta" }));
+  reportWritten(outputPath, meshContents(output, outputPath));
   timer.stage("write");
   if (const auto png = args.get("--png"))
   {
@@ -306,7 +309,7 @@ int runSpectral(int argc, char** argv, const CommandSpec& command, vtkSpectralSi
   {
     return EXIT_FAILURE;
   }
-  reportWritten(outputPath, meshContents(filter->GetOutput(), outputPath, { arrayName }));
+  reportWritten(outputPath, meshContents(filter->GetOutput(), outputPath));
   timer.stage("write");
   timer.total();
   return EXIT_SUCCESS;
@@ -334,7 +337,7 @@ int runContext(int argc, char** argv)
   {
     return EXIT_FAILURE;
   }
-  reportWritten(outputPath, meshContents(result, outputPath, { "LPS", "ContextLPS" }));
+  reportWritten(outputPath, meshContents(result, outputPath));
   timer.stage("write");
   timer.total();
   return EXIT_SUCCESS;
@@ -391,7 +394,7 @@ int runSegment(int argc, char** argv)
   {
     return EXIT_FAILURE;
   }
-  reportWritten(outputPath, meshContents(output, outputPath, { "SegmentId" }));
+  reportWritten(outputPath, meshContents(output, outputPath));
   if (const auto segPath = args.get("--seg"))
   {
     if (!lps::cli::writeSegmentFile(output, *segPath))
@@ -470,7 +473,7 @@ int runMatch(int argc, char** argv)
   {
     return EXIT_FAILURE;
   }
-  reportWritten(outputPath, meshContents(matcher->GetOutput(0), outputPath, { "ChiSquareDistance" }));
+  reportWritten(outputPath, meshContents(matcher->GetOutput(0), outputPath));
   vtkPolyData* candidates = matcher->GetOutput(1);
   std::ostringstream table;
   table << "rank,point_id,chi_square,x,y,z\n";

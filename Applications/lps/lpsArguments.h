@@ -317,9 +317,22 @@ inline bool& progressShown()
   return shown;
 }
 
-/// --threads and --quiet: STDThread with N threads (0, the default: one per core).
+/// --precision, taken by the commands that write meshes.
+inline const OptionSpec PrecisionOption = { "--precision", "single|double",
+  "the signature arrays in the output (LPS, ContextLPS, HKS, WKS): single (Float32, half the file) or double "
+  "precision (default single)" };
+
+/// Are the signature arrays written in single precision (--precision single, the default)?
+inline bool& singlePrecisionOutput()
+{
+  static bool single = true;
+  return single;
+}
+
+/// --threads, --quiet and --precision: STDThread with N threads (0, the default: one per core).
 inline void setUpThreads(const Arguments& args)
 {
+  singlePrecisionOutput() = args.choice("--precision", { { "single", 1 }, { "double", 0 } }, 1) == 1;
   vtkSMPTools::SetBackend("STDThread");
   const int threads = args.integer("--threads", 0);
   if (threads < 0 || threads > 1024)

@@ -85,12 +85,15 @@ Options (the commands' own names and defaults; renamed where two steps share a n
               --merge ward|boundary
   bestview    --function level|ranksum  --view-level 1 (bestview's --level)  --views 42  --size 512
               --view-angle 30  --tolerance 0.5  --exhaustive
+  --precision single|double   the signature arrays of STEM.vtp in single (default: half the file) or
+              double precision
   --threads N threads of each process (default: all cores; give several ranks on one machine fewer)
   --quiet     no progress bar and no line for a mesh that is ok or skipped (failures still show)
 
 Resuming: each file is written as .NAME.tmp-PID beside NAME and renamed once complete, so a killed run
 leaves no truncated file under a final name; the next run removes such temporaries. A finished mesh gets
-OUTPUT_DIR/.lps-batch/STEM.done, written last: the input's size and time, the steps and every parameter.
+OUTPUT_DIR/.lps-batch/STEM.done, written last: lps's version, the input's size and time, the steps and
+every parameter.
 A later run skips a mesh ("skipped (done)") whose record matches and whose outputs exist, and computes
 the others again (failed ones included).
 
@@ -348,7 +351,8 @@ std::string recordKey(const MeshFile& mesh, const Pipeline& pipeline)
   const auto size = fs::file_size(mesh.path, ec);
   const auto time = fs::last_write_time(mesh.path, ec).time_since_epoch().count();
   std::ostringstream key;
-  key << "lps batch record 1\ninput " << mesh.name << " " << size << " " << time << "\nsteps " << pipeline.description()
+  key << "lps batch record 1\nversion " << LPS_VERSION << "\ninput " << mesh.name << " " << size << " " << time
+      << "\nsteps " << pipeline.description() << " precision=" << (singlePrecisionOutput() ? "single" : "double")
       << "\n";
   return key.str();
 }
@@ -892,7 +896,7 @@ int runBatch(int argc, char** argv)
   const Arguments args(argc, argv, 2,
     with({ "--output", "--steps", "--rings", "-n", "--segments", "--segment-level", "--segment-rings",
            "--density-sigma", "--exemplars", "--merge", "--function", "--view-level", "--views", "--size",
-           "--view-angle", "--tolerance", "--threads" },
+           "--view-angle", "--tolerance", "--threads", "--precision" },
       SignatureOptions),
     { "--exhaustive", "--quiet" });
   if (args.positional.size() != 1 || !args.get("--output"))

@@ -147,7 +147,7 @@ const CommandSpec BestViewCommand = { "bestview", "IN -o OUT.png [options]",
              "which vertices a view sees: exact ray cast, or an offscreen ID buffer; auto = the ray cast up to "
              "1,000 vertices, the ID buffer above (default auto)" },
            { "--json", "OUT.json", "also write the camera, U and the search's counts as JSON" },
-           { "--vtp", "OUT.vtp", "also write the mesh with Visible and ViewFunction" },
+           { "--vtp", "OUT.vtp", "also write the mesh with Visible and ViewFunction" }, lps::cli::PrecisionOption,
            { "--views-vtp", "OUT.vtp", "also write the scored views as points with their U" }, lps::cli::TimingOption },
       SignatureOptionSpecs),
     CommonOptionSpecs),
@@ -227,7 +227,7 @@ int runBestView(int argc, char** argv)
     {
       return EXIT_FAILURE;
     }
-    reportWritten(*vtp, meshContents(selector->GetOutput(0), *vtp, { "Visible", "ViewFunction" }));
+    reportWritten(*vtp, meshContents(selector->GetOutput(0), *vtp));
   }
   if (const auto vtp = args.get("--views-vtp"))
   {

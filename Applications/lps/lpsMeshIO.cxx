@@ -1,5 +1,6 @@
 #include "lpsMeshIO.h"
 
+#include "lpsArguments.h"
 #include "lpsMessages.h"
 #include "lpsOutputPaths.h"
 #include "lpsProgress.h"
@@ -9,10 +10,13 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
+#include <vtkFloatArray.h>
 #include <vtkOBJWriter.h>
 #include <vtkPLYWriter.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataAlgorithm.h>
 #include <vtkPolyDataWriter.h>
@@ -24,6 +28,7 @@
 #include <cctype>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 namespace lps
 {
@@ -140,15 +145,62 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
   return copy;
 }
 
+bool writtenInSinglePrecision(const char* arrayName)
+{
+  static const std::set<std::string> descriptors = { "LPS", "LPSDelta", "ContextLPS", "HKS", "WKS", "ContextHKS",
+    "ContextWKS" };
+  return arrayName && descriptors.count(arrayName) > 0;
+}
+
+namespace
+{
+bool narrowed(vtkDataArray* array)
+{
+  return singlePrecisionOutput() && array && array->GetDataType() == VTK_DOUBLE &&
+    writtenInSinglePrecision(array->GetName());
+}
+
+/// The mesh with its descriptor arrays as float copies (for the writers that cannot narrow as they go).
+vtkSmartPointer<vtkPolyData> withSinglePrecisionDescriptors(vtkPolyData* mesh)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(mesh);
+  for (vtkDataSetAttributes* attributes : { static_cast<vtkDataSetAttributes*>(copy->GetPointData()),
+         static_cast<vtkDataSetAttributes*>(copy->GetCellData()) })
+  {
+    for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
+    {
+      vtkDataArray* array = attributes->GetArray(i);
+      if (!narrowed(array))
+      {
+        continue;
+      }
+      auto floats = vtkSmartPointer<vtkFloatArray>::New();
+      floats->DeepCopy(array); // converts the values
+      const bool scalars = attributes->GetScalars() == array;
+      attributes->RemoveArray(i);
+      attributes->AddArray(floats);
+      if (scalars)
+      {
+        attributes->SetActiveScalars(floats->GetName());
+      }
+      --i; // AddArray appended it at the end; the next array moved into i
+    }
+  }
+  return copy;
+}
+} // namespace
+
 bool writePolyData(vtkPolyData* mesh, const std::string& path, const std::string& format)
 {
   const std::string extension = format.empty() ? lowerExtension(path) : format;
   if (extension != ".vtp")
   {
-    return writeMeshByExtension(mesh, path, extension);
+    return writeMeshByExtension(
+      extension == ".vtk" ? withSinglePrecisionDescriptors(mesh).GetPointer() : mesh, path, extension);
   }
   std::string error;
-  switch (writeVTPFast(mesh, path, error))
+  switch (writeVTPFast(mesh, path, error, narrowed))
   {
     case FastWrite::Written:
       return true;
@@ -160,7 +212,7 @@ bool writePolyData(vtkPolyData* mesh, const std::string& path, const std::string
   }
   auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   writer->SetFileName(path.c_str());
-  writer->SetInputData(mesh);
+  writer->SetInputData(withSinglePrecisionDescriptors(mesh));
   // Inline binary data (base64), LZ4-compressed: ParaView 5.11 (VTK 9.2) reads no appended data, raw or base64,
   // under Debian 12's current libexpat; zlib took 14.6 s for a 1M-vertex, 30-level signature where LZ4 takes 2.7 s
   // (file 332 vs 389 MB).

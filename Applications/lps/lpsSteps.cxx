@@ -17,8 +17,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -141,39 +144,92 @@ void warnAboutSignatureCost(vtkPolyData* mesh, vtkLaplacianPyramidSignature* sig
   }
 }
 
+std::string fileSize(const std::string& path)
+{
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+  {
+    return "";
+  }
+  const double bytes = static_cast<double>(std::filesystem::file_size(path, ec));
+  if (ec)
+  {
+    return "";
+  }
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(1);
+  if (bytes < 1e3)
+  {
+    text << std::setprecision(0) << bytes << " bytes";
+  }
+  else if (bytes < 1e6)
+  {
+    text << bytes / 1e3 << " kB";
+  }
+  else if (bytes < 1e9)
+  {
+    text << bytes / 1e6 << " MB";
+  }
+  else
+  {
+    text << bytes / 1e9 << " GB";
+  }
+  return text.str();
+}
+
 void reportWritten(const std::string& path, const std::string& what)
 {
   if (progressShown())
   {
-    std::cerr << "lps: wrote " << path << (what.empty() ? "" : " (" + what + ")") << "\n";
+    const std::string size = fileSize(path);
+    const std::string details = size.empty() ? what : what.empty() ? size : size + "; " + what;
+    std::cerr << "lps: wrote " << path << (details.empty() ? "" : " (" + details + ")") << "\n";
   }
 }
 
-std::string meshContents(vtkPolyData* mesh, const std::string& path, const std::vector<std::string>& arrays)
+namespace
+{
+/// "point arrays LPS (30 levels), Density": the arrays of one kind of attribute, with their sizes.
+std::string arraysOf(vtkDataSetAttributes* attributes, const char* where)
+{
+  std::string names;
+  int count = 0;
+  for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* array = attributes->GetAbstractArray(i);
+    if (!array || !array->GetName())
+    {
+      continue;
+    }
+    const std::string name = array->GetName();
+    names += (names.empty() ? "" : ", ") + name;
+    const int components = array->GetNumberOfComponents();
+    const bool single = vtkDataArray::SafeDownCast(array) && array->GetDataType() == VTK_DOUBLE &&
+      singlePrecisionOutput() && writtenInSinglePrecision(name.c_str());
+    if (components > 1 || single)
+    {
+      names += " (";
+      if (components > 1)
+      {
+        names += std::to_string(components) + (name == "LPS" ? " levels" : " components");
+      }
+      names += single ? std::string(components > 1 ? ", " : "") + "single precision" : "";
+      names += ")";
+    }
+    ++count;
+  }
+  return count == 0 ? "" : std::string(where) + (count > 1 ? " arrays " : " array ") + names;
+}
+} // namespace
+
+std::string meshContents(vtkPolyData* mesh, const std::string& path)
 {
   std::string text =
     std::to_string(mesh->GetNumberOfPoints()) + " points, " + std::to_string(mesh->GetNumberOfPolys()) + " polygons";
-  std::string kept;
-  for (const std::string& name : arrays)
-  {
-    // Cell data first: SegmentId is on the faces (and copied to the points).
-    vtkDataArray* array = mesh->GetCellData()->GetArray(name.c_str());
-    const char* where = "cell";
-    if (!array)
-    {
-      array = mesh->GetPointData()->GetArray(name.c_str());
-      where = "point";
-    }
-    if (array)
-    {
-      kept += std::string(kept.empty() ? "" : ", ") + where + " array " + name;
-      if (array->GetNumberOfComponents() > 1)
-      {
-        kept +=
-          " (" + std::to_string(array->GetNumberOfComponents()) + (name == "LPS" ? " levels" : " components") + ")";
-      }
-    }
-  }
+  // Cell data first: SegmentId is on the faces (and copied to the points).
+  std::string kept = arraysOf(mesh->GetCellData(), "cell");
+  const std::string points = arraysOf(mesh->GetPointData(), "point");
+  kept += (kept.empty() || points.empty() ? "" : "; ") + points;
   if (!kept.empty())
   {
     text += keepsArrays(path) ? "; " + kept : "; geometry only: " + lowerExtension(path) + " keeps no arrays";

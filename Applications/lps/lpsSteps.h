@@ -29,12 +29,12 @@ vtkSmartPointer<vtkPolyData> withSignature(
 /// Gaussian operator would not fit in memory, with the estimate.
 void warnAboutSignatureCost(vtkPolyData* mesh, vtkLaplacianPyramidSignature* signature);
 
-/// "lps: wrote PATH (what)" on stderr, unless --quiet.
+/// "lps: wrote PATH (SIZE; what)" on stderr, unless --quiet.
 void reportWritten(const std::string& path, const std::string& what);
 
-/// What a mesh file holds, for reportWritten: "N points, M triangles; point array LPS (30 components)" for the
-/// arrays named (those the mesh has), and a note when the format drops them.
-std::string meshContents(vtkPolyData* mesh, const std::string& path, const std::vector<std::string>& arrays);
+/// What a mesh file holds, for reportWritten: "N points, M polygons; cell array SegmentId; point arrays LPS (10
+/// levels, single precision), Density", every array of the mesh, or a note when the format drops them.
+std::string meshContents(vtkPolyData* mesh, const std::string& path);
 
 /// The mesh with its context signature (--rings, default 10): LPS computed first, with the signature options,
 /// when the mesh has none. nullptr (message on stderr naming `name`) on failure. With a timer, the signature and

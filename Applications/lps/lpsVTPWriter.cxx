@@ -108,7 +108,8 @@ std::string escaped(const char* text)
 struct Block
 {
   const unsigned char* data = nullptr;
-  std::uint64_t bytes = 0;
+  std::uint64_t bytes = 0;      ///< in the file: after narrowing, 4 per double
+  bool doublesToFloats = false; ///< data holds bytes / 4 doubles, written as floats
   std::uint64_t encodedLength() const { return 4 * ((8 + this->bytes + 2) / 3); }
 };
 
@@ -179,6 +180,11 @@ public:
   /// Appends one array's data: its UInt64 byte count and its bytes, encoded as one base64 stream.
   void write(const Block& block)
   {
+    if (block.doublesToFloats)
+    {
+      this->writeAsFloats(reinterpret_cast<const double*>(block.data), block.bytes / sizeof(float));
+      return;
+    }
     // The 8-byte header plus the first data byte make 9 bytes (a multiple of 3), so the rest of the data can be
     // encoded straight from the array.
     unsigned char head[9];
@@ -192,6 +198,30 @@ public:
     if (block.bytes > lead)
     {
       this->encode(block.data + lead, block.bytes - lead, true);
+    }
+  }
+
+  /// Appends doubles as a block of floats: its UInt64 byte count and the values rounded to single precision, one
+  /// base64 stream converted a chunk at a time (every chunk but the last a multiple of 3 bytes long).
+  void writeAsFloats(const double* values, std::uint64_t count)
+  {
+    constexpr std::uint64_t Chunk = 3 * 4096; // floats
+    float floats[Chunk];
+    unsigned char head[12];
+    const std::uint64_t bytes = count * sizeof(float);
+    std::memcpy(head, &bytes, 8);
+    const std::uint64_t lead = count > 0 ? 1 : 0; // 8 header bytes and one float make 12, a multiple of 3
+    if (lead)
+    {
+      const float first = static_cast<float>(values[0]);
+      std::memcpy(head + 8, &first, sizeof(float));
+    }
+    this->encode(head, 8 + 4 * lead, count <= lead);
+    for (std::uint64_t i = lead; i < count; i += Chunk)
+    {
+      const std::uint64_t take = std::min(Chunk, count - i);
+      std::transform(values + i, values + i + take, floats, [](double v) { return static_cast<float>(v); });
+      this->encode(reinterpret_cast<const unsigned char*>(floats), take * sizeof(float), i + take == count);
     }
   }
 
@@ -480,13 +510,15 @@ struct ArrayEntry
 /// skipFirst drops the first value: vtkCellArray's offsets start with a 0 that the file format leaves out (its
 /// offsets are the cells' end positions).
 bool describe(vtkAbstractArray* abstract, const char* forcedName, bool withTuples, std::uint64_t& encodedBytes,
-  std::ostringstream& xml, const char* indent, std::vector<ArrayEntry>& entries, bool skipFirst = false)
+  std::ostringstream& xml, const char* indent, std::vector<ArrayEntry>& entries, bool skipFirst = false,
+  const SinglePrecision& single = {})
 {
   vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
   if (!array || !array->HasStandardMemoryLayout() || !xmlTypeName(array->GetDataType()))
   {
     return false;
   }
+  const bool narrowed = single && array->GetDataType() == VTK_DOUBLE && single(array);
   const std::string name = forcedName ? forcedName : (array->GetName() ? array->GetName() : "");
   if (skipFirst && (array->GetNumberOfComponents() != 1 || array->GetNumberOfValues() < 1))
   {
@@ -495,9 +527,11 @@ bool describe(vtkAbstractArray* abstract, const char* forcedName, bool withTuple
   const vtkIdType skipped = skipFirst ? 1 : 0;
   Block block;
   block.data = static_cast<const unsigned char*>(array->GetVoidPointer(skipped));
-  block.bytes = static_cast<std::uint64_t>(array->GetNumberOfValues() - skipped) * array->GetDataTypeSize();
-  xml << indent << "<DataArray type=\"" << xmlTypeName(array->GetDataType()) << "\" Name=\"" << escaped(name.c_str())
-      << "\" NumberOfComponents=\"" << array->GetNumberOfComponents() << "\"";
+  block.bytes = static_cast<std::uint64_t>(array->GetNumberOfValues() - skipped) *
+    (narrowed ? sizeof(float) : static_cast<std::size_t>(array->GetDataTypeSize()));
+  block.doublesToFloats = narrowed;
+  xml << indent << "<DataArray type=\"" << (narrowed ? "Float32" : xmlTypeName(array->GetDataType())) << "\" Name=\""
+      << escaped(name.c_str()) << "\" NumberOfComponents=\"" << array->GetNumberOfComponents() << "\"";
   if (withTuples)
   {
     xml << " NumberOfTuples=\"" << array->GetNumberOfTuples() - skipped << "\"";
@@ -518,7 +552,7 @@ bool describe(vtkAbstractArray* abstract, const char* forcedName, bool withTuple
 }
 
 bool describeAttributes(vtkDataSetAttributes* attributes, const char* element, std::uint64_t& encodedBytes,
-  std::ostringstream& xml, std::vector<ArrayEntry>& entries)
+  std::ostringstream& xml, std::vector<ArrayEntry>& entries, const SinglePrecision& single)
 {
   xml << "      <" << element;
   const struct
@@ -538,7 +572,8 @@ bool describeAttributes(vtkDataSetAttributes* attributes, const char* element, s
   xml << ">\n";
   for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
   {
-    if (!describe(attributes->GetAbstractArray(i), nullptr, false, encodedBytes, xml, "        ", entries))
+    if (!describe(
+          attributes->GetAbstractArray(i), nullptr, false, encodedBytes, xml, "        ", entries, false, single))
     {
       return false;
     }
@@ -548,7 +583,7 @@ bool describeAttributes(vtkDataSetAttributes* attributes, const char* element, s
 }
 } // namespace
 
-FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& error)
+FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& error, const SinglePrecision& single)
 {
   const std::uint16_t probe = 1;
   if (*reinterpret_cast<const unsigned char*>(&probe) != 1)
@@ -577,8 +612,8 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
   xml << "    <Piece NumberOfPoints=\"" << mesh->GetNumberOfPoints() << "\" NumberOfVerts=\""
       << mesh->GetNumberOfVerts() << "\" NumberOfLines=\"" << mesh->GetNumberOfLines() << "\" NumberOfStrips=\""
       << mesh->GetNumberOfStrips() << "\" NumberOfPolys=\"" << mesh->GetNumberOfPolys() << "\">\n";
-  if (!describeAttributes(mesh->GetPointData(), "PointData", encodedBytes, xml, entries) ||
-    !describeAttributes(mesh->GetCellData(), "CellData", encodedBytes, xml, entries))
+  if (!describeAttributes(mesh->GetPointData(), "PointData", encodedBytes, xml, entries, single) ||
+    !describeAttributes(mesh->GetCellData(), "CellData", encodedBytes, xml, entries, single))
   {
     return FastWrite::Unsupported;
   }

@@ -13,8 +13,10 @@
 // writer declines, overwrite in place).
 #pragma once
 
+#include <functional>
 #include <string>
 
+class vtkDataArray;
 class vtkPolyData;
 
 namespace lps
@@ -29,7 +31,11 @@ enum class FastWrite
   Failed       ///< the file could not be written; error says why
 };
 
-FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& error);
+/// Which double-precision point and cell arrays are written as Float32 (none when empty).
+using SinglePrecision = std::function<bool(vtkDataArray*)>;
+
+FastWrite writeVTPFast(
+  vtkPolyData* mesh, const std::string& path, std::string& error, const SinglePrecision& single = {});
 
 } // namespace cli
 } // namespace lps
