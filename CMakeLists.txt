@@ -27,7 +27,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(lps_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMisc ParallelCore
   IOXML IOLegacy IOPLY IOGeometry FiltersCore FiltersSources
-  IOImage RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle)
+  IOImage RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
+  ChartsCore ViewsContext2D RenderingContextOpenGL2)
 if (LPS_WITH_PARAVIEW)
   find_package(ParaView 5.10 REQUIRED)
   # ParaView's VTK: its vtk_module_* functions and VTK:: targets come with ParaView's package.

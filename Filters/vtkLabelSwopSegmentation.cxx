@@ -566,13 +566,25 @@ int vtkLabelSwopSegmentation::RequestData(
 
 bool vtkLabelSwopSegmentation::CheckParameters()
 {
-  if (this->NumberOfSegments < 1 || this->NumberOfRings < 0 || !(this->Sigma >= 0.0) || !std::isfinite(this->Sigma) ||
-    !(this->CreaseWeight >= 0.0) || !std::isfinite(this->CreaseWeight))
+  // Each bad parameter named on its own, with its range.
+  if (this->NumberOfSegments < 1)
   {
-    vtkErrorMacro("NumberOfSegments is " << this->NumberOfSegments << ", NumberOfRings " << this->NumberOfRings
-                                         << ", Sigma " << this->Sigma << ", CreaseWeight " << this->CreaseWeight
-                                         << "; use ≥ 1 segments, ≥ 0 rings, Sigma ≥ 0 (0: the signature's σ) and "
-                                            "CreaseWeight ≥ 0.");
+    vtkErrorMacro("NumberOfSegments is " << this->NumberOfSegments << "; use 1 or more segments.");
+    return false;
+  }
+  if (this->NumberOfRings < 0)
+  {
+    vtkErrorMacro("NumberOfRings is " << this->NumberOfRings << "; use 0 or more rings.");
+    return false;
+  }
+  if (!(this->Sigma >= 0.0) || !std::isfinite(this->Sigma))
+  {
+    vtkErrorMacro("Sigma is " << this->Sigma << "; use a finite Sigma >= 0 (0: the signature's sigma).");
+    return false;
+  }
+  if (!(this->CreaseWeight >= 0.0) || !std::isfinite(this->CreaseWeight))
+  {
+    vtkErrorMacro("CreaseWeight is " << this->CreaseWeight << "; use a finite CreaseWeight >= 0.");
     return false;
   }
   if (!(this->BoundaryReach >= 0.0) || !(this->BoundaryReach <= 1.0) || !(this->BoundarySmoothness > 0.0) ||

@@ -138,7 +138,14 @@ int vtkMeshFileReader::RequestData(vtkInformation*, vtkInformationVector**, vtkI
   reader->Update();
   if (errors.failed)
   {
-    vtkErrorMacro("Cannot read '" << path << "'" << (errors.first.empty() ? "" : ": " + errors.first));
+    // The inner reader's message may name the file itself ("'x.off': OFF file is empty"): once is enough.
+    std::string reason = errors.first;
+    const std::string named = "'" + path + "': ";
+    if (reason.rfind(named, 0) == 0)
+    {
+      reason = reason.substr(named.size());
+    }
+    vtkErrorMacro("Cannot read '" << path << "'" << (reason.empty() ? "" : ": " + reason));
     return 0;
   }
   vtkPolyData* mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));

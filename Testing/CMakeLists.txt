@@ -176,6 +176,19 @@ add_test(NAME cli.output_precision
 set_tests_properties(cli.output_precision PROPERTIES
   ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "cli output precision ok" TIMEOUT 300)
 
+# Options checked before any work (a display for pictures included), one line per usage error, warnings, stdout
+# against stderr (bestview renders: X display).
+add_test(NAME cli.messages
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli_messages.py")
+set_tests_properties(cli.messages PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "cli messages ok" TIMEOUT 300 RESOURCE_LOCK x_display)
+
+# lps curve: the signature of chosen points over the levels, CSV and a plot (X display).
+add_test(NAME cli.curve
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli_curve.py")
+set_tests_properties(cli.curve PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "cli curve ok" TIMEOUT 120 RESOURCE_LOCK x_display)
+
 # lps batch over a folder of good and bad meshes: statuses and summary.csv, SIGKILL and resume, a finished batch
 # rerun, two ranks by environment and by mpiexec (when installed), the bestview step (X display), bad arguments.
 add_test(NAME cli.batch

@@ -1,10 +1,12 @@
 # The command-line application `lps` (build/bin/lps): one file per command or shared step.
+find_package(X11 REQUIRED)
 add_executable(lps
   lps.cxx
   lpsBatchCommand.cxx
   lpsBatchFiles.cxx
   lpsBestViewCommand.cxx
   lpsChildProcess.cxx
+  lpsCurveCommand.cxx
   lpsEvaluateSegmentationCommand.cxx
   lpsMeshIO.cxx
   lpsMessages.cxx
@@ -20,10 +22,11 @@ target_link_libraries(lps PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
-  VTK::InteractionStyle)
+  VTK::InteractionStyle VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContextOpenGL2
+  X11::X11) # the display check before any work (lpsRender.h)
 target_compile_definitions(lps PRIVATE LPS_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS lps MODULES
-  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingContextOpenGL2)
 # The installed lps finds libvtkLaplacianPyramidFilters relative to itself, under any prefix (the plugin and the
 # Python module get theirs from ParaView's and VTK's CMake functions; VTK's libraries are in the default path).
 file(RELATIVE_PATH lps_bin_to_lib "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")

@@ -3,6 +3,7 @@
 #include "lpsArguments.h"
 #include "lpsBatchCommand.h"
 #include "lpsBestViewCommand.h"
+#include "lpsCurveCommand.h"
 #include "lpsEvaluateSegmentationCommand.h"
 #include "lpsMeshIO.h"
 #include "lpsMessages.h"
@@ -157,6 +158,52 @@ const CommandSpec RenderCommand = { "render", "IN -o OUT.png [options]",
     CommonOptionSpecs),
   "The mesh is framed whole, seen along -Z with +Y up; the scalar bar has a strip of its own.\n" };
 
+const std::vector<std::string> CommandNames = { "signature", "context", "match", "segment", "bestview", "render",
+  "batch", "evaluate-segmentation", "hks", "wks", "curve" };
+
+/// "unknown command 'sig'; did you mean 'signature'? ...": the commands it begins, or one edit or two away.
+std::string unknownCommand(const std::string& given)
+{
+  const auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j)
+    {
+      row[j] = j;
+    }
+    for (std::size_t i = 1; i <= a.size(); ++i)
+    {
+      std::size_t diagonal = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j)
+      {
+        const std::size_t above = row[j];
+        row[j] = std::min({ row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1) });
+        diagonal = above;
+      }
+    }
+    return row[b.size()];
+  };
+  std::vector<std::string> close;
+  for (const std::string& name : CommandNames)
+  {
+    if ((given.size() >= 2 && name.rfind(given, 0) == 0) || distance(given, name) <= 2)
+    {
+      close.push_back("'" + name + "'");
+    }
+  }
+  std::string text = "unknown command '" + given + "'";
+  if (!close.empty())
+  {
+    text += "; did you mean " + close[0];
+    for (std::size_t i = 1; i < close.size(); ++i)
+    {
+      text += (i + 1 == close.size() ? " or " : ", ") + close[i];
+    }
+    text += "?";
+  }
+  return text + " (lps --help lists the commands)";
+}
+
 /// lps --help: the commands, a line each.
 std::string generalHelp()
 {
@@ -166,6 +213,7 @@ std::string generalHelp()
     { ContextCommand.name, "Context 3DLPS (point array ContextLPS)" },
     { MatchCommand.name, "correspondence candidates of a point by the chi-square distance of Context 3DLPS" },
     { SegmentCommand.name, "label-swop segmentation into n segments (cell array SegmentId)" },
+    { "curve", "the signature of chosen points over the levels, as CSV and a plot" },
     { "bestview", "the view that shows the most of the signature, rendered to PNG" },
     { RenderCommand.name, "a picture of a point array's colour map" },
     { HksCommand.name, "the heat kernel signature (spectral baseline)" },
@@ -223,15 +271,20 @@ int runSignature(int argc, char** argv)
   {
     checkOutputPath(*png, "--png", { ".png" });
   }
-  setUpThreads(args);
   vtkSmartPointer<vtkLaplacianPyramidSignature> filter = signatureFilter(args);
   filter->SetOutputDeltaCoordinates(args.flag("--delta"));
   const int pngLevel = args.integer("--png-level", 1);
-  if (args.get("--png") && (pngLevel < 1 || pngLevel > filter->GetNumberOfLevels()))
+  const int levels = filter->GetRobust() ? filter->GetRobustNumberOfLevels() * 2 : filter->GetNumberOfLevels();
+  if ((args.get("--png") || args.get("--png-level")) && (pngLevel < 1 || pngLevel > levels))
   {
-    throw UsageError("--png-level must be in 1.." + std::to_string(filter->GetNumberOfLevels()));
+    throw UsageError("--png-level must be in 1.." + std::to_string(levels));
   }
   const double clip = clipPercent(args);
+  if (args.get("--png"))
+  {
+    lps::cli::requireDisplay("--png");
+  }
+  setUpThreads(args);
 
   StageTimer timer(args.flag("--timing"));
   vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
@@ -288,9 +341,14 @@ int runSpectral(int argc, char** argv, const CommandSpec& command, vtkSpectralSi
     throw UsageError(command.name + " needs one input mesh and -o OUT.vtp");
   }
   checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
-  setUpThreads(args);
   filter->SetNumberOfEigenpairs(args.integer("--eigenpairs", 100));
   filter->SetNumberOfSamples(args.integer(samplesOption, 100));
+  if (filter->GetNumberOfEigenpairs() < 2 || filter->GetNumberOfSamples() < 1)
+  {
+    throw UsageError(filter->GetNumberOfEigenpairs() < 2 ? std::string("--eigenpairs expects at least 2")
+                                                         : std::string(samplesOption) + " expects at least 1");
+  }
+  setUpThreads(args);
   StageTimer timer(args.flag("--timing"));
   vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
   if (!mesh)
@@ -323,6 +381,11 @@ int runContext(int argc, char** argv)
     throw UsageError("context needs one input mesh and -o OUT.vtp");
   }
   checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
+  lps::cli::checkSignatureOptions(args);
+  if (args.integer("--rings", 10) < 0)
+  {
+    throw UsageError("--rings expects >= 0, got " + *args.get("--rings"));
+  }
   setUpThreads(args);
   StageTimer timer(args.flag("--timing"));
   vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
@@ -360,8 +423,13 @@ int runSegment(int argc, char** argv)
   {
     checkOutputPath(*png, "--png", { ".png" });
   }
-  setUpThreads(args);
   vtkSmartPointer<vtkLabelSwopSegmentation> segmentation = lps::cli::segmentationFilter(args);
+  lps::cli::checkSignatureOptions(args);
+  if (args.get("--png"))
+  {
+    lps::cli::requireDisplay("--png");
+  }
+  setUpThreads(args);
 
   StageTimer timer(args.flag("--timing"));
   vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
@@ -442,31 +510,69 @@ int runMatch(int argc, char** argv)
   {
     checkOutputPath(*csv, "--candidates", {});
   }
+  // Every option before any work: the matcher's own, then --point against the source mesh as read.
+  auto matcher = vtkSmartPointer<vtkSignatureMatcher>::New();
+  const int point = args.integer("--point", 0);
+  const int wanted = args.integer("-k", 3);
+  if (wanted < 1)
+  {
+    throw UsageError("-k expects at least 1 candidate, got " + std::to_string(wanted));
+  }
+  const double mergeFactor = args.number("--merge-factor", 10.0);
+  const double exclusionRadius = args.number("--exclude-radius", vtkSignatureMatcher::DefaultExclusionRadius);
+  if (!(mergeFactor >= 0.0) || !(exclusionRadius >= 0.0))
+  {
+    throw UsageError(std::string(mergeFactor >= 0.0 ? "--exclude-radius" : "--merge-factor") + " expects >= 0");
+  }
+  matcher->SetSourcePointId(point);
+  matcher->SetNumberOfCandidates(wanted);
+  matcher->SetMergeDistanceFactor(mergeFactor);
+  matcher->SetIncludeSource(args.flag("--include-source"));
+  matcher->SetExclusionRadius(exclusionRadius);
+  lps::cli::checkSignatureOptions(args);
+  const int rings = args.integer("--rings", 10);
+  if (rings < 0)
+  {
+    throw UsageError("--rings expects >= 0, got " + std::to_string(rings));
+  }
   setUpThreads(args);
   vtkSmartPointer<vtkPolyData> target = lps::cli::readMesh(args.positional[0]);
-  if (!target || !(target = withContext(target, args, args.positional[0])))
+  if (!target)
   {
     return EXIT_FAILURE;
   }
-  auto matcher = vtkSmartPointer<vtkSignatureMatcher>::New();
-  matcher->SetInputData(target);
-  if (const auto sourcePath = args.get("--source"))
+  vtkSmartPointer<vtkPolyData> source;
+  const auto sourcePath = args.get("--source");
+  if (sourcePath && !(source = lps::cli::readMesh(*sourcePath)))
   {
-    vtkSmartPointer<vtkPolyData> source = lps::cli::readMesh(*sourcePath);
-    if (!source || !(source = withContext(source, args, *sourcePath)))
-    {
-      return EXIT_FAILURE;
-    }
+    return EXIT_FAILURE;
+  }
+  const vtkIdType sourcePoints = (source ? source : target)->GetNumberOfPoints();
+  if (point < 0 || point >= sourcePoints)
+  {
+    throw UsageError("--point expects a point of the source mesh, 0.." + std::to_string(sourcePoints - 1) + ", got " +
+      std::to_string(point));
+  }
+  if (!(target = withContext(target, args, args.positional[0])) ||
+    (source && !(source = withContext(source, args, *sourcePath))))
+  {
+    return EXIT_FAILURE;
+  }
+  matcher->SetInputData(target);
+  if (source)
+  {
     matcher->SetSourceData(source);
   }
-  matcher->SetSourcePointId(args.integer("--point", 0));
-  matcher->SetNumberOfCandidates(args.integer("-k", 3));
-  matcher->SetMergeDistanceFactor(args.number("--merge-factor", 10.0));
-  matcher->SetIncludeSource(args.flag("--include-source"));
-  matcher->SetExclusionRadius(args.number("--exclude-radius", vtkSignatureMatcher::DefaultExclusionRadius));
   if (!lps::cli::updateToNonEmptyOutput(matcher, "matching"))
   {
     return EXIT_FAILURE;
+  }
+  const vtkIdType found = matcher->GetOutput(1)->GetNumberOfPoints();
+  if (found < wanted)
+  {
+    std::cerr << "lps: warning: " << found << " of the " << wanted << " candidates asked for: the other points lie "
+              << "within --merge-factor " << mergeFactor << " x the mean edge of a better candidate (or were "
+              << "excluded); a smaller --merge-factor keeps more\n";
   }
   const std::string outputPath = *args.get("--output");
   if (!lps::cli::writePolyData(matcher->GetOutput(0), outputPath))
@@ -522,6 +628,7 @@ int runRender(int argc, char** argv)
       throw UsageError("--size expects WxH between 16 and 8192, got '" + *size + "'");
     }
   }
+  lps::cli::requireDisplay("render");
   vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
   if (!mesh)
   {
@@ -602,6 +709,10 @@ int main(int argc, char** argv)
     {
       return runSignature(argc, argv);
     }
+    if (command == "curve")
+    {
+      return lps::cli::runCurve(argc, argv);
+    }
     if (command == "bestview")
     {
       return lps::cli::runBestView(argc, argv);
@@ -638,7 +749,7 @@ int main(int argc, char** argv)
     {
       return runSpectral(argc, argv, WksCommand, vtkSmartPointer<vtkWaveKernelSignature>::New(), "--energies", "WKS");
     }
-    throw UsageError("unknown command '" + command + "'; lps --help lists the commands");
+    throw UsageError(unknownCommand(command));
   }
   catch (const lps::cli::HelpRequested& help)
   {
@@ -647,11 +758,9 @@ int main(int argc, char** argv)
   }
   catch (const UsageError& e)
   {
-    std::cerr << "lps: error: " << e.what() << "\n";
-    if (command.rfind("-", 0) != 0)
-    {
-      std::cerr << "(lps " << command << " --help shows its options)\n";
-    }
+    // One line: the error, and where the command's options are listed (for a command that exists).
+    const bool known = std::find(CommandNames.begin(), CommandNames.end(), command) != CommandNames.end();
+    std::cerr << "lps: error: " << e.what() << (known ? " (lps " + command + " --help shows its options)" : "") << "\n";
     return 2;
   }
   catch (const std::exception& e)

@@ -43,7 +43,8 @@ struct CommandSpec
   std::string synopsis; ///< after "lps NAME "
   std::string summary;
   std::vector<OptionSpec> options;
-  std::string notes; ///< printed after the options
+  std::string notes;                   ///< printed after the options
+  std::vector<std::string> repeatable; ///< options that may be given several times (Arguments::all)
 };
 
 /// Thrown by Arguments when --help or -h is given; main prints `text` and exits 0.
@@ -123,6 +124,7 @@ struct Arguments
 {
   std::vector<std::string> positional;
   std::map<std::string, std::string> options;
+  std::map<std::string, std::vector<std::string>> repeated;
 
   Arguments() = default; // options set in code (lps batch hands each step its options this way)
 
@@ -143,6 +145,7 @@ struct Arguments
         throw HelpRequested{ commandHelp(command) };
       }
     }
+    this->Repeatable = command.repeatable;
     this->parse(argc, argv, first, valued, flags);
   }
 
@@ -150,6 +153,13 @@ struct Arguments
     int argc, char** argv, int first, const std::vector<std::string>& valued, const std::vector<std::string>& flags)
   {
     this->parse(argc, argv, first, valued, flags);
+  }
+
+  /// Every value of a repeatable option, in the order given (the first is also get()'s).
+  std::vector<std::string> all(const std::string& name) const
+  {
+    const auto it = this->repeated.find(name);
+    return it == this->repeated.end() ? std::vector<std::string>() : it->second;
   }
 
   std::optional<std::string> get(const std::string& name) const
@@ -161,6 +171,8 @@ struct Arguments
   bool flag(const std::string& name) const { return this->options.count(name) > 0; }
 
 private:
+  std::vector<std::string> Repeatable;
+
   void parse(
     int argc, char** argv, int first, const std::vector<std::string>& valued, const std::vector<std::string>& flags)
   {
@@ -170,6 +182,14 @@ private:
       if (arg.size() > 1 && arg[0] == '-' && !(arg.size() > 1 && (std::isdigit(arg[1]) || arg[1] == '.')))
       {
         const std::string name = arg == "-o" ? "--output" : arg;
+        const bool repeatable =
+          std::find(this->Repeatable.begin(), this->Repeatable.end(), name) != this->Repeatable.end();
+        if (repeatable && i + 1 < argc)
+        {
+          this->repeated[name].push_back(argv[i + 1]);
+          this->options.emplace(name, argv[++i]);
+          continue;
+        }
         if (this->options.count(name))
         {
           // The last value silently winning hides typos in long command lines.
@@ -396,7 +416,26 @@ inline vtkSmartPointer<vtkLaplacianPyramidSignature> signatureFilter(const Argum
       { "fixed", vtkLaplacianPyramidSignature::LAPLACIAN_FIXED } },
     vtkLaplacianPyramidSignature::LAPLACIAN_UPDATED));
   filter->SetRobust(args.flag("--robust"));
+  if (filter->GetNumberOfLevels() < 1)
+  {
+    throw UsageError("--levels expects at least 1, got " + *args.get("--levels"));
+  }
+  if (!(filter->GetSigmaFactor() > 0.0))
+  {
+    throw UsageError("--sigma-factor expects a number > 0, got " + *args.get("--sigma-factor"));
+  }
+  if (args.get("--sigma") && !(filter->GetSigma() > 0.0))
+  {
+    throw UsageError("--sigma expects a number > 0 in mesh units, got " + *args.get("--sigma"));
+  }
   return filter;
+}
+
+/// Checks the signature options (types and ranges) before any work, for the commands that compute the signature
+/// only when their input lacks it.
+inline void checkSignatureOptions(const Arguments& args)
+{
+  signatureFilter(args);
 }
 
 } // namespace cli

@@ -20,6 +20,7 @@
 #include "lpsMeshIO.h"
 #include "lpsOutputPaths.h"
 #include "lpsRankBarrier.h"
+#include "lpsRender.h"
 #include "lpsSteps.h"
 
 #include <vtkCellArray.h>
@@ -915,6 +916,10 @@ int runBatch(int argc, char** argv)
     throw UsageError("OUTPUT_DIR must differ from INPUT_DIR (the outputs are meshes too)");
   }
   Pipeline pipeline(args, parseSteps(args.get("--steps").value_or("signature,context")));
+  if (pipeline.steps.bestView)
+  {
+    requireDisplay("the bestview step");
+  }
   setUpThreads(args);
   progressShown() = false; // the batch's own progress below; the steps' progress would break its bar
   const Rank rank = rankFromEnvironment();

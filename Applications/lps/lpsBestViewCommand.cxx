@@ -173,6 +173,8 @@ int runBestView(int argc, char** argv)
     }
   }
   vtkSmartPointer<vtkBestViewSelector> selector = bestViewSelector(args);
+  checkSignatureOptions(args);
+  requireDisplay("bestview");
   setUpThreads(args);
 
   StageTimer timer(args.flag("--timing"));
@@ -208,8 +210,9 @@ int runBestView(int argc, char** argv)
   std::cout << std::setprecision(10) << "best view: {" << bestViewCamera(selector) << "}, view angle "
             << field->GetArray("BestViewAngle")->GetTuple1(0) << " deg\n"
             << "U = " << field->GetArray("BestViewScore")->GetTuple1(0) << " (" << views << " views in "
-            << std::setprecision(3) << seconds << " s, " << views / std::max(seconds, 1e-9) << " views/s); wrote "
-            << *args.get("--output") << "\n";
+            << std::setprecision(3) << seconds << " s, " << views / std::max(seconds, 1e-9) << " views/s)\n"
+            << std::flush;
+  reportWritten(*args.get("--output"), "the best view, coloured by f");
   if (const auto json = args.get("--json"))
   {
     std::ofstream out(*json);

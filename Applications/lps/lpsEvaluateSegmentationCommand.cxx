@@ -311,7 +311,7 @@ int runEvaluateSegmentation(int argc, char** argv)
   }
   catch (const UsageError& e)
   {
-    std::cerr << "lps: error: " << e.what() << "\n(lps evaluate-segmentation --help shows its options)\n";
+    std::cerr << "lps: error: " << e.what() << " (lps evaluate-segmentation --help shows its options)\n";
     return 2;
   }
   catch (const std::exception& e)

@@ -1,5 +1,7 @@
 #include "lpsRender.h"
 
+#include "lpsArguments.h"
+
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkCamera.h>
@@ -26,6 +28,8 @@
 #include <cstdlib>
 #include <iostream>
 #include <vector>
+
+#include <X11/Xlib.h> // after VTK's headers: it defines macros such as None and Status
 
 namespace lps
 {
@@ -59,6 +63,19 @@ vtkSmartPointer<vtkColorTransferFunction> viridis(double lo, double hi)
 bool renderToPNG(vtkPolyDataMapper* mapper, vtkPolyData* mesh, vtkActor2D* overlay, int width, int height,
   const std::string& pngPath, const RenderOptions* camera = nullptr);
 } // namespace
+
+void requireDisplay(const std::string& what)
+{
+  const char* name = std::getenv("DISPLAY");
+  Display* display = name && *name ? XOpenDisplay(name) : nullptr;
+  if (!display)
+  {
+    throw UsageError(what + " renders, which needs an X display" +
+      (name && *name ? std::string(" (cannot open DISPLAY=") + name + ")" : std::string(" (DISPLAY is not set)")) +
+      ": run the command under `xvfb-run -a`");
+  }
+  XCloseDisplay(display);
+}
 
 bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::string& pngPath)
 {

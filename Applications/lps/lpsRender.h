@@ -28,6 +28,10 @@ struct RenderOptions
   double cameraViewAngle = 30.0;
 };
 
+/// Throws UsageError (exit 2, before any work) when no X display can be opened: rendering goes through GLX, which
+/// needs an X server even offscreen. `what` names what renders ("--png", "the bestview step").
+void requireDisplay(const std::string& what);
+
 /// Renders mesh offscreen coloured by the array and writes a PNG; false (message on stderr) on failure.
 bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::string& pngPath);
 

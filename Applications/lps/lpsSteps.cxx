@@ -308,6 +308,33 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
   segmentation->SetBoundaryReach(args.number("--boundary-reach", 0.16));
   segmentation->SetBoundarySmoothness(args.number("--boundary-smoothness", 2.0));
   segmentation->SetConnectSegments(args.choice("--islands", { { "absorb", 1 }, { "keep", 0 } }, 1));
+  // The ranges here, before any work; the filter checks them again for its other users.
+  const auto positive = [&](const char* name, double value, bool zeroAllowed, const char* range) {
+    if (!(zeroAllowed ? value >= 0.0 : value > 0.0) || !std::isfinite(value))
+    {
+      throw UsageError(std::string(name) + " expects " + range + ", got " + args.get(name).value_or(""));
+    }
+  };
+  if (segmentation->GetNumberOfSegments() < 1)
+  {
+    throw UsageError("-n expects at least 1 segment, got " + std::to_string(segmentation->GetNumberOfSegments()));
+  }
+  if (segmentation->GetLevel() < 1)
+  {
+    throw UsageError("--level expects a signature level >= 1, got " + std::to_string(segmentation->GetLevel()));
+  }
+  if (segmentation->GetNumberOfRings() < 0)
+  {
+    throw UsageError("--rings expects >= 0, got " + std::to_string(segmentation->GetNumberOfRings()));
+  }
+  positive("--density-sigma", segmentation->GetSigma(), true, ">= 0 (0: the signature's sigma)");
+  positive("--crease-weight", segmentation->GetCreaseWeight(), true, ">= 0");
+  positive("--boundary-smoothness", segmentation->GetBoundarySmoothness(), false, "> 0");
+  const double reach = segmentation->GetBoundaryReach();
+  if (!(reach >= 0.0 && reach <= 1.0))
+  {
+    throw UsageError("--boundary-reach expects 0..1 (0 = off), got " + args.get("--boundary-reach").value_or(""));
+  }
   return segmentation;
 }
 

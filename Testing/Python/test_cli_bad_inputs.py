@@ -157,8 +157,8 @@ expect_failure("match / point 3 of 3 vertices",
 sphere_vtp = os.path.join(temp, "sphere_lps.vtp")
 subprocess.run([lps, "signature", sphere, "-o", sphere_vtp, "--levels", "3"], check=True, capture_output=True)
 options = [
-    ("signature --levels 0", ["signature", sphere, "-o", out_vtp, "--levels", "0"], 1),
-    ("signature --levels -2", ["signature", sphere, "-o", out_vtp, "--levels", "-2"], 1),
+    ("signature --levels 0", ["signature", sphere, "-o", out_vtp, "--levels", "0"], 2),
+    ("signature --levels -2", ["signature", sphere, "-o", out_vtp, "--levels", "-2"], 2),
     ("signature --levels abc", ["signature", sphere, "-o", out_vtp, "--levels", "abc"], 2),
     ("signature --levels (no value)", ["signature", sphere, "-o", out_vtp, "--levels"], 2),
     ("signature --sigma -1", ["signature", sphere, "-o", out_vtp, "--sigma", "-1"], None),

@@ -298,7 +298,7 @@ const std::vector<ParameterCase>& parameterCases()
        f->SetNumberOfRings(-1);
        f->SetLevel(1);
      }),
-      sphereWith("LPS"), "NumberOfRings -1" },
+      sphereWith("LPS"), "NumberOfRings is -1; use 0 or more" },
     { "Segmentation", "level 0", configured<Segmentation>([](Segmentation* f) { f->SetLevel(0); }), sphereWith("LPS"),
       "Level is 0 but the signature has levels 1..4" },
     { "Segmentation", "level 5 of 4", configured<Segmentation>([](Segmentation* f) { f->SetLevel(5); }),
@@ -307,7 +307,7 @@ const std::vector<ParameterCase>& parameterCases()
        f->SetSigma(-1.0);
        f->SetLevel(1);
      }),
-      sphereWith("LPS"), "Sigma -1" },
+      sphereWith("LPS"), "Sigma is -1; use a finite Sigma >= 0" },
     { "Segmentation", "no LPS array", configured<Segmentation>([](Segmentation* f) { f->SetLevel(1); }),
       sphereWith("Other"), "no point signature" },
     { "Segmentation", "a signature of n-1 tuples", configured<Segmentation>([](Segmentation* f) { f->SetLevel(1); }),

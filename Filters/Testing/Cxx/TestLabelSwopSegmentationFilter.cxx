@@ -277,11 +277,11 @@ TEST(vtkLabelSwopSegmentation, BadInputsAndParametersFailWithAClearMessage)
   segmentation->SetNumberOfSegments(2);
   segmentation->SetNumberOfRings(-1);
   segmentation->Update();
-  EXPECT_TRUE(messages.errorContains("NumberOfRings -1"));
+  EXPECT_TRUE(messages.errorContains("NumberOfRings is -1"));
   segmentation->SetNumberOfRings(3);
   segmentation->SetSigma(std::nan(""));
   segmentation->Update();
-  EXPECT_TRUE(messages.errorContains("Sigma nan"));
+  EXPECT_TRUE(messages.errorContains("Sigma is nan"));
   segmentation->SetSigma(0.0);
   for (const double weight : { -1.0, std::nan(""), HUGE_VAL })
   {
