@@ -6,7 +6,7 @@ CMAKE_ARGS ?= -DCMAKE_BUILD_TYPE=Release
 # test that started right after another fail with "bad X server connection".
 XVFB := xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"
 
-.PHONY: all setup configure build demo test test-sanitize format format-check fuzz bench evaluate-segmentation evaluate-robustness compare-cgal deb clean
+.PHONY: all setup configure build demo pictures test test-sanitize format format-check fuzz bench evaluate-segmentation evaluate-robustness compare-cgal deb clean
 
 all: build
 
@@ -44,6 +44,10 @@ demo: build
 	@$(BUILD)/bin/lps evaluate-segmentation Testing/Data/psb_cup_21.off demo-output/cup_segments.seg \
 	  Testing/Data/psb_cup_21_0.seg | sed 's/^/demo:   vs the human segmentation 21_0: /'
 	@echo "demo: wrote demo-output/cup_segments.vtp (SegmentId), cup_segments.seg and cup_segments.png"
+
+# The README's pictures, from the bundled meshes, into Documentation/images (test docs.readme_pictures runs it too).
+pictures: build
+	@$(XVFB) scripts/make-pictures.sh $(BUILD)/bin/lps Documentation/images
 
 # The Princeton Segmentation Benchmark subset in ../shared/data/psb (when present): all readings, the baselines,
 # and CGAL's SDF segmentation when `make compare-cgal` has built it.

@@ -3,4 +3,4 @@ paraview_add_plugin(LaplacianPyramid
   MODULES            LaplacianPyramid::Filters
   SOURCES            lpsParaViewDefaults.cxx
   SERVER_MANAGER_XML LaplacianPyramid.xml)
-target_link_libraries(LaplacianPyramid PRIVATE ParaView::RemotingServerManager VTK::CommonCore)
+target_link_libraries(LaplacianPyramid PRIVATE ParaView::RemotingServerManager VTK::CommonCore LaplacianPyramid::Core)

@@ -189,6 +189,19 @@ add_test(NAME cli.curve
 set_tests_properties(cli.curve PROPERTIES
   ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "cli curve ok" TIMEOUT 120 RESOURCE_LOCK x_display)
 
+# The CLI's pictures: categorical labels in the project's palette, margins, the segment picture's framing.
+add_test(NAME render.cli_pictures
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli_pictures.py")
+set_tests_properties(render.cli_pictures PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "cli pictures ok" TIMEOUT 120 RESOURCE_LOCK x_display)
+
+# make pictures: the README's pictures from the bundled meshes (X display).
+add_test(NAME docs.readme_pictures
+  COMMAND "${PROJECT_SOURCE_DIR}/scripts/make-pictures.sh" "$<TARGET_FILE:lps>"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary/readme_pictures")
+set_tests_properties(docs.readme_pictures PROPERTIES
+  PASS_REGULAR_EXPRESSION "pictures: wrote bunny_lps_level1.png" TIMEOUT 120 RESOURCE_LOCK x_display)
+
 # lps batch over a folder of good and bad meshes: statuses and summary.csv, SIGKILL and resume, a finished batch
 # rerun, two ranks by environment and by mpiexec (when installed), the bestview step (X display), bad arguments.
 add_test(NAME cli.batch

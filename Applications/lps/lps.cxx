@@ -156,7 +156,8 @@ const CommandSpec RenderCommand = { "render", "IN -o OUT.png [options]",
                    { "--level", "K", "its component, 1..components (default 1)" },
                    { "--size", "WxH", "picture size in pixels, 16..8192 each (default 800x600)" }, PictureOptions[1] },
     CommonOptionSpecs),
-  "The mesh is framed whole, seen along -Z with +Y up; the scalar bar has a strip of its own.\n" };
+  "The mesh is framed whole, seen along -Z with +Y up; the scalar bar has a strip of its own. A label array\n"
+  "(SegmentId, or any one-component integer array) is drawn by category, its values listed as the legend.\n" };
 
 const std::vector<std::string> CommandNames = { "signature", "context", "match", "segment", "bestview", "render",
   "batch", "evaluate-segmentation", "hks", "wks", "curve" };
@@ -629,6 +630,7 @@ int runRender(int argc, char** argv)
     }
   }
   lps::cli::requireDisplay("render");
+  setUpThreads(args);
   vtkSmartPointer<vtkPolyData> mesh = lps::cli::readMesh(args.positional[0]);
   if (!mesh)
   {
@@ -639,9 +641,11 @@ int runRender(int argc, char** argv)
   {
     return EXIT_FAILURE;
   }
+  vtkDataArray* shown = mesh->GetPointData()->GetArray(render.arrayName.c_str());
+  const bool oneComponent = shown && shown->GetNumberOfComponents() == 1;
   reportWritten(outputPath,
-    render.arrayName + " component " + std::to_string(render.component + 1) + ", " + std::to_string(render.width) +
-      "x" + std::to_string(render.height));
+    render.arrayName + (oneComponent ? "" : " component " + std::to_string(render.component + 1)) + ", " +
+      std::to_string(render.width) + "x" + std::to_string(render.height));
   return EXIT_SUCCESS;
 }
 

@@ -2,6 +2,8 @@
 
 #include "lpsArguments.h"
 
+#include "CategoricalPalette.h"
+
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkCamera.h>
@@ -9,6 +11,7 @@
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkLookupTable.h>
+#include <vtkMath.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -20,6 +23,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
+#include <vtkVariant.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
@@ -27,6 +31,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <set>
+#include <string>
 #include <vector>
 
 #include <X11/Xlib.h> // after VTK's headers: it defines macros such as None and Status
@@ -37,11 +43,64 @@ namespace cli
 {
 namespace
 {
+/// The bar's place in its own strip (see renderToPNG) and its fixed fonts (scaled ones overlapped the title).
+void styleBar(vtkScalarBarActor* bar)
+{
+  bar->SetMaximumWidthInPixels(160);
+  bar->SetPosition(0.06, 0.05);
+  bar->SetWidth(0.9);
+  bar->SetHeight(0.9);
+  bar->UnconstrainedFontSizeOn();
+  bar->GetTitleTextProperty()->SetFontSize(14);
+  bar->GetLabelTextProperty()->SetFontSize(13);
+  bar->GetAnnotationTextProperty()->SetFontSize(13);
+  for (vtkTextProperty* text :
+    { bar->GetTitleTextProperty(), bar->GetLabelTextProperty(), bar->GetAnnotationTextProperty() })
+  {
+    text->SetColor(0.1, 0.1, 0.1);
+    text->ShadowOff();
+  }
+}
+
 double percentile(std::vector<double> values, double p)
 {
   const std::size_t k = static_cast<std::size_t>(std::clamp(p / 100.0, 0.0, 1.0) * (values.size() - 1));
   std::nth_element(values.begin(), values.begin() + k, values.end());
   return values[k];
+}
+
+/// Labels (SegmentId, any one-component integer array of at most 256 values) are drawn by category, not on a
+/// continuous map.
+bool isCategorical(vtkDataArray* array, std::vector<long long>& present)
+{
+  const int type = array->GetDataType();
+  if (array->GetNumberOfComponents() != 1 || type == VTK_FLOAT || type == VTK_DOUBLE)
+  {
+    return false;
+  }
+  std::set<long long> values;
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples() && values.size() <= 256; ++i)
+  {
+    values.insert(static_cast<long long>(array->GetTuple1(i)));
+  }
+  present.assign(values.begin(), values.end());
+  return values.size() <= 256;
+}
+
+/// One colour of the project's palette per value, each value annotated (the legend lists the values present).
+vtkSmartPointer<vtkLookupTable> categoricalLookup(const std::vector<long long>& present)
+{
+  auto lut = vtkSmartPointer<vtkLookupTable>::New();
+  lut->IndexedLookupOn();
+  lut->SetNumberOfTableValues(static_cast<vtkIdType>(present.size()));
+  for (std::size_t i = 0; i < present.size(); ++i)
+  {
+    const long long value = present[i];
+    const double* rgb = categoricalColor(static_cast<int>(value >= 0 ? value : -value));
+    lut->SetTableValue(static_cast<vtkIdType>(i), rgb[0], rgb[1], rgb[2], 1.0);
+    lut->SetAnnotation(vtkVariant(value), std::to_string(value));
+  }
+  return lut;
 }
 
 /// Viridis, sampled at 8 stops.
@@ -61,7 +120,7 @@ vtkSmartPointer<vtkColorTransferFunction> viridis(double lo, double hi)
 
 /// Lights the mesh with smooth normals, draws it offscreen on white and writes the PNG.
 bool renderToPNG(vtkPolyDataMapper* mapper, vtkPolyData* mesh, vtkActor2D* overlay, int width, int height,
-  const std::string& pngPath, const RenderOptions* camera = nullptr);
+  const std::string& pngPath, const RenderOptions& view);
 } // namespace
 
 void requireDisplay(const std::string& what)
@@ -97,6 +156,25 @@ bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::
     std::cerr << "lps: error: component " << options.component + 1 << " requested, but '" << options.arrayName
               << "' has " << array->GetNumberOfComponents() << "\n";
     return false;
+  }
+  std::vector<long long> categories;
+  if (isCategorical(array, categories) && !categories.empty())
+  {
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray(options.arrayName.c_str());
+    mapper->SetColorModeToMapScalars();
+    mapper->ScalarVisibilityOn();
+    auto lut = categoricalLookup(categories);
+    mapper->SetLookupTable(lut);
+    mapper->UseLookupTableScalarRangeOn();
+    auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+    bar->SetLookupTable(lut);
+    bar->SetTitle((options.title.empty() ? options.arrayName : options.title).c_str());
+    bar->DrawAnnotationsOn();
+    bar->SetAnnotationLeaderPadding(4);
+    styleBar(bar);
+    return renderToPNG(mapper, mesh, bar, options.width, options.height, pngPath, options);
   }
   std::vector<double> values(static_cast<std::size_t>(array->GetNumberOfTuples()));
   for (std::size_t i = 0; i < values.size(); ++i)
@@ -156,19 +234,9 @@ bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::
   }
   bar->SetTitle(title.c_str());
   bar->SetNumberOfLabels(5);
-  bar->SetLabelFormat("%.2e");
-  bar->SetMaximumWidthInPixels(120);
-  bar->SetPosition(0.12, 0.05); // in the bar's own strip (see renderToPNG)
-  bar->SetWidth(0.8);
-  bar->SetHeight(0.9);
-  bar->UnconstrainedFontSizeOn(); // fixed sizes: the scaled ones overlapped the title
-  bar->GetTitleTextProperty()->SetFontSize(14);
-  bar->GetLabelTextProperty()->SetFontSize(13);
-  bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
-  bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
-  bar->GetTitleTextProperty()->ShadowOff();
-  bar->GetLabelTextProperty()->ShadowOff();
-  return renderToPNG(mapper, mesh, bar, options.width, options.height, pngPath, options.useCamera ? &options : nullptr);
+  bar->SetLabelFormat("%-#.3g");
+  styleBar(bar);
+  return renderToPNG(mapper, mesh, bar, options.width, options.height, pngPath, options);
 }
 
 bool renderCellCategories(
@@ -186,10 +254,6 @@ bool renderCellCategories(
     std::cerr << "lps: error: the mesh has no cell array '" << cellArrayName << "' to colour by\n";
     return false;
   }
-  // Tableau's 10 categorical colours, repeated for more categories.
-  static const double palette[10][3] = { { 0.122, 0.467, 0.706 }, { 1.000, 0.498, 0.055 }, { 0.173, 0.627, 0.173 },
-    { 0.839, 0.153, 0.157 }, { 0.580, 0.404, 0.741 }, { 0.549, 0.337, 0.294 }, { 0.890, 0.467, 0.761 },
-    { 0.498, 0.498, 0.498 }, { 0.737, 0.741, 0.133 }, { 0.090, 0.745, 0.812 } };
   double range[2];
   array->GetRange(range, 0);
   const int categories = static_cast<int>(std::max(1.0, range[1] + 1.0));
@@ -198,7 +262,7 @@ bool renderCellCategories(
   lut->SetTableRange(0.0, categories - 1.0);
   for (int c = 0; c < categories; ++c)
   {
-    const double* rgb = palette[c % 10];
+    const double* rgb = categoricalColor(c); // the project's palette (CategoricalPalette.h)
     lut->SetTableValue(c, rgb[0], rgb[1], rgb[2], 1.0);
   }
   lut->Build();
@@ -209,25 +273,14 @@ bool renderCellCategories(
   mapper->ScalarVisibilityOn();
   mapper->SetLookupTable(lut);
   mapper->UseLookupTableScalarRangeOn();
-  // A three-quarter view (35° azimuth, 25° elevation from +Z, +Y up) that frames the bounding sphere: parts
-  // overlap less than in the straight view along −Z.
-  RenderOptions camera;
-  camera.useCamera = true;
-  double bounds[6];
-  mesh->GetBounds(bounds);
+  // A three-quarter view (35° azimuth, 25° elevation from +Z, +Y up), fitted as tightly as the straight one:
+  // parts overlap less than in the view along −Z.
+  RenderOptions view;
   const double pi = std::acos(-1.0), azimuth = 35.0 * pi / 180.0, elevation = 25.0 * pi / 180.0;
-  const double direction[3] = { std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
-    std::cos(azimuth) * std::cos(elevation) };
-  const double radius = 0.5 *
-    std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) + (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-  const double distance = radius / std::sin(0.5 * camera.cameraViewAngle * pi / 180.0);
-  for (int k = 0; k < 3; ++k)
-  {
-    camera.cameraFocalPoint[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
-    camera.cameraPosition[k] = camera.cameraFocalPoint[k] + distance * direction[k];
-  }
-  return renderToPNG(mapper, mesh, nullptr, width, height, pngPath, &camera);
+  view.viewDirection[0] = std::sin(azimuth) * std::cos(elevation);
+  view.viewDirection[1] = std::sin(elevation);
+  view.viewDirection[2] = std::cos(azimuth) * std::cos(elevation);
+  return renderToPNG(mapper, mesh, nullptr, width, height, pngPath, view);
 }
 
 namespace
@@ -235,71 +288,100 @@ namespace
 /// The part of the image's width the scalar bar's strip takes: room for the bar and its labels.
 double barStripFraction(int width)
 {
-  return std::min(0.3, 200.0 / width);
+  return std::min(0.45, 200.0 / width); // at least 180 pixels for the title's longest line
 }
 
-/// Places the camera on the view along −Z (+Y up) at the distance where every point of the mesh lies inside
-/// the view angle, with a 4% margin, its projection centred: ResetCamera's bounding sphere leaves elongated
-/// meshes small, and a zoom on top of it crops them.
-void fitCamera(vtkCamera* camera, vtkPolyData* mesh, double aspect)
+/// Places the camera on the view along −back (up as close to `up` as the view allows) at the distance where every
+/// point of the mesh lies inside the view angle with a 4% margin on each side, its projection centred:
+/// ResetCamera's bounding sphere leaves elongated meshes small, and a zoom on top of it crops them.
+void fitCamera(vtkCamera* camera, vtkPolyData* mesh, double aspect, const double backIn[3], const double upIn[3])
 {
+  // The camera's frame: back (towards the camera), up orthogonal to it, right = up x back.
+  double back[3] = { backIn[0], backIn[1], backIn[2] };
+  vtkMath::Normalize(back);
+  double up[3] = { upIn[0], upIn[1], upIn[2] };
+  const double along = vtkMath::Dot(up, back);
+  for (int k = 0; k < 3; ++k)
+  {
+    up[k] -= along * back[k];
+  }
+  if (vtkMath::Normalize(up) < 1e-9)
+  {
+    vtkMath::Perpendiculars(back, up, nullptr, 0.0);
+  }
+  double right[3];
+  vtkMath::Cross(up, back, right);
   double bounds[6];
   mesh->GetBounds(bounds);
   double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]) };
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  // The points in the camera's frame, relative to the box centre: x right, y up, z towards the camera.
+  std::vector<double> frame(3 * static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    const double d[3] = { p[0] - centre[0], p[1] - centre[1], p[2] - centre[2] };
+    frame[3 * i] = vtkMath::Dot(d, right);
+    frame[3 * i + 1] = vtkMath::Dot(d, up);
+    frame[3 * i + 2] = vtkMath::Dot(d, back);
+  }
   const double pi = std::acos(-1.0);
   const double angle = camera->GetViewAngle();
-  const double tanY = 0.96 * std::tan(0.5 * angle * pi / 180.0);
+  const double tanY = 0.92 * std::tan(0.5 * angle * pi / 180.0);
   const double tanX = tanY * std::max(aspect, 1e-3);
-  // View along −Z: x right, y up, depth −z. A point at (x, y, z) relative to the focal point, seen from distance
-  // D, is inside the view when |x| ≤ (D − z)·tanX and |y| ≤ (D − z)·tanY.
-  const vtkIdType n = mesh->GetNumberOfPoints();
-  auto distanceFor = [&](const double focal[3]) {
+  // A point at (x, y, z) relative to the focal point, seen from distance D, is inside the view when
+  // |x| <= (D - z) tanX and |y| <= (D - z) tanY.
+  double shiftX = 0.0, shiftY = 0.0;
+  auto distanceFor = [&]() {
     double distance = 0.0;
     for (vtkIdType i = 0; i < n; ++i)
     {
-      double p[3];
-      mesh->GetPoint(i, p);
-      const double x = p[0] - focal[0], y = p[1] - focal[1], z = p[2] - focal[2];
+      const double x = frame[3 * i] - shiftX, y = frame[3 * i + 1] - shiftY, z = frame[3 * i + 2];
       distance = std::max({ distance, std::abs(x) / tanX + z, std::abs(y) / tanY + z });
     }
     return distance;
   };
-  double distance = distanceFor(centre);
+  double distance = distanceFor();
   if (distance > 0.0)
   {
     // Centre the projection: shift the focal point by the middle of the projected extents, then fit again.
     double loX = 1e300, hiX = -1e300, loY = 1e300, hiY = -1e300;
     for (vtkIdType i = 0; i < n; ++i)
     {
-      double p[3];
-      mesh->GetPoint(i, p);
-      const double depth = distance - (p[2] - centre[2]);
+      const double depth = distance - frame[3 * i + 2];
       if (depth > 0.0)
       {
-        loX = std::min(loX, (p[0] - centre[0]) / depth);
-        hiX = std::max(hiX, (p[0] - centre[0]) / depth);
-        loY = std::min(loY, (p[1] - centre[1]) / depth);
-        hiY = std::max(hiY, (p[1] - centre[1]) / depth);
+        loX = std::min(loX, frame[3 * i] / depth);
+        hiX = std::max(hiX, frame[3 * i] / depth);
+        loY = std::min(loY, frame[3 * i + 1] / depth);
+        hiY = std::max(hiY, frame[3 * i + 1] / depth);
       }
     }
     if (loX <= hiX && loY <= hiY)
     {
-      centre[0] += 0.5 * (loX + hiX) * distance;
-      centre[1] += 0.5 * (loY + hiY) * distance;
-      distance = distanceFor(centre);
+      shiftX = 0.5 * (loX + hiX) * distance;
+      shiftY = 0.5 * (loY + hiY) * distance;
+      distance = distanceFor();
     }
   }
   if (!(distance > 0.0))
   {
     distance = 1.0; // a single point
   }
-  camera->SetFocalPoint(centre);
-  camera->SetPosition(centre[0], centre[1], centre[2] + distance);
-  camera->SetViewUp(0.0, 1.0, 0.0);
+  double focal[3], position[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    focal[k] = centre[k] + shiftX * right[k] + shiftY * up[k];
+    position[k] = focal[k] + distance * back[k];
+  }
+  camera->SetFocalPoint(focal);
+  camera->SetPosition(position);
+  camera->SetViewUp(up);
 }
 
 bool renderToPNG(vtkPolyDataMapper* mapper, vtkPolyData* mesh, vtkActor2D* overlay, int width, int height,
-  const std::string& pngPath, const RenderOptions* camera)
+  const std::string& pngPath, const RenderOptions& view)
 {
   auto normals = vtkSmartPointer<vtkPolyDataNormals>::New(); // smooth shading
   normals->SetInputData(mesh);
@@ -318,16 +400,16 @@ bool renderToPNG(vtkPolyDataMapper* mapper, vtkPolyData* mesh, vtkActor2D* overl
   renderer->SetBackground(1.0, 1.0, 1.0);
   renderer->SetViewport(0.0, 0.0, meshWidth, 1.0);
   vtkCamera* active = renderer->GetActiveCamera();
-  if (camera) // lps bestview and segment pictures: the camera as the caller placed it
+  if (view.useCamera) // lps bestview: the camera as the caller placed it
   {
-    active->SetPosition(camera->cameraPosition);
-    active->SetFocalPoint(camera->cameraFocalPoint);
-    active->SetViewUp(camera->cameraViewUp);
-    active->SetViewAngle(camera->cameraViewAngle);
+    active->SetPosition(view.cameraPosition);
+    active->SetFocalPoint(view.cameraFocalPoint);
+    active->SetViewUp(view.cameraViewUp);
+    active->SetViewAngle(view.cameraViewAngle);
   }
   else
   {
-    fitCamera(active, mesh, meshWidth * width / height);
+    fitCamera(active, mesh, meshWidth * width / height, view.viewDirection, view.viewUp);
   }
   renderer->ResetCameraClippingRange();
 

@@ -20,7 +20,11 @@ struct RenderOptions
   /// a few outliers do not wash out the map; 0 = the full range. The bar's title says when values were clipped.
   double clipPercent = 2.0;
   std::string title; ///< scalar bar title; default "<array> <component>"
-  /// A given camera (lps bestview) instead of the default view along −Z fitted to the mesh, when useCamera is set.
+  /// Without a given camera, the view fitted to the mesh looks along −viewDirection with viewUp up (default
+  /// along −Z, +Y up).
+  double viewDirection[3] = { 0.0, 0.0, 1.0 };
+  double viewUp[3] = { 0.0, 1.0, 0.0 };
+  /// A given camera (lps bestview) instead of the fitted view, when useCamera is set.
   bool useCamera = false;
   double cameraPosition[3] = { 0.0, 0.0, 1.0 };
   double cameraFocalPoint[3] = { 0.0, 0.0, 0.0 };
