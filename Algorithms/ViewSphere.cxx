@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <utility>
@@ -146,10 +147,18 @@ Eigen::Vector3d CameraModel::position(const Eigen::Vector3d& direction) const
 Eigen::Vector3d CameraModel::up(const Eigen::Vector3d& direction) const
 {
   const Eigen::Vector3d d = direction.normalized();
+  const double parallel = std::cos(radians(15.0));
+  if (this->rollToReferenceUp && this->referenceUp.norm() > 0.0)
+  {
+    const Eigen::Vector3d reference = this->referenceUp.normalized();
+    if (std::abs(reference.dot(d)) < parallel)
+    {
+      return (reference - reference.dot(d) * d).normalized();
+    }
+  }
   std::array<int, 3> order = { 0, 1, 2 };
   const Eigen::Vector3d alignment = (this->principalAxes.transpose() * this->referenceUp).cwiseAbs();
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return alignment[a] > alignment[b]; });
-  const double parallel = std::cos(radians(15.0));
   for (int k : order)
   {
     Eigen::Vector3d axis = this->principalAxes.col(k).normalized();
@@ -163,6 +172,68 @@ Eigen::Vector3d CameraModel::up(const Eigen::Vector3d& direction) const
     }
   }
   return tangents(d).first; // unreachable for orthonormal axes: at most one is within 15° of d
+}
+
+BottomSupport bottomSupport(const Points& positions, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
+{
+  BottomSupport support;
+  const int axes[2] = { 1, 2 };
+  for (int k = 0; k < 2; ++k)
+  {
+    const int a = axes[k], u = 0, v = a == 1 ? 2 : 1; // the other two coordinates
+    const double top = lo[a] + 0.03 * (hi[a] - lo[a]);
+    double* r = support.rectangle[k];
+    for (Eigen::Index i = 0; i < positions.rows(); ++i)
+    {
+      if (positions(i, a) <= top)
+      {
+        r[0] = std::min(r[0], positions(i, u));
+        r[1] = std::max(r[1], positions(i, u));
+        r[2] = std::min(r[2], positions(i, v));
+        r[3] = std::max(r[3], positions(i, v));
+      }
+    }
+  }
+  return support;
+}
+
+BottomSupport combined(const BottomSupport& a, const BottomSupport& b)
+{
+  BottomSupport c;
+  for (int k = 0; k < 2; ++k)
+  {
+    c.rectangle[k][0] = std::min(a.rectangle[k][0], b.rectangle[k][0]);
+    c.rectangle[k][1] = std::max(a.rectangle[k][1], b.rectangle[k][1]);
+    c.rectangle[k][2] = std::min(a.rectangle[k][2], b.rectangle[k][2]);
+    c.rectangle[k][3] = std::max(a.rectangle[k][3], b.rectangle[k][3]);
+  }
+  return c;
+}
+
+Eigen::Vector3d automaticUp(const BottomSupport& support, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
+{
+  const Eigen::Vector3d extent = hi - lo;
+  double share[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    const double* r = support.rectangle[k];
+    const int u = 0, v = k == 0 ? 2 : 1;
+    const double section = extent[u] * extent[v];
+    const double base = std::max(0.0, r[1] - r[0]) * std::max(0.0, r[3] - r[2]);
+    share[k] = section > 0.0 ? base / section : 0.0;
+  }
+  return share[1] > 1.5 * share[0] ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+}
+
+Eigen::Vector3d automaticUp(const Points& positions)
+{
+  if (positions.rows() == 0)
+  {
+    throw std::invalid_argument("the automatic up needs at least one point");
+  }
+  const Eigen::Vector3d lo = positions.colwise().minCoeff().transpose(),
+                        hi = positions.colwise().maxCoeff().transpose();
+  return automaticUp(bottomSupport(positions, lo, hi), lo, hi);
 }
 
 CameraModel cameraModelOf(const Points& positions, double viewAngleDegrees, const Eigen::Vector3d& referenceUp)
@@ -233,7 +304,12 @@ ViewSearchResult searchBestView(
     throw std::invalid_argument("view search: candidates, exhaustive views ≥ 1, refineFrom ≥ 0, tolerance > 0");
   }
   ViewSearchResult result;
+  const bool fromAbove = options.above.squaredNorm() > 0.0;
   const auto evaluate = [&](const Eigen::Vector3d& d, bool candidate, double fraction) {
+    if (fromAbove && d.dot(options.above) < 0.0)
+    {
+      return -std::numeric_limits<double>::infinity(); // below: never the best, never a refinement step
+    }
     EvaluatedView view{ d.normalized(), score(d.normalized()), candidate };
     result.views.push_back(view);
     if (result.views.size() == 1 || view.score > result.bestScore)
@@ -266,7 +342,8 @@ ViewSearchResult searchBestView(
   {
     evaluate(start[i], true, candidateShare * static_cast<double>(i + 1) / start.size());
   }
-  if (options.exhaustive || options.refineFrom == 0)
+  const std::size_t scored = result.views.size(); // the candidates scored (all, unless some were below)
+  if (options.exhaustive || options.refineFrom == 0 || scored == 0)
   {
     return result;
   }
@@ -274,7 +351,7 @@ ViewSearchResult searchBestView(
   const double spacing = std::sqrt(4.0 * Pi / static_cast<double>(count)); // mean spacing of the candidates, radians
   // The starts: the best candidates that are local maxima of the candidate set (no better candidate within 1.5
   // spacings), so that the climbs explore different hills rather than three sides of one; then the best others.
-  std::vector<std::size_t> order(start.size());
+  std::vector<std::size_t> order(scored);
   std::iota(order.begin(), order.end(), std::size_t{ 0 });
   std::stable_sort(order.begin(), order.end(),
     [&](std::size_t a, std::size_t b) { return result.views[a].score > result.views[b].score; });
@@ -283,7 +360,7 @@ ViewSearchResult searchBestView(
   for (std::size_t i : order)
   {
     bool localMaximum = true;
-    for (std::size_t j = 0; j < start.size() && localMaximum; ++j)
+    for (std::size_t j = 0; j < scored && localMaximum; ++j)
     {
       localMaximum = j == i || result.views[j].direction.dot(result.views[i].direction) < neighbourhood ||
         result.views[j].score <= result.views[i].score;

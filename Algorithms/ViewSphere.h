@@ -46,12 +46,16 @@ struct CameraModel
   /// The mesh's principal axes (unit columns, any order) and the reference up used to pick the upright.
   Eigen::Matrix3d principalAxes = Eigen::Matrix3d::Identity();
   Eigen::Vector3d referenceUp = Eigen::Vector3d::UnitY();
+  /// Roll the camera so that referenceUp points up in the picture (a level horizon); off: the principal axis
+  /// most aligned with referenceUp is the picture's up.
+  bool rollToReferenceUp = true;
 
   double distance() const;
   Eigen::Vector3d position(const Eigen::Vector3d& direction) const;
 
-  /// The view up for direction d: the principal axis most aligned with referenceUp (signed towards it); when that
-  /// axis is within 15° of d (looking along it), the next most aligned one. Made orthogonal to d, unit length.
+  /// The view up for direction d, orthogonal to d, unit length. Rolled (rollToReferenceUp): referenceUp made
+  /// orthogonal to d. Otherwise, and when d is within 15° of referenceUp (looking along it): the principal axis
+  /// most aligned with referenceUp (signed towards it) that is not within 15° of d, made orthogonal to d.
   Eigen::Vector3d up(const Eigen::Vector3d& direction) const;
 };
 
@@ -59,6 +63,31 @@ struct CameraModel
 /// Throws std::invalid_argument for an empty point set or a view angle outside (0, 180).
 CameraModel cameraModelOf(
   const Points& positions, double viewAngleDegrees, const Eigen::Vector3d& referenceUp = Eigen::Vector3d::UnitY());
+
+/// What a mesh stands on, for automaticUp: for the Y and the Z axis, the rectangle (in the two other coordinates)
+/// spanned by the vertices in the bottom slab, within 3% of the axis's extent above the mesh's minimum.
+struct BottomSupport
+{
+  /// [axis 0: Y, 1: Z] the rectangle's min and max of the two other coordinates (lo0, hi0, lo1, hi1); empty
+  /// (lo > hi) without vertices.
+  double rectangle[2][4] = { { 1e300, -1e300, 1e300, -1e300 }, { 1e300, -1e300, 1e300, -1e300 } };
+};
+
+/// The bottom support of some vertices, the slabs taken from the whole mesh's box [lo, hi] (so that the supports of
+/// a mesh's pieces combine into the whole mesh's).
+BottomSupport bottomSupport(const Points& positions, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
+/// The union of two supports (of two pieces of one mesh).
+BottomSupport combined(const BottomSupport& a, const BottomSupport& b);
+
+/// The up direction a mesh most likely has: +Z when the mesh stands on a wider base along Z than along Y (the
+/// bottom rectangle's share of the mesh's cross-section at least 1.5 times larger: Z-up scans and CAD, a Z-up
+/// standing figure on its feet), else +Y, the convention of VTK, OBJ, PLY and OFF files from graphics. An
+/// upside-down mesh stays upside-down. lo, hi: the mesh's box.
+Eigen::Vector3d automaticUp(const BottomSupport& support, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
+/// automaticUp of all the vertices of a mesh (at least one).
+Eigen::Vector3d automaticUp(const Points& positions);
 
 /// f(v) = Σ_i rank(v, i) (the paper's Eq. 9): rank(v, i) is v's 0-based position when all vertices are sorted by
 /// column i ascending; tied vertices share the mean of their ranks.
@@ -78,6 +107,9 @@ struct ViewSearchOptions
   /// Extra starting views (e.g. guessed from the data), scored after the candidates and, like them, eligible as
   /// refinement starts; unused when exhaustive.
   std::vector<Eigen::Vector3d> seeds;
+  /// When non-zero, only views from above are scored: directions d with d·above ≥ 0 (the others are skipped,
+  /// never scored or listed).
+  Eigen::Vector3d above = Eigen::Vector3d::Zero();
 };
 
 struct EvaluatedView

@@ -40,12 +40,16 @@ namespace
 {
 /// The view search's options as the filter's properties set them, for the serial and the distributed run (the
 /// seed views are each run's own).
-lps::ViewSearchOptions searchOptionsOf(vtkBestViewSelector* filter)
+lps::ViewSearchOptions searchOptionsOf(vtkBestViewSelector* filter, const lps::CameraModel& model)
 {
   lps::ViewSearchOptions options;
   options.candidates = filter->GetNumberOfCandidateViews();
   options.exhaustive = filter->GetExhaustive();
   options.toleranceDegrees = filter->GetSearchTolerance();
+  if (filter->GetViewsFromAbove())
+  {
+    options.above = model.referenceUp.normalized();
+  }
   return options;
 }
 
@@ -139,6 +143,8 @@ void writeMeshOutput(vtkPolyData* input, vtkPolyData* output, const std::vector<
   fieldData->AddArray(newVectorArray("BestViewPosition", position.data(), 3));
   fieldData->AddArray(newVectorArray("BestViewFocalPoint", model.centre.data(), 3));
   fieldData->AddArray(newVectorArray("BestViewUp", up.data(), 3));
+  const Eigen::Vector3d referenceUp = model.referenceUp.normalized();
+  fieldData->AddArray(newVectorArray("BestViewReferenceUp", referenceUp.data(), 3));
   fieldData->AddArray(newVectorArray("BestViewAngle", &model.viewAngleDegrees, 1));
   fieldData->AddArray(newVectorArray("BestViewScore", &result.bestScore, 1));
   const double evaluated = static_cast<double>(result.views.size());
@@ -202,6 +208,18 @@ Eigen::Vector3d referenceUpOf(vtkBestViewSelector* filter)
   return Eigen::Vector3d(up[0], up[1], up[2]);
 }
 
+/// The up mode on a camera model: the up (automaticUp() computes the automatic one only when it is asked for), and
+/// whether the camera is rolled to it.
+template<typename AutomaticUp>
+void applyUpMode(vtkBestViewSelector* filter, lps::CameraModel& model, const AutomaticUp& automaticUp)
+{
+  if (filter->GetUpMode() == vtkBestViewSelector::UP_AUTOMATIC)
+  {
+    model.referenceUp = automaticUp();
+  }
+  model.rollToReferenceUp = filter->GetUpMode() != vtkBestViewSelector::UP_PRINCIPAL_AXIS;
+}
+
 /// Runs search(run), timed: lps::Cancelled ends it as Cancelled, any other exception is reported and ends it as
 /// Failed; otherwise search says how it ended.
 template<typename Search>
@@ -235,6 +253,7 @@ ViewSearchRun searchSerial(
     lps::CameraModel& model = run.model;
     std::vector<unsigned char>& visible = run.visible;
     model = lps::cameraModelOf(mesh.positions, filter->GetViewAngle(), referenceUpOf(filter));
+    applyUpMode(filter, model, [&] { return lps::automaticUp(mesh.positions); });
     const bool seeded = !filter->GetExhaustive() && filter->GetNumberOfSeedViews() > 0;
     std::unique_ptr<lps::RayVisibility> rays; // the ray cast's hierarchy, and the seed views'
     if (rule == vtkBestViewSelector::VISIBILITY_RAY_CAST || seeded)
@@ -272,7 +291,7 @@ ViewSearchRun searchSerial(
       }
       return u;
     };
-    lps::ViewSearchOptions options = searchOptionsOf(filter);
+    lps::ViewSearchOptions options = searchOptionsOf(filter, model);
     if (seeded)
     {
       options.seeds = lps::heavyVertexSeeds(*rays, model, f,
@@ -298,6 +317,24 @@ ViewSearchRun searchDistributed(vtkBestViewSelector* filter, const lps::adapters
     lps::CameraModel& model = run.model;
     std::vector<unsigned char>& visible = run.visible;
     model = lps::adapters::distributedCameraModel(surface, filter->GetViewAngle(), referenceUpOf(filter));
+    applyUpMode(filter, model, [&] {
+      // Every process's bottom support against the whole mesh's box, combined (collective).
+      const std::array<double, 6> box = lps::adapters::wholeMeshBox(surface);
+      const Eigen::Vector3d lo(box[0], box[1], box[2]), hi(box[3], box[4], box[5]);
+      const lps::Points positions = surface.positions();
+      const lps::BottomSupport mine =
+        lps::bottomSupport(positions.topRows(static_cast<Eigen::Index>(surface.ownedCount())), lo, hi);
+      const std::vector<double> all =
+        group.allGather(std::vector<double>(&mine.rectangle[0][0], &mine.rectangle[0][0] + 8));
+      lps::BottomSupport whole;
+      for (int r = 0; r < group.size(); ++r)
+      {
+        lps::BottomSupport theirs;
+        std::copy(all.begin() + 8 * r, all.begin() + 8 * (r + 1), &theirs.rectangle[0][0]);
+        whole = lps::combined(whole, theirs);
+      }
+      return lps::automaticUp(whole, lo, hi);
+    });
     const bool seeded = !filter->GetExhaustive() && filter->GetNumberOfSeedViews() > 0;
     std::unique_ptr<lps::RayVisibility> rays; // over this process's triangles: the ray cast's and the seeds'
     std::unique_ptr<lps::adapters::DistributedRayCast> rayCast;
@@ -367,7 +404,7 @@ ViewSearchRun searchDistributed(vtkBestViewSelector* filter, const lps::adapters
       }
       return total;
     };
-    lps::ViewSearchOptions options = searchOptionsOf(filter);
+    lps::ViewSearchOptions options = searchOptionsOf(filter, model);
     if (seeded)
     {
       options.seeds = distributedHeavyVertexSeeds(surface, *rays, model, f,

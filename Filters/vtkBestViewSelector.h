@@ -9,9 +9,10 @@
  *
  * Camera model (fixed, so that answers compare; it is what vtkRenderer::ResetCamera does): c and r = centre and
  * half-diagonal of the input's bounding box; for a unit direction d the camera sits at c + D·d, D = r / sin(θ/2),
- * looks at c, perspective, θ = ViewAngle, square image of ImageSize pixels. The up vector is the principal axis
- * of the vertices most aligned with ReferenceUp (default +Y, VTK's default view up; set (0, 0, 1) for Z-up data),
- * signed towards it; when the view looks within 15° along that axis, the next most aligned axis.
+ * looks at c, perspective, θ = ViewAngle, square image of ImageSize pixels. The camera is rolled so that the up
+ * direction points up in the picture (UpMode: from the mesh by default, or ReferenceUp); when the view looks within
+ * 15° along it, or under UP_PRINCIPAL_AXIS, the up vector is the principal axis of the vertices most aligned with
+ * ReferenceUp, signed towards it. ViewsFromAbove keeps the viewpoints on the up side.
  *
  * Visibility, two rules (Visibility chooses; the rule used is in the field data BestViewVisibility):
  *  - VISIBILITY_RAY_CAST, exact (Algorithms/RayVisibility.h, a bounding-volume hierarchy, no rendering and no
@@ -163,9 +164,34 @@ public:
   ///@}
 
   ///@{
-  /// The direction the up vector leans to (see the class comment; default (0, 1, 0)).
+  /// The direction that is up in the picture under UP_REFERENCE, and the one the principal axis leans to under
+  /// UP_PRINCIPAL_AXIS (default (0, 1, 0)).
   vtkSetVector3Macro(ReferenceUp, double);
   vtkGetVector3Macro(ReferenceUp, double);
+  ///@}
+
+  enum UpModes
+  {
+    UP_AUTOMATIC = 0,     ///< up from the mesh (lps::automaticUp: +Z when the Y extent is the smallest, else +Y)
+    UP_REFERENCE = 1,     ///< ReferenceUp
+    UP_PRINCIPAL_AXIS = 2 ///< the principal axis of the vertices most aligned with ReferenceUp, not levelled
+  };
+
+  ///@{
+  /// How the camera's up is chosen (default UP_AUTOMATIC). Under UP_AUTOMATIC and UP_REFERENCE the camera is
+  /// rolled so that the up direction points up in the picture (a level horizon); the field data array
+  /// BestViewReferenceUp holds the direction used. Out-of-range values are clamped.
+  vtkSetClampMacro(UpMode, int, UP_AUTOMATIC, UP_PRINCIPAL_AXIS);
+  vtkGetMacro(UpMode, int);
+  ///@}
+
+  ///@{
+  /// Only views from above: viewpoints on the up side of the mesh's centre (d · up >= 0, up as UpMode chooses);
+  /// default on. Off: the whole sphere (the paper's search). On 14 meshes the best view from above had 2.9% less U
+  /// on average (0 to 6.1%) than the best of the whole sphere (Documentation/bestview.md).
+  vtkSetMacro(ViewsFromAbove, bool);
+  vtkGetMacro(ViewsFromAbove, bool);
+  vtkBooleanMacro(ViewsFromAbove, bool);
   ///@}
 
   ///@{
@@ -231,6 +257,8 @@ protected:
   double ViewAngle = 30.0;
   double SearchTolerance = 0.5;
   double ReferenceUp[3] = { 0.0, 1.0, 0.0 };
+  int UpMode = UP_AUTOMATIC;
+  bool ViewsFromAbove = true;
   int Visibility = VISIBILITY_AUTOMATIC;
   int ViewsEvaluated = 0;
   int VisibilityUsed = 0;

@@ -608,8 +608,20 @@
         <DoubleRangeDomain name="range" min="0.01" max="90"/>
         <Documentation>The refinement stops when its step, an angle on the sphere of views, is under this many degrees.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="UpMode" command="SetUpMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="Reference Up"/>
+          <Entry value="2" text="Principal Axis"/>
+        </EnumerationDomain>
+        <Documentation>Which direction is up in the best view's picture. Automatic: +Z when the mesh is shallowest along Y (Z-up scans, CAD), else +Y. Reference Up: the Reference Up vector. In both the camera is rolled so that this direction points up (a level horizon). Principal Axis: the principal axis of the vertices most aligned with Reference Up, not levelled.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ViewsFromAbove" command="SetViewsFromAbove" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Only viewpoints on the up side of the mesh's centre (views from above, the default); off: the whole sphere, as in the paper. Views from above cost 2.9% of U on average on 14 meshes (0 to 6.1%).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="ReferenceUp" command="SetReferenceUp" number_of_elements="3" default_values="0 1 0" panel_visibility="advanced">
-        <Documentation>The up vector is the principal axis of the vertices most aligned with this direction (the next one when looking along it). (0, 0, 1) for Z-up data.</Documentation>
+        <Documentation>The up direction under Up Mode "Reference Up", and the one the principal axis leans to under "Principal Axis". (0, 0, 1) for Z-up data.</Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="View function">
         <Property name="ViewFunction"/>
@@ -625,6 +637,8 @@
       </PropertyGroup>
       <PropertyGroup label="Camera and visibility">
         <Property name="ViewAngle"/>
+        <Property name="UpMode"/>
+        <Property name="ViewsFromAbove"/>
         <Property name="ReferenceUp"/>
         <Property name="Visibility"/>
         <Property name="ImageSize"/>

@@ -92,7 +92,8 @@ TEST(ViewSphere, UpIsThePrincipalAxisNearestTheReference)
     for (double y : { -2.0, 2.0 })
       for (double z : { -0.5, 0.5 })
         slab.row(row++) << x, y, z;
-  const lps::CameraModel model = lps::cameraModelOf(slab, 30.0, Eigen::Vector3d(0.1, 1.0, 0.2));
+  lps::CameraModel model = lps::cameraModelOf(slab, 30.0, Eigen::Vector3d(0.1, 1.0, 0.2));
+  model.rollToReferenceUp = false;
   const Eigen::Vector3d up = model.up(Eigen::Vector3d::UnitZ());
   EXPECT_NEAR(up.dot(Eigen::Vector3d::UnitY()), 1.0, 1e-9); // the y axis, signed towards the reference
   // Looking along y itself: the next most aligned axis (z), orthogonal to the view direction.
@@ -104,6 +105,82 @@ TEST(ViewSphere, UpIsThePrincipalAxisNearestTheReference)
     EXPECT_NEAR(u.norm(), 1.0, 1e-12);
     EXPECT_NEAR(u.dot(d), 0.0, 1e-12);
   }
+}
+
+TEST(ViewSphere, RolledUpIsTheReferenceInThePicture)
+{
+  // A slab whose principal axes are x, y, z; the reference leans away from y.
+  lps::Points slab(8, 3);
+  int row = 0;
+  for (double x : { -4.0, 4.0 })
+    for (double y : { -2.0, 2.0 })
+      for (double z : { -0.5, 0.5 })
+        slab.row(row++) << x, y, z;
+  const Eigen::Vector3d reference = Eigen::Vector3d(0.3, 1.0, 0.0).normalized();
+  const lps::CameraModel model = lps::cameraModelOf(slab, 30.0, reference);
+  ASSERT_TRUE(model.rollToReferenceUp);
+  for (const Eigen::Vector3d& d : lps::icosahedronDirections(2))
+  {
+    const Eigen::Vector3d u = model.up(d);
+    EXPECT_NEAR(u.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(u.dot(d), 0.0, 1e-12);
+    if (std::abs(reference.dot(d)) < std::cos(15.0 * 3.14159265358979 / 180.0))
+    {
+      // The reference, made orthogonal to the view: a level horizon (right = up x back is orthogonal to it).
+      const Eigen::Vector3d expected = (reference - reference.dot(d) * d).normalized();
+      EXPECT_NEAR(u.dot(expected), 1.0, 1e-12);
+      EXPECT_NEAR(u.cross(d).dot(reference), 0.0, 1e-12);
+    }
+  }
+  // Looking down the reference: the principal axis rule (x, the next most aligned one after y), not degenerate.
+  const Eigen::Vector3d down = model.up(reference);
+  EXPECT_NEAR(down.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(down.dot(reference), 0.0, 1e-12);
+}
+
+TEST(ViewSphere, AutomaticUpIsTheAxisTheMeshStandsOn)
+{
+  // A figure standing on two feet along +Z (tall along z), and a four-legged animal along +Y (long along x).
+  const auto box = [](lps::Points& points, int& row, double x0, double x1, double y0, double y1, double z0, double z1) {
+    for (double x : { x0, x1 })
+      for (double y : { y0, y1 })
+        for (double z : { z0, z1 })
+          points.row(row++) << x, y, z;
+  };
+  lps::Points figure(24, 3);
+  int row = 0;
+  box(figure, row, -1.0, 1.0, -0.5, 0.5, 2.0, 6.0);  // body
+  box(figure, row, -1.0, -0.6, -0.7, 0.4, 0.0, 2.0); // legs down to z = 0, the feet a little forward
+  box(figure, row, 0.6, 1.0, -0.7, 0.4, 0.0, 2.0);
+  EXPECT_EQ(lps::automaticUp(figure), Eigen::Vector3d::UnitZ());
+  lps::Points animal(40, 3);
+  row = 0;
+  box(animal, row, -3.0, 3.0, 1.5, 3.0, -1.0, 1.0); // body
+  for (double x : { -2.8, 2.4 })
+    for (double z : { -0.9, 0.5 })
+      box(animal, row, x, x + 0.4, 0.0, 1.5, z, z + 0.4); // legs down to y = 0
+  EXPECT_EQ(lps::automaticUp(animal), Eigen::Vector3d::UnitY());
+  // Pieces combine into the whole: the support of the halves is the support of the animal.
+  const Eigen::Vector3d lo = animal.colwise().minCoeff().transpose(), hi = animal.colwise().maxCoeff().transpose();
+  const lps::BottomSupport halves =
+    lps::combined(lps::bottomSupport(animal.topRows(20), lo, hi), lps::bottomSupport(animal.bottomRows(20), lo, hi));
+  EXPECT_EQ(lps::automaticUp(halves, lo, hi), Eigen::Vector3d::UnitY());
+  EXPECT_THROW(lps::automaticUp(lps::Points(0, 3)), std::invalid_argument);
+}
+
+TEST(ViewSphere, ViewsFromAboveAreTheOnlyOnesScored)
+{
+  lps::ViewSearchOptions options;
+  options.above = Eigen::Vector3d::UnitY();
+  // U grows towards -y: the best view from above is on the horizon, never below it.
+  const lps::ViewSearchResult result =
+    lps::searchBestView([](const Eigen::Vector3d& d) { return 1.0 - d.y(); }, options);
+  for (const lps::EvaluatedView& view : result.views)
+  {
+    EXPECT_GE(view.direction.y(), 0.0);
+  }
+  EXPECT_NEAR(result.bestDirection.y(), 0.0, 0.02);
+  EXPECT_NEAR(result.bestScore, 1.0, 0.02);
 }
 
 TEST(ViewSphere, RankSumWithTies)

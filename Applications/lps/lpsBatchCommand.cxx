@@ -83,9 +83,11 @@ Options (the commands' own names and defaults; renamed where two steps share a n
   context     --rings 10
   segment     -n N | --segments N (required with this step)  --segment-level 10 (segment's --level)
               --segment-rings 3 (segment's --rings)  --density-sigma S  --exemplars minima|maxima
-              --merge ward|boundary
+              --merge ward|boundary  --crease-weight 0  --boundary-reach 0.16  --boundary-smoothness 2
+              --islands absorb|keep
   bestview    --function level|ranksum  --view-level 1 (bestview's --level)  --views 42  --size 512
-              --view-angle 30  --tolerance 0.5  --exhaustive
+              --view-angle 30  --tolerance 0.5  --exhaustive  --visibility auto|id-buffer|ray-cast
+              --up auto|x|y|z|-x|-y|-z|none  --viewpoints above|all
   --precision single|double   the signature arrays of STEM.vtp in single (default: half the file) or
               double precision
   --threads N threads of each process (default: all cores; give several ranks on one machine fewer)
@@ -214,11 +216,14 @@ struct Pipeline
     }
     this->segmentation = segmentationFilter(stepOptions(args,
       { { "-n", "-n" }, { "--segments", "-n" }, { "--segment-level", "--level" }, { "--segment-rings", "--rings" },
-        { "--density-sigma", "--density-sigma" }, { "--exemplars", "--exemplars" }, { "--merge", "--merge" } }));
+        { "--density-sigma", "--density-sigma" }, { "--exemplars", "--exemplars" }, { "--merge", "--merge" },
+        { "--crease-weight", "--crease-weight" }, { "--boundary-reach", "--boundary-reach" },
+        { "--boundary-smoothness", "--boundary-smoothness" }, { "--islands", "--islands" } }));
     args.choice("--function", { { "level", 0 }, { "ranksum", 1 } }, 0); // batch has no --array
     this->bestView = bestViewSelector(stepOptions(args,
       { { "--function", "--function" }, { "--view-level", "--level" }, { "--views", "--views" }, { "--size", "--size" },
-        { "--view-angle", "--view-angle" }, { "--tolerance", "--tolerance" }, { "--exhaustive", "--exhaustive" } }));
+        { "--view-angle", "--view-angle" }, { "--tolerance", "--tolerance" }, { "--exhaustive", "--exhaustive" },
+        { "--visibility", "--visibility" }, { "--up", "--up" }, { "--viewpoints", "--viewpoints" } }));
   }
 
   /// Every parameter that shapes the outputs, as one line of the .done record.
@@ -230,7 +235,7 @@ struct Pipeline
     out << "signature(levels=" << s->GetNumberOfLevels() << " sigma-factor=" << s->GetSigmaFactor()
         << " sigma=" << s->GetSigma() << " normalize=" << s->GetScaleNormalization()
         << " gaussian=" << s->GetGaussianWeights() << " laplacian=" << s->GetLaplacianWeights()
-        << (s->GetRobust() ? " robust=1" : "") << ")";
+        << (s->GetRobust() ? " robust=1 robust-levels=" + std::to_string(s->GetRobustNumberOfLevels()) : "") << ")";
     if (this->steps.context)
     {
       out << " context(rings=" << *this->contextOptions.get("--rings") << ")";
@@ -240,7 +245,9 @@ struct Pipeline
       vtkLabelSwopSegmentation* g = this->segmentation;
       out << " segment(n=" << g->GetNumberOfSegments() << " level=" << g->GetLevel()
           << " rings=" << g->GetNumberOfRings() << " density-sigma=" << g->GetSigma()
-          << " exemplars=" << g->GetExemplarMode() << " merge=" << g->GetMergeCriterion() << ")";
+          << " exemplars=" << g->GetExemplarMode() << " merge=" << g->GetMergeCriterion()
+          << " crease-weight=" << g->GetCreaseWeight() << " boundary-reach=" << g->GetBoundaryReach()
+          << " boundary-smoothness=" << g->GetBoundarySmoothness() << " islands=" << g->GetConnectSegments() << ")";
     }
     if (this->steps.bestView)
     {
@@ -248,7 +255,9 @@ struct Pipeline
       out << " bestview(function=" << b->GetViewFunction() << " level=" << b->GetLevel()
           << " views=" << b->GetNumberOfCandidateViews() << " exhaustive=" << b->GetExhaustive()
           << " size=" << b->GetImageSize() << " view-angle=" << b->GetViewAngle()
-          << " tolerance=" << b->GetSearchTolerance() << ")";
+          << " tolerance=" << b->GetSearchTolerance() << " visibility=" << b->GetVisibility()
+          << " up-mode=" << b->GetUpMode() << " up=" << b->GetReferenceUp()[0] << "," << b->GetReferenceUp()[1] << ","
+          << b->GetReferenceUp()[2] << " viewpoints=" << (b->GetViewsFromAbove() ? "above" : "all") << ")";
     }
     return out.str();
   }
@@ -896,8 +905,9 @@ int runBatch(int argc, char** argv)
   }
   const Arguments args(argc, argv, 2,
     with({ "--output", "--steps", "--rings", "-n", "--segments", "--segment-level", "--segment-rings",
-           "--density-sigma", "--exemplars", "--merge", "--function", "--view-level", "--views", "--size",
-           "--view-angle", "--tolerance", "--threads", "--precision" },
+           "--density-sigma", "--exemplars", "--merge", "--crease-weight", "--boundary-reach", "--boundary-smoothness",
+           "--islands", "--function", "--view-level", "--views", "--size", "--view-angle", "--tolerance",
+           "--visibility", "--up", "--viewpoints", "--threads", "--precision" },
       SignatureOptions),
     { "--exhaustive", "--quiet" });
   if (args.positional.size() != 1 || !args.get("--output"))

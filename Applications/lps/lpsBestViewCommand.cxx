@@ -69,6 +69,25 @@ vtkSmartPointer<vtkBestViewSelector> bestViewSelector(const Arguments& args)
   {
     selector->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name->c_str());
   }
+  // --up: auto (from the mesh), an axis (the camera rolled so that it is up), or none (the principal axis).
+  const int up = args.choice("--up",
+    { { "auto", 0 }, { "x", 1 }, { "y", 2 }, { "z", 3 }, { "-x", 4 }, { "-y", 5 }, { "-z", 6 }, { "none", 7 } }, 0);
+  if (up == 0)
+  {
+    selector->SetUpMode(vtkBestViewSelector::UP_AUTOMATIC);
+  }
+  else if (up == 7)
+  {
+    selector->SetUpMode(vtkBestViewSelector::UP_PRINCIPAL_AXIS);
+  }
+  else
+  {
+    double axis[3] = { 0.0, 0.0, 0.0 };
+    axis[(up - 1) % 3] = up <= 3 ? 1.0 : -1.0;
+    selector->SetUpMode(vtkBestViewSelector::UP_REFERENCE);
+    selector->SetReferenceUp(axis);
+  }
+  selector->SetViewsFromAbove(args.choice("--viewpoints", { { "above", 1 }, { "all", 0 } }, 1) == 1);
   return selector;
 }
 
@@ -118,7 +137,10 @@ std::string bestViewJson(vtkBestViewSelector* selector)
 {
   vtkFieldData* field = selector->GetOutput(0)->GetFieldData();
   std::ostringstream json;
-  json << std::setprecision(12) << "{" << bestViewCamera(selector)
+  json << std::setprecision(12) << "{" << bestViewCamera(selector) << ", \"reference_up\": ";
+  double up[3];
+  triple(json, field, "BestViewReferenceUp", up);
+  json << ", \"viewpoints\": \"" << (selector->GetViewsFromAbove() ? "above" : "all") << "\""
        << ", \"view_angle\": " << field->GetArray("BestViewAngle")->GetTuple1(0)
        << ", \"score\": " << field->GetArray("BestViewScore")->GetTuple1(0) << ", \"visibility\": \""
        << (selector->GetVisibilityUsed() == vtkBestViewSelector::VISIBILITY_RAY_CAST ? "ray cast" : "ID buffer") << "\""
@@ -146,6 +168,12 @@ const CommandSpec BestViewCommand = { "bestview", "IN -o OUT.png [options]",
            { "--visibility", "auto|id-buffer|ray-cast",
              "which vertices a view sees: exact ray cast, or an offscreen ID buffer; auto = the ray cast up to "
              "1,000 vertices, the ID buffer above (default auto)" },
+           { "--up", "auto|x|y|z|-x|-y|-z|none",
+             "the direction that is up in the picture: auto = +Z when the mesh is shallowest along Y, else +Y; an "
+             "axis; none = the principal axis nearest +Y, not levelled (default auto)" },
+           { "--viewpoints", "above|all",
+             "views from the up side of the mesh's centre only, or from the whole sphere (the paper's search; "
+             "2.9% more U on average) (default above)" },
            { "--json", "OUT.json", "also write the camera, U and the search's counts as JSON" },
            { "--vtp", "OUT.vtp", "also write the mesh with Visible and ViewFunction" }, lps::cli::PrecisionOption,
            { "--views-vtp", "OUT.vtp", "also write the scored views as points with their U" }, lps::cli::TimingOption },

@@ -11,6 +11,8 @@
 #include "lpsRender.h"
 #include "lpsSteps.h"
 
+#include "CategoricalPalette.h"
+
 #include "vtkSignatureCurves.h"
 
 #include <vtkAxis.h>
@@ -106,16 +108,15 @@ bool plotCurves(vtkTable* table, const std::string& arrayName, const std::string
   chart->GetAxis(vtkAxis::LEFT)->SetTitle(arrayName == "LPS" ? "S_k = |delta_k|" : arrayName);
   chart->GetAxis(vtkAxis::BOTTOM)->SetRange(1.0, static_cast<double>(std::max<vtkIdType>(2, table->GetNumberOfRows())));
   chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
-  // The same categorical palette as the segment pictures (Tableau 10), one colour per point.
-  static const unsigned char palette[][3] = { { 31, 119, 180 }, { 255, 127, 14 }, { 44, 160, 44 }, { 214, 39, 40 },
-    { 148, 103, 189 }, { 140, 86, 75 }, { 227, 119, 194 }, { 127, 127, 127 }, { 188, 189, 34 }, { 23, 190, 207 } };
+  // The project's categorical palette, one colour per point.
   for (vtkIdType c = 1; c < table->GetNumberOfColumns(); ++c)
   {
     vtkPlot* line = chart->AddPlot(vtkChart::LINE);
     line->SetInputData(table, 0, c);
     line->SetLabel(std::string("point ") + std::string(table->GetColumnName(c)).substr(6));
-    const unsigned char* rgb = palette[(c - 1) % 10];
-    line->SetColor(rgb[0], rgb[1], rgb[2], 255);
+    const double* rgb = categoricalColor(static_cast<int>(c - 1));
+    line->SetColor(static_cast<unsigned char>(255 * rgb[0] + 0.5), static_cast<unsigned char>(255 * rgb[1] + 0.5),
+      static_cast<unsigned char>(255 * rgb[2] + 0.5), 255);
     line->SetWidth(2.0);
   }
   view->GetRenderWindow()->Render();

@@ -99,6 +99,33 @@ def cli():
     assert abs(distance - radius / math.sin(math.radians(15))) < 1e-6 * radius, distance
     view = [(p - c) / distance for p, c in zip(answer["position"], answer["focal_point"])]
     assert abs(sum(u * v for u, v in zip(answer["up"], view))) < 1e-6, answer["up"]
+    # Upright: the camera is rolled so that the reference up is up in the picture (the camera's right vector,
+    # up x back, is orthogonal to it), and by default the view is from above (back . up >= 0).
+    def cross(a, b):
+        return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+    def dot(a, b):
+        return sum(x * y for x, y in zip(a, b))
+
+    for up_option, expected in (("auto", [0, 1, 0]), ("z", [0, 0, 1]), ("-x", [-1, 0, 0])):
+        run_up = bestview("-o", os.path.join(temp, "bunny_up.png"), "--json", json_path, "--size", "128", "--views",
+                          "12", "--up", up_option)
+        assert run_up.returncode == 0, run_up.stderr
+        with open(json_path) as f:
+            camera = json.load(f)
+        assert camera["reference_up"] == expected and camera["viewpoints"] == "above", camera
+        back = [p - c for p, c in zip(camera["position"], camera["focal_point"])]
+        back = [x / math.sqrt(dot(back, back)) for x in back]
+        assert dot(back, expected) >= -1e-9, (up_option, back)  # from above
+        if abs(dot(back, expected)) < math.cos(math.radians(15)):
+            assert abs(dot(cross(camera["up"], back), expected)) < 1e-6, (up_option, camera)  # a level horizon
+            assert dot(camera["up"], expected) > 0, (up_option, camera)
+    everywhere = bestview("-o", os.path.join(temp, "bunny_all.png"), "--json", json_path, "--size", "128",
+                          "--viewpoints", "all")
+    with open(json_path) as f:
+        assert everywhere.returncode == 0 and json.load(f)["viewpoints"] == "all"
+    bad = bestview("-o", os.path.join(temp, "x.png"), "--up", "w")
+    assert bad.returncode == 2 and "--up expects auto|x|y|z|-x|-y|-z|none" in bad.stderr, bad.stderr
     # Usage errors exit with 2 and say what is wrong.
     bad = bestview("-o", os.path.join(temp, "x.png"), "--function", "array")
     assert bad.returncode == 2 and "--function array needs --array NAME" in bad.stderr, (bad.returncode, bad.stderr)

@@ -171,7 +171,8 @@ class CommandLine(unittest.TestCase):
 
     def test_vtp_round_trip_matches_the_filter(self):
         out = os.path.join(self.tmp.name, "bunny.vtp")
-        r = self.run_lps("signature", os.path.join(DATA, "bunny_npm.off"), "-o", out, "--levels", "12", "--delta")
+        r = self.run_lps("signature", os.path.join(DATA, "bunny_npm.off"), "-o", out, "--levels", "12", "--delta",
+                         "--precision", "double")
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(out, "rb") as f:
             content = f.read()
@@ -195,6 +196,14 @@ class CommandLine(unittest.TestCase):
         in_memory, _ = lps_signature(os.path.join(DATA, "bunny_npm.off"), NumberOfLevels=12)
         np.testing.assert_array_equal(from_file, in_memory)
         self.assertEqual(mesh.GetPointData().GetArray("LPSDelta").GetNumberOfComponents(), 36)
+        # By default the signature arrays are single precision: the in-memory values rounded to float32.
+        single = os.path.join(self.tmp.name, "bunny_single.vtp")
+        r = self.run_lps("signature", os.path.join(DATA, "bunny_npm.off"), "-o", single, "--levels", "12")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        reader.SetFileName(single)
+        reader.Update()
+        np.testing.assert_array_equal(vtk_to_numpy(reader.GetOutput().GetPointData().GetArray("LPS")),
+                                      in_memory.astype(np.float32))
         self.assertGreater(mesh.GetFieldData().GetArray("LPSSigma").GetValue(0), 0)
 
     def test_every_cell_kind_and_array_type_round_trips(self):
@@ -291,7 +300,7 @@ class CommandLine(unittest.TestCase):
             (["signature", "/nonexistent.off", "-o", out], "does not exist"),
             (["signature", truncated, "-o", out], "truncated"),
             (["signature", self.tmp.name, "-o", out], "is a directory"),
-            (["signature", sphere, "-o", out, "--levels", "0"], "NumberOfLevels is 0"),
+            (["signature", sphere, "-o", out, "--levels", "0"], "--levels expects at least 1"),
             (["signature", sphere, "-o", out, "--levels", "abc"], "expects a number"),
             (["signature", sphere, "-o", out, "--normalize", "huge"], "none|edge|area"),
             (["signature", sphere, "-o", out, "--bogus"], "unknown option"),
@@ -325,7 +334,7 @@ class CommandLine(unittest.TestCase):
         self.assertEqual([line.split(",")[0] for line in lines[1:]], ["1", "2", "3"])
         r = self.run_lps("match", os.path.join(DATA, "sphere.off"), "--point", "999", "-o", out)
         self.assertNotEqual(r.returncode, 0)
-        self.assertIn("out of range", r.stderr)
+        self.assertIn("--point expects a point of the source mesh, 0..161", r.stderr)
 
     def test_version_and_help(self):
         r = self.run_lps("--version")

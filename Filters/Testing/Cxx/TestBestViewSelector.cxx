@@ -424,29 +424,41 @@ TEST(vtkBestViewSelector, SearchIsWithinOnePercentOfExhaustive)
     int function;
     int level;
   };
-  for (const Case c : { Case{ "bunny_npm.off", "level 1", vtkBestViewSelector::VIEW_FUNCTION_LEVEL, 1 },
-         Case{ "bunny_npm.off", "rank sum", vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM, 1 },
-         Case{ "teapot_npm.off", "level 1", vtkBestViewSelector::VIEW_FUNCTION_LEVEL, 1 } })
-  {
-    vtkSmartPointer<vtkPolyData> mesh = withSignature(c.mesh);
-    auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
-    selector->SetInputData(mesh);
-    selector->SetViewFunction(c.function);
-    selector->SetLevel(c.level);
-    selector->SetImageSize(256);
-    selector->SetVisibility(vtkBestViewSelector::VISIBILITY_ID_BUFFER);
-    selector->Update();
-    const double best = fieldScalar(selector->GetOutput(), "BestViewScore");
-    const int views = selector->GetViewsEvaluated();
-    const double seconds = selector->GetSearchSeconds();
-    selector->ExhaustiveOn();
-    selector->Update();
-    const double exhaustive = fieldScalar(selector->GetOutput(), "BestViewScore");
-    EXPECT_EQ(selector->GetViewsEvaluated(), 2562);
-    std::printf("%s %s, 256²: U_best/U_exhaustive = %.4f, %d views in %.2f s (exhaustive: %.2f s)\n", c.mesh, c.name,
-      best / exhaustive, views, seconds, selector->GetSearchSeconds());
-    EXPECT_GE(best, 0.99 * exhaustive) << c.mesh << " " << c.name;
-  }
+  // Both ways: views from above (the default; the exhaustive set then keeps its upper half) and the whole sphere.
+  for (const bool above : { true, false })
+    for (const Case c : { Case{ "bunny_npm.off", "level 1", vtkBestViewSelector::VIEW_FUNCTION_LEVEL, 1 },
+           Case{ "bunny_npm.off", "rank sum", vtkBestViewSelector::VIEW_FUNCTION_RANK_SUM, 1 },
+           Case{ "teapot_npm.off", "level 1", vtkBestViewSelector::VIEW_FUNCTION_LEVEL, 1 } })
+    {
+      vtkSmartPointer<vtkPolyData> mesh = withSignature(c.mesh);
+      auto selector = vtkSmartPointer<vtkBestViewSelector>::New();
+      selector->SetInputData(mesh);
+      selector->SetViewFunction(c.function);
+      selector->SetLevel(c.level);
+      selector->SetImageSize(256);
+      selector->SetVisibility(vtkBestViewSelector::VISIBILITY_ID_BUFFER);
+      selector->SetViewsFromAbove(above);
+      selector->Update();
+      const double best = fieldScalar(selector->GetOutput(), "BestViewScore");
+      const int views = selector->GetViewsEvaluated();
+      const double seconds = selector->GetSearchSeconds();
+      selector->ExhaustiveOn();
+      selector->Update();
+      const double exhaustive = fieldScalar(selector->GetOutput(), "BestViewScore");
+      if (above)
+      {
+        // The 2562 directions with d·up >= 0: half the sphere and the equator's.
+        EXPECT_GE(selector->GetViewsEvaluated(), 1281);
+        EXPECT_LT(selector->GetViewsEvaluated(), 1400);
+      }
+      else
+      {
+        EXPECT_EQ(selector->GetViewsEvaluated(), 2562);
+      }
+      std::printf("%s %s, %s, 256²: U_best/U_exhaustive = %.4f, %d views in %.2f s (exhaustive: %.2f s)\n", c.mesh,
+        c.name, above ? "from above" : "whole sphere", best / exhaustive, views, seconds, selector->GetSearchSeconds());
+      EXPECT_GE(best, 0.99 * exhaustive) << c.mesh << " " << c.name;
+    }
 }
 
 TEST(vtkBestViewSelector, RotatingTheInputRotatesTheView)
