@@ -38,6 +38,31 @@ if any(i not in annotated for i in ids):
 colours = [tuple(lut.IndexedColors[3 * k:3 * k + 3]) for k in range(len(annotated))]
 if len(set(colours[:len(ids)])) != len(ids):
     failures.append(f"the {len(ids)} segments do not get distinct colours: {colours[:len(ids)]}")
+# What Apply does in the GUI after showing the outputs (pqApplyBehavior): the colour maps updated from the data.
+# The SegmentId legend then lists the ids present, not the 24 of the defaults.
+from paraview import servermanager  # noqa: E402
+from paraview.modules.vtkRemotingViews import vtkSMTransferFunctionManager  # noqa: E402
+
+vtkSMTransferFunctionManager().ResetAllTransferFunctionRangesUsingCurrentData(
+    servermanager.ActiveConnection.Session.GetSessionProxyManager(), False)
+legend = lut.GetClientSideObject()
+legend.Build()
+listed = [int(legend.GetAnnotatedValue(k).ToDouble()) for k in range(legend.GetNumberOfAnnotatedValues())]
+if listed != list(ids):
+    failures.append(f"after Apply the legend lists {listed}, not the segment ids {list(ids)}")
+rgb = [0.0, 0.0, 0.0, 0.0]
+for k in range(len(listed)):
+    legend.GetIndexedColor(k, rgb)
+    if tuple(round(c, 3) for c in rgb[:3]) != tuple(round(c, 3) for c in colours[listed[k]]):
+        failures.append(f"segment {listed[k]} is drawn in {rgb[:3]}, not its palette colour {colours[listed[k]]}")
+# LPS (and ContextLPS) coloured by level 1, not by the magnitude over all levels.
+lps_display = Show(signature, view)
+if list(lps_display.ColorArrayName) != ["POINTS", "LPS"]:
+    failures.append(f"the signature is coloured by {list(lps_display.ColorArrayName)}, not LPS")
+for name in ("LPS", "ContextLPS"):
+    map_ = GetColorTransferFunction(name)
+    if map_.VectorMode != "Component" or map_.VectorComponent != 0:
+        failures.append(f"{name} is coloured by {map_.VectorMode} {map_.VectorComponent}, not component 0")
 # A user's colour map for another array is untouched.
 other = GetColorTransferFunction("SomethingElse")
 if other.InterpretValuesAsCategories != 0 or len(other.Annotations) != 0:
