@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,11 +47,19 @@ public:
   {
     Eigen::Map<Eigen::VectorXd>(out, this->A.rows()) =
       this->Factor.solve(Eigen::Map<const Eigen::VectorXd>(in, this->A.rows()));
+    if (this->AfterSolve)
+    {
+      this->AfterSolve(++this->Solves);
+    }
   }
+
+  /// Called after every solve with the number of solves so far (the eigensolver's unit of work).
+  std::function<void(long)> AfterSolve;
 
 private:
   const SparseMatrix& A;
   Eigen::SimplicialLDLT<SparseMatrix> Factor;
+  mutable long Solves = 0;
 };
 } // namespace
 
@@ -229,10 +238,25 @@ Eigenpairs smallestEigenpairs(
   // A Krylov space of 3K: with 2K + 1, a 9-fold eigenvalue of the sphere lost a copy (K = 26, 2562 vertices).
   const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max<Eigen::Index>(3 * K, 40));
   Spectra::SymEigsShiftSolver<ShiftSolve> solver(op, K, ncv, sigma);
-  if (progress && !progress(0.3))
+  if (progress && !progress(0.08))
   {
     throw Cancelled();
   }
+  // Progress by the work of the solves: the Lanczos factorisation takes ncv of them, each restart ncv − K more,
+  // and solve k also orthogonalises against the k before it, so its cost grows as 1 + k/70 (the 100k-vertex
+  // sphere, K = 100: 22 ms for the first, 0.3 ms more per solve). On the bunny, that sphere and the cup it
+  // converged after ncv + 1 solves (0.08 to 0.9 of the run; the factorisation before is 5%, the Ritz vectors
+  // after about 10%). Beyond the expected count progress creeps towards the end instead of stopping.
+  const auto work = [](double k) { return k + k * k / 140.0; };
+  const double expected = work(static_cast<double>(ncv + 1));
+  op.AfterSolve = [&](long solves) {
+    const double done = work(static_cast<double>(solves)) / expected;
+    const double fraction = done < 0.95 ? done : 0.95 + 0.05 * (1.0 - std::exp(-(done - 0.95) * 5.0));
+    if (progress && !progress(0.08 + 0.82 * std::min(fraction, 0.999)))
+    {
+      throw Cancelled();
+    }
+  };
   solver.init();
   solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10, Spectra::SortRule::SmallestAlge);
   if (solver.info() != Spectra::CompInfo::Successful)

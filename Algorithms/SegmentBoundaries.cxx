@@ -423,8 +423,14 @@ bool expand(const DualGraph& graph, const std::vector<std::vector<Candidate>>& c
 
 std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t>& offsets,
   const std::vector<std::int64_t>& connectivity, const Points& positions, const std::vector<std::int32_t>& faceLabel,
-  const BoundarySmoothingOptions& options)
+  const BoundarySmoothingOptions& options, const ProgressCallback& progress)
 {
+  const auto report = [&](double fraction) {
+    if (progress && !progress(fraction))
+    {
+      throw Cancelled();
+    }
+  };
   if (!(options.reach > 0.0) || !std::isfinite(options.reach) || !(options.reachCapEdges > 0.0) ||
     !(options.smoothness > 0.0) || !std::isfinite(options.smoothness) || !(options.creaseAngle > 0.0) ||
     !std::isfinite(options.creaseAngle) || options.cycles < 1)
@@ -474,6 +480,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
     return faceLabel;
   }
   const DualGraph graph = dualGraph(offsets, connectivity, positions, geometry, options.creaseAngle);
+  report(0.1);
   const double reach = std::min(options.reach * std::sqrt(area), options.reachCapEdges * graph.meanEdgeLength);
   const double lambda = options.smoothness * reach;
   if (!(reach > 0.0))
@@ -481,6 +488,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
     return faceLabel;
   }
   const auto candidates = candidateLabels(graph, geometry, faceLabel, labels, reach);
+  report(0.2);
   std::vector<std::int32_t> label(faceLabel);
   double current = energy(graph, candidates, faceLabel, label, lambda);
   // An expansion can only come out differently from its last run after a face near its faces changed: a label is
@@ -491,6 +499,10 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
     bool lowered = false;
     for (std::int32_t alpha = 0; alpha < labels; ++alpha)
     {
+      // The first pass expands every label (0.2 to 0.9); later passes only the labels near a change.
+      // Pass c >= 1 spans [0.9 + 0.1 (1 - 2^(1-c)), 0.9 + 0.1 (1 - 2^-c)].
+      const double lo = 0.9 + 0.1 * (1.0 - std::pow(0.5, cycle - 1)), hi = 0.9 + 0.1 * (1.0 - std::pow(0.5, cycle));
+      report(cycle == 0 ? 0.2 + 0.7 * alpha / labels : lo + (hi - lo) * alpha / labels);
       if (!pending[alpha])
       {
         continue;

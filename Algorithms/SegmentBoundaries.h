@@ -46,9 +46,11 @@ struct BoundarySmoothingOptions
 /// Output:  the new face labels (each face keeps its label or takes a label within the reach). Every label keeps
 ///          faces, but a segment can come apart into pieces: run connectSegments (ConnectedSegments.h) after it.
 /// A mesh of zero area, or one label, comes back unchanged.
+/// Progress: after the dual graph, the candidates and each expansion move (the first pass over the labels is most
+/// of the work); lps::Cancelled when it returns false.
 /// Throws std::invalid_argument on mismatched sizes, a negative label, a corner outside positions or bad options.
 std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t>& offsets,
   const std::vector<std::int64_t>& connectivity, const Points& positions, const std::vector<std::int32_t>& faceLabel,
-  const BoundarySmoothingOptions& options = {});
+  const BoundarySmoothingOptions& options = {}, const ProgressCallback& progress = {});
 
 } // namespace lps

@@ -90,6 +90,7 @@ struct LabelFinishing
   bool connect;
   double reach; ///< 0: no boundary smoothing
   double smoothness;
+  lps::ProgressCallback progress; ///< of the finishing: the smoothing, then the islands
 
   bool any() const { return this->connect || this->reach > 0.0; }
 };
@@ -104,7 +105,17 @@ void finishLabels(const LabelFinishing& finishing, const std::vector<std::int64_
     lps::BoundarySmoothingOptions smoothing;
     smoothing.reach = finishing.reach;
     smoothing.smoothness = finishing.smoothness;
-    faceLabel = lps::smoothSegmentBoundaries(offsets, corners, positions, faceLabel, smoothing);
+    // The 1M-vertex sphere, 6 segments: the smoothing 8.0 s, the islands 2.6-4 s after it.
+    lps::ProgressCallback smoothingProgress;
+    if (finishing.progress)
+    {
+      smoothingProgress = [&](double fraction) { return finishing.progress(0.65 * fraction); };
+    }
+    faceLabel = lps::smoothSegmentBoundaries(offsets, corners, positions, faceLabel, smoothing, smoothingProgress);
+  }
+  if (finishing.progress && !finishing.progress(finishing.reach > 0.0 ? 0.65 : 0.0))
+  {
+    throw lps::Cancelled();
   }
   if (finishing.connect)
   {
@@ -455,7 +466,8 @@ RunEnd serialSegmentation(vtkAlgorithm* filter, const lps::adapters::TriangleMes
     {
       return RunEnd::Aborted;
     }
-    filter->UpdateProgress(0.9);
+    // At 100k vertices the label swop is about a sixth of the run, the boundary smoothing after it the rest.
+    filter->UpdateProgress(0.2);
   }
   catch (const std::exception& e)
   {
@@ -473,8 +485,20 @@ RunEnd serialSegmentation(vtkAlgorithm* filter, const lps::adapters::TriangleMes
       return finished;
     };
   }
-  attachSegmentation(
-    input, output, result.vertexLabel, result.variation.data(), result.density.data(), options.sigma, connector);
+  try
+  {
+    attachSegmentation(
+      input, output, result.vertexLabel, result.variation.data(), result.density.data(), options.sigma, connector);
+  }
+  catch (const lps::Cancelled&)
+  {
+    return RunEnd::Aborted;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(filter, "Segmentation failed: " << e.what());
+    return RunEnd::Failed;
+  }
   return RunEnd::Done;
 }
 } // namespace
@@ -529,7 +553,7 @@ int vtkLabelSwopSegmentation::RequestData(
     return 1;
   }
   lps::SegmentationOptions options = this->SegmentationOptionsOf(input);
-  const LabelFinishing finishing{ this->ConnectSegments != 0, this->BoundaryReach, this->BoundarySmoothness };
+  LabelFinishing finishing{ this->ConnectSegments != 0, this->BoundaryReach, this->BoundarySmoothness, {} };
   int segments = 0;
   if (distributed)
   {
@@ -545,6 +569,7 @@ int vtkLabelSwopSegmentation::RequestData(
   }
   else
   {
+    finishing.progress = lps::adapters::progressReporter(this, 0.2, 0.97);
     switch (serialSegmentation(this, mesh, input, output, level, options, finishing, segments))
     {
       case RunEnd::Done:

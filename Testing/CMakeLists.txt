@@ -52,6 +52,14 @@ if (LPS_PYTHON_ENABLED)
     ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "mesh file reader ok" TIMEOUT 120)
 endif ()
 
+# Progress in proportion to the work (the eigensolver's solves, the boundary smoothing's moves).
+if (LPS_PYTHON_ENABLED)
+  add_test(NAME python.progress_moves_with_the_work
+    COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_progress.py")
+  set_tests_properties(python.progress_moves_with_the_work PROPERTIES
+    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "progress ok" TIMEOUT 120)
+endif ()
+
 # Offscreen image regression: lps renders level 5 of the bunny's signature; compared with the committed baseline.
 add_test(NAME render.image_regression_bunny_level5
   COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_image_regression.py")
