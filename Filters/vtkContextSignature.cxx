@@ -174,6 +174,18 @@ int vtkContextSignature::RequestData(
                                    "coordinates.");
     usable = false;
   }
+  // Which mode made the LPS is in the field data: a paper-mode context of the robust LPS (or the reverse) would
+  // average another descriptor than the one asked for.
+  vtkDataArray* robustRecord = input->GetFieldData()->GetArray("LPSRobust");
+  if (usable && signature && signature->GetName() && std::string(signature->GetName()) == "LPS" && robustRecord &&
+    robustRecord->GetNumberOfTuples() > 0 && (robustRecord->GetTuple1(0) != 0.0) != this->Robust)
+  {
+    vtkErrorMacro("The LPS array is the "
+      << (this->Robust ? "paper's" : "robust") << " signature (field data "
+      << "LPSRobust), but Robust is " << (this->Robust ? "on" : "off")
+      << ": set Robust to match it, or compute the signature again in the mode wanted.");
+    usable = false;
+  }
   if (distributed &&
     !lps::adapters::ProcessGroup(this->Controller).allOrReport(this, usable, "has no usable signature array"))
   {

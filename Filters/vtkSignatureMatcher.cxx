@@ -11,6 +11,7 @@
 #include <vtkCellArray.h>
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -79,6 +80,19 @@ bool signatureArrays(vtkSignatureMatcher* self, vtkPolyData* target, vtkPolyData
       "The " << (!targetSignature ? "target" : "source")
              << " mesh has no signature array to match (default ContextLPS): apply Context Signature "
                 "first, or choose the array with SetInputArrayToProcess.");
+    return false;
+  }
+  // Which mode made each context is in the field data (ContextRobust): the two must be of one kind.
+  const auto robustContext = [](vtkPolyData* mesh) {
+    vtkDataArray* record = mesh->GetFieldData()->GetArray("ContextRobust");
+    return record && record->GetNumberOfTuples() > 0 && record->GetTuple1(0) != 0.0;
+  };
+  if (source != target && robustContext(source) != robustContext(target))
+  {
+    vtkErrorWithObjectMacro(self,
+      "The " << (robustContext(source) ? "source" : "target") << " mesh holds the robust context and the "
+             << (robustContext(source) ? "target" : "source")
+             << " the paper's (field data ContextRobust): compute both in the same mode.");
     return false;
   }
   if (targetSignature->GetNumberOfComponents() != sourceSignature->GetNumberOfComponents())

@@ -163,6 +163,12 @@ add_test(NAME cli.robust_mode
 set_tests_properties(cli.robust_mode PROPERTIES
   ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "robust CLI ok" TIMEOUT 120)
 
+# No option ignored without a word; the mode of each array in its field data, checked by the consumers.
+add_test(NAME cli.signature_modes
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_signature_modes.py")
+set_tests_properties(cli.signature_modes PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "signature modes ok" TIMEOUT 120)
+
 # How a .vtp output is put in place: an existing regular file replaced whole (permissions kept), the old file kept
 # when a write fails, symlinks and hard links written through.
 add_test(NAME cli.output_files

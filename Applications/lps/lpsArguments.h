@@ -416,6 +416,19 @@ inline vtkSmartPointer<vtkLaplacianPyramidSignature> signatureFilter(const Argum
       { "fixed", vtkLaplacianPyramidSignature::LAPLACIAN_FIXED } },
     vtkLaplacianPyramidSignature::LAPLACIAN_UPDATED));
   filter->SetRobust(args.flag("--robust"));
+  if (filter->GetRobust())
+  {
+    // The robust signature's scales are fixed in surface units: these options would be ignored.
+    for (const char* paperOnly :
+      { "--levels", "--sigma-factor", "--sigma", "--normalize", "--gaussian", "--laplacian" })
+    {
+      if (args.get(paperOnly))
+      {
+        throw UsageError(std::string(paperOnly) + " sets the paper's pyramid, which --robust replaces (its 16 " +
+          "scales are fixed in surface units): give one or the other");
+      }
+    }
+  }
   if (filter->GetNumberOfLevels() < 1)
   {
     throw UsageError("--levels expects at least 1, got " + *args.get("--levels"));

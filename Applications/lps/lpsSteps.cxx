@@ -7,6 +7,7 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
@@ -237,20 +238,59 @@ std::string meshContents(vtkPolyData* mesh, const std::string& path)
   return text;
 }
 
+bool hasRobustSignature(vtkPolyData* mesh)
+{
+  vtkDataArray* robust = mesh->GetFieldData()->GetArray("LPSRobust");
+  return mesh->GetPointData()->GetArray("LPS") && robust && robust->GetNumberOfTuples() > 0 &&
+    robust->GetTuple1(0) != 0.0;
+}
+
 vtkSmartPointer<vtkPolyData> withSignature(
   vtkPolyData* mesh, const Arguments& args, const std::string& name, int levels)
 {
+  vtkSmartPointer<vtkPolyData> input = mesh;
   if (mesh->GetPointData()->GetArray("LPS"))
   {
-    return mesh;
+    // The input's LPS serves unless an option asks for another signature: then it is computed again, said.
+    std::string asked;
+    for (const std::string& option : SignatureOptions)
+    {
+      if (option != "--robust" && args.get(option))
+      {
+        asked = option;
+        break;
+      }
+    }
+    if (asked.empty() && args.flag("--robust") && !hasRobustSignature(mesh))
+    {
+      asked = "--robust";
+    }
+    if (asked.empty())
+    {
+      return mesh;
+    }
+    if (progressShown())
+    {
+      std::cerr << "lps: note: '" << name << "' has an LPS array; it is computed again, as " << asked << " asks\n";
+    }
+    input = vtkSmartPointer<vtkPolyData>::New();
+    input->ShallowCopy(mesh);
+    for (const char* derived : { "LPS", "LPSDelta", "ContextLPS" })
+    {
+      input->GetPointData()->RemoveArray(derived);
+    }
+    for (const char* record : { "LPSRobust", "LPSSigma", "LPSDiffusionTimes", "ContextRobust", "ContextBands" })
+    {
+      input->GetFieldData()->RemoveArray(record);
+    }
   }
   vtkSmartPointer<vtkLaplacianPyramidSignature> signature = signatureFilter(args);
   if (levels > 0 && !args.get("--levels"))
   {
     signature->SetNumberOfLevels(levels);
   }
-  warnAboutSignatureCost(mesh, signature);
-  signature->SetInputData(mesh);
+  warnAboutSignatureCost(input, signature);
+  signature->SetInputData(input);
   if (!updateToNonEmptyOutput(signature, std::string("the signature of '") + name + "'"))
   {
     return nullptr;
@@ -276,7 +316,9 @@ vtkSmartPointer<vtkPolyData> withContext(
   }
   auto context = vtkSmartPointer<vtkContextSignature>::New();
   context->SetNumberOfRings(args.integer("--rings", 10));
-  context->SetRobust(args.flag("--robust"));
+  // The context follows the signature's mode: a robust LPS (given, or read from the input) gets the robust
+  // context, whose array holds what the matcher compares for it.
+  context->SetRobust(args.flag("--robust") || hasRobustSignature(current));
   context->SetInputData(current);
   if (!updateToNonEmptyOutput(context, std::string("the context signature of '") + name + "'"))
   {

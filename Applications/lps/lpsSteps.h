@@ -18,9 +18,10 @@ namespace lps
 namespace cli
 {
 
-/// The mesh with the point array LPS: the mesh itself when it has one, else the signature computed with the
-/// signature options (`levels` > 0 overrides --levels when that is not given). Warns first when the run would be
-/// very long or need more memory than the machine has (warnAboutSignatureCost). nullptr (message on stderr
+/// The mesh with the point array LPS: the mesh itself when it has one and no signature option asks for another
+/// (one given, or --robust on a paper-mode LPS, computes it again with a note on stderr), else the signature
+/// computed with the signature options (`levels` > 0 overrides --levels when that is not given). Warns first when the
+/// run would be very long or need more memory than the machine has (warnAboutSignatureCost). nullptr (message on stderr
 /// naming `name`) on failure.
 vtkSmartPointer<vtkPolyData> withSignature(
   vtkPolyData* mesh, const Arguments& args, const std::string& name, int levels = 0);
@@ -35,6 +36,9 @@ void reportWritten(const std::string& path, const std::string& what);
 /// What a mesh file holds, for reportWritten: "N points, M polygons; cell array SegmentId; point arrays LPS (10
 /// levels, single precision), Density", every array of the mesh, or a note when the format drops them.
 std::string meshContents(vtkPolyData* mesh, const std::string& path);
+
+/// Is the mesh's LPS the robust signature (field data LPSRobust = 1)?
+bool hasRobustSignature(vtkPolyData* mesh);
 
 /// The mesh with its context signature (--rings, default 10): LPS computed first, with the signature options,
 /// when the mesh has none. nullptr (message on stderr naming `name`) on failure. With a timer, the signature and

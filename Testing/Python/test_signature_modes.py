@@ -1,0 +1,83 @@
+"""No option ignored without a word, and the mode of every array known: an option that asks for another signature
+recomputes the input's LPS (with a note), --robust refuses the paper's pyramid options, the context follows the
+mode recorded in the field data, and the filters refuse to mix the robust and the paper's arrays."""
+import os
+import subprocess
+
+import lps
+from lps_cli import run
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+data = os.environ["LPS_TEST_DATA"]
+temp = os.path.join(os.environ["LPS_TEST_TEMP"], "signature_modes")
+os.makedirs(temp, exist_ok=True)
+bunny = os.path.join(data, "bunny_npm.off")
+
+
+def read(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def field(mesh, name):
+    array = mesh.GetFieldData().GetArray(name)
+    return None if array is None else array.GetTuple1(0)
+
+
+paper = os.path.join(temp, "bunny_lps.vtp")
+run("signature", bunny, "-o", paper, "--quiet")
+# (1) --levels on an input with a 30-level LPS: computed again with 10 levels, said on stderr.
+ten = os.path.join(temp, "context_10.vtp")
+result = run("context", paper, "--levels", "10", "-o", ten)
+assert "computed again, as --levels asks" in result.stderr, result.stderr
+assert read(ten).GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 10 * 11
+# ... and without such an option the input's LPS serves as it is.
+kept = os.path.join(temp, "context_kept.vtp")
+result = run("context", paper, "-o", kept)
+assert "computed again" not in result.stderr and \
+    read(kept).GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 30 * 11
+# segment --sigma-factor on an input with LPS: the signature is recomputed with it.
+result = run("segment", paper, "-n", "3", "--sigma-factor", "2", "-o", os.path.join(temp, "segments.vtp"))
+assert "computed again, as --sigma-factor asks" in result.stderr, result.stderr
+assert abs(field(read(os.path.join(temp, "segments.vtp")), "LPSSigma") - 2 * field(read(paper), "LPSSigma")) < 1e-9
+
+# (2) --robust with an option of the paper's pyramid: refused, naming the option.
+for option, value in (("--levels", "5"), ("--sigma-factor", "2"), ("--normalize", "area")):
+    bad = run("signature", bunny, "--robust", option, value, "-o", os.path.join(temp, "never.vtp"), expect=2)
+    assert option in bad.stderr and "--robust" in bad.stderr, bad.stderr
+assert not os.path.exists(os.path.join(temp, "never.vtp"))
+
+# (3) A robust LPS read from a file: the context follows its mode (the robust context, 34 x 11 values).
+robust = os.path.join(temp, "bunny_robust.vtp")
+run("signature", bunny, "--robust", "-o", robust, "--quiet")
+followed = os.path.join(temp, "context_of_robust.vtp")
+run("context", robust, "-o", followed, "--quiet")
+mesh = read(followed)
+assert field(mesh, "ContextRobust") == 1.0 and mesh.GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 374
+# --robust on a paper-mode LPS: computed again in the robust mode.
+result = run("context", paper, "--robust", "-o", os.path.join(temp, "robust_again.vtp"))
+assert "computed again, as --robust asks" in result.stderr, result.stderr
+
+
+# (4) The filters check the recorded mode.
+def errors_of(algorithm):
+    messages = []
+    algorithm.AddObserver(vtkCommand.ErrorEvent, lambda caller, event: messages.append(event))
+    algorithm.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda caller, event: messages.append(event))
+    algorithm.Update()
+    return messages
+
+
+context = lps.vtkContextSignature()
+context.SetInputData(read(robust))
+context.SetRobust(False)
+assert errors_of(context) and context.GetOutput().GetNumberOfPoints() == 0
+matcher = lps.vtkSignatureMatcher()
+matcher.SetInputData(read(followed))
+matcher.SetSourceData(read(kept))
+matcher.SetSourcePointId(100)
+assert errors_of(matcher) and matcher.GetOutput().GetNumberOfPoints() == 0
+print("signature modes ok")
