@@ -329,6 +329,96 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
   return labelOf;
 }
 
+namespace
+{
+/// Where the signature gives fewer segments than asked (a flat or plateaued signature): the largest segment is cut
+/// in two, again and again, at the farthest-point pair of its vertices by edge hops (each half grown from one of
+/// them by breadth-first search within the segment), until there are `wanted`. Labels stay 0..k−1; returns how
+/// many segments were added. A segment of one vertex is not cut.
+int splitByGeometry(const SparseRows& ring, int wanted, std::vector<std::int32_t>& vertexLabel)
+{
+  const std::size_t n = vertexLabel.size();
+  int segments = 0;
+  for (const std::int32_t l : vertexLabel)
+  {
+    segments = std::max(segments, l + 1);
+  }
+  int added = 0;
+  std::vector<std::int32_t> hops(n, -1);
+  // Breadth-first from `from` within the segment `label`; returns the last vertex reached (a farthest one).
+  const auto farthest = [&](std::int32_t from, std::int32_t label) {
+    std::vector<std::int32_t> queue{ from };
+    hops[from] = 0;
+    std::int32_t last = from;
+    for (std::size_t head = 0; head < queue.size(); ++head)
+    {
+      const std::int32_t v = queue[head];
+      last = v;
+      for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
+      {
+        const std::int32_t w = ring.column[e];
+        if (vertexLabel[w] == label && hops[w] < 0)
+        {
+          hops[w] = hops[v] + 1;
+          queue.push_back(w);
+        }
+      }
+    }
+    for (const std::int32_t v : queue)
+    {
+      hops[v] = -1;
+    }
+    return last;
+  };
+  while (segments < wanted)
+  {
+    std::vector<std::int64_t> size(static_cast<std::size_t>(segments), 0);
+    std::vector<std::int32_t> any(static_cast<std::size_t>(segments), -1);
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      ++size[vertexLabel[v]];
+      if (any[vertexLabel[v]] < 0)
+      {
+        any[vertexLabel[v]] = static_cast<std::int32_t>(v);
+      }
+    }
+    const auto largest = static_cast<std::int32_t>(std::max_element(size.begin(), size.end()) - size.begin());
+    if (size[largest] < 2)
+    {
+      break;
+    }
+    const std::int32_t a = farthest(any[largest], largest);
+    const std::int32_t b = farthest(a, largest);
+    // Two fronts grown together, one hop at a time: each vertex goes to the nearer seed (ties: a's).
+    const std::int32_t newLabel = segments;
+    std::vector<std::int32_t> front{ a, b };
+    std::vector<std::int32_t> owner(n, -1);
+    owner[a] = largest;
+    owner[b] = newLabel;
+    for (std::size_t head = 0; head < front.size(); ++head)
+    {
+      const std::int32_t v = front[head];
+      for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
+      {
+        const std::int32_t w = ring.column[e];
+        if (vertexLabel[w] == largest && owner[w] < 0)
+        {
+          owner[w] = owner[v];
+          front.push_back(w);
+        }
+      }
+    }
+    for (const std::int32_t v : front)
+    {
+      vertexLabel[v] = owner[v];
+    }
+    ++segments;
+    ++added;
+  }
+  return added;
+}
+} // namespace
+
 SegmentationResult labelSwopSegmentation(const Points& positions, const Triangles& triangles,
   const std::vector<double>& level, const SegmentationOptions& options, const ParallelFor& parallelFor)
 {
@@ -369,34 +459,64 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
     }
   }
 
-  // Step 3: climb to the local maximum of the height.
-  std::vector<std::int32_t> up(n);
+  // Step 3: climb to the local maximum of the height. A plateau (neighbours of exactly equal height) climbs as one:
+  // its vertices share a label, and it goes up to the highest vertex next to it (ties: the smaller id), so a flat
+  // signature costs one exemplar per flat region, not one per vertex (which made a constant signature on 100k
+  // vertices take 42 s and 2.8 GB in the merge). Without ties this is the per-vertex climb of the paper.
+  std::vector<std::int32_t> plateau(n);
+  std::iota(plateau.begin(), plateau.end(), 0);
+  const auto find = [&plateau](std::int32_t v) {
+    while (plateau[v] != v)
+    {
+      plateau[v] = plateau[plateau[v]];
+      v = plateau[v];
+    }
+    return v;
+  };
   for (std::size_t v = 0; v < n; ++v)
   {
-    std::int32_t best = static_cast<std::int32_t>(v);
     for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
     {
       const std::int32_t w = ring.column[e];
-      if (height[w] > height[best]) // columns ascend, so equal heights keep the smaller id
+      if (height[w] == height[v])
       {
-        best = w;
+        const std::int32_t a = find(static_cast<std::int32_t>(v)), b = find(w);
+        if (a != b)
+        {
+          plateau[std::max(a, b)] = std::min(a, b); // the root is the plateau's smallest id
+        }
       }
     }
-    up[v] = best;
+  }
+  // The plateau's way up: its highest outside neighbour, ties to the smaller id; itself when none is higher.
+  std::vector<std::int32_t> up(n);
+  std::iota(up.begin(), up.end(), 0);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    const std::int32_t r = find(static_cast<std::int32_t>(v));
+    for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
+    {
+      const std::int32_t w = ring.column[e];
+      if (height[w] > height[v] &&
+        (up[r] == r || height[w] > height[up[r]] || (height[w] == height[up[r]] && w < up[r])))
+      {
+        up[r] = w;
+      }
+    }
   }
   std::vector<std::int32_t> label(n);
   for (std::size_t v = 0; v < n; ++v)
   {
-    std::int32_t top = static_cast<std::int32_t>(v);
+    std::int32_t top = find(static_cast<std::int32_t>(v));
     while (up[top] != top)
     {
-      top = up[top];
+      top = find(up[top]);
     }
     label[v] = top;
-    // Path compression: later climbs through these vertices stop at once.
-    for (std::int32_t x = static_cast<std::int32_t>(v); up[x] != top && x != top;)
+    // Path compression over the plateaus: later climbs through them stop at once.
+    for (std::int32_t x = find(static_cast<std::int32_t>(v)); x != top;)
     {
-      const std::int32_t next = up[x];
+      const std::int32_t next = find(up[x]);
       up[x] = top;
       x = next;
     }
@@ -442,6 +562,11 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
   for (std::size_t v = 0; v < n; ++v)
   {
     result.vertexLabel[v] = final[segmentOf[label[v]]];
+  }
+  if (result.segments < options.numberOfSegments)
+  {
+    result.geometricSegments = splitByGeometry(ring, options.numberOfSegments, result.vertexLabel);
+    result.segments += result.geometricSegments;
   }
   return result;
 }

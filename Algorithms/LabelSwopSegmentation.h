@@ -59,8 +59,11 @@ struct SegmentationResult
   std::vector<std::int32_t> vertexLabel; ///< 0..segments−1
   int segments = 0;                      ///< n, or more when the mesh has more components than n
   int exemplars = 0;                     ///< labels after the climb, before merging
-  std::vector<double> variation;         ///< N(v)
-  std::vector<double> density;           ///< D(v)
+  /// Segments cut by geometry because the signature gave fewer than n (a flat or plateaued signature): the
+  /// largest segment halved at its farthest vertex pair, until n; 0 when the signature gave n.
+  int geometricSegments = 0;
+  std::vector<double> variation; ///< N(v)
+  std::vector<double> density;   ///< D(v)
 };
 
 /// A common boundary of segments a < b: its BoundaryDensity strength (the least height of its vertices), and over

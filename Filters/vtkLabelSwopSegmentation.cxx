@@ -475,6 +475,14 @@ RunEnd serialSegmentation(vtkAlgorithm* filter, const lps::adapters::TriangleMes
     return RunEnd::Failed;
   }
   segments = result.segments;
+  if (result.geometricSegments > 0)
+  {
+    vtkWarningWithObjectMacro(filter,
+      "The signature level is flat over much of the mesh: "
+        << result.segments - result.geometricSegments << " segment(s) came from it, the other "
+        << result.geometricSegments << " of the " << options.numberOfSegments
+        << " asked were cut by geometry (the largest segment halved at its farthest points).");
+  }
   SegmentConnector connector;
   if (finishing.any())
   {
@@ -584,6 +592,24 @@ int vtkLabelSwopSegmentation::RequestData(
   {
     vtkWarningMacro("The mesh has " << segments << " connected parts, more than the " << this->NumberOfSegments
                                     << " segments asked for: each part keeps at least one segment.");
+  }
+  // Every segment asked for holds faces, or a warning says how many do.
+  if (vtkDataArray* faceLabels = output->GetCellData()->GetArray("SegmentId"))
+  {
+    std::vector<vtkIdType> faces;
+    for (vtkIdType f = 0; f < faceLabels->GetNumberOfTuples(); ++f)
+    {
+      const auto label = static_cast<std::size_t>(faceLabels->GetTuple1(f));
+      faces.resize(std::max(faces.size(), label + 1), 0);
+      ++faces[label];
+    }
+    const auto withFaces = std::count_if(faces.begin(), faces.end(), [](vtkIdType c) { return c > 0; });
+    if (withFaces < std::min<vtkIdType>(this->NumberOfSegments, output->GetNumberOfPolys()))
+    {
+      vtkWarningMacro(<< withFaces << " of the " << this->NumberOfSegments
+                      << " segments asked for hold faces: the others are too small to hold a face of their own "
+                         "(a few vertices between segments).");
+    }
   }
   this->UpdateProgress(1.0);
   return 1;

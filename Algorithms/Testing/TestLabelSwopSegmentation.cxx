@@ -251,5 +251,42 @@ TEST(LabelSwopSegmentation, RejectsBadOptions)
     labelSwopSegmentation(mesh.positions, mesh.triangles, std::vector<double>(3), options), std::invalid_argument);
 }
 
+TEST(LabelSwopSegmentation, AFlatSignatureGivesTheSegmentsAskedForByGeometry)
+{
+  // A constant level: every density is equal, one plateau, one exemplar. The n segments asked for come back, each
+  // a connected, non-empty region cut by geometry, and the run says so.
+  const test::Mesh mesh = test::icosphere(4); // 2562 vertices
+  const std::vector<double> flat(static_cast<std::size_t>(mesh.positions.rows()), 0.25);
+  lps::SegmentationOptions options;
+  options.numberOfSegments = 6;
+  options.sigma = 0.1;
+  const lps::SegmentationResult result = lps::labelSwopSegmentation(mesh.positions, mesh.triangles, flat, options);
+  EXPECT_EQ(result.exemplars, 1);
+  EXPECT_EQ(result.segments, 6);
+  EXPECT_EQ(result.geometricSegments, 5);
+  std::map<std::int32_t, int> sizes;
+  for (const std::int32_t l : result.vertexLabel)
+  {
+    ++sizes[l];
+  }
+  ASSERT_EQ(sizes.size(), 6u);
+  EXPECT_EQ(sizes.begin()->first, 0);
+  EXPECT_EQ(sizes.rbegin()->first, 5);
+  for (const auto& [label, size] : sizes)
+  {
+    EXPECT_GT(size, 2562 / 20) << label; // halvings of halves: no sliver
+  }
+  // A plateau in a signature that is not flat elsewhere climbs as one: one label on it, and no extra exemplars.
+  std::vector<double> stepped(flat);
+  for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v)
+  {
+    stepped[static_cast<std::size_t>(v)] = mesh.positions(v, 2) > 0.3 ? 0.25 : mesh.positions(v, 2);
+  }
+  options.numberOfSegments = 1;
+  const lps::SegmentationResult one = lps::labelSwopSegmentation(mesh.positions, mesh.triangles, stepped, options);
+  EXPECT_LT(one.exemplars, 50);
+  EXPECT_EQ(one.geometricSegments, 0);
+}
+
 } // namespace
 } // namespace lps

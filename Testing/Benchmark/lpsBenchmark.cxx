@@ -198,9 +198,9 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
   std::printf("  3DLPS levels: %.3f s, %.1f ms per level\n", bestLevels, 1e3 * bestLevels / options.levels);
   std::printf("  3DLPS per vertex: %.3f us\n", 1e6 * best / static_cast<double>(n));
   std::printf("  peak RSS after 3DLPS (the mesh, its polydata and the filter): %.0f MB\n", peakRssMegabytes());
-  if (options.levels >= 15)
+  auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+  if (options.levels >= segmentation->GetLevel())
   {
-    auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
     segmentation->SetInputData(filter->GetOutput());
     segmentation->SetNumberOfSegments(8);
     double bestSegmentation = 1e300;
@@ -212,10 +212,12 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
       bestSegmentation = std::min(bestSegmentation, since(start));
     }
     const double faces = static_cast<double>(mesh->GetNumberOfCells());
-    std::printf("  label-swop segmentation (n = 8, h = 15, nr = 3, the filter's default boundary smoothing) on the "
+    // h and nr as the filter runs them (its defaults), so the line says what was timed.
+    std::printf("  label-swop segmentation (n = 8, h = %d, nr = %d, the filter's default boundary smoothing) on the "
                 "signature: %.3f s (best of %d), "
                 "%.3f s per 100k faces\n",
-      bestSegmentation, options.repeat, bestSegmentation * 1e5 / faces);
+      segmentation->GetLevel(), segmentation->GetNumberOfRings(), bestSegmentation, options.repeat,
+      bestSegmentation * 1e5 / faces);
   }
   // Best-view selection (f = level 1, the default search, 512² ID buffer): it renders, so it needs a display.
   const char* display = std::getenv("DISPLAY");
