@@ -298,6 +298,9 @@ int vtkContextSignature::RequestData(
       lps::adapters::newDoubleArray("ContextCoarseSpacing", &this->RobustCoarseSpacing, 1));
     const double handedness = this->RobustHandedness ? this->RobustHandednessWeight : 0.0;
     output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextHandedness", &handedness, 1));
+    // The number of scales, so that a consumer finds each scale's χ⁺ and χ⁻ (the matcher mirrors them).
+    const double scales = this->RobustNumberOfScales + 1.0;
+    output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextScales", &scales, 1));
   }
   return 1;
 }

@@ -358,10 +358,34 @@ int vtkSignatureMatcher::RequestData(
   MatchArrays arrays(n, sources.size());
   std::vector<double> distances(n);
   const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
+  // Same mesh, robust context with handedness: the query is the source's mirror image (χ⁺, χ⁻ of each scale
+  // swapped), whose best match is its symmetric counterpart.
+  std::size_t scaleWidth = 0;
+  if (sameMesh && this->MirrorHandedness)
+  {
+    vtkFieldData* field = target->GetFieldData();
+    vtkDataArray* handedness = field->GetArray("ContextHandedness");
+    vtkDataArray* scales = field->GetArray("ContextScales");
+    if (handedness && scales && handedness->GetNumberOfTuples() > 0 && handedness->GetTuple1(0) > 0.0 &&
+      scales->GetNumberOfTuples() > 0 && scales->GetTuple1(0) >= 1.0)
+    {
+      const auto count = static_cast<std::size_t>(scales->GetTuple1(0));
+      if (width % count == 0 && width / count >= 3)
+      {
+        scaleWidth = width / count; // m signature values, then χ⁺ and χ⁻
+      }
+    }
+  }
+  std::vector<double> query(width);
   for (std::size_t s = 0; s < sources.size(); ++s)
   {
-    lps::chiSquareDistances(
-      targetValues, n, width, sourceValues + static_cast<std::size_t>(sources[s]) * width, distances.data(), parallel);
+    const double* own = sourceValues + static_cast<std::size_t>(sources[s]) * width;
+    std::copy(own, own + width, query.begin());
+    for (std::size_t first = 0; scaleWidth > 0 && first < width; first += scaleWidth)
+    {
+      std::swap(query[first + scaleWidth - 2], query[first + scaleWidth - 1]);
+    }
+    lps::chiSquareDistances(targetValues, n, width, query.data(), distances.data(), parallel);
     for (std::size_t i = 0; i < n; ++i)
     {
       arrays.distance->SetComponent(static_cast<vtkIdType>(i), static_cast<int>(s), distances[i]);
@@ -418,4 +442,5 @@ void vtkSignatureMatcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MergeDistanceFactor: " << this->MergeDistanceFactor << "\n";
   os << indent << "IncludeSource: " << this->IncludeSource << "\n";
   os << indent << "ExclusionRadius: " << this->ExclusionRadius << "\n";
+  os << indent << "MirrorHandedness: " << (this->MirrorHandedness ? "on" : "off") << "\n";
 }

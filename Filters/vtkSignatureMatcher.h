@@ -90,6 +90,18 @@ public:
 
   static constexpr double DefaultExclusionRadius = 0.05;
 
+  ///@{
+  /// On the same mesh, with the robust context and its handedness values (field data ContextHandedness > 0): match
+  /// each source against the handedness of its mirror image, χ⁺ and χ⁻ of every scale swapped (a reflection swaps
+  /// them), so that the candidates are its symmetric counterparts (the paper's Fig. 6a) rather than same-side
+  /// neighbours, which handedness tells apart from the mirror twin by design (default on). Off: the source's own
+  /// handedness. Ignored across two meshes (there handedness tells a left part from a right one) and for other
+  /// signatures.
+  vtkSetMacro(MirrorHandedness, bool);
+  vtkGetMacro(MirrorHandedness, bool);
+  vtkBooleanMacro(MirrorHandedness, bool);
+  ///@}
+
 protected:
   vtkSignatureMatcher();
   ~vtkSignatureMatcher() override = default;
@@ -105,6 +117,7 @@ protected:
   double MergeDistanceFactor = 10.0;
   bool IncludeSource = false;
   double ExclusionRadius = DefaultExclusionRadius;
+  bool MirrorHandedness = true;
 
 private:
   vtkSignatureMatcher(const vtkSignatureMatcher&) = delete;

@@ -435,6 +435,10 @@
           similar places elsewhere (the mirror point of a symmetric shape). 0 excludes the source point only. Not
           used with a Source mesh or with Include Source on.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="MirrorHandedness" command="SetMirrorHandedness" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>On the same mesh with the robust context: match each source's mirror image (the handedness values of every scale swapped), so that the candidates are its symmetric points rather than same-side neighbours. Off: the source's own handedness. Ignored across two meshes.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="IncludeSource" command="SetIncludeSource" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Matching within one mesh: may the source point and its neighbourhood be candidates (nothing
@@ -450,6 +454,7 @@
         <Property name="MergeDistanceFactor"/>
         <Property name="ExclusionRadius"/>
         <Property name="IncludeSource"/>
+        <Property name="MirrorHandedness"/>
       </PropertyGroup>
       <OutputPort name="Target" index="0"/>
       <OutputPort name="Candidates" index="1"/>

@@ -169,6 +169,12 @@ add_test(NAME cli.signature_modes
 set_tests_properties(cli.signature_modes PROPERTIES
   ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "signature modes ok" TIMEOUT 120)
 
+# Same-mesh symmetric matching with the robust context: the source's mirrored handedness.
+add_test(NAME cli.symmetric_matching_robust
+  COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_symmetric_matching.py")
+set_tests_properties(cli.symmetric_matching_robust PROPERTIES
+  ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "symmetric matching ok" TIMEOUT 180)
+
 # How a .vtp output is put in place: an existing regular file replaced whole (permissions kept), the old file kept
 # when a write fails, symlinks and hard links written through.
 add_test(NAME cli.output_files

@@ -100,6 +100,9 @@ const CommandSpec MatchCommand = { "match", "TARGET --point ID -o OUT.vtp [optio
         { "--include-source", "",
           "on the same mesh, the source point may be its own candidate "
           "(nothing is excluded)" },
+        { "--handedness", "mirror|own",
+          "on the same mesh with --robust: match the source's mirror image, so that the candidates are its "
+          "symmetric points, or its own handedness (default mirror)" },
         { "--candidates", "OUT.csv", "also write the candidate table to a CSV file" } },
       RingsOption),
     lps::cli::with(SignatureOptionSpecs, CommonOptionSpecs)),
@@ -530,6 +533,7 @@ int runMatch(int argc, char** argv)
   matcher->SetMergeDistanceFactor(mergeFactor);
   matcher->SetIncludeSource(args.flag("--include-source"));
   matcher->SetExclusionRadius(exclusionRadius);
+  matcher->SetMirrorHandedness(args.choice("--handedness", { { "mirror", 1 }, { "own", 0 } }, 1) == 1);
   lps::cli::checkSignatureOptions(args);
   const int rings = args.integer("--rings", 10);
   if (rings < 0)

@@ -31,7 +31,7 @@ ADVANCED = {
                          "RobustHandedness", "RobustHandednessWeight"},
     "LabelSwopSegmentation": {"SelectInputArray", "Sigma", "ExemplarMode", "MergeCriterion", "CreaseWeight",
                               "BoundarySmoothness"},
-    "SignatureMatcher": {"SourcePointIds", "IncludeSource"},
+    "SignatureMatcher": {"SourcePointIds", "IncludeSource", "MirrorHandedness"},
     "SignatureCurves": set(),
     "BestViewSelector": {"ArrayComponent", "Exhaustive", "NumberOfSeedViews", "ImageSize", "ViewAngle", "SearchTolerance",
                          "ReferenceUp"},
