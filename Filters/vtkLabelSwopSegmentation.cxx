@@ -662,10 +662,17 @@ bool vtkLabelSwopSegmentation::ReadSignatureLevel(
     vtkErrorMacro("The input has no point signature (default LPS): apply Laplacian Pyramid Signature first.");
     return false;
   }
-  if (this->Level < 1 || this->Level > signature->GetNumberOfComponents())
+  // The robust LPS (its mode in the field data) holds S_k⁺, S_k⁻ per level: its feature is their sum, |h_k|.
+  vtkDataArray* robustRecord = input->GetFieldData()->GetArray("LPSRobust");
+  const bool robust = signature == input->GetPointData()->GetArray("LPS") && robustRecord &&
+    robustRecord->GetNumberOfTuples() > 0 && robustRecord->GetTuple1(0) != 0.0 &&
+    signature->GetNumberOfComponents() % 2 == 0;
+  const int levels = robust ? signature->GetNumberOfComponents() / 2 : signature->GetNumberOfComponents();
+  const int chosen = robust ? this->RobustLevel : this->Level;
+  if (chosen < 1 || chosen > levels)
   {
-    vtkErrorMacro("Level is " << this->Level << " but the signature has levels 1.."
-                              << signature->GetNumberOfComponents() << "; choose one of those.");
+    vtkErrorMacro(<< (robust ? "RobustLevel is " : "Level is ") << chosen << " but the " << (robust ? "robust " : "")
+                  << "signature has levels 1.." << levels << "; choose one of those.");
     return false;
   }
   if (!distributed && this->NumberOfSegments > n)
@@ -675,10 +682,12 @@ bool vtkLabelSwopSegmentation::ReadSignatureLevel(
   }
   for (vtkIdType i = 0; i < n; ++i)
   {
-    level[static_cast<std::size_t>(i)] = signature->GetComponent(i, this->Level - 1);
+    level[static_cast<std::size_t>(i)] = robust
+      ? signature->GetComponent(i, 2 * (chosen - 1)) + signature->GetComponent(i, 2 * (chosen - 1) + 1)
+      : signature->GetComponent(i, chosen - 1);
     if (!std::isfinite(level[static_cast<std::size_t>(i)]))
     {
-      vtkErrorMacro("The signature level " << this->Level << " is not finite at point " << i
+      vtkErrorMacro("The signature level " << chosen << " is not finite at point " << i
                                            << ": recompute the signature on a mesh without NaN or Inf "
                                               "coordinates.");
       return false;

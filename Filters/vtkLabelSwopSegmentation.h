@@ -62,6 +62,15 @@ public:
   ///@}
 
   ///@{
+  /// The level k used when the input's LPS is the robust signature (field data LPSRobust = 1): M(v) = S_k⁺ + S_k⁻,
+  /// the magnitude of the robust band k as S_k = |δ_k| is the paper's (1..16, the robust signature's levels).
+  /// Default: chosen by cross-validation on the Princeton benchmark (Documentation/segmentation.md).
+  static constexpr int DefaultRobustLevel = 7;
+  vtkSetMacro(RobustLevel, int);
+  vtkGetMacro(RobustLevel, int);
+  ///@}
+
+  ///@{
   /// nr, the ring radius of the variation and density neighbourhoods (≥ 0, default 3).
   vtkSetMacro(NumberOfRings, int);
   vtkGetMacro(NumberOfRings, int);
@@ -145,6 +154,7 @@ protected:
 
   int NumberOfSegments = 4;
   int Level = 10;
+  int RobustLevel = DefaultRobustLevel;
   int NumberOfRings = 3;
   double Sigma = 0.0;
   int ExemplarMode = EXEMPLARS_AT_MINIMA;

@@ -134,6 +134,8 @@ const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
     lps::cli::with(
       { MeshOutput, lps::cli::PrecisionOption, { "-n", "N", "the segments wanted, >= 1 (required)" },
         { "--level", "H", "h, the signature level used, 1..levels (default 10)" },
+        { "--robust-level", "K",
+          "with the robust signature: its level k used, S_k+ + S_k-, 1..16 (default 7, cross-validated)" },
         { "--rings", "NR", "ring radius of the variation and density, >= 0 (default 3)" },
         { "--density-sigma", "S", "sigma of the density kernel, >= 0; 0 = the signature's sigma (default 0)" },
         { "--exemplars", "minima|maxima", "where segments start (default minima)" },

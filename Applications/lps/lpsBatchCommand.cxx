@@ -82,6 +82,7 @@ Options (the commands' own names and defaults; renamed where two steps share a n
               --gaussian fixed|updated  --laplacian updated|fixed  --robust (signature and context)
   context     --rings 10
   segment     -n N | --segments N (required with this step)  --segment-level 10 (segment's --level)
+              --robust-level 7
               --segment-rings 3 (segment's --rings)  --density-sigma S  --exemplars minima|maxima
               --merge ward|boundary  --crease-weight 0  --boundary-reach 0.16  --boundary-smoothness 2
               --islands absorb|keep
@@ -215,7 +216,8 @@ struct Pipeline
       throw UsageError("the segment step needs -n SEGMENTS");
     }
     this->segmentation = segmentationFilter(stepOptions(args,
-      { { "-n", "-n" }, { "--segments", "-n" }, { "--segment-level", "--level" }, { "--segment-rings", "--rings" },
+      { { "-n", "-n" }, { "--segments", "-n" }, { "--segment-level", "--level" },
+        { "--robust-level", "--robust-level" }, { "--segment-rings", "--rings" },
         { "--density-sigma", "--density-sigma" }, { "--exemplars", "--exemplars" }, { "--merge", "--merge" },
         { "--crease-weight", "--crease-weight" }, { "--boundary-reach", "--boundary-reach" },
         { "--boundary-smoothness", "--boundary-smoothness" }, { "--islands", "--islands" } }));
@@ -244,10 +246,11 @@ struct Pipeline
     {
       vtkLabelSwopSegmentation* g = this->segmentation;
       out << " segment(n=" << g->GetNumberOfSegments() << " level=" << g->GetLevel()
-          << " rings=" << g->GetNumberOfRings() << " density-sigma=" << g->GetSigma()
-          << " exemplars=" << g->GetExemplarMode() << " merge=" << g->GetMergeCriterion()
-          << " crease-weight=" << g->GetCreaseWeight() << " boundary-reach=" << g->GetBoundaryReach()
-          << " boundary-smoothness=" << g->GetBoundarySmoothness() << " islands=" << g->GetConnectSegments() << ")";
+          << " robust-level=" << g->GetRobustLevel() << " rings=" << g->GetNumberOfRings()
+          << " density-sigma=" << g->GetSigma() << " exemplars=" << g->GetExemplarMode()
+          << " merge=" << g->GetMergeCriterion() << " crease-weight=" << g->GetCreaseWeight()
+          << " boundary-reach=" << g->GetBoundaryReach() << " boundary-smoothness=" << g->GetBoundarySmoothness()
+          << " islands=" << g->GetConnectSegments() << ")";
     }
     if (this->steps.bestView)
     {
@@ -905,9 +908,9 @@ int runBatch(int argc, char** argv)
   }
   const Arguments args(argc, argv, 2,
     with({ "--output", "--steps", "--rings", "-n", "--segments", "--segment-level", "--segment-rings",
-           "--density-sigma", "--exemplars", "--merge", "--crease-weight", "--boundary-reach", "--boundary-smoothness",
-           "--islands", "--function", "--view-level", "--views", "--size", "--view-angle", "--tolerance",
-           "--visibility", "--up", "--viewpoints", "--threads", "--precision" },
+           "--density-sigma", "--exemplars", "--merge", "--robust-level", "--crease-weight", "--boundary-reach",
+           "--boundary-smoothness", "--islands", "--function", "--view-level", "--views", "--size", "--view-angle",
+           "--tolerance", "--visibility", "--up", "--viewpoints", "--threads", "--precision" },
       SignatureOptions),
     { "--exhaustive", "--quiet" });
   if (args.positional.size() != 1 || !args.get("--output"))

@@ -336,6 +336,7 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
   auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
   segmentation->SetNumberOfSegments(args.integer("-n", 2));
   segmentation->SetLevel(args.integer("--level", 10));
+  segmentation->SetRobustLevel(args.integer("--robust-level", vtkLabelSwopSegmentation::DefaultRobustLevel));
   segmentation->SetNumberOfRings(args.integer("--rings", 3));
   segmentation->SetSigma(args.number("--density-sigma", 0.0));
   segmentation->SetExemplarMode(args.choice("--exemplars",
@@ -364,6 +365,11 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
   if (segmentation->GetLevel() < 1)
   {
     throw UsageError("--level expects a signature level >= 1, got " + std::to_string(segmentation->GetLevel()));
+  }
+  if (segmentation->GetRobustLevel() < 1 || segmentation->GetRobustLevel() > 16)
+  {
+    throw UsageError(
+      "--robust-level expects a robust level 1..16, got " + std::to_string(segmentation->GetRobustLevel()));
   }
   if (segmentation->GetNumberOfRings() < 0)
   {

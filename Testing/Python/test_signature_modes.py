@@ -80,4 +80,40 @@ matcher.SetInputData(read(followed))
 matcher.SetSourceData(read(kept))
 matcher.SetSourcePointId(100)
 assert errors_of(matcher) and matcher.GetOutput().GetNumberOfPoints() == 0
+# (5) The segmentation of a robust LPS uses |h_k| = S_k+ + S_k- of RobustLevel k: the same as segmenting a one-level
+# signature that holds that sum.
+from vtkmodules.vtkCommonCore import vtkDoubleArray  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: E402
+
+robust_mesh = read(robust)
+values = robust_mesh.GetPointData().GetArray("LPS")
+k = 5
+summed = vtkDoubleArray()
+summed.SetName("LPS")
+summed.SetNumberOfTuples(values.GetNumberOfTuples())
+for i in range(values.GetNumberOfTuples()):
+    summed.SetValue(i, values.GetComponent(i, 2 * (k - 1)) + values.GetComponent(i, 2 * (k - 1) + 1))
+one_level = vtkPolyData()
+one_level.SetPoints(robust_mesh.GetPoints())
+one_level.SetPolys(robust_mesh.GetPolys())
+one_level.GetPointData().AddArray(summed)
+variations = []
+for mesh_in, robust_level in ((robust_mesh, k), (one_level, None)):
+    segmentation = lps.vtkLabelSwopSegmentation()
+    segmentation.SetInputData(mesh_in)
+    segmentation.SetNumberOfSegments(4)
+    segmentation.SetSigma(0.05)
+    if robust_level:
+        segmentation.SetRobustLevel(robust_level)
+    else:
+        segmentation.SetLevel(1)
+    segmentation.Update()
+    array = segmentation.GetOutput().GetPointData().GetArray("LocalVariation")
+    variations.append([array.GetValue(i) for i in range(array.GetNumberOfTuples())])
+assert max(abs(a - b) for a, b in zip(*variations)) < 1e-6, "robust level k is not S_k+ + S_k-"
+bad = lps.vtkLabelSwopSegmentation()
+bad.SetInputData(robust_mesh)
+bad.SetRobustLevel(17)
+assert errors_of(bad)
+run("segment", robust, "-n", "3", "--robust-level", "17", "-o", os.path.join(temp, "never.vtp"), expect=2)
 print("signature modes ok")
