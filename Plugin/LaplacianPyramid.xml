@@ -298,6 +298,10 @@
         <IntRangeDomain name="range" min="1" max="30"/>
         <Documentation>h, the signature level used, 1-based like the paper's delta index (the signature must have at least h levels).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RobustLevel" command="SetRobustLevel" number_of_elements="1" default_values="7" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="16"/>
+        <Documentation>With the robust signature (field data LPSRobust): the robust level k whose magnitude S_k+ + S_k- is segmented (Level is then not used). Default 7, chosen by cross-validation on the Princeton benchmark.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfRings" command="SetNumberOfRings" number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="0" max="20"/>
         <Documentation>nr, the ring radius (edge hops) of the local-variation and density neighbourhoods.</Documentation>
@@ -339,6 +343,7 @@
       <PropertyGroup label="Segmentation">
         <Property name="NumberOfSegments"/>
         <Property name="Level"/>
+        <Property name="RobustLevel"/>
         <Property name="NumberOfRings"/>
         <Property name="BoundaryReach"/>
         <Property name="BoundarySmoothness"/>
