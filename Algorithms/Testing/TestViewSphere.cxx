@@ -83,15 +83,22 @@ TEST(ViewSphere, CameraModelIsResetCameras)
   EXPECT_THROW(lps::cameraModelOf(box, 180.0), std::invalid_argument);
 }
 
+/// The corners of the box [-a, a] x [-b, b] x [-c, c]: a slab long along x, medium along y, thin along z when
+/// a > b > c (principal axes x, y, z).
+lps::Points boxCorners(double a, double b, double c)
+{
+  lps::Points corners(8, 3);
+  int row = 0;
+  for (double x : { -a, a })
+    for (double y : { -b, b })
+      for (double z : { -c, c })
+        corners.row(row++) << x, y, z;
+  return corners;
+}
+
 TEST(ViewSphere, UpIsThePrincipalAxisNearestTheReference)
 {
-  // A slab long along x, medium along y, thin along z: principal axes x, y, z.
-  lps::Points slab(8, 3);
-  int row = 0;
-  for (double x : { -4.0, 4.0 })
-    for (double y : { -2.0, 2.0 })
-      for (double z : { -0.5, 0.5 })
-        slab.row(row++) << x, y, z;
+  const lps::Points slab = boxCorners(4.0, 2.0, 0.5);
   lps::CameraModel model = lps::cameraModelOf(slab, 30.0, Eigen::Vector3d(0.1, 1.0, 0.2));
   model.rollToReferenceUp = false;
   const Eigen::Vector3d up = model.up(Eigen::Vector3d::UnitZ());
@@ -109,13 +116,8 @@ TEST(ViewSphere, UpIsThePrincipalAxisNearestTheReference)
 
 TEST(ViewSphere, RolledUpIsTheReferenceInThePicture)
 {
-  // A slab whose principal axes are x, y, z; the reference leans away from y.
-  lps::Points slab(8, 3);
-  int row = 0;
-  for (double x : { -4.0, 4.0 })
-    for (double y : { -2.0, 2.0 })
-      for (double z : { -0.5, 0.5 })
-        slab.row(row++) << x, y, z;
+  // The reference leans away from y.
+  const lps::Points slab = boxCorners(4.0, 2.0, 0.5);
   const Eigen::Vector3d reference = Eigen::Vector3d(0.3, 1.0, 0.0).normalized();
   const lps::CameraModel model = lps::cameraModelOf(slab, 30.0, reference);
   ASSERT_TRUE(model.rollToReferenceUp);

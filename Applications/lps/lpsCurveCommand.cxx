@@ -22,7 +22,6 @@
 #include <vtkContextView.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
-#include <vtkPNGWriter.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPointData.h>
@@ -32,7 +31,6 @@
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -119,21 +117,7 @@ bool plotCurves(vtkTable* table, const std::string& arrayName, const std::string
       static_cast<unsigned char>(255 * rgb[2] + 0.5), 255);
     line->SetWidth(2.0);
   }
-  view->GetRenderWindow()->Render();
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(view->GetRenderWindow());
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-  writer->SetFileName(pngPath.c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
-  {
-    std::cerr << "lps: error: cannot write '" << pngPath << "'\n";
-    return false;
-  }
-  return true;
+  return writeWindowPNG(view->GetRenderWindow(), pngPath);
 }
 } // namespace
 

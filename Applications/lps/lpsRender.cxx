@@ -426,8 +426,13 @@ bool renderToPNG(vtkPolyDataMapper* mapper, vtkPolyData* mesh, vtkActor2D* overl
     barRenderer->AddActor2D(overlay);
     window->AddRenderer(barRenderer);
   }
-  window->Render();
+  return writeWindowPNG(window, pngPath);
+}
+} // namespace
 
+bool writeWindowPNG(vtkRenderWindow* window, const std::string& pngPath)
+{
+  window->Render();
   auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
@@ -443,7 +448,6 @@ bool renderToPNG(vtkPolyDataMapper* mapper, vtkPolyData* mesh, vtkActor2D* overl
   }
   return true;
 }
-} // namespace
 
 } // namespace cli
 } // namespace lps

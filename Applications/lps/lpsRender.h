@@ -4,6 +4,7 @@
 #include <string>
 
 class vtkPolyData;
+class vtkRenderWindow;
 
 namespace lps
 {
@@ -35,6 +36,9 @@ struct RenderOptions
 /// Throws UsageError (exit 2, before any work) when no X display can be opened: rendering goes through GLX, which
 /// needs an X server even offscreen. `what` names what renders ("--png", "the bestview step").
 void requireDisplay(const std::string& what);
+
+/// Renders the (offscreen) window and writes its picture to a PNG; false (message on stderr) on failure.
+bool writeWindowPNG(vtkRenderWindow* window, const std::string& pngPath);
 
 /// Renders mesh offscreen coloured by the array and writes a PNG; false (message on stderr) on failure.
 bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::string& pngPath);

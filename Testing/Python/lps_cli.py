@@ -14,3 +14,19 @@ def run(*args, expect=0):
     else:
         assert result.returncode == expect, f"{args} exit {result.returncode}:\n{result.stderr}"
     return result
+
+
+def read_vtp(path):
+    """The polydata of a .vtp file, read by plain VTK."""
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def field_value(mesh, name):
+    """The first value of a field data array, or None when the mesh has no such array."""
+    array = mesh.GetFieldData().GetArray(name)
+    return None if array is None else array.GetTuple1(0)

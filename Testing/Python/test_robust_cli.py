@@ -4,8 +4,7 @@ units) while the default's does, and match and segment run on it; bad input stil
 import os
 import subprocess
 
-from lps_cli import run
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from lps_cli import field_value, read_vtp, run
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 lps = os.environ["LPS_BINARY"]
@@ -15,28 +14,18 @@ os.makedirs(temp, exist_ok=True)
 bunny = os.path.join(data, "bunny_npm.off")
 
 
-def read(path):
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
-
-
-def field(mesh, name):
-    array = mesh.GetFieldData().GetArray(name)
-    return None if array is None else array.GetTuple1(0)
 
 
 # The robust signature: 16 levels, each split into its positive and negative part.
 signature = os.path.join(temp, "robust_signature.vtp")
 run("signature", bunny, "--robust", "-o", signature, "--quiet")
-mesh = read(signature)
+mesh = read_vtp(signature)
 assert mesh.GetPointData().GetArray("LPS").GetNumberOfComponents() == 32
-assert field(mesh, "LPSRobust") == 1.0
+assert field_value(mesh, "LPSRobust") == 1.0
 default = os.path.join(temp, "default_signature.vtp")
 run("signature", bunny, "-o", default, "--quiet")
-assert read(default).GetPointData().GetArray("LPS").GetNumberOfComponents() == 30
-assert field(read(default), "LPSRobust") in (None, 0.0)
+assert read_vtp(default).GetPointData().GetArray("LPS").GetNumberOfComponents() == 30
+assert field_value(read_vtp(default), "LPSRobust") in (None, 0.0)
 
 # The robust context (8 heat scales + the signature itself: 32 x 9 values), and its scale invariance.
 with open(bunny) as off:
@@ -53,10 +42,10 @@ for mode in ("robust", "default"):
     for name, path in (("x1", bunny), ("x10", scaled_off)):
         out = os.path.join(temp, f"context_{mode}_{name}.vtp")
         run("context", path, "-o", out, "--quiet", *(["--robust"] if mode == "robust" else []))
-        contexts[mode, name] = vtk_to_numpy(read(out).GetPointData().GetArray("ContextLPS"))
+        contexts[mode, name] = vtk_to_numpy(read_vtp(out).GetPointData().GetArray("ContextLPS"))
 assert contexts["robust", "x1"].shape == (1839, 34 * 11), contexts["robust", "x1"].shape  # 32 values and 2 of handedness
-assert field(read(os.path.join(temp, "context_robust_x1.vtp")), "ContextRobust") == 1.0
-assert field(read(os.path.join(temp, "context_robust_x1.vtp")), "ContextBands") == 1.0
+assert field_value(read_vtp(os.path.join(temp, "context_robust_x1.vtp")), "ContextRobust") == 1.0
+assert field_value(read_vtp(os.path.join(temp, "context_robust_x1.vtp")), "ContextBands") == 1.0
 
 
 def relative(a, b):

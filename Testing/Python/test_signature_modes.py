@@ -5,9 +5,8 @@ import os
 import subprocess
 
 import lps
-from lps_cli import run
+from lps_cli import field_value, read_vtp, run
 from vtkmodules.vtkCommonCore import vtkCommand
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 data = os.environ["LPS_TEST_DATA"]
 temp = os.path.join(os.environ["LPS_TEST_TEMP"], "signature_modes")
@@ -15,16 +14,6 @@ os.makedirs(temp, exist_ok=True)
 bunny = os.path.join(data, "bunny_npm.off")
 
 
-def read(path):
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
-
-
-def field(mesh, name):
-    array = mesh.GetFieldData().GetArray(name)
-    return None if array is None else array.GetTuple1(0)
 
 
 paper = os.path.join(temp, "bunny_lps.vtp")
@@ -33,16 +22,16 @@ run("signature", bunny, "-o", paper, "--quiet")
 ten = os.path.join(temp, "context_10.vtp")
 result = run("context", paper, "--levels", "10", "-o", ten)
 assert "computed again, as --levels asks" in result.stderr, result.stderr
-assert read(ten).GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 10 * 11
+assert read_vtp(ten).GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 10 * 11
 # ... and without such an option the input's LPS serves as it is.
 kept = os.path.join(temp, "context_kept.vtp")
 result = run("context", paper, "-o", kept)
 assert "computed again" not in result.stderr and \
-    read(kept).GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 30 * 11
+    read_vtp(kept).GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 30 * 11
 # segment --sigma-factor on an input with LPS: the signature is recomputed with it.
 result = run("segment", paper, "-n", "3", "--sigma-factor", "2", "-o", os.path.join(temp, "segments.vtp"))
 assert "computed again, as --sigma-factor asks" in result.stderr, result.stderr
-assert abs(field(read(os.path.join(temp, "segments.vtp")), "LPSSigma") - 2 * field(read(paper), "LPSSigma")) < 1e-9
+assert abs(field_value(read_vtp(os.path.join(temp, "segments.vtp")), "LPSSigma") - 2 * field_value(read_vtp(paper), "LPSSigma")) < 1e-9
 
 # (2) --robust with an option of the paper's pyramid: refused, naming the option.
 for option, value in (("--levels", "5"), ("--sigma-factor", "2"), ("--normalize", "area")):
@@ -55,8 +44,8 @@ robust = os.path.join(temp, "bunny_robust.vtp")
 run("signature", bunny, "--robust", "-o", robust, "--quiet")
 followed = os.path.join(temp, "context_of_robust.vtp")
 run("context", robust, "-o", followed, "--quiet")
-mesh = read(followed)
-assert field(mesh, "ContextRobust") == 1.0 and mesh.GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 374
+mesh = read_vtp(followed)
+assert field_value(mesh, "ContextRobust") == 1.0 and mesh.GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 374
 # --robust on a paper-mode LPS: computed again in the robust mode.
 result = run("context", paper, "--robust", "-o", os.path.join(temp, "robust_again.vtp"))
 assert "computed again, as --robust asks" in result.stderr, result.stderr
@@ -72,12 +61,12 @@ def errors_of(algorithm):
 
 
 context = lps.vtkContextSignature()
-context.SetInputData(read(robust))
+context.SetInputData(read_vtp(robust))
 context.SetRobust(False)
 assert errors_of(context) and context.GetOutput().GetNumberOfPoints() == 0
 matcher = lps.vtkSignatureMatcher()
-matcher.SetInputData(read(followed))
-matcher.SetSourceData(read(kept))
+matcher.SetInputData(read_vtp(followed))
+matcher.SetSourceData(read_vtp(kept))
 matcher.SetSourcePointId(100)
 assert errors_of(matcher) and matcher.GetOutput().GetNumberOfPoints() == 0
 # (5) The segmentation of a robust LPS uses |h_k| = S_k+ + S_k- of RobustLevel k: the same as segmenting a one-level
@@ -85,7 +74,7 @@ assert errors_of(matcher) and matcher.GetOutput().GetNumberOfPoints() == 0
 from vtkmodules.vtkCommonCore import vtkDoubleArray  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: E402
 
-robust_mesh = read(robust)
+robust_mesh = read_vtp(robust)
 values = robust_mesh.GetPointData().GetArray("LPS")
 k = 5
 summed = vtkDoubleArray()
