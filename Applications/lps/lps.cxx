@@ -431,6 +431,10 @@ int runSegment(int argc, char** argv)
   }
   vtkSmartPointer<vtkLabelSwopSegmentation> segmentation = lps::cli::segmentationFilter(args);
   lps::cli::checkSignatureOptions(args);
+  if (args.flag("--robust") && args.get("--level"))
+  {
+    throw UsageError("--level picks a level of the paper's signature; with --robust give --robust-level");
+  }
   if (args.get("--png"))
   {
     lps::cli::requireDisplay("--png");
@@ -444,6 +448,11 @@ int runSegment(int argc, char** argv)
     return EXIT_FAILURE;
   }
   timer.stage("read");
+  if (args.get("--level") && !args.flag("--robust") && lps::cli::hasRobustSignature(mesh) && !args.get("--levels"))
+  {
+    throw UsageError("'" + args.positional[0] +
+      "' holds the robust signature, whose level --robust-level picks; --level picks a level of the paper's");
+  }
   // Levels above h do not enter the segmentation: computing 1..h only halves the default run's time.
   vtkSmartPointer<vtkPolyData> current =
     lps::cli::withSignature(mesh, args, args.positional[0], std::max(1, segmentation->GetLevel()));

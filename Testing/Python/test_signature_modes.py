@@ -105,4 +105,9 @@ bad.SetInputData(robust_mesh)
 bad.SetRobustLevel(17)
 assert errors_of(bad)
 run("segment", robust, "-n", "3", "--robust-level", "17", "-o", os.path.join(temp, "never.vtp"), expect=2)
+# --level with the robust signature would be ignored: refused, naming --robust-level.
+for command in (["segment", bunny, "--robust"], ["segment", robust]):
+    refused = run(*command, "-n", "3", "--level", "5", "-o", os.path.join(temp, "never.vtp"), expect=2)
+    assert "--robust-level" in refused.stderr, refused.stderr
+assert not os.path.exists(os.path.join(temp, "never.vtp"))
 print("signature modes ok")
