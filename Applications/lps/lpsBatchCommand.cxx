@@ -210,6 +210,10 @@ struct Pipeline
     {
       this->contextOptions.options["--robust"] = "1";
     }
+    if (args.flag("--robust") && args.get("--segment-level"))
+    {
+      throw UsageError("--segment-level picks a level of the paper's signature; with --robust give --robust-level");
+    }
     // Every step's options are checked, chosen or not, so that a typo never waits for the step to be chosen.
     if (steps.segment && !args.get("-n") && !args.get("--segments"))
     {
