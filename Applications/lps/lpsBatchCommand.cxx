@@ -900,6 +900,23 @@ private:
 
 } // namespace
 
+namespace
+{
+/// The signature options that take a value (all but the --robust flag).
+std::vector<std::string> valuedSignatureOptions()
+{
+  std::vector<std::string> valued;
+  for (const OptionSpec& option : SignatureOptionSpecs)
+  {
+    if (!option.value.empty())
+    {
+      valued.push_back(option.name);
+    }
+  }
+  return valued;
+}
+} // namespace
+
 int runBatch(int argc, char** argv)
 {
   for (int i = 2; i < argc; ++i)
@@ -915,8 +932,8 @@ int runBatch(int argc, char** argv)
            "--density-sigma", "--exemplars", "--merge", "--robust-level", "--crease-weight", "--boundary-reach",
            "--boundary-smoothness", "--islands", "--function", "--view-level", "--views", "--size", "--view-angle",
            "--tolerance", "--visibility", "--up", "--viewpoints", "--threads", "--precision" },
-      SignatureOptions),
-    { "--exhaustive", "--quiet" });
+      valuedSignatureOptions()),
+    { "--exhaustive", "--robust", "--quiet" });
   if (args.positional.size() != 1 || !args.get("--output"))
   {
     throw UsageError("batch needs one input folder and -o OUTPUT_DIR");

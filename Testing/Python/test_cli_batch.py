@@ -176,6 +176,16 @@ for option, value in (("--crease-weight", "0.5"), ("--boundary-reach", "0.1"), (
 with open(os.path.join(changed, ".lps-batch", "cube.done")) as f:
     record = f.read()
 assert "version " in record and "precision=double" in record and "islands=" in record, record
+# --robust is a flag in batch too (it took the next argument as its value), and a change of mode recomputes.
+robust_run = subprocess.run([lps, "batch", inputs, "-o", changed, "--steps", "signature,context,segment", "-n", "2",
+                             "--rings", "6", "--segment-rings", "2", "--precision", "double", "--robust"],
+                            capture_output=True, text=True)
+assert robust_run.returncode == 1, robust_run.stderr  # 1: the bad meshes fail
+assert {n for n, s in statuses(changed).items() if s == "ok"} == set(GOOD), statuses(changed)
+# With --robust, --levels (in STEPS) is refused, not ignored.
+batch(changed, "--robust", expect=2)
+with open(os.path.join(changed, ".lps-batch", "cube.done")) as f:
+    assert "robust=1" in f.read()
 
 # (4) Shared by two ranks (the variables mpiexec sets), run one after the other: each mesh once, same outputs.
 C = os.path.join(root, "C")
