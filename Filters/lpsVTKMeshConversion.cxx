@@ -10,6 +10,7 @@
 #include <vtkDataArrayRange.h>
 #include <vtkDataSet.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -309,6 +310,18 @@ vtkSmartPointer<vtkDoubleArray> newDoubleArray(const char* name, const double* v
   array->SetNumberOfTuples(count);
   std::copy(values, values + count, array->GetPointer(0));
   return array;
+}
+
+void removeFieldRecords(vtkFieldData* field, const std::string& prefix)
+{
+  for (int i = field ? field->GetNumberOfArrays() - 1 : -1; i >= 0; --i)
+  {
+    const char* name = field->GetAbstractArray(i)->GetName();
+    if (name && std::string(name).rfind(prefix, 0) == 0)
+    {
+      field->RemoveArray(i);
+    }
+  }
 }
 
 const double* contiguousDoubles(vtkDataArray* array, std::vector<double>& copy)

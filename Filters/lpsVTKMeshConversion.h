@@ -11,6 +11,7 @@ class vtkAlgorithm;
 class vtkDataArray;
 class vtkDataSet;
 class vtkDoubleArray;
+class vtkFieldData;
 class vtkFloatArray;
 class vtkPolyData;
 template<class T>
@@ -87,6 +88,10 @@ vtkSmartPointer<vtkFloatArray> newLargeFloatArray(const char* name, int componen
 
 /// A one-component double array named `name` holding values[0 .. count).
 vtkSmartPointer<vtkDoubleArray> newDoubleArray(const char* name, const double* values, vtkIdType count);
+
+/// Removes the field data arrays whose names start with `prefix` ("LPS", "Context"): the records of an earlier run
+/// that a filter's new output must not carry, as they would describe arrays it replaced.
+void removeFieldRecords(vtkFieldData* field, const std::string& prefix);
 
 /// The array's values as contiguous doubles: the array's own memory when it is a vtkDoubleArray, else a copy in
 /// `copy`.

@@ -284,6 +284,8 @@ int vtkContextSignature::RequestData(
     }
   }
   output->ShallowCopy(input);
+  // An input context's records (ContextRobust, ContextScales, ...) describe the array this output replaces.
+  lps::adapters::removeFieldRecords(output->GetFieldData(), "Context");
   output->GetPointData()->AddArray(context);
   output->GetPointData()->SetActiveScalars(name.c_str()); // the matcher's default
   if (this->Robust)

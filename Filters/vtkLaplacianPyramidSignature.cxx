@@ -69,6 +69,8 @@ void attachSignature(
   vtkPolyData* input, vtkPolyData* output, vtkDoubleArray* signature, vtkDoubleArray* delta, double sigma, double scale)
 {
   output->ShallowCopy(input);
+  // An input signature's records (LPSRobust, LPSDiffusionTimes, ...) describe the LPS this output replaces.
+  lps::adapters::removeFieldRecords(output->GetFieldData(), "LPS");
   output->GetPointData()->AddArray(signature);
   output->GetPointData()->SetActiveScalars("LPS"); // the array users colour by; Context picks it by default
   if (delta)

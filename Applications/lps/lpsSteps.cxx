@@ -279,9 +279,15 @@ vtkSmartPointer<vtkPolyData> withSignature(
     {
       input->GetPointData()->RemoveArray(derived);
     }
-    for (const char* record : { "LPSRobust", "LPSSigma", "LPSDiffusionTimes", "ContextRobust", "ContextBands" })
+    // The context's records go with it (the signature filter replaces the LPS ones itself).
+    vtkFieldData* field = input->GetFieldData();
+    for (int i = field->GetNumberOfArrays() - 1; i >= 0; --i)
     {
-      input->GetFieldData()->RemoveArray(record);
+      const char* record = field->GetAbstractArray(i)->GetName();
+      if (record && std::string(record).rfind("Context", 0) == 0)
+      {
+        field->RemoveArray(i);
+      }
     }
   }
   vtkSmartPointer<vtkLaplacianPyramidSignature> signature = signatureFilter(args);

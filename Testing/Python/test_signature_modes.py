@@ -69,6 +69,22 @@ matcher.SetInputData(read_vtp(followed))
 matcher.SetSourceData(read_vtp(kept))
 matcher.SetSourcePointId(100)
 assert errors_of(matcher) and matcher.GetOutput().GetNumberOfPoints() == 0
+# The records of an earlier run go when a filter replaces its array: the paper's signature of a robust file keeps
+# no LPSRobust, the paper's context of a robust context no ContextRobust or ContextScales (the matcher would read
+# them), and the input keeps its own.
+paper_signature = lps.vtkLaplacianPyramidSignature()
+paper_signature.SetInputData(read_vtp(followed))
+paper_signature.SetNumberOfLevels(5)
+paper_context = lps.vtkContextSignature()
+paper_context.SetInputConnection(paper_signature.GetOutputPort())
+paper_context.SetNumberOfRings(2)
+paper_context.Update()
+replaced = paper_context.GetOutput()
+for record in ("LPSRobust", "LPSDiffusionTimes", "ContextRobust", "ContextScales", "ContextHandedness"):
+    assert field_value(replaced, record) is None, record
+assert replaced.GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 5 * 3
+assert field_value(paper_signature.GetInputDataObject(0, 0), "ContextRobust") == 1.0
+
 # (5) The segmentation of a robust LPS uses |h_k| = S_k+ + S_k- of RobustLevel k: the same as segmenting a one-level
 # signature that holds that sum.
 from vtkmodules.vtkCommonCore import vtkDoubleArray  # noqa: E402
