@@ -1,6 +1,7 @@
 #include "ConnectedSegments.h"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -51,32 +52,74 @@ void checkPolygons(const std::vector<std::int64_t>& offsets, const std::vector<s
   }
 }
 
-/// The sides of every polygon, sorted so that the sides of one edge are consecutive, in an order fixed by the ids.
+/// Row r's position among the distinct ids, ascending (rows of one id share it): rows bucketed by it come out in
+/// id order.
+std::vector<std::int64_t> denseIdRanks(const std::vector<std::int64_t>& id)
+{
+  const std::size_t n = id.size();
+  std::vector<std::int64_t> rank(n);
+  if (std::adjacent_find(id.begin(), id.end(), std::greater_equal<std::int64_t>()) == id.end())
+  {
+    std::iota(rank.begin(), rank.end(), 0); // ids ascending by row (a serial run): the rows themselves
+    return rank;
+  }
+  std::vector<std::int64_t> rows(n);
+  std::iota(rows.begin(), rows.end(), 0);
+  std::sort(rows.begin(), rows.end(), [&](std::int64_t a, std::int64_t b) { return id[a] < id[b]; });
+  std::int64_t next = -1;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (k == 0 || id[rows[k]] != id[rows[k - 1]])
+    {
+      ++next;
+    }
+    rank[rows[k]] = next;
+  }
+  return rank;
+}
+
+/// The sides of every polygon, sorted so that the sides of one edge are consecutive, in an order fixed by the ids:
+/// by (lo, hi, face), bucketed by lo's id (linear), then each bucket, one vertex's few edges, sorted.
 std::vector<Side> polygonSides(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
   const std::vector<std::int32_t>& rankOf, const std::vector<std::int64_t>& id)
 {
-  std::vector<Side> sides;
-  sides.reserve(connectivity.size());
-  for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
-  {
-    const std::int64_t begin = offsets[f], end = offsets[f + 1];
-    for (std::int64_t k = begin; k < end; ++k)
+  const std::vector<std::int64_t> bucketOf = denseIdRanks(id);
+  std::vector<std::int64_t> start(id.size() + 1, 0);
+  const auto forEachSide = [&](const auto& visit) {
+    for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
     {
-      std::int64_t a = connectivity[k], b = connectivity[k + 1 < end ? k + 1 : begin];
-      if (a == b)
+      const std::int64_t begin = offsets[f], end = offsets[f + 1];
+      for (std::int64_t k = begin; k < end; ++k)
       {
-        continue; // a repeated corner is no side
+        std::int64_t a = connectivity[k], b = connectivity[k + 1 < end ? k + 1 : begin];
+        if (a == b)
+        {
+          continue; // a repeated corner is no side
+        }
+        if (id[a] > id[b])
+        {
+          std::swap(a, b);
+        }
+        visit(Side{ id[a], id[b], a, b, rankOf[f] });
       }
-      if (id[a] > id[b])
-      {
-        std::swap(a, b);
-      }
-      sides.push_back({ id[a], id[b], a, b, rankOf[f] });
     }
+  };
+  forEachSide([&](const Side& side) { ++start[static_cast<std::size_t>(bucketOf[side.rowLo]) + 1]; });
+  for (std::size_t b = 1; b < start.size(); ++b)
+  {
+    start[b] += start[b - 1];
   }
-  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
-    return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.face < y.face;
-  });
+  std::vector<Side> sides(static_cast<std::size_t>(start.back()));
+  {
+    std::vector<std::int64_t> at(start.begin(), start.end() - 1);
+    forEachSide([&](const Side& side) { sides[static_cast<std::size_t>(at[bucketOf[side.rowLo]]++)] = side; });
+  }
+  for (std::size_t b = 0; b + 1 < start.size(); ++b)
+  {
+    std::sort(sides.begin() + start[b], sides.begin() + start[b + 1], [](const Side& x, const Side& y) {
+      return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.face < y.face;
+    });
+  }
   return sides;
 }
 
@@ -85,18 +128,21 @@ std::vector<std::int32_t> keyRanks(const std::vector<std::int64_t>& offsets,
   const std::vector<std::int64_t>& connectivity, const std::vector<std::int64_t>& id)
 {
   const std::size_t faces = offsets.empty() ? 0 : offsets.size() - 1;
-  std::vector<std::vector<std::int64_t>> key(faces);
+  std::vector<std::int64_t> key(connectivity.size()); // polygon f's sorted corner ids at offsets[f]..offsets[f+1]
   for (std::size_t f = 0; f < faces; ++f)
   {
     for (std::int64_t k = offsets[f]; k < offsets[f + 1]; ++k)
     {
-      key[f].push_back(id[connectivity[k]]);
+      key[k] = id[connectivity[k]];
     }
-    std::sort(key[f].begin(), key[f].end());
+    std::sort(key.begin() + offsets[f], key.begin() + offsets[f + 1]);
   }
   std::vector<std::int32_t> order(faces);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::int32_t x, std::int32_t y) { return key[x] < key[y]; });
+  std::stable_sort(order.begin(), order.end(), [&](std::int32_t x, std::int32_t y) {
+    return std::lexicographical_compare(
+      key.begin() + offsets[x], key.begin() + offsets[x + 1], key.begin() + offsets[y], key.begin() + offsets[y + 1]);
+  });
   std::vector<std::int32_t> rankOf(faces);
   for (std::size_t r = 0; r < faces; ++r)
   {
@@ -338,16 +384,31 @@ std::vector<std::int32_t> majorityVertexLabels(const std::vector<std::int64_t>& 
   std::vector<std::int32_t> vertexLabel)
 {
   checkPolygons(offsets, connectivity, vertexLabel.size(), faceLabel.size());
-  std::vector<std::pair<std::int64_t, std::int32_t>> votes; // (vertex, label of one of its polygons)
-  votes.reserve(connectivity.size());
-  for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
+  // (vertex, label of one of its polygons), sorted: bucketed by vertex (linear), each vertex's few labels sorted.
+  std::vector<std::int64_t> start(vertexLabel.size() + 1, 0);
+  for (const std::int64_t corner : connectivity)
   {
-    for (std::int64_t k = offsets[f]; k < offsets[f + 1]; ++k)
+    ++start[static_cast<std::size_t>(corner) + 1];
+  }
+  for (std::size_t v = 1; v < start.size(); ++v)
+  {
+    start[v] += start[v - 1];
+  }
+  std::vector<std::pair<std::int64_t, std::int32_t>> votes(connectivity.size());
+  {
+    std::vector<std::int64_t> at(start.begin(), start.end() - 1);
+    for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
     {
-      votes.emplace_back(connectivity[k], faceLabel[f]);
+      for (std::int64_t k = offsets[f]; k < offsets[f + 1]; ++k)
+      {
+        votes[static_cast<std::size_t>(at[connectivity[k]]++)] = { connectivity[k], faceLabel[f] };
+      }
     }
   }
-  std::sort(votes.begin(), votes.end());
+  for (std::size_t v = 0; v + 1 < start.size(); ++v)
+  {
+    std::sort(votes.begin() + start[v], votes.begin() + start[v + 1]);
+  }
   for (std::size_t begin = 0, end = 0; begin < votes.size(); begin = end)
   {
     std::int32_t best = votes[begin].second;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <queue>
 #include <stdexcept>
@@ -31,30 +32,32 @@ struct FaceGeometry
   std::vector<Eigen::Vector3d> centroid, normal; // unit normal (zero for a degenerate polygon)
 };
 
-FaceGeometry faceGeometry(
-  const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity, const Points& positions)
+FaceGeometry faceGeometry(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
+  const Points& positions, const ParallelFor& parallelFor)
 {
   const std::size_t faces = offsets.size() - 1;
   FaceGeometry g;
   g.area.resize(faces);
   g.centroid.resize(faces);
   g.normal.resize(faces);
-  for (std::size_t f = 0; f < faces; ++f)
-  {
-    const std::int64_t begin = offsets[f], end = offsets[f + 1];
-    Eigen::Vector3d c = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
-    for (std::int64_t k = begin; k < end; ++k)
+  parallelFor(faces, [&](std::size_t first, std::size_t last) {
+    for (std::size_t f = first; f < last; ++f)
     {
-      const Eigen::Vector3d p = positions.row(connectivity[k]).transpose();
-      const Eigen::Vector3d q = positions.row(connectivity[k + 1 < end ? k + 1 : begin]).transpose();
-      c += p;
-      n += p.cross(q); // Newell's normal: twice the vector area
+      const std::int64_t begin = offsets[f], end = offsets[f + 1];
+      Eigen::Vector3d c = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
+      for (std::int64_t k = begin; k < end; ++k)
+      {
+        const Eigen::Vector3d p = positions.row(connectivity[k]).transpose();
+        const Eigen::Vector3d q = positions.row(connectivity[k + 1 < end ? k + 1 : begin]).transpose();
+        c += p;
+        n += p.cross(q); // Newell's normal: twice the vector area
+      }
+      const double length = n.norm();
+      g.area[f] = 0.5 * length;
+      g.centroid[f] = end > begin ? Eigen::Vector3d(c / double(end - begin)) : c;
+      g.normal[f] = length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
     }
-    const double length = n.norm();
-    g.area[f] = 0.5 * length;
-    g.centroid[f] = end > begin ? Eigen::Vector3d(c / double(end - begin)) : c;
-    g.normal[f] = length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
-  }
+  });
   return g;
 }
 
@@ -72,7 +75,7 @@ double concaveAngle(const FaceGeometry& g, std::size_t f, std::size_t h)
 }
 
 DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  const Points& positions, const FaceGeometry& geometry, double creaseAngle)
+  const Points& positions, const FaceGeometry& geometry, double creaseAngle, const ParallelFor& parallelFor)
 {
   struct Side
   {
@@ -80,42 +83,63 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
     std::int32_t face;
     bool forward; // lo → hi in the face's corner order
   };
-  std::vector<Side> sides;
-  sides.reserve(connectivity.size());
+  // The sides ordered by (lo, hi, face): bucketed by lo (a counting sort, linear in the corners), then each
+  // bucket, a vertex's few edges, sorted; the same order as one global sort at a fraction of its cost.
   const std::size_t faces = offsets.size() - 1;
-  for (std::size_t f = 0; f < faces; ++f)
-  {
-    const std::int64_t begin = offsets[f], end = offsets[f + 1];
-    for (std::int64_t k = begin; k < end; ++k)
+  std::vector<std::int64_t> bucket(static_cast<std::size_t>(positions.rows()) + 1, 0);
+  const auto forEachSide = [&](const auto& visit) {
+    for (std::size_t f = 0; f < faces; ++f)
     {
-      const std::int64_t a = connectivity[k], b = connectivity[k + 1 < end ? k + 1 : begin];
-      if (a != b)
+      const std::int64_t begin = offsets[f], end = offsets[f + 1];
+      for (std::int64_t k = begin; k < end; ++k)
       {
-        sides.push_back({ std::min(a, b), std::max(a, b), static_cast<std::int32_t>(f), a < b });
+        const std::int64_t a = connectivity[k], b = connectivity[k + 1 < end ? k + 1 : begin];
+        if (a != b)
+        {
+          visit(Side{ std::min(a, b), std::max(a, b), static_cast<std::int32_t>(f), a < b });
+        }
       }
     }
+  };
+  forEachSide([&](const Side& side) { ++bucket[static_cast<std::size_t>(side.lo) + 1]; });
+  for (std::size_t v = 1; v < bucket.size(); ++v)
+  {
+    bucket[v] += bucket[v - 1];
   }
-  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
-    return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.face < y.face;
+  std::vector<Side> sides(static_cast<std::size_t>(bucket.back()));
+  {
+    std::vector<std::int64_t> at(bucket.begin(), bucket.end() - 1);
+    forEachSide([&](const Side& side) { sides[static_cast<std::size_t>(at[side.lo]++)] = side; });
+  }
+  parallelFor(bucket.size() - 1, [&](std::size_t first, std::size_t last) {
+    for (std::size_t v = first; v < last; ++v)
+    {
+      std::sort(sides.begin() + bucket[v], sides.begin() + bucket[v + 1],
+        [](const Side& x, const Side& y) { return x.hi != y.hi ? x.hi < y.hi : x.face < y.face; });
+    }
   });
   struct Link
   {
     std::int32_t f, g;
     double cut;
   };
-  std::vector<Link> links;
-  double edgeLengthSum = 0.0;
-  std::size_t edges = 0;
-  for (std::size_t i = 0; i < sides.size();)
+  // The edges: runs of sides with one (lo, hi). Each edge's length and links computed over the runner, the links
+  // then laid out in edge order and the lengths summed in it (the mean edge length is the serial sum).
+  std::vector<std::size_t> edgeStart;
+  for (std::size_t i = 0; i < sides.size(); ++i)
   {
-    std::size_t j = i;
-    while (j < sides.size() && sides[j].lo == sides[i].lo && sides[j].hi == sides[i].hi)
+    if (i == 0 || sides[i].lo != sides[i - 1].lo || sides[i].hi != sides[i - 1].hi)
     {
-      ++j;
+      edgeStart.push_back(i);
     }
-    const double length = (positions.row(sides[i].lo) - positions.row(sides[i].hi)).norm();
-    edgeLengthSum += length;
-    ++edges;
+  }
+  const std::size_t edges = edgeStart.size();
+  edgeStart.push_back(sides.size());
+  std::vector<double> edgeLength(edges);
+  std::vector<std::size_t> linkStart(edges + 1, 0);
+  const auto edgeLinks = [&](std::size_t edge, Link* out) {
+    const std::size_t i = edgeStart[edge], j = edgeStart[edge + 1];
+    std::size_t count = 0;
     const bool manifold = j - i == 2 && sides[i].forward != sides[i + 1].forward && sides[i].face != sides[i + 1].face;
     for (std::size_t p = i; p < j; ++p)
     {
@@ -125,12 +149,37 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
         {
           continue;
         }
-        const double angle = manifold ? concaveAngle(geometry, sides[p].face, sides[q].face) : 0.0;
-        links.push_back({ sides[p].face, sides[q].face, length * std::exp(-angle / creaseAngle) });
+        if (out)
+        {
+          const double angle = manifold ? concaveAngle(geometry, sides[p].face, sides[q].face) : 0.0;
+          out[count] = { sides[p].face, sides[q].face, edgeLength[edge] * std::exp(-angle / creaseAngle) };
+        }
+        ++count;
       }
     }
-    i = j;
+    return count;
+  };
+  parallelFor(edges, [&](std::size_t first, std::size_t last) {
+    for (std::size_t edge = first; edge < last; ++edge)
+    {
+      const Side& side = sides[edgeStart[edge]];
+      edgeLength[edge] = (positions.row(side.lo) - positions.row(side.hi)).norm();
+      linkStart[edge + 1] = edgeLinks(edge, nullptr);
+    }
+  });
+  double edgeLengthSum = 0.0;
+  for (std::size_t edge = 0; edge < edges; ++edge)
+  {
+    edgeLengthSum += edgeLength[edge];
+    linkStart[edge + 1] += linkStart[edge];
   }
+  std::vector<Link> links(linkStart.back());
+  parallelFor(edges, [&](std::size_t first, std::size_t last) {
+    for (std::size_t edge = first; edge < last; ++edge)
+    {
+      edgeLinks(edge, links.data() + linkStart[edge]);
+    }
+  });
   DualGraph graph;
   graph.meanEdgeLength = edges > 0 ? edgeLengthSum / static_cast<double>(edges) : 0.0;
   graph.start.assign(faces + 1, 0);
@@ -217,62 +266,84 @@ struct Candidate
 };
 
 /// For every face, the labels within the reach other than its own, with a_f d_f(k) / R (Dijkstra from each
-/// segment's faces, stopped at R). No segment gives up faces deeper than half its depth, so none can vanish.
+/// segment's faces, stopped at R), in label order. No segment gives up faces deeper than half its depth, so none
+/// can vanish. One search per label, the labels over the runner.
 std::vector<std::vector<Candidate>> candidateLabels(const DualGraph& graph, const FaceGeometry& geometry,
-  const std::vector<std::int32_t>& label, std::int32_t labels, double reach)
+  const std::vector<std::int32_t>& label, std::int32_t labels, double reach, const ParallelFor& parallelFor)
 {
   const std::vector<double> depth = segmentDepths(graph, label, labels);
   const std::size_t faces = label.size();
-  std::vector<std::vector<Candidate>> candidates(faces);
   std::vector<std::vector<std::int32_t>> members(static_cast<std::size_t>(labels));
   for (std::size_t f = 0; f < faces; ++f)
   {
     members[label[f]].push_back(static_cast<std::int32_t>(f));
   }
-  std::vector<double> distance(faces, std::numeric_limits<double>::infinity());
-  std::vector<std::int32_t> touched;
-  using Item = std::pair<double, std::int32_t>;
-  for (std::int32_t k = 0; k < labels; ++k)
-  {
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    for (const std::int32_t f : members[k])
+  std::vector<std::vector<std::pair<std::int32_t, double>>> found(static_cast<std::size_t>(labels));
+  parallelFor(static_cast<std::size_t>(labels), [&](std::size_t first, std::size_t last) {
+    std::vector<double> distance(faces, std::numeric_limits<double>::infinity());
+    std::vector<std::int32_t> touched;
+    using Item = std::pair<double, std::int32_t>;
+    for (std::size_t labelIndex = first; labelIndex < last; ++labelIndex)
     {
-      distance[f] = 0.0;
-      touched.push_back(f);
-      queue.push({ 0.0, f });
-    }
-    while (!queue.empty())
-    {
-      const auto [d, f] = queue.top();
-      queue.pop();
-      if (d > distance[f])
+      const auto k = static_cast<std::int32_t>(labelIndex);
+      // Every member is at distance 0, but only those next to another segment start the search: a shortest path
+      // out of the segment leaves it through one of them, and no member is ever relaxed again.
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+      for (const std::int32_t f : members[k])
       {
-        continue;
-      }
-      if (label[f] != k && d < 0.5 * depth[label[f]])
-      {
-        candidates[f].push_back({ k, geometry.area[f] * d / reach });
-      }
-      for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
-      {
-        const std::int32_t g = graph.neighbour[e];
-        const double through = d + graph.distance[e];
-        if (through <= reach && through < distance[g])
+        distance[f] = 0.0;
+        touched.push_back(f);
+        bool border = false;
+        for (std::int64_t e = graph.start[f]; e < graph.start[f + 1] && !border; ++e)
         {
-          if (std::isinf(distance[g]))
-          {
-            touched.push_back(g);
-          }
-          distance[g] = through;
-          queue.push({ through, g });
+          border = label[graph.neighbour[e]] != k;
+        }
+        if (border)
+        {
+          queue.push({ 0.0, f });
         }
       }
+      while (!queue.empty())
+      {
+        const auto [d, f] = queue.top();
+        queue.pop();
+        if (d > distance[f])
+        {
+          continue;
+        }
+        if (label[f] != k && d < 0.5 * depth[label[f]])
+        {
+          found[labelIndex].emplace_back(f, geometry.area[f] * d / reach);
+        }
+        for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
+        {
+          const std::int32_t g = graph.neighbour[e];
+          const double through = d + graph.distance[e];
+          if (through <= reach && through < distance[g])
+          {
+            if (std::isinf(distance[g]))
+            {
+              touched.push_back(g);
+            }
+            distance[g] = through;
+            queue.push({ through, g });
+          }
+        }
+      }
+      for (const std::int32_t f : touched)
+      {
+        distance[f] = std::numeric_limits<double>::infinity();
+      }
+      touched.clear();
     }
-    for (const std::int32_t f : touched)
+  });
+  std::vector<std::vector<Candidate>> candidates(faces);
+  for (std::int32_t k = 0; k < labels; ++k)
+  {
+    for (const auto& [f, cost] : found[static_cast<std::size_t>(k)])
     {
-      distance[f] = std::numeric_limits<double>::infinity();
+      candidates[f].push_back({ k, cost });
     }
-    touched.clear();
   }
   return candidates;
 }
@@ -317,7 +388,7 @@ double energy(const DualGraph& graph, const std::vector<std::vector<Candidate>>&
 /// terms of their edges, each edge once (an edge between two changed faces is counted from its lower face).
 double energyChange(const DualGraph& graph, const std::vector<std::vector<Candidate>>& candidates,
   const std::vector<std::int32_t>& input, const std::vector<std::int32_t>& label,
-  const std::vector<std::int32_t>& trial, const std::vector<std::size_t>& changed, double lambda)
+  const std::vector<std::int32_t>& trial, const std::vector<std::int32_t>& changed, double lambda)
 {
   double change = 0.0;
   for (const std::size_t f : changed)
@@ -337,32 +408,33 @@ double energyChange(const DualGraph& graph, const std::vector<std::vector<Candid
   return change;
 }
 
-/// One expansion move: the faces that may take alpha take it where that lowers E most (a minimum cut).
-/// Returns whether any face changed.
-bool expand(const DualGraph& graph, const std::vector<std::vector<Candidate>>& candidates,
-  const std::vector<std::int32_t>& input, std::vector<std::int32_t>& label, std::int32_t alpha, double lambda)
+/// One expansion move from label: of the faces that may hold alpha (reachable, ascending), those that take alpha
+/// where that lowers E most (a minimum cut). Returns them, ascending.
+/// node: scratch of one entry per face, all −1 on entry and on return.
+std::vector<std::int32_t> expand(const DualGraph& graph, const std::vector<std::vector<Candidate>>& candidates,
+  const std::vector<std::int32_t>& input, const std::vector<std::int32_t>& label,
+  const std::vector<std::int32_t>& reachable, std::int32_t alpha, double lambda, std::vector<std::int32_t>& node)
 {
-  const std::size_t faces = label.size();
-  std::vector<std::int32_t> node(faces, -1);
   std::vector<std::int32_t> variables;
   std::vector<double> alphaCost;
-  for (std::size_t f = 0; f < faces; ++f)
+  for (const std::int32_t f : reachable)
   {
     if (label[f] == alpha)
     {
       continue;
     }
-    const double cost = dataCost(candidates, input, f, alpha);
+    const double cost = dataCost(candidates, input, static_cast<std::size_t>(f), alpha);
     if (cost >= 0.0)
     {
       node[f] = static_cast<std::int32_t>(variables.size());
-      variables.push_back(static_cast<std::int32_t>(f));
+      variables.push_back(f);
       alphaCost.push_back(cost);
     }
   }
+  std::vector<std::int32_t> switched;
   if (variables.empty())
   {
-    return false;
+    return switched;
   }
   // x = 0: keep the label (source side); x = 1: take alpha (sink side). cost0/cost1 collect the unary terms.
   const auto count = static_cast<std::int32_t>(variables.size());
@@ -394,6 +466,10 @@ bool expand(const DualGraph& graph, const std::vector<std::vector<Candidate>>& c
       }
     }
   }
+  for (const std::int32_t f : variables)
+  {
+    node[f] = -1;
+  }
   for (std::int32_t p = 0; p < count; ++p)
   {
     const double difference = cost1[p] - cost0[p];
@@ -407,23 +483,59 @@ bool expand(const DualGraph& graph, const std::vector<std::vector<Candidate>>& c
     }
   }
   cut.solve();
-  bool changed = false;
   for (std::int32_t p = 0; p < count; ++p)
   {
     if (!cut.onSourceSide(p))
     {
-      label[variables[p]] = alpha;
-      changed = true;
+      switched.push_back(variables[p]);
     }
   }
-  return changed;
+  return switched;
+}
+
+/// dependsOn[k]: bit j set when a face that may hold label k is within one face of one that may hold label j, so
+/// that the moves of k and j read or write one another's faces (labels ≤ 64 only; else empty).
+std::vector<std::uint64_t> labelDependencies(
+  const DualGraph& graph, const std::vector<std::vector<std::int32_t>>& reachable, std::size_t faces)
+{
+  const std::size_t labels = reachable.size();
+  if (labels > 64)
+  {
+    return {};
+  }
+  std::vector<std::uint64_t> holds(faces, 0), near(faces, 0);
+  for (std::size_t k = 0; k < labels; ++k)
+  {
+    for (const std::int32_t f : reachable[k])
+    {
+      holds[f] |= std::uint64_t{ 1 } << k;
+    }
+  }
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    std::uint64_t bits = holds[f];
+    for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
+    {
+      bits |= holds[graph.neighbour[e]];
+    }
+    near[f] = bits;
+  }
+  std::vector<std::uint64_t> dependsOn(labels, 0);
+  for (std::size_t k = 0; k < labels; ++k)
+  {
+    for (const std::int32_t f : reachable[k])
+    {
+      dependsOn[k] |= near[f];
+    }
+  }
+  return dependsOn;
 }
 
 } // namespace
 
 std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t>& offsets,
   const std::vector<std::int64_t>& connectivity, const Points& positions, const std::vector<std::int32_t>& faceLabel,
-  const BoundarySmoothingOptions& options, const ProgressCallback& progress)
+  const BoundarySmoothingOptions& options, const ProgressCallback& progress, const ParallelFor& parallelFor)
 {
   const auto report = [&](double fraction) {
     if (progress && !progress(fraction))
@@ -469,7 +581,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
     }
     labels = std::max(labels, l + 1);
   }
-  const FaceGeometry geometry = faceGeometry(offsets, connectivity, positions);
+  const FaceGeometry geometry = faceGeometry(offsets, connectivity, positions, parallelFor);
   double area = 0.0;
   for (const double a : geometry.area)
   {
@@ -479,7 +591,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
   {
     return faceLabel;
   }
-  const DualGraph graph = dualGraph(offsets, connectivity, positions, geometry, options.creaseAngle);
+  const DualGraph graph = dualGraph(offsets, connectivity, positions, geometry, options.creaseAngle, parallelFor);
   report(0.1);
   const double reach = std::min(options.reach * std::sqrt(area), options.reachCapEdges * graph.meanEdgeLength);
   const double lambda = options.smoothness * reach;
@@ -487,9 +599,20 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
   {
     return faceLabel;
   }
-  const auto candidates = candidateLabels(graph, geometry, faceLabel, labels, reach);
+  const auto candidates = candidateLabels(graph, geometry, faceLabel, labels, reach, parallelFor);
   report(0.2);
-  std::vector<std::int32_t> label(faceLabel);
+  // The faces that may hold each label (their own, or a candidate): the only ones its moves can change.
+  std::vector<std::vector<std::int32_t>> reachable(static_cast<std::size_t>(labels));
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    reachable[faceLabel[f]].push_back(static_cast<std::int32_t>(f));
+    for (const Candidate& c : candidates[f])
+    {
+      reachable[c.label].push_back(static_cast<std::int32_t>(f));
+    }
+  }
+  const std::vector<std::uint64_t> dependsOn = labelDependencies(graph, reachable, faces);
+  std::vector<std::int32_t> label(faceLabel), trial(faceLabel);
   double current = energy(graph, candidates, faceLabel, label, lambda);
   // An expansion can only come out differently from its last run after a face near its faces changed: a label is
   // expanded again only when a later move changed a face whose neighbourhood could take or held it.
@@ -497,57 +620,85 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
   for (int cycle = 0; cycle < options.cycles; ++cycle)
   {
     bool lowered = false;
-    for (std::int32_t alpha = 0; alpha < labels; ++alpha)
+    for (std::int32_t alpha = 0; alpha < labels;)
     {
-      // The first pass expands every label (0.2 to 0.9); later passes only the labels near a change.
-      // Pass c >= 1 spans [0.9 + 0.1 (1 - 2^(1-c)), 0.9 + 0.1 (1 - 2^-c)].
-      const double lo = 0.9 + 0.1 * (1.0 - std::pow(0.5, cycle - 1)), hi = 0.9 + 0.1 * (1.0 - std::pow(0.5, cycle));
-      report(cycle == 0 ? 0.2 + 0.7 * alpha / labels : lo + (hi - lo) * alpha / labels);
       if (!pending[alpha])
       {
+        ++alpha;
         continue;
       }
-      pending[alpha] = 0;
-      std::vector<std::int32_t> trial(label);
-      if (!expand(graph, candidates, faceLabel, trial, alpha, lambda))
+      // A wave: alpha and the pending labels after it whose faces lie apart from every earlier one of the wave.
+      // Their moves read and write disjoint faces, so computed side by side and applied in order they are the
+      // moves of the serial order.
+      std::vector<std::int32_t> wave{ alpha };
+      std::uint64_t near = dependsOn.empty() ? 0 : dependsOn[alpha];
+      for (std::int32_t next = alpha + 1;
+           !dependsOn.empty() && next < labels && pending[next] && !(near & (std::uint64_t{ 1 } << next)); ++next)
       {
-        continue;
+        wave.push_back(next);
+        near |= dependsOn[next];
       }
-      std::vector<std::size_t> changed;
-      for (std::size_t f = 0; f < trial.size(); ++f)
-      {
-        if (trial[f] != label[f])
+      std::vector<std::vector<std::int32_t>> switched(wave.size());
+      parallelFor(wave.size(), [&](std::size_t begin, std::size_t end) {
+        std::vector<std::int32_t> node(faces, -1);
+        for (std::size_t w = begin; w < end; ++w)
         {
-          changed.push_back(f);
+          switched[w] = expand(graph, candidates, faceLabel, label, reachable[wave[w]], wave[w], lambda, node);
         }
-      }
-      const double change = energyChange(graph, candidates, faceLabel, label, trial, changed, lambda);
-      // make test-sanitize builds with asserts on: it checks the local change against the whole energy.
-      assert(std::abs(change - (energy(graph, candidates, faceLabel, trial, lambda) - current)) <=
-        1e-9 * (1.0 + std::abs(current)));
-      if (!(change < -1e-12 * std::abs(current)))
+      });
+      for (std::size_t w = 0; w < wave.size(); ++w)
       {
-        continue;
-      }
-      const auto mark = [&](std::size_t g) {
-        pending[label[g]] = pending[trial[g]] = pending[faceLabel[g]] = 1;
-        for (const Candidate& c : candidates[g])
+        const std::int32_t move = wave[w];
+        // The first pass expands every label (0.2 to 0.9); later passes only the labels near a change.
+        // Pass c >= 1 spans [0.9 + 0.1 (1 - 2^(1-c)), 0.9 + 0.1 (1 - 2^-c)].
+        const double lo = 0.9 + 0.1 * (1.0 - std::pow(0.5, cycle - 1)), hi = 0.9 + 0.1 * (1.0 - std::pow(0.5, cycle));
+        report(cycle == 0 ? 0.2 + 0.7 * move / labels : lo + (hi - lo) * move / labels);
+        pending[move] = 0;
+        const std::vector<std::int32_t>& changed = switched[w];
+        if (changed.empty())
         {
-          pending[c.label] = 1;
+          continue;
         }
-      };
-      for (const std::size_t f : changed)
-      {
-        mark(f);
-        for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
+        for (const std::int32_t f : changed)
         {
-          mark(static_cast<std::size_t>(graph.neighbour[e]));
+          trial[f] = move;
         }
+        const double change = energyChange(graph, candidates, faceLabel, label, trial, changed, lambda);
+        // make test-sanitize builds with asserts on: it checks the local change against the whole energy.
+        assert(std::abs(change - (energy(graph, candidates, faceLabel, trial, lambda) - current)) <=
+          1e-9 * (1.0 + std::abs(current)));
+        if (!(change < -1e-12 * std::abs(current)))
+        {
+          for (const std::int32_t f : changed)
+          {
+            trial[f] = label[f];
+          }
+          continue;
+        }
+        const auto mark = [&](std::size_t g) {
+          pending[label[g]] = pending[trial[g]] = pending[faceLabel[g]] = 1;
+          for (const Candidate& c : candidates[g])
+          {
+            pending[c.label] = 1;
+          }
+        };
+        for (const std::int32_t f : changed)
+        {
+          mark(static_cast<std::size_t>(f));
+          for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
+          {
+            mark(static_cast<std::size_t>(graph.neighbour[e]));
+          }
+        }
+        pending[move] = 0;
+        for (const std::int32_t f : changed)
+        {
+          label[f] = move;
+        }
+        current += change;
+        lowered = true;
       }
-      pending[alpha] = 0;
-      label.swap(trial);
-      current += change;
-      lowered = true;
+      alpha = wave.back() + 1;
     }
     if (!lowered)
     {

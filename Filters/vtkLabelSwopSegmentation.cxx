@@ -111,7 +111,8 @@ void finishLabels(const LabelFinishing& finishing, const std::vector<std::int64_
     {
       smoothingProgress = [&](double fraction) { return finishing.progress(0.65 * fraction); };
     }
-    faceLabel = lps::smoothSegmentBoundaries(offsets, corners, positions, faceLabel, smoothing, smoothingProgress);
+    faceLabel = lps::smoothSegmentBoundaries(
+      offsets, corners, positions, faceLabel, smoothing, smoothingProgress, lps::adapters::smpParallelFor());
   }
   if (finishing.progress && !finishing.progress(finishing.reach > 0.0 ? 0.65 : 0.0))
   {

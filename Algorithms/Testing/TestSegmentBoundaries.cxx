@@ -11,6 +11,7 @@
 #include <random>
 #include <set>
 #include <stdexcept>
+#include <thread>
 #include <tuple>
 
 namespace lps
@@ -169,6 +170,86 @@ TEST(SegmentBoundaries, ResultDoesNotDependOnTheOrderOfTheFaces)
     EXPECT_EQ(shuffled[k], smoothed[order[k]]) << "face " << order[k];
   }
   EXPECT_NE(smoothed, start) << "the case moves some faces";
+}
+
+/// Four jagged square patches (labels 1..4) far apart on a flat 60 × 60 grid (label 0): their moves read and write
+/// disjoint faces, so they run side by side in one wave.
+struct PatchGrid
+{
+  PatchGrid()
+  {
+    const test::Mesh mesh = test::planarGrid(60, 0.2);
+    positions = mesh.positions;
+    offsets.assign(1, 0);
+    for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+    {
+      corners.insert(corners.end(), { mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2) });
+      offsets.push_back(static_cast<std::int64_t>(corners.size()));
+      Eigen::RowVector3d c = (mesh.positions.row(mesh.triangles(t, 0)) + mesh.positions.row(mesh.triangles(t, 1)) +
+                               mesh.positions.row(mesh.triangles(t, 2))) /
+        3.0;
+      const double wobble = std::sin(3.0 * (c[0] + c[1]));
+      std::int32_t label = 0;
+      for (std::int32_t k = 0; k < 4; ++k)
+      {
+        const double x0 = k % 2 == 0 ? 8.0 : 40.0, y0 = k < 2 ? 8.0 : 40.0;
+        if (c[0] > x0 + wobble && c[0] < x0 + 12.0 + wobble && c[1] > y0 - wobble && c[1] < y0 + 12.0 - wobble)
+        {
+          label = k + 1;
+        }
+      }
+      start.push_back(label);
+    }
+  }
+
+  Points positions;
+  std::vector<std::int64_t> offsets, corners;
+  std::vector<std::int32_t> start;
+};
+
+/// Each index of a short range (the labels of a wave) on a thread of its own, a long one in two halves.
+void threadPerIndex(std::size_t n, const RangeBody& body)
+{
+  std::vector<std::thread> threads;
+  const std::size_t pieces = n <= 16 ? n : 2;
+  for (std::size_t i = 0; i < pieces; ++i)
+  {
+    threads.emplace_back([&body, i, n, pieces] { body(i * n / pieces, (i + 1) * n / pieces); });
+  }
+  for (std::thread& thread : threads)
+  {
+    thread.join();
+  }
+}
+
+TEST(SegmentBoundaries, MovesOfFarApartLabelsRunSideBySideAndGiveTheSerialLabels)
+{
+  const PatchGrid grid;
+  BoundarySmoothingOptions options = reaching(0.05); // 3 cells: the patches' reaches stay apart
+  options.cycles = 1; // one pass: each move must see the ones before it, as in the serial order
+  const auto serial = smoothSegmentBoundaries(grid.offsets, grid.corners, grid.positions, grid.start, options);
+  const auto threaded =
+    smoothSegmentBoundaries(grid.offsets, grid.corners, grid.positions, grid.start, options, {}, threadPerIndex);
+  EXPECT_EQ(threaded, serial);
+  EXPECT_NE(serial, grid.start) << "the case moves some faces";
+  // The patches do not interact: each comes out as it does with the background alone (two labels, one after the
+  // other, nothing to run side by side).
+  for (std::int32_t k = 1; k <= 4; ++k)
+  {
+    std::vector<std::int32_t> alone(grid.start.size());
+    for (std::size_t f = 0; f < alone.size(); ++f)
+    {
+      alone[f] = grid.start[f] == k ? 1 : 0;
+    }
+    const auto smoothedAlone = smoothSegmentBoundaries(grid.offsets, grid.corners, grid.positions, alone, options);
+    for (std::size_t f = 0; f < alone.size(); ++f)
+    {
+      if (smoothedAlone[f] == 1 || grid.start[f] == k)
+      {
+        ASSERT_EQ(serial[f], smoothedAlone[f] == 1 ? k : 0) << "patch " << k << ", face " << f;
+      }
+    }
+  }
 }
 
 TEST(SegmentBoundaries, OneLabelOrZeroAreaComesBackUnchanged)
