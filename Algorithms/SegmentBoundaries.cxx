@@ -212,7 +212,11 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
 
 /// How deep each segment is: the largest distance from one of its faces to the nearest face of another segment
 /// (Dijkstra inside the segment from its faces next to another one; infinite for a segment alone on its component).
-std::vector<double> segmentDepths(const DualGraph& graph, const std::vector<std::int32_t>& label, std::int32_t labels)
+/// The search stops at `cap`: a segment with a face farther than that from the others is reported infinitely deep
+/// (the candidates only ask whether a distance within the reach is below half the depth: cap = 2 × reach answers
+/// that exactly, and spares the search the segments' interiors).
+std::vector<double> segmentDepths(
+  const DualGraph& graph, const std::vector<std::int32_t>& label, std::int32_t labels, double cap)
 {
   const std::size_t faces = label.size();
   std::vector<double> distance(faces, std::numeric_limits<double>::infinity());
@@ -243,7 +247,7 @@ std::vector<double> segmentDepths(const DualGraph& graph, const std::vector<std:
     for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
     {
       const std::int32_t g = graph.neighbour[e];
-      if (label[g] == label[f] && d + graph.distance[e] < distance[g])
+      if (label[g] == label[f] && d + graph.distance[e] < distance[g] && d + graph.distance[e] <= cap)
       {
         distance[g] = d + graph.distance[e];
         queue.push({ distance[g], g });
@@ -271,7 +275,7 @@ struct Candidate
 std::vector<std::vector<Candidate>> candidateLabels(const DualGraph& graph, const FaceGeometry& geometry,
   const std::vector<std::int32_t>& label, std::int32_t labels, double reach, const ParallelFor& parallelFor)
 {
-  const std::vector<double> depth = segmentDepths(graph, label, labels);
+  const std::vector<double> depth = segmentDepths(graph, label, labels, 2.0 * reach);
   const std::size_t faces = label.size();
   std::vector<std::vector<std::int32_t>> members(static_cast<std::size_t>(labels));
   for (std::size_t f = 0; f < faces; ++f)
