@@ -57,12 +57,15 @@ evaluate-segmentation: build
 	@/usr/bin/python3 Examples/evaluate_psb_segmentation.py $(PSB) --lps $(BUILD)/bin/lps --out psb-output \
 	  --baselines $$(test -x build-cgal/cgal-sdf-segment && echo --cgal build-cgal/cgal-sdf-segment)
 
-# Stability and correspondence of the default and robust descriptors across TOSCA re-meshings and resolutions
+# Stability and correspondence of the default and robust descriptors across TOSCA re-meshings and resolutions,
+# and under perturbations (noise, shot noise, holes)
 # (../shared/data/tosca and tosca_remeshed); Documentation/robustness.md holds its tables.
 TOSCA_DATA ?= ../shared/data
 evaluate-robustness: build
 	@test -d $(TOSCA_DATA)/tosca_remeshed || { echo "no TOSCA data under $(TOSCA_DATA) (set TOSCA_DATA=...)"; exit 1; }
 	@PYTHONPATH=$(BUILD)/lib/python3/dist-packages /usr/bin/python3 Examples/Python/evaluate_robustness.py $(TOSCA_DATA)
+	@PYTHONPATH=$(BUILD)/lib/python3/dist-packages /usr/bin/python3 Examples/Python/evaluate_perturbations.py \
+	  $(foreach m,wolf0 centaur0 horse0 cat0,$(TOSCA_DATA)/tosca/$(m).off)
 
 # The optional CGAL peer (never a dependency of the product): needs libcgal-dev.
 compare-cgal:

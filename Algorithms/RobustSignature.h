@@ -44,7 +44,7 @@ namespace lps
 struct RobustSignatureOptions
 {
   int numberOfLevels = 16;       ///< m ≥ 1
-  double diffusionFactor = 5e-5; ///< time of one implicit step of the first rung, as a fraction of the area (> 0)
+  double diffusionFactor = 1e-4; ///< time of one implicit step of the first rung, as a fraction of the area (> 0)
   int rungs = 1;                 ///< R ≥ 1, R ≤ m: rung r steps with diffusionFactor × 4^r × A
   bool keepDelta = false;        ///< also return the δ_k vectors
   /// Every level from one Chebyshev expansion, its dropped coefficients summing to at most this fraction of the

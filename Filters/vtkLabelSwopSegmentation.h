@@ -65,7 +65,7 @@ public:
   /// The level k used when the input's LPS is the robust signature (field data LPSRobust = 1): M(v) = S_k⁺ + S_k⁻,
   /// the magnitude of the robust band k as S_k = |δ_k| is the paper's (1..16, the robust signature's levels).
   /// Default: chosen by cross-validation on the Princeton benchmark (Documentation/segmentation.md).
-  static constexpr int DefaultRobustLevel = 7;
+  static constexpr int DefaultRobustLevel = 4;
   vtkSetMacro(RobustLevel, int);
   vtkGetMacro(RobustLevel, int);
   ///@}

@@ -424,7 +424,7 @@ bool vtkLaplacianPyramidSignature::CheckRobustParameters()
   if (!(this->RobustDiffusionFactor > 0.0) || !std::isfinite(this->RobustDiffusionFactor))
   {
     vtkErrorMacro("RobustDiffusionFactor is " << this->RobustDiffusionFactor
-                                              << "; set a finite fraction of the area > 0 (default 5e-5).");
+                                              << "; set a finite fraction of the area > 0 (default 1e-4).");
     return false;
   }
   return true;

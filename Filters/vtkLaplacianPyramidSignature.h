@@ -145,7 +145,7 @@ public:
   ///@}
 
   ///@{
-  /// Robust mode: the time of one heat step as a fraction of the surface area (> 0, default 5e-5).
+  /// Robust mode: the time of one heat step as a fraction of the surface area (> 0, default 1e-4).
   vtkSetMacro(RobustDiffusionFactor, double);
   vtkGetMacro(RobustDiffusionFactor, double);
   ///@}
@@ -194,7 +194,7 @@ protected:
   bool OutputDeltaCoordinates = false;
   bool Robust = false;
   int RobustNumberOfLevels = 16;
-  double RobustDiffusionFactor = 5e-5;
+  double RobustDiffusionFactor = 1e-4;
   double OperatorBuildSeconds = 0.0;
   double LevelsSeconds = 0.0;
   bool ReusedOperators = false;

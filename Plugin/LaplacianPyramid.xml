@@ -100,9 +100,9 @@
         <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>Robust mode: the number of heat steps m (≥ 1, default 16); LPS gets 2m components.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="RobustDiffusionFactor" command="SetRobustDiffusionFactor" number_of_elements="1" default_values="5e-5" panel_visibility="advanced">
+      <DoubleVectorProperty name="RobustDiffusionFactor" command="SetRobustDiffusionFactor" number_of_elements="1" default_values="1e-4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1e-7" max="1e-2"/>
-        <Documentation>Robust mode: the time of one heat step as a fraction of the surface area (> 0, default 5e-5, chosen by leave-one-class-out cross-validation on TOSCA).</Documentation>
+        <Documentation>Robust mode: the time of one heat step as a fraction of the surface area (> 0, default 1e-4, chosen by leave-one-class-out cross-validation on TOSCA over shared, re-meshed, cross-resolution and perturbed pairs).</Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="Robust mode">
         <Property name="Robust"/>
@@ -298,9 +298,9 @@
         <IntRangeDomain name="range" min="1" max="30"/>
         <Documentation>h, the signature level used, 1-based like the paper's delta index (the signature must have at least h levels).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="RobustLevel" command="SetRobustLevel" number_of_elements="1" default_values="7" panel_visibility="advanced">
+      <IntVectorProperty name="RobustLevel" command="SetRobustLevel" number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="16"/>
-        <Documentation>With the robust signature (field data LPSRobust): the robust level k whose magnitude S_k+ + S_k- is segmented (Level is then not used). Default 7, chosen by cross-validation on the Princeton benchmark.</Documentation>
+        <Documentation>With the robust signature (field data LPSRobust): the robust level k whose magnitude S_k+ + S_k- is segmented (Level is then not used). Default 4, chosen by cross-validation on the Princeton benchmark.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfRings" command="SetNumberOfRings" number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="0" max="20"/>

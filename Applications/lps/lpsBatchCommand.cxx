@@ -82,7 +82,7 @@ Options (the commands' own names and defaults; renamed where two steps share a n
               --gaussian fixed|updated  --laplacian updated|fixed  --robust (signature and context)
   context     --rings 10
   segment     -n N | --segments N (required with this step)  --segment-level 10 (segment's --level)
-              --robust-level 7
+              --robust-level 4
               --segment-rings 3 (segment's --rings)  --density-sigma S  --exemplars minima|maxima
               --merge ward|boundary  --crease-weight 0  --boundary-reach 0.16  --boundary-smoothness 2
               --islands absorb|keep

@@ -1,7 +1,7 @@
 // lps-benchmark: wall times of the product's filters on generated and given meshes, one printed line per figure.
 //
 //   build/bin/lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] [--repeat R]
-//                           [--spectral-limit 200000] [--bestview-limit 200000] [--robust-limit 200000]
+//                           [--spectral-limit 200000] [--bestview-limit 200000] [--robust-limit 2000000]
 //                           [--eigenpairs 100]
 //                           [--write-meshes DIR] [MESH ...]
 //                           [--psb DIR --lps build/bin/lps [--cgal build-cgal/cgal-sdf-segment]]
@@ -137,7 +137,7 @@ struct Options
 {
   std::size_t spectralLimit = 200000; ///< HKS/WKS are skipped on larger meshes
   std::size_t bestViewLimit = 200000; ///< best-view selection is skipped on larger meshes
-  std::size_t robustLimit = 200000;   ///< the robust mode is skipped on larger meshes
+  std::size_t robustLimit = 2000000;  ///< the robust mode is skipped on larger meshes (the 1M sphere is timed)
   int eigenpairs = 100;
   std::vector<std::size_t> sizes{ 10000, 100000, 1000000 };
   int levels = 30;
@@ -479,7 +479,7 @@ int main(int argc, char** argv)
     else if (arg == "--help" || arg == "-h")
     {
       std::printf("usage: lps-benchmark [--sizes 10000,100000,1000000] [--threads N] [--levels 30] "
-                  "[--repeat 3] [--spectral-limit 200000] [--bestview-limit 200000] [--robust-limit 200000] "
+                  "[--repeat 3] [--spectral-limit 200000] [--bestview-limit 200000] [--robust-limit 2000000] "
                   "[--eigenpairs 100] [--write-meshes "
                   "DIR] [MESH.off ...] [--psb DIR [--lps build/bin/lps] "
                   "[--cgal build-cgal/cgal-sdf-segment]]\n");

@@ -66,7 +66,7 @@ TEST(RobustSignatureFilters, ArraysKeepTheirNamesAndFieldDataRecordsTheScales)
   }
   EXPECT_EQ(out->GetFieldData()->GetArray("LPSRobust")->GetTuple1(0), 1.0);
   EXPECT_EQ(out->GetFieldData()->GetArray("LPSDiffusionTimes")->GetNumberOfTuples(), 16);
-  EXPECT_EQ(out->GetFieldData()->GetArray("LPSDiffusionTimes")->GetTuple1(0), 5e-5);
+  EXPECT_EQ(out->GetFieldData()->GetArray("LPSDiffusionTimes")->GetTuple1(0), 1e-4);
   EXPECT_EQ(out->GetFieldData()->GetArray("ContextRobust")->GetTuple1(0), 1.0);
   EXPECT_EQ(out->GetFieldData()->GetArray("ContextDiffusionTime")->GetTuple1(0), 4e-3);
   EXPECT_EQ(out->GetFieldData()->GetArray("ContextBands")->GetTuple1(0), 1.0);
@@ -140,7 +140,7 @@ TEST(RobustSignatureFilters, TheContextUsesTheSignaturesOperatorsWhileTheGeometr
   }
 
   // A re-run with a changed parameter keeps the signature's own operators, and hands them on again.
-  signature->SetRobustDiffusionFactor(1e-4);
+  signature->SetRobustDiffusionFactor(2e-4);
   context->Update();
   EXPECT_TRUE(signature->GetReusedOperators());
   EXPECT_TRUE(context->GetReusedRobustOperators());
