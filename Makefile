@@ -21,6 +21,8 @@ configure: setup $(BUILD)/CMakeCache.txt
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS) > $(BUILD)/build.log 2>&1 || { grep -B2 -A8 -m5 'error' $(BUILD)/build.log || tail -50 $(BUILD)/build.log; exit 1; }
+	@plugin=$(BUILD)/lib/paraview-5.11/plugins/LaplacianPyramid/LaplacianPyramid.so; \
+	  if [ -f $$plugin ]; then bash scripts/register-paraview-plugin.sh $$plugin; fi
 
 # The main job on a bundled mesh: the signature as .vtp and a picture of level 1's colour map.
 demo: build

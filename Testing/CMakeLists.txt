@@ -73,6 +73,15 @@ if (LPS_WITH_PARAVIEW)
     ENVIRONMENT "${lps_test_env};LPS_PLUGIN=${LPS_PLUGIN_FILE}" TIMEOUT 300)
 endif ()
 
+# The plugin by name, as the set-up lists it in ParaView's paraview.conf: no PV_PLUGIN_PATH, no error on loading.
+if (LPS_WITH_PARAVIEW)
+  add_test(NAME paraview.load_by_name
+    COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_paraview_load_by_name.py" "${LPS_PVBATCH}"
+            "${PROJECT_SOURCE_DIR}/scripts/register-paraview-plugin.sh" "${LPS_PLUGIN_FILE}")
+  set_tests_properties(paraview.load_by_name PROPERTIES
+    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "loaded by name ok" TIMEOUT 300)
+endif ()
+
 # What loading the plugin sets up: every core (unless VTK_SMP_BACKEND_IN_USE chose), categorical SegmentId colours.
 if (LPS_WITH_PARAVIEW)
   add_test(NAME paraview.plugin_defaults
