@@ -91,7 +91,7 @@ def contexts(mesh, robust, robust_options):
     for setting in robust_options if robust else ():
         name, value = setting.split("=")
         target = signature if name.startswith("signature.") else context
-        getattr(target, "Set" + name.split(".", 1)[1])(float(value))
+        getattr(target, "Set" + name.split(".", 1)[1])(int(value) if value.lstrip("-").isdigit() else float(value))
     signature.SetInputData(mesh)
     context.SetInputConnection(signature.GetOutputPort())
     context.Update()
