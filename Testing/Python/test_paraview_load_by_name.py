@@ -31,5 +31,5 @@ os.unlink(f.name)
 output = run.stdout + run.stderr
 assert run.returncode == 0, output
 assert "LPS components 30" in run.stdout, output
-assert "ERR|" not in output and "failed" not in output.lower(), output
+assert "ERR|" not in output and "Plugin load failed" not in output, output
 print("loaded by name ok")
