@@ -312,6 +312,16 @@ vtkSmartPointer<vtkDoubleArray> newDoubleArray(const char* name, const double* v
   return array;
 }
 
+std::optional<double> fieldRecord(vtkFieldData* field, const char* name)
+{
+  vtkDataArray* record = field ? field->GetArray(name) : nullptr;
+  if (!record || record->GetNumberOfTuples() < 1)
+  {
+    return std::nullopt;
+  }
+  return record->GetTuple1(0);
+}
+
 void removeFieldRecords(vtkFieldData* field, const std::string& prefix)
 {
   for (int i = field ? field->GetNumberOfArrays() - 1 : -1; i >= 0; --i)

@@ -5,6 +5,7 @@
 
 #include <vtkType.h>
 
+#include <optional>
 #include <string>
 
 class vtkAlgorithm;
@@ -88,6 +89,10 @@ vtkSmartPointer<vtkFloatArray> newLargeFloatArray(const char* name, int componen
 
 /// A one-component double array named `name` holding values[0 .. count).
 vtkSmartPointer<vtkDoubleArray> newDoubleArray(const char* name, const double* values, vtkIdType count);
+
+/// The first value of the field data record `name` (LPSRobust, ContextScales, ...); none when the field data has no
+/// such array or it is empty.
+std::optional<double> fieldRecord(vtkFieldData* field, const char* name);
 
 /// Removes the field data arrays whose names start with `prefix` ("LPS", "Context"): the records of an earlier run
 /// that a filter's new output must not carry, as they would describe arrays it replaced.

@@ -176,9 +176,9 @@ int vtkContextSignature::RequestData(
   }
   // Which mode made the LPS is in the field data: a paper-mode context of the robust LPS (or the reverse) would
   // average another descriptor than the one asked for.
-  vtkDataArray* robustRecord = input->GetFieldData()->GetArray("LPSRobust");
+  const std::optional<double> robustRecord = lps::adapters::fieldRecord(input->GetFieldData(), "LPSRobust");
   if (usable && signature && signature->GetName() && std::string(signature->GetName()) == "LPS" && robustRecord &&
-    robustRecord->GetNumberOfTuples() > 0 && (robustRecord->GetTuple1(0) != 0.0) != this->Robust)
+    (*robustRecord != 0.0) != this->Robust)
   {
     vtkErrorMacro("The LPS array is the "
       << (this->Robust ? "paper's" : "robust") << " signature (field data "

@@ -664,9 +664,8 @@ bool vtkLabelSwopSegmentation::ReadSignatureLevel(
     return false;
   }
   // The robust LPS (its mode in the field data) holds S_k⁺, S_k⁻ per level: its feature is their sum, |h_k|.
-  vtkDataArray* robustRecord = input->GetFieldData()->GetArray("LPSRobust");
-  const bool robust = signature == input->GetPointData()->GetArray("LPS") && robustRecord &&
-    robustRecord->GetNumberOfTuples() > 0 && robustRecord->GetTuple1(0) != 0.0 &&
+  const bool robust = signature == input->GetPointData()->GetArray("LPS") &&
+    lps::adapters::fieldRecord(input->GetFieldData(), "LPSRobust").value_or(0.0) != 0.0 &&
     signature->GetNumberOfComponents() % 2 == 0;
   const int levels = robust ? signature->GetNumberOfComponents() / 2 : signature->GetNumberOfComponents();
   const int chosen = robust ? this->RobustLevel : this->Level;

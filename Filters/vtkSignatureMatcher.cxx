@@ -84,8 +84,7 @@ bool signatureArrays(vtkSignatureMatcher* self, vtkPolyData* target, vtkPolyData
   }
   // Which mode made each context is in the field data (ContextRobust): the two must be of one kind.
   const auto robustContext = [](vtkPolyData* mesh) {
-    vtkDataArray* record = mesh->GetFieldData()->GetArray("ContextRobust");
-    return record && record->GetNumberOfTuples() > 0 && record->GetTuple1(0) != 0.0;
+    return lps::adapters::fieldRecord(mesh->GetFieldData(), "ContextRobust").value_or(0.0) != 0.0;
   };
   if (source != target && robustContext(source) != robustContext(target))
   {
@@ -364,12 +363,11 @@ int vtkSignatureMatcher::RequestData(
   if (sameMesh && this->MirrorHandedness)
   {
     vtkFieldData* field = target->GetFieldData();
-    vtkDataArray* handedness = field->GetArray("ContextHandedness");
-    vtkDataArray* scales = field->GetArray("ContextScales");
-    if (handedness && scales && handedness->GetNumberOfTuples() > 0 && handedness->GetTuple1(0) > 0.0 &&
-      scales->GetNumberOfTuples() > 0 && scales->GetTuple1(0) >= 1.0)
+    const double handedness = lps::adapters::fieldRecord(field, "ContextHandedness").value_or(0.0);
+    const double scales = lps::adapters::fieldRecord(field, "ContextScales").value_or(0.0);
+    if (handedness > 0.0 && scales >= 1.0)
     {
-      const auto count = static_cast<std::size_t>(scales->GetTuple1(0));
+      const auto count = static_cast<std::size_t>(scales);
       if (width % count == 0 && width / count >= 3)
       {
         scaleWidth = width / count; // m signature values, then χ⁺ and χ⁻
