@@ -1,5 +1,7 @@
 #include "ConnectedSegments.h"
 
+#include "BucketSort.h"
+
 #include <algorithm>
 #include <functional>
 #include <limits>
@@ -84,7 +86,6 @@ std::vector<Side> polygonSides(const std::vector<std::int64_t>& offsets, const s
   const std::vector<std::int32_t>& rankOf, const std::vector<std::int64_t>& id)
 {
   const std::vector<std::int64_t> bucketOf = denseIdRanks(id);
-  std::vector<std::int64_t> start(id.size() + 1, 0);
   const auto forEachSide = [&](const auto& visit) {
     for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
     {
@@ -104,23 +105,11 @@ std::vector<Side> polygonSides(const std::vector<std::int64_t>& offsets, const s
       }
     }
   };
-  forEachSide([&](const Side& side) { ++start[static_cast<std::size_t>(bucketOf[side.rowLo]) + 1]; });
-  for (std::size_t b = 1; b < start.size(); ++b)
-  {
-    start[b] += start[b - 1];
-  }
-  std::vector<Side> sides(static_cast<std::size_t>(start.back()));
-  {
-    std::vector<std::int64_t> at(start.begin(), start.end() - 1);
-    forEachSide([&](const Side& side) { sides[static_cast<std::size_t>(at[bucketOf[side.rowLo]]++)] = side; });
-  }
-  for (std::size_t b = 0; b + 1 < start.size(); ++b)
-  {
-    std::sort(sides.begin() + start[b], sides.begin() + start[b + 1], [](const Side& x, const Side& y) {
+  return bucketSorted<Side>(
+    id.size(), forEachSide, [&](const Side& side) { return bucketOf[side.rowLo]; },
+    [](const Side& x, const Side& y) {
       return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.face < y.face;
     });
-  }
-  return sides;
 }
 
 /// rankOf[f]: the position of polygon f when the polygons are sorted by their sorted corner ids.
@@ -384,31 +373,20 @@ std::vector<std::int32_t> majorityVertexLabels(const std::vector<std::int64_t>& 
   std::vector<std::int32_t> vertexLabel)
 {
   checkPolygons(offsets, connectivity, vertexLabel.size(), faceLabel.size());
-  // (vertex, label of one of its polygons), sorted: bucketed by vertex (linear), each vertex's few labels sorted.
-  std::vector<std::int64_t> start(vertexLabel.size() + 1, 0);
-  for (const std::int64_t corner : connectivity)
-  {
-    ++start[static_cast<std::size_t>(corner) + 1];
-  }
-  for (std::size_t v = 1; v < start.size(); ++v)
-  {
-    start[v] += start[v - 1];
-  }
-  std::vector<std::pair<std::int64_t, std::int32_t>> votes(connectivity.size());
-  {
-    std::vector<std::int64_t> at(start.begin(), start.end() - 1);
-    for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
-    {
-      for (std::int64_t k = offsets[f]; k < offsets[f + 1]; ++k)
+  // (vertex, label of one of its polygons), sorted, bucketed by vertex.
+  using Vote = std::pair<std::int64_t, std::int32_t>;
+  const std::vector<Vote> votes = bucketSorted<Vote>(
+    vertexLabel.size(),
+    [&](const auto& visit) {
+      for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
       {
-        votes[static_cast<std::size_t>(at[connectivity[k]]++)] = { connectivity[k], faceLabel[f] };
+        for (std::int64_t k = offsets[f]; k < offsets[f + 1]; ++k)
+        {
+          visit(Vote{ connectivity[k], faceLabel[f] });
+        }
       }
-    }
-  }
-  for (std::size_t v = 0; v + 1 < start.size(); ++v)
-  {
-    std::sort(votes.begin() + start[v], votes.begin() + start[v + 1]);
-  }
+    },
+    [](const Vote& vote) { return vote.first; }, std::less<Vote>());
   for (std::size_t begin = 0, end = 0; begin < votes.size(); begin = end)
   {
     std::int32_t best = votes[begin].second;

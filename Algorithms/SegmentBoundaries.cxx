@@ -1,5 +1,6 @@
 #include "SegmentBoundaries.h"
 
+#include "BucketSort.h"
 #include "MinimumCut.h"
 
 #include <algorithm>
@@ -83,10 +84,9 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
     std::int32_t face;
     bool forward; // lo → hi in the face's corner order
   };
-  // The sides ordered by (lo, hi, face): bucketed by lo (a counting sort, linear in the corners), then each
-  // bucket, a vertex's few edges, sorted; the same order as one global sort at a fraction of its cost.
+  // The sides ordered by (lo, hi, face), bucketed by lo: the same order as one global sort at a fraction of its
+  // cost.
   const std::size_t faces = offsets.size() - 1;
-  std::vector<std::int64_t> bucket(static_cast<std::size_t>(positions.rows()) + 1, 0);
   const auto forEachSide = [&](const auto& visit) {
     for (std::size_t f = 0; f < faces; ++f)
     {
@@ -101,23 +101,9 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
       }
     }
   };
-  forEachSide([&](const Side& side) { ++bucket[static_cast<std::size_t>(side.lo) + 1]; });
-  for (std::size_t v = 1; v < bucket.size(); ++v)
-  {
-    bucket[v] += bucket[v - 1];
-  }
-  std::vector<Side> sides(static_cast<std::size_t>(bucket.back()));
-  {
-    std::vector<std::int64_t> at(bucket.begin(), bucket.end() - 1);
-    forEachSide([&](const Side& side) { sides[static_cast<std::size_t>(at[side.lo]++)] = side; });
-  }
-  parallelFor(bucket.size() - 1, [&](std::size_t first, std::size_t last) {
-    for (std::size_t v = first; v < last; ++v)
-    {
-      std::sort(sides.begin() + bucket[v], sides.begin() + bucket[v + 1],
-        [](const Side& x, const Side& y) { return x.hi != y.hi ? x.hi < y.hi : x.face < y.face; });
-    }
-  });
+  const std::vector<Side> sides = bucketSorted<Side>(
+    static_cast<std::size_t>(positions.rows()), forEachSide, [](const Side& side) { return side.lo; },
+    [](const Side& x, const Side& y) { return x.hi != y.hi ? x.hi < y.hi : x.face < y.face; }, parallelFor);
   struct Link
   {
     std::int32_t f, g;
