@@ -3,6 +3,7 @@ add_library(LaplacianPyramidCore STATIC
   Base64.cxx
   BlockedLdltSolve.cxx
   BoxUnion.cxx
+  AlgebraicMultigrid.cxx
   ChebyshevHeatLadder.cxx
   ChiSquareMatching.cxx
   CoarseHeatSpace.cxx

@@ -1,5 +1,6 @@
 #include "RobustSignature.h"
 
+#include "AlgebraicMultigrid.h"
 #include "BlockedLdltSolve.h"
 #include "ChebyshevHeatLadder.h"
 #include "CoarseHeatSpace.h"
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <string>
 
 namespace lps
@@ -37,12 +39,15 @@ void requireFactor(const char* name, double factor)
   }
 }
 
-/// LDLᵀ of M + time·L. The pattern is analysed once per call site; SPD because L is positive semi-definite and
-/// every diagonal entry of M is > 0.
-void factorise(const RobustOperators& operators, double time, Factor& factor, bool analysed)
+/// The CG iterations one level's multigrid solve may take: the solves above took at most 8 (Documentation/
+/// robustness.md, "Speed"); far more means a matrix the hierarchy does not fit, reported as an error.
+constexpr int MultigridIterationLimit = 200;
+
+/// M + time·L, SPD because L is positive semi-definite and every diagonal entry of M is > 0. M as its own sparse
+/// matrix: L has no diagonal entry at a vertex without stiffness, so diagonal() += would write where no
+/// coefficient is stored.
+Eigen::SparseMatrix<double> heatSystem(const RobustOperators& operators, double time)
 {
-  // M as its own sparse matrix: L has no diagonal entry at a vertex without stiffness, so diagonal() += would
-  // write where no coefficient is stored.
   const Eigen::Index n = operators.mass.size();
   Eigen::SparseMatrix<double> mass(n, n);
   mass.reserve(Eigen::VectorXi::Ones(n));
@@ -50,7 +55,13 @@ void factorise(const RobustOperators& operators, double time, Factor& factor, bo
   {
     mass.insert(i, i) = operators.mass[i];
   }
-  const Eigen::SparseMatrix<double> system = time * operators.L + mass;
+  return time * operators.L + mass;
+}
+
+/// LDLᵀ of M + time·L. The pattern is analysed once per call site.
+void factorise(const RobustOperators& operators, double time, Factor& factor, bool analysed)
+{
+  const Eigen::SparseMatrix<double> system = heatSystem(operators, time);
   if (!analysed)
   {
     factor.analyzePattern(system);
@@ -445,6 +456,11 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
     throw std::invalid_argument(
       "the solver tolerance must be in [0, 1) (0: direct), got " + std::to_string(options.solverTolerance));
   }
+  if (!(options.multigridTolerance > 0.0) || !(options.multigridTolerance < 1.0))
+  {
+    throw std::invalid_argument(
+      "the multigrid tolerance must be in (0, 1), got " + std::to_string(options.multigridTolerance));
+  }
   const std::size_t n = static_cast<std::size_t>(positions.rows());
   if (operators.vertexCount() != n)
   {
@@ -472,13 +488,23 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
   {
     times.push_back(levelTime(options, k, m) * operators.area);
   }
+  using Solver = RobustSignatureOptions::Solver;
+  const bool multigridSolves =
+    options.solver == Solver::Multigrid || (options.solver == Solver::Automatic && n >= options.multigridFrom);
   ChebyshevLadderResult ladder;
-  if (options.solverTolerance > 0.0)
+  if (options.solver == Solver::Automatic && !multigridSolves && options.solverTolerance > 0.0)
   {
     ladder = chebyshevHeatLadder(operators.L, operators.mass, times, current,
       elementSpectralBound(positions, triangles), options.solverTolerance, maxChebyshevDegree(n), steps, parallelFor);
   }
   result.chebyshevDegree = ladder.done ? ladder.degree : 0;
+  std::unique_ptr<AlgebraicMultigrid> multigrid;
+  RowBlock step, right, position; // kept over the levels: no fresh pages per solve
+  ConjugateGradientBuffers buffers;
+  if (multigridSolves)
+  {
+    step.setZero(static_cast<Eigen::Index>(n), 3);
+  }
   int rung = -1;
   const std::size_t width = 2 * static_cast<std::size_t>(m);
   for (int k = 0; k < m; ++k)
@@ -499,6 +525,29 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
           }
         }
       });
+    }
+    else if (multigridSolves)
+    {
+      // δ_k·√A = C_{k−1} − C_k solves (M + tL) X = tL C_{k−1} = (M + tL) C_{k−1} − M C_{k−1}; the previous level's
+      // X starts it (consecutive levels' steps differ little).
+      if (levelRung != rung)
+      {
+        multigrid = std::make_unique<AlgebraicMultigrid>(
+          heatSystem(operators, relativeTime * operators.area), MultigridOptions{}, parallelFor);
+        rung = levelRung;
+      }
+      position = current;
+      multigrid->multiply(position, right);
+      right -= operators.mass.asDiagonal() * position;
+      const ConjugateGradientResult solved = multigridConjugateGradient(
+        *multigrid, right, step, options.multigridTolerance, MultigridIterationLimit, parallelFor, &buffers);
+      if (!solved.converged)
+      {
+        throw std::runtime_error("the multigrid solve of level " + std::to_string(k + 1) +
+          " did not converge (relative residual " + std::to_string(solved.relativeResidual) + ")");
+      }
+      result.multigridIterations = std::max(result.multigridIterations, solved.iterations);
+      next = current - step;
     }
     else
     {

@@ -26,10 +26,11 @@
 //             columns (Handedness.h); values (X_0, ..., X_nr), scale-major.
 //
 // No eigendecomposition. The signature's levels come from one Chebyshev expansion (ChebyshevHeatLadder.h), or,
-// where its degree would pass about 1.2 √n, from one sparse LDLᵀ factorisation per rung; the context's steps run on
-// a coarse space (CoarseHeatSpace.h), where they stay linear in coarse coordinates and only the outputs D_j are
-// clamped at 0 (the steps of a non-negative signature undershoot 0 by rounding-sized amounts only), or exactly on
-// the vertices with one factorisation of M + sL.
+// where its degree would pass about 1.2 √n, from one sparse LDLᵀ factorisation per rung; from 120k vertices by
+// multigrid-preconditioned conjugate gradients (AlgebraicMultigrid.h), whose cost grows about linearly with n; the
+// context's steps run on a coarse space (CoarseHeatSpace.h), where they stay linear in coarse coordinates and only the
+// outputs D_j are clamped at 0 (the steps of a non-negative signature undershoot 0 by rounding-sized amounts only), or
+// exactly on the vertices with one factorisation of M + sL.
 #pragma once
 
 #include "Types.h"
@@ -47,10 +48,27 @@ struct RobustSignatureOptions
   double diffusionFactor = 1e-4; ///< time of one implicit step of the first rung, as a fraction of the area (> 0)
   int rungs = 1;                 ///< R ≥ 1, R ≤ m: rung r steps with diffusionFactor × 4^r × A
   bool keepDelta = false;        ///< also return the δ_k vectors
-  /// Every level from one Chebyshev expansion, its dropped coefficients summing to at most this fraction of the
-  /// mesh's extent (ChebyshevHeatLadder.h); where that needs a degree over max(200, 1.2 √n) (badly shaped
-  /// triangles, or very fine meshes), or at 0, one sparse LDLᵀ factorisation per rung instead.
+  /// Below multigridFrom vertices (Solver::Automatic): every level from one Chebyshev expansion, its dropped
+  /// coefficients summing to at most this fraction of the mesh's extent (ChebyshevHeatLadder.h); where that needs
+  /// a degree over max(200, 1.2 √n) (badly shaped triangles, or very fine meshes), or at 0, one sparse LDLᵀ
+  /// factorisation per rung instead.
   double solverTolerance = 1e-7;
+  /// How the levels' heat steps are solved. Automatic: below multigridFrom vertices as solverTolerance says (the
+  /// expansion, else the factorisation); from there on by multigrid CG, whose cost grows about linearly with n where
+  /// the factorisation's grows as n^1.4 (Documentation/robustness.md, "Speed").
+  enum class Solver
+  {
+    Automatic,
+    Direct,    ///< one sparse LDLᵀ factorisation per rung (exact to rounding)
+    Multigrid, ///< conjugate gradients preconditioned by smoothed-aggregation multigrid (AlgebraicMultigrid.h)
+  };
+  Solver solver = Solver::Automatic;
+  /// Automatic switches to multigrid from this many vertices: the break-even with the factorisation on the
+  /// Loop-subdivided armadillo lies between its 104k- and 416k-vertex versions.
+  std::size_t multigridFrom = 120000;
+  /// Each level's multigrid solve stops where ‖tL C_{k−1} − (M + tL) δ_k‖ ≤ this × ‖tL C_{k−1}‖ (in (0, 1)):
+  /// 1e-2 gives S within a relative L2 error of about 1e-3 of the factorised levels.
+  double multigridTolerance = 1e-2;
 };
 
 struct RobustContextOptions
@@ -105,7 +123,8 @@ struct RobustSignatureResult
   std::vector<double> levelTimes; ///< t_k / A, k = 1..m
   double area = 0.0;              ///< A (δ and S are divided by √A)
   double seconds = 0.0;           ///< wall time, factorisations included
-  int chebyshevDegree = 0;        ///< the Chebyshev expansion's degree (0: the levels were factorised)
+  int chebyshevDegree = 0;        ///< the Chebyshev expansion's degree (0: no expansion)
+  int multigridIterations = 0;    ///< the most CG iterations of one level's multigrid solve (0: no multigrid)
 };
 
 /// The robust 3DLPS.
@@ -118,8 +137,8 @@ struct RobustSignatureResult
 ///          rowOf                  the output row of vertex i (nullptr: row i)
 /// Output:  RobustSignatureResult
 /// Throws std::invalid_argument for m < 1, rungs outside [1, m], a diffusionFactor that is not finite and > 0 or
-/// operators of another mesh; std::runtime_error when a factorisation fails; lps::Cancelled when progress returned
-/// false.
+/// operators of another mesh, a multigridTolerance outside (0, 1); std::runtime_error when a factorisation fails or
+/// a multigrid solve does not converge; lps::Cancelled when progress returned false.
 RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, const Triangles& triangles,
   const RobustOperators& operators, const RobustSignatureOptions& options, double* signature, double* delta = nullptr,
   const std::int64_t* rowOf = nullptr, const ParallelFor& parallelFor = serialFor,

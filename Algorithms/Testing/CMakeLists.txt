@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 add_executable(lpsCoreTests
   SyntheticMeshes.cxx
+  TestAlgebraicMultigrid.cxx
   TestBase64.cxx
   TestBlockedLdltSolve.cxx
   TestBoxUnion.cxx

@@ -208,6 +208,65 @@ TEST(RobustSignature, ChebyshevLevelsMatchTheFactorisedOnes)
   EXPECT_LT(std::sqrt(difference / norm), 1e-4);
 }
 
+TEST(RobustSignature, MultigridLevelsMatchTheFactorisedOnes)
+{
+  test::Mesh mesh = test::icosphere(5);
+  for (Eigen::Index i = 0; i < mesh.positions.rows(); ++i)
+  {
+    const Eigen::RowVector3d p = mesh.positions.row(i);
+    mesh.positions.row(i) *= 1.0 + 0.1 * std::sin(4.0 * p[0]) * std::cos(3.0 * p[1] + p[2]);
+  }
+  const RobustOperators operators = buildRobustOperators(mesh.positions, mesh.triangles);
+  RobustSignatureOptions multigrid, factorised;
+  multigrid.solver = RobustSignatureOptions::Solver::Multigrid;
+  factorised.solver = RobustSignatureOptions::Solver::Direct;
+  const std::size_t values = static_cast<std::size_t>(mesh.positions.rows()) * 2 * multigrid.numberOfLevels;
+  std::vector<double> a(values), b(values);
+  const RobustSignatureResult ra =
+    robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, multigrid, a.data());
+  const RobustSignatureResult rb =
+    robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, factorised, b.data());
+  EXPECT_GT(ra.multigridIterations, 0);
+  EXPECT_LE(ra.multigridIterations, 10);
+  EXPECT_EQ(ra.chebyshevDegree, 0);
+  EXPECT_EQ(rb.multigridIterations, 0);
+  EXPECT_EQ(rb.chebyshevDegree, 0);
+  double difference = 0.0, norm = 0.0;
+  for (std::size_t v = 0; v < values; ++v)
+  {
+    difference += (a[v] - b[v]) * (a[v] - b[v]);
+    norm += b[v] * b[v];
+  }
+  // The documented bound at the default tolerance 1e-2 (measured 5e-4 on the 416k-vertex armadillo).
+  EXPECT_LT(std::sqrt(difference / norm), 3e-3);
+  // A tighter tolerance comes closer: the error is the solver's, not a different definition.
+  multigrid.multigridTolerance = 1e-6;
+  robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, multigrid, a.data());
+  difference = 0.0;
+  for (std::size_t v = 0; v < values; ++v)
+  {
+    difference += (a[v] - b[v]) * (a[v] - b[v]);
+  }
+  EXPECT_LT(std::sqrt(difference / norm), 1e-5);
+}
+
+TEST(RobustSignature, AutomaticSolverTurnsToMultigridFromItsVertexCount)
+{
+  const test::Mesh mesh = test::icosphere(3);
+  const RobustOperators operators = buildRobustOperators(mesh.positions, mesh.triangles);
+  RobustSignatureOptions options;
+  std::vector<double> out(static_cast<std::size_t>(mesh.positions.rows()) * 2 * options.numberOfLevels);
+  RobustSignatureResult below =
+    robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, options, out.data());
+  EXPECT_GT(below.chebyshevDegree, 0);
+  EXPECT_EQ(below.multigridIterations, 0);
+  options.multigridFrom = static_cast<std::size_t>(mesh.positions.rows());
+  const RobustSignatureResult from =
+    robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, options, out.data());
+  EXPECT_EQ(from.chebyshevDegree, 0);
+  EXPECT_GT(from.multigridIterations, 0);
+}
+
 TEST(RobustSignature, CoarseContextIsCloseToTheExactOne)
 {
   test::Mesh mesh = test::icosphere(5); // 10242 vertices: aggregates of about 5 vertices across
@@ -298,6 +357,11 @@ TEST(RobustSignature, BadInputAndParametersThrowNamingTheProblem)
     RobustSignatureOptions tolerance;
     tolerance.solverTolerance = bad;
     EXPECT_THROW(robustLaplacianPyramidSignature(sphere.positions, sphere.triangles, operators, tolerance, out.data()),
+      std::invalid_argument);
+    RobustSignatureOptions multigrid;
+    multigrid.solver = RobustSignatureOptions::Solver::Multigrid;
+    multigrid.multigridTolerance = bad;
+    EXPECT_THROW(robustLaplacianPyramidSignature(sphere.positions, sphere.triangles, operators, multigrid, out.data()),
       std::invalid_argument);
     RobustContextOptions spacing;
     spacing.coarseSpacing = bad == 1.0 ? std::numeric_limits<double>::infinity() : bad;
