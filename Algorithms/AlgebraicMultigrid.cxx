@@ -50,6 +50,21 @@ void multiplyRowRange(const Eigen::SparseMatrix<Scalar, Eigen::RowMajor>& A, con
   }
 }
 
+/// multiplyRowRange with the column count unrolled where it is 3.
+template<typename Scalar>
+void multiplyRange(const Eigen::SparseMatrix<Scalar, Eigen::RowMajor>& A, const Scalar* x, Scalar* y, Index c,
+  std::size_t begin, std::size_t end)
+{
+  if (c == 3)
+  {
+    multiplyRowRange<3, Scalar>(A, x, y, c, begin, end);
+  }
+  else
+  {
+    multiplyRowRange<0, Scalar>(A, x, y, c, begin, end);
+  }
+}
+
 /// y = A x over row ranges.
 template<typename Scalar>
 void multiplyRows(const Eigen::SparseMatrix<Scalar, Eigen::RowMajor>& A, const Block<Scalar>& x, Block<Scalar>& y,
@@ -57,16 +72,8 @@ void multiplyRows(const Eigen::SparseMatrix<Scalar, Eigen::RowMajor>& A, const B
 {
   const Index c = x.cols();
   y.resize(A.rows(), c);
-  parallelFor(static_cast<std::size_t>(A.rows()), [&](std::size_t begin, std::size_t end) {
-    if (c == 3)
-    {
-      multiplyRowRange<3, Scalar>(A, x.data(), y.data(), c, begin, end);
-    }
-    else
-    {
-      multiplyRowRange<0, Scalar>(A, x.data(), y.data(), c, begin, end);
-    }
-  });
+  parallelFor(static_cast<std::size_t>(A.rows()),
+    [&](std::size_t begin, std::size_t end) { multiplyRange(A, x.data(), y.data(), c, begin, end); });
 }
 
 /// One damped Jacobi sweep, x ← x + ω D⁻¹ (b − A x), through scratch (x is read whole before it is written).
@@ -76,14 +83,7 @@ void jacobiSweep(const FloatMatrix& A, const Eigen::VectorXf& inverseDiagonal, f
   const Index c = x.cols();
   scratch.resize(x.rows(), c);
   parallelFor(static_cast<std::size_t>(A.rows()), [&](std::size_t begin, std::size_t end) {
-    if (c == 3)
-    {
-      multiplyRowRange<3, float>(A, x.data(), scratch.data(), c, begin, end);
-    }
-    else
-    {
-      multiplyRowRange<0, float>(A, x.data(), scratch.data(), c, begin, end);
-    }
+    multiplyRange(A, x.data(), scratch.data(), c, begin, end);
     for (std::size_t i = begin; i < end; ++i)
     {
       const float w = weight * inverseDiagonal[static_cast<Index>(i)];

@@ -27,6 +27,46 @@ double magnitude(const std::vector<double>& s, Eigen::Index i, int k, int m)
   return s[2 * (i * m + k)] + s[2 * (i * m + k) + 1];
 }
 
+/// A bumpy sphere, so that the levels differ from vertex to vertex and both signs occur.
+test::Mesh bumpySphere(int subdivisions)
+{
+  test::Mesh mesh = test::icosphere(subdivisions);
+  for (Eigen::Index i = 0; i < mesh.positions.rows(); ++i)
+  {
+    const Eigen::RowVector3d p = mesh.positions.row(i);
+    mesh.positions.row(i) *= 1.0 + 0.1 * std::sin(4.0 * p[0]) * std::cos(3.0 * p[1] + p[2]);
+  }
+  return mesh;
+}
+
+/// One robust signature and what the solver reports.
+struct SignatureRun
+{
+  std::vector<double> values;
+  RobustSignatureResult result;
+};
+
+SignatureRun runSignature(
+  const test::Mesh& mesh, const RobustOperators& operators, const RobustSignatureOptions& options)
+{
+  SignatureRun run;
+  run.values.resize(static_cast<std::size_t>(mesh.positions.rows()) * 2 * options.numberOfLevels);
+  run.result = robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, options, run.values.data());
+  return run;
+}
+
+/// ‖a − b‖ / ‖b‖.
+double relativeDifference(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double difference = 0.0, norm = 0.0;
+  for (std::size_t v = 0; v < a.size(); ++v)
+  {
+    difference += (a[v] - b[v]) * (a[v] - b[v]);
+    norm += b[v] * b[v];
+  }
+  return std::sqrt(difference / norm);
+}
+
 /// On a sphere of radius R the coordinates are eigenfunctions of the Laplace–Beltrami operator with λ = 2/R², so
 /// the continuous ladder gives C_k = V / (1 + tλ)^k and S_k = R tλ / (1 + tλ)^k / √(4πR²) at every point.
 double sphereValue(double relativeTime, int level)
@@ -181,73 +221,34 @@ TEST(RobustSignature, ContextBandsAreTheRingsBetweenConsecutiveDiscs)
 
 TEST(RobustSignature, ChebyshevLevelsMatchTheFactorisedOnes)
 {
-  // A bumpy sphere, so that the levels differ from vertex to vertex and both signs occur.
-  test::Mesh mesh = test::icosphere(4);
-  for (Eigen::Index i = 0; i < mesh.positions.rows(); ++i)
-  {
-    const Eigen::RowVector3d p = mesh.positions.row(i);
-    mesh.positions.row(i) *= 1.0 + 0.1 * std::sin(4.0 * p[0]) * std::cos(3.0 * p[1] + p[2]);
-  }
+  const test::Mesh mesh = bumpySphere(4);
   const RobustOperators operators = buildRobustOperators(mesh.positions, mesh.triangles);
   RobustSignatureOptions chebyshev, factorised;
   factorised.solverTolerance = 0.0;
-  const std::size_t values = static_cast<std::size_t>(mesh.positions.rows()) * 2 * chebyshev.numberOfLevels;
-  std::vector<double> a(values), b(values);
-  const RobustSignatureResult ra =
-    robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, chebyshev, a.data());
-  const RobustSignatureResult rb =
-    robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, factorised, b.data());
-  EXPECT_GT(ra.chebyshevDegree, 0);
-  EXPECT_EQ(rb.chebyshevDegree, 0);
-  double difference = 0.0, norm = 0.0;
-  for (std::size_t v = 0; v < values; ++v)
-  {
-    difference += (a[v] - b[v]) * (a[v] - b[v]);
-    norm += b[v] * b[v];
-  }
-  EXPECT_LT(std::sqrt(difference / norm), 1e-4);
+  const SignatureRun a = runSignature(mesh, operators, chebyshev), b = runSignature(mesh, operators, factorised);
+  EXPECT_GT(a.result.chebyshevDegree, 0);
+  EXPECT_EQ(b.result.chebyshevDegree, 0);
+  EXPECT_LT(relativeDifference(a.values, b.values), 1e-4);
 }
 
 TEST(RobustSignature, MultigridLevelsMatchTheFactorisedOnes)
 {
-  test::Mesh mesh = test::icosphere(5);
-  for (Eigen::Index i = 0; i < mesh.positions.rows(); ++i)
-  {
-    const Eigen::RowVector3d p = mesh.positions.row(i);
-    mesh.positions.row(i) *= 1.0 + 0.1 * std::sin(4.0 * p[0]) * std::cos(3.0 * p[1] + p[2]);
-  }
+  const test::Mesh mesh = bumpySphere(5);
   const RobustOperators operators = buildRobustOperators(mesh.positions, mesh.triangles);
   RobustSignatureOptions multigrid, factorised;
   multigrid.solver = RobustSignatureOptions::Solver::Multigrid;
   factorised.solver = RobustSignatureOptions::Solver::Direct;
-  const std::size_t values = static_cast<std::size_t>(mesh.positions.rows()) * 2 * multigrid.numberOfLevels;
-  std::vector<double> a(values), b(values);
-  const RobustSignatureResult ra =
-    robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, multigrid, a.data());
-  const RobustSignatureResult rb =
-    robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, factorised, b.data());
-  EXPECT_GT(ra.multigridIterations, 0);
-  EXPECT_LE(ra.multigridIterations, 10);
-  EXPECT_EQ(ra.chebyshevDegree, 0);
-  EXPECT_EQ(rb.multigridIterations, 0);
-  EXPECT_EQ(rb.chebyshevDegree, 0);
-  double difference = 0.0, norm = 0.0;
-  for (std::size_t v = 0; v < values; ++v)
-  {
-    difference += (a[v] - b[v]) * (a[v] - b[v]);
-    norm += b[v] * b[v];
-  }
+  const SignatureRun a = runSignature(mesh, operators, multigrid), b = runSignature(mesh, operators, factorised);
+  EXPECT_GT(a.result.multigridIterations, 0);
+  EXPECT_LE(a.result.multigridIterations, 10);
+  EXPECT_EQ(a.result.chebyshevDegree, 0);
+  EXPECT_EQ(b.result.multigridIterations, 0);
+  EXPECT_EQ(b.result.chebyshevDegree, 0);
   // The documented bound at the default tolerance 1e-2 (measured 5e-4 on the 416k-vertex armadillo).
-  EXPECT_LT(std::sqrt(difference / norm), 3e-3);
+  EXPECT_LT(relativeDifference(a.values, b.values), 3e-3);
   // A tighter tolerance comes closer: the error is the solver's, not a different definition.
   multigrid.multigridTolerance = 1e-6;
-  robustLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, multigrid, a.data());
-  difference = 0.0;
-  for (std::size_t v = 0; v < values; ++v)
-  {
-    difference += (a[v] - b[v]) * (a[v] - b[v]);
-  }
-  EXPECT_LT(std::sqrt(difference / norm), 1e-5);
+  EXPECT_LT(relativeDifference(runSignature(mesh, operators, multigrid).values, b.values), 1e-5);
 }
 
 TEST(RobustSignature, AutomaticSolverTurnsToMultigridFromItsVertexCount)
@@ -269,12 +270,7 @@ TEST(RobustSignature, AutomaticSolverTurnsToMultigridFromItsVertexCount)
 
 TEST(RobustSignature, CoarseContextIsCloseToTheExactOne)
 {
-  test::Mesh mesh = test::icosphere(5); // 10242 vertices: aggregates of about 5 vertices across
-  for (Eigen::Index i = 0; i < mesh.positions.rows(); ++i)
-  {
-    const Eigen::RowVector3d p = mesh.positions.row(i);
-    mesh.positions.row(i) *= 1.0 + 0.1 * std::sin(4.0 * p[0]) * std::cos(3.0 * p[1] + p[2]);
-  }
+  const test::Mesh mesh = bumpySphere(5); // 10242 vertices: aggregates of about 5 vertices across
   const RobustOperators operators = buildRobustOperators(mesh.positions, mesh.triangles);
   RobustSignatureOptions signatureOptions;
   signatureOptions.numberOfLevels = 4;
