@@ -2,6 +2,7 @@
 
 #include "lpsMeshIO.h"
 #include "lpsOutputPaths.h"
+#include "lpsVTKMeshConversion.h"
 
 #include "vtkContextSignature.h"
 
@@ -240,9 +241,8 @@ std::string meshContents(vtkPolyData* mesh, const std::string& path)
 
 bool hasRobustSignature(vtkPolyData* mesh)
 {
-  vtkDataArray* robust = mesh->GetFieldData()->GetArray("LPSRobust");
-  return mesh->GetPointData()->GetArray("LPS") && robust && robust->GetNumberOfTuples() > 0 &&
-    robust->GetTuple1(0) != 0.0;
+  return mesh->GetPointData()->GetArray("LPS") &&
+    lps::adapters::fieldRecord(mesh->GetFieldData(), "LPSRobust").value_or(0.0) != 0.0;
 }
 
 vtkSmartPointer<vtkPolyData> withSignature(
@@ -280,15 +280,7 @@ vtkSmartPointer<vtkPolyData> withSignature(
       input->GetPointData()->RemoveArray(derived);
     }
     // The context's records go with it (the signature filter replaces the LPS ones itself).
-    vtkFieldData* field = input->GetFieldData();
-    for (int i = field->GetNumberOfArrays() - 1; i >= 0; --i)
-    {
-      const char* record = field->GetAbstractArray(i)->GetName();
-      if (record && std::string(record).rfind("Context", 0) == 0)
-      {
-        field->RemoveArray(i);
-      }
-    }
+    lps::adapters::removeFieldRecords(input->GetFieldData(), "Context");
   }
   vtkSmartPointer<vtkLaplacianPyramidSignature> signature = signatureFilter(args);
   if (levels > 0 && !args.get("--levels"))
