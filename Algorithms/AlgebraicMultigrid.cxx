@@ -352,29 +352,32 @@ AlgebraicMultigrid::AlgebraicMultigrid(
                                 "smoothing sweeps and levels ≥ 1)");
   }
   this->Finest.makeCompressed();
-  SparseRowMatrix current = this->Finest; // the level being coarsened, in double
+  // The level being coarsened, in double: the finest matrix itself (not a copy), then the last coarse one.
+  SparseRowMatrix coarser;
+  const SparseRowMatrix* current = &this->Finest;
   while (true)
   {
+    const SparseRowMatrix& fine = *current;
     Level level;
-    const Eigen::VectorXd diagonal = diagonalOf(current);
+    const Eigen::VectorXd diagonal = diagonalOf(fine);
     const Eigen::VectorXd inverseDiagonal = diagonal.cwiseInverse();
-    const double weight = 4.0 / (3.0 * jacobiSpectralRadius(current, inverseDiagonal, parallelFor));
-    level.A = current.cast<float>();
+    const double weight = 4.0 / (3.0 * jacobiSpectralRadius(fine, inverseDiagonal, parallelFor));
+    level.A = fine.cast<float>();
     level.inverseDiagonal = inverseDiagonal.cast<float>();
     level.jacobiWeight = static_cast<float>(weight);
-    const Index n = current.rows();
+    const Index n = fine.rows();
     Index count = 0;
     std::vector<StorageIndex> aggregate;
     if (n > options.coarsestSize && this->levelCount() + 1 < options.maximumLevels)
     {
       // Coarse levels' connections are weaker and more numerous: a lower threshold keeps their aggregates large.
       const double theta = this->Levels.empty() ? options.strengthThreshold : 0.5 * options.strengthThreshold;
-      aggregate = aggregateRows(current, diagonal, theta, count);
+      aggregate = aggregateRows(fine, diagonal, theta, count);
     }
     if (count == 0 || count > (4 * n) / 5)
     {
       // Small enough, nothing left to coarsen (diagonal rows) or too little gained: solved directly.
-      this->Coarsest.compute(Eigen::SparseMatrix<double>(current));
+      this->Coarsest.compute(Eigen::SparseMatrix<double>(fine));
       if (this->Coarsest.info() != Eigen::Success)
       {
         throw std::runtime_error("the multigrid's coarsest factorisation failed: the matrix is not positive definite");
@@ -383,36 +386,18 @@ AlgebraicMultigrid::AlgebraicMultigrid(
       break;
     }
     const SparseRowMatrix prolongation =
-      smoothedProlongation(current, inverseDiagonal, aggregate, count, weight, parallelFor);
+      smoothedProlongation(fine, inverseDiagonal, aggregate, count, weight, parallelFor);
     const SparseRowMatrix restriction = prolongation.transpose();
-    const SparseRowMatrix product = current * prolongation;
+    const SparseRowMatrix product = fine * prolongation;
     SparseRowMatrix coarse = restriction * product;
     coarse.makeCompressed();
     level.prolongation = prolongation.cast<float>();
     level.restriction = restriction.cast<float>();
     this->Levels.push_back(std::move(level));
-    current = std::move(coarse);
+    coarser = std::move(coarse);
+    current = &coarser;
   }
-}
-
-std::vector<Eigen::Index> AlgebraicMultigrid::levelSizes() const
-{
-  std::vector<Index> sizes;
-  for (const Level& level : this->Levels)
-  {
-    sizes.push_back(level.A.rows());
-  }
-  return sizes;
-}
-
-double AlgebraicMultigrid::operatorComplexity() const
-{
-  double entries = 0.0;
-  for (const Level& level : this->Levels)
-  {
-    entries += static_cast<double>(level.A.nonZeros());
-  }
-  return entries / static_cast<double>(this->Finest.nonZeros());
+  this->Buffers.resize(this->Levels.size());
 }
 
 void AlgebraicMultigrid::multiply(const RowBlock& x, RowBlock& y) const
@@ -434,7 +419,6 @@ void AlgebraicMultigrid::apply(const RowBlock& r, RowBlock& z) const
     z.setZero(r.rows(), r.cols());
     return;
   }
-  this->Buffers.resize(this->Levels.size());
   this->Buffers[0].b = (r / scale).cast<float>();
   this->cycle(0);
   z = this->Buffers[0].x.cast<double>() * scale;

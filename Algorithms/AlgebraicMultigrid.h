@@ -64,10 +64,6 @@ public:
   Eigen::Index size() const { return this->Finest.rows(); }
   /// Levels in the hierarchy, the finest and the directly solved coarsest included.
   int levelCount() const { return static_cast<int>(this->Levels.size()); }
-  /// Unknowns of each level, finest first.
-  std::vector<Eigen::Index> levelSizes() const;
-  /// Σ nnz(A_l) / nnz(A): the memory and the work of one V-cycle relative to one product with A.
-  double operatorComplexity() const;
 
 private:
   using FloatMatrix = Eigen::SparseMatrix<float, Eigen::RowMajor>;
@@ -82,7 +78,7 @@ private:
     FloatMatrix prolongation; ///< n_l × n_{l+1} (empty on the coarsest level)
     FloatMatrix restriction;  ///< its transpose, by rows
   };
-  /// Each level's right-hand side, iterate and scratch blocks, sized on first use.
+  /// Each level's right-hand side, iterate and scratch blocks (one per level; their storage sized on first use).
   struct Work
   {
     FloatBlock b, x, scratch, residual;
