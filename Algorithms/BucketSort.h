@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <numeric>
 #include <vector>
 
 namespace lps
@@ -27,10 +28,7 @@ std::vector<Item> bucketSorted(std::size_t buckets, const ForEach& forEach, cons
 {
   std::vector<std::int64_t> start(buckets + 1, 0);
   forEach([&](const Item& item) { ++start[static_cast<std::size_t>(bucketOf(item)) + 1]; });
-  for (std::size_t b = 1; b < start.size(); ++b)
-  {
-    start[b] += start[b - 1];
-  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
   std::vector<Item> items(static_cast<std::size_t>(start.back()));
   {
     std::vector<std::int64_t> at(start.begin(), start.end() - 1);

@@ -200,11 +200,13 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
 /// (Dijkstra inside the segment from its faces next to another one; infinite for a segment alone on its component).
 /// The search stops at `cap`: a segment with a face farther than that from the others is reported infinitely deep
 /// (the candidates only ask whether a distance within the reach is below half the depth: cap = 2 × reach answers
-/// that exactly, and spares the search the segments' interiors).
-std::vector<double> segmentDepths(
-  const DualGraph& graph, const std::vector<std::int32_t>& label, std::int32_t labels, double cap)
+/// that exactly, and spares the search the segments' interiors). border: set to 1 for the faces next to another
+/// segment (the search's seeds), 0 elsewhere.
+std::vector<double> segmentDepths(const DualGraph& graph, const std::vector<std::int32_t>& label, std::int32_t labels,
+  double cap, std::vector<char>& border)
 {
   const std::size_t faces = label.size();
+  border.assign(faces, 0);
   std::vector<double> distance(faces, std::numeric_limits<double>::infinity());
   using Item = std::pair<double, std::int32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
@@ -219,6 +221,7 @@ std::vector<double> segmentDepths(
     }
     if (std::isfinite(distance[f]))
     {
+      border[f] = 1;
       queue.push({ distance[f], static_cast<std::int32_t>(f) });
     }
   }
@@ -233,10 +236,11 @@ std::vector<double> segmentDepths(
     for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
     {
       const std::int32_t g = graph.neighbour[e];
-      if (label[g] == label[f] && d + graph.distance[e] < distance[g] && d + graph.distance[e] <= cap)
+      const double through = d + graph.distance[e];
+      if (label[g] == label[f] && through < distance[g] && through <= cap)
       {
-        distance[g] = d + graph.distance[e];
-        queue.push({ distance[g], g });
+        distance[g] = through;
+        queue.push({ through, g });
       }
     }
   }
@@ -261,7 +265,8 @@ struct Candidate
 std::vector<std::vector<Candidate>> candidateLabels(const DualGraph& graph, const FaceGeometry& geometry,
   const std::vector<std::int32_t>& label, std::int32_t labels, double reach, const ParallelFor& parallelFor)
 {
-  const std::vector<double> depth = segmentDepths(graph, label, labels, 2.0 * reach);
+  std::vector<char> border;
+  const std::vector<double> depth = segmentDepths(graph, label, labels, 2.0 * reach, border);
   const std::size_t faces = label.size();
   std::vector<std::vector<std::int32_t>> members(static_cast<std::size_t>(labels));
   for (std::size_t f = 0; f < faces; ++f)
@@ -283,12 +288,7 @@ std::vector<std::vector<Candidate>> candidateLabels(const DualGraph& graph, cons
       {
         distance[f] = 0.0;
         touched.push_back(f);
-        bool border = false;
-        for (std::int64_t e = graph.start[f]; e < graph.start[f + 1] && !border; ++e)
-        {
-          border = label[graph.neighbour[e]] != k;
-        }
-        if (border)
+        if (border[f])
         {
           queue.push({ 0.0, f });
         }
@@ -413,13 +413,12 @@ std::vector<std::int32_t> expand(const DualGraph& graph, const std::vector<std::
     {
       continue;
     }
+    // Every face that may hold alpha has it as its input label or as a candidate: a cost ≥ 0.
     const double cost = dataCost(candidates, input, static_cast<std::size_t>(f), alpha);
-    if (cost >= 0.0)
-    {
-      node[f] = static_cast<std::int32_t>(variables.size());
-      variables.push_back(f);
-      alphaCost.push_back(cost);
-    }
+    assert(cost >= 0.0);
+    node[f] = static_cast<std::int32_t>(variables.size());
+    variables.push_back(f);
+    alphaCost.push_back(cost);
   }
   std::vector<std::int32_t> switched;
   if (variables.empty())
@@ -486,9 +485,9 @@ std::vector<std::int32_t> expand(const DualGraph& graph, const std::vector<std::
 /// dependsOn[k]: bit j set when a face that may hold label k is within one face of one that may hold label j, so
 /// that the moves of k and j read or write one another's faces (labels ≤ 64 only; else empty).
 std::vector<std::uint64_t> labelDependencies(
-  const DualGraph& graph, const std::vector<std::vector<std::int32_t>>& reachable, std::size_t faces)
+  const DualGraph& graph, const std::vector<std::vector<std::int32_t>>& reachable)
 {
-  const std::size_t labels = reachable.size();
+  const std::size_t labels = reachable.size(), faces = graph.start.size() - 1;
   if (labels > 64)
   {
     return {};
@@ -601,15 +600,19 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
       reachable[c.label].push_back(static_cast<std::int32_t>(f));
     }
   }
-  const std::vector<std::uint64_t> dependsOn = labelDependencies(graph, reachable, faces);
+  const std::vector<std::uint64_t> dependsOn = labelDependencies(graph, reachable);
   std::vector<std::int32_t> label(faceLabel), trial(faceLabel);
   double current = energy(graph, candidates, faceLabel, label, lambda);
   // An expansion can only come out differently from its last run after a face near its faces changed: a label is
   // expanded again only when a later move changed a face whose neighbourhood could take or held it.
   std::vector<char> pending(static_cast<std::size_t>(labels), 1);
+  std::vector<std::int32_t> node(faces, -1); // expand's scratch for waves of one label
   for (int cycle = 0; cycle < options.cycles; ++cycle)
   {
     bool lowered = false;
+    // The first pass expands every label (0.2 to 0.9); later passes only the labels near a change.
+    // Pass c >= 1 spans [0.9 + 0.1 (1 - 2^(1-c)), 0.9 + 0.1 (1 - 2^-c)].
+    const double lo = 0.9 + 0.1 * (1.0 - std::pow(0.5, cycle - 1)), hi = 0.9 + 0.1 * (1.0 - std::pow(0.5, cycle));
     for (std::int32_t alpha = 0; alpha < labels;)
     {
       if (!pending[alpha])
@@ -621,27 +624,34 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
       // Their moves read and write disjoint faces, so computed side by side and applied in order they are the
       // moves of the serial order.
       std::vector<std::int32_t> wave{ alpha };
-      std::uint64_t near = dependsOn.empty() ? 0 : dependsOn[alpha];
-      for (std::int32_t next = alpha + 1;
-           !dependsOn.empty() && next < labels && pending[next] && !(near & (std::uint64_t{ 1 } << next)); ++next)
+      if (!dependsOn.empty())
       {
-        wave.push_back(next);
-        near |= dependsOn[next];
+        std::uint64_t near = dependsOn[alpha];
+        for (std::int32_t next = alpha + 1; next < labels && pending[next] && !(near & (std::uint64_t{ 1 } << next));
+             ++next)
+        {
+          wave.push_back(next);
+          near |= dependsOn[next];
+        }
       }
       std::vector<std::vector<std::int32_t>> switched(wave.size());
-      parallelFor(wave.size(), [&](std::size_t begin, std::size_t end) {
-        std::vector<std::int32_t> node(faces, -1);
-        for (std::size_t w = begin; w < end; ++w)
-        {
-          switched[w] = expand(graph, candidates, faceLabel, label, reachable[wave[w]], wave[w], lambda, node);
-        }
-      });
+      if (wave.size() == 1)
+      {
+        switched[0] = expand(graph, candidates, faceLabel, label, reachable[alpha], alpha, lambda, node);
+      }
+      else
+      {
+        parallelFor(wave.size(), [&](std::size_t begin, std::size_t end) {
+          std::vector<std::int32_t> chunkNode(faces, -1);
+          for (std::size_t w = begin; w < end; ++w)
+          {
+            switched[w] = expand(graph, candidates, faceLabel, label, reachable[wave[w]], wave[w], lambda, chunkNode);
+          }
+        });
+      }
       for (std::size_t w = 0; w < wave.size(); ++w)
       {
         const std::int32_t move = wave[w];
-        // The first pass expands every label (0.2 to 0.9); later passes only the labels near a change.
-        // Pass c >= 1 spans [0.9 + 0.1 (1 - 2^(1-c)), 0.9 + 0.1 (1 - 2^-c)].
-        const double lo = 0.9 + 0.1 * (1.0 - std::pow(0.5, cycle - 1)), hi = 0.9 + 0.1 * (1.0 - std::pow(0.5, cycle));
         report(cycle == 0 ? 0.2 + 0.7 * move / labels : lo + (hi - lo) * move / labels);
         pending[move] = 0;
         const std::vector<std::int32_t>& changed = switched[w];
@@ -666,7 +676,8 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
           continue;
         }
         const auto mark = [&](std::size_t g) {
-          pending[label[g]] = pending[trial[g]] = pending[faceLabel[g]] = 1;
+          // (trial[g] is move, cleared below, or label[g].)
+          pending[label[g]] = pending[faceLabel[g]] = 1;
           for (const Candidate& c : candidates[g])
           {
             pending[c.label] = 1;

@@ -21,6 +21,23 @@ namespace
 
 constexpr int Cells = 20;
 
+/// The mesh's triangles appended as polygons (offsets from a leading 0, corners); returns each one's centroid.
+std::vector<Eigen::RowVector3d> triangleCentroids(
+  const test::Mesh& mesh, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& corners)
+{
+  std::vector<Eigen::RowVector3d> centroids;
+  offsets.assign(1, 0);
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+  {
+    corners.insert(corners.end(), { mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2) });
+    offsets.push_back(static_cast<std::int64_t>(corners.size()));
+    centroids.push_back((mesh.positions.row(mesh.triangles(t, 0)) + mesh.positions.row(mesh.triangles(t, 1)) +
+                          mesh.positions.row(mesh.triangles(t, 2))) /
+      3.0);
+  }
+  return centroids;
+}
+
 /// A Cells × Cells grid folded along x = 10: the half x > 10 turned by `angle` about the fold, up towards the
 /// triangles' normal side (+z) for angle > 0 (a concave valley), down for angle < 0 (a convex ridge).
 struct FoldedGrid
@@ -38,18 +55,11 @@ struct FoldedGrid
         positions(v, 2) = (x - 10.0) * std::sin(angle);
       }
     }
-    offsets.assign(1, 0);
-    for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+    // The unfolded grid's centroids, to say which side of the fold a face is on and how far.
+    for (const Eigen::RowVector3d& c : triangleCentroids(mesh, offsets, corners))
     {
-      corners.insert(corners.end(), { mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2) });
-      offsets.push_back(static_cast<std::int64_t>(corners.size()));
-      // The unfolded grid's centroid, to say which side of the fold a face is on and how far.
-      centroidX.push_back((mesh.positions(mesh.triangles(t, 0), 0) + mesh.positions(mesh.triangles(t, 1), 0) +
-                            mesh.positions(mesh.triangles(t, 2), 0)) /
-        3.0);
-      centroidY.push_back((mesh.positions(mesh.triangles(t, 0), 1) + mesh.positions(mesh.triangles(t, 1), 1) +
-                            mesh.positions(mesh.triangles(t, 2), 1)) /
-        3.0);
+      centroidX.push_back(c[0]);
+      centroidY.push_back(c[1]);
     }
   }
 
@@ -180,14 +190,8 @@ struct PatchGrid
   {
     const test::Mesh mesh = test::planarGrid(60, 0.2);
     positions = mesh.positions;
-    offsets.assign(1, 0);
-    for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+    for (const Eigen::RowVector3d& c : triangleCentroids(mesh, offsets, corners))
     {
-      corners.insert(corners.end(), { mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2) });
-      offsets.push_back(static_cast<std::int64_t>(corners.size()));
-      Eigen::RowVector3d c = (mesh.positions.row(mesh.triangles(t, 0)) + mesh.positions.row(mesh.triangles(t, 1)) +
-                               mesh.positions.row(mesh.triangles(t, 2))) /
-        3.0;
       const double wobble = std::sin(3.0 * (c[0] + c[1]));
       std::int32_t label = 0;
       for (std::int32_t k = 0; k < 4; ++k)
