@@ -613,6 +613,7 @@ int runMatch(int argc, char** argv)
   {
     std::ofstream out(*csv);
     out << table.str();
+    out.close(); // written out before its size is reported (and a failed flush is an error)
     if (!out)
     {
       std::cerr << "lps: error: cannot write '" << *csv << "'\n";

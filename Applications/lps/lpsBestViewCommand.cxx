@@ -245,6 +245,7 @@ int runBestView(int argc, char** argv)
   {
     std::ofstream out(*json);
     out << bestViewJson(selector);
+    out.close(); // written out before its size is reported (and a failed flush is an error)
     if (!out)
     {
       std::cerr << "lps: error: cannot write '" << *json << "'\n";

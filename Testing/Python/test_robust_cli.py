@@ -59,9 +59,12 @@ assert robust_change < 1e-6, robust_change
 assert default_change > 1.0, default_change
 
 # Consumers of the signature run on the robust one.
-run("match", bunny, "--point", "100", "--robust", "-o", os.path.join(temp, "robust_match.vtp"), "--candidates",
-    os.path.join(temp, "robust_candidates.csv"), "--quiet")
+matched = run("match", bunny, "--point", "100", "--robust", "-o", os.path.join(temp, "robust_match.vtp"),
+              "--candidates", os.path.join(temp, "robust_candidates.csv"))
 assert len(open(os.path.join(temp, "robust_candidates.csv")).read().strip().split("\n")) >= 2
+# The 'wrote' line gives the table's size once it is written (it said 0 bytes while the stream was open).
+size = os.path.getsize(os.path.join(temp, "robust_candidates.csv"))
+assert f"robust_candidates.csv ({size} bytes;" in matched.stderr, (size, matched.stderr)
 cup = os.path.join(data, "psb_cup_21.off")
 out = run("segment", cup, "-n", "2", "--robust", "-o", os.path.join(temp, "robust_cup.vtp"), "--quiet").stdout
 assert "segments 2 " in out, out
