@@ -29,7 +29,7 @@ demo: build
 	@mkdir -p demo-output
 	@$(XVFB) $(BUILD)/bin/lps signature Testing/Data/bunny_npm.off -o demo-output/bunny_lps.vtp \
 	  --png demo-output/bunny_lps_level1.png --png-level 1
-	@echo "demo: wrote demo-output/bunny_lps.vtp (point array LPS, 30 levels) and demo-output/bunny_lps_level1.png"
+	@echo "demo: wrote demo-output/bunny_lps.vtp (point array LPS: the robust signature, 16 levels) and demo-output/bunny_lps_level1.png"
 	@echo "demo: correspondence candidates of bunny point 100 by the chi-square distance of Context 3DLPS:"
 	@$(BUILD)/bin/lps match demo-output/bunny_lps.vtp --point 100 -o demo-output/bunny_match.vtp \
 	  --candidates demo-output/bunny_candidates.csv

@@ -32,11 +32,13 @@ from evaluate_psb_baselines import METRICS, SHORT, human_segmentations, mean, sc
 CATEGORIES = ["Human", "Cup", "Glasses", "Airplane", "Ant", "Chair", "Octopus", "Table", "Teddy", "Hand", "Plier",
               "Fish", "Bird", "Spring", "Armadillo", "Bust", "Mech", "Bearing", "Vase", "Fourleg"]
 
-# The option sets compared (and cross-validated among): the default first; the boundary smoothing off, shorter and
-# longer; the other levels and ring radii; the crease weight in the merge; islands kept; the other readings
-# (maxima+boundary is the paper's). Every set but no-smoothing keeps the default's boundary smoothing.
+# The option sets compared (and cross-validated among): the paper's signature's default first (the options name no
+# mode: segment() adds --paper), then `lps segment`'s default, the robust signature; the boundary smoothing off,
+# shorter and longer; the other levels and ring radii; the crease weight in the merge; islands kept; the other
+# readings (maxima+boundary is the paper's). Every set but no-smoothing keeps the default's boundary smoothing.
 READINGS = {
     "default": "--level 10 --rings 3 --exemplars minima --merge ward --boundary-reach 0.16 --boundary-smoothness 2",
+    "robust": "--robust",
     "no-smoothing": "--boundary-reach 0",
     "reach0.08": "--boundary-reach 0.08",
     "reach0.24": "--boundary-reach 0.24",
@@ -126,8 +128,9 @@ def category(model):
 def segment(lps, mesh, segments, options, out_dir, name):
     """One `lps segment` run: (the .seg path, wall seconds, child CPU seconds, faces)."""
     seg = out_dir / f"{mesh.stem}_{name}.seg"
+    mode = [] if "--robust" in options.split() or "--paper" in options.split() else ["--paper"]
     command = [lps, "segment", str(mesh), "-n", str(segments), "-o", str(out_dir / f"{mesh.stem}_{name}.vtp"),
-               "--seg", str(seg)] + options.split()
+               "--seg", str(seg)] + mode + options.split()
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     run = subprocess.run(command, capture_output=True, text=True)

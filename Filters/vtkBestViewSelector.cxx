@@ -519,8 +519,21 @@ bool vtkBestViewSelector::ReadPointFunction(vtkPolyData* input, vtkInformationVe
                                        << " points; recompute the signature on this mesh.");
     return false;
   }
-  const int columns = lpsArray->GetNumberOfComponents();
+  int columns = lpsArray->GetNumberOfComponents();
   const double* values = lps::adapters::contiguousDoubles(lpsArray, copy);
+  // The robust LPS (its mode in the field data) holds S_k⁺, S_k⁻ per level: level k's value is their sum, |h_k|,
+  // as the segmentation reads it.
+  if (lps::adapters::fieldRecord(input->GetFieldData(), "LPSRobust").value_or(0.0) != 0.0 && columns % 2 == 0)
+  {
+    std::vector<double> magnitudes(static_cast<std::size_t>(n) * (columns / 2));
+    for (std::size_t i = 0; i < magnitudes.size(); ++i)
+    {
+      magnitudes[i] = values[2 * i] + values[2 * i + 1];
+    }
+    copy.swap(magnitudes);
+    values = copy.data();
+    columns /= 2;
+  }
   if (this->ViewFunction == VIEW_FUNCTION_LEVEL)
   {
     if (this->Level < 1 || this->Level > columns)

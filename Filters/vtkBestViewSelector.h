@@ -90,7 +90,7 @@ public:
 
   enum ViewFunctionType
   {
-    VIEW_FUNCTION_LEVEL = 0,    ///< f = level Level of the point array LPS
+    VIEW_FUNCTION_LEVEL = 0,    ///< f = level Level of the point array LPS (of a robust LPS: S_k⁺ + S_k⁻)
     VIEW_FUNCTION_RANK_SUM = 1, ///< f = Σ_i rank(v, i) over the levels of LPS (Eq. 9)
     VIEW_FUNCTION_ARRAY = 2     ///< f = component ArrayComponent of the array chosen with SetInputArrayToProcess
   };

@@ -568,7 +568,7 @@
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ViewFunction" value="0"/>
         </Hints>
-        <Documentation>h, the 1-based level of LPS that View Function = Level sums (at most the signature's Number Of Levels).</Documentation>
+        <Documentation>h, the 1-based level of LPS that View Function = Level sums (at most the signature's Number Of Levels; of the robust signature, level h is S_h+ + S_h-, 1..16).</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="SelectInputArray" label="Array" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2">

@@ -63,7 +63,8 @@ const std::vector<OptionSpec> PictureOptions = {
 };
 
 const CommandSpec SignatureCommand = { "signature", "IN -o OUT.vtp [options]",
-  "The 3D Laplacian Pyramid Signature: point array LPS, one component |delta_k| per level.",
+  "The 3D Laplacian Pyramid Signature, point array LPS: by default the robust signature (16 levels, S_k+ and S_k- "
+  "each); with --paper the paper's, one component |delta_k| per level.",
   lps::cli::with(
     lps::cli::with(
       { MeshOutput, lps::cli::PrecisionOption,
@@ -101,7 +102,8 @@ const CommandSpec MatchCommand = { "match", "TARGET --point ID -o OUT.vtp [optio
           "on the same mesh, the source point may be its own candidate "
           "(nothing is excluded)" },
         { "--handedness", "mirror|own",
-          "on the same mesh with --robust: match the source's mirror image, so that the candidates are its "
+          "on the same mesh with the robust signature (the default): match the source's mirror image, so that the "
+          "candidates are its "
           "symmetric points, or its own handedness (default mirror)" },
         { "--candidates", "OUT.csv", "also write the candidate table to a CSV file" } },
       RingsOption),
@@ -133,9 +135,10 @@ const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
   lps::cli::with(
     lps::cli::with(
       { MeshOutput, lps::cli::PrecisionOption, { "-n", "N", "the segments wanted, >= 1 (required)" },
-        { "--level", "H", "h, the signature level used, 1..levels (default 10)" },
+        { "--level", "H", "with the paper's signature (--paper): h, the level used, 1..levels (default 10)" },
         { "--robust-level", "K",
-          "with the robust signature: its level k used, S_k+ + S_k-, 1..16 (default 4, cross-validated)" },
+          "with the robust signature (the default): its level k used, S_k+ + S_k-, 1..16 (default 4, "
+          "cross-validated)" },
         { "--rings", "NR", "ring radius of the variation and density, >= 0 (default 3)" },
         { "--density-sigma", "S", "sigma of the density kernel, >= 0; 0 = the signature's sigma (default 0)" },
         { "--exemplars", "minima|maxima", "where segments start (default minima)" },
@@ -431,7 +434,7 @@ int runSegment(int argc, char** argv)
   }
   vtkSmartPointer<vtkLabelSwopSegmentation> segmentation = lps::cli::segmentationFilter(args);
   lps::cli::checkSignatureOptions(args);
-  if (args.flag("--robust") && args.get("--level"))
+  if (args.get("--level") && args.flag("--robust"))
   {
     throw UsageError("--level picks a level of the paper's signature; with --robust give --robust-level");
   }
@@ -448,10 +451,15 @@ int runSegment(int argc, char** argv)
     return EXIT_FAILURE;
   }
   timer.stage("read");
-  if (args.get("--level") && !args.flag("--robust") && lps::cli::hasRobustSignature(mesh) && !args.get("--levels"))
+  // Which signature will be segmented is known before it is computed: the input's, unless an option asks for
+  // another (as withSignature decides), else the one asked for.
+  if (args.get("--level") && lps::cli::robustSignatureFor(mesh, args))
   {
-    throw UsageError("'" + args.positional[0] +
-      "' holds the robust signature, whose level --robust-level picks; --level picks a level of the paper's");
+    throw UsageError(lps::cli::hasRobustSignature(mesh) && !args.flag("--paper")
+        ? "'" + args.positional[0] +
+          "' holds the robust signature, whose level --robust-level picks; --level picks a level of the paper's"
+        : std::string("--level picks a level of the paper's signature: add --paper for it, or give --robust-level "
+                      "for the robust signature (the default)"));
   }
   // Levels above h do not enter the segmentation: computing 1..h only halves the default run's time.
   vtkSmartPointer<vtkPolyData> current =
@@ -725,6 +733,9 @@ int main(int argc, char** argv)
       std::cout << generalHelp();
       return EXIT_SUCCESS;
     }
+    // The robust signature where it wins every measured use; bestview and curve read levels of the paper's.
+    lps::cli::robustByDefault() = command == "signature" || command == "context" || command == "match" ||
+      command == "segment" || command == "batch";
     if (command == "signature")
     {
       return runSignature(argc, argv);

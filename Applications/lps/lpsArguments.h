@@ -330,6 +330,14 @@ inline const std::vector<OptionSpec> CommonOptionSpecs = {
 /// --timing, taken by the commands whose stages take long.
 inline const OptionSpec TimingOption = { "--timing", "", "print each stage's wall time on stderr" };
 
+/// Does this command compute the robust signature unless --paper is given? Set by each command before it parses:
+/// the commands whose measured uses the robust mode wins (Documentation/robustness.md, "Which mode, where").
+inline bool& robustByDefault()
+{
+  static bool robust = false;
+  return robust;
+}
+
 /// Is progress (and the closing 'wrote' line) shown on stderr? Off with --quiet and inside lps batch.
 inline bool& progressShown()
 {
@@ -340,7 +348,7 @@ inline bool& progressShown()
 /// --precision, taken by the commands that write meshes.
 inline const OptionSpec PrecisionOption = { "--precision", "single|double",
   "the signature arrays in the output (LPS, ContextLPS, HKS, WKS): single (Float32, half the file) or double "
-  "precision (default single)" };
+  "precision (default single; the robust ContextLPS is computed in single precision)" };
 
 /// Are the signature arrays written in single precision (--precision single, the default)?
 inline bool& singlePrecisionOutput()
@@ -374,8 +382,25 @@ inline const std::vector<OptionSpec> SignatureOptionSpecs = {
   { "--normalize", "none|edge|area", "divide S by the mean edge length or sqrt area (default none)" },
   { "--gaussian", "fixed|updated", "G built once, or rebuilt on each level's positions (default fixed)" },
   { "--laplacian", "updated|fixed", "cotangent weights of each level, or of the input only (default updated)" },
-  { "--robust", "", "robust to the triangulation: scales in surface units; overrides the above (default off)" },
+  { "--robust", "",
+    "the robust signature: scales in surface units, 16 levels (the default of signature, context, "
+    "match, segment and batch)" },
+  { "--paper", "", "the paper's signature, with the options above (the default of bestview and curve)" },
 };
+
+/// The pyramid options of the paper's mode, which the robust signature's fixed scales replace.
+inline const std::vector<const char*> PaperPyramidOptions = { "--levels", "--sigma-factor", "--sigma", "--normalize",
+  "--gaussian", "--laplacian" };
+
+/// Whether the signature asked for is the robust one: --robust or --paper, else the command's default.
+inline bool robustAsked(const Arguments& args)
+{
+  if (args.flag("--robust") && args.flag("--paper"))
+  {
+    throw UsageError("--robust and --paper ask for two different signatures: give one");
+  }
+  return args.flag("--robust") || (!args.flag("--paper") && robustByDefault());
+}
 
 inline std::vector<std::string> namesOf(const std::vector<OptionSpec>& specs)
 {
@@ -415,18 +440,23 @@ inline vtkSmartPointer<vtkLaplacianPyramidSignature> signatureFilter(const Argum
     { { "updated", vtkLaplacianPyramidSignature::LAPLACIAN_UPDATED },
       { "fixed", vtkLaplacianPyramidSignature::LAPLACIAN_FIXED } },
     vtkLaplacianPyramidSignature::LAPLACIAN_UPDATED));
-  filter->SetRobust(args.flag("--robust"));
+  filter->SetRobust(robustAsked(args));
   if (filter->GetRobust())
   {
     // The robust signature's scales are fixed in surface units: these options would be ignored.
-    for (const char* paperOnly :
-      { "--levels", "--sigma-factor", "--sigma", "--normalize", "--gaussian", "--laplacian" })
+    for (const char* paperOnly : PaperPyramidOptions)
     {
-      if (args.get(paperOnly))
+      if (!args.get(paperOnly))
+      {
+        continue;
+      }
+      if (args.flag("--robust"))
       {
         throw UsageError(std::string(paperOnly) + " sets the paper's pyramid, which --robust replaces (its 16 " +
           "scales are fixed in surface units): give one or the other");
       }
+      throw UsageError(std::string(paperOnly) + " sets the paper's pyramid: add --paper for it (this command " +
+        "computes the robust signature unless told, whose 16 scales are fixed in surface units)");
     }
   }
   if (filter->GetNumberOfLevels() < 1)

@@ -79,7 +79,8 @@ Steps (--steps, comma-separated; they run in this order; default signature,conte
 
 Options (the commands' own names and defaults; renamed where two steps share a name):
   signature   --levels 30  --sigma-factor 1.0  --sigma S  --normalize none|edge|area
-              --gaussian fixed|updated  --laplacian updated|fixed  --robust (signature and context)
+              --gaussian fixed|updated  --laplacian updated|fixed (these with --paper)
+              --robust (the default without the bestview step) | --paper (the default with it)
   context     --rings 10
   segment     -n N | --segments N (required with this step)  --segment-level 10 (segment's --level)
               --robust-level 4
@@ -206,13 +207,10 @@ struct Pipeline
     }
     // Always explicit: withContext keeps a ContextLPS the input already has unless --rings is given.
     this->contextOptions.options["--rings"] = std::to_string(args.integer("--rings", 10));
-    if (args.flag("--robust"))
+    if (robustAsked(args) && args.get("--segment-level"))
     {
-      this->contextOptions.options["--robust"] = "1";
-    }
-    if (args.flag("--robust") && args.get("--segment-level"))
-    {
-      throw UsageError("--segment-level picks a level of the paper's signature; with --robust give --robust-level");
+      throw UsageError("--segment-level picks a level of the paper's signature: add --paper for it, or give "
+                       "--robust-level for the robust signature (the default)");
     }
     // Every step's options are checked, chosen or not, so that a typo never waits for the step to be chosen.
     if (steps.segment && !args.get("-n") && !args.get("--segments"))
@@ -902,7 +900,7 @@ private:
 
 namespace
 {
-/// The signature options that take a value (all but the --robust flag).
+/// The signature options that take a value (all but the --robust and --paper flags).
 std::vector<std::string> valuedSignatureOptions()
 {
   std::vector<std::string> valued;
@@ -933,7 +931,7 @@ int runBatch(int argc, char** argv)
            "--boundary-smoothness", "--islands", "--function", "--view-level", "--views", "--size", "--view-angle",
            "--tolerance", "--visibility", "--up", "--viewpoints", "--threads", "--precision" },
       valuedSignatureOptions()),
-    { "--exhaustive", "--robust", "--quiet" });
+    { "--exhaustive", "--robust", "--paper", "--quiet" });
   if (args.positional.size() != 1 || !args.get("--output"))
   {
     throw UsageError("batch needs one input folder and -o OUTPUT_DIR");
@@ -949,7 +947,10 @@ int runBatch(int argc, char** argv)
   {
     throw UsageError("OUTPUT_DIR must differ from INPUT_DIR (the outputs are meshes too)");
   }
-  Pipeline pipeline(args, parseSteps(args.get("--steps").value_or("signature,context")));
+  const Steps steps = parseSteps(args.get("--steps").value_or("signature,context"));
+  // The best view reads one level of the paper's signature (as lps bestview): with that step, the paper's mode.
+  robustByDefault() = !steps.bestView;
+  Pipeline pipeline(args, steps);
   if (pipeline.steps.bestView)
   {
     requireDisplay("the bestview step");

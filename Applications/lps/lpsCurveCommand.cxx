@@ -218,8 +218,7 @@ int runCurve(int argc, char** argv)
   }
   if (const auto png = args.get("--png"))
   {
-    vtkDataArray* robust = mesh->GetFieldData()->GetArray("LPSRobust");
-    const bool robustLPS = arrayName == "LPS" && robust && robust->GetTuple1(0) != 0.0;
+    const bool robustLPS = arrayName == "LPS" && hasRobustSignature(mesh);
     const std::string name = std::filesystem::path(args.positional[0]).filename().string();
     if (!plotCurves(table, arrayName, name, robustLPS, width, height, *png))
     {

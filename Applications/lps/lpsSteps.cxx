@@ -245,6 +245,37 @@ bool hasRobustSignature(vtkPolyData* mesh)
     lps::adapters::fieldRecord(mesh->GetFieldData(), "LPSRobust").value_or(0.0) != 0.0;
 }
 
+namespace
+{
+/// The option that asks for another signature than the mesh's LPS ("" when none does, or it has none): a pyramid
+/// option, or --robust / --paper asking for the other mode. Without them the input's own LPS serves.
+std::string optionAskingAgain(vtkPolyData* mesh, const Arguments& args)
+{
+  if (!mesh->GetPointData()->GetArray("LPS"))
+  {
+    return "";
+  }
+  for (const char* option : PaperPyramidOptions)
+  {
+    if (args.get(option))
+    {
+      return option;
+    }
+  }
+  if ((args.flag("--robust") || args.flag("--paper")) && robustAsked(args) != hasRobustSignature(mesh))
+  {
+    return args.flag("--robust") ? "--robust" : "--paper";
+  }
+  return "";
+}
+} // namespace
+
+bool robustSignatureFor(vtkPolyData* mesh, const Arguments& args)
+{
+  return mesh->GetPointData()->GetArray("LPS") && optionAskingAgain(mesh, args).empty() ? hasRobustSignature(mesh)
+                                                                                        : robustAsked(args);
+}
+
 vtkSmartPointer<vtkPolyData> withSignature(
   vtkPolyData* mesh, const Arguments& args, const std::string& name, int levels)
 {
@@ -252,19 +283,7 @@ vtkSmartPointer<vtkPolyData> withSignature(
   if (mesh->GetPointData()->GetArray("LPS"))
   {
     // The input's LPS serves unless an option asks for another signature: then it is computed again, said.
-    std::string asked;
-    for (const std::string& option : SignatureOptions)
-    {
-      if (option != "--robust" && args.get(option))
-      {
-        asked = option;
-        break;
-      }
-    }
-    if (asked.empty() && args.flag("--robust") && !hasRobustSignature(mesh))
-    {
-      asked = "--robust";
-    }
+    const std::string asked = optionAskingAgain(mesh, args);
     if (asked.empty())
     {
       return mesh;
@@ -314,9 +333,9 @@ vtkSmartPointer<vtkPolyData> withContext(
   }
   auto context = vtkSmartPointer<vtkContextSignature>::New();
   context->SetNumberOfRings(args.integer("--rings", 10));
-  // The context follows the signature's mode: a robust LPS (given, or read from the input) gets the robust
+  // The context follows the signature's mode: a robust LPS (computed, or read from the input) gets the robust
   // context, whose array holds what the matcher compares for it.
-  context->SetRobust(args.flag("--robust") || hasRobustSignature(current));
+  context->SetRobust(hasRobustSignature(current));
   context->SetInputData(current);
   if (!updateToNonEmptyOutput(context, std::string("the context signature of '") + name + "'"))
   {

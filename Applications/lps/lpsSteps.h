@@ -19,7 +19,8 @@ namespace cli
 {
 
 /// The mesh with the point array LPS: the mesh itself when it has one and no signature option asks for another
-/// (one given, or --robust on a paper-mode LPS, computes it again with a note on stderr), else the signature
+/// (a pyramid option, or --robust / --paper asking for the other mode, computes it again with a note on stderr;
+/// without them the input's LPS serves, whichever mode made it), else the signature
 /// computed with the signature options (`levels` > 0 overrides --levels when that is not given). Warns first when the
 /// run would be very long or need more memory than the machine has (warnAboutSignatureCost). nullptr (message on stderr
 /// naming `name`) on failure.
@@ -39,6 +40,10 @@ std::string meshContents(vtkPolyData* mesh, const std::string& path);
 
 /// Is the mesh's LPS the robust signature (field data LPSRobust = 1)?
 bool hasRobustSignature(vtkPolyData* mesh);
+
+/// Will withSignature(mesh, args, ...) give the robust signature? Known before it is computed, so that options
+/// are checked before the work.
+bool robustSignatureFor(vtkPolyData* mesh, const Arguments& args);
 
 /// The mesh with its context signature (--rings, default 10): LPS computed first, with the signature options,
 /// when the mesh has none. nullptr (message on stderr naming `name`) on failure. With a timer, the signature and

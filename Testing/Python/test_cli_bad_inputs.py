@@ -81,14 +81,14 @@ with open(one_face_seg, "w") as f:
 
 # Each command on a mesh file, with options that keep a good run short.
 commands = {
-    "signature": lambda mesh: ["signature", mesh, "-o", out_vtp, "--levels", "3"],
-    "context": lambda mesh: ["context", mesh, "-o", out_vtp, "--levels", "3", "--rings", "1"],
-    "match": lambda mesh: ["match", mesh, "--point", "0", "-o", out_vtp, "--levels", "3", "--rings", "1"],
-    "segment": lambda mesh: ["segment", mesh, "-n", "2", "--levels", "3", "--level", "2", "-o", out_vtp],
+    "signature": lambda mesh: ["signature", mesh, "-o", out_vtp, "--paper", "--levels", "3"],
+    "context": lambda mesh: ["context", mesh, "-o", out_vtp, "--paper", "--levels", "3", "--rings", "1"],
+    "match": lambda mesh: ["match", mesh, "--point", "0", "-o", out_vtp, "--paper", "--levels", "3", "--rings", "1"],
+    "segment": lambda mesh: ["segment", mesh, "-n", "2", "--paper", "--levels", "3", "--level", "2", "-o", out_vtp],
     "hks": lambda mesh: ["hks", mesh, "-o", out_vtp, "--eigenpairs", "6", "--times", "4"],
     "wks": lambda mesh: ["wks", mesh, "-o", out_vtp, "--eigenpairs", "6", "--energies", "4"],
     "render": lambda mesh: ["render", mesh, "-o", out_png, "--size", "64x64"],
-    "bestview": lambda mesh: ["bestview", mesh, "-o", out_png, "--levels", "3", "--views", "12", "--size", "64"],
+    "bestview": lambda mesh: ["bestview", mesh, "-o", out_png, "--paper", "--levels", "3", "--views", "12", "--size", "64"],
     "evaluate-segmentation": lambda mesh: ["evaluate-segmentation", mesh, one_face_seg, one_face_seg],
 }
 
@@ -149,22 +149,22 @@ with open(three_vertices, "w") as f:
 expect_failure("hks / 3 vertices, 6 eigenpairs", commands["hks"](three_vertices))
 expect_failure("wks / 3 vertices, 6 eigenpairs", commands["wks"](three_vertices))
 expect_failure("segment / 3 vertices, 4 segments",
-               ["segment", three_vertices, "-n", "4", "--levels", "3", "--level", "2", "-o", out_vtp])
+               ["segment", three_vertices, "-n", "4", "--paper", "--levels", "3", "--level", "2", "-o", out_vtp])
 expect_failure("match / point 3 of 3 vertices",
-               ["match", three_vertices, "--point", "3", "-o", out_vtp, "--levels", "3", "--rings", "1"])
+               ["match", three_vertices, "--point", "3", "-o", out_vtp, "--paper", "--levels", "3", "--rings", "1"])
 
 # 3. Bad options on a good mesh: out of range (1) or not understood (2).
 sphere_vtp = os.path.join(temp, "sphere_lps.vtp")
-subprocess.run([lps, "signature", sphere, "-o", sphere_vtp, "--levels", "3"], check=True, capture_output=True)
+subprocess.run([lps, "signature", sphere, "-o", sphere_vtp, "--paper", "--levels", "3"], check=True, capture_output=True)
 options = [
-    ("signature --levels 0", ["signature", sphere, "-o", out_vtp, "--levels", "0"], 2),
-    ("signature --levels -2", ["signature", sphere, "-o", out_vtp, "--levels", "-2"], 2),
-    ("signature --levels abc", ["signature", sphere, "-o", out_vtp, "--levels", "abc"], 2),
+    ("signature --levels 0", ["signature", sphere, "-o", out_vtp, "--paper", "--levels", "0"], 2),
+    ("signature --levels -2", ["signature", sphere, "-o", out_vtp, "--paper", "--levels", "-2"], 2),
+    ("signature --levels abc", ["signature", sphere, "-o", out_vtp, "--paper", "--levels", "abc"], 2),
     ("signature --levels (no value)", ["signature", sphere, "-o", out_vtp, "--levels"], 2),
-    ("signature --sigma -1", ["signature", sphere, "-o", out_vtp, "--sigma", "-1"], None),
-    ("signature --sigma-factor 0", ["signature", sphere, "-o", out_vtp, "--sigma-factor", "0"], None),
-    ("signature --normalize sideways", ["signature", sphere, "-o", out_vtp, "--normalize", "sideways"], 2),
-    ("signature --png-level 9 of 3", ["signature", sphere, "-o", out_vtp, "--levels", "3", "--png", out_png,
+    ("signature --sigma -1", ["signature", sphere, "-o", out_vtp, "--paper", "--sigma", "-1"], None),
+    ("signature --sigma-factor 0", ["signature", sphere, "-o", out_vtp, "--paper", "--sigma-factor", "0"], None),
+    ("signature --normalize sideways", ["signature", sphere, "-o", out_vtp, "--paper", "--normalize", "sideways"], 2),
+    ("signature --png-level 9 of 3", ["signature", sphere, "-o", out_vtp, "--paper", "--levels", "3", "--png", out_png,
                                       "--png-level", "9"], 2),
     ("signature, no -o", ["signature", sphere], 2),
     ("signature --bogus", ["signature", sphere, "-o", out_vtp, "--bogus"], 2),

@@ -40,10 +40,12 @@ with open(os.path.join(inputs, "notes.txt"), "w") as f:
     f.write("not a mesh: not listed\n")
 ALL = sorted(GOOD + list(BAD))
 STEPS = ["--steps", "signature,context,segment", "-n", "2", "--levels", "16", "--rings", "6"]
+PAPER = ["--paper"]  # the mode of STEPS' --levels (the batch's default is the robust signature)
 
 
 def batch(out, *extra, env=None, expect=1):
-    result = subprocess.run([lps, "batch", inputs, "-o", out, *STEPS, *extra], capture_output=True, text=True,
+    mode = [] if "--robust" in extra else PAPER
+    result = subprocess.run([lps, "batch", inputs, "-o", out, *STEPS, *mode, *extra], capture_output=True, text=True,
                             env=env)
     assert result.returncode == expect, f"exit {result.returncode}, not {expect}:\n{result.stdout}{result.stderr}"
     return result
@@ -133,7 +135,7 @@ assert labels == list(cup["cell SegmentId"]) and set(labels) == {0, 1}
 # (2) Interrupted: SIGKILL while the cup's .vtp is being written (cube.vtp is complete by then), then resumed.
 B = os.path.join(root, "B")
 os.makedirs(B)
-run = subprocess.Popen([lps, "batch", inputs, "-o", B, *STEPS], stdout=subprocess.DEVNULL,
+run = subprocess.Popen([lps, "batch", inputs, "-o", B, *STEPS, *PAPER], stdout=subprocess.DEVNULL,
                        stderr=subprocess.DEVNULL)
 deadline = time.monotonic() + 60
 while not any(name.startswith(".psb_cup_21.vtp.tmp-") or name == "psb_cup_21.vtp" for name in os.listdir(B)):
@@ -204,7 +206,7 @@ mpi = "not installed"
 if shutil.which("mpiexec"):
     D = os.path.join(root, "D")
     result = subprocess.run(["mpiexec", "--allow-run-as-root", "--oversubscribe", "-n", "2",
-                             lps, "batch", inputs, "-o", D, *STEPS, "--threads", "1"],
+                             lps, "batch", inputs, "-o", D, *STEPS, *PAPER, "--threads", "1"],
                             capture_output=True, text=True, timeout=120)
     assert result.returncode != 0 and result.stdout.count("7 meshes in all") == 2, result  # a mesh failed
     assert statuses(D) == expected, statuses(D)
@@ -216,7 +218,7 @@ if shutil.which("mpiexec"):
     shutil.copy(os.path.join(data, "psb_cup_21.off"), os.path.join(uneven, "a.off"))  # rank 0
     open(os.path.join(uneven, "b.off"), "w").close()  # rank 1: empty
     result = subprocess.run(["mpiexec", "--allow-run-as-root", "--oversubscribe", "-n", "2", lps, "batch", uneven,
-                             "-o", U, "--steps", "signature", "--levels", "8", "--sigma-factor", "8", "--threads", "1"],
+                             "-o", U, "--steps", "signature", "--paper", "--levels", "8", "--sigma-factor", "8", "--threads", "1"],
                             capture_output=True, text=True, timeout=120)
     assert "1 ok, 0 skipped, 0 failed of 1 meshes (rank 0 of 2" in result.stdout, result
     with open(os.path.join(U, "summary.csv"), newline="") as f:
@@ -254,7 +256,7 @@ with open(os.path.join(data, "bob_small.ply"), "rb") as f:
 for name, content in (("good.ply", bob), ("cut.ply", bob[:3000]), ("notes.stl", b"not a mesh\n")):
     with open(os.path.join(checked, name), "wb") as f:
         f.write(content)
-result = subprocess.run([lps, "batch", checked, "-o", K, "--steps", "signature", "--levels", "4"],
+result = subprocess.run([lps, "batch", checked, "-o", K, "--steps", "signature", "--paper", "--levels", "4"],
                         capture_output=True, text=True, timeout=60)
 assert result.returncode == 1, result
 with open(os.path.join(K, "summary.csv"), newline="") as f:
@@ -284,7 +286,7 @@ crashing, Z = os.path.join(root, "in_crash"), os.path.join(root, "Z")
 os.makedirs(crashing)
 shutil.copy(os.path.join(data, "psb_cup_21.off"), os.path.join(crashing, "a.off"))  # seconds with σ = 8 mean edges
 shutil.copy(os.path.join(data, "cube.off"), os.path.join(crashing, "b.off"))
-run = subprocess.Popen([lps, "batch", crashing, "-o", Z, "--steps", "signature", "--levels", "8", "--sigma-factor",
+run = subprocess.Popen([lps, "batch", crashing, "-o", Z, "--steps", "signature", "--paper", "--levels", "8", "--sigma-factor",
                         "8", "--threads", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 deadline = time.monotonic() + 10
 while not children(run.pid):

@@ -16,7 +16,7 @@ bunny = os.path.join(data, "bunny_npm.off")
 points = [553, 1822, 401]
 
 signature = os.path.join(temp, "bunny_lps.vtp")
-run("signature", bunny, "-o", signature, "--precision", "double", "--quiet")
+run("signature", bunny, "--paper", "-o", signature, "--precision", "double", "--quiet")  # curve's default
 reader = vtkXMLPolyDataReader()
 reader.SetFileName(signature)
 reader.Update()

@@ -102,18 +102,18 @@ result = run("render", bunny, "-o", os.path.join(temp, "r.jpg"))
 check(result.returncode == 2 and ".png" in result.stderr, "render -o r.jpg: refused, naming .png", result)
 
 # 3. Repeated options are refused; --threads is 0 (one per core) or a count.
-result = run("signature", bunny, "-o", os.path.join(temp, "a.vtp"), "--levels", "3", "--levels", "4")
+result = run("signature", bunny, "-o", os.path.join(temp, "a.vtp"), "--paper", "--levels", "3", "--paper", "--levels", "4")
 check(result.returncode == 2 and "twice" in result.stderr, "a repeated option: refused", result)
 result = run("signature", bunny, "-o", os.path.join(temp, "a.vtp"), "-o", os.path.join(temp, "b.vtp"))
 check(result.returncode == 2 and "twice" in result.stderr, "-o given twice: refused", result)
 for threads, code in (("-1", 2), ("1025", 2), ("0", 0), ("1", 0)):
-    result = run("signature", sphere, "-o", os.path.join(temp, "th.vtp"), "--levels", "2", "--threads", threads)
+    result = run("signature", sphere, "-o", os.path.join(temp, "th.vtp"), "--paper", "--levels", "2", "--threads", threads)
     check(result.returncode == code, f"--threads {threads}: exit {code}", result)
 
 # 4. Every command says what it wrote, one line per file; --quiet silences it.
 sig = os.path.join(temp, "bunny.vtp")
 writers = [
-    ("signature", ["signature", bunny, "-o", sig, "--levels", "4"], [sig]),
+    ("signature", ["signature", bunny, "-o", sig, "--paper", "--levels", "4"], [sig]),
     ("context", ["context", sig, "-o", os.path.join(temp, "c.vtp"), "--rings", "2"], [os.path.join(temp, "c.vtp")]),
     ("hks", ["hks", sphere, "-o", os.path.join(temp, "h.vtp"), "--eigenpairs", "8", "--times", "4"],
      [os.path.join(temp, "h.vtp")]),
@@ -132,12 +132,12 @@ for what, args, outputs in writers:
         check(len(lines) == 1 and os.path.exists(path), f"{what}: one 'lps: wrote {path}' line", result)
     quiet = run(*args, "--quiet")
     check(quiet.returncode == 0 and "lps: wrote" not in quiet.stderr, f"{what} --quiet: no 'wrote' line", quiet)
-result = run("signature", bunny, "-o", os.path.join(temp, "g.ply"), "--levels", "2")
+result = run("signature", bunny, "-o", os.path.join(temp, "g.ply"), "--paper", "--levels", "2")
 check(result.returncode == 0 and "geometry only" in result.stderr, "signature -o .ply: says the arrays are dropped",
       result)
 with open(os.path.join(temp, "g.ply"), "rb") as f:
     check(f.read(3) == b"ply", "signature -o .ply writes a PLY file")
-result = run("signature", bunny, "-o", os.path.join(temp, "g.vtk"), "--levels", "2")
+result = run("signature", bunny, "-o", os.path.join(temp, "g.vtk"), "--paper", "--levels", "2")
 with open(os.path.join(temp, "g.vtk"), "rb") as f:
     check(result.returncode == 0 and f.read(22) == b"# vtk DataFile Version", "signature -o .vtk writes legacy VTK")
 
@@ -153,15 +153,15 @@ check(result.returncode == 1 and "broken.ply: failed" in result.stderr and "sphe
 
 # 5. Long work shows progress on stderr (plain lines when stderr is not a terminal) and warns first.
 # LPS_PROGRESS_DELAY=0: progress from the start, so that the check does not depend on how fast this machine is.
-result = run("signature", bunny, "-o", os.path.join(temp, "long.vtp"), "--levels", "2500",
+result = run("signature", bunny, "-o", os.path.join(temp, "long.vtp"), "--paper", "--levels", "2500",
              env=dict(os.environ, LPS_PROGRESS_DELAY="0"))
 progress = [line for line in result.stderr.splitlines() if line.startswith("lps: signature ") and "%" in line]
 check(result.returncode == 0 and len(progress) >= 2, "2,500 levels: progress lines on stderr", result)
 check(any(line.startswith("lps: warning: 2500 levels") and "about" in line for line in result.stderr.splitlines()),
       "2,500 levels: a warning with the estimate before the work", result)
-quiet = run("signature", bunny, "-o", os.path.join(temp, "long.vtp"), "--levels", "2500", "--quiet")
+quiet = run("signature", bunny, "-o", os.path.join(temp, "long.vtp"), "--paper", "--levels", "2500", "--quiet")
 check(quiet.returncode == 0 and "%" not in quiet.stderr, "--quiet: no progress lines", quiet)
-short = run("signature", sphere, "-o", os.path.join(temp, "short.vtp"), "--levels", "3")
+short = run("signature", sphere, "-o", os.path.join(temp, "short.vtp"), "--paper", "--levels", "3")
 check("%" not in short.stderr, "a short run shows no progress", short)
 
 # 6. Pictures frame the whole mesh in the part of the image the scalar bar leaves free, and fill it; the bar's
@@ -181,7 +181,7 @@ def mesh_pixels(png):
 if os.environ.get("DISPLAY"):
     for name in ("wolf0.off", "bunny_npm.off", "teapot_npm.off"):
         png = os.path.join(temp, name + ".png")
-        result = run("signature", os.path.join(data, name), "-o", os.path.join(temp, name + ".vtp"), "--levels", "3",
+        result = run("signature", os.path.join(data, name), "-o", os.path.join(temp, name + ".vtp"), "--paper", "--levels", "3",
                      "--png", png, "--quiet")
         check(result.returncode == 0, f"signature --png of {name}", result)
         drawn, width, height = mesh_pixels(png)

@@ -33,7 +33,7 @@ no_display = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
 
 # Checked before the work: a bad value of an option the signature or the context would read late.
 usage_error("context", bunny, "-o", out, "--rings", "foo", "--timing", says=("--rings",))
-usage_error("context", bunny, "-o", out, "--levels", "0", says=("--levels",))
+usage_error("context", bunny, "-o", out, "--paper", "--levels", "0", says=("--levels",))
 usage_error("match", bunny, "--point", "100", "-o", out, "-k", "x", says=("-k",))
 usage_error("match", bunny, "--point", "100", "-o", out, "--merge-factor", "-1", says=("--merge-factor",))
 usage_error("match", bunny, "--point", "100", "-o", out, "--exclude-radius", "foo", says=("--exclude-radius",))

@@ -34,10 +34,11 @@ def candidate_ids(table):
 
 
 single, double = os.path.join(temp, "context_single.vtp"), os.path.join(temp, "context_double.vtp")
-result = run("context", bunny, "-o", single)
+# The paper's mode, whose arrays are computed in double precision (the robust ContextLPS is single either way).
+result = run("context", bunny, "--paper", "-o", single)
 assert abs(wrote_size(result.stderr, single) - os.path.getsize(single)) <= 0.02 * os.path.getsize(single), result.stderr
 assert "single precision" in result.stderr, result.stderr
-run("context", bunny, "-o", double, "--precision", "double", "--quiet")
+run("context", bunny, "--paper", "-o", double, "--precision", "double", "--quiet")
 for name in ("LPS", "ContextLPS"):
     assert read(single).GetPointData().GetArray(name).GetDataTypeAsString() == "float", name
     assert read(double).GetPointData().GetArray(name).GetDataTypeAsString() == "double", name
@@ -65,7 +66,7 @@ for point in (0, 1000, 2000, 3000):
 
 # .vtk and the spectral signatures too; --precision is checked.
 legacy = os.path.join(temp, "signature.vtk")
-run("signature", bunny, "--levels", "5", "-o", legacy, "--quiet")
+run("signature", bunny, "--paper", "--levels", "5", "-o", legacy, "--quiet")
 assert read(legacy).GetPointData().GetArray("LPS").GetDataTypeAsString() == "float"
 hks = os.path.join(temp, "hks.vtp")
 run("hks", bunny, "--eigenpairs", "20", "--times", "8", "-o", hks, "--quiet")

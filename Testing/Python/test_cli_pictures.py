@@ -40,7 +40,7 @@ def mesh_columns(pixels, width_fraction=1.0):
 # the lighting keeps) and no pixel of the continuous map's yellow end.
 segments = os.path.join(temp, "wolf_segments.vtp")
 segment_png = os.path.join(temp, "wolf_segments.png")
-run("segment", os.path.join(data, "wolf0.off"), "-n", "4", "-o", segments, "--png", segment_png, "--quiet")
+run("segment", os.path.join(data, "wolf0.off"), "--paper", "-n", "4", "-o", segments, "--png", segment_png, "--quiet")
 render_png = os.path.join(temp, "wolf_segment_ids.png")
 run("render", segments, "--array", "SegmentId", "-o", render_png, "--quiet")
 pixels = image(render_png)
@@ -65,7 +65,7 @@ assert first > 0 and last < width - 1 and top > 0 and bottom < height - 1, (firs
 
 # A tall, narrow picture keeps the bar's strip wide enough for its title (180 pixels of 400).
 signature = os.path.join(temp, "wolf_lps.vtp")
-run("signature", os.path.join(data, "wolf0.off"), "--levels", "3", "-o", signature, "--quiet")
+run("signature", os.path.join(data, "wolf0.off"), "--paper", "--levels", "3", "-o", signature, "--quiet")
 tall = os.path.join(temp, "wolf_tall.png")
 run("render", signature, "-o", tall, "--size", "400x800", "--quiet")
 pixels = image(tall)

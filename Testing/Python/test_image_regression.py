@@ -26,7 +26,7 @@ def main():
     image = os.path.join(temp, "bunny_lps_level5.png")
     baseline = os.path.join(os.environ["LPS_TEST_BASELINE"], "bunny_lps_level5.png")
     subprocess.run([os.environ["LPS_BINARY"], "signature", os.path.join(os.environ["LPS_TEST_DATA"], "bunny_npm.off"),
-                    "-o", vtp, "--png", image, "--png-level", "5"], check=True, timeout=120)
+                    "--paper", "-o", vtp, "--png", image, "--png-level", "5"], check=True, timeout=120)
     if not os.path.exists(baseline):
         print(f"no baseline {baseline}; the new image is {image}")
         return 1

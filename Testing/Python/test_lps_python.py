@@ -171,7 +171,7 @@ class CommandLine(unittest.TestCase):
 
     def test_vtp_round_trip_matches_the_filter(self):
         out = os.path.join(self.tmp.name, "bunny.vtp")
-        r = self.run_lps("signature", os.path.join(DATA, "bunny_npm.off"), "-o", out, "--levels", "12", "--delta",
+        r = self.run_lps("signature", os.path.join(DATA, "bunny_npm.off"), "-o", out, "--paper", "--levels", "12", "--delta",
                          "--precision", "double")
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(out, "rb") as f:
@@ -198,7 +198,7 @@ class CommandLine(unittest.TestCase):
         self.assertEqual(mesh.GetPointData().GetArray("LPSDelta").GetNumberOfComponents(), 36)
         # By default the signature arrays are single precision: the in-memory values rounded to float32.
         single = os.path.join(self.tmp.name, "bunny_single.vtp")
-        r = self.run_lps("signature", os.path.join(DATA, "bunny_npm.off"), "-o", single, "--levels", "12")
+        r = self.run_lps("signature", os.path.join(DATA, "bunny_npm.off"), "-o", single, "--paper", "--levels", "12")
         self.assertEqual(r.returncode, 0, r.stderr)
         reader.SetFileName(single)
         reader.Update()
@@ -245,7 +245,7 @@ class CommandLine(unittest.TestCase):
         writer.SetInputData(mesh)
         writer.Write()
         out = os.path.join(self.tmp.name, "kinds_lps.vtp")
-        r = self.run_lps("signature", source, "-o", out, "--levels", "2")
+        r = self.run_lps("signature", source, "-o", out, "--paper", "--levels", "2")
         self.assertEqual(r.returncode, 0, r.stderr)
         reader = vtkXMLPolyDataReader()
         reader.SetFileName(out)
@@ -281,7 +281,7 @@ class CommandLine(unittest.TestCase):
             inputs[extension] = path
         for extension, path in inputs.items():
             out = os.path.join(self.tmp.name, extension + ".vtp")
-            r = self.run_lps("signature", path, "-o", out, "--levels", "3")
+            r = self.run_lps("signature", path, "-o", out, "--paper", "--levels", "3")
             self.assertEqual(r.returncode, 0, extension + ": " + r.stderr)
             vtp = vtkXMLPolyDataReader()
             vtp.SetFileName(out)
@@ -300,9 +300,9 @@ class CommandLine(unittest.TestCase):
             (["signature", "/nonexistent.off", "-o", out], "does not exist"),
             (["signature", truncated, "-o", out], "truncated"),
             (["signature", self.tmp.name, "-o", out], "is a directory"),
-            (["signature", sphere, "-o", out, "--levels", "0"], "--levels expects at least 1"),
-            (["signature", sphere, "-o", out, "--levels", "abc"], "expects a number"),
-            (["signature", sphere, "-o", out, "--normalize", "huge"], "none|edge|area"),
+            (["signature", sphere, "-o", out, "--paper", "--levels", "0"], "--levels expects at least 1"),
+            (["signature", sphere, "-o", out, "--paper", "--levels", "abc"], "expects a number"),
+            (["signature", sphere, "-o", out, "--paper", "--normalize", "huge"], "none|edge|area"),
             (["signature", sphere, "-o", out, "--bogus"], "unknown option"),
             (["signature", sphere], "needs one input mesh and -o"),
             (["signature", os.path.join(DATA, "SOURCES.md"), "-o", out], "unknown mesh format"),
@@ -317,7 +317,7 @@ class CommandLine(unittest.TestCase):
 
     def test_context_and_match_commands(self):
         out = os.path.join(self.tmp.name, "context.vtp")
-        r = self.run_lps("context", os.path.join(DATA, "sphere.off"), "-o", out, "--rings", "4", "--levels", "6")
+        r = self.run_lps("context", os.path.join(DATA, "sphere.off"), "-o", out, "--rings", "4", "--paper", "--levels", "6")
         self.assertEqual(r.returncode, 0, r.stderr)
         reader = vtkXMLPolyDataReader()
         reader.SetFileName(out)

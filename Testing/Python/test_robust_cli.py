@@ -1,6 +1,7 @@
-"""--robust on the command line: lps signature and lps context write the robust arrays under their usual names with
-the mode in field data, the robust context does not change when the mesh is scaled (its scales are in surface
-units) while the default's does, and match and segment run on it; bad input still exits non-zero."""
+"""The robust mode on the command line (the default of signature, context, match and segment; --paper the paper's):
+lps signature and lps context write the robust arrays under their usual names with the mode in field data, the
+robust context does not change when the mesh is scaled (its scales are in surface units) while the paper's does,
+and match and segment run on it; bad input still exits non-zero."""
 import os
 import subprocess
 
@@ -24,8 +25,13 @@ assert mesh.GetPointData().GetArray("LPS").GetNumberOfComponents() == 32
 assert field_value(mesh, "LPSRobust") == 1.0
 default = os.path.join(temp, "default_signature.vtp")
 run("signature", bunny, "-o", default, "--quiet")
-assert read_vtp(default).GetPointData().GetArray("LPS").GetNumberOfComponents() == 30
-assert field_value(read_vtp(default), "LPSRobust") in (None, 0.0)
+assert read_vtp(default).GetPointData().GetArray("LPS").GetNumberOfComponents() == 32  # the default: robust
+assert field_value(read_vtp(default), "LPSRobust") == 1.0
+paper = os.path.join(temp, "paper_signature.vtp")
+run("signature", bunny, "--paper", "-o", paper, "--quiet")
+assert read_vtp(paper).GetPointData().GetArray("LPS").GetNumberOfComponents() == 30
+assert field_value(read_vtp(paper), "LPSRobust") in (None, 0.0)
+run("signature", bunny, "--paper", "--robust", "-o", paper, expect="fail")
 
 # The robust context (8 heat scales + the signature itself: 32 x 9 values), and its scale invariance.
 with open(bunny) as off:
@@ -38,10 +44,10 @@ with open(scaled_off, "w") as out:
         out.write(" ".join(repr(10.0 * float(x)) for x in line.split()) + "\n")
     out.write("\n".join(lines[2 + vertices:]))
 contexts = {}
-for mode in ("robust", "default"):
+for mode in ("robust", "paper"):
     for name, path in (("x1", bunny), ("x10", scaled_off)):
         out = os.path.join(temp, f"context_{mode}_{name}.vtp")
-        run("context", path, "-o", out, "--quiet", *(["--robust"] if mode == "robust" else []))
+        run("context", path, "-o", out, "--quiet", *(["--robust"] if mode == "robust" else ["--paper"]))
         contexts[mode, name] = vtk_to_numpy(read_vtp(out).GetPointData().GetArray("ContextLPS"))
 assert contexts["robust", "x1"].shape == (1839, 34 * 11), contexts["robust", "x1"].shape  # 32 values and 2 of handedness
 assert field_value(read_vtp(os.path.join(temp, "context_robust_x1.vtp")), "ContextRobust") == 1.0
@@ -53,10 +59,10 @@ def relative(a, b):
 
 
 robust_change = relative(contexts["robust", "x10"], contexts["robust", "x1"])
-default_change = relative(contexts["default", "x10"], contexts["default", "x1"])
-print(f"scaling the bunny by 10 changes the robust context by {robust_change:.1e}, the default by {default_change:.2f}")
+paper_change = relative(contexts["paper", "x10"], contexts["paper", "x1"])
+print(f"scaling the bunny by 10 changes the robust context by {robust_change:.1e}, the paper's by {paper_change:.2f}")
 assert robust_change < 1e-6, robust_change
-assert default_change > 1.0, default_change
+assert paper_change > 1.0, paper_change
 
 # Consumers of the signature run on the robust one.
 matched = run("match", bunny, "--point", "100", "--robust", "-o", os.path.join(temp, "robust_match.vtp"),
@@ -68,6 +74,23 @@ assert f"robust_candidates.csv ({size} bytes;" in matched.stderr, (size, matched
 cup = os.path.join(data, "psb_cup_21.off")
 out = run("segment", cup, "-n", "2", "--robust", "-o", os.path.join(temp, "robust_cup.vtp"), "--quiet").stdout
 assert "segments 2 " in out, out
+
+# The default of context, segment and batch is the robust signature too; curve's is the paper's.
+context_default = os.path.join(temp, "context_default.vtp")
+run("context", bunny, "-o", context_default, "--quiet")
+assert field_value(read_vtp(context_default), "ContextRobust") == 1.0
+assert read_vtp(context_default).GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 374
+segmented = os.path.join(temp, "cup_default.vtp")
+run("segment", cup, "-n", "2", "-o", segmented, "--quiet")
+assert field_value(read_vtp(segmented), "LPSRobust") == 1.0
+folder, results = os.path.join(temp, "batch_in"), os.path.join(temp, "batch_out")
+os.makedirs(folder, exist_ok=True)
+with open(bunny) as src, open(os.path.join(folder, "bunny.off"), "w") as dst:
+    dst.write(src.read())
+run("batch", folder, "-o", results, "--steps", "signature", "--quiet")
+assert read_vtp(os.path.join(results, "bunny.vtp")).GetPointData().GetArray("LPS").GetNumberOfComponents() == 32
+curves = run("curve", bunny, "--point", "100").stdout.strip().split("\n")
+assert len(curves) == 31, len(curves)  # the header and the paper's 30 levels
 
 # Bad input stays an error in the robust mode.
 empty = os.path.join(temp, "no_triangles.off")

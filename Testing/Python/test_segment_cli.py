@@ -62,7 +62,7 @@ with open(os.path.join(temp, "points_only.off"), "w") as f:
     f.write("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
 run("segment", os.path.join(temp, "points_only.off"), "-n", "2", "-o", vtp, expect="fail")
 run("segment", cup, "-n", "0", "-o", vtp, expect="fail")
-run("segment", cup, "-n", "2", "--level", "31", "--levels", "30", "-o", vtp, expect="fail")
+run("segment", cup, "-n", "2", "--level", "31", "--paper", "--levels", "30", "-o", vtp, expect="fail")
 run("segment", cup, "-n", "2", "--level", "0", "-o", vtp, expect="fail")
 run("segment", cup, "-n", "2", "--exemplars", "sideways", "-o", vtp, expect=2)
 run("segment", cup, "-o", vtp, expect=2)  # no -n

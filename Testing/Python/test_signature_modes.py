@@ -1,6 +1,7 @@
 """No option ignored without a word, and the mode of every array known: an option that asks for another signature
-recomputes the input's LPS (with a note), --robust refuses the paper's pyramid options, the context follows the
-mode recorded in the field data, and the filters refuse to mix the robust and the paper's arrays."""
+recomputes the input's LPS (with a note), the robust mode (the default, or --robust) refuses the paper's pyramid
+options without --paper, the context follows the mode recorded in the field data, and the filters refuse to mix the
+robust and the paper's arrays."""
 import os
 import subprocess
 
@@ -17,10 +18,10 @@ bunny = os.path.join(data, "bunny_npm.off")
 
 
 paper = os.path.join(temp, "bunny_lps.vtp")
-run("signature", bunny, "-o", paper, "--quiet")
+run("signature", bunny, "--paper", "-o", paper, "--quiet")
 # (1) --levels on an input with a 30-level LPS: computed again with 10 levels, said on stderr.
 ten = os.path.join(temp, "context_10.vtp")
-result = run("context", paper, "--levels", "10", "-o", ten)
+result = run("context", paper, "--paper", "--levels", "10", "-o", ten)
 assert "computed again, as --levels asks" in result.stderr, result.stderr
 assert read_vtp(ten).GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 10 * 11
 # ... and without such an option the input's LPS serves as it is.
@@ -29,14 +30,17 @@ result = run("context", paper, "-o", kept)
 assert "computed again" not in result.stderr and \
     read_vtp(kept).GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 30 * 11
 # segment --sigma-factor on an input with LPS: the signature is recomputed with it.
-result = run("segment", paper, "-n", "3", "--sigma-factor", "2", "-o", os.path.join(temp, "segments.vtp"))
+result = run("segment", paper, "--paper", "-n", "3", "--sigma-factor", "2", "-o", os.path.join(temp, "segments.vtp"))
 assert "computed again, as --sigma-factor asks" in result.stderr, result.stderr
 assert abs(field_value(read_vtp(os.path.join(temp, "segments.vtp")), "LPSSigma") - 2 * field_value(read_vtp(paper), "LPSSigma")) < 1e-9
 
-# (2) --robust with an option of the paper's pyramid: refused, naming the option.
+# (2) --robust with an option of the paper's pyramid: refused, naming the option; without a mode (the robust
+# default) refused too, naming --paper.
 for option, value in (("--levels", "5"), ("--sigma-factor", "2"), ("--normalize", "area")):
     bad = run("signature", bunny, "--robust", option, value, "-o", os.path.join(temp, "never.vtp"), expect=2)
     assert option in bad.stderr and "--robust" in bad.stderr, bad.stderr
+    bad = run("signature", bunny, option, value, "-o", os.path.join(temp, "never.vtp"), expect=2)
+    assert option in bad.stderr and "--paper" in bad.stderr, bad.stderr
 assert not os.path.exists(os.path.join(temp, "never.vtp"))
 
 # (3) A robust LPS read from a file: the context follows its mode (the robust context, 34 x 11 values).
@@ -46,9 +50,12 @@ followed = os.path.join(temp, "context_of_robust.vtp")
 run("context", robust, "-o", followed, "--quiet")
 mesh = read_vtp(followed)
 assert field_value(mesh, "ContextRobust") == 1.0 and mesh.GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 374
-# --robust on a paper-mode LPS: computed again in the robust mode.
+# --robust on a paper-mode LPS: computed again in the robust mode; --paper on a robust one: in the paper's.
 result = run("context", paper, "--robust", "-o", os.path.join(temp, "robust_again.vtp"))
 assert "computed again, as --robust asks" in result.stderr, result.stderr
+result = run("context", robust, "--paper", "-o", os.path.join(temp, "paper_again.vtp"))
+assert "computed again, as --paper asks" in result.stderr, result.stderr
+assert read_vtp(os.path.join(temp, "paper_again.vtp")).GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 330
 
 
 # (4) The filters check the recorded mode.
@@ -122,8 +129,24 @@ bad.SetRobustLevel(17)
 assert errors_of(bad)
 run("segment", robust, "-n", "3", "--robust-level", "17", "-o", os.path.join(temp, "never.vtp"), expect=2)
 # --level with the robust signature would be ignored: refused, naming --robust-level.
-for command in (["segment", bunny, "--robust"], ["segment", robust]):
+for command in (["segment", bunny, "--robust"], ["segment", bunny], ["segment", robust]):
     refused = run(*command, "-n", "3", "--level", "5", "-o", os.path.join(temp, "never.vtp"), expect=2)
     assert "--robust-level" in refused.stderr, refused.stderr
 assert not os.path.exists(os.path.join(temp, "never.vtp"))
+# (6) The best view of a robust LPS reads level k as |h_k| = S_k+ + S_k- too (its ViewFunction array).
+import numpy as np  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+
+selector = lps.vtkBestViewSelector()
+selector.SetInputData(robust_mesh)
+selector.SetLevel(k)
+selector.SetVisibility(lps.vtkBestViewSelector.VISIBILITY_RAY_CAST)
+selector.SetNumberOfCandidateViews(6)
+selector.SetNumberOfSeedViews(0)
+selector.Update()
+lps_values = vtk_to_numpy(values)
+view_function = vtk_to_numpy(selector.GetOutput().GetPointData().GetArray("ViewFunction"))
+assert np.allclose(view_function, lps_values[:, 2 * (k - 1)] + lps_values[:, 2 * (k - 1) + 1]), "not S_k+ + S_k-"
+selector.SetLevel(17)
+assert errors_of(selector)  # 16 levels, not 32 components
 print("signature modes ok")

@@ -77,7 +77,7 @@ for layout, configure in layouts.items():
     out, errors = read_with(vtkXMLPolyDataReader(), path)
     if errors or out.GetNumberOfPoints() != mesh.GetNumberOfPoints():
         plain_failed.append(layout)
-    run("signature", path, "--levels", "3", "-o", os.path.join(temp, f"sphere_{layout}_lps.vtp"), "--quiet")
+    run("signature", path, "--paper", "--levels", "3", "-o", os.path.join(temp, f"sphere_{layout}_lps.vtp"), "--quiet")
 print("plain vtkXMLPolyDataReader fails on:", ", ".join(plain_failed) or "none")
 # Where plain VTK fails, it is the appended layouts only, and the project's reader is the one that turns the
 # deferral off (on an expat without it, plain VTK fails on nothing).
@@ -93,9 +93,9 @@ def output(name):
     return written[name]
 
 
-run("signature", bunny, "-o", output("signature"), "--quiet")
+run("signature", bunny, "--paper", "-o", output("signature"), "--quiet")
 run("signature", bunny, "--robust", "-o", output("signature_robust"), "--quiet")
-run("context", bunny, "-o", output("context"), "--quiet")
+run("context", bunny, "--paper", "-o", output("context"), "--quiet")
 run("context", bunny, "--robust", "-o", output("context_robust"), "--quiet")
 run("match", bunny, "--point", "100", "-o", output("match"), "--quiet")
 run("segment", bunny, "-n", "4", "-o", output("segment"), "--quiet")
@@ -114,7 +114,7 @@ legacy = vtkPolyDataWriter()
 legacy.SetInputData(with_strings)
 legacy.SetFileName(strings_in)
 legacy.Write()
-run("signature", strings_in, "--levels", "3", "-o", output("vtk_writer"), "--quiet")
+run("signature", strings_in, "--paper", "--levels", "3", "-o", output("vtk_writer"), "--quiet")
 batch = os.path.join(temp, "batch")
 os.makedirs(os.path.join(batch, "in"), exist_ok=True)
 with open(bunny) as source, open(os.path.join(batch, "in", "bunny.off"), "w") as copy:
