@@ -9,10 +9,11 @@ data="$(cd "$(dirname "$0")/.." && pwd)/Testing/Data"
 mkdir -p "$out"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$lps" signature "$data/bunny_npm.off" -o "$work/bunny_lps.vtp" --quiet
+# The paper's 3DLPS, whose levels the README's captions name (the command line's default is the robust signature).
+"$lps" signature "$data/bunny_npm.off" --paper -o "$work/bunny_lps.vtp" --quiet
 "$lps" render "$work/bunny_lps.vtp" --level 1 -o "$out/bunny_lps_level1.png" --quiet
 "$lps" render "$work/bunny_lps.vtp" --level 20 -o "$out/bunny_lps_level20.png" --quiet
-"$lps" segment "$data/bunny_npm.off" -n 6 -o "$work/bunny_segments.vtp" --png "$out/bunny_segments.png" --quiet \
+"$lps" segment "$data/bunny_npm.off" --paper -n 6 -o "$work/bunny_segments.vtp" --png "$out/bunny_segments.png" --quiet \
   > /dev/null
 "$lps" bestview "$work/bunny_lps.vtp" --function level --level 1 -o "$out/bunny_bestview_level1.png" --quiet \
   > /dev/null
