@@ -159,10 +159,11 @@ const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
 
 const CommandSpec RenderCommand = { "render", "IN -o OUT.png [options]",
   "A picture of a point array's colour map (offscreen; needs an X display: xvfb-run -a).",
-  lps::cli::with({ { "--output", "OUT.png", "the picture (required, .png)" },
-                   { "--array", "NAME", "the point array shown (default LPS)" },
-                   { "--level", "K", "its component, 1..components (default 1)" },
-                   { "--size", "WxH", "picture size in pixels, 16..8192 each (default 800x600)" }, PictureOptions[1] },
+  lps::cli::with(
+    { { "--output", "OUT.png", "the picture (required, .png)" },
+      { "--array", "NAME", "the point array shown (default LPS)" },
+      { "--level", "K", "its component, 1..components; of a robust LPS its level k, S_k+ + S_k-, 1..16 (default 1)" },
+      { "--size", "WxH", "picture size in pixels, 16..8192 each (default 800x600)" }, PictureOptions[1] },
     CommonOptionSpecs),
   "The mesh is framed whole, seen along -Z with +Y up; the scalar bar has a strip of its own. A label array\n"
   "(SegmentId, or any one-component integer array) is drawn by category, its values listed as the legend.\n" };
@@ -283,7 +284,8 @@ int runSignature(int argc, char** argv)
   vtkSmartPointer<vtkLaplacianPyramidSignature> filter = signatureFilter(args);
   filter->SetOutputDeltaCoordinates(args.flag("--delta"));
   const int pngLevel = args.integer("--png-level", 1);
-  const int levels = filter->GetRobust() ? filter->GetRobustNumberOfLevels() * 2 : filter->GetNumberOfLevels();
+  // The robust signature's picture shows level k as S_k+ + S_k- (renderColorMap): its levels, not its components.
+  const int levels = filter->GetRobust() ? filter->GetRobustNumberOfLevels() : filter->GetNumberOfLevels();
   if ((args.get("--png") || args.get("--png-level")) && (pngLevel < 1 || pngLevel > levels))
   {
     throw UsageError("--png-level must be in 1.." + std::to_string(levels));
@@ -667,8 +669,10 @@ int runRender(int argc, char** argv)
   }
   vtkDataArray* shown = mesh->GetPointData()->GetArray(render.arrayName.c_str());
   const bool oneComponent = shown && shown->GetNumberOfComponents() == 1;
+  const bool robustLevel = render.arrayName == "LPS" && lps::cli::hasRobustSignature(mesh);
   reportWritten(outputPath,
-    render.arrayName + (oneComponent ? "" : " component " + std::to_string(render.component + 1)) + ", " +
+    render.arrayName +
+      (oneComponent ? "" : (robustLevel ? " level " : " component ") + std::to_string(render.component + 1)) + ", " +
       std::to_string(render.width) + "x" + std::to_string(render.height));
   return EXIT_SUCCESS;
 }

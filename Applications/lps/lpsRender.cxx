@@ -1,6 +1,7 @@
 #include "lpsRender.h"
 
 #include "lpsArguments.h"
+#include "lpsSteps.h"
 
 #include "CategoricalPalette.h"
 
@@ -10,8 +11,10 @@
 #include <vtkCellData.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkLookupTable.h>
 #include <vtkMath.h>
+#include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -150,6 +153,29 @@ bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::
   {
     std::cerr << "lps: error: the mesh has no point array '" << options.arrayName << "'\n";
     return false;
+  }
+  // The robust LPS (field data LPSRobust) holds S_k⁺, S_k⁻ per level: level k is drawn as their sum, |h_k|, as the
+  // segmentation and the best view read it.
+  vtkNew<vtkPolyData> withMagnitudes;
+  if (options.arrayName == "LPS" && hasRobustSignature(mesh) && array->GetNumberOfComponents() % 2 == 0)
+  {
+    const int levels = array->GetNumberOfComponents() / 2;
+    vtkNew<vtkDoubleArray> magnitudes;
+    magnitudes->SetName("LPS");
+    magnitudes->SetNumberOfComponents(levels);
+    magnitudes->SetNumberOfTuples(array->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+      for (int k = 0; k < levels; ++k)
+      {
+        magnitudes->SetTypedComponent(i, k, array->GetComponent(i, 2 * k) + array->GetComponent(i, 2 * k + 1));
+      }
+    }
+    withMagnitudes->ShallowCopy(mesh);
+    withMagnitudes->GetPointData()->RemoveArray("LPS");
+    withMagnitudes->GetPointData()->AddArray(magnitudes);
+    mesh = withMagnitudes;
+    array = magnitudes;
   }
   if (options.component < 0 || options.component >= array->GetNumberOfComponents())
   {

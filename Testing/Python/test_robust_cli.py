@@ -33,6 +33,11 @@ assert read_vtp(paper).GetPointData().GetArray("LPS").GetNumberOfComponents() ==
 assert field_value(read_vtp(paper), "LPSRobust") in (None, 0.0)
 run("signature", bunny, "--paper", "--robust", "-o", paper, expect="fail")
 
+# Its picture shows level k as S_k+ + S_k- (16 levels, not 32 components): level 17 is refused before any work.
+refused = run("signature", bunny, "-o", os.path.join(temp, "never.vtp"), "--png", os.path.join(temp, "n.png"),
+              "--png-level", "17", expect=2)
+assert "1..16" in refused.stderr, refused.stderr
+
 # The robust context (8 heat scales + the signature itself: 32 x 9 values), and its scale invariance.
 with open(bunny) as off:
     lines = [line for line in off.read().split("\n")]
