@@ -13,6 +13,7 @@ add_library(LaplacianPyramidCore STATIC
   FaultAhead.cxx
   GaussianOperator.cxx
   GeodesicBall.cxx
+  HoleCaps.cxx
   Handedness.cxx
   IdBufferVisibility.cxx
   LabelSwopSegmentation.cxx

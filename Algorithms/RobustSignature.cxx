@@ -260,7 +260,8 @@ public:
   void scales(const SideBySide& u, int nr, bool bands, Value* context, std::size_t width, std::size_t stride,
     std::size_t offset, const ProgressCallback& progress) const
   {
-    const std::size_t n = this->Operators.vertexCount();
+    const std::size_t n = this->Operators.vertexCount(); // the rows written; the caps' rows after them are not
+    const std::size_t size = this->Operators.size();
     const Eigen::Index c = u.cols();
     this->Run(n, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
@@ -284,7 +285,7 @@ public:
     for (int j = 1; j <= nr; ++j)
     {
       heatStep(this->Solver, this->Operators.mass, current, next, this->Run);
-      this->Run(n, [&](std::size_t begin, std::size_t end) {
+      this->Run(size, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i)
         {
           for (Eigen::Index k = 0; k < c; ++k)
@@ -292,8 +293,11 @@ public:
             // An obtuse triangle's negative cotangent can undershoot 0 by rounding-sized amounts; χ² needs ≥ 0.
             const Eigen::Index v = static_cast<Eigen::Index>(i);
             next(v, k) = std::max(next(v, k), 0.0);
-            context[i * width + static_cast<std::size_t>(j) * stride + offset + static_cast<std::size_t>(k)] =
-              static_cast<Value>(scaleValue(bands, j, next(v, k), current(v, k)));
+            if (i < n)
+            {
+              context[i * width + static_cast<std::size_t>(j) * stride + offset + static_cast<std::size_t>(k)] =
+                static_cast<Value>(scaleValue(bands, j, next(v, k), current(v, k)));
+            }
           }
         }
       });
@@ -401,10 +405,27 @@ Eigen::MatrixXd handednessColumns(const Points& positions, const Triangles& tria
   columns.col(1) = (-scale * chi).cwiseMax(0.0);
   return columns;
 }
+/// The n×m values followed by one row per cap: the mean of its rim's rows.
+RowMajorMatrix capValues(const HoleCaps& caps, const double* values, std::size_t n, int m)
+{
+  RowMajorMatrix out(static_cast<Eigen::Index>(n + caps.capCount()), m);
+  out.topRows(static_cast<Eigen::Index>(n)) = Eigen::Map<const RowMajorMatrix>(values, static_cast<Eigen::Index>(n), m);
+  for (std::size_t c = 0; c < caps.capCount(); ++c)
+  {
+    const std::int64_t begin = caps.rimStart[c], end = caps.rimStart[c + 1];
+    Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(m);
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      sum += out.row(caps.rim[static_cast<std::size_t>(i)]);
+    }
+    out.row(static_cast<Eigen::Index>(n + c)) = sum / static_cast<double>(end - begin);
+  }
+  return out;
+}
 } // namespace
 
 RobustOperators buildRobustOperators(
-  const Points& positions, const Triangles& triangles, const ParallelFor& parallelFor)
+  const Points& positions, const Triangles& triangles, const ParallelFor& parallelFor, double holeCapPerimeter)
 {
   if (triangles.rows() == 0)
   {
@@ -415,8 +436,17 @@ RobustOperators buildRobustOperators(
     throw std::invalid_argument("the mesh has NaN or infinite point coordinates");
   }
   RobustOperators operators;
-  operators.L = cotangentStiffness(positions, triangles, parallelFor);
-  operators.mass = lumpedMass(positions, triangles);
+  operators.caps = findHoleCaps(positions, triangles, holeCapPerimeter);
+  operators.holeCapPerimeter = holeCapPerimeter;
+  const bool capped = operators.caps.capCount() > 0;
+  if (capped)
+  {
+    capMesh(positions, triangles, operators.caps, operators.cappedPositions, operators.cappedTriangles);
+  }
+  const Points& meshPositions = capped ? operators.cappedPositions : positions;
+  const Triangles& meshTriangles = capped ? operators.cappedTriangles : triangles;
+  operators.L = cotangentStiffness(meshPositions, meshTriangles, parallelFor);
+  operators.mass = lumpedMass(meshPositions, meshTriangles);
   operators.area = operators.mass.sum();
   if (!(operators.area > 0.0) || !std::isfinite(operators.area))
   {
@@ -470,17 +500,22 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
   {
     throw std::invalid_argument("no output buffer for the signature (or for δ)");
   }
+  // The levels run on the capped mesh (HoleCaps.h); only the input's n rows are written.
+  const bool capped = operators.caps.capCount() > 0;
+  const Points& meshPositions = capped ? operators.cappedPositions : positions;
+  const Triangles& meshTriangles = capped ? operators.cappedTriangles : triangles;
+  const std::size_t size = operators.size();
   const Clock::time_point start = Clock::now();
   report(progress, 0.0);
   RobustSignatureResult result;
   result.area = operators.area;
   const double inverseRoot = 1.0 / std::sqrt(operators.area);
-  Eigen::MatrixXd current = positions; // column-major n×3: one column per solve
+  Eigen::MatrixXd current = meshPositions; // column-major size×3: one column per solve
   Eigen::MatrixXd next;
   Eigen::MatrixXd normals;
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> crosses;
   Factor factor;
-  const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
+  const MeshTopology topology = buildMeshTopology(size, meshTriangles, parallelFor);
   // Every level's step from one Chebyshev expansion when its degree is moderate, else one factorisation per rung.
   std::vector<double> times;
   LargeBuffer<double> steps;
@@ -490,12 +525,13 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
   }
   using Solver = RobustSignatureOptions::Solver;
   const bool multigridSolves =
-    options.solver == Solver::Multigrid || (options.solver == Solver::Automatic && n >= options.multigridFrom);
+    options.solver == Solver::Multigrid || (options.solver == Solver::Automatic && size >= options.multigridFrom);
   ChebyshevLadderResult ladder;
   if (options.solver == Solver::Automatic && !multigridSolves && options.solverTolerance > 0.0)
   {
     ladder = chebyshevHeatLadder(operators.L, operators.mass, times, current,
-      elementSpectralBound(positions, triangles), options.solverTolerance, maxChebyshevDegree(n), steps, parallelFor);
+      elementSpectralBound(meshPositions, meshTriangles), options.solverTolerance, maxChebyshevDegree(size), steps,
+      parallelFor);
   }
   result.chebyshevDegree = ladder.done ? ladder.degree : 0;
   std::unique_ptr<AlgebraicMultigrid> multigrid;
@@ -503,7 +539,7 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
   ConjugateGradientBuffers buffers;
   if (multigridSolves)
   {
-    step.setZero(static_cast<Eigen::Index>(n), 3);
+    step.setZero(static_cast<Eigen::Index>(size), 3);
   }
   int rung = -1;
   const std::size_t width = 2 * static_cast<std::size_t>(m);
@@ -514,8 +550,8 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
     if (ladder.done)
     {
       next.resize(current.rows(), 3);
-      const double* step = steps.data() + static_cast<std::size_t>(k) * n * 3;
-      parallelFor(n, [&](std::size_t begin, std::size_t end) {
+      const double* step = steps.data() + static_cast<std::size_t>(k) * size * 3;
+      parallelFor(size, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i)
         {
           for (int a = 0; a < 3; ++a)
@@ -558,7 +594,7 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
       }
       heatStep(factor, operators.mass, current, next, parallelFor);
     }
-    vertexNormals(next, triangles, topology, normals, crosses, parallelFor);
+    vertexNormals(next, meshTriangles, topology, normals, crosses, parallelFor);
     parallelFor(n, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
       {
@@ -622,14 +658,25 @@ double robustContextSignature(const Points& positions, const Triangles& triangle
   const std::size_t stride = static_cast<std::size_t>(robustContextValuesPerScale(m, options));
   const std::size_t width = stride * (nr + 1);
   report(progress, 0.0);
-  const Eigen::Map<const RowMajorMatrix> values(signature, static_cast<Eigen::Index>(n), m);
-  const HeatAverages averages(positions, triangles, operators, options, parallelFor);
+  // The averages run on the capped mesh (HoleCaps.h), a cap's centre holding the mean of its rim's values; only the
+  // input's n rows are written.
+  const bool capped = operators.caps.capCount() > 0;
+  const Points& meshPositions = capped ? operators.cappedPositions : positions;
+  const Triangles& meshTriangles = capped ? operators.cappedTriangles : triangles;
+  RowMajorMatrix withCaps;
+  if (capped)
+  {
+    withCaps = capValues(operators.caps, signature, n, m);
+  }
+  const Eigen::Map<const RowMajorMatrix> values(
+    capped ? withCaps.data() : signature, static_cast<Eigen::Index>(operators.size()), m);
+  const HeatAverages averages(meshPositions, meshTriangles, operators, options, parallelFor);
   report(progress, 0.2);
   // The handedness columns go beside the signature's (at k = m, m + 1), through the same solves.
   Eigen::MatrixXd columns;
   if (options.handedness)
   {
-    columns = handednessColumns(positions, triangles, operators, averages, values, options.handednessWeight);
+    columns = handednessColumns(meshPositions, meshTriangles, operators, averages, values, options.handednessWeight);
   }
   report(progress, 0.25);
   averages.scales(SideBySide{ values, options.handedness ? &columns : nullptr }, nr, options.bands, context, width,

@@ -33,6 +33,7 @@
 // exactly on the vertices with one factorisation of M + sL.
 #pragma once
 
+#include "HoleCaps.h"
 #include "Types.h"
 
 #include <Eigen/SparseCore>
@@ -99,24 +100,34 @@ inline int robustContextValuesPerScale(int m, const RobustContextOptions& option
 /// What the robust signature and context need of the mesh: built once, reused by both.
 struct RobustOperators
 {
-  double area = 0.0;             ///< A, the total area of the non-degenerate triangles
-  Eigen::SparseMatrix<double> L; ///< cotangent stiffness
+  double area = 0.0;             ///< A, the total area of the non-degenerate triangles, caps included
+  Eigen::SparseMatrix<double> L; ///< cotangent stiffness of the capped mesh
   Eigen::VectorXd mass;          ///< lumped mass; vertices without area get 1 and no stiffness, so they stay put
   std::size_t masslessVertices = 0;
+  /// The small holes capped before L and M were built (HoleCaps.h); L and M cover the input's n vertices, then one
+  /// centre per cap.
+  HoleCaps caps;
+  double holeCapPerimeter = 0.0; ///< the longest loop that was to be capped, in units of √A (findHoleCaps)
+  Points cappedPositions;        ///< the capped mesh (capMesh); empty when there is no cap
+  Triangles cappedTriangles;
 
-  /// n, the vertices L and M were built on.
-  std::size_t vertexCount() const { return static_cast<std::size_t>(this->mass.size()); }
+  /// The vertices L and M were built on: n + caps.
+  std::size_t size() const { return static_cast<std::size_t>(this->mass.size()); }
+  /// n, the input's vertices.
+  std::size_t vertexCount() const { return this->size() - this->caps.capCount(); }
 };
 
-/// Builds L, M and A on the input positions.
-/// Inputs:  positions    n×3 finite vertex positions
-///          triangles    f×3 corner indices, f ≥ 1
-///          parallelFor  runs L's assembly concurrently (the result does not depend on it)
+/// Builds L, M and A on the input with its small holes capped.
+/// Inputs:  positions         n×3 finite vertex positions
+///          triangles         f×3 corner indices, f ≥ 1
+///          parallelFor       runs L's assembly concurrently (the result does not depend on it)
+///          holeCapPerimeter  the longest boundary loop capped, in units of √A (findHoleCaps; 0: none)
 /// Output:  RobustOperators
-/// Throws std::invalid_argument when there are no triangles, a coordinate is NaN or infinite, or the total area is
-/// 0 (every triangle degenerate). Isolated vertices and vertices of degenerate triangles only: S = 0 there.
-RobustOperators buildRobustOperators(
-  const Points& positions, const Triangles& triangles, const ParallelFor& parallelFor = serialFor);
+/// Throws std::invalid_argument when there are no triangles, a coordinate is NaN or infinite, the total area is
+/// 0 (every triangle degenerate) or holeCapPerimeter is negative or not finite. Isolated vertices and vertices of
+/// degenerate triangles only: S = 0 there.
+RobustOperators buildRobustOperators(const Points& positions, const Triangles& triangles,
+  const ParallelFor& parallelFor = serialFor, double holeCapPerimeter = DefaultHoleCapPerimeter);
 
 struct RobustSignatureResult
 {

@@ -85,6 +85,7 @@ bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* control
 } // namespace
 
 vtkContextSignature::vtkContextSignature()
+  : RobustHoleCapPerimeter(lps::DefaultHoleCapPerimeter)
 {
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "LPS");
   this->SetController(vtkMultiProcessController::GetGlobalController());
@@ -125,6 +126,13 @@ int vtkContextSignature::RequestData(
   {
     vtkErrorMacro("RobustCoarseSpacing is " << this->RobustCoarseSpacing
                                             << "; set a fraction of √area >= 0 (default 0.015; 0 = exact).");
+    return 0;
+  }
+  if (this->Robust && (!(this->RobustHoleCapPerimeter >= 0.0) || !std::isfinite(this->RobustHoleCapPerimeter)))
+  {
+    vtkErrorMacro("RobustHoleCapPerimeter is " << this->RobustHoleCapPerimeter
+                                               << "; set a finite fraction of √area >= 0 (default "
+                                               << lps::DefaultHoleCapPerimeter << "; 0 = no caps).");
     return 0;
   }
   if (this->Robust && (!(this->RobustHandednessWeight >= 0.0) || !std::isfinite(this->RobustHandednessWeight)))
@@ -226,11 +234,15 @@ int vtkContextSignature::RequestData(
     try
     {
       std::shared_ptr<const lps::RobustOperators> operators = lps::adapters::attachedRobustOperators(input);
+      if (operators && operators->holeCapPerimeter != this->RobustHoleCapPerimeter)
+      {
+        operators.reset(); // the signature's capped other holes than this context would
+      }
       this->ReusedRobustOperators = operators != nullptr;
       if (!operators)
       {
-        operators = std::make_shared<const lps::RobustOperators>(
-          lps::buildRobustOperators(mesh.positions, mesh.triangles, lps::adapters::smpParallelFor()));
+        operators = std::make_shared<const lps::RobustOperators>(lps::buildRobustOperators(
+          mesh.positions, mesh.triangles, lps::adapters::smpParallelFor(), this->RobustHoleCapPerimeter));
       }
       this->UpdateProgress(0.1);
       lps::robustContextSignature(mesh.positions, mesh.triangles, *operators, values, m, robustOptions,
@@ -316,6 +328,7 @@ void vtkContextSignature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RobustDiffusionFactor: " << this->RobustDiffusionFactor << "\n";
   os << indent << "RobustBands: " << this->RobustBands << "\n";
   os << indent << "RobustCoarseSpacing: " << this->RobustCoarseSpacing << "\n";
+  os << indent << "RobustHoleCapPerimeter: " << this->RobustHoleCapPerimeter << "\n";
   os << indent << "RobustHandedness: " << this->RobustHandedness << "\n";
   os << indent << "RobustHandednessWeight: " << this->RobustHandednessWeight << "\n";
   os << indent << "Controller: " << this->Controller << "\n";

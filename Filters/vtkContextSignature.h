@@ -64,6 +64,14 @@ public:
   ///@}
 
   ///@{
+  /// Robust mode: boundary loops up to this length, as a fraction of √area, are capped before the averages
+  /// (≥ 0, default lps::DefaultHoleCapPerimeter; 0: none), a cap's centre holding the mean of its rim's values
+  /// (Algorithms/HoleCaps.h). The operators of an upstream robust signature are reused when it capped alike.
+  vtkSetMacro(RobustHoleCapPerimeter, double);
+  vtkGetMacro(RobustHoleCapPerimeter, double);
+  ///@}
+
+  ///@{
   /// Robust mode: scales j ≥ 2 hold the band between the discs j − 1 and j, as hop rings are rings (default on);
   /// off: the discs themselves.
   vtkSetMacro(RobustBands, bool);
@@ -120,6 +128,7 @@ protected:
   bool Robust = false;
   int RobustNumberOfScales = 10;
   double RobustDiffusionFactor = 4e-3;
+  double RobustHoleCapPerimeter; // lps::DefaultHoleCapPerimeter, set in the constructor
   bool RobustBands = true;
   double RobustCoarseSpacing = 0.015;
   bool RobustHandedness = true;

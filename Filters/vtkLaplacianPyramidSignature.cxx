@@ -96,7 +96,7 @@ vtkSmartPointer<vtkDoubleArray> newRobustSignatureArray(int m, vtkIdType rows)
 /// Robust mode's output: attachSignature's arrays, and field data LPSRobust = 1, LPSDiffusionTimes, and LPSSigma and
 /// LPSScale from the surface area (σ = √(2 · diffusionFactor · area), the scale √area).
 void attachRobustSignature(vtkPolyData* input, vtkPolyData* output, vtkDoubleArray* signature, vtkDoubleArray* delta,
-  const lps::RobustSignatureResult& result, double diffusionFactor)
+  const lps::RobustSignatureResult& result, double diffusionFactor, const lps::RobustOperators& operators)
 {
   attachSignature(
     input, output, signature, delta, std::sqrt(2.0 * diffusionFactor * result.area), std::sqrt(result.area));
@@ -104,6 +104,9 @@ void attachRobustSignature(vtkPolyData* input, vtkPolyData* output, vtkDoubleArr
   output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSRobust", &robust, 1));
   output->GetFieldData()->AddArray(lps::adapters::newDoubleArray(
     "LPSDiffusionTimes", result.levelTimes.data(), static_cast<vtkIdType>(result.levelTimes.size())));
+  // How many holes were capped, and the longest rim a cap was allowed (in √area).
+  const double caps[2] = { static_cast<double>(operators.caps.capCount()), operators.holeCapPerimeter };
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSHoleCaps", caps, 2));
 }
 
 /// What a distributed run tells the filter besides its output.
@@ -184,6 +187,7 @@ bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* contr
 } // namespace
 
 vtkLaplacianPyramidSignature::vtkLaplacianPyramidSignature()
+  : RobustHoleCapPerimeter(lps::DefaultHoleCapPerimeter)
 {
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
@@ -379,13 +383,14 @@ int vtkLaplacianPyramidSignature::ComputeRobust(
   try
   {
     this->UpdateProgress(0.0);
-    this->ReusedOperators = this->RobustCache && this->RobustCache->key == key;
+    this->ReusedOperators = this->RobustCache && this->RobustCache->key == key &&
+      this->RobustCache->operators->holeCapPerimeter == this->RobustHoleCapPerimeter;
     if (!this->ReusedOperators)
     {
       this->RobustCache.reset();
       const auto start = std::chrono::steady_clock::now();
-      auto operators = std::make_shared<const lps::RobustOperators>(
-        lps::buildRobustOperators(mesh.positions, mesh.triangles, lps::adapters::smpParallelFor()));
+      auto operators = std::make_shared<const lps::RobustOperators>(lps::buildRobustOperators(
+        mesh.positions, mesh.triangles, lps::adapters::smpParallelFor(), this->RobustHoleCapPerimeter));
       buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       this->RobustCache.reset(new RobustOperatorCache{ key, std::move(operators) });
     }
@@ -409,7 +414,8 @@ int vtkLaplacianPyramidSignature::ComputeRobust(
   }
   this->OperatorBuildSeconds = buildSeconds;
   this->LevelsSeconds = result.seconds;
-  attachRobustSignature(input, output, signature, delta, result, this->RobustDiffusionFactor);
+  attachRobustSignature(
+    input, output, signature, delta, result, this->RobustDiffusionFactor, *this->RobustCache->operators);
   lps::adapters::attachRobustOperators(output, this->RobustCache->operators, key);
   return 1;
 }
@@ -425,6 +431,13 @@ bool vtkLaplacianPyramidSignature::CheckRobustParameters()
   {
     vtkErrorMacro("RobustDiffusionFactor is " << this->RobustDiffusionFactor
                                               << "; set a finite fraction of the area > 0 (default 1e-4).");
+    return false;
+  }
+  if (!(this->RobustHoleCapPerimeter >= 0.0) || !std::isfinite(this->RobustHoleCapPerimeter))
+  {
+    vtkErrorMacro("RobustHoleCapPerimeter is " << this->RobustHoleCapPerimeter
+                                               << "; set a finite fraction of √area >= 0 (default "
+                                               << lps::DefaultHoleCapPerimeter << "; 0 = no caps).");
     return false;
   }
   return true;
@@ -443,5 +456,6 @@ void vtkLaplacianPyramidSignature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Robust: " << this->Robust << "\n";
   os << indent << "RobustNumberOfLevels: " << this->RobustNumberOfLevels << "\n";
   os << indent << "RobustDiffusionFactor: " << this->RobustDiffusionFactor << "\n";
+  os << indent << "RobustHoleCapPerimeter: " << this->RobustHoleCapPerimeter << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
 }

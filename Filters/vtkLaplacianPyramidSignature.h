@@ -151,6 +151,14 @@ public:
   ///@}
 
   ///@{
+  /// Robust mode: boundary loops up to this length, as a fraction of √area, are capped before the heat steps
+  /// (≥ 0, default lps::DefaultHoleCapPerimeter; 0: none): a hole then changes the signature only on its own
+  /// missing surface (Algorithms/HoleCaps.h). Longer boundaries, an open cup's mouth, stay open.
+  vtkSetMacro(RobustHoleCapPerimeter, double);
+  vtkGetMacro(RobustHoleCapPerimeter, double);
+  ///@}
+
+  ///@{
   /// Wall times of the last run: topology and Gaussian operator build, and the levels (seconds).
   vtkGetMacro(OperatorBuildSeconds, double);
   vtkGetMacro(LevelsSeconds, double);
@@ -195,6 +203,7 @@ protected:
   bool Robust = false;
   int RobustNumberOfLevels = 16;
   double RobustDiffusionFactor = 1e-4;
+  double RobustHoleCapPerimeter; // lps::DefaultHoleCapPerimeter, set in the constructor
   double OperatorBuildSeconds = 0.0;
   double LevelsSeconds = 0.0;
   bool ReusedOperators = false;

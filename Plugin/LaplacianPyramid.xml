@@ -104,10 +104,15 @@
         <DoubleRangeDomain name="range" min="1e-7" max="1e-2"/>
         <Documentation>Robust mode: the time of one heat step as a fraction of the surface area (> 0, default 1e-4, chosen by leave-one-class-out cross-validation on TOSCA over shared, re-meshed, cross-resolution and perturbed pairs).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="RobustHoleCapPerimeter" command="SetRobustHoleCapPerimeter" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Robust mode: boundary loops up to this length, as a fraction of √area, are capped (one centre vertex fanned to the rim) before the heat steps (≥ 0, default 1; 0: none), so that a hole changes the signature only where surface is missing; LPS keeps the input's points. Longer boundaries (a disc's rim is 3.5 √area) stay open. Field data LPSHoleCaps: the number of caps and this length.</Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Robust mode">
         <Property name="Robust"/>
         <Property name="RobustNumberOfLevels"/>
         <Property name="RobustDiffusionFactor"/>
+        <Property name="RobustHoleCapPerimeter"/>
       </PropertyGroup>
       <PropertyGroup label="Pyramid">
         <Property name="NumberOfLevels"/>
@@ -238,6 +243,10 @@
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Robust mode: the handedness values' area-weighted mean as a multiple of the signature's (default 1).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="RobustHoleCapPerimeter" command="SetRobustHoleCapPerimeter" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Robust mode: boundary loops up to this length, as a fraction of √area, are capped before the averages (≥ 0, default 1; 0: none), a cap's centre holding the mean of its rim's values; the output keeps the input's points. Set it as on the robust signature upstream, whose operators are then reused.</Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Context">
         <Property name="SelectInputArray"/>
         <Property name="NumberOfRings"/>
@@ -248,6 +257,7 @@
         <Property name="RobustDiffusionFactor"/>
         <Property name="RobustBands"/>
         <Property name="RobustCoarseSpacing"/>
+        <Property name="RobustHoleCapPerimeter"/>
         <Property name="RobustHandedness"/>
         <Property name="RobustHandednessWeight"/>
       </PropertyGroup>

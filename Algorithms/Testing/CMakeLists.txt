@@ -25,6 +25,7 @@ add_executable(lpsCoreTests
   TestOffFormat.cxx
   TestPolygonTriangulation.cxx
   TestRayVisibility.cxx
+  TestHoleCaps.cxx
   TestRobustSignature.cxx
   TestSeedViews.cxx
   TestSegFormat.cxx

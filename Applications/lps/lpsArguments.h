@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -386,6 +387,9 @@ inline const std::vector<OptionSpec> SignatureOptionSpecs = {
     "the robust signature: scales in surface units, 16 levels (the default of signature, context, "
     "match, segment and batch)" },
   { "--paper", "", "the paper's signature, with the options above (the default of bestview and curve)" },
+  { "--hole-caps", "P",
+    "robust signature: boundary loops up to P x sqrt(area) long are capped before the heat steps and the context's "
+    "averages, so that a hole changes the values only where surface is missing (>= 0, default 1; 0 = none)" },
 };
 
 /// The pyramid options of the paper's mode, which the robust signature's fixed scales replace.
@@ -458,6 +462,20 @@ inline vtkSmartPointer<vtkLaplacianPyramidSignature> signatureFilter(const Argum
       throw UsageError(std::string(paperOnly) + " sets the paper's pyramid: add --paper for it (this command " +
         "computes the robust signature unless told, whose 16 scales are fixed in surface units)");
     }
+  }
+  if (args.get("--hole-caps"))
+  {
+    if (!filter->GetRobust())
+    {
+      throw UsageError("--hole-caps sets the robust signature's hole caps; the paper's signature (--paper) has none");
+    }
+    const double perimeter = args.number("--hole-caps", 0.0);
+    if (!(perimeter >= 0.0) || !std::isfinite(perimeter))
+    {
+      throw UsageError(
+        "--hole-caps expects a fraction of sqrt(area) >= 0 (0 = no caps), got " + *args.get("--hole-caps"));
+    }
+    filter->SetRobustHoleCapPerimeter(perimeter);
   }
   if (filter->GetNumberOfLevels() < 1)
   {

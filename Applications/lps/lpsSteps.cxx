@@ -266,6 +266,10 @@ std::string optionAskingAgain(vtkPolyData* mesh, const Arguments& args)
   {
     return args.flag("--robust") ? "--robust" : "--paper";
   }
+  if (args.get("--hole-caps"))
+  {
+    return "--hole-caps";
+  }
   return "";
 }
 } // namespace
@@ -336,6 +340,10 @@ vtkSmartPointer<vtkPolyData> withContext(
   // The context follows the signature's mode: a robust LPS (computed, or read from the input) gets the robust
   // context, whose array holds what the matcher compares for it.
   context->SetRobust(hasRobustSignature(current));
+  if (args.get("--hole-caps"))
+  {
+    context->SetRobustHoleCapPerimeter(args.number("--hole-caps", 0.0)); // checked with the signature's options
+  }
   context->SetInputData(current);
   if (!updateToNonEmptyOutput(context, std::string("the context signature of '") + name + "'"))
   {

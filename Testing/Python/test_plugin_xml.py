@@ -24,11 +24,11 @@ PROPERTY_TAGS = {"IntVectorProperty", "DoubleVectorProperty", "IdTypeVectorPrope
 # numerics. A change to this table is a change to the GUI: make it on purpose.
 ADVANCED = {
     "LaplacianPyramidSignature": {"Sigma", "GaussianWeights", "LaplacianWeights", "OutputDeltaCoordinates",
-                                  "RobustNumberOfLevels", "RobustDiffusionFactor"},
+                                  "RobustNumberOfLevels", "RobustDiffusionFactor", "RobustHoleCapPerimeter"},
     "HeatKernelSignature": set(),
     "WaveKernelSignature": set(),
     "ContextSignature": {"RobustNumberOfScales", "RobustDiffusionFactor", "RobustBands", "RobustCoarseSpacing",
-                         "RobustHandedness", "RobustHandednessWeight"},
+                         "RobustHandedness", "RobustHandednessWeight", "RobustHoleCapPerimeter"},
     "LabelSwopSegmentation": {"SelectInputArray", "Sigma", "ExemplarMode", "MergeCriterion", "CreaseWeight",
                               "BoundarySmoothness", "RobustLevel"},
     "SignatureMatcher": {"SourcePointIds", "IncludeSource", "MirrorHandedness"},

@@ -97,6 +97,39 @@ assert read_vtp(os.path.join(results, "bunny.vtp")).GetPointData().GetArray("LPS
 curves = run("curve", bunny, "--point", "100").stdout.strip().split("\n")
 assert len(curves) == 31, len(curves)  # the header and the paper's 30 levels
 
+# Small holes are capped for the heat steps (field data LPSHoleCaps: caps, longest rim); --hole-caps 0 leaves them
+# open, and changes the values; --hole-caps is the robust signature's and checked before the work.
+holed = os.path.join(temp, "holed.off")
+with open(bunny) as f:
+    header, body = f.readline(), f.read().split()
+counts = [int(v) for v in body[:3]]
+numbers = body[3:]
+vertices = [" ".join(numbers[3 * i:3 * i + 3]) for i in range(counts[0])]
+faces, at = [], 3 * counts[0]
+for _ in range(counts[1]):
+    size = int(numbers[at])
+    face = numbers[at:at + size + 1]
+    at += size + 1
+    if "0" not in face[1:]:
+        faces.append(" ".join(face))
+with open(holed, "w") as f:
+    f.write(f"OFF\n{counts[0]} {len(faces)} 0\n" + "\n".join(vertices) + "\n" + "\n".join(faces) + "\n")
+capped_out, open_out = os.path.join(temp, "capped.vtp"), os.path.join(temp, "open.vtp")
+run("signature", holed, "-o", capped_out, "--quiet")
+run("signature", holed, "-o", open_out, "--hole-caps", "0", "--quiet")
+capped, opened = read_vtp(capped_out), read_vtp(open_out)
+assert capped.GetFieldData().GetArray("LPSHoleCaps").GetValue(0) == 1, "one hole, capped"
+assert capped.GetFieldData().GetArray("LPSHoleCaps").GetValue(1) == 1, "the default longest rim"
+assert opened.GetFieldData().GetArray("LPSHoleCaps").GetValue(0) == 0
+assert relative(vtk_to_numpy(capped.GetPointData().GetArray("LPS")), vtk_to_numpy(opened.GetPointData().GetArray("LPS"))) > 0
+refused = run("signature", holed, "--paper", "--hole-caps", "1", "-o", os.path.join(temp, "x.vtp"), expect=2)
+assert "--hole-caps" in refused.stderr and "--paper" in refused.stderr, refused.stderr
+for bad in ("-1", "nan", "x"):
+    run("context", holed, "--hole-caps", bad, "-o", os.path.join(temp, "x.vtp"), expect=2)
+again = run("context", capped_out, "--hole-caps", "0", "-o", os.path.join(temp, "again.vtp"))
+assert "computed again, as --hole-caps asks" in again.stderr, again.stderr
+assert read_vtp(os.path.join(temp, "again.vtp")).GetFieldData().GetArray("LPSHoleCaps").GetValue(0) == 0
+
 # Bad input stays an error in the robust mode.
 empty = os.path.join(temp, "no_triangles.off")
 with open(empty, "w") as f:

@@ -4,6 +4,7 @@
 
 #include "lpsTestHelpers.h"
 
+#include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -172,6 +174,63 @@ TEST(RobustSignatureFilters, TheContextUsesTheSignaturesOperatorsWhileTheGeometr
   EXPECT_FALSE(context->GetReusedRobustOperators());
 }
 
+/// The bunny without the triangles around vertex 0: one small hole.
+vtkSmartPointer<vtkPolyData> holedBunny()
+{
+  vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
+  auto kept = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType* corners = nullptr;
+  vtkIdType count = 0;
+  vtkCellArray* polys = bunny->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(count, corners);)
+  {
+    if (std::find(corners, corners + count, vtkIdType(0)) == corners + count)
+    {
+      kept->InsertNextCell(count, corners);
+    }
+  }
+  bunny->SetPolys(kept);
+  return bunny;
+}
+
+TEST(RobustSignatureFilters, SmallHolesAreCappedForTheHeatStepsAndTheOutputKeepsTheInputsPoints)
+{
+  vtkSmartPointer<vtkPolyData> holed = holedBunny();
+  const vtkIdType cells = holed->GetNumberOfCells();
+  const RobustPipeline pipeline(holed);
+  vtkPolyData* out = pipeline.context->GetOutput();
+  EXPECT_EQ(out->GetNumberOfPoints(), holed->GetNumberOfPoints());
+  EXPECT_EQ(out->GetNumberOfCells(), cells);
+  EXPECT_EQ(holed->GetNumberOfCells(), cells); // the input is not modified
+  EXPECT_EQ(out->GetPointData()->GetArray("LPS")->GetNumberOfTuples(), holed->GetNumberOfPoints());
+  vtkDataArray* caps = out->GetFieldData()->GetArray("LPSHoleCaps");
+  ASSERT_NE(caps, nullptr);
+  EXPECT_EQ(caps->GetComponent(0, 0), 1.0); // one hole, capped
+  EXPECT_EQ(caps->GetComponent(1, 0), pipeline.signature->GetRobustHoleCapPerimeter());
+  EXPECT_TRUE(pipeline.context->GetReusedRobustOperators());
+  const vtkSmartPointer<vtkDataArray> capped = pipeline.signature->GetOutput()->GetPointData()->GetArray("LPS");
+
+  // Without caps the values next to the hole change; the context then builds its own operators where the
+  // signature's capped otherwise.
+  auto open = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  open->RobustOn();
+  open->SetRobustHoleCapPerimeter(0.0);
+  open->SetInputData(holed);
+  open->Update();
+  EXPECT_EQ(open->GetOutput()->GetFieldData()->GetArray("LPSHoleCaps")->GetComponent(0, 0), 0.0);
+  vtkDataArray* uncapped = open->GetOutput()->GetPointData()->GetArray("LPS");
+  double difference = 0.0;
+  for (vtkIdType i = 0; i < capped->GetNumberOfValues(); ++i)
+  {
+    difference =
+      std::max(difference, std::abs(capped->GetVariantValue(i).ToDouble() - uncapped->GetVariantValue(i).ToDouble()));
+  }
+  EXPECT_GT(difference, 0.0);
+  pipeline.context->SetRobustHoleCapPerimeter(0.0);
+  pipeline.context->Update();
+  EXPECT_FALSE(pipeline.context->GetReusedRobustOperators());
+}
+
 TEST(RobustSignatureFilters, RobustContextMatchesThroughTheMatcher)
 {
   vtkSmartPointer<vtkPolyData> out = robustContextOf(readBundled("bunny_npm.off"));
@@ -222,6 +281,14 @@ TEST(RobustSignatureFilters, BadParametersAndInputGiveAnErrorAndAnEmptyOutput)
     weight->RobustOn();
     weight->SetRobustHandednessWeight(bad);
     expectFails(weight, robustContextOf(bunny), "RobustHandednessWeight");
+    auto signatureCaps = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+    signatureCaps->RobustOn();
+    signatureCaps->SetRobustHoleCapPerimeter(bad);
+    expectFails(signatureCaps, bunny, "RobustHoleCapPerimeter");
+    auto contextCaps = vtkSmartPointer<vtkContextSignature>::New();
+    contextCaps->RobustOn();
+    contextCaps->SetRobustHoleCapPerimeter(bad);
+    expectFails(contextCaps, robustContextOf(bunny), "RobustHoleCapPerimeter");
   }
 
   // Zero area: every point at the origin.
