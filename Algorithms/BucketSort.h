@@ -23,15 +23,15 @@ namespace lps
 ///          parallelFor  sorts the buckets concurrently (the result does not depend on it)
 /// Output:  the sorted items; within a bucket, what std::sort makes of them in the order forEach produced them.
 template<typename Item, typename ForEach, typename BucketOf, typename Less>
-std::vector<Item> bucketSorted(std::size_t buckets, const ForEach& forEach, const BucketOf& bucketOf, const Less& less,
+LargeVector<Item> bucketSorted(std::size_t buckets, const ForEach& forEach, const BucketOf& bucketOf, const Less& less,
   const ParallelFor& parallelFor = serialFor)
 {
-  std::vector<std::int64_t> start(buckets + 1, 0);
+  LargeVector<std::int64_t> start(buckets + 1, 0);
   forEach([&](const Item& item) { ++start[static_cast<std::size_t>(bucketOf(item)) + 1]; });
   std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<Item> items(static_cast<std::size_t>(start.back()));
+  LargeVector<Item> items(static_cast<std::size_t>(start.back()));
   {
-    std::vector<std::int64_t> at(start.begin(), start.end() - 1);
+    LargeVector<std::int64_t> at(start.begin(), start.end() - 1);
     forEach([&](const Item& item) { items[static_cast<std::size_t>(at[bucketOf(item)]++)] = item; });
   }
   parallelFor(buckets, [&](std::size_t first, std::size_t last) {

@@ -56,16 +56,16 @@ void checkPolygons(const std::vector<std::int64_t>& offsets, const std::vector<s
 
 /// Row r's position among the distinct ids, ascending (rows of one id share it): rows bucketed by it come out in
 /// id order.
-std::vector<std::int64_t> denseIdRanks(const std::vector<std::int64_t>& id)
+LargeVector<std::int64_t> denseIdRanks(const std::vector<std::int64_t>& id)
 {
   const std::size_t n = id.size();
-  std::vector<std::int64_t> rank(n);
+  LargeVector<std::int64_t> rank(n);
   if (std::adjacent_find(id.begin(), id.end(), std::greater_equal<std::int64_t>()) == id.end())
   {
     std::iota(rank.begin(), rank.end(), 0); // ids ascending by row (a serial run): the rows themselves
     return rank;
   }
-  std::vector<std::int64_t> rows(n);
+  LargeVector<std::int64_t> rows(n);
   std::iota(rows.begin(), rows.end(), 0);
   std::sort(rows.begin(), rows.end(), [&](std::int64_t a, std::int64_t b) { return id[a] < id[b]; });
   std::int64_t next = -1;
@@ -82,10 +82,10 @@ std::vector<std::int64_t> denseIdRanks(const std::vector<std::int64_t>& id)
 
 /// The sides of every polygon, sorted so that the sides of one edge are consecutive, in an order fixed by the ids:
 /// by (lo, hi, face), bucketed by lo's id (linear), then each bucket, one vertex's few edges, sorted.
-std::vector<Side> polygonSides(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  const std::vector<std::int32_t>& rankOf, const std::vector<std::int64_t>& id)
+LargeVector<Side> polygonSides(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
+  const LargeVector<std::int32_t>& rankOf, const std::vector<std::int64_t>& id)
 {
-  const std::vector<std::int64_t> bucketOf = denseIdRanks(id);
+  const LargeVector<std::int64_t> bucketOf = denseIdRanks(id);
   const auto forEachSide = [&](const auto& visit) {
     for (std::size_t f = 0; f + 1 < offsets.size(); ++f)
     {
@@ -113,11 +113,11 @@ std::vector<Side> polygonSides(const std::vector<std::int64_t>& offsets, const s
 }
 
 /// rankOf[f]: the position of polygon f when the polygons are sorted by their sorted corner ids.
-std::vector<std::int32_t> keyRanks(const std::vector<std::int64_t>& offsets,
+LargeVector<std::int32_t> keyRanks(const std::vector<std::int64_t>& offsets,
   const std::vector<std::int64_t>& connectivity, const std::vector<std::int64_t>& id)
 {
   const std::size_t faces = offsets.empty() ? 0 : offsets.size() - 1;
-  std::vector<std::int64_t> key(connectivity.size()); // polygon f's sorted corner ids at offsets[f]..offsets[f+1]
+  LargeVector<std::int64_t> key(connectivity.size()); // polygon f's sorted corner ids at offsets[f]..offsets[f+1]
   for (std::size_t f = 0; f < faces; ++f)
   {
     for (std::int64_t k = offsets[f]; k < offsets[f + 1]; ++k)
@@ -126,13 +126,13 @@ std::vector<std::int32_t> keyRanks(const std::vector<std::int64_t>& offsets,
     }
     std::sort(key.begin() + offsets[f], key.begin() + offsets[f + 1]);
   }
-  std::vector<std::int32_t> order(faces);
+  LargeVector<std::int32_t> order(faces);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::int32_t x, std::int32_t y) {
     return std::lexicographical_compare(
       key.begin() + offsets[x], key.begin() + offsets[x + 1], key.begin() + offsets[y], key.begin() + offsets[y + 1]);
   });
-  std::vector<std::int32_t> rankOf(faces);
+  LargeVector<std::int32_t> rankOf(faces);
   for (std::size_t r = 0; r < faces; ++r)
   {
     rankOf[order[r]] = static_cast<std::int32_t>(r);
@@ -142,7 +142,7 @@ std::vector<std::int32_t> keyRanks(const std::vector<std::int64_t>& offsets,
 
 /// The edge-connected pieces of each label: pieceOf[rank], pieces numbered by their first face in rank order.
 std::vector<std::int32_t> labelPieces(
-  const std::vector<Side>& sides, const std::vector<std::int32_t>& labelOfRank, std::int32_t& pieces)
+  const LargeVector<Side>& sides, const std::vector<std::int32_t>& labelOfRank, std::int32_t& pieces)
 {
   const std::size_t faces = labelOfRank.size();
   std::vector<std::int32_t> parent(faces);
@@ -201,7 +201,7 @@ std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offse
   }
   const std::vector<std::int64_t> id = vertexId.empty() ? rowIds(n) : vertexId;
   const std::size_t faces = faceLabel.size();
-  const std::vector<std::int32_t> rankOf = keyRanks(offsets, connectivity, id);
+  const LargeVector<std::int32_t> rankOf = keyRanks(offsets, connectivity, id);
   std::vector<std::int32_t> labelOfRank(faces);
   std::vector<double> areaOfRank(faces, 0.0);
   for (std::size_t f = 0; f < faces; ++f)
@@ -220,7 +220,7 @@ std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offse
       areaOfRank[rankOf[f]] += 0.5 * (corner(k) - corner(0)).cross(corner(k + 1) - corner(0)).norm();
     }
   }
-  const std::vector<Side> sides = polygonSides(offsets, connectivity, rankOf, id);
+  const LargeVector<Side> sides = polygonSides(offsets, connectivity, rankOf, id);
   std::int32_t pieces = 0;
   const std::vector<std::int32_t> pieceOf = labelPieces(sides, labelOfRank, pieces);
 
@@ -354,7 +354,7 @@ std::size_t countSegmentIslands(const std::vector<std::int64_t>& offsets, const 
 {
   checkPolygons(offsets, connectivity, vertexCount, faceLabel.size());
   const std::vector<std::int64_t> id = rowIds(vertexCount);
-  const std::vector<std::int32_t> rankOf = keyRanks(offsets, connectivity, id);
+  const LargeVector<std::int32_t> rankOf = keyRanks(offsets, connectivity, id);
   std::vector<std::int32_t> labelOfRank(faceLabel.size());
   for (std::size_t f = 0; f < faceLabel.size(); ++f)
   {
@@ -375,7 +375,7 @@ std::vector<std::int32_t> majorityVertexLabels(const std::vector<std::int64_t>& 
   checkPolygons(offsets, connectivity, vertexLabel.size(), faceLabel.size());
   // (vertex, label of one of its polygons), sorted, bucketed by vertex.
   using Vote = std::pair<std::int64_t, std::int32_t>;
-  const std::vector<Vote> votes = bucketSorted<Vote>(
+  const LargeVector<Vote> votes = bucketSorted<Vote>(
     vertexLabel.size(),
     [&](const auto& visit) {
       for (std::size_t f = 0; f + 1 < offsets.size(); ++f)

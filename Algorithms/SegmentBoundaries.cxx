@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -21,16 +22,16 @@ namespace
 /// the cost of a boundary across their common edge.
 struct DualGraph
 {
-  std::vector<std::int64_t> start; // faces + 1
-  std::vector<std::int32_t> neighbour;
-  std::vector<double> distance, cut;
+  LargeVector<std::int64_t> start; // faces + 1
+  LargeVector<std::int32_t> neighbour;
+  LargeVector<double> distance, cut;
   double meanEdgeLength = 0.0; ///< over the mesh's distinct edges
 };
 
 struct FaceGeometry
 {
-  std::vector<double> area;
-  std::vector<Eigen::Vector3d> centroid, normal; // unit normal (zero for a degenerate polygon)
+  LargeVector<double> area;
+  LargeVector<Eigen::Vector3d> centroid, normal; // unit normal (zero for a degenerate polygon)
 };
 
 FaceGeometry faceGeometry(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
@@ -101,7 +102,7 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
       }
     }
   };
-  const std::vector<Side> sides = bucketSorted<Side>(
+  const LargeVector<Side> sides = bucketSorted<Side>(
     static_cast<std::size_t>(positions.rows()), forEachSide, [](const Side& side) { return side.lo; },
     [](const Side& x, const Side& y) { return x.hi != y.hi ? x.hi < y.hi : x.face < y.face; }, parallelFor);
   struct Link
@@ -111,7 +112,7 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
   };
   // The edges: runs of sides with one (lo, hi). Each edge's length and links computed over the runner, the links
   // then laid out in edge order and the lengths summed in it (the mean edge length is the serial sum).
-  std::vector<std::size_t> edgeStart;
+  LargeVector<std::size_t> edgeStart;
   for (std::size_t i = 0; i < sides.size(); ++i)
   {
     if (i == 0 || sides[i].lo != sides[i - 1].lo || sides[i].hi != sides[i - 1].hi)
@@ -121,8 +122,8 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
   }
   const std::size_t edges = edgeStart.size();
   edgeStart.push_back(sides.size());
-  std::vector<double> edgeLength(edges);
-  std::vector<std::size_t> linkStart(edges + 1, 0);
+  LargeVector<double> edgeLength(edges);
+  LargeVector<std::size_t> linkStart(edges + 1, 0);
   const auto edgeLinks = [&](std::size_t edge, Link* out) {
     const std::size_t i = edgeStart[edge], j = edgeStart[edge + 1];
     std::size_t count = 0;
@@ -159,7 +160,7 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
     edgeLengthSum += edgeLength[edge];
     linkStart[edge + 1] += linkStart[edge];
   }
-  std::vector<Link> links(linkStart.back());
+  LargeVector<Link> links(linkStart.back());
   parallelFor(edges, [&](std::size_t first, std::size_t last) {
     for (std::size_t edge = first; edge < last; ++edge)
     {
@@ -181,7 +182,7 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
   graph.neighbour.resize(2 * links.size());
   graph.distance.resize(2 * links.size());
   graph.cut.resize(2 * links.size());
-  std::vector<std::int64_t> at(graph.start.begin(), graph.start.end() - 1);
+  LargeVector<std::int64_t> at(graph.start.begin(), graph.start.end() - 1);
   for (const Link& link : links)
   {
     const double d = (geometry.centroid[link.f] - geometry.centroid[link.g]).norm();
@@ -202,14 +203,14 @@ DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<
 /// (the candidates only ask whether a distance within the reach is below half the depth: cap = 2 × reach answers
 /// that exactly, and spares the search the segments' interiors). border: set to 1 for the faces next to another
 /// segment (the search's seeds), 0 elsewhere.
-std::vector<double> segmentDepths(const DualGraph& graph, const std::vector<std::int32_t>& label, std::int32_t labels,
-  double cap, std::vector<char>& border)
+LargeVector<double> segmentDepths(const DualGraph& graph, const LargeVector<std::int32_t>& label, std::int32_t labels,
+  double cap, LargeVector<char>& border)
 {
   const std::size_t faces = label.size();
   border.assign(faces, 0);
-  std::vector<double> distance(faces, std::numeric_limits<double>::infinity());
+  LargeVector<double> distance(faces, std::numeric_limits<double>::infinity());
   using Item = std::pair<double, std::int32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::priority_queue<Item, LargeVector<Item>, std::greater<Item>> queue;
   for (std::size_t f = 0; f < faces; ++f)
   {
     for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
@@ -244,7 +245,7 @@ std::vector<double> segmentDepths(const DualGraph& graph, const std::vector<std:
       }
     }
   }
-  std::vector<double> depth(static_cast<std::size_t>(labels), 0.0);
+  LargeVector<double> depth(static_cast<std::size_t>(labels), 0.0);
   for (std::size_t f = 0; f < faces; ++f)
   {
     depth[label[f]] = std::max(depth[label[f]], distance[f]);
@@ -259,31 +260,49 @@ struct Candidate
   double cost;
 };
 
+/// Each face's candidates in compressed rows (one allocation, not one per face), in label order.
+struct CandidateTable
+{
+  LargeVector<std::int64_t> start; // faces + 1
+  LargeVector<Candidate> entries;
+
+  struct Row
+  {
+    const Candidate *first, *last;
+    const Candidate* begin() const { return this->first; }
+    const Candidate* end() const { return this->last; }
+  };
+  Row operator[](std::size_t f) const
+  {
+    return { this->entries.data() + this->start[f], this->entries.data() + this->start[f + 1] };
+  }
+};
+
 /// For every face, the labels within the reach other than its own, with a_f d_f(k) / R (Dijkstra from each
 /// segment's faces, stopped at R), in label order. No segment gives up faces deeper than half its depth, so none
 /// can vanish. One search per label, the labels over the runner.
-std::vector<std::vector<Candidate>> candidateLabels(const DualGraph& graph, const FaceGeometry& geometry,
-  const std::vector<std::int32_t>& label, std::int32_t labels, double reach, const ParallelFor& parallelFor)
+CandidateTable candidateLabels(const DualGraph& graph, const FaceGeometry& geometry,
+  const LargeVector<std::int32_t>& label, std::int32_t labels, double reach, const ParallelFor& parallelFor)
 {
-  std::vector<char> border;
-  const std::vector<double> depth = segmentDepths(graph, label, labels, 2.0 * reach, border);
+  LargeVector<char> border;
+  const LargeVector<double> depth = segmentDepths(graph, label, labels, 2.0 * reach, border);
   const std::size_t faces = label.size();
-  std::vector<std::vector<std::int32_t>> members(static_cast<std::size_t>(labels));
+  LargeVector<LargeVector<std::int32_t>> members(static_cast<std::size_t>(labels));
   for (std::size_t f = 0; f < faces; ++f)
   {
     members[label[f]].push_back(static_cast<std::int32_t>(f));
   }
-  std::vector<std::vector<std::pair<std::int32_t, double>>> found(static_cast<std::size_t>(labels));
+  LargeVector<LargeVector<std::pair<std::int32_t, double>>> found(static_cast<std::size_t>(labels));
   parallelFor(static_cast<std::size_t>(labels), [&](std::size_t first, std::size_t last) {
-    std::vector<double> distance(faces, std::numeric_limits<double>::infinity());
-    std::vector<std::int32_t> touched;
+    LargeVector<double> distance(faces, std::numeric_limits<double>::infinity());
+    LargeVector<std::int32_t> touched;
     using Item = std::pair<double, std::int32_t>;
     for (std::size_t labelIndex = first; labelIndex < last; ++labelIndex)
     {
       const auto k = static_cast<std::int32_t>(labelIndex);
       // Every member is at distance 0, but only those next to another segment start the search: a shortest path
       // out of the segment leaves it through one of them, and no member is ever relaxed again.
-      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+      std::priority_queue<Item, LargeVector<Item>, std::greater<Item>> queue;
       for (const std::int32_t f : members[k])
       {
         distance[f] = 0.0;
@@ -327,20 +346,30 @@ std::vector<std::vector<Candidate>> candidateLabels(const DualGraph& graph, cons
       touched.clear();
     }
   });
-  std::vector<std::vector<Candidate>> candidates(faces);
+  CandidateTable candidates;
+  candidates.start.assign(faces + 1, 0);
+  for (const auto& perLabel : found)
+  {
+    for (const auto& entry : perLabel)
+    {
+      ++candidates.start[static_cast<std::size_t>(entry.first) + 1];
+    }
+  }
+  std::partial_sum(candidates.start.begin(), candidates.start.end(), candidates.start.begin());
+  candidates.entries.resize(static_cast<std::size_t>(candidates.start.back()));
+  LargeVector<std::int64_t> at(candidates.start.begin(), candidates.start.end() - 1);
   for (std::int32_t k = 0; k < labels; ++k)
   {
     for (const auto& [f, cost] : found[static_cast<std::size_t>(k)])
     {
-      candidates[f].push_back({ k, cost });
+      candidates.entries[static_cast<std::size_t>(at[f]++)] = { k, cost };
     }
   }
   return candidates;
 }
 
 /// The data cost of face f taking label k: 0 for its input label, its candidate's cost, or -1 when out of reach.
-double dataCost(const std::vector<std::vector<Candidate>>& candidates, const std::vector<std::int32_t>& input,
-  std::size_t f, std::int32_t k)
+double dataCost(const CandidateTable& candidates, const LargeVector<std::int32_t>& input, std::size_t f, std::int32_t k)
 {
   if (input[f] == k)
   {
@@ -356,8 +385,8 @@ double dataCost(const std::vector<std::vector<Candidate>>& candidates, const std
   return -1.0;
 }
 
-double energy(const DualGraph& graph, const std::vector<std::vector<Candidate>>& candidates,
-  const std::vector<std::int32_t>& input, const std::vector<std::int32_t>& label, double lambda)
+double energy(const DualGraph& graph, const CandidateTable& candidates, const LargeVector<std::int32_t>& input,
+  const LargeVector<std::int32_t>& label, double lambda)
 {
   double sum = 0.0;
   for (std::size_t f = 0; f < label.size(); ++f)
@@ -376,9 +405,9 @@ double energy(const DualGraph& graph, const std::vector<std::vector<Candidate>>&
 
 /// E(trial) − E(label) where trial differs from label only at the faces changed: their data terms and the cut
 /// terms of their edges, each edge once (an edge between two changed faces is counted from its lower face).
-double energyChange(const DualGraph& graph, const std::vector<std::vector<Candidate>>& candidates,
-  const std::vector<std::int32_t>& input, const std::vector<std::int32_t>& label,
-  const std::vector<std::int32_t>& trial, const std::vector<std::int32_t>& changed, double lambda)
+double energyChange(const DualGraph& graph, const CandidateTable& candidates, const LargeVector<std::int32_t>& input,
+  const LargeVector<std::int32_t>& label, const LargeVector<std::int32_t>& trial,
+  const LargeVector<std::int32_t>& changed, double lambda)
 {
   double change = 0.0;
   for (const std::size_t f : changed)
@@ -401,12 +430,12 @@ double energyChange(const DualGraph& graph, const std::vector<std::vector<Candid
 /// One expansion move from label: of the faces that may hold alpha (reachable, ascending), those that take alpha
 /// where that lowers E most (a minimum cut). Returns them, ascending.
 /// node: scratch of one entry per face, all −1 on entry and on return.
-std::vector<std::int32_t> expand(const DualGraph& graph, const std::vector<std::vector<Candidate>>& candidates,
-  const std::vector<std::int32_t>& input, const std::vector<std::int32_t>& label,
-  const std::vector<std::int32_t>& reachable, std::int32_t alpha, double lambda, std::vector<std::int32_t>& node)
+LargeVector<std::int32_t> expand(const DualGraph& graph, const CandidateTable& candidates,
+  const LargeVector<std::int32_t>& input, const LargeVector<std::int32_t>& label,
+  const LargeVector<std::int32_t>& reachable, std::int32_t alpha, double lambda, LargeVector<std::int32_t>& node)
 {
-  std::vector<std::int32_t> variables;
-  std::vector<double> alphaCost;
+  LargeVector<std::int32_t> variables;
+  LargeVector<double> alphaCost;
   for (const std::int32_t f : reachable)
   {
     if (label[f] == alpha)
@@ -420,14 +449,14 @@ std::vector<std::int32_t> expand(const DualGraph& graph, const std::vector<std::
     variables.push_back(f);
     alphaCost.push_back(cost);
   }
-  std::vector<std::int32_t> switched;
+  LargeVector<std::int32_t> switched;
   if (variables.empty())
   {
     return switched;
   }
   // x = 0: keep the label (source side); x = 1: take alpha (sink side). cost0/cost1 collect the unary terms.
   const auto count = static_cast<std::int32_t>(variables.size());
-  std::vector<double> cost0(variables.size()), cost1(alphaCost);
+  LargeVector<double> cost0(variables.size()), cost1(alphaCost);
   MinimumCut cut(count);
   for (std::int32_t p = 0; p < count; ++p)
   {
@@ -484,15 +513,15 @@ std::vector<std::int32_t> expand(const DualGraph& graph, const std::vector<std::
 
 /// dependsOn[k]: bit j set when a face that may hold label k is within one face of one that may hold label j, so
 /// that the moves of k and j read or write one another's faces (labels ≤ 64 only; else empty).
-std::vector<std::uint64_t> labelDependencies(
-  const DualGraph& graph, const std::vector<std::vector<std::int32_t>>& reachable)
+LargeVector<std::uint64_t> labelDependencies(
+  const DualGraph& graph, const LargeVector<LargeVector<std::int32_t>>& reachable)
 {
   const std::size_t labels = reachable.size(), faces = graph.start.size() - 1;
   if (labels > 64)
   {
     return {};
   }
-  std::vector<std::uint64_t> holds(faces, 0), near(faces, 0);
+  LargeVector<std::uint64_t> holds(faces, 0), near(faces, 0);
   for (std::size_t k = 0; k < labels; ++k)
   {
     for (const std::int32_t f : reachable[k])
@@ -509,7 +538,7 @@ std::vector<std::uint64_t> labelDependencies(
     }
     near[f] = bits;
   }
-  std::vector<std::uint64_t> dependsOn(labels, 0);
+  LargeVector<std::uint64_t> dependsOn(labels, 0);
   for (std::size_t k = 0; k < labels; ++k)
   {
     for (const std::int32_t f : reachable[k])
@@ -588,25 +617,27 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
   {
     return faceLabel;
   }
-  const auto candidates = candidateLabels(graph, geometry, faceLabel, labels, reach, parallelFor);
+  // The working arrays in huge pages (LargePageAllocator.h): at 2M faces, fresh 4 KiB pages cost more than the cuts.
+  const LargeVector<std::int32_t> input(faceLabel.begin(), faceLabel.end());
+  const auto candidates = candidateLabels(graph, geometry, input, labels, reach, parallelFor);
   report(0.2);
   // The faces that may hold each label (their own, or a candidate): the only ones its moves can change.
-  std::vector<std::vector<std::int32_t>> reachable(static_cast<std::size_t>(labels));
+  LargeVector<LargeVector<std::int32_t>> reachable(static_cast<std::size_t>(labels));
   for (std::size_t f = 0; f < faces; ++f)
   {
-    reachable[faceLabel[f]].push_back(static_cast<std::int32_t>(f));
+    reachable[input[f]].push_back(static_cast<std::int32_t>(f));
     for (const Candidate& c : candidates[f])
     {
       reachable[c.label].push_back(static_cast<std::int32_t>(f));
     }
   }
-  const std::vector<std::uint64_t> dependsOn = labelDependencies(graph, reachable);
-  std::vector<std::int32_t> label(faceLabel), trial(faceLabel);
-  double current = energy(graph, candidates, faceLabel, label, lambda);
+  const LargeVector<std::uint64_t> dependsOn = labelDependencies(graph, reachable);
+  LargeVector<std::int32_t> label(input), trial(input);
+  double current = energy(graph, candidates, input, label, lambda);
   // An expansion can only come out differently from its last run after a face near its faces changed: a label is
   // expanded again only when a later move changed a face whose neighbourhood could take or held it.
-  std::vector<char> pending(static_cast<std::size_t>(labels), 1);
-  std::vector<std::int32_t> node(faces, -1); // expand's scratch for waves of one label
+  LargeVector<char> pending(static_cast<std::size_t>(labels), 1);
+  LargeVector<std::int32_t> node(faces, -1); // expand's scratch for waves of one label
   for (int cycle = 0; cycle < options.cycles; ++cycle)
   {
     bool lowered = false;
@@ -623,7 +654,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
       // A wave: alpha and the pending labels after it whose faces lie apart from every earlier one of the wave.
       // Their moves read and write disjoint faces, so computed side by side and applied in order they are the
       // moves of the serial order.
-      std::vector<std::int32_t> wave{ alpha };
+      LargeVector<std::int32_t> wave{ alpha };
       if (!dependsOn.empty())
       {
         std::uint64_t near = dependsOn[alpha];
@@ -634,18 +665,18 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
           near |= dependsOn[next];
         }
       }
-      std::vector<std::vector<std::int32_t>> switched(wave.size());
+      LargeVector<LargeVector<std::int32_t>> switched(wave.size());
       if (wave.size() == 1)
       {
-        switched[0] = expand(graph, candidates, faceLabel, label, reachable[alpha], alpha, lambda, node);
+        switched[0] = expand(graph, candidates, input, label, reachable[alpha], alpha, lambda, node);
       }
       else
       {
         parallelFor(wave.size(), [&](std::size_t begin, std::size_t end) {
-          std::vector<std::int32_t> chunkNode(faces, -1);
+          LargeVector<std::int32_t> chunkNode(faces, -1);
           for (std::size_t w = begin; w < end; ++w)
           {
-            switched[w] = expand(graph, candidates, faceLabel, label, reachable[wave[w]], wave[w], lambda, chunkNode);
+            switched[w] = expand(graph, candidates, input, label, reachable[wave[w]], wave[w], lambda, chunkNode);
           }
         });
       }
@@ -654,7 +685,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
         const std::int32_t move = wave[w];
         report(cycle == 0 ? 0.2 + 0.7 * move / labels : lo + (hi - lo) * move / labels);
         pending[move] = 0;
-        const std::vector<std::int32_t>& changed = switched[w];
+        const LargeVector<std::int32_t>& changed = switched[w];
         if (changed.empty())
         {
           continue;
@@ -663,9 +694,9 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
         {
           trial[f] = move;
         }
-        const double change = energyChange(graph, candidates, faceLabel, label, trial, changed, lambda);
+        const double change = energyChange(graph, candidates, input, label, trial, changed, lambda);
         // make test-sanitize builds with asserts on: it checks the local change against the whole energy.
-        assert(std::abs(change - (energy(graph, candidates, faceLabel, trial, lambda) - current)) <=
+        assert(std::abs(change - (energy(graph, candidates, input, trial, lambda) - current)) <=
           1e-9 * (1.0 + std::abs(current)));
         if (!(change < -1e-12 * std::abs(current)))
         {
@@ -677,7 +708,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
         }
         const auto mark = [&](std::size_t g) {
           // (trial[g] is move, cleared below, or label[g].)
-          pending[label[g]] = pending[faceLabel[g]] = 1;
+          pending[label[g]] = pending[input[g]] = 1;
           for (const Candidate& c : candidates[g])
           {
             pending[c.label] = 1;
@@ -706,7 +737,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
       break;
     }
   }
-  return label;
+  return std::vector<std::int32_t>(label.begin(), label.end());
 }
 
 } // namespace lps
