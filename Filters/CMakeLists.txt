@@ -15,6 +15,7 @@ vtk_module_add_module(LaplacianPyramid::Filters
     vtkWaveKernelSignature
   SOURCES
     lpsDistributedSurface.cxx
+    lpsGatheredSurface.cxx
     lpsDistributedVisibility.cxx
     lpsIdBufferRenderer.cxx
     lpsSharedOperators.cxx
@@ -22,6 +23,7 @@ vtk_module_add_module(LaplacianPyramid::Filters
     lpsVTKSelection.cxx
   PRIVATE_HEADERS
     lpsDistributedSurface.h
+    lpsGatheredSurface.h
     lpsDistributedVisibility.h
     lpsIdBufferRenderer.h
     lpsSharedOperators.h

@@ -4,6 +4,7 @@
 #include "FaultAhead.h"
 #include "RobustSignature.h"
 #include "lpsDistributedSurface.h"
+#include "lpsGatheredSurface.h"
 #include "lpsSharedOperators.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -15,6 +16,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMultiProcessController.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -82,6 +84,69 @@ bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* control
   surface.completePiece(context, static_cast<int>(width));
   return true;
 }
+/// The robust context of a mesh spread over controller's processes (collective): the mesh and the signature
+/// gathered whole onto process 0 (lpsGatheredSurface.h), computed there as in a serial run, each process's rows
+/// sent back into context (the piece's n × width values).
+bool distributedRobustContext(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
+  const double* values, int m, const lps::RobustContextOptions& options, double capPerimeter, float* context,
+  vtkIdType& ownedCount, vtkIdType& haloCount)
+{
+  lps::adapters::DistributedSurface surface;
+  if (!surface.build(filter, input, controller))
+  {
+    return false;
+  }
+  surface.finishHalo(); // the piece's points owned elsewhere get their rows through the halo exchange
+  const lps::adapters::ProcessGroup& group = surface.group();
+  const lps::adapters::GatheredSurface whole(surface);
+  ownedCount = static_cast<vtkIdType>(surface.ownedCount());
+  haloCount = static_cast<vtkIdType>(surface.vertexCount() - surface.ownedCount());
+  const std::vector<std::int64_t>& pieceRow = surface.ownedPieceRows();
+  std::vector<double> owned(pieceRow.size() * static_cast<std::size_t>(m));
+  for (std::size_t v = 0; v < pieceRow.size(); ++v)
+  {
+    std::copy_n(
+      values + pieceRow[v] * m, m, owned.begin() + static_cast<std::ptrdiff_t>(v * static_cast<std::size_t>(m)));
+  }
+  const std::vector<double> signature = whole.gatherRows(owned, m);
+  const int width = lps::robustContextValuesPerScale(m, options) * (options.numberOfScales + 1);
+  std::vector<double> rows;
+  bool ok = true;
+  if (whole.isRoot())
+  {
+    try
+    {
+      const lps::RobustOperators operators =
+        lps::buildRobustOperators(whole.positions(), whole.triangles(), lps::adapters::smpParallelFor(), capPerimeter);
+      std::vector<float> computed(static_cast<std::size_t>(whole.positions().rows()) * static_cast<std::size_t>(width));
+      lps::robustContextSignature(whole.positions(), whole.triangles(), operators, signature.data(), m, options,
+        computed.data(), lps::adapters::smpParallelFor(), [filter](double f) {
+          filter->UpdateProgress(0.1 + 0.9 * f); // not cancelled: the other processes wait for this one
+          return true;
+        });
+      rows.assign(computed.begin(), computed.end());
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorWithObjectMacro(filter, "Robust context signature failed: " << e.what());
+      ok = false;
+    }
+  }
+  if (!group.allOrReport(filter, ok, "could not compute the robust context"))
+  {
+    return false;
+  }
+  const std::vector<double> mine = whole.scatterRows(rows, width);
+  std::vector<double> piece(static_cast<std::size_t>(input->GetNumberOfPoints()) * static_cast<std::size_t>(width));
+  for (std::size_t v = 0; v < pieceRow.size(); ++v)
+  {
+    std::copy_n(mine.begin() + static_cast<std::ptrdiff_t>(v * static_cast<std::size_t>(width)), width,
+      piece.begin() + pieceRow[v] * width);
+  }
+  surface.completePiece(piece.data(), width);
+  std::copy(piece.begin(), piece.end(), context);
+  return true;
+}
 } // namespace
 
 vtkContextSignature::vtkContextSignature()
@@ -106,40 +171,46 @@ int vtkContextSignature::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
-  if (!this->Robust && this->NumberOfRings < 0)
+  // Every property is checked in either mode, so that a bad value never waits for the mode to change.
+  if (this->NumberOfRings < 0)
   {
     vtkErrorMacro("NumberOfRings is " << this->NumberOfRings << "; set it to 0 or more (default 10).");
     return 0;
   }
-  if (this->Robust && this->RobustNumberOfScales < 0)
+  if (this->RobustNumberOfScales < 0)
   {
     vtkErrorMacro("RobustNumberOfScales is " << this->RobustNumberOfScales << "; set it to 0 or more (default 10).");
     return 0;
   }
-  if (this->Robust && (!(this->RobustDiffusionFactor > 0.0) || !std::isfinite(this->RobustDiffusionFactor)))
+  if (!(this->RobustDiffusionFactor > 0.0) || !std::isfinite(this->RobustDiffusionFactor))
   {
     vtkErrorMacro("RobustDiffusionFactor is " << this->RobustDiffusionFactor
                                               << "; set a finite fraction of the area > 0 (default 4e-3).");
     return 0;
   }
-  if (this->Robust && (!(this->RobustCoarseSpacing >= 0.0) || !std::isfinite(this->RobustCoarseSpacing)))
+  if (!(this->RobustCoarseSpacing >= 0.0) || !std::isfinite(this->RobustCoarseSpacing))
   {
     vtkErrorMacro("RobustCoarseSpacing is " << this->RobustCoarseSpacing
                                             << "; set a fraction of √area >= 0 (default 0.015; 0 = exact).");
     return 0;
   }
-  if (this->Robust && (!(this->RobustHoleCapPerimeter >= 0.0) || !std::isfinite(this->RobustHoleCapPerimeter)))
+  if (!(this->RobustHoleCapPerimeter >= 0.0) || !std::isfinite(this->RobustHoleCapPerimeter))
   {
     vtkErrorMacro("RobustHoleCapPerimeter is " << this->RobustHoleCapPerimeter
                                                << "; set a finite fraction of √area >= 0 (default "
                                                << lps::DefaultHoleCapPerimeter << "; 0 = no caps).");
     return 0;
   }
-  if (this->Robust && (!(this->RobustHandednessWeight >= 0.0) || !std::isfinite(this->RobustHandednessWeight)))
+  if (!(this->RobustHandednessWeight >= 0.0) || !std::isfinite(this->RobustHandednessWeight))
   {
     vtkErrorMacro(
       "RobustHandednessWeight is " << this->RobustHandednessWeight << "; set a finite multiple >= 0 (default 1).");
     return 0;
+  }
+  if (this->Robust && this->NumberOfRings != vtkNew<vtkContextSignature>()->NumberOfRings)
+  {
+    vtkWarningMacro("NumberOfRings sets the paper's hop rings, which the robust context (Robust, the default) does "
+                    "not use: its scales are RobustNumberOfScales heat averages. Turn Robust off for the rings.");
   }
   this->ReusedRobustOperators = false;
   lps::adapters::TriangleMeshView mesh;
@@ -151,12 +222,6 @@ int vtkContextSignature::RequestData(
     return finishedWith;
   }
   const bool distributed = start == lps::adapters::SurfaceStart::Distributed;
-  if (distributed && this->Robust)
-  {
-    vtkErrorMacro("Robust runs on one process: its sparse factorisation spans the whole mesh. Turn Robust off "
-                  "(default), or gather the mesh onto one process.");
-    return 0;
-  }
   vtkDataArray* signature = this->GetInputArrayToProcess(0, inputVector);
   if (!signature)
   {
@@ -224,38 +289,55 @@ int vtkContextSignature::RequestData(
     const lps::FaultAhead ahead(floats->GetPointer(0),
       static_cast<std::size_t>(floats->GetNumberOfValues()) * sizeof(float),
       vtkSMPTools::GetEstimatedNumberOfThreads());
-    if (std::any_of(values, values + n * m, [](double v) { return v < 0.0; }))
+    const bool negative = std::any_of(values, values + n * m, [](double v) { return v < 0.0; });
+    if (negative)
     {
       vtkErrorMacro("The array '" << signature->GetName()
                                   << "' has negative values: the robust context averages "
                                      "non-negative signatures (robust LPS, HKS, WKS), as the χ² matcher needs.");
+    }
+    if (distributed)
+    {
+      // Collective: every process stops when one has negative values.
+      if (!lps::adapters::ProcessGroup(this->Controller).allOrReport(this, !negative, "has negative values") ||
+        !distributedRobustContext(this, this->Controller, input, values, m, robustOptions, this->RobustHoleCapPerimeter,
+          floats->GetPointer(0), this->OwnedVertices, this->HaloVertices))
+      {
+        return 0;
+      }
+    }
+    else if (negative)
+    {
       return 0;
     }
-    try
+    else
     {
-      std::shared_ptr<const lps::RobustOperators> operators = lps::adapters::attachedRobustOperators(input);
-      if (operators && operators->holeCapPerimeter != this->RobustHoleCapPerimeter)
+      try
       {
-        operators.reset(); // the signature's capped other holes than this context would
+        std::shared_ptr<const lps::RobustOperators> operators = lps::adapters::attachedRobustOperators(input);
+        if (operators && operators->holeCapPerimeter != this->RobustHoleCapPerimeter)
+        {
+          operators.reset(); // the signature's capped other holes than this context would
+        }
+        this->ReusedRobustOperators = operators != nullptr;
+        if (!operators)
+        {
+          operators = std::make_shared<const lps::RobustOperators>(lps::buildRobustOperators(
+            mesh.positions, mesh.triangles, lps::adapters::smpParallelFor(), this->RobustHoleCapPerimeter));
+        }
+        this->UpdateProgress(0.1);
+        lps::robustContextSignature(mesh.positions, mesh.triangles, *operators, values, m, robustOptions,
+          floats->GetPointer(0), lps::adapters::smpParallelFor(), lps::adapters::progressReporter(this, 0.1));
       }
-      this->ReusedRobustOperators = operators != nullptr;
-      if (!operators)
+      catch (const lps::Cancelled&)
       {
-        operators = std::make_shared<const lps::RobustOperators>(lps::buildRobustOperators(
-          mesh.positions, mesh.triangles, lps::adapters::smpParallelFor(), this->RobustHoleCapPerimeter));
+        return 1;
       }
-      this->UpdateProgress(0.1);
-      lps::robustContextSignature(mesh.positions, mesh.triangles, *operators, values, m, robustOptions,
-        floats->GetPointer(0), lps::adapters::smpParallelFor(), lps::adapters::progressReporter(this, 0.1));
-    }
-    catch (const lps::Cancelled&)
-    {
-      return 1;
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro("Robust context signature failed: " << e.what());
-      return 0;
+      catch (const std::exception& e)
+      {
+        vtkErrorMacro("Robust context signature failed: " << e.what());
+        return 0;
+      }
     }
   }
   else if (distributed)

@@ -12,14 +12,16 @@
  * NumberOfRings − 1 rings beyond its own vertices and the signature of that halo once, then computes its own rows;
  * the result equals the serial run's up to summation order.
  *
- * Robust (off by default): instead of hop rings, heat averages measured in surface units (Algorithms/
+ * Robust (on by default; off: the paper's hop rings above): heat averages measured in surface units (Algorithms/
  * RobustSignature.h): D_0 = the signature, D_j = max(0, (M + sL)^{-1} M D_{j−1}) for j = 1..RobustNumberOfScales,
  * s = RobustDiffusionFactor × the surface area (cotangent stiffness L, lumped mass M, one sparse factorisation);
  * D_j averages the signature over a disc of radius about √(4js), weighted by area, whatever the sampling. Scale j ≥ 2
  * of the output is the band between two discs, max(0, j D_j − (j−1) D_{j−1}) (RobustBands, default on; off: D_j).
  * The output array keeps its name, m·(RobustNumberOfScales+1) components, scale-major; field data "ContextRobust"
- * (1), "ContextDiffusionTime" (s / area) and "ContextBands" (1 or 0). NumberOfRings does not apply. One process
- * only. Pair it with the robust signature (vtkLaplacianPyramidSignature::Robust): Documentation/robustness.md
+ * (1), "ContextDiffusionTime" (s / area) and "ContextBands" (1 or 0). NumberOfRings does not apply (set away from its
+ * default, a warning says so). Distributed, the mesh and the signature are gathered onto process 0 and computed
+ * there (lpsGatheredSurface.h). Pair it with the robust signature (vtkLaplacianPyramidSignature::Robust): a signature
+ * whose field data says the other mode is refused with an error. Documentation/robustness.md
  * measures the pair. Fed the robust signature's output directly, it uses the L and M that filter built (they travel
  * with its output while its points and cells are unchanged) instead of building them again.
  */
@@ -45,7 +47,7 @@ public:
   ///@}
 
   ///@{
-  /// Heat averages in surface units instead of hop rings (off by default; see the class description).
+  /// Heat averages in surface units (on by default); off: the paper's hop rings (see the class description).
   vtkSetMacro(Robust, bool);
   vtkGetMacro(Robust, bool);
   vtkBooleanMacro(Robust, bool);
@@ -125,7 +127,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfRings = 10;
-  bool Robust = false;
+  bool Robust = true;
   int RobustNumberOfScales = 10;
   double RobustDiffusionFactor = 4e-3;
   double RobustHoleCapPerimeter; // lps::DefaultHoleCapPerimeter, set in the constructor

@@ -4,6 +4,7 @@
 #include "LaplacianPyramidSignature.h"
 #include "RobustSignature.h"
 #include "lpsDistributedSurface.h"
+#include "lpsGatheredSurface.h"
 #include "lpsSharedOperators.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -12,6 +13,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMultiProcessController.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -96,7 +98,7 @@ vtkSmartPointer<vtkDoubleArray> newRobustSignatureArray(int m, vtkIdType rows)
 /// Robust mode's output: attachSignature's arrays, and field data LPSRobust = 1, LPSDiffusionTimes, and LPSSigma and
 /// LPSScale from the surface area (σ = √(2 · diffusionFactor · area), the scale √area).
 void attachRobustSignature(vtkPolyData* input, vtkPolyData* output, vtkDoubleArray* signature, vtkDoubleArray* delta,
-  const lps::RobustSignatureResult& result, double diffusionFactor, const lps::RobustOperators& operators)
+  const lps::RobustSignatureResult& result, double diffusionFactor, std::size_t capCount, double capPerimeter)
 {
   attachSignature(
     input, output, signature, delta, std::sqrt(2.0 * diffusionFactor * result.area), std::sqrt(result.area));
@@ -105,7 +107,7 @@ void attachRobustSignature(vtkPolyData* input, vtkPolyData* output, vtkDoubleArr
   output->GetFieldData()->AddArray(lps::adapters::newDoubleArray(
     "LPSDiffusionTimes", result.levelTimes.data(), static_cast<vtkIdType>(result.levelTimes.size())));
   // How many holes were capped, and the longest rim a cap was allowed (in √area).
-  const double caps[2] = { static_cast<double>(operators.caps.capCount()), operators.holeCapPerimeter };
+  const double caps[2] = { static_cast<double>(capCount), capPerimeter };
   output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LPSHoleCaps", caps, 2));
 }
 
@@ -115,6 +117,84 @@ struct DistributedRun
   lps::SignatureResult result;
   vtkIdType owned = 0, halo = 0;
 };
+
+/// The robust signature of a mesh spread over controller's processes (collective): gathered whole onto process 0
+/// (lpsGatheredSurface.h), computed there as in a serial run, each process's rows sent back.
+bool distributedRobustSignature(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
+  vtkPolyData* output, const lps::RobustSignatureOptions& options, double capPerimeter, DistributedRun& run)
+{
+  filter->UpdateProgress(0.0);
+  lps::adapters::DistributedSurface surface;
+  if (!surface.build(filter, input, controller))
+  {
+    return false;
+  }
+  surface.finishHalo(); // the piece's points owned elsewhere get their rows through the halo exchange
+  const lps::adapters::ProcessGroup& group = surface.group();
+  const lps::adapters::GatheredSurface whole(surface);
+  const int m = options.numberOfLevels;
+  std::vector<double> rows, deltaRows;
+  lps::RobustSignatureResult result;
+  std::size_t caps = 0;
+  bool ok = true;
+  if (whole.isRoot())
+  {
+    try
+    {
+      const lps::RobustOperators operators =
+        lps::buildRobustOperators(whole.positions(), whole.triangles(), lps::adapters::smpParallelFor(), capPerimeter);
+      caps = operators.caps.capCount();
+      const std::size_t n = static_cast<std::size_t>(whole.positions().rows());
+      rows.resize(n * 2 * static_cast<std::size_t>(m));
+      deltaRows.resize(options.keepDelta ? n * 3 * static_cast<std::size_t>(m) : 0);
+      result =
+        lps::robustLaplacianPyramidSignature(whole.positions(), whole.triangles(), operators, options, rows.data(),
+          options.keepDelta ? deltaRows.data() : nullptr, nullptr, lps::adapters::smpParallelFor(), [filter](double f) {
+            filter->UpdateProgress(f); // not cancelled: the other processes wait for this one
+            return true;
+          });
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorWithObjectMacro(filter, "Robust 3DLPS failed: " << e.what());
+      ok = false;
+    }
+  }
+  if (!group.allOrReport(filter, ok, "could not compute the robust signature"))
+  {
+    return false;
+  }
+  // The records of process 0's run: the area, the caps and the level times.
+  std::vector<double> record{ result.area, static_cast<double>(caps) };
+  record.insert(record.end(), result.levelTimes.begin(), result.levelTimes.end());
+  record = whole.fromRoot(record);
+  result.area = record[0];
+  caps = static_cast<std::size_t>(record[1]);
+  result.levelTimes.assign(record.begin() + 2, record.end());
+  const vtkIdType n = input->GetNumberOfPoints();
+  vtkSmartPointer<vtkDoubleArray> signature = newRobustSignatureArray(m, n);
+  vtkSmartPointer<vtkDoubleArray> delta = options.keepDelta ? newDeltaArray(m, n) : nullptr;
+  const auto place = [&](const std::vector<double>& owned, vtkDoubleArray* array, int width) {
+    const std::vector<std::int64_t>& pieceRow = surface.ownedPieceRows();
+    for (std::size_t v = 0; v < pieceRow.size(); ++v)
+    {
+      std::copy_n(owned.begin() + static_cast<std::ptrdiff_t>(v * static_cast<std::size_t>(width)), width,
+        array->GetPointer(0) + pieceRow[v] * width);
+    }
+    surface.completePiece(array->GetPointer(0), width);
+  };
+  place(whole.scatterRows(rows, 2 * m), signature, 2 * m);
+  if (delta)
+  {
+    place(whole.scatterRows(deltaRows, 3 * m), delta, 3 * m);
+  }
+  attachRobustSignature(input, output, signature, delta, result, options.diffusionFactor, caps, capPerimeter);
+  run.owned = static_cast<vtkIdType>(surface.ownedCount());
+  run.halo = static_cast<vtkIdType>(surface.vertexCount() - surface.ownedCount());
+  run.result.levelSeconds = result.seconds;
+  filter->UpdateProgress(1.0);
+  return true;
+}
 
 /// The run on this process's piece of a mesh spread over controller's processes (collective).
 bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
@@ -216,9 +296,14 @@ int vtkLaplacianPyramidSignature::RequestData(
   lps::adapters::detachRobustOperators(output); // those of an earlier run; a robust run attaches its own
 
   lps::SignatureOptions options;
-  if (this->Robust ? !this->CheckRobustParameters() : !this->CheckParameters(options))
+  // Every property is checked in either mode, so that a bad value never waits for the mode to change.
+  if (!this->CheckParameters(options) || (this->Robust && !this->CheckRobustParameters()))
   {
     return 0;
+  }
+  if (this->Robust)
+  {
+    this->WarnAboutPaperProperties();
   }
 
   lps::adapters::TriangleMeshView mesh;
@@ -229,14 +314,14 @@ int vtkLaplacianPyramidSignature::RequestData(
       return finishedWith;
     case lps::adapters::SurfaceStart::Distributed:
     {
-      if (this->Robust)
-      {
-        vtkErrorMacro("Robust runs on one process: its sparse factorisation spans the whole mesh. Turn Robust off "
-                      "(default), or gather the mesh onto one process.");
-        return 0;
-      }
       DistributedRun run;
-      if (!distributedSignature(this, this->Controller, input, output, options, run))
+      lps::RobustSignatureOptions robustOptions;
+      robustOptions.numberOfLevels = this->RobustNumberOfLevels;
+      robustOptions.diffusionFactor = this->RobustDiffusionFactor;
+      robustOptions.keepDelta = this->OutputDeltaCoordinates;
+      if (this->Robust ? !distributedRobustSignature(
+                           this, this->Controller, input, output, robustOptions, this->RobustHoleCapPerimeter, run)
+                       : !distributedSignature(this, this->Controller, input, output, options, run))
       {
         return 0;
       }
@@ -414,10 +499,35 @@ int vtkLaplacianPyramidSignature::ComputeRobust(
   }
   this->OperatorBuildSeconds = buildSeconds;
   this->LevelsSeconds = result.seconds;
-  attachRobustSignature(
-    input, output, signature, delta, result, this->RobustDiffusionFactor, *this->RobustCache->operators);
+  attachRobustSignature(input, output, signature, delta, result, this->RobustDiffusionFactor,
+    this->RobustCache->operators->caps.capCount(), this->RobustHoleCapPerimeter);
   lps::adapters::attachRobustOperators(output, this->RobustCache->operators, key);
   return 1;
+}
+
+void vtkLaplacianPyramidSignature::WarnAboutPaperProperties()
+{
+  // The pyramid's properties describe the paper's signature: set while Robust is on, they would do nothing.
+  const vtkNew<vtkLaplacianPyramidSignature> defaults;
+  std::string changed;
+  const auto note = [&](bool differs, const char* name) {
+    if (differs)
+    {
+      changed += std::string(changed.empty() ? "" : ", ") + name;
+    }
+  };
+  note(this->NumberOfLevels != defaults->NumberOfLevels, "NumberOfLevels");
+  note(this->SigmaFactor != defaults->SigmaFactor, "SigmaFactor");
+  note(this->Sigma != defaults->Sigma, "Sigma");
+  note(this->ScaleNormalization != defaults->ScaleNormalization, "ScaleNormalization");
+  note(this->GaussianWeights != defaults->GaussianWeights, "GaussianWeights");
+  note(this->LaplacianWeights != defaults->LaplacianWeights, "LaplacianWeights");
+  if (!changed.empty())
+  {
+    vtkWarningMacro(<< changed << " set the paper's pyramid, which the robust signature (Robust, the default) does "
+                    << "not use: its scales are fixed in surface units (RobustNumberOfLevels, "
+                    << "RobustDiffusionFactor). Turn Robust off for the paper's signature.");
+  }
 }
 
 bool vtkLaplacianPyramidSignature::CheckRobustParameters()

@@ -24,15 +24,19 @@
  * summation order. Vertices are matched across processes by the GlobalIds point attribute, or by their exact
  * coordinates when there is none. GaussianWeights Updated is refused there, and G is not kept between runs.
  *
- * Robust (off by default): the resolution-robust signature of Algorithms/RobustSignature.h instead, whose scales
- * are fractions of the surface area A, so that the same shape gives nearly the same values at any triangulation and
- * resolution: RobustNumberOfLevels implicit heat steps C_k = (M + tL)^{-1} M C_{k-1}, t = RobustDiffusionFactor × A
+ * Robust (on by default; off: the paper's signature above): the resolution-robust signature of
+ * Algorithms/RobustSignature.h, which wins every measured use (Documentation/robustness.md, "Which mode, where"), whose
+ * scales are fractions of the surface area A, so that the same shape gives nearly the same values at any triangulation
+ * and resolution: RobustNumberOfLevels implicit heat steps C_k = (M + tL)^{-1} M C_{k-1}, t = RobustDiffusionFactor × A
  * (cotangent stiffness L, lumped mass M, one sparse factorisation, no eigendecomposition); h_k = (C_{k-1} − C_k)·n_k
  * / √A; "LPS" then holds 2 × RobustNumberOfLevels components S1+, S1-, S2+, ... = max(h_k, 0), max(−h_k, 0).
- * NumberOfLevels, SigmaFactor, Sigma, GaussianWeights, LaplacianWeights and ScaleNormalization do not apply. Field
- * data: "LPSRobust" (1; absent in the default mode), "LPSDiffusionTimes" (t_k / A per level), "LPSSigma" (√(2t), the
- * width of the Gaussian one step smooths like, mesh units) and "LPSScale" (√A). One process only: a mesh spread over
- * several processes is refused. Documentation/robustness.md has the measurements that chose the defaults.
+ * NumberOfLevels, SigmaFactor, Sigma, GaussianWeights, LaplacianWeights and ScaleNormalization do not apply (set
+ * away from their defaults, a warning says so). Boundary loops up to RobustHoleCapPerimeter × √A are capped first.
+ * Field data: "LPSRobust" (1; absent in the default mode), "LPSDiffusionTimes" (t_k / A per level), "LPSSigma" (√(2t),
+ * the width of the Gaussian one step smooths like, mesh units), "LPSScale" (√A) and "LPSHoleCaps" (caps, their longest
+ * rim). A mesh spread over several processes is gathered whole onto process 0, computed there as in a serial run,
+ * and each process gets its rows back (lpsGatheredSurface.h): the serial values, at one process's cost.
+ * Documentation/robustness.md has the measurements that chose the defaults.
  * L and M are kept between runs as G is (while the points and cells stay the same), and the output carries them
  * (about 100 bytes per vertex) for a robust vtkContextSignature fed this output, which then does not build them again.
  */
@@ -132,7 +136,7 @@ public:
   ///@}
 
   ///@{
-  /// The resolution-robust signature instead of the paper's (off by default; see the class description).
+  /// The resolution-robust signature (on by default); off: the paper's (see the class description).
   vtkSetMacro(Robust, bool);
   vtkGetMacro(Robust, bool);
   vtkBooleanMacro(Robust, bool);
@@ -200,7 +204,7 @@ protected:
   int LaplacianWeights = LAPLACIAN_UPDATED;
   int ScaleNormalization = NORMALIZATION_NONE;
   bool OutputDeltaCoordinates = false;
-  bool Robust = false;
+  bool Robust = true;
   int RobustNumberOfLevels = 16;
   double RobustDiffusionFactor = 1e-4;
   double RobustHoleCapPerimeter; // lps::DefaultHoleCapPerimeter, set in the constructor
@@ -216,6 +220,8 @@ private:
   int ComputeRobust(const lps::adapters::TriangleMeshView& mesh, vtkPolyData* input, vtkPolyData* output);
   /// RobustNumberOfLevels and RobustDiffusionFactor in range; false after reporting.
   bool CheckRobustParameters();
+  /// A warning naming the paper's properties set away from their defaults, which the robust mode does not use.
+  void WarnAboutPaperProperties();
   /// The default mode on one process: G from the cache when it still fits, else built and kept, then the levels.
   int ComputeSerial(const lps::adapters::TriangleMeshView& mesh, vtkPolyData* input, vtkPolyData* output,
     const lps::SignatureOptions& options);

@@ -18,6 +18,7 @@
 #include <vtkTable.h>
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 vtkStandardNewMacro(vtkSignatureCurves);
@@ -103,7 +104,16 @@ int vtkSignatureCurves::RequestData(
     }
   }
 
-  const int m = signature->GetNumberOfComponents();
+  // A robust LPS holds S_k+ and S_k- side by side: its level k is their sum, as its pictures and the best view read
+  // it (field data LPSRobust, Algorithms/RobustSignature.h).
+  const std::optional<double> robustRecord = lps::adapters::fieldRecord(input->GetFieldData(), "LPSRobust");
+  const bool robust = robustRecord && *robustRecord != 0.0 && signature->GetName() &&
+    std::string(signature->GetName()) == "LPS" && signature->GetNumberOfComponents() % 2 == 0;
+  const int m = robust ? signature->GetNumberOfComponents() / 2 : signature->GetNumberOfComponents();
+  const auto valueOf = [&](vtkIdType id, int k) {
+    return robust ? signature->GetComponent(id, 2 * k) + signature->GetComponent(id, 2 * k + 1)
+                  : signature->GetComponent(id, k);
+  };
   auto level = vtkSmartPointer<vtkIntArray>::New();
   level->SetName("Level");
   level->SetNumberOfTuples(m);
@@ -126,7 +136,7 @@ int vtkSignatureCurves::RequestData(
     curve->SetNumberOfTuples(m);
     for (int k = 0; k < m; ++k)
     {
-      curve->SetValue(k, signature->GetComponent(id, k));
+      curve->SetValue(k, valueOf(id, k));
     }
     output->AddColumn(curve);
   }

@@ -52,15 +52,24 @@
       <IntVectorProperty name="NumberOfLevels" command="SetNumberOfLevels" number_of_elements="1" default_values="30">
         <IntRangeDomain name="range" min="1" max="200"/>
         <Documentation>Number of pyramid levels m: the LPS array gets m components S1..Sm.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="0"/>
+        </Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="SigmaFactor" command="SetSigmaFactor" number_of_elements="1" default_values="1.0">
         <DoubleRangeDomain name="range" min="0.01" max="10"/>
         <Documentation>σ of the Gaussian = SigmaFactor × the mean edge length of the input. Larger values smooth
           more per level and make the operator denser (cost grows with SigmaFactor³).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="0"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Sigma" command="SetSigma" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Absolute σ in the mesh's units. 0 (default) uses SigmaFactor; a value > 0 overrides it.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="0"/>
+        </Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="ScaleNormalization" command="SetScaleNormalization" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -70,6 +79,9 @@
         </EnumerationDomain>
         <Documentation>Divide the signature by the input's mean edge length or by the square root of its surface
           area, so that signatures of differently sized shapes compare. None keeps the mesh's units.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="0"/>
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="GaussianWeights" command="SetGaussianWeights" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">
@@ -79,6 +91,9 @@
         <Documentation>Fixed (default): G is built once on the input positions. Updated: G is rebuilt on the
           smoothed positions at every level (the literal reading of the paper); this is blurring mean shift and
           collapses vertices into clusters (on the Princeton cup, model 21, the median |δ| drops to about 1e-11).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="0"/>
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="LaplacianWeights" command="SetLaplacianWeights" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">
@@ -87,26 +102,38 @@
         </EnumerationDomain>
         <Documentation>Updated (default): cotangent weights on the current positions of each level. Fixed: the
           weights are computed once, on the input positions.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="0"/>
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="OutputDeltaCoordinates" command="SetOutputDeltaCoordinates" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Also output the highpass vectors δ_k as the point array LPSDelta (3 components per level).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Robust" command="SetRobust" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Robust" command="SetRobust" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Resolution-robust signature (default off): RobustNumberOfLevels implicit heat steps C_k = (M + tL)^-1 M C_k-1 with t = RobustDiffusionFactor × surface area (cotangent stiffness L, lumped mass M, one sparse factorisation, no eigendecomposition); LPS then holds 2 values per level, the part of (C_k-1 − C_k)·normal / √area above and below 0. The same shape gives nearly the same values at any triangulation and resolution. The pyramid and paper-reading properties do not apply. One process only.</Documentation>
+        <Documentation>Resolution-robust signature (default on; off: the paper's signature, whose pyramid the properties it shows set): RobustNumberOfLevels implicit heat steps C_k = (M + tL)^-1 M C_k-1 with t = RobustDiffusionFactor × surface area (cotangent stiffness L, lumped mass M, one sparse factorisation, no eigendecomposition); LPS then holds 2 values per level, the part of (C_k-1 − C_k)·normal / √area above and below 0. The same shape gives nearly the same values at any triangulation and resolution, and it wins every measured use (Documentation/robustness.md). The pyramid and paper-reading properties do not apply. A mesh spread over several processes is gathered onto the first, computed there, and each gets its rows back.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RobustNumberOfLevels" command="SetRobustNumberOfLevels" number_of_elements="1" default_values="16" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>Robust mode: the number of heat steps m (≥ 1, default 16); LPS gets 2m components.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="1"/>
+        </Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="RobustDiffusionFactor" command="SetRobustDiffusionFactor" number_of_elements="1" default_values="1e-4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1e-7" max="1e-2"/>
         <Documentation>Robust mode: the time of one heat step as a fraction of the surface area (> 0, default 1e-4, chosen by leave-one-class-out cross-validation on TOSCA over shared, re-meshed, cross-resolution and perturbed pairs).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RobustHoleCapPerimeter" command="SetRobustHoleCapPerimeter" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Robust mode: boundary loops up to this length, as a fraction of √area, are capped (one centre vertex fanned to the rim) before the heat steps (≥ 0, default 1; 0: none), so that a hole changes the signature only where surface is missing; LPS keeps the input's points. Longer boundaries (a disc's rim is 3.5 √area) stay open. Field data LPSHoleCaps: the number of caps and this length.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <PropertyGroup label="Robust mode">
         <Property name="Robust"/>
@@ -214,38 +241,62 @@
       <IntVectorProperty name="NumberOfRings" command="SetNumberOfRings" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="0" max="50"/>
         <Documentation>nr, the outermost ring: the output has m (nr + 1) components.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="0"/>
+        </Hints>
       </IntVectorProperty>
-      <IntVectorProperty name="Robust" command="SetRobust" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Robust" command="SetRobust" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Heat averages in surface units instead of hop rings (default off): D_0 = the signature, D_j = max(0, (M + sL)^-1 M D_j-1) for j = 1..RobustNumberOfScales, s = RobustDiffusionFactor × surface area; D_j averages over a disc of radius about √(4js), weighted by area, whatever the sampling; scale j ≥ 2 is the band between two discs (RobustBands). Output m (nr + 1) components, scale-major. Pair it with the robust Laplacian Pyramid Signature. NumberOfRings does not apply. One process only.</Documentation>
+        <Documentation>Heat averages in surface units (default on; off: the paper's hop rings, NumberOfRings): D_0 = the signature, D_j = max(0, (M + sL)^-1 M D_j-1) for j = 1..RobustNumberOfScales, s = RobustDiffusionFactor × surface area; D_j averages over a disc of radius about √(4js), weighted by area, whatever the sampling; scale j ≥ 2 is the band between two discs (RobustBands). Output m (nr + 1) components, scale-major. Pair it with the robust Laplacian Pyramid Signature (a signature of the other mode is refused). NumberOfRings does not apply. A mesh spread over several processes is gathered onto the first, computed there, and each gets its rows back.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RobustNumberOfScales" command="SetRobustNumberOfScales" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="50"/>
         <Documentation>Robust mode: the number of averaging scales nr (≥ 0, default 10, chosen by leave-one-class-out cross-validation on TOSCA); the output has m (nr + 1) components.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="1"/>
+        </Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="RobustDiffusionFactor" command="SetRobustDiffusionFactor" number_of_elements="1" default_values="4e-3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1e-7" max="1e-1"/>
         <Documentation>Robust mode: the time of one averaging step as a fraction of the surface area (> 0, default 4e-3, chosen by leave-one-class-out cross-validation on TOSCA).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="RobustBands" command="SetRobustBands" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Robust mode: scale j ≥ 2 holds the band between the discs j − 1 and j, max(0, j D_j − (j−1) D_j-1), as the default mode's hop rings are rings (default on; chosen by leave-one-class-out cross-validation on TOSCA); off: the discs D_j.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="1"/>
+        </Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="RobustCoarseSpacing" command="SetRobustCoarseSpacing" number_of_elements="1" default_values="0.015" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.2"/>
         <Documentation>Robust mode: the averaging steps on a coarse space of aggregates this far apart along edges, as a fraction of √area (default 0.015): within 1–3% of the exact averages on TOSCA at a fraction of the cost; 0: the exact steps on every vertex (slower: one more sparse factorisation and 10 m solves).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="RobustHandedness" command="SetRobustHandedness" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Robust mode: two more values per scale that a reflection swaps (default on): the handedness χ = n·(∇f × ∇g) of the signature's bulges and hollows, each averaged, split into max(χ, 0) and max(−χ, 0). Without it a point and its mirror twin on a symmetric shape (a left and a right leg) look alike. Output (m + 2)(nr + 1) components.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="1"/>
+        </Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="RobustHandednessWeight" command="SetRobustHandednessWeight" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Robust mode: the handedness values' area-weighted mean as a multiple of the signature's (default 1).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RobustHoleCapPerimeter" command="SetRobustHoleCapPerimeter" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Robust mode: boundary loops up to this length, as a fraction of √area, are capped before the averages (≥ 0, default 1; 0: none), a cap's centre holding the mean of its rim's values; the output keeps the input's points. Set it as on the robust signature upstream, whose operators are then reused.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <PropertyGroup label="Context">
         <Property name="SelectInputArray"/>

@@ -100,10 +100,17 @@ endif ()
 if (LPS_PYTHON_ENABLED)
   add_test(NAME examples.python_signature_script
     COMMAND "${LPS_SYSTEM_PYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/signature.py"
-            "${CMAKE_CURRENT_SOURCE_DIR}/Data/teapot_npm.off" "${CMAKE_BINARY_DIR}/Testing/Temporary/teapot_lps.vtp"
-            --levels 8)
+            "${CMAKE_CURRENT_SOURCE_DIR}/Data/teapot_npm.off" "${CMAKE_BINARY_DIR}/Testing/Temporary/teapot_lps.vtp")
   set_tests_properties(examples.python_signature_script PROPERTIES
-    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "792 vertices.*wrote" TIMEOUT 120)
+    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "792 vertices, the robust signature, 16 levels.*wrote"
+    TIMEOUT 120)
+  add_test(NAME examples.python_signature_script_paper
+    COMMAND "${LPS_SYSTEM_PYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/signature.py"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Data/teapot_npm.off" "${CMAKE_BINARY_DIR}/Testing/Temporary/teapot_lps8.vtp"
+            --paper --levels 8)
+  set_tests_properties(examples.python_signature_script_paper PROPERTIES
+    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "792 vertices, the paper's signature, 8 levels.*wrote"
+    TIMEOUT 120)
 endif ()
 if (LPS_WITH_PARAVIEW)
   add_test(NAME examples.pvbatch_signature_script

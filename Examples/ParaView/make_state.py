@@ -39,7 +39,7 @@ LoadPlugin(sys.argv[1], remote=False, ns=globals())
 state_path = sys.argv[2] if len(sys.argv) == 3 else os.path.join(HERE, "lps_overview.pvsm")
 
 reader = OpenDataFile(os.path.join(ROOT, MESH), registrationName="psb_cup_21.off")
-signature = LaplacianPyramidSignature(registrationName="Signature", Input=reader)  # noqa: F821 (LoadPlugin)
+signature = LaplacianPyramidSignature(registrationName="Signature", Input=reader, Robust=0)  # noqa: F821 (the paper's)
 segmentation = LabelSwopSegmentation(registrationName="Segmentation", Input=signature,  # noqa: F821
                                      NumberOfSegments=SEGMENTS)
 best = BestViewSelector(registrationName="BestView", Input=signature, ViewFunction="Level", Level=1)  # noqa: F821

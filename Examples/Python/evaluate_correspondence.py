@@ -40,8 +40,10 @@ def read(path):
 def with_descriptors(mesh):
     """The mesh with LPS, ContextLPS, HKS and WKS point arrays (product defaults)."""
     lps = vtkLaplacianPyramidSignature()
+    lps.SetRobust(False)  # the paper's mode (Robust is the default)
     lps.SetInputData(mesh)
     context = vtkContextSignature()
+    context.SetRobust(False)  # the paper's mode (Robust is the default)
     context.SetInputConnection(lps.GetOutputPort())
     context.Update()
     out = context.GetOutput()

@@ -54,6 +54,7 @@ def describe(mesh):
 
     def signature_only():
         signature = vtkLaplacianPyramidSignature()
+        signature.SetRobust(False)  # the paper's 3DLPS
         signature.SetInputData(mesh)
         signature.Update()
 

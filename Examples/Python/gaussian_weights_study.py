@@ -22,6 +22,7 @@ print(f"{path}: {reader.GetOutput().GetNumberOfPoints()} vertices, 30 levels, si
 for mode, name in ((vtkLaplacianPyramidSignature.GAUSSIAN_FIXED, "Fixed"),
                    (vtkLaplacianPyramidSignature.GAUSSIAN_UPDATED, "Updated")):
     f = vtkLaplacianPyramidSignature()
+    f.SetRobust(False)  # the paper's mode (Robust is the default)
     f.SetInputConnection(reader.GetOutputPort())
     f.SetGaussianWeights(mode)
     f.SetNumberOfLevels(30)

@@ -174,6 +174,7 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
   std::printf("mesh %s: %lld vertices, %lld triangles\n", name.c_str(), static_cast<long long>(n),
     static_cast<long long>(mesh->GetNumberOfCells()));
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->RobustOff(); // the paper's 3DLPS of `levels` levels; the robust mode is timed below
   filter->SetNumberOfLevels(options.levels);
   filter->SetInputData(mesh);
   double best = 1e300, bestOperator = 0.0, bestLevels = 0.0, first = 0.0;

@@ -14,6 +14,7 @@ from vtkmodules.vtkCommonCore import vtkSMPTools
 def seconds_of_signature(mesh, backend):
     vtkSMPTools.SetBackend(backend)
     signature = lps.vtkLaplacianPyramidSignature()
+    signature.SetRobust(False)  # the paper's 30 levels, as the figures quoted for it
     signature.SetInputData(mesh)
     start = time.perf_counter()
     signature.Update()

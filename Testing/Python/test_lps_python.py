@@ -20,6 +20,7 @@ def lps_signature(path, **options):
     reader = vtkOFFMeshReader()
     reader.SetFileName(path)
     f = vtkLaplacianPyramidSignature()
+    f.SetRobust(False)  # the paper's mode (Robust is the default)
     f.SetInputConnection(reader.GetOutputPort())
     for name, value in options.items():
         getattr(f, "Set" + name)(value)
@@ -74,8 +75,10 @@ class ReferenceAgreement(unittest.TestCase):
 def context_of(mesh):
     from lps import vtkContextSignature
     signature = vtkLaplacianPyramidSignature()
+    signature.SetRobust(False)  # the paper's mode (Robust is the default)
     signature.SetInputData(mesh)
     context = vtkContextSignature()
+    context.SetRobust(False)  # the paper's mode (Robust is the default)
     context.SetInputConnection(signature.GetOutputPort())
     context.Update()
     return context.GetOutput()

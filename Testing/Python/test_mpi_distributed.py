@@ -34,15 +34,21 @@ def reduce_max(controller, value):
     return receive.GetValue(0)
 
 
-def signature_pipeline(mesh, controller):
-    """3DLPS then Context on mesh; controller None runs them serially."""
+def signature_pipeline(mesh, controller, robust=False):
+    """3DLPS then Context on mesh, the paper's or the robust ones; controller None runs them serially."""
     signature = vtkLaplacianPyramidSignature()
     signature.SetController(controller)
-    signature.SetNumberOfLevels(LEVELS)
+    signature.SetRobust(robust)
+    if not robust:
+        signature.SetNumberOfLevels(LEVELS)
     signature.SetInputData(mesh)
     context = vtkContextSignature()
     context.SetController(controller)
-    context.SetNumberOfRings(RINGS)
+    context.SetRobust(robust)
+    if robust:
+        context.SetRobustNumberOfScales(RINGS)
+    else:
+        context.SetNumberOfRings(RINGS)
     context.SetInputConnection(signature.GetOutputPort())
     context.Update()
     return signature, context.GetOutput()
@@ -332,6 +338,13 @@ def main():
               f"({spread['ContextLPS'][1]:.1e})")
 
     failures = []
+    # The robust mode: the mesh gathered onto rank 0, computed there, the rows sent back; the serial run's values
+    # up to the rounding a renumbering of the vertices gives.
+    _, robust_serial = signature_pipeline(whole, None, robust=True)
+    _, robust_other = signature_pipeline(renumbered(whole), None, robust=True)
+    robust_spread = {name: differences(robust_other.GetPointData().GetArray(name),
+                                       robust_serial.GetPointData().GetArray(name), [n - 1 - i for i in range(n)])
+                     for name in ("LPS", "ContextLPS")}
     for by_ids in (True, False):
         mesh = vtkPolyData()
         if rank == 0:
@@ -377,6 +390,17 @@ def main():
             if not pointwise < max(1e-9, 100 * spread[name][1]):
                 failures.append(f"{label}: {name} differs pointwise by {pointwise:.3e}, more than 100× the "
                                 f"renumbered serial run's {spread[name][1]:.3e}")
+        _, robust_result = signature_pipeline(piece, controller, robust=True)
+        robust_worst = compare(controller, robust_serial, robust_result, by_ids)
+        if rank == 0:
+            print(f"{size} ranks, {label}, robust: largest difference from the serial run LPS "
+                  f"{robust_worst['LPS'][0]:.1e} of the level's largest value, ContextLPS "
+                  f"{robust_worst['ContextLPS'][0]:.1e} (renumbered serial run: {robust_spread['LPS'][0]:.1e}, "
+                  f"{robust_spread['ContextLPS'][0]:.1e})")
+        for name, (scaled, _) in robust_worst.items():
+            # The context is single precision: 1e-6 of a scale's largest value is its rounding.
+            if not scaled < max(1e-9 if name == "LPS" else 1e-6, 100 * robust_spread[name][0]):
+                failures.append(f"{label}: robust {name} differs from the serial run by {scaled:.3e} of the scale")
         failures += check_best_view(controller, serial, piece, by_ids)
         if by_ids:
             failures += check_segmentation(controller, serial, result)

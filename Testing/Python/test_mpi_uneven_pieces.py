@@ -15,10 +15,12 @@ from lps import vtkContextSignature, vtkLabelSwopSegmentation, vtkLaplacianPyram
 
 def chain(mesh, controller):
     signature = vtkLaplacianPyramidSignature()
+    signature.SetRobust(False)  # the paper's mode (Robust is the default)
     signature.SetController(controller)
     signature.SetNumberOfLevels(8)
     signature.SetInputData(mesh)
     context = vtkContextSignature()
+    context.SetRobust(False)  # the paper's mode (Robust is the default)
     context.SetController(controller)
     context.SetNumberOfRings(3)
     context.SetInputConnection(signature.GetOutputPort())

@@ -10,7 +10,7 @@ from paraview.simple import Calculator, CreateView, IDSelectionSource, LoadPlugi
 
 LoadPlugin(os.environ["LPS_PLUGIN"], remote=False, ns=globals())
 reader = OpenDataFile(os.path.join(os.environ["LPS_TEST_DATA"], "bunny_npm.off"))
-signature = LaplacianPyramidSignature(Input=reader, NumberOfLevels=12)  # noqa: F821 (LoadPlugin)
+signature = LaplacianPyramidSignature(Input=reader, Robust=0, NumberOfLevels=12)  # noqa: F821 (LoadPlugin; the paper's)
 signature.UpdatePipeline()  # as in the GUI, where the input is applied first: the Signature list then knows LPS
 
 curves = SignatureCurves(Input=signature, PointIds=[100, 1000])  # noqa: F821

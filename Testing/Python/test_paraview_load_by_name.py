@@ -30,6 +30,6 @@ run = subprocess.run([pvbatch, f.name], capture_output=True, text=True, env=env,
 os.unlink(f.name)
 output = run.stdout + run.stderr
 assert run.returncode == 0, output
-assert "LPS components 30" in run.stdout, output
+assert "LPS components 32" in run.stdout, output  # the robust default: 16 levels, two parts each
 assert "ERR|" not in output and "Plugin load failed" not in output, output
 print("loaded by name ok")

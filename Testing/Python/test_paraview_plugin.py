@@ -29,6 +29,8 @@ vtp.UpdatePipeline()
 assert vtp.GetDataInformation().GetNumberOfPoints() == 1839, vtp.GetDataInformation().GetNumberOfPoints()
 
 signature = LaplacianPyramidSignature(Input=reader)  # noqa: F821 (defined by LoadPlugin)
+assert signature.Robust == 1, "the robust signature is the proxy's default"
+signature.Robust = 0  # the paper's, whose pyramid the next two properties set
 signature.NumberOfLevels = 10
 signature.ScaleNormalization = "Mean Edge Length"
 signature.UpdatePipeline()
@@ -62,7 +64,7 @@ for proxy, array in (("HeatKernelSignature", "HKS"), ("WaveKernelSignature", "WK
     assert menu is not None and menu.GetAttribute("category") == "Laplacian Pyramid", proxy
 
 # Correspondence: pick a source point by id, match within the mesh, colour by the chi-square distance.
-context = ContextSignature(Input=signature)  # noqa: F821
+context = ContextSignature(Input=signature, Robust=0)  # noqa: F821 (the paper's, as the signature above)
 matcher = SignatureMatcher(Input=context)  # noqa: F821
 matcher.SourcePointId = 100
 matcher.UpdatePipeline()

@@ -24,7 +24,7 @@ mesh_path = os.path.join(os.environ["LPS_TEST_DATA"], "teapot_npm.off")
 smtrace.start_trace()
 reader = OpenDataFile(mesh_path)
 signature = LaplacianPyramidSignature(registrationName="TracedSignature", Input=reader,  # noqa: F821 (LoadPlugin)
-                                      NumberOfLevels=7, ScaleNormalization="Sqrt Area")
+                                      Robust=0, NumberOfLevels=7, ScaleNormalization="Sqrt Area")
 view = GetActiveViewOrCreate("RenderView")
 Show(signature, view)
 Render(view)
@@ -32,6 +32,7 @@ trace = smtrace.stop_trace()
 
 assert "LaplacianPyramidSignature(" in trace, trace
 assert "NumberOfLevels = 7" in trace or "NumberOfLevels=7" in trace, trace
+assert "Robust = 0" in trace or "Robust=0" in trace, trace
 assert "LoadPlugin" not in trace, "the trace loads the plugin: update the decision in this test's docstring"
 
 temp = os.environ.get("LPS_TEST_TEMP", "/tmp")
@@ -46,7 +47,7 @@ exec(open({trace_path!r}).read())
 from paraview.simple import FindSource
 f = FindSource("TracedSignature")
 assert f is not None and f.GetXMLName() == "LaplacianPyramidSignature", f
-assert f.NumberOfLevels == 7, f.NumberOfLevels
+assert f.Robust == 0 and f.NumberOfLevels == 7, (f.Robust, f.NumberOfLevels)
 assert f.ScaleNormalization == "Sqrt Area", f.ScaleNormalization
 f.UpdatePipeline()
 assert f.PointData["LPS"].GetNumberOfComponents() == 7

@@ -26,6 +26,7 @@ inside = [v for v in values if 0.1 < v < 0.85]
 assert len(inside) >= 20, ("the eigensolver's progress", len(inside), values[:10])
 
 signature = lps.vtkLaplacianPyramidSignature()
+signature.SetRobust(False)  # the paper's mode (Robust is the default)
 signature.SetInputConnection(reader.GetOutputPort())
 signature.SetNumberOfLevels(10)
 segmentation = lps.vtkLabelSwopSegmentation()

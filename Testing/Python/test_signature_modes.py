@@ -80,9 +80,11 @@ assert errors_of(matcher) and matcher.GetOutput().GetNumberOfPoints() == 0
 # no LPSRobust, the paper's context of a robust context no ContextRobust or ContextScales (the matcher would read
 # them), and the input keeps its own.
 paper_signature = lps.vtkLaplacianPyramidSignature()
+paper_signature.SetRobust(False)
 paper_signature.SetInputData(read_vtp(followed))
 paper_signature.SetNumberOfLevels(5)
 paper_context = lps.vtkContextSignature()
+paper_context.SetRobust(False)
 paper_context.SetInputConnection(paper_signature.GetOutputPort())
 paper_context.SetNumberOfRings(2)
 paper_context.Update()

@@ -61,6 +61,7 @@ const std::vector<FilterCase>& filterCases()
     { "3DLPS", nullptr, "LPS",
       [] {
         auto f = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+        f->RobustOff(); // the paper's mode (Robust is the default)
         f->SetNumberOfLevels(4);
         f->OutputDeltaCoordinatesOn();
         return vtkSmartPointer<vtkAlgorithm>(f);
@@ -68,6 +69,7 @@ const std::vector<FilterCase>& filterCases()
     { "Context", "LPS", "ContextLPS",
       [] {
         auto f = vtkSmartPointer<vtkContextSignature>::New();
+        f->RobustOff(); // the paper's mode (Robust is the default)
         f->SetNumberOfRings(3);
         return vtkSmartPointer<vtkAlgorithm>(f);
       } },
@@ -176,6 +178,7 @@ TEST(BadInputs, IsolatedVerticesGetAZeroSignature)
   Mesh input = meshCases()[11].make();
   ASSERT_STREQ(meshCases()[11].name, "isolated vertices");
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->RobustOff(); // the paper's mode (Robust is the default)
   filter->SetNumberOfLevels(4);
   filter->SetInputData(input);
   filter->Update();

@@ -52,6 +52,7 @@ bool haveDisplay()
 vtkSmartPointer<vtkPolyData> withSignature(const std::string& name)
 {
   auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  signature->RobustOff(); // the paper's mode (Robust is the default)
   signature->SetInputData(readBundled(name));
   signature->Update();
   vtkSmartPointer<vtkPolyData> mesh = vtkSmartPointer<vtkPolyData>::New();
@@ -67,6 +68,7 @@ vtkSmartPointer<vtkPolyData> decimatedWithSignature(const std::string& name, int
   decimation->SetInputData(mesh);
   decimation->SetTargetReduction(1.0 - static_cast<double>(vertices) / mesh->GetNumberOfPoints());
   auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  signature->RobustOff(); // the paper's mode (Robust is the default)
   signature->SetInputConnection(decimation->GetOutputPort());
   signature->Update();
   vtkSmartPointer<vtkPolyData> result = vtkSmartPointer<vtkPolyData>::New();

@@ -32,9 +32,11 @@ vtkPolyData* bunnyWithSignatures()
 {
   static vtkSmartPointer<vtkPolyData> mesh = [] {
     auto lps = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+    lps->RobustOff(); // the paper's mode (Robust is the default)
     lps->SetNumberOfLevels(6);
     lps->SetInputData(readBundled("bunny_npm.off"));
     auto context = vtkSmartPointer<vtkContextSignature>::New();
+    context->RobustOff(); // the paper's mode (Robust is the default)
     context->SetNumberOfRings(2);
     context->SetInputConnection(lps->GetOutputPort());
     context->Update();
@@ -57,6 +59,7 @@ const std::vector<FilterCase>& filters()
     { "3DLPS",
       [] {
         auto f = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+        f->RobustOff(); // the paper's mode (Robust is the default)
         f->SetNumberOfLevels(8);
         f->OutputDeltaCoordinatesOn();
         return vtkSmartPointer<vtkAlgorithm>(f);
@@ -64,6 +67,7 @@ const std::vector<FilterCase>& filters()
     { "3DLPS, Gaussian updated",
       [] {
         auto f = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+        f->RobustOff(); // the paper's mode (Robust is the default)
         f->SetNumberOfLevels(4);
         f->SetGaussianWeightsToUpdated();
         return vtkSmartPointer<vtkAlgorithm>(f);
@@ -71,6 +75,7 @@ const std::vector<FilterCase>& filters()
     { "Context",
       [] {
         auto f = vtkSmartPointer<vtkContextSignature>::New();
+        f->RobustOff(); // the paper's mode (Robust is the default)
         f->SetNumberOfRings(6);
         return vtkSmartPointer<vtkAlgorithm>(f);
       } },

@@ -31,6 +31,7 @@ vtkPolyData* cupWithSignature()
 {
   static vtkSmartPointer<vtkPolyData> cup = [] {
     auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+    signature->RobustOff(); // the paper's mode (Robust is the default)
     signature->SetInputData(readBundled("psb_cup_21.off"));
     signature->Update();
     auto copy = vtkSmartPointer<vtkPolyData>::New();
@@ -311,6 +312,7 @@ TEST(vtkLabelSwopSegmentation, BadInputsAndParametersFailWithAClearMessage)
 
   // More segments than points.
   auto small = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  small->RobustOff(); // the paper's mode (Robust is the default)
   small->SetInputData(readBundled("cube.off"));
   small->Update();
   segmentation->SetInputData(small->GetOutput());

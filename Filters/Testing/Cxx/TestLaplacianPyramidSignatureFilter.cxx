@@ -67,6 +67,7 @@ TEST(vtkLaplacianPyramidSignature, OutputArraysHaveTheRightNamesAndSizes)
 {
   vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->RobustOff(); // the paper's mode (Robust is the default)
   filter->SetNumberOfLevels(7);
   filter->OutputDeltaCoordinatesOn();
   vtkPolyData* out = run(filter, bunny);
@@ -115,6 +116,8 @@ TEST(vtkLaplacianPyramidSignature, PassesInputArraysThroughAndNeverModifiesTheIn
   mesh->GetPoint(0, firstPoint);
 
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+
+  filter->RobustOff(); // the paper's mode (Robust is the default)
   filter->SetNumberOfLevels(4);
   vtkPolyData* out = run(filter, mesh);
   EXPECT_NE(out->GetPointData()->GetArray("Temperature"), nullptr);
@@ -133,7 +136,9 @@ TEST(vtkLaplacianPyramidSignature, QuadsAreFannedIntoTrianglesAndKeptInTheOutput
 {
   auto [quads, fanned] = bumpyQuadsAndTriangles();
   auto a = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  a->RobustOff(); // the paper's mode (Robust is the default)
   auto b = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  b->RobustOff(); // the paper's mode (Robust is the default)
   a->SetNumberOfLevels(5);
   b->SetNumberOfLevels(5);
   vtkPolyData* fromQuads = run(a, quads);
@@ -157,6 +162,7 @@ TEST(vtkLaplacianPyramidSignature, QuadsAreFannedIntoTrianglesAndKeptInTheOutput
 TEST(vtkLaplacianPyramidSignature, EmptyAndLineOnlyInputsGiveEmptyOutputWithAWarning)
 {
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->RobustOff(); // the paper's mode (Robust is the default)
   MessageCatcher messages(filter);
   vtkPolyData* out = run(filter, vtkSmartPointer<vtkPolyData>::New());
   EXPECT_EQ(out->GetNumberOfPoints(), 0);
@@ -186,6 +192,7 @@ TEST(vtkLaplacianPyramidSignature, LinesBesideTrianglesAreIgnoredWithAWarning)
   cells->InsertNextCell(2, segment);
   mesh->SetLines(cells);
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->RobustOff(); // the paper's mode (Robust is the default)
   MessageCatcher messages(filter);
   vtkPolyData* out = run(filter, mesh);
   EXPECT_TRUE(messages.warningContains("Ignoring 1 line"));
@@ -212,6 +219,7 @@ TEST(vtkLaplacianPyramidSignature, BadParametersAndNaNGiveClearErrors)
   for (const Case& c : cases)
   {
     auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+    filter->RobustOff(); // the paper's mode (Robust is the default)
     MessageCatcher messages(filter);
     c.set(filter);
     vtkPolyData* out = run(filter, mesh);
@@ -222,6 +230,7 @@ TEST(vtkLaplacianPyramidSignature, BadParametersAndNaNGiveClearErrors)
   withNan->DeepCopy(mesh);
   withNan->GetPoints()->SetPoint(5, std::nan(""), 0, 0);
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->RobustOff(); // the paper's mode (Robust is the default)
   MessageCatcher messages(filter);
   EXPECT_EQ(run(filter, withNan)->GetNumberOfPoints(), 0);
   EXPECT_TRUE(messages.errorContains("NaN"));
@@ -231,6 +240,7 @@ TEST(vtkLaplacianPyramidSignature, ThreadedAndSequentialRunsAgreeExactly)
 {
   vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->RobustOff(); // the paper's mode (Robust is the default)
   filter->SetNumberOfLevels(6);
   vtkSMPTools::SetBackend("Sequential");
   auto sequential = vtkSmartPointer<vtkDoubleArray>::New();
@@ -239,6 +249,7 @@ TEST(vtkLaplacianPyramidSignature, ThreadedAndSequentialRunsAgreeExactly)
   vtkSMPTools::Initialize(2);
   // A new filter: the first one would reuse its G, built on one thread.
   auto threadedFilter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  threadedFilter->RobustOff(); // the paper's mode (Robust is the default)
   threadedFilter->SetNumberOfLevels(6);
   vtkDataArray* threaded = run(threadedFilter, bunny)->GetPointData()->GetArray("LPS");
   EXPECT_FALSE(threadedFilter->GetReusedOperators());
@@ -254,6 +265,7 @@ std::vector<double> freshValues(
   vtkPolyData* input, const char* name, const std::function<void(vtkLaplacianPyramidSignature*)>& set)
 {
   auto fresh = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  fresh->RobustOff(); // the paper's mode (Robust is the default)
   set(fresh);
   vtkDataArray* array = run(fresh, input)->GetPointData()->GetArray(name);
   std::vector<double> values(static_cast<std::size_t>(array->GetNumberOfValues()));
@@ -268,6 +280,7 @@ TEST(vtkLaplacianPyramidSignature, KeepsItsOperatorsWhenOnlyLevelOptionsChange)
 {
   vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->RobustOff(); // the paper's mode (Robust is the default)
   filter->SetNumberOfLevels(10);
   run(filter, bunny);
   EXPECT_FALSE(filter->GetReusedOperators());
@@ -317,6 +330,7 @@ TEST(vtkLaplacianPyramidSignature, RebuildsItsOperatorsWhenGeometryOrSigmaChange
 {
   vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->RobustOff(); // the paper's mode (Robust is the default)
   filter->SetNumberOfLevels(3);
   run(filter, bunny);
   const std::vector<std::pair<const char*, std::function<void()>>> changes = {
@@ -366,6 +380,7 @@ TEST(vtkLaplacianPyramidSignature, AbortLeavesAnEmptyOutput)
 {
   vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  filter->RobustOff(); // the paper's mode (Robust is the default)
   const AbortOnProgress probe(filter, 0.3);
   EXPECT_EQ(run(filter, bunny)->GetNumberOfPoints(), 0);
   EXPECT_TRUE(probe.Aborted);

@@ -78,16 +78,28 @@ TEST(RobustSignatureFilters, ArraysKeepTheirNamesAndFieldDataRecordsTheScales)
   {
     ASSERT_GE(context->GetVariantValue(i).ToDouble(), 0.0);
   }
-  // The default mode adds none of the robust field data.
+  // The robust mode is the filters' default; the paper's (Robust off) adds none of the robust field data.
   auto defaults = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  EXPECT_TRUE(defaults->GetRobust());
   defaults->SetInputData(bunny);
-  defaults->Update();
-  EXPECT_EQ(defaults->GetOutput()->GetFieldData()->GetArray("LPSRobust"), nullptr);
-  EXPECT_EQ(defaults->GetOutput()->GetPointData()->GetArray("LPS")->GetNumberOfComponents(), 30);
   auto defaultContext = vtkSmartPointer<vtkContextSignature>::New();
+  EXPECT_TRUE(defaultContext->GetRobust());
   defaultContext->SetInputConnection(defaults->GetOutputPort());
   defaultContext->Update();
-  EXPECT_EQ(defaultContext->GetOutput()->GetPointData()->GetArray("ContextLPS")->GetDataType(), VTK_DOUBLE);
+  EXPECT_EQ(defaults->GetOutput()->GetFieldData()->GetArray("LPSRobust")->GetTuple1(0), 1.0);
+  EXPECT_EQ(defaults->GetOutput()->GetPointData()->GetArray("LPS")->GetNumberOfComponents(), 32);
+  EXPECT_EQ(defaultContext->GetOutput()->GetPointData()->GetArray("ContextLPS")->GetDataType(), VTK_FLOAT);
+  auto paper = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  paper->RobustOff();
+  paper->SetInputData(bunny);
+  paper->Update();
+  EXPECT_EQ(paper->GetOutput()->GetFieldData()->GetArray("LPSRobust"), nullptr);
+  EXPECT_EQ(paper->GetOutput()->GetPointData()->GetArray("LPS")->GetNumberOfComponents(), 30);
+  auto paperContext = vtkSmartPointer<vtkContextSignature>::New();
+  paperContext->RobustOff();
+  paperContext->SetInputConnection(paper->GetOutputPort());
+  paperContext->Update();
+  EXPECT_EQ(paperContext->GetOutput()->GetPointData()->GetArray("ContextLPS")->GetDataType(), VTK_DOUBLE);
 }
 
 TEST(RobustSignatureFilters, TwoResolutionsOfASphereGiveTheSameValues)
@@ -229,6 +241,35 @@ TEST(RobustSignatureFilters, SmallHolesAreCappedForTheHeatStepsAndTheOutputKeeps
   pipeline.context->SetRobustHoleCapPerimeter(0.0);
   pipeline.context->Update();
   EXPECT_FALSE(pipeline.context->GetReusedRobustOperators());
+}
+
+TEST(RobustSignatureFilters, ThePapersPropertiesSetInTheRobustModeDrawAWarningNamingThem)
+{
+  vtkSmartPointer<vtkPolyData> bunny = readBundled("bunny_npm.off");
+  auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  MessageCatcher signatureMessages(signature);
+  signature->SetInputData(bunny);
+  signature->Update();
+  EXPECT_TRUE(signatureMessages.Warnings.empty()); // the defaults: nothing to say
+  signature->SetNumberOfLevels(10);
+  signature->SetSigmaFactor(2.0);
+  signature->Update();
+  EXPECT_TRUE(signatureMessages.warningContains("NumberOfLevels, SigmaFactor set the paper's pyramid"));
+  EXPECT_TRUE(signatureMessages.warningContains("Turn Robust off"));
+  EXPECT_EQ(signature->GetOutput()->GetPointData()->GetArray("LPS")->GetNumberOfComponents(), 32);
+  // Checked in either mode: a bad paper value is an error even while Robust is on.
+  signature->SetNumberOfLevels(0);
+  signature->Update();
+  EXPECT_TRUE(signatureMessages.errorContains("NumberOfLevels is 0"));
+  EXPECT_EQ(signature->GetOutput()->GetNumberOfPoints(), 0);
+
+  auto context = vtkSmartPointer<vtkContextSignature>::New();
+  MessageCatcher contextMessages(context);
+  context->SetInputData(RobustPipeline(bunny).signature->GetOutput());
+  context->SetNumberOfRings(4);
+  context->Update();
+  EXPECT_TRUE(contextMessages.warningContains("NumberOfRings sets the paper's hop rings"));
+  EXPECT_EQ(context->GetOutput()->GetFieldData()->GetArray("ContextRobust")->GetTuple1(0), 1.0);
 }
 
 TEST(RobustSignatureFilters, RobustContextMatchesThroughTheMatcher)

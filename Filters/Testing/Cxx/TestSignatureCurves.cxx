@@ -26,6 +26,7 @@ vtkPolyData* teapotWithSignature()
 {
   static vtkSmartPointer<vtkPolyData> teapot = [] {
     auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+    signature->RobustOff(); // the paper's mode (Robust is the default)
     signature->SetInputData(readBundled("teapot_npm.off"));
     signature->SetNumberOfLevels(8);
     signature->Update();
@@ -50,6 +51,26 @@ vtkSmartPointer<vtkSelection> pointIdSelection(std::initializer_list<vtkIdType> 
   auto selection = vtkSmartPointer<vtkSelection>::New();
   selection->AddNode(node);
   return selection;
+}
+
+TEST(vtkSignatureCurves, ARobustSignatureGivesOneRowPerLevelTheSumOfItsTwoParts)
+{
+  auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New(); // the default: robust, 16 levels
+  signature->SetInputData(readBundled("teapot_npm.off"));
+  auto curves = vtkSmartPointer<vtkSignatureCurves>::New();
+  curves->SetInputConnection(signature->GetOutputPort());
+  curves->AddPointId(7);
+  curves->Update();
+  vtkTable* table = curves->GetOutput();
+  ASSERT_EQ(table->GetNumberOfRows(), 16);
+  vtkDataArray* lpsArray = signature->GetOutput()->GetPointData()->GetArray("LPS");
+  ASSERT_EQ(lpsArray->GetNumberOfComponents(), 32);
+  for (int k = 0; k < 16; ++k)
+  {
+    EXPECT_EQ(table->GetValueByName(k, "Level").ToInt(), k + 1);
+    EXPECT_EQ(table->GetValueByName(k, "Point 7").ToDouble(),
+      lpsArray->GetComponent(7, 2 * k) + lpsArray->GetComponent(7, 2 * k + 1));
+  }
 }
 
 TEST(vtkSignatureCurves, ColumnsAreTheLevelsAndThePointsSignatures)

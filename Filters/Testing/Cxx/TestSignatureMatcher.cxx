@@ -216,8 +216,10 @@ vtkPolyData* bodyWithContext(std::vector<vtkIdType>& tips)
   static std::vector<vtkIdType> bodyTips;
   static vtkSmartPointer<vtkPolyData> body = [] {
     auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+    signature->RobustOff(); // the paper's mode (Robust is the default)
     signature->SetInputData(mirrorSymmetricBody(bodyTips));
     auto context = vtkSmartPointer<vtkContextSignature>::New();
+    context->RobustOff(); // the paper's mode (Robust is the default)
     context->SetInputConnection(signature->GetOutputPort());
     context->Update();
     auto copy = vtkSmartPointer<vtkPolyData>::New();

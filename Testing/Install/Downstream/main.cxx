@@ -34,6 +34,7 @@ int main()
 
   vtkNew<vtkLaplacianPyramidSignature> lps;
   lps->SetInputData(mesh);
+  lps->RobustOff(); // the paper's signature, whose three levels are asked for
   lps->SetNumberOfLevels(3);
   lps->Update();
   vtkDataArray* s = lps->GetOutput()->GetPointData()->GetArray("LPS");

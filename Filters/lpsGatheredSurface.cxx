@@ -1,0 +1,147 @@
+#include "lpsGatheredSurface.h"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+namespace lps
+{
+namespace adapters
+{
+
+GatheredSurface::GatheredSurface(const DistributedSurface& surface)
+  : Surface(surface)
+{
+  const ProcessGroup& group = surface.group();
+  const std::size_t owned = surface.ownedCount();
+  const std::vector<std::int64_t>& ids = surface.globalIds();
+  const Points local = surface.positions();
+  const Triangles triangles = surface.triangles();
+  // To process 0: [owned count, the owned ids, then the kept triangles' corner ids] and the owned positions.
+  std::vector<std::vector<std::int64_t>> idsOut(static_cast<std::size_t>(group.size()));
+  std::vector<std::vector<double>> xyzOut(static_cast<std::size_t>(group.size()));
+  std::vector<std::int64_t>& message = idsOut[0];
+  message.push_back(static_cast<std::int64_t>(owned));
+  message.insert(message.end(), ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(owned));
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    // Every process that owns a corner holds the triangle: the owner of its lowest-id corner sends it.
+    Eigen::Index lowest = 0;
+    for (Eigen::Index c = 1; c < 3; ++c)
+    {
+      if (ids[static_cast<std::size_t>(triangles(t, c))] < ids[static_cast<std::size_t>(triangles(t, lowest))])
+      {
+        lowest = c;
+      }
+    }
+    if (static_cast<std::size_t>(triangles(t, lowest)) < owned)
+    {
+      for (Eigen::Index c = 0; c < 3; ++c)
+      {
+        message.push_back(ids[static_cast<std::size_t>(triangles(t, c))]);
+      }
+    }
+  }
+  xyzOut[0].assign(local.data(), local.data() + 3 * owned);
+  const auto idsIn = group.allToAll(idsOut);
+  const auto xyzIn = group.allToAll(xyzOut);
+  if (group.rank() != 0)
+  {
+    return;
+  }
+  std::vector<std::int64_t> all;
+  for (const auto& from : idsIn)
+  {
+    all.insert(all.end(), from.begin() + 1, from.begin() + 1 + from[0]);
+  }
+  std::sort(all.begin(), all.end());
+  const auto rowOf = [&](std::int64_t id) {
+    const auto at = std::lower_bound(all.begin(), all.end(), id);
+    if (at == all.end() || *at != id)
+    {
+      throw std::logic_error("a triangle's corner is owned by no process");
+    }
+    return static_cast<std::int64_t>(at - all.begin());
+  };
+  this->Positions.resize(static_cast<Eigen::Index>(all.size()), 3);
+  this->RowsOf.resize(idsIn.size());
+  std::vector<std::int32_t> corners;
+  for (std::size_t r = 0; r < idsIn.size(); ++r)
+  {
+    const std::vector<std::int64_t>& from = idsIn[r];
+    const std::int64_t count = from[0];
+    for (std::int64_t k = 0; k < count; ++k)
+    {
+      const std::int64_t row = rowOf(from[static_cast<std::size_t>(1 + k)]);
+      this->RowsOf[r].push_back(row);
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Positions(row, a) = xyzIn[r][static_cast<std::size_t>(3 * k + a)];
+      }
+    }
+    for (std::size_t i = static_cast<std::size_t>(1 + count); i < from.size(); ++i)
+    {
+      corners.push_back(static_cast<std::int32_t>(rowOf(from[i])));
+    }
+  }
+  this->Corners = Eigen::Map<const Triangles>(corners.data(), static_cast<Eigen::Index>(corners.size() / 3), 3);
+}
+
+std::vector<double> GatheredSurface::gatherRows(const std::vector<double>& ownedRows, int components) const
+{
+  const ProcessGroup& group = this->Surface.group();
+  std::vector<std::vector<double>> out(static_cast<std::size_t>(group.size()));
+  out[0] = ownedRows;
+  const auto in = group.allToAll(out);
+  std::vector<double> whole;
+  if (group.rank() != 0)
+  {
+    return whole;
+  }
+  const std::size_t width = static_cast<std::size_t>(components);
+  whole.resize(static_cast<std::size_t>(this->Positions.rows()) * width);
+  for (std::size_t r = 0; r < in.size(); ++r)
+  {
+    for (std::size_t k = 0; k < this->RowsOf[r].size(); ++k)
+    {
+      std::copy_n(in[r].begin() + static_cast<std::ptrdiff_t>(k * width), width,
+        whole.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(this->RowsOf[r][k]) * width));
+    }
+  }
+  return whole;
+}
+
+std::vector<double> GatheredSurface::scatterRows(const std::vector<double>& wholeRows, int components) const
+{
+  const ProcessGroup& group = this->Surface.group();
+  const std::size_t width = static_cast<std::size_t>(components);
+  std::vector<std::vector<double>> out(static_cast<std::size_t>(group.size()));
+  if (group.rank() == 0)
+  {
+    for (std::size_t r = 0; r < out.size(); ++r)
+    {
+      out[r].resize(this->RowsOf[r].size() * width);
+      for (std::size_t k = 0; k < this->RowsOf[r].size(); ++k)
+      {
+        std::copy_n(
+          wholeRows.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(this->RowsOf[r][k]) * width), width,
+          out[r].begin() + static_cast<std::ptrdiff_t>(k * width));
+      }
+    }
+  }
+  return group.allToAll(out)[0];
+}
+
+std::vector<double> GatheredSurface::fromRoot(const std::vector<double>& values) const
+{
+  const ProcessGroup& group = this->Surface.group();
+  std::vector<std::vector<double>> out(static_cast<std::size_t>(group.size()));
+  if (group.rank() == 0)
+  {
+    std::fill(out.begin(), out.end(), values);
+  }
+  return group.allToAll(out)[0];
+}
+
+} // namespace adapters
+} // namespace lps
