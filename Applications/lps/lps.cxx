@@ -75,7 +75,8 @@ const CommandSpec SignatureCommand = { "signature", "IN -o OUT.vtp [options]",
   "IN: .off .ply .obj .stl .vtk .vtp\n" };
 
 const std::vector<OptionSpec> RingsOption = { { "--rings", "NR",
-  "Context: average the signature over BFS rings 0..NR, >= 0 (default 10)" } };
+  "Context: average the signature over scales 0..NR, >= 0 (default 10): heat-average scales of the robust "
+  "signature, BFS hop rings of the paper's" } };
 
 const CommandSpec ContextCommand = { "context", "IN -o OUT.vtp [options]",
   "Context 3DLPS: point array ContextLPS, the signature averaged over each BFS ring 0..nr (LPS computed first "

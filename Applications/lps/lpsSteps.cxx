@@ -306,9 +306,9 @@ vtkSmartPointer<vtkPolyData> withSignature(
     lps::adapters::removeFieldRecords(input->GetFieldData(), "Context");
   }
   vtkSmartPointer<vtkLaplacianPyramidSignature> signature = signatureFilter(args);
-  if (levels > 0 && !args.get("--levels"))
+  if (levels > 0 && !args.get("--levels") && !signature->GetRobust())
   {
-    signature->SetNumberOfLevels(levels);
+    signature->SetNumberOfLevels(levels); // the paper's pyramid only: the robust scales are fixed
   }
   warnAboutSignatureCost(input, signature);
   signature->SetInputData(input);
@@ -336,10 +336,18 @@ vtkSmartPointer<vtkPolyData> withContext(
     return current; // already there, and no other ring count asked for
   }
   auto context = vtkSmartPointer<vtkContextSignature>::New();
-  context->SetNumberOfRings(args.integer("--rings", 10));
   // The context follows the signature's mode: a robust LPS (computed, or read from the input) gets the robust
-  // context, whose array holds what the matcher compares for it.
+  // context, whose array holds what the matcher compares for it. --rings counts its scales either way: hop rings
+  // for the paper's, heat-average scales for the robust one.
   context->SetRobust(hasRobustSignature(current));
+  if (context->GetRobust())
+  {
+    context->SetRobustNumberOfScales(args.integer("--rings", 10));
+  }
+  else
+  {
+    context->SetNumberOfRings(args.integer("--rings", 10));
+  }
   if (args.get("--hole-caps"))
   {
     context->SetRobustHoleCapPerimeter(args.number("--hole-caps", 0.0)); // checked with the signature's options

@@ -130,6 +130,14 @@ again = run("context", capped_out, "--hole-caps", "0", "-o", os.path.join(temp, 
 assert "computed again, as --hole-caps asks" in again.stderr, again.stderr
 assert read_vtp(os.path.join(temp, "again.vtp")).GetFieldData().GetArray("LPSHoleCaps").GetValue(0) == 0
 
+# --rings counts the robust context's heat-average scales (34 values each: 16 levels x 2 and the handedness pair),
+# and no warning about the paper's properties comes with it.
+scales = run("context", bunny, "--rings", "4", "-o", os.path.join(temp, "scales.vtp"), "--quiet")
+assert "warning" not in scales.stderr, scales.stderr
+assert read_vtp(os.path.join(temp, "scales.vtp")).GetPointData().GetArray("ContextLPS").GetNumberOfComponents() == 34 * 5
+segmented = run("segment", bunny, "-n", "3", "-o", os.path.join(temp, "segmented.vtp"), "--quiet")
+assert "warning" not in segmented.stderr, segmented.stderr
+
 # Bad input stays an error in the robust mode.
 empty = os.path.join(temp, "no_triangles.off")
 with open(empty, "w") as f:
