@@ -9,9 +9,14 @@ namespace lps
 namespace adapters
 {
 
-GatheredSurface::GatheredSurface(const DistributedSurface& surface)
-  : Surface(surface)
+bool GatheredSurface::gather(vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiProcessController* controller)
 {
+  if (!this->Surface.build(filter, piece, controller))
+  {
+    return false;
+  }
+  this->Surface.finishHalo(); // the piece's points owned elsewhere get their rows through the halo exchange
+  const DistributedSurface& surface = this->Surface;
   const ProcessGroup& group = surface.group();
   const std::size_t owned = surface.ownedCount();
   const std::vector<std::int64_t>& ids = surface.globalIds();
@@ -47,7 +52,7 @@ GatheredSurface::GatheredSurface(const DistributedSurface& surface)
   const auto xyzIn = group.allToAll(xyzOut);
   if (group.rank() != 0)
   {
-    return;
+    return true;
   }
   std::vector<std::int64_t> all;
   for (const auto& from : idsIn)
@@ -85,20 +90,27 @@ GatheredSurface::GatheredSurface(const DistributedSurface& surface)
     }
   }
   this->Corners = Eigen::Map<const Triangles>(corners.data(), static_cast<Eigen::Index>(corners.size() / 3), 3);
+  return true;
 }
 
-std::vector<double> GatheredSurface::gatherRows(const std::vector<double>& ownedRows, int components) const
+std::vector<double> GatheredSurface::gatherPiece(const double* pieceRows, int components) const
 {
   const ProcessGroup& group = this->Surface.group();
+  const std::size_t width = static_cast<std::size_t>(components);
+  const std::vector<std::int64_t>& pieceRow = this->Surface.ownedPieceRows();
   std::vector<std::vector<double>> out(static_cast<std::size_t>(group.size()));
-  out[0] = ownedRows;
+  out[0].resize(pieceRow.size() * width);
+  for (std::size_t v = 0; v < pieceRow.size(); ++v)
+  {
+    std::copy_n(pieceRows + static_cast<std::size_t>(pieceRow[v]) * width, width,
+      out[0].begin() + static_cast<std::ptrdiff_t>(v * width));
+  }
   const auto in = group.allToAll(out);
   std::vector<double> whole;
   if (group.rank() != 0)
   {
     return whole;
   }
-  const std::size_t width = static_cast<std::size_t>(components);
   whole.resize(static_cast<std::size_t>(this->Positions.rows()) * width);
   for (std::size_t r = 0; r < in.size(); ++r)
   {
@@ -111,7 +123,7 @@ std::vector<double> GatheredSurface::gatherRows(const std::vector<double>& owned
   return whole;
 }
 
-std::vector<double> GatheredSurface::scatterRows(const std::vector<double>& wholeRows, int components) const
+void GatheredSurface::scatterToPiece(const std::vector<double>& wholeRows, int components, double* pieceRows) const
 {
   const ProcessGroup& group = this->Surface.group();
   const std::size_t width = static_cast<std::size_t>(components);
@@ -129,7 +141,14 @@ std::vector<double> GatheredSurface::scatterRows(const std::vector<double>& whol
       }
     }
   }
-  return group.allToAll(out)[0];
+  const std::vector<double> mine = group.allToAll(out)[0];
+  const std::vector<std::int64_t>& pieceRow = this->Surface.ownedPieceRows();
+  for (std::size_t v = 0; v < pieceRow.size(); ++v)
+  {
+    std::copy_n(mine.begin() + static_cast<std::ptrdiff_t>(v * width), width,
+      pieceRows + static_cast<std::size_t>(pieceRow[v]) * width);
+  }
+  this->Surface.completePiece(pieceRows, components);
 }
 
 std::vector<double> GatheredSurface::fromRoot(const std::vector<double>& values) const

@@ -91,24 +91,15 @@ bool distributedRobustContext(vtkAlgorithm* filter, vtkMultiProcessController* c
   const double* values, int m, const lps::RobustContextOptions& options, double capPerimeter, float* context,
   vtkIdType& ownedCount, vtkIdType& haloCount)
 {
-  lps::adapters::DistributedSurface surface;
-  if (!surface.build(filter, input, controller))
+  lps::adapters::GatheredSurface whole;
+  if (!whole.gather(filter, input, controller))
   {
     return false;
   }
-  surface.finishHalo(); // the piece's points owned elsewhere get their rows through the halo exchange
-  const lps::adapters::ProcessGroup& group = surface.group();
-  const lps::adapters::GatheredSurface whole(surface);
-  ownedCount = static_cast<vtkIdType>(surface.ownedCount());
-  haloCount = static_cast<vtkIdType>(surface.vertexCount() - surface.ownedCount());
-  const std::vector<std::int64_t>& pieceRow = surface.ownedPieceRows();
-  std::vector<double> owned(pieceRow.size() * static_cast<std::size_t>(m));
-  for (std::size_t v = 0; v < pieceRow.size(); ++v)
-  {
-    std::copy_n(
-      values + pieceRow[v] * m, m, owned.begin() + static_cast<std::ptrdiff_t>(v * static_cast<std::size_t>(m)));
-  }
-  const std::vector<double> signature = whole.gatherRows(owned, m);
+  const lps::adapters::ProcessGroup& group = whole.group();
+  ownedCount = static_cast<vtkIdType>(whole.surface().ownedCount());
+  haloCount = static_cast<vtkIdType>(whole.surface().vertexCount() - whole.surface().ownedCount());
+  const std::vector<double> signature = whole.gatherPiece(values, m);
   const int width = lps::robustContextValuesPerScale(m, options) * (options.numberOfScales + 1);
   std::vector<double> rows;
   bool ok = true;
@@ -136,14 +127,8 @@ bool distributedRobustContext(vtkAlgorithm* filter, vtkMultiProcessController* c
   {
     return false;
   }
-  const std::vector<double> mine = whole.scatterRows(rows, width);
   std::vector<double> piece(static_cast<std::size_t>(input->GetNumberOfPoints()) * static_cast<std::size_t>(width));
-  for (std::size_t v = 0; v < pieceRow.size(); ++v)
-  {
-    std::copy_n(mine.begin() + static_cast<std::ptrdiff_t>(v * static_cast<std::size_t>(width)), width,
-      piece.begin() + pieceRow[v] * width);
-  }
-  surface.completePiece(piece.data(), width);
+  whole.scatterToPiece(rows, width, piece.data());
   std::copy(piece.begin(), piece.end(), context);
   return true;
 }

@@ -124,14 +124,12 @@ bool distributedRobustSignature(vtkAlgorithm* filter, vtkMultiProcessController*
   vtkPolyData* output, const lps::RobustSignatureOptions& options, double capPerimeter, DistributedRun& run)
 {
   filter->UpdateProgress(0.0);
-  lps::adapters::DistributedSurface surface;
-  if (!surface.build(filter, input, controller))
+  lps::adapters::GatheredSurface whole;
+  if (!whole.gather(filter, input, controller))
   {
     return false;
   }
-  surface.finishHalo(); // the piece's points owned elsewhere get their rows through the halo exchange
-  const lps::adapters::ProcessGroup& group = surface.group();
-  const lps::adapters::GatheredSurface whole(surface);
+  const lps::adapters::ProcessGroup& group = whole.group();
   const int m = options.numberOfLevels;
   std::vector<double> rows, deltaRows;
   lps::RobustSignatureResult result;
@@ -174,23 +172,14 @@ bool distributedRobustSignature(vtkAlgorithm* filter, vtkMultiProcessController*
   const vtkIdType n = input->GetNumberOfPoints();
   vtkSmartPointer<vtkDoubleArray> signature = newRobustSignatureArray(m, n);
   vtkSmartPointer<vtkDoubleArray> delta = options.keepDelta ? newDeltaArray(m, n) : nullptr;
-  const auto place = [&](const std::vector<double>& owned, vtkDoubleArray* array, int width) {
-    const std::vector<std::int64_t>& pieceRow = surface.ownedPieceRows();
-    for (std::size_t v = 0; v < pieceRow.size(); ++v)
-    {
-      std::copy_n(owned.begin() + static_cast<std::ptrdiff_t>(v * static_cast<std::size_t>(width)), width,
-        array->GetPointer(0) + pieceRow[v] * width);
-    }
-    surface.completePiece(array->GetPointer(0), width);
-  };
-  place(whole.scatterRows(rows, 2 * m), signature, 2 * m);
+  whole.scatterToPiece(rows, 2 * m, signature->GetPointer(0));
   if (delta)
   {
-    place(whole.scatterRows(deltaRows, 3 * m), delta, 3 * m);
+    whole.scatterToPiece(deltaRows, 3 * m, delta->GetPointer(0));
   }
   attachRobustSignature(input, output, signature, delta, result, options.diffusionFactor, caps, capPerimeter);
-  run.owned = static_cast<vtkIdType>(surface.ownedCount());
-  run.halo = static_cast<vtkIdType>(surface.vertexCount() - surface.ownedCount());
+  run.owned = static_cast<vtkIdType>(whole.surface().ownedCount());
+  run.halo = static_cast<vtkIdType>(whole.surface().vertexCount() - whole.surface().ownedCount());
   run.result.levelSeconds = result.seconds;
   filter->UpdateProgress(1.0);
   return true;
