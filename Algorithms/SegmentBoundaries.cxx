@@ -430,9 +430,12 @@ double energyChange(const DualGraph& graph, const CandidateTable& candidates, co
 /// One expansion move from label: of the faces that may hold alpha (reachable, ascending), those that take alpha
 /// where that lowers E most (a minimum cut). Returns them, ascending.
 /// node: scratch of one entry per face, all −1 on entry and on return.
+/// The cut splits into one per connected piece of the faces that may switch (their pair terms join only neighbours,
+/// so the pieces' minimal cuts are the whole one's); the pieces are cut over parallelFor.
 LargeVector<std::int32_t> expand(const DualGraph& graph, const CandidateTable& candidates,
   const LargeVector<std::int32_t>& input, const LargeVector<std::int32_t>& label,
-  const LargeVector<std::int32_t>& reachable, std::int32_t alpha, double lambda, LargeVector<std::int32_t>& node)
+  const LargeVector<std::int32_t>& reachable, std::int32_t alpha, double lambda, LargeVector<std::int32_t>& node,
+  const ParallelFor& parallelFor = serialFor)
 {
   LargeVector<std::int32_t> variables;
   LargeVector<double> alphaCost;
@@ -454,60 +457,114 @@ LargeVector<std::int32_t> expand(const DualGraph& graph, const CandidateTable& c
   {
     return switched;
   }
-  // x = 0: keep the label (source side); x = 1: take alpha (sink side). cost0/cost1 collect the unary terms.
   const auto count = static_cast<std::int32_t>(variables.size());
-  LargeVector<double> cost0(variables.size()), cost1(alphaCost);
-  MinimumCut cut(count);
-  for (std::int32_t p = 0; p < count; ++p)
+  // The connected pieces of the variables: members listed piece by piece, each piece's in ascending order.
+  LargeVector<std::int32_t> piece(variables.size(), -1), members;
+  std::vector<std::int64_t> pieceStart{ 0 };
+  members.reserve(variables.size());
+  for (std::int32_t seed = 0; seed < count; ++seed)
   {
-    const std::size_t f = variables[p];
-    cost0[p] += dataCost(candidates, input, f, label[f]);
-    for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
+    if (piece[seed] >= 0)
     {
-      const std::int32_t g = graph.neighbour[e];
-      const double s = lambda * graph.cut[e];
-      const std::int32_t q = node[g];
-      if (q < 0)
+      continue;
+    }
+    const std::int32_t id = static_cast<std::int32_t>(pieceStart.size()) - 1;
+    const std::size_t first = members.size();
+    piece[seed] = id;
+    members.push_back(seed);
+    for (std::size_t at = first; at < members.size(); ++at)
+    {
+      const std::size_t f = static_cast<std::size_t>(variables[members[at]]);
+      for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
       {
-        // A fixed neighbour (alpha already, or unable to take it): its pair term is unary for f.
-        cost0[p] += label[f] != label[g] ? s : 0.0;
-        cost1[p] += alpha != label[g] ? s : 0.0;
-      }
-      else if (q > p)
-      {
-        // E00 = s[l_f ≠ l_g], E01 = E10 = s, E11 = 0, written as
-        // E00 + (E10 − E00) x_p + (E11 − E10) x_q + (E01 + E10 − E00 − E11)(1 − x_p) x_q.
-        const double same = label[f] != label[g] ? s : 0.0;
-        cost1[p] += s - same;
-        cost0[q] += s;
-        cut.addEdge(p, q, 2.0 * s - same);
+        const std::int32_t q = node[graph.neighbour[e]];
+        if (q >= 0 && piece[q] < 0)
+        {
+          piece[q] = id;
+          members.push_back(q);
+        }
       }
     }
+    std::sort(members.begin() + static_cast<std::ptrdiff_t>(first), members.end());
+    pieceStart.push_back(static_cast<std::int64_t>(members.size()));
   }
+  // x = 0: keep the label (source side); x = 1: take alpha (sink side). cost0/cost1 collect the unary terms; each
+  // piece writes only its own members' entries.
+  LargeVector<double> cost0(variables.size(), 0.0), cost1(alphaCost);
+  LargeVector<std::int32_t> local(variables.size(), -1); // a variable's node in its piece's cut
+  const std::size_t pieces = pieceStart.size() - 1;
+  std::vector<LargeVector<std::int32_t>> taken(pieces);
+  const auto cutPiece = [&](std::size_t c) {
+    const std::int64_t begin = pieceStart[c], end = pieceStart[c + 1];
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      local[members[i]] = static_cast<std::int32_t>(i - begin);
+    }
+    MinimumCut cut(static_cast<std::int32_t>(end - begin));
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      const std::int32_t p = members[i];
+      const std::size_t f = variables[p];
+      cost0[p] += dataCost(candidates, input, f, label[f]);
+      for (std::int64_t e = graph.start[f]; e < graph.start[f + 1]; ++e)
+      {
+        const std::int32_t g = graph.neighbour[e];
+        const double s = lambda * graph.cut[e];
+        const std::int32_t q = node[g];
+        if (q < 0)
+        {
+          // A fixed neighbour (alpha already, or unable to take it): its pair term is unary for f.
+          cost0[p] += label[f] != label[g] ? s : 0.0;
+          cost1[p] += alpha != label[g] ? s : 0.0;
+        }
+        else if (q > p)
+        {
+          // E00 = s[l_f ≠ l_g], E01 = E10 = s, E11 = 0, written as
+          // E00 + (E10 − E00) x_p + (E11 − E10) x_q + (E01 + E10 − E00 − E11)(1 − x_p) x_q.
+          const double same = label[f] != label[g] ? s : 0.0;
+          cost1[p] += s - same;
+          cost0[q] += s;
+          cut.addEdge(local[p], local[q], 2.0 * s - same);
+        }
+      }
+    }
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      const std::int32_t p = members[i];
+      const double difference = cost1[p] - cost0[p];
+      if (difference > 0.0)
+      {
+        cut.addEdge(cut.source(), local[p], difference);
+      }
+      else if (difference < 0.0)
+      {
+        cut.addEdge(local[p], cut.sink(), -difference);
+      }
+    }
+    cut.solve();
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      if (!cut.onSourceSide(local[members[i]]))
+      {
+        taken[c].push_back(variables[members[i]]);
+      }
+    }
+  };
+  parallelFor(pieces, [&](std::size_t first, std::size_t last) {
+    for (std::size_t c = first; c < last; ++c)
+    {
+      cutPiece(c);
+    }
+  });
   for (const std::int32_t f : variables)
   {
     node[f] = -1;
   }
-  for (std::int32_t p = 0; p < count; ++p)
+  for (const LargeVector<std::int32_t>& part : taken)
   {
-    const double difference = cost1[p] - cost0[p];
-    if (difference > 0.0)
-    {
-      cut.addEdge(cut.source(), p, difference);
-    }
-    else if (difference < 0.0)
-    {
-      cut.addEdge(p, cut.sink(), -difference);
-    }
+    switched.insert(switched.end(), part.begin(), part.end());
   }
-  cut.solve();
-  for (std::int32_t p = 0; p < count; ++p)
-  {
-    if (!cut.onSourceSide(p))
-    {
-      switched.push_back(variables[p]);
-    }
-  }
+  std::sort(switched.begin(), switched.end());
   return switched;
 }
 
@@ -668,7 +725,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
       LargeVector<LargeVector<std::int32_t>> switched(wave.size());
       if (wave.size() == 1)
       {
-        switched[0] = expand(graph, candidates, input, label, reachable[alpha], alpha, lambda, node);
+        switched[0] = expand(graph, candidates, input, label, reachable[alpha], alpha, lambda, node, parallelFor);
       }
       else
       {

@@ -48,9 +48,9 @@ struct BoundarySmoothingOptions
 /// A mesh of zero area, or one label, comes back unchanged.
 /// Progress: after the dual graph, the candidates and each expansion move (the first pass over the labels is most
 /// of the work); lps::Cancelled when it returns false.
-/// parallelFor: the candidates of each label, and the expansion moves of consecutive labels whose faces are not
-/// within one face of each other, run concurrently; the labels do not depend on it (the moves are the serial
-/// ones, applied in label order).
+/// parallelFor: the candidates of each label, the expansion moves of consecutive labels whose faces are not
+/// within one face of each other, and the cuts of a move's connected pieces run concurrently; the labels do not
+/// depend on it (the moves are the serial ones, applied in label order; a move's pieces share no pair term).
 /// Throws std::invalid_argument on mismatched sizes, a negative label, a corner outside positions or bad options.
 std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t>& offsets,
   const std::vector<std::int64_t>& connectivity, const Points& positions, const std::vector<std::int32_t>& faceLabel,
