@@ -46,13 +46,13 @@ def extreme_points(source, count):
 
 if scene == "signature":
     bunny = OpenDataFile(os.path.join(DATA, "bunny_npm.off"), registrationName="bunny_npm.off")
-    signature = LaplacianPyramidSignature(Input=bunny)
+    signature = LaplacianPyramidSignature(Input=bunny, Robust=0)  # the paper's levels, as the pictures' captions
     shown = Show(signature, render)
     ColorBy(shown, ("POINTS", "LPS", "S5"))
     shown.RescaleTransferFunctionToDataRange(True, False)
     shown.SetScalarBarVisibility(render, True)
     GetColorTransferFunction("LPS").ApplyPreset("Viridis (matplotlib)", True)
-    context = ContextSignature(Input=signature)
+    context = ContextSignature(Input=signature, Robust=0)
     matcher = SignatureMatcher(Input=context, SourcePointId=100)
     matcher.UpdatePipeline()
     for spectral in (HeatKernelSignature, WaveKernelSignature):  # the spectral baselines, small and not shown

@@ -4,7 +4,8 @@
         build/lib/paraview-5.11/plugins/LaplacianPyramid/LaplacianPyramid.so Testing/Data/bunny_npm.off bunny.png
 
 Loads the plugin, opens the mesh (the plugin's OFF reader is picked by the .off extension), applies
-Laplacian Pyramid Signature, colours by level 1 and saves a screenshot.
+Laplacian Pyramid Signature (the robust one, the default), colours by level 1's bulges (component S1+) and saves
+a screenshot. `signature.Robust = 0` gives the paper's signature instead, whose components are S1..S30.
 """
 import sys
 
@@ -18,12 +19,10 @@ LoadPlugin(plugin, remote=False, ns=globals())
 
 mesh = OpenDataFile(mesh_path)
 signature = LaplacianPyramidSignature(Input=mesh)  # noqa: F821 (defined by LoadPlugin)
-signature.NumberOfLevels = 30
-signature.SigmaFactor = 1.0
 
 view = GetActiveViewOrCreate("RenderView")
 display = Show(signature, view)
-ColorBy(display, ("POINTS", "LPS", "S1"))
+ColorBy(display, ("POINTS", "LPS", "S1+"))
 display.SetScalarBarVisibility(view, True)
 ResetCamera(view)
 SaveScreenshot(screenshot, view, ImageResolution=[800, 600])
