@@ -1,5 +1,6 @@
 #include "HoleCaps.h"
 
+#include "BucketSort.h"
 #include "MeshTopology.h"
 
 #include <algorithm>
@@ -16,28 +17,30 @@ struct HalfEdge
   std::int32_t from, to;
 };
 
-/// The half-edges of the edges used by exactly one triangle, in the triangles' orientation.
-std::vector<HalfEdge> rimHalfEdges(const Triangles& triangles)
+/// The half-edges of the edges used by exactly one triangle, in the triangles' orientation, ordered by their lower
+/// corner (a counting sort by it, then each vertex's few edges: linear in the triangles).
+std::vector<HalfEdge> rimHalfEdges(std::size_t vertices, const Triangles& triangles)
 {
   struct Keyed
   {
     std::int32_t low, high, from, to;
   };
-  std::vector<Keyed> edges;
-  edges.reserve(static_cast<std::size_t>(triangles.rows()) * 3);
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
-  {
-    for (int c = 0; c < 3; ++c)
+  const auto forEachSide = [&](const auto& visit) {
+    for (Eigen::Index t = 0; t < triangles.rows(); ++t)
     {
-      const std::int32_t a = triangles(t, c), b = triangles(t, (c + 1) % 3);
-      if (a != b)
+      for (int c = 0; c < 3; ++c)
       {
-        edges.push_back({ std::min(a, b), std::max(a, b), a, b });
+        const std::int32_t a = triangles(t, c), b = triangles(t, (c + 1) % 3);
+        if (a != b)
+        {
+          visit(Keyed{ std::min(a, b), std::max(a, b), a, b });
+        }
       }
     }
-  }
-  std::sort(edges.begin(), edges.end(),
-    [](const Keyed& x, const Keyed& y) { return x.low != y.low ? x.low < y.low : x.high < y.high; });
+  };
+  const LargeVector<Keyed> edges = bucketSorted<Keyed>(
+    vertices, forEachSide, [](const Keyed& e) { return e.low; },
+    [](const Keyed& x, const Keyed& y) { return x.high < y.high; });
   std::vector<HalfEdge> rims;
   for (std::size_t i = 0; i < edges.size();)
   {
@@ -69,7 +72,8 @@ HoleCaps findHoleCaps(const Points& positions, const Triangles& triangles, doubl
     throw std::invalid_argument("a triangle's corner is not one of the " + std::to_string(n) + " vertices");
   }
   HoleCaps caps;
-  const std::vector<HalfEdge> rims = maxPerimeter > 0.0 ? rimHalfEdges(triangles) : std::vector<HalfEdge>();
+  const std::vector<HalfEdge> rims =
+    maxPerimeter > 0.0 ? rimHalfEdges(static_cast<std::size_t>(n), triangles) : std::vector<HalfEdge>();
   // The rim half-edges leaving each vertex, as compressed rows (rims are sorted by their low corner, not by from).
   std::vector<std::int64_t> start(static_cast<std::size_t>(n) + 1, 0);
   for (const HalfEdge& e : rims)
