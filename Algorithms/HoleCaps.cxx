@@ -74,6 +74,10 @@ HoleCaps findHoleCaps(const Points& positions, const Triangles& triangles, doubl
   HoleCaps caps;
   const std::vector<HalfEdge> rims =
     maxPerimeter > 0.0 ? rimHalfEdges(static_cast<std::size_t>(n), triangles) : std::vector<HalfEdge>();
+  if (rims.empty())
+  {
+    return caps; // a closed mesh: nothing to cap
+  }
   // The rim half-edges leaving each vertex, as compressed rows (rims are sorted by their low corner, not by from).
   std::vector<std::int64_t> start(static_cast<std::size_t>(n) + 1, 0);
   for (const HalfEdge& e : rims)
