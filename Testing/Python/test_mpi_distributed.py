@@ -39,6 +39,7 @@ def signature_pipeline(mesh, controller, robust=False):
     signature = vtkLaplacianPyramidSignature()
     signature.SetController(controller)
     signature.SetRobust(robust)
+    signature.SetOutputDeltaCoordinates(robust)  # the robust δ_k travel back from rank 0 too
     if not robust:
         signature.SetNumberOfLevels(LEVELS)
     signature.SetInputData(mesh)
@@ -77,11 +78,11 @@ def serial_index(serial, piece, by_ids):
     return [where[piece.GetPoint(k)] for k in range(piece.GetNumberOfPoints())]
 
 
-def compare(controller, serial, piece, by_ids):
-    """differences() of LPS and ContextLPS over this rank's points, reduced over the ranks."""
+def compare(controller, serial, piece, by_ids, names=("LPS", "ContextLPS")):
+    """differences() of the arrays named over this rank's points, reduced over the ranks."""
     index = serial_index(serial, piece, by_ids)
     worst = {}
-    for name in ("LPS", "ContextLPS"):
+    for name in names:
         scaled, pointwise = differences(piece.GetPointData().GetArray(name), serial.GetPointData().GetArray(name), index)
         worst[name] = (reduce_max(controller, scaled), reduce_max(controller, pointwise))
     return worst
@@ -344,7 +345,7 @@ def main():
     _, robust_other = signature_pipeline(renumbered(whole), None, robust=True)
     robust_spread = {name: differences(robust_other.GetPointData().GetArray(name),
                                        robust_serial.GetPointData().GetArray(name), [n - 1 - i for i in range(n)])
-                     for name in ("LPS", "ContextLPS")}
+                     for name in ("LPS", "LPSDelta", "ContextLPS")}
     for by_ids in (True, False):
         mesh = vtkPolyData()
         if rank == 0:
@@ -391,15 +392,16 @@ def main():
                 failures.append(f"{label}: {name} differs pointwise by {pointwise:.3e}, more than 100× the "
                                 f"renumbered serial run's {spread[name][1]:.3e}")
         _, robust_result = signature_pipeline(piece, controller, robust=True)
-        robust_worst = compare(controller, robust_serial, robust_result, by_ids)
+        robust_worst = compare(controller, robust_serial, robust_result, by_ids, ("LPS", "LPSDelta", "ContextLPS"))
         if rank == 0:
             print(f"{size} ranks, {label}, robust: largest difference from the serial run LPS "
-                  f"{robust_worst['LPS'][0]:.1e} of the level's largest value, ContextLPS "
+                  f"{robust_worst['LPS'][0]:.1e} of the level's largest value, LPSDelta "
+                  f"{robust_worst['LPSDelta'][0]:.1e}, ContextLPS "
                   f"{robust_worst['ContextLPS'][0]:.1e} (renumbered serial run: {robust_spread['LPS'][0]:.1e}, "
                   f"{robust_spread['ContextLPS'][0]:.1e})")
         for name, (scaled, _) in robust_worst.items():
             # The context is single precision: 1e-6 of a scale's largest value is its rounding.
-            if not scaled < max(1e-9 if name == "LPS" else 1e-6, 100 * robust_spread[name][0]):
+            if not scaled < max(1e-6 if name == "ContextLPS" else 1e-9, 100 * robust_spread[name][0]):
                 failures.append(f"{label}: robust {name} differs from the serial run by {scaled:.3e} of the scale")
         failures += check_best_view(controller, serial, piece, by_ids)
         if by_ids:
