@@ -355,13 +355,13 @@
         <IntRangeDomain name="range" min="1" max="50"/>
         <Documentation>n, the segments wanted. A mesh with more connected parts than n keeps one segment per part (with a warning).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="10">
+      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="30"/>
-        <Documentation>h, the signature level used, 1-based like the paper's delta index (the signature must have at least h levels).</Documentation>
+        <Documentation>With the paper's signature (Robust off upstream): h, the signature level used, 1-based like the paper's delta index (the signature must have at least h levels). Not used on the robust signature, the default, whose level is RobustLevel.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="RobustLevel" command="SetRobustLevel" number_of_elements="1" default_values="4" panel_visibility="advanced">
+      <IntVectorProperty name="RobustLevel" command="SetRobustLevel" number_of_elements="1" default_values="4">
         <IntRangeDomain name="range" min="1" max="16"/>
-        <Documentation>With the robust signature (field data LPSRobust): the robust level k whose magnitude S_k+ + S_k- is segmented (Level is then not used). Default 4, chosen by cross-validation on the Princeton benchmark.</Documentation>
+        <Documentation>With the robust signature (the signature filter's default; field data LPSRobust): the robust level k whose magnitude S_k+ + S_k- is segmented (Level is then not used). Default 4, chosen by cross-validation on the Princeton benchmark.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfRings" command="SetNumberOfRings" number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="0" max="20"/>
@@ -403,8 +403,8 @@
       </IntVectorProperty>
       <PropertyGroup label="Segmentation">
         <Property name="NumberOfSegments"/>
-        <Property name="Level"/>
         <Property name="RobustLevel"/>
+        <Property name="Level"/>
         <Property name="NumberOfRings"/>
         <Property name="BoundaryReach"/>
         <Property name="BoundarySmoothness"/>

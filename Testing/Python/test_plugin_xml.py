@@ -30,7 +30,7 @@ ADVANCED = {
     "ContextSignature": {"RobustNumberOfScales", "RobustDiffusionFactor", "RobustBands", "RobustCoarseSpacing",
                          "RobustHandedness", "RobustHandednessWeight", "RobustHoleCapPerimeter"},
     "LabelSwopSegmentation": {"SelectInputArray", "Sigma", "ExemplarMode", "MergeCriterion", "CreaseWeight",
-                              "BoundarySmoothness", "RobustLevel"},
+                              "BoundarySmoothness", "Level"},
     "SignatureMatcher": {"SourcePointIds", "IncludeSource", "MirrorHandedness"},
     "SignatureCurves": set(),
     "BestViewSelector": {"ArrayComponent", "Exhaustive", "NumberOfSeedViews", "ImageSize", "ViewAngle", "SearchTolerance",
