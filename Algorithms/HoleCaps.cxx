@@ -94,7 +94,8 @@ HoleCaps findHoleCaps(const Points& positions, const Triangles& triangles, doubl
     }
   }
   std::vector<char> used(rims.size(), 0);
-  std::vector<std::int64_t> next(static_cast<std::size_t>(n), 0); // the next unused slot of each vertex's row
+  // Each vertex's row position from which its unused rim edges are searched (the ones before it are used).
+  std::vector<std::int64_t> cursor(start.begin(), start.end() - 1);
   const double limit = maxPerimeter * std::sqrt(surfaceArea(positions, triangles));
   std::vector<std::int32_t> loop;
   std::vector<Eigen::RowVector3d> centres;
@@ -112,20 +113,18 @@ HoleCaps findHoleCaps(const Points& positions, const Triangles& triangles, doubl
     bool closed = true;
     while (at != rims[first].from)
     {
-      std::int64_t& slot = next[static_cast<std::size_t>(at)];
+      std::int64_t& slot = cursor[static_cast<std::size_t>(at)];
       const std::int64_t end = start[static_cast<std::size_t>(at) + 1];
-      while (start[static_cast<std::size_t>(at)] + slot < end &&
-        used[static_cast<std::size_t>(leaving[static_cast<std::size_t>(start[static_cast<std::size_t>(at)] + slot)])])
+      while (slot < end && used[static_cast<std::size_t>(leaving[static_cast<std::size_t>(slot)])])
       {
         ++slot;
       }
-      if (start[static_cast<std::size_t>(at)] + slot == end)
+      if (slot == end)
       {
         closed = false; // a chain that does not come back: orientation is inconsistent here
         break;
       }
-      const std::size_t e =
-        static_cast<std::size_t>(leaving[static_cast<std::size_t>(start[static_cast<std::size_t>(at)] + slot)]);
+      const std::size_t e = static_cast<std::size_t>(leaving[static_cast<std::size_t>(slot)]);
       used[e] = 1;
       loop.push_back(at);
       at = rims[e].to;

@@ -438,13 +438,12 @@ RobustOperators buildRobustOperators(
   RobustOperators operators;
   operators.caps = findHoleCaps(positions, triangles, holeCapPerimeter);
   operators.holeCapPerimeter = holeCapPerimeter;
-  const bool capped = operators.caps.capCount() > 0;
-  if (capped)
+  if (operators.caps.capCount() > 0)
   {
     capMesh(positions, triangles, operators.caps, operators.cappedPositions, operators.cappedTriangles);
   }
-  const Points& meshPositions = capped ? operators.cappedPositions : positions;
-  const Triangles& meshTriangles = capped ? operators.cappedTriangles : triangles;
+  const Points& meshPositions = operators.meshPositions(positions);
+  const Triangles& meshTriangles = operators.meshTriangles(triangles);
   operators.L = cotangentStiffness(meshPositions, meshTriangles, parallelFor);
   operators.mass = lumpedMass(meshPositions, meshTriangles);
   operators.area = operators.mass.sum();
@@ -501,9 +500,8 @@ RobustSignatureResult robustLaplacianPyramidSignature(const Points& positions, c
     throw std::invalid_argument("no output buffer for the signature (or for δ)");
   }
   // The levels run on the capped mesh (HoleCaps.h); only the input's n rows are written.
-  const bool capped = operators.caps.capCount() > 0;
-  const Points& meshPositions = capped ? operators.cappedPositions : positions;
-  const Triangles& meshTriangles = capped ? operators.cappedTriangles : triangles;
+  const Points& meshPositions = operators.meshPositions(positions);
+  const Triangles& meshTriangles = operators.meshTriangles(triangles);
   const std::size_t size = operators.size();
   const Clock::time_point start = Clock::now();
   report(progress, 0.0);
@@ -661,8 +659,8 @@ double robustContextSignature(const Points& positions, const Triangles& triangle
   // The averages run on the capped mesh (HoleCaps.h), a cap's centre holding the mean of its rim's values; only the
   // input's n rows are written.
   const bool capped = operators.caps.capCount() > 0;
-  const Points& meshPositions = capped ? operators.cappedPositions : positions;
-  const Triangles& meshTriangles = capped ? operators.cappedTriangles : triangles;
+  const Points& meshPositions = operators.meshPositions(positions);
+  const Triangles& meshTriangles = operators.meshTriangles(triangles);
   RowMajorMatrix withCaps;
   if (capped)
   {

@@ -115,6 +115,15 @@ struct RobustOperators
   std::size_t size() const { return static_cast<std::size_t>(this->mass.size()); }
   /// n, the input's vertices.
   std::size_t vertexCount() const { return this->size() - this->caps.capCount(); }
+  /// The mesh L and M were built on: the capped one, or the input itself when nothing was capped.
+  const Points& meshPositions(const Points& input) const
+  {
+    return this->caps.capCount() > 0 ? this->cappedPositions : input;
+  }
+  const Triangles& meshTriangles(const Triangles& input) const
+  {
+    return this->caps.capCount() > 0 ? this->cappedTriangles : input;
+  }
 };
 
 /// Builds L, M and A on the input with its small holes capped.
