@@ -223,12 +223,18 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
     }
     const double difference = levelSum[a] / members[a] - levelSum[b] / members[b];
     const double harmonic = members[a] * members[b] / (members[a] + members[b]);
-    if (!(options.creaseWeight > 0.0))
+    double cost = harmonic * difference * difference;
+    if (options.creaseWeight > 0.0)
     {
-      return -harmonic * difference * difference;
+      const double angle = boundary.length > 0.0 ? boundary.concavity / boundary.length : 0.0;
+      cost = harmonic * (difference * difference / meanVariance + options.creaseWeight * angle);
     }
-    const double angle = boundary.length > 0.0 ? boundary.concavity / boundary.length : 0.0;
-    return -harmonic * (difference * difference / meanVariance + options.creaseWeight * angle);
+    if (options.shortCutExponent > 0.0 && boundary.length > 0.0)
+    {
+      // Any unit of length or count scales every ratio alike, so the merge order does not depend on it.
+      cost *= std::pow(std::sqrt(std::min(members[a], members[b])) / boundary.length, options.shortCutExponent);
+    }
+    return -cost;
   };
   struct Entry
   {
@@ -440,6 +446,10 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
   {
     throw std::invalid_argument("the crease weight must be a finite number ≥ 0");
   }
+  if (!(options.shortCutExponent >= 0.0) || !std::isfinite(options.shortCutExponent))
+  {
+    throw std::invalid_argument("the short-cut exponent must be a finite number ≥ 0");
+  }
   const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
   const SparseRows ring = buildOneRings(triangles, topology, parallelFor);
 
@@ -609,10 +619,11 @@ PieceSegmentation segmentPiece(const Points& positions, const Triangles& triangl
     throw std::invalid_argument("the piece's signature level, ids and owned count do not match its vertices");
   }
   if (options.numberOfSegments < 1 || options.numberOfRings < 0 || !(options.sigma > 0.0) ||
-    !std::isfinite(options.sigma) || !(options.creaseWeight >= 0.0) || !std::isfinite(options.creaseWeight))
+    !std::isfinite(options.sigma) || !(options.creaseWeight >= 0.0) || !std::isfinite(options.creaseWeight) ||
+    !(options.shortCutExponent >= 0.0) || !std::isfinite(options.shortCutExponent))
   {
-    throw std::invalid_argument(
-      "the segmentation needs n ≥ 1 segments, nr ≥ 0 rings, a finite σ > 0 and a finite crease weight ≥ 0");
+    throw std::invalid_argument("the segmentation needs n ≥ 1 segments, nr ≥ 0 rings, a finite σ > 0, a finite "
+                                "crease weight ≥ 0 and a finite short-cut exponent ≥ 0");
   }
   const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
   const SparseRows ring = buildOneRings(triangles, topology, parallelFor);

@@ -52,6 +52,10 @@ struct SegmentationOptions
   ExemplarMode mode = ExemplarMode::Minima;
   MergeCriterion merge = MergeCriterion::SignatureWard;
   double creaseWeight = 0.0; ///< c ≥ 0: how much a concave common boundary raises the Ward cost (0: not at all)
+  /// p ≥ 0, the short-cut rule: Ward's cost × (√min(n_a, n_b) / ℓ_ab)^p, n the vertex counts and ℓ_ab the total
+  /// length of the mesh edges crossing the common boundary, so that a part joined by a narrow neck (a leg, a
+  /// handle) merges later than patches that share a long boundary. 0: Ward's cost alone.
+  double shortCutExponent = 0.0;
 };
 
 struct SegmentationResult

@@ -639,6 +639,12 @@ bool vtkLabelSwopSegmentation::CheckParameters()
     vtkErrorMacro("CreaseWeight is " << this->CreaseWeight << "; use a finite CreaseWeight >= 0.");
     return false;
   }
+  if (!(this->ShortCutExponent >= 0.0) || !std::isfinite(this->ShortCutExponent))
+  {
+    vtkErrorMacro("ShortCutExponent is " << this->ShortCutExponent
+                                         << "; use a finite ShortCutExponent >= 0 (0: the plain Ward cost).");
+    return false;
+  }
   if (!(this->BoundaryReach >= 0.0) || !(this->BoundaryReach <= 1.0) || !(this->BoundarySmoothness > 0.0) ||
     !std::isfinite(this->BoundarySmoothness))
   {
@@ -703,6 +709,7 @@ lps::SegmentationOptions vtkLabelSwopSegmentation::SegmentationOptionsOf(vtkPoly
   options.numberOfRings = this->NumberOfRings;
   options.mode = this->ExemplarMode == EXEMPLARS_AT_MINIMA ? lps::ExemplarMode::Minima : lps::ExemplarMode::Maxima;
   options.creaseWeight = this->CreaseWeight;
+  options.shortCutExponent = this->ShortCutExponent;
   options.merge = this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? lps::MergeCriterion::BoundaryDensity
                                                                     : lps::MergeCriterion::SignatureWard;
   // σ: Sigma, else the signature's (LPSSigma, the same on every process of a distributed run), else the mesh's
@@ -732,6 +739,7 @@ void vtkLabelSwopSegmentation::PrintSelf(ostream& os, vtkIndent indent)
      << "MergeCriterion: " << (this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? "BoundaryDensity" : "SignatureWard")
      << "\n";
   os << indent << "CreaseWeight: " << this->CreaseWeight << "\n";
+  os << indent << "ShortCutExponent: " << this->ShortCutExponent << "\n";
   os << indent << "BoundaryReach: " << this->BoundaryReach << "\n";
   os << indent << "BoundarySmoothness: " << this->BoundarySmoothness << "\n";
   os << indent << "ConnectSegments: " << this->ConnectSegments << "\n";

@@ -66,6 +66,9 @@ public:
   /// the magnitude of the robust band k as S_k = |δ_k| is the paper's (1..16, the robust signature's levels).
   /// Default: chosen by cross-validation on the Princeton benchmark (Documentation/segmentation.md).
   static constexpr int DefaultRobustLevel = 4;
+  /// The short-cut rule's exponent p (ShortCutExponent), chosen by leave-one-category-out cross-validation on the
+  /// Princeton benchmark (Documentation/segmentation.md).
+  static constexpr double DefaultShortCutExponent = 2.0;
   vtkSetMacro(RobustLevel, int);
   vtkGetMacro(RobustLevel, int);
   ///@}
@@ -102,6 +105,16 @@ public:
   /// Ignored by MERGE_BY_BOUNDARY_DENSITY.
   vtkSetMacro(CreaseWeight, double);
   vtkGetMacro(CreaseWeight, double);
+  ///@}
+
+  ///@{
+  /// p ≥ 0, the short-cut rule: the Ward cost is multiplied by (√min(n_a, n_b) / ℓ_ab)^p, n the segments' vertex
+  /// counts and ℓ_ab the total length of the mesh edges that cross their common boundary. A part joined to the
+  /// rest by a narrow neck (a leg, an arm, a handle) then merges after patches that share a long boundary.
+  /// 0: the plain Ward cost. Default DefaultShortCutExponent, chosen by cross-validation. Ignored by
+  /// MERGE_BY_BOUNDARY_DENSITY.
+  vtkSetMacro(ShortCutExponent, double);
+  vtkGetMacro(ShortCutExponent, double);
   ///@}
 
   ///@{
@@ -160,6 +173,7 @@ protected:
   int ExemplarMode = EXEMPLARS_AT_MINIMA;
   int MergeCriterion = MERGE_BY_SIGNATURE_WARD;
   double CreaseWeight = 0.0;
+  double ShortCutExponent = DefaultShortCutExponent;
   double BoundaryReach = 0.16;
   double BoundarySmoothness = 2.0;
   vtkTypeBool ConnectSegments = 1;

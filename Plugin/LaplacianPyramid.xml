@@ -389,6 +389,10 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>c, at least 0: the Ward cost of a merge grows by c times the mean concave dihedral angle (radians) of the common boundary, so that parts meeting at concave creases merge last. 0 (default): the plain Ward cost. Ignored by Boundary Density.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="ShortCutExponent" command="SetShortCutExponent" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>p, at least 0 (default 2, chosen by cross-validation): the short-cut rule. The Ward cost of a merge is multiplied by (square root of the smaller segment's vertex count / length of the common boundary) to the power p, so that a part joined to the rest by a narrow neck (a leg, an arm, a handle) merges after patches that share a long boundary. 0: the plain Ward cost. Ignored by Boundary Density.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="BoundaryReach" command="SetBoundaryReach" number_of_elements="1" default_values="0.16">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>R, a fraction of the square root of the surface area: after the merge, segment boundaries may move up to R to where they are short and follow concave creases (a graph-cut smoothing of the cell labels; no segment vanishes). 0: the boundaries stay where the merge put them.</Documentation>
@@ -406,6 +410,7 @@
         <Property name="RobustLevel"/>
         <Property name="Level"/>
         <Property name="NumberOfRings"/>
+        <Property name="ShortCutExponent"/>
         <Property name="BoundaryReach"/>
         <Property name="BoundarySmoothness"/>
         <Property name="ConnectSegments"/>

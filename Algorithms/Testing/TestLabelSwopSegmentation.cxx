@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <queue>
 #include <set>
@@ -190,6 +191,36 @@ TEST(LabelSwopSegmentation, WardMergesTheBasinsWhoseMeansAreClosest)
   }
 }
 
+TEST(LabelSwopSegmentation, TheShortCutRuleMergesANarrowNeckLast)
+{
+  // Three climb segments of 100 vertices: a body (mean 0), a patch beside it (mean 1, common boundary 20 long) and
+  // a leg (mean 0.9, joined by a neck 2 long). Ward alone joins the leg, the nearer mean (cost 50 · 0.81 against
+  // 50 · 1). With p = 2 the costs are 50 · (10 / 20)² = 12.5 for the patch and 40.5 · (10 / 2)² = 1012.5 for the
+  // leg: the patch joins the body and the leg stays a part.
+  SegmentGraph graph;
+  graph.members = { 100.0, 100.0, 100.0 };
+  graph.levelSum = { 0.0, 100.0, 90.0 };
+  graph.first = { 0, 100, 200 };
+  graph.edges = { { 0, 1, 0.0, 20.0, 0.0 }, { 0, 2, 0.0, 2.0, 0.0 } };
+  SegmentationOptions options;
+  options.numberOfSegments = 2;
+  int segments = 0;
+  options.shortCutExponent = 0.0;
+  std::vector<std::int32_t> label = mergeSegments(graph, options, segments);
+  ASSERT_EQ(segments, 2);
+  EXPECT_EQ(label[0], label[2]);
+  EXPECT_NE(label[0], label[1]);
+  options.shortCutExponent = 2.0;
+  label = mergeSegments(graph, options, segments);
+  ASSERT_EQ(segments, 2);
+  EXPECT_EQ(label[0], label[1]);
+  EXPECT_NE(label[0], label[2]);
+  // A weak rule keeps Ward's order: p = 0.05 gives 50 · 0.5^0.05 = 48.3 against 40.5 · 5^0.05 = 43.9.
+  options.shortCutExponent = 0.05;
+  label = mergeSegments(graph, options, segments);
+  EXPECT_EQ(label[0], label[2]);
+}
+
 TEST(LabelSwopSegmentation, DensityIsTheKernelSumOfTheVariation)
 {
   const test::Mesh mesh = test::icosphere(2);
@@ -249,6 +280,11 @@ TEST(LabelSwopSegmentation, RejectsBadOptions)
   options.numberOfSegments = 2;
   EXPECT_THROW(
     labelSwopSegmentation(mesh.positions, mesh.triangles, std::vector<double>(3), options), std::invalid_argument);
+  for (const double exponent : { -1.0, std::nan(""), std::numeric_limits<double>::infinity() })
+  {
+    options.shortCutExponent = exponent;
+    EXPECT_THROW(labelSwopSegmentation(mesh.positions, mesh.triangles, level, options), std::invalid_argument);
+  }
 }
 
 TEST(LabelSwopSegmentation, AFlatSignatureGivesTheSegmentsAskedForByGeometry)

@@ -145,6 +145,9 @@ const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
         { "--exemplars", "minima|maxima", "where segments start (default minima)" },
         { "--merge", "ward|boundary", "how segments merge down to N (default ward)" },
         { "--crease-weight", "C", "adds C x the boundary's mean concave angle to the ward cost, >= 0 (default 0)" },
+        { "--short-cut", "P",
+          "the short-cut rule: the ward cost x (sqrt(smaller vertex count) / boundary length)^P, so that parts "
+          "joined by a narrow neck (legs, handles) merge last, >= 0; 0 = off (default 2, cross-validated)" },
         { "--boundary-reach", "R",
           "boundaries may move up to R x sqrt(area) to short, concave paths, 0..1; "
           "0 = off (default 0.16)" },

@@ -85,8 +85,8 @@ Options (the commands' own names and defaults; renamed where two steps share a n
   segment     -n N | --segments N (required with this step)  --segment-level 10 (segment's --level)
               --robust-level 4
               --segment-rings 3 (segment's --rings)  --density-sigma S  --exemplars minima|maxima
-              --merge ward|boundary  --crease-weight 0  --boundary-reach 0.16  --boundary-smoothness 2
-              --islands absorb|keep
+              --merge ward|boundary  --crease-weight 0  --short-cut 2  --boundary-reach 0.16
+              --boundary-smoothness 2  --islands absorb|keep
   bestview    --function level|ranksum  --view-level 1 (bestview's --level)  --views 42  --size 512
               --view-angle 30  --tolerance 0.5  --exhaustive  --visibility auto|id-buffer|ray-cast
               --up auto|x|y|z|-x|-y|-z|none  --viewpoints above|all
@@ -221,8 +221,9 @@ struct Pipeline
       { { "-n", "-n" }, { "--segments", "-n" }, { "--segment-level", "--level" },
         { "--robust-level", "--robust-level" }, { "--segment-rings", "--rings" },
         { "--density-sigma", "--density-sigma" }, { "--exemplars", "--exemplars" }, { "--merge", "--merge" },
-        { "--crease-weight", "--crease-weight" }, { "--boundary-reach", "--boundary-reach" },
-        { "--boundary-smoothness", "--boundary-smoothness" }, { "--islands", "--islands" } }));
+        { "--crease-weight", "--crease-weight" }, { "--short-cut", "--short-cut" },
+        { "--boundary-reach", "--boundary-reach" }, { "--boundary-smoothness", "--boundary-smoothness" },
+        { "--islands", "--islands" } }));
     args.choice("--function", { { "level", 0 }, { "ranksum", 1 } }, 0); // batch has no --array
     this->bestView = bestViewSelector(stepOptions(args,
       { { "--function", "--function" }, { "--view-level", "--level" }, { "--views", "--views" }, { "--size", "--size" },
@@ -251,8 +252,8 @@ struct Pipeline
           << " robust-level=" << g->GetRobustLevel() << " rings=" << g->GetNumberOfRings()
           << " density-sigma=" << g->GetSigma() << " exemplars=" << g->GetExemplarMode()
           << " merge=" << g->GetMergeCriterion() << " crease-weight=" << g->GetCreaseWeight()
-          << " boundary-reach=" << g->GetBoundaryReach() << " boundary-smoothness=" << g->GetBoundarySmoothness()
-          << " islands=" << g->GetConnectSegments() << ")";
+          << " short-cut=" << g->GetShortCutExponent() << " boundary-reach=" << g->GetBoundaryReach()
+          << " boundary-smoothness=" << g->GetBoundarySmoothness() << " islands=" << g->GetConnectSegments() << ")";
     }
     if (this->steps.bestView)
     {
@@ -927,9 +928,9 @@ int runBatch(int argc, char** argv)
   }
   const Arguments args(argc, argv, 2,
     with({ "--output", "--steps", "--rings", "-n", "--segments", "--segment-level", "--segment-rings",
-           "--density-sigma", "--exemplars", "--merge", "--robust-level", "--crease-weight", "--boundary-reach",
-           "--boundary-smoothness", "--islands", "--function", "--view-level", "--views", "--size", "--view-angle",
-           "--tolerance", "--visibility", "--up", "--viewpoints", "--threads", "--precision" },
+           "--density-sigma", "--exemplars", "--merge", "--robust-level", "--crease-weight", "--short-cut",
+           "--boundary-reach", "--boundary-smoothness", "--islands", "--function", "--view-level", "--views", "--size",
+           "--view-angle", "--tolerance", "--visibility", "--up", "--viewpoints", "--threads", "--precision" },
       valuedSignatureOptions()),
     { "--exhaustive", "--robust", "--paper", "--quiet" });
   if (args.positional.size() != 1 || !args.get("--output"))

@@ -381,6 +381,7 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
       { "boundary", vtkLabelSwopSegmentation::MERGE_BY_BOUNDARY_DENSITY } },
     vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD));
   segmentation->SetCreaseWeight(args.number("--crease-weight", 0.0));
+  segmentation->SetShortCutExponent(args.number("--short-cut", vtkLabelSwopSegmentation::DefaultShortCutExponent));
   segmentation->SetBoundaryReach(args.number("--boundary-reach", 0.16));
   segmentation->SetBoundarySmoothness(args.number("--boundary-smoothness", 2.0));
   segmentation->SetConnectSegments(args.choice("--islands", { { "absorb", 1 }, { "keep", 0 } }, 1));
@@ -410,6 +411,7 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
   }
   positive("--density-sigma", segmentation->GetSigma(), true, ">= 0 (0: the signature's sigma)");
   positive("--crease-weight", segmentation->GetCreaseWeight(), true, ">= 0");
+  positive("--short-cut", segmentation->GetShortCutExponent(), true, ">= 0 (0: off)");
   positive("--boundary-smoothness", segmentation->GetBoundarySmoothness(), false, "> 0");
   const double reach = segmentation->GetBoundaryReach();
   if (!(reach >= 0.0 && reach <= 1.0))

@@ -29,7 +29,7 @@ ADVANCED = {
     "WaveKernelSignature": set(),
     "ContextSignature": {"RobustNumberOfScales", "RobustDiffusionFactor", "RobustBands", "RobustCoarseSpacing",
                          "RobustHandedness", "RobustHandednessWeight", "RobustHoleCapPerimeter"},
-    "LabelSwopSegmentation": {"SelectInputArray", "Sigma", "ExemplarMode", "MergeCriterion", "CreaseWeight",
+    "LabelSwopSegmentation": {"SelectInputArray", "Sigma", "ExemplarMode", "MergeCriterion", "CreaseWeight", "ShortCutExponent",
                               "BoundarySmoothness", "Level"},
     "SignatureMatcher": {"SourcePointIds", "IncludeSource", "MirrorHandedness"},
     "SignatureCurves": set(),

@@ -292,6 +292,14 @@ TEST(vtkLabelSwopSegmentation, BadInputsAndParametersFailWithAClearMessage)
     EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
   }
   segmentation->SetCreaseWeight(0.0);
+  for (const double exponent : { -1.0, std::nan(""), HUGE_VAL })
+  {
+    segmentation->SetShortCutExponent(exponent);
+    segmentation->Update();
+    EXPECT_TRUE(messages.errorContains("ShortCutExponent")) << exponent;
+    EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  segmentation->SetShortCutExponent(vtkLabelSwopSegmentation::DefaultShortCutExponent);
   for (const double reach : { -0.1, 1.5, std::nan("") })
   {
     segmentation->SetBoundaryReach(reach);
