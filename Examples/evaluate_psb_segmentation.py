@@ -35,7 +35,7 @@ CATEGORIES = ["Human", "Cup", "Glasses", "Airplane", "Ant", "Chair", "Octopus", 
 # The option sets compared (and cross-validated among): the paper's signature's default first (the options name no
 # mode: segment() adds --paper), then `lps segment`'s default, the robust signature; the boundary smoothing off,
 # shorter and longer; the other levels and ring radii; the crease weight and the short-cut rule in the merge
-# (off, weaker); islands kept; the other readings (maxima+boundary is the paper's). Every set but no-smoothing keeps the default's boundary smoothing.
+# (off, weaker and stronger); islands kept; the other readings (maxima+boundary is the paper's). Every set but no-smoothing keeps the default's boundary smoothing.
 READINGS = {
     "default": "--level 10 --rings 3 --exemplars minima --merge ward --boundary-reach 0.16 --boundary-smoothness 2",
     "robust": "--robust",
@@ -48,9 +48,12 @@ READINGS = {
     "h7": "--level 7",
     "nr2": "--rings 2",
     "nr5": "--rings 5",
-    "crease1": "--crease-weight 1",
+    "crease0": "--crease-weight 0",
+    "crease3": "--crease-weight 3",
+    "crease12": "--crease-weight 12",
     "short-cut0": "--short-cut 0",
     "short-cut1": "--short-cut 1",
+    "short-cut3": "--short-cut 3",
     "keep-islands": "--islands keep",
     "minima+boundary": "--exemplars minima --merge boundary",
     "maxima+ward": "--exemplars maxima --merge ward",

@@ -69,6 +69,8 @@ public:
   /// The short-cut rule's exponent p (ShortCutExponent), chosen by leave-one-category-out cross-validation on the
   /// Princeton benchmark (Documentation/segmentation.md).
   static constexpr double DefaultShortCutExponent = 2.0;
+  /// The crease weight c (CreaseWeight), chosen with the short-cut exponent by the same cross-validation.
+  static constexpr double DefaultCreaseWeight = 6.0;
   vtkSetMacro(RobustLevel, int);
   vtkGetMacro(RobustLevel, int);
   ///@}
@@ -102,7 +104,7 @@ public:
   /// c ≥ 0: the Ward cost of merging two segments becomes n_a n_b / (n_a + n_b) · ((μ_a − μ_b)² / V + c θ̄), θ̄ the
   /// mean concave dihedral angle (radians) over the mesh edges that cross their common boundary and V the variance
   /// of the climb's segment means, so that parts meeting at concave creases merge last. 0: the plain Ward cost.
-  /// Ignored by MERGE_BY_BOUNDARY_DENSITY.
+  /// Default DefaultCreaseWeight, chosen by cross-validation. Ignored by MERGE_BY_BOUNDARY_DENSITY.
   vtkSetMacro(CreaseWeight, double);
   vtkGetMacro(CreaseWeight, double);
   ///@}
@@ -172,7 +174,7 @@ protected:
   double Sigma = 0.0;
   int ExemplarMode = EXEMPLARS_AT_MINIMA;
   int MergeCriterion = MERGE_BY_SIGNATURE_WARD;
-  double CreaseWeight = 0.0;
+  double CreaseWeight = DefaultCreaseWeight;
   double ShortCutExponent = DefaultShortCutExponent;
   double BoundaryReach = 0.16;
   double BoundarySmoothness = 2.0;

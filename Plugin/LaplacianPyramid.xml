@@ -385,9 +385,9 @@
         </EnumerationDomain>
         <Documentation>Signature Ward (default): join the adjacent pair whose union least increases the spread of M (Ward's criterion on vertex counts). Boundary Density: the paper's rule, join the pair whose weakest common-boundary vertex has the largest D (mirrored in Minima mode).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="CreaseWeight" command="SetCreaseWeight" number_of_elements="1" default_values="0" panel_visibility="advanced">
+      <DoubleVectorProperty name="CreaseWeight" command="SetCreaseWeight" number_of_elements="1" default_values="6" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>c, at least 0: the Ward cost of a merge grows by c times the mean concave dihedral angle (radians) of the common boundary, so that parts meeting at concave creases merge last. 0 (default): the plain Ward cost. Ignored by Boundary Density.</Documentation>
+        <Documentation>c, at least 0: the Ward cost of a merge grows by c times the mean concave dihedral angle (radians) of the common boundary, so that parts meeting at concave creases merge last. Default 6, chosen by cross-validation with the short-cut exponent; 0: the plain Ward cost. Ignored by Boundary Density.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ShortCutExponent" command="SetShortCutExponent" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>

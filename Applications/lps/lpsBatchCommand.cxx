@@ -85,7 +85,7 @@ Options (the commands' own names and defaults; renamed where two steps share a n
   segment     -n N | --segments N (required with this step)  --segment-level 10 (segment's --level)
               --robust-level 4
               --segment-rings 3 (segment's --rings)  --density-sigma S  --exemplars minima|maxima
-              --merge ward|boundary  --crease-weight 0  --short-cut 2  --boundary-reach 0.16
+              --merge ward|boundary  --crease-weight 6  --short-cut 2  --boundary-reach 0.16
               --boundary-smoothness 2  --islands absorb|keep
   bestview    --function level|ranksum  --view-level 1 (bestview's --level)  --views 42  --size 512
               --view-angle 30  --tolerance 0.5  --exhaustive  --visibility auto|id-buffer|ray-cast

@@ -380,7 +380,7 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
     { { "ward", vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD },
       { "boundary", vtkLabelSwopSegmentation::MERGE_BY_BOUNDARY_DENSITY } },
     vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD));
-  segmentation->SetCreaseWeight(args.number("--crease-weight", 0.0));
+  segmentation->SetCreaseWeight(args.number("--crease-weight", vtkLabelSwopSegmentation::DefaultCreaseWeight));
   segmentation->SetShortCutExponent(args.number("--short-cut", vtkLabelSwopSegmentation::DefaultShortCutExponent));
   segmentation->SetBoundaryReach(args.number("--boundary-reach", 0.16));
   segmentation->SetBoundarySmoothness(args.number("--boundary-smoothness", 2.0));

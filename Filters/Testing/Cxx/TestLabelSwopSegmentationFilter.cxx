@@ -291,7 +291,7 @@ TEST(vtkLabelSwopSegmentation, BadInputsAndParametersFailWithAClearMessage)
     EXPECT_TRUE(messages.errorContains("CreaseWeight")) << weight;
     EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
   }
-  segmentation->SetCreaseWeight(0.0);
+  segmentation->SetCreaseWeight(vtkLabelSwopSegmentation::DefaultCreaseWeight);
   for (const double exponent : { -1.0, std::nan(""), HUGE_VAL })
   {
     segmentation->SetShortCutExponent(exponent);
