@@ -37,15 +37,17 @@ CATEGORIES = ["Human", "Cup", "Glasses", "Airplane", "Ant", "Chair", "Octopus", 
 # shorter and longer; the other levels and ring radii; the crease weight and the short-cut rule in the merge
 # (off, weaker and stronger); islands kept; the other readings (maxima+boundary is the paper's). Every set but no-smoothing keeps the default's boundary smoothing.
 READINGS = {
-    "default": "--level 10 --rings 3 --exemplars minima --merge ward --boundary-reach 0.16 --boundary-smoothness 2",
+    "default": "--level 7 --rings 3 --exemplars minima --merge ward --crease-weight 6 --short-cut 2 --boundary-reach 0.16 "
+               "--boundary-smoothness 2",
     "robust": "--robust",
     "no-smoothing": "--boundary-reach 0",
     "reach0.08": "--boundary-reach 0.08",
     "reach0.24": "--boundary-reach 0.24",
     "smoothness0.5": "--boundary-smoothness 0.5",
     "smoothness4": "--boundary-smoothness 4",
+    "h5": "--level 5",
+    "h10": "--level 10",
     "h15": "--level 15",
-    "h7": "--level 7",
     "nr2": "--rings 2",
     "nr5": "--rings 5",
     "crease0": "--crease-weight 0",

@@ -55,8 +55,9 @@ public:
   ///@}
 
   ///@{
-  /// h, the signature level used, 1-based like the paper's δ index (default 10: chosen by cross-validation on the
-  /// Princeton benchmark, see Documentation/segmentation.md).
+  /// h, the signature level used, 1-based like the paper's δ index (default DefaultLevel: chosen by
+  /// cross-validation on the Princeton benchmark with the merge's part cues, see Documentation/segmentation.md).
+  static constexpr int DefaultLevel = 7;
   vtkSetMacro(Level, int);
   vtkGetMacro(Level, int);
   ///@}
@@ -168,7 +169,7 @@ protected:
   lps::SegmentationOptions SegmentationOptionsOf(vtkPolyData* input);
 
   int NumberOfSegments = 4;
-  int Level = 10;
+  int Level = DefaultLevel;
   int RobustLevel = DefaultRobustLevel;
   int NumberOfRings = 3;
   double Sigma = 0.0;

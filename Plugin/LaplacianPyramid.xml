@@ -355,9 +355,9 @@
         <IntRangeDomain name="range" min="1" max="50"/>
         <Documentation>n, the segments wanted. A mesh with more connected parts than n keeps one segment per part (with a warning).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="10" panel_visibility="advanced">
+      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="7" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="30"/>
-        <Documentation>With the paper's signature (Robust off upstream): h, the signature level used, 1-based like the paper's delta index (the signature must have at least h levels). Not used on the robust signature, the default, whose level is RobustLevel.</Documentation>
+        <Documentation>With the paper's signature (Robust off upstream): h, the signature level used, 1-based like the paper's delta index (default 7, chosen by cross-validation; the signature must have at least h levels). Not used on the robust signature, the default, whose level is RobustLevel.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RobustLevel" command="SetRobustLevel" number_of_elements="1" default_values="4">
         <IntRangeDomain name="range" min="1" max="16"/>

@@ -136,7 +136,7 @@ const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
   lps::cli::with(
     lps::cli::with(
       { MeshOutput, lps::cli::PrecisionOption, { "-n", "N", "the segments wanted, >= 1 (required)" },
-        { "--level", "H", "with the paper's signature (--paper): h, the level used, 1..levels (default 10)" },
+        { "--level", "H", "with the paper's signature (--paper): h, the level used, 1..levels (default 7)" },
         { "--robust-level", "K",
           "with the robust signature (the default): its level k used, S_k+ + S_k-, 1..16 (default 4, "
           "cross-validated)" },

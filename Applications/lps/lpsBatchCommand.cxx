@@ -82,7 +82,7 @@ Options (the commands' own names and defaults; renamed where two steps share a n
               --gaussian fixed|updated  --laplacian updated|fixed (these with --paper)
               --robust (the default without the bestview step) | --paper (the default with it)
   context     --rings 10
-  segment     -n N | --segments N (required with this step)  --segment-level 10 (segment's --level)
+  segment     -n N | --segments N (required with this step)  --segment-level 7 (segment's --level)
               --robust-level 4
               --segment-rings 3 (segment's --rings)  --density-sigma S  --exemplars minima|maxima
               --merge ward|boundary  --crease-weight 6  --short-cut 2  --boundary-reach 0.16

@@ -368,7 +368,7 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
 {
   auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
   segmentation->SetNumberOfSegments(args.integer("-n", 2));
-  segmentation->SetLevel(args.integer("--level", 10));
+  segmentation->SetLevel(args.integer("--level", vtkLabelSwopSegmentation::DefaultLevel));
   segmentation->SetRobustLevel(args.integer("--robust-level", vtkLabelSwopSegmentation::DefaultRobustLevel));
   segmentation->SetNumberOfRings(args.integer("--rings", 3));
   segmentation->SetSigma(args.number("--density-sigma", 0.0));

@@ -59,7 +59,7 @@ TEST(vtkLabelSwopSegmentation, TheCupsHandleComesApartFromItsBody)
   const int inputArrays = cup->GetPointData()->GetNumberOfArrays();
   auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
   segmentation->SetInputData(cup);
-  segmentation->SetNumberOfSegments(2); // defaults: level 10, 3 rings, Minima exemplars, Ward merge
+  segmentation->SetNumberOfSegments(2); // defaults: level 7, 3 rings, Minima exemplars, Ward merge, both part cues
   segmentation->Update();
   vtkPolyData* out = segmentation->GetOutput();
   vtkDataArray* faces = out->GetCellData()->GetArray("SegmentId");
