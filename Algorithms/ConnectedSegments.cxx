@@ -349,6 +349,155 @@ std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offse
   return result;
 }
 
+int fillEmptySegments(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
+  std::size_t vertexCount, std::vector<std::int32_t>& faceLabel, int wanted, const std::vector<std::int64_t>& vertexId)
+{
+  checkPolygons(offsets, connectivity, vertexCount, faceLabel.size());
+  if (!vertexId.empty() && vertexId.size() != vertexCount)
+  {
+    throw std::invalid_argument("the vertex ids do not match the vertices");
+  }
+  const std::size_t faces = faceLabel.size();
+  const auto counted = [&] {
+    std::vector<std::int64_t> count(static_cast<std::size_t>(std::max(wanted, 0)), 0);
+    for (const std::int32_t label : faceLabel)
+    {
+      if (label < 0)
+      {
+        throw std::invalid_argument("a face label is negative");
+      }
+      if (label < wanted)
+      {
+        ++count[static_cast<std::size_t>(label)];
+      }
+    }
+    return count;
+  };
+  std::vector<std::int64_t> count = counted();
+  const auto emptyLabel = [&] { return std::find(count.begin(), count.end(), 0) - count.begin(); };
+  const std::size_t target = std::min<std::size_t>(static_cast<std::size_t>(std::max(wanted, 0)), faces);
+  if (static_cast<std::size_t>(std::count_if(count.begin(), count.end(), [](std::int64_t c) { return c > 0; })) >=
+    target)
+  {
+    return 0; // the common case costs one count
+  }
+  // In rank space (faces sorted by sorted corner ids) with sorted neighbour lists, every choice below is fixed by
+  // the ids, not by the numbering.
+  const std::vector<std::int64_t> id = vertexId.empty() ? rowIds(vertexCount) : vertexId;
+  const LargeVector<std::int32_t> rankOf = keyRanks(offsets, connectivity, id);
+  const LargeVector<Side> sides = polygonSides(offsets, connectivity, rankOf, id);
+  std::vector<std::int32_t> faceOfRank(faces);
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    faceOfRank[rankOf[f]] = static_cast<std::int32_t>(f);
+  }
+  std::vector<std::vector<std::int32_t>> neighbours(faces);
+  for (std::size_t begin = 0, end = 0; begin < sides.size(); begin = end)
+  {
+    for (end = begin + 1; end < sides.size() && sides[end].lo == sides[begin].lo && sides[end].hi == sides[begin].hi;
+         ++end)
+    {
+    }
+    for (std::size_t j = begin; j < end; ++j)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        if (sides[j].face != sides[k].face)
+        {
+          neighbours[sides[j].face].push_back(sides[k].face);
+        }
+      }
+    }
+  }
+  for (auto& list : neighbours)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  std::vector<std::int32_t> labelOfRank(faces);
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    labelOfRank[rankOf[f]] = faceLabel[f];
+  }
+  std::vector<std::int64_t> hops(faces, -1), hopsB(faces, -1);
+  // Hops from `from` within its label; returns the farthest face reached (ties: the smallest rank).
+  const auto spread = [&](std::int32_t from, std::vector<std::int64_t>& distance, std::vector<std::int32_t>& reached) {
+    const std::int32_t label = labelOfRank[from];
+    reached.assign(1, from);
+    distance[from] = 0;
+    std::int32_t farthest = from;
+    for (std::size_t head = 0; head < reached.size(); ++head)
+    {
+      const std::int32_t f = reached[head];
+      if (distance[f] > distance[farthest] || (distance[f] == distance[farthest] && f < farthest))
+      {
+        farthest = f;
+      }
+      for (const std::int32_t g : neighbours[f])
+      {
+        if (distance[g] < 0 && labelOfRank[g] == label)
+        {
+          distance[g] = distance[f] + 1;
+          reached.push_back(g);
+        }
+      }
+    }
+    return farthest;
+  };
+  int filled = 0;
+  std::vector<std::int32_t> reached, reachedB;
+  for (std::ptrdiff_t empty = emptyLabel(); empty < static_cast<std::ptrdiff_t>(count.size()) &&
+       static_cast<std::size_t>(std::count_if(count.begin(), count.end(), [](std::int64_t c) { return c > 0; })) <
+         target;
+       empty = emptyLabel())
+  {
+    const auto largest =
+      static_cast<std::int32_t>(std::max_element(count.begin(), count.end()) - count.begin()); // ties: the first
+    if (count[largest] < 2)
+    {
+      break;
+    }
+    std::int32_t first = -1;
+    for (std::size_t r = 0; r < faces && first < 0; ++r)
+    {
+      first = labelOfRank[r] == largest ? static_cast<std::int32_t>(r) : -1;
+    }
+    const std::int32_t a = spread(first, hops, reached);
+    for (const std::int32_t f : reached)
+    {
+      hops[f] = -1;
+    }
+    const std::int32_t b = spread(a, hops, reached);
+    spread(b, hopsB, reachedB);
+    std::int64_t moved = 0;
+    for (const std::int32_t f : reached)
+    {
+      if (hopsB[f] >= 0 && hopsB[f] < hops[f])
+      {
+        labelOfRank[f] = static_cast<std::int32_t>(empty);
+        faceLabel[faceOfRank[f]] = static_cast<std::int32_t>(empty);
+        ++moved;
+      }
+    }
+    for (const std::int32_t f : reached)
+    {
+      hops[f] = -1;
+    }
+    for (const std::int32_t f : reachedB)
+    {
+      hopsB[f] = -1;
+    }
+    if (moved == 0)
+    {
+      break; // one face, or faces that no hop joins: nothing to halve
+    }
+    count[largest] -= moved;
+    count[static_cast<std::size_t>(empty)] += moved;
+    ++filled;
+  }
+  return filled;
+}
+
 std::size_t countSegmentIslands(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
   std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel)
 {

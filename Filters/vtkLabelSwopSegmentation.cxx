@@ -91,6 +91,8 @@ struct LabelFinishing
   double reach; ///< 0: no boundary smoothing
   double smoothness;
   lps::ProgressCallback progress; ///< of the finishing: the smoothing, then the islands
+  int wanted = 0;                 ///< n: labels 0..n−1 left without a face are filled by geometry
+  int* filled = nullptr;          ///< where to count them (may be null)
 
   bool any() const { return this->connect || this->reach > 0.0; }
 };
@@ -100,6 +102,13 @@ void finishLabels(const LabelFinishing& finishing, const std::vector<std::int64_
   const std::vector<std::int64_t>& corners, const lps::Points& positions, std::vector<std::int32_t>& faceLabel,
   std::vector<std::int32_t>& vertexLabel, const std::vector<std::int64_t>& vertexId = {})
 {
+  // A segment of a few vertices between others can hold no face after the majority vote: n asked are n returned.
+  const int filled = lps::fillEmptySegments(
+    offsets, corners, static_cast<std::size_t>(positions.rows()), faceLabel, finishing.wanted, vertexId);
+  if (finishing.filled)
+  {
+    *finishing.filled += filled;
+  }
   if (finishing.reach > 0.0)
   {
     lps::BoundarySmoothingOptions smoothing;
@@ -562,7 +571,9 @@ int vtkLabelSwopSegmentation::RequestData(
     return 1;
   }
   lps::SegmentationOptions options = this->SegmentationOptionsOf(input);
-  LabelFinishing finishing{ this->ConnectSegments != 0, this->BoundaryReach, this->BoundarySmoothness, {} };
+  int filledByGeometry = 0;
+  LabelFinishing finishing{ this->ConnectSegments != 0, this->BoundaryReach, this->BoundarySmoothness, {},
+    this->NumberOfSegments, &filledByGeometry };
   int segments = 0;
   if (distributed)
   {
@@ -593,6 +604,12 @@ int vtkLabelSwopSegmentation::RequestData(
   {
     vtkWarningMacro("The mesh has " << segments << " connected parts, more than the " << this->NumberOfSegments
                                     << " segments asked for: each part keeps at least one segment.");
+  }
+  if (filledByGeometry > 0)
+  {
+    vtkWarningMacro(<< filledByGeometry << " of the " << this->NumberOfSegments
+                    << " segments asked for were left without a face of their own by the merge (a few vertices "
+                       "between segments): each was cut from the largest segment by geometry instead.");
   }
   // Every segment asked for holds faces, or a warning says how many do.
   if (vtkDataArray* faceLabels = output->GetCellData()->GetArray("SegmentId"))

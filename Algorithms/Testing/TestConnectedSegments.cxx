@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -145,6 +146,65 @@ TEST_F(ConnectedSegmentsOnAGrid, TheResultDoesNotDependOnTheOrderOfFacesOrVertic
   {
     ASSERT_EQ(result[faces - 1 - f], reference[f]) << "face " << f;
   }
+}
+
+TEST_F(ConnectedSegmentsOnAGrid, EmptyLabelsAreFilledByHalvingTheLargestSegment)
+{
+  // Labels 0 (the left 9 columns) and 3 (the right 3); 1 and 2 hold no face. Label 0 (216 faces) is halved into 0
+  // and 1, then the larger of those or 3 again for 2: four labels with faces, each one edge-connected piece.
+  const std::vector<std::int32_t> labels = cellLabels(Cells, [](int i, int) { return i < 9 ? 0 : 3; });
+  std::vector<std::int32_t> filled = labels;
+  const std::size_t n = static_cast<std::size_t>(this->mesh.positions.rows());
+  EXPECT_EQ(fillEmptySegments(this->offsets, this->corners, n, filled, 4), 2);
+  std::map<std::int32_t, int> count;
+  for (const std::int32_t label : filled)
+  {
+    ++count[label];
+  }
+  ASSERT_EQ(count.size(), 4u);
+  EXPECT_EQ(count[3], 72) << "the label that was not the largest keeps its faces";
+  EXPECT_EQ(count[0] + count[1] + count[2], 216);
+  for (const auto& [label, faces] : count)
+  {
+    EXPECT_GT(faces, 20) << "halves, not slivers: label " << label;
+  }
+  EXPECT_EQ(countSegmentIslands(this->offsets, this->corners, n, filled), 0u);
+  // Nothing to fill: unchanged, and a label ≥ wanted is kept.
+  std::vector<std::int32_t> again = filled;
+  EXPECT_EQ(fillEmptySegments(this->offsets, this->corners, n, again, 4), 0);
+  EXPECT_EQ(again, filled);
+  EXPECT_EQ(fillEmptySegments(this->offsets, this->corners, n, again, 2), 0);
+  EXPECT_EQ(again, filled);
+  // The faces renumbered backwards and rotated, the vertices renumbered with their old ids: the same halves.
+  const std::size_t faces = labels.size();
+  std::vector<std::int64_t> offsets{ 0 }, corners, ids(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    ids[n - 1 - v] = static_cast<std::int64_t>(v);
+  }
+  std::vector<std::int32_t> permuted;
+  for (std::size_t f = faces; f-- > 0;)
+  {
+    for (int k : { 1, 2, 0 })
+    {
+      corners.push_back(static_cast<std::int64_t>(n - 1) - this->corners[3 * f + k]);
+    }
+    offsets.push_back(static_cast<std::int64_t>(corners.size()));
+    permuted.push_back(labels[f]);
+  }
+  EXPECT_EQ(fillEmptySegments(offsets, corners, n, permuted, 4, ids), 2);
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    ASSERT_EQ(permuted[faces - 1 - f], filled[f]) << "face " << f;
+  }
+  // More labels wanted than faces: as many as there are faces; bad input throws.
+  std::vector<std::int32_t> two{ 0, 0 };
+  EXPECT_EQ(fillEmptySegments({ 0, 3, 6 }, { 0, 1, 2, 1, 3, 2 }, 4, two, 5), 1);
+  EXPECT_EQ(two, (std::vector<std::int32_t>{ 1, 0 })) << "b, the face farthest from a, takes the new label";
+  std::vector<std::int32_t> negative{ -1, 0 };
+  EXPECT_THROW(fillEmptySegments({ 0, 3, 6 }, { 0, 1, 2, 1, 3, 2 }, 4, negative, 2), std::invalid_argument);
+  std::vector<std::int32_t> short_{ 0 };
+  EXPECT_THROW(fillEmptySegments({ 0, 3, 6 }, { 0, 1, 2, 1, 3, 2 }, 4, short_, 2), std::invalid_argument);
 }
 
 TEST(ConnectedSegments, AComponentWithoutNeighboursTakesANewLabel)
