@@ -55,6 +55,39 @@ void ballMeasures(const SparseRows& ring, const Points& positions, const std::ve
   const SegmentationOptions& options, BallPass pass, std::vector<double>& out, const ParallelFor& parallelFor)
 {
   const std::size_t n = ring.rows();
+  if (pass == BallPass::Variation)
+  {
+    // max over the ball of |M(v) − M(u)| = max(max M − M(v), M(v) − min M), and the ball's max and min are nr
+    // 1-ring dilations: O(nr · edges) instead of a breadth-first ball per vertex. Rounding is monotone, so the
+    // values are the ball loop's to the bit.
+    std::vector<double> high(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n)), low(high);
+    std::vector<double> nextHigh(n), nextLow(n);
+    for (int step = 0; step < options.numberOfRings; ++step)
+    {
+      parallelFor(n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t v = begin; v < end; ++v)
+        {
+          double up = high[v], down = low[v];
+          for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
+          {
+            up = std::max(up, high[static_cast<std::size_t>(ring.column[e])]);
+            down = std::min(down, low[static_cast<std::size_t>(ring.column[e])]);
+          }
+          nextHigh[v] = up;
+          nextLow[v] = down;
+        }
+      });
+      high.swap(nextHigh);
+      low.swap(nextLow);
+    }
+    parallelFor(rows, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        out[v] = std::max(high[v] - values[v], values[v] - low[v]);
+      }
+    });
+    return;
+  }
   const double inverseTwoSigma2 = 1.0 / (2.0 * options.sigma * options.sigma);
   parallelFor(rows, [&](std::size_t begin, std::size_t end) {
     // Per-thread stamps, kept across ranges: a fresh token per ball, so nothing is cleared in between.

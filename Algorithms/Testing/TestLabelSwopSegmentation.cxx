@@ -260,6 +260,45 @@ TEST(LabelSwopSegmentation, DensityIsTheKernelSumOfTheVariation)
   }
 }
 
+TEST(LabelSwopSegmentation, TheVariationIsTheLargestDifferenceOverTheNrBall)
+{
+  // N(v) by breadth-first balls of 3 rings, against the segmentation's (nr dilations of the 1-ring max and min).
+  const test::Mesh mesh = test::icosphere(3);
+  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
+  std::vector<double> level(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    const auto p = mesh.positions.row(static_cast<Eigen::Index>(v));
+    level[v] = std::sin(5.0 * p(0)) + p(1) * p(2) * 3.0;
+  }
+  SegmentationOptions options;
+  options.numberOfRings = 3;
+  options.sigma = 0.2;
+  const SegmentationResult r = labelSwopSegmentation(mesh.positions, mesh.triangles, level, options);
+  const SparseRows ring = buildOneRings(mesh.triangles, buildMeshTopology(n, mesh.triangles));
+  for (std::size_t v = 0; v < n; v += 5)
+  {
+    std::vector<int> hops(n, -1);
+    std::vector<std::int32_t> front{ static_cast<std::int32_t>(v) };
+    hops[v] = 0;
+    double variation = 0.0;
+    for (std::size_t head = 0; head < front.size(); ++head)
+    {
+      const std::int32_t u = front[head];
+      variation = std::max(variation, std::abs(level[v] - level[u]));
+      for (std::int64_t e = ring.rowStart[u]; e < ring.rowStart[u + 1] && hops[u] < 3; ++e)
+      {
+        if (hops[ring.column[e]] < 0)
+        {
+          hops[ring.column[e]] = hops[u] + 1;
+          front.push_back(ring.column[e]);
+        }
+      }
+    }
+    EXPECT_EQ(r.variation[v], variation) << v;
+  }
+}
+
 TEST(LabelSwopSegmentation, FaceLabelsTakeTheMajorityAndTiesTheSmallerLabel)
 {
   const std::vector<std::int32_t> vertex = { 0, 1, 1, 2, 3 };
