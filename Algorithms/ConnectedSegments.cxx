@@ -176,6 +176,88 @@ std::vector<std::int32_t> labelPieces(
   return pieceOf;
 }
 
+/// True when the faces of every label form one edge-connected piece (faces joined across a shared side, as
+/// labelPieces joins them), found through each vertex's polygons: linear, no sort, and far less memory than the
+/// sorted sides, for the common case where there is nothing to absorb.
+bool everyLabelConnected(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
+  std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel)
+{
+  const std::size_t faces = faceLabel.size();
+  std::vector<std::int64_t> start(vertexCount + 1, 0);
+  for (const std::int64_t corner : connectivity)
+  {
+    ++start[static_cast<std::size_t>(corner) + 1];
+  }
+  for (std::size_t v = 0; v < vertexCount; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  std::vector<std::int32_t> incident(connectivity.size());
+  {
+    std::vector<std::int64_t> at(start.begin(), start.end() - 1);
+    for (std::size_t f = 0; f < faces; ++f)
+    {
+      for (std::int64_t k = offsets[f]; k < offsets[f + 1]; ++k)
+      {
+        incident[static_cast<std::size_t>(at[static_cast<std::size_t>(connectivity[k])]++)] =
+          static_cast<std::int32_t>(f);
+      }
+    }
+  }
+  const auto hasSide = [&](std::size_t g, std::int64_t a, std::int64_t b) {
+    const std::int64_t begin = offsets[g], end = offsets[g + 1];
+    for (std::int64_t k = begin; k < end; ++k)
+    {
+      const std::int64_t x = connectivity[k], y = connectivity[k + 1 < end ? k + 1 : begin];
+      if ((x == a && y == b) || (x == b && y == a))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  std::vector<std::int32_t> parent(faces);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    const std::int64_t begin = offsets[f], end = offsets[f + 1];
+    for (std::int64_t k = begin; k < end; ++k)
+    {
+      const std::int64_t a = connectivity[k], b = connectivity[k + 1 < end ? k + 1 : begin];
+      if (a == b)
+      {
+        continue;
+      }
+      for (std::int64_t e = start[static_cast<std::size_t>(a)]; e < start[static_cast<std::size_t>(a) + 1]; ++e)
+      {
+        const std::size_t g = static_cast<std::size_t>(incident[static_cast<std::size_t>(e)]);
+        if (g > f && faceLabel[g] == faceLabel[f] && hasSide(g, a, b))
+        {
+          const std::int32_t x = findRoot(parent, static_cast<std::int32_t>(f));
+          const std::int32_t y = findRoot(parent, static_cast<std::int32_t>(g));
+          parent[std::max(x, y)] = std::min(x, y);
+        }
+      }
+    }
+  }
+  std::vector<std::int32_t> rootOfLabel;
+  for (std::size_t f = 0; f < faces; ++f)
+  {
+    const auto label = static_cast<std::size_t>(faceLabel[f]);
+    rootOfLabel.resize(std::max(rootOfLabel.size(), label + 1), -1);
+    const std::int32_t root = findRoot(parent, static_cast<std::int32_t>(f));
+    if (rootOfLabel[label] < 0)
+    {
+      rootOfLabel[label] = root;
+    }
+    else if (rootOfLabel[label] != root)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 std::vector<std::int64_t> rowIds(std::size_t vertexCount)
 {
   std::vector<std::int64_t> id(vertexCount);
@@ -198,6 +280,10 @@ std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offse
   if (std::any_of(faceLabel.begin(), faceLabel.end(), [](std::int32_t label) { return label < 0; }))
   {
     throw std::invalid_argument("a face label is negative");
+  }
+  if (everyLabelConnected(offsets, connectivity, n, faceLabel))
+  {
+    return faceLabel; // no island: the full walk below would return the labels as they are
   }
   const std::vector<std::int64_t> id = vertexId.empty() ? rowIds(n) : vertexId;
   const std::size_t faces = faceLabel.size();

@@ -148,6 +148,24 @@ TEST_F(ConnectedSegmentsOnAGrid, TheResultDoesNotDependOnTheOrderOfFacesOrVertic
   }
 }
 
+TEST_F(ConnectedSegmentsOnAGrid, ConnectedLabelsComeBackAsTheyAreAndOneIslandIsFound)
+{
+  // Three connected labels (left, top right, bottom right) come back unchanged; a label whose two pieces touch only
+  // at a corner (a diagonal pair of cells) is two pieces: the smaller joins a neighbour.
+  const std::vector<std::int32_t> connected =
+    cellLabels(Cells, [](int i, int j) { return i < 6 ? 0 : (j < 6 ? 1 : 2); });
+  EXPECT_EQ(connectSegments(this->offsets, this->corners, this->mesh.positions, connected), connected);
+  const std::vector<std::int32_t> cornerTouch =
+    cellLabels(Cells, [](int i, int j) { return (i == 3 && j == 3) || (i == 4 && j == 4) ? 1 : 0; });
+  const std::size_t n = static_cast<std::size_t>(this->mesh.positions.rows());
+  const std::size_t pieces = countSegmentIslands(this->offsets, this->corners, n, cornerTouch);
+  const std::vector<std::int32_t> result =
+    connectSegments(this->offsets, this->corners, this->mesh.positions, cornerTouch);
+  EXPECT_EQ(pieces, 1u);
+  EXPECT_EQ(countSegmentIslands(this->offsets, this->corners, n, result), 0u);
+  EXPECT_NE(result, cornerTouch);
+}
+
 TEST_F(ConnectedSegmentsOnAGrid, EmptyLabelsAreFilledByHalvingTheLargestSegment)
 {
   // Labels 0 (the left 9 columns) and 3 (the right 3); 1 and 2 hold no face. Label 0 (216 faces) is halved into 0
