@@ -57,6 +57,36 @@ protected:
     polygonsOf(this->mesh.triangles, this->offsets, this->corners);
     ASSERT_EQ(this->offsets.size() - 1, static_cast<std::size_t>(2 * Cells * Cells)) << "two triangles per cell";
   }
+  /// The grid renumbered: faces reversed and each rotated, vertices numbered backwards with the ids of the original
+  /// numbering (ids), the labels following their faces.
+  struct Renumbered
+  {
+    std::vector<std::int64_t> offsets{ 0 }, corners, ids;
+    Points positions;
+    std::vector<std::int32_t> labels;
+  };
+  Renumbered renumbered(const std::vector<std::int32_t>& labels) const
+  {
+    const std::size_t faces = labels.size(), n = static_cast<std::size_t>(this->mesh.positions.rows());
+    Renumbered out;
+    out.ids.resize(n);
+    out.positions.resize(this->mesh.positions.rows(), 3);
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      out.positions.row(n - 1 - v) = this->mesh.positions.row(v);
+      out.ids[n - 1 - v] = static_cast<std::int64_t>(v);
+    }
+    for (std::size_t f = faces; f-- > 0;)
+    {
+      for (int k : { 1, 2, 0 })
+      {
+        out.corners.push_back(static_cast<std::int64_t>(n - 1) - this->corners[3 * f + k]);
+      }
+      out.offsets.push_back(static_cast<std::int64_t>(out.corners.size()));
+      out.labels.push_back(labels[f]);
+    }
+    return out;
+  }
   static constexpr int Cells = 12;
   test::Mesh mesh;
   std::vector<std::int64_t> offsets, corners;
@@ -123,25 +153,10 @@ TEST_F(ConnectedSegmentsOnAGrid, TheResultDoesNotDependOnTheOrderOfFacesOrVertic
   const std::vector<std::int32_t> reference =
     connectSegments(this->offsets, this->corners, this->mesh.positions, labels);
   // Faces reversed and each rotated; vertices renumbered backwards, with the ids of the original numbering.
-  const std::size_t faces = labels.size(), n = static_cast<std::size_t>(this->mesh.positions.rows());
-  std::vector<std::int64_t> offsets{ 0 }, corners, ids(n);
-  Points positions(this->mesh.positions.rows(), 3);
-  for (std::size_t v = 0; v < n; ++v)
-  {
-    positions.row(n - 1 - v) = this->mesh.positions.row(v);
-    ids[n - 1 - v] = static_cast<std::int64_t>(v);
-  }
-  std::vector<std::int32_t> permuted;
-  for (std::size_t f = faces; f-- > 0;)
-  {
-    for (int k : { 1, 2, 0 })
-    {
-      corners.push_back(static_cast<std::int64_t>(n - 1) - this->corners[3 * f + k]);
-    }
-    offsets.push_back(static_cast<std::int64_t>(corners.size()));
-    permuted.push_back(labels[f]);
-  }
-  const std::vector<std::int32_t> result = connectSegments(offsets, corners, positions, permuted, ids);
+  const std::size_t faces = labels.size();
+  const Renumbered other = this->renumbered(labels);
+  const std::vector<std::int32_t> result =
+    connectSegments(other.offsets, other.corners, other.positions, other.labels, other.ids);
   for (std::size_t f = 0; f < faces; ++f)
   {
     ASSERT_EQ(result[faces - 1 - f], reference[f]) << "face " << f;
@@ -195,25 +210,11 @@ TEST_F(ConnectedSegmentsOnAGrid, EmptyLabelsAreFilledByHalvingTheLargestSegment)
   EXPECT_EQ(again, filled);
   // The faces renumbered backwards and rotated, the vertices renumbered with their old ids: the same halves.
   const std::size_t faces = labels.size();
-  std::vector<std::int64_t> offsets{ 0 }, corners, ids(n);
-  for (std::size_t v = 0; v < n; ++v)
-  {
-    ids[n - 1 - v] = static_cast<std::int64_t>(v);
-  }
-  std::vector<std::int32_t> permuted;
-  for (std::size_t f = faces; f-- > 0;)
-  {
-    for (int k : { 1, 2, 0 })
-    {
-      corners.push_back(static_cast<std::int64_t>(n - 1) - this->corners[3 * f + k]);
-    }
-    offsets.push_back(static_cast<std::int64_t>(corners.size()));
-    permuted.push_back(labels[f]);
-  }
-  EXPECT_EQ(fillEmptySegments(offsets, corners, n, permuted, 4, ids), 2);
+  Renumbered other = this->renumbered(labels);
+  EXPECT_EQ(fillEmptySegments(other.offsets, other.corners, n, other.labels, 4, other.ids), 2);
   for (std::size_t f = 0; f < faces; ++f)
   {
-    ASSERT_EQ(permuted[faces - 1 - f], filled[f]) << "face " << f;
+    ASSERT_EQ(other.labels[faces - 1 - f], filled[f]) << "face " << f;
   }
   // More labels wanted than faces: as many as there are faces; bad input throws.
   std::vector<std::int32_t> two{ 0, 0 };
