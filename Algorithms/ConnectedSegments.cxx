@@ -228,7 +228,10 @@ bool everyLabelConnected(const std::vector<std::int64_t>& offsets, const std::ve
       {
         continue;
       }
-      for (std::int64_t e = start[static_cast<std::size_t>(a)]; e < start[static_cast<std::size_t>(a) + 1]; ++e)
+      // The polygons around the end with fewer: a fan's centre of high degree is then never walked per side.
+      const std::size_t ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+      const std::size_t around = start[ua + 1] - start[ua] <= start[ub + 1] - start[ub] ? ua : ub;
+      for (std::int64_t e = start[around]; e < start[around + 1]; ++e)
       {
         const std::size_t g = static_cast<std::size_t>(incident[static_cast<std::size_t>(e)]);
         if (g > f && faceLabel[g] == faceLabel[f] && hasSide(g, a, b))
@@ -531,7 +534,7 @@ int fillEmptySegments(const std::vector<std::int64_t>& offsets, const std::vecto
     return farthest;
   };
   int filled = 0;
-  std::vector<std::int32_t> reached, reachedB;
+  std::vector<std::int32_t> reached, reachedB, pieceMarks;
   for (std::ptrdiff_t empty = emptyLabel(); empty < static_cast<std::ptrdiff_t>(count.size()) &&
        static_cast<std::size_t>(std::count_if(count.begin(), count.end(), [](std::int64_t c) { return c > 0; })) <
          target;
@@ -543,11 +546,28 @@ int fillEmptySegments(const std::vector<std::int64_t>& offsets, const std::vecto
     {
       break;
     }
+    // The label's largest edge-connected piece (ties: the one whose first face comes first): a small island of it
+    // would give a sliver, or nothing to halve.
     std::int32_t first = -1;
-    for (std::size_t r = 0; r < faces && first < 0; ++r)
+    std::size_t firstSize = 0;
+    for (std::size_t r = 0; r < faces; ++r)
     {
-      first = labelOfRank[r] == largest ? static_cast<std::int32_t>(r) : -1;
+      if (labelOfRank[r] == largest && hops[r] < 0)
+      {
+        spread(static_cast<std::int32_t>(r), hops, reached); // marks the piece; cleared below
+        if (reached.size() > firstSize)
+        {
+          first = static_cast<std::int32_t>(r);
+          firstSize = reached.size();
+        }
+        pieceMarks.insert(pieceMarks.end(), reached.begin(), reached.end());
+      }
     }
+    for (const std::int32_t f : pieceMarks)
+    {
+      hops[f] = -1;
+    }
+    pieceMarks.clear();
     const std::int32_t a = spread(first, hops, reached);
     for (const std::int32_t f : reached)
     {

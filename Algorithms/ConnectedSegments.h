@@ -34,9 +34,10 @@ std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offse
   const std::vector<std::int64_t>& vertexId = {});
 
 /// Gives every label 0..wanted−1 faces, as far as there are faces: while one of them holds none, the label with the
-/// most faces (ties: the smaller) is halved by geometry. The halves: from the label's first face, the farthest
-/// face a of it by edge-adjacent hops within the label; from a, the farthest b; the faces nearer b than a take the
-/// smallest empty label, the others (and faces a does not reach) keep theirs. Ties of
+/// most faces (ties: the smaller) is halved by geometry. The halves: from the first face of the label's largest
+/// edge-connected piece, the farthest face a of it by edge-adjacent hops within the label; from a, the farthest b;
+/// the faces nearer b than a take the smallest empty label, the others (and the label's other pieces) keep theirs.
+/// Labels ≥ wanted (components beyond n) are not cut. Ties of
 /// "first" and "farthest" go by sorted corner ids, so any numbering of the faces or (with vertexId) of the vertices
 /// gives the same halves. Labels ≥ wanted are kept. Returns the number of labels filled (0: unchanged).
 /// Inputs as connectSegments; faceLabel is changed in place.

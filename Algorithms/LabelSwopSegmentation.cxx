@@ -262,10 +262,13 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
       const double angle = boundary.length > 0.0 ? boundary.concavity / boundary.length : 0.0;
       cost = harmonic * (difference * difference / meanVariance + options.creaseWeight * angle);
     }
-    if (options.shortCutExponent > 0.0 && boundary.length > 0.0)
+    if (options.shortCutExponent > 0.0 && cost > 0.0)
     {
-      // Any unit of length or count scales every ratio alike, so the merge order does not depend on it.
-      cost *= std::pow(std::sqrt(std::min(members[a], members[b])) / boundary.length, options.shortCutExponent);
+      // Any unit of length or count scales every ratio alike, so the merge order does not depend on it. A common
+      // boundary of zero length (coincident vertices) is the narrowest neck: it merges last (an infinite cost,
+      // ordered like the others by the ids); a zero cost (equal means) stays zero rather than 0 · ∞.
+      const double length = std::max(boundary.length, std::numeric_limits<double>::min());
+      cost *= std::pow(std::sqrt(std::min(members[a], members[b])) / length, options.shortCutExponent);
     }
     return -cost;
   };

@@ -122,6 +122,13 @@ void finishLabels(const LabelFinishing& finishing, const std::vector<std::int64_
     }
     faceLabel = lps::smoothSegmentBoundaries(
       offsets, corners, positions, faceLabel, smoothing, smoothingProgress, lps::adapters::smpParallelFor());
+    // The smoothing keeps every segment (its depth limit); checked again at the cost of one count.
+    const int refilled = lps::fillEmptySegments(
+      offsets, corners, static_cast<std::size_t>(positions.rows()), faceLabel, finishing.wanted, vertexId);
+    if (finishing.filled)
+    {
+      *finishing.filled += refilled;
+    }
   }
   if (finishing.progress && !finishing.progress(finishing.reach > 0.0 ? 0.65 : 0.0))
   {

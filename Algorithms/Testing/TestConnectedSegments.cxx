@@ -216,6 +216,13 @@ TEST_F(ConnectedSegmentsOnAGrid, EmptyLabelsAreFilledByHalvingTheLargestSegment)
   {
     ASSERT_EQ(other.labels[faces - 1 - f], filled[f]) << "face " << f;
   }
+  // Label 0 in two pieces, a cell at the corner (its first faces by corner ids) and the rows from 3 on: the large
+  // piece is halved, not the small one.
+  std::vector<std::int32_t> island =
+    cellLabels(Cells, [](int i, int j) { return (i == 0 && j == 0) || i >= 3 ? 0 : 3; });
+  EXPECT_EQ(fillEmptySegments(this->offsets, this->corners, n, island, 2), 1);
+  EXPECT_GT(std::count(island.begin(), island.end(), 1), 40);
+  EXPECT_EQ(std::count(island.begin(), island.end(), 0) + std::count(island.begin(), island.end(), 1), 2 + 2 * 9 * 12);
   // More labels wanted than faces: as many as there are faces; bad input throws.
   std::vector<std::int32_t> two{ 0, 0 };
   EXPECT_EQ(fillEmptySegments({ 0, 3, 6 }, { 0, 1, 2, 1, 3, 2 }, 4, two, 5), 1);
