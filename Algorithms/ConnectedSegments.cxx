@@ -34,6 +34,24 @@ struct Side
   std::int32_t face; ///< rank
 };
 
+/// visit(first, earlier, later) for every pair of sides of one edge, first the edge's first side, in the order
+/// (0, 1), (0, 2), (1, 2), (0, 3), ...: polygonSides puts the sides of one edge next to each other.
+template<typename Visit>
+void forEachSidePair(const LargeVector<Side>& sides, const Visit& visit)
+{
+  for (std::size_t begin = 0, end = 0; begin < sides.size(); begin = end)
+  {
+    for (end = begin + 1; end < sides.size() && sides[end].lo == sides[begin].lo && sides[end].hi == sides[begin].hi;
+         ++end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        visit(sides[begin], sides[k], sides[end]);
+      }
+    }
+  }
+}
+
 void checkPolygons(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
   std::size_t vertexCount, std::size_t labels)
 {
@@ -147,21 +165,13 @@ std::vector<std::int32_t> labelPieces(
   const std::size_t faces = labelOfRank.size();
   std::vector<std::int32_t> parent(faces);
   std::iota(parent.begin(), parent.end(), 0);
-  for (std::size_t begin = 0, end = 0; begin < sides.size(); begin = end)
-  {
-    for (end = begin + 1; end < sides.size() && sides[end].lo == sides[begin].lo && sides[end].hi == sides[begin].hi;
-         ++end)
+  forEachSidePair(sides, [&](const Side&, const Side& earlier, const Side& later) {
+    if (labelOfRank[earlier.face] == labelOfRank[later.face])
     {
-      for (std::size_t k = begin; k < end; ++k)
-      {
-        if (labelOfRank[sides[k].face] == labelOfRank[sides[end].face])
-        {
-          const std::int32_t a = findRoot(parent, sides[k].face), b = findRoot(parent, sides[end].face);
-          parent[std::max(a, b)] = std::min(a, b);
-        }
-      }
+      const std::int32_t a = findRoot(parent, earlier.face), b = findRoot(parent, later.face);
+      parent[std::max(a, b)] = std::min(a, b);
     }
-  }
+  });
   std::vector<std::int32_t> pieceOf(faces, -1);
   pieces = 0;
   for (std::size_t f = 0; f < faces; ++f)
@@ -322,23 +332,15 @@ std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offse
     area[pieceOf[r]] += areaOfRank[r];
   }
   std::vector<std::map<std::int32_t, double>> boundary(pieces);
-  for (std::size_t begin = 0, end = 0; begin < sides.size(); begin = end)
-  {
-    const double length = (positions.row(sides[begin].rowLo) - positions.row(sides[begin].rowHi)).norm();
-    for (end = begin + 1; end < sides.size() && sides[end].lo == sides[begin].lo && sides[end].hi == sides[begin].hi;
-         ++end)
+  forEachSidePair(sides, [&](const Side& first, const Side& earlier, const Side& later) {
+    const std::int32_t a = pieceOf[earlier.face], b = pieceOf[later.face];
+    if (a != b)
     {
-      for (std::size_t k = begin; k < end; ++k)
-      {
-        const std::int32_t a = pieceOf[sides[k].face], b = pieceOf[sides[end].face];
-        if (a != b)
-        {
-          boundary[a][b] += length;
-          boundary[b][a] += length;
-        }
-      }
+      const double length = (positions.row(first.rowLo) - positions.row(first.rowHi)).norm();
+      boundary[a][b] += length;
+      boundary[b][a] += length;
     }
-  }
+  });
   const std::int32_t labels = faces == 0 ? 0 : *std::max_element(faceLabel.begin(), faceLabel.end()) + 1;
   std::vector<std::int32_t> largest(labels, -1);
   for (std::int32_t p = 0; p < pieces; ++p) // pieces ascend by first face: equal areas keep the first
@@ -447,22 +449,18 @@ int fillEmptySegments(const std::vector<std::int64_t>& offsets, const std::vecto
     throw std::invalid_argument("the vertex ids do not match the vertices");
   }
   const std::size_t faces = faceLabel.size();
-  const auto counted = [&] {
-    std::vector<std::int64_t> count(static_cast<std::size_t>(std::max(wanted, 0)), 0);
-    for (const std::int32_t label : faceLabel)
+  std::vector<std::int64_t> count(static_cast<std::size_t>(std::max(wanted, 0)), 0);
+  for (const std::int32_t label : faceLabel)
+  {
+    if (label < 0)
     {
-      if (label < 0)
-      {
-        throw std::invalid_argument("a face label is negative");
-      }
-      if (label < wanted)
-      {
-        ++count[static_cast<std::size_t>(label)];
-      }
+      throw std::invalid_argument("a face label is negative");
     }
-    return count;
-  };
-  std::vector<std::int64_t> count = counted();
+    if (label < wanted)
+    {
+      ++count[static_cast<std::size_t>(label)];
+    }
+  }
   const auto emptyLabel = [&] { return std::find(count.begin(), count.end(), 0) - count.begin(); };
   const std::size_t target = std::min<std::size_t>(static_cast<std::size_t>(std::max(wanted, 0)), faces);
   if (static_cast<std::size_t>(std::count_if(count.begin(), count.end(), [](std::int64_t c) { return c > 0; })) >=
@@ -481,23 +479,13 @@ int fillEmptySegments(const std::vector<std::int64_t>& offsets, const std::vecto
     faceOfRank[rankOf[f]] = static_cast<std::int32_t>(f);
   }
   std::vector<std::vector<std::int32_t>> neighbours(faces);
-  for (std::size_t begin = 0, end = 0; begin < sides.size(); begin = end)
-  {
-    for (end = begin + 1; end < sides.size() && sides[end].lo == sides[begin].lo && sides[end].hi == sides[begin].hi;
-         ++end)
+  forEachSidePair(sides, [&](const Side&, const Side& earlier, const Side& later) {
+    if (earlier.face != later.face)
     {
+      neighbours[earlier.face].push_back(later.face);
+      neighbours[later.face].push_back(earlier.face);
     }
-    for (std::size_t j = begin; j < end; ++j)
-    {
-      for (std::size_t k = begin; k < end; ++k)
-      {
-        if (sides[j].face != sides[k].face)
-        {
-          neighbours[sides[j].face].push_back(sides[k].face);
-        }
-      }
-    }
-  }
+  });
   for (auto& list : neighbours)
   {
     std::sort(list.begin(), list.end());

@@ -103,12 +103,15 @@ void finishLabels(const LabelFinishing& finishing, const std::vector<std::int64_
   std::vector<std::int32_t>& vertexLabel, const std::vector<std::int64_t>& vertexId = {})
 {
   // A segment of a few vertices between others can hold no face after the majority vote: n asked are n returned.
-  const int filled = lps::fillEmptySegments(
-    offsets, corners, static_cast<std::size_t>(positions.rows()), faceLabel, finishing.wanted, vertexId);
-  if (finishing.filled)
-  {
-    *finishing.filled += filled;
-  }
+  const auto fillEmpty = [&] {
+    const int filled = lps::fillEmptySegments(
+      offsets, corners, static_cast<std::size_t>(positions.rows()), faceLabel, finishing.wanted, vertexId);
+    if (finishing.filled)
+    {
+      *finishing.filled += filled;
+    }
+  };
+  fillEmpty();
   if (finishing.reach > 0.0)
   {
     lps::BoundarySmoothingOptions smoothing;
@@ -122,13 +125,7 @@ void finishLabels(const LabelFinishing& finishing, const std::vector<std::int64_
     }
     faceLabel = lps::smoothSegmentBoundaries(
       offsets, corners, positions, faceLabel, smoothing, smoothingProgress, lps::adapters::smpParallelFor());
-    // The smoothing keeps every segment (its depth limit); checked again at the cost of one count.
-    const int refilled = lps::fillEmptySegments(
-      offsets, corners, static_cast<std::size_t>(positions.rows()), faceLabel, finishing.wanted, vertexId);
-    if (finishing.filled)
-    {
-      *finishing.filled += refilled;
-    }
+    fillEmpty(); // the smoothing keeps every segment (its depth limit); checked again at the cost of one count
   }
   if (finishing.progress && !finishing.progress(finishing.reach > 0.0 ? 0.65 : 0.0))
   {

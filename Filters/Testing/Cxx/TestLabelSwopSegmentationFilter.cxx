@@ -21,6 +21,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace
@@ -284,22 +285,24 @@ TEST(vtkLabelSwopSegmentation, BadInputsAndParametersFailWithAClearMessage)
   segmentation->Update();
   EXPECT_TRUE(messages.errorContains("Sigma is nan"));
   segmentation->SetSigma(0.0);
-  for (const double weight : { -1.0, std::nan(""), HUGE_VAL })
+  // The merge's two weights: each refuses a negative, NaN or infinite value by name, then takes its default again.
+  using Setter = void (vtkLabelSwopSegmentation::*)(double);
+  const std::tuple<const char*, Setter, double> weights[] = {
+    { "CreaseWeight", &vtkLabelSwopSegmentation::SetCreaseWeight, vtkLabelSwopSegmentation::DefaultCreaseWeight },
+    { "ShortCutExponent", &vtkLabelSwopSegmentation::SetShortCutExponent,
+      vtkLabelSwopSegmentation::DefaultShortCutExponent },
+  };
+  for (const auto& [name, set, fallback] : weights)
   {
-    segmentation->SetCreaseWeight(weight);
-    segmentation->Update();
-    EXPECT_TRUE(messages.errorContains("CreaseWeight")) << weight;
-    EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
+    for (const double value : { -1.0, std::nan(""), HUGE_VAL })
+    {
+      (segmentation.Get()->*set)(value);
+      segmentation->Update();
+      EXPECT_TRUE(messages.errorContains(name)) << name << " " << value;
+      EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
+    }
+    (segmentation.Get()->*set)(fallback);
   }
-  segmentation->SetCreaseWeight(vtkLabelSwopSegmentation::DefaultCreaseWeight);
-  for (const double exponent : { -1.0, std::nan(""), HUGE_VAL })
-  {
-    segmentation->SetShortCutExponent(exponent);
-    segmentation->Update();
-    EXPECT_TRUE(messages.errorContains("ShortCutExponent")) << exponent;
-    EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
-  }
-  segmentation->SetShortCutExponent(vtkLabelSwopSegmentation::DefaultShortCutExponent);
   for (const double reach : { -0.1, 1.5, std::nan("") })
   {
     segmentation->SetBoundaryReach(reach);
