@@ -620,10 +620,11 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
   };
   if (!(options.reach > 0.0) || !std::isfinite(options.reach) || !(options.reachCapEdges > 0.0) ||
     !(options.smoothness > 0.0) || !std::isfinite(options.smoothness) || !(options.creaseAngle > 0.0) ||
-    !std::isfinite(options.creaseAngle) || options.cycles < 1)
+    !std::isfinite(options.creaseAngle) || options.cycles < 1 || !(options.cycleTolerance >= 0.0) ||
+    !std::isfinite(options.cycleTolerance))
   {
     throw std::invalid_argument("boundary smoothing needs reach > 0, a reach cap > 0, smoothness > 0, crease angle > 0 "
-                                "(all finite but the cap) and cycles ≥ 1");
+                                "(all finite but the cap), cycles ≥ 1 and a finite cycle tolerance ≥ 0");
   }
   const std::size_t faces = offsets.empty() ? 0 : offsets.size() - 1;
   if (faceLabel.size() != faces ||
@@ -698,6 +699,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
   for (int cycle = 0; cycle < options.cycles; ++cycle)
   {
     bool lowered = false;
+    const double before = current;
     // The first pass expands every label (0.2 to 0.9); later passes only the labels near a change.
     // Pass c >= 1 spans [0.9 + 0.1 (1 - 2^(1-c)), 0.9 + 0.1 (1 - 2^-c)].
     const double lo = 0.9 + 0.1 * (1.0 - std::pow(0.5, cycle - 1)), hi = 0.9 + 0.1 * (1.0 - std::pow(0.5, cycle));
@@ -789,7 +791,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t
       }
       alpha = wave.back() + 1;
     }
-    if (!lowered)
+    if (!lowered || before - current < options.cycleTolerance * std::abs(before))
     {
       break;
     }

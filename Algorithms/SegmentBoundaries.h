@@ -22,8 +22,9 @@
 // A boundary of length ℓ moved by δ pays about ℓ δ² / 2R: it moves to a crease (or straightens) when that is less
 // than the κ R ℓ it saves, i.e. up to δ ≈ R √(2κ). Both terms scale with area, so E does not depend on the
 // resolution. Minimised by alpha-expansion (Boykov, Veksler, Zabih 2001): for each label α in turn, the best choice
-// of which faces switch to α is a minimum cut (MinimumCut.h) over the faces that may take α; cycles repeat until E
-// no longer decreases. The result depends on the faces and labels, not on the order the faces come in.
+// of which faces switch to α is a minimum cut (MinimumCut.h) over the faces that may take α; cycles repeat until one
+// lowers E by less than a fraction (cycleTolerance) of it. The result depends on the faces and labels, not on the order
+// the faces come in.
 #pragma once
 
 #include "Types.h"
@@ -38,6 +39,10 @@ struct BoundarySmoothingOptions
   double smoothness = 2.0;     ///< κ > 0
   double creaseAngle = 0.26;   ///< θ0 in radians (15°), > 0
   int cycles = 4;              ///< at most this many passes over the labels, ≥ 1
+  /// The passes end after one that lowers E by less than this fraction of E (≥ 0; 0: only when E stops falling).
+  /// On fine meshes the later passes move few faces at the cost of the first: on the 2M-face benchmark sphere
+  /// passes 2, 3 and 4 lowered E by 1.3e-3, 9.4e-5 and 1.9e-5 of it, each in about 0.22 s (pass 1: 0.36 s).
+  double cycleTolerance = 5e-3;
 };
 
 /// Moves segment boundaries towards short, concave paths within the reach (see above).

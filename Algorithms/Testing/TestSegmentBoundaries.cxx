@@ -256,6 +256,29 @@ TEST(SegmentBoundaries, MovesOfFarApartLabelsRunSideBySideAndGiveTheSerialLabels
   }
 }
 
+TEST(SegmentBoundaries, PassesEndAfterOneThatLowersTheEnergyByLessThanTheTolerance)
+{
+  // Four labels scattered face by face (a hash of the face id): the moves interact, so later passes find more.
+  PatchGrid grid;
+  for (std::size_t f = 0; f < grid.start.size(); ++f)
+  {
+    grid.start[f] = static_cast<std::int32_t>((f * 2654435761U >> 9) % 4);
+  }
+  BoundarySmoothingOptions options = reaching(0.1);
+  options.cycleTolerance = 0.0;
+  options.cycles = 1;
+  const auto onePass = smoothSegmentBoundaries(grid.offsets, grid.corners, grid.positions, grid.start, options);
+  options.cycles = 8;
+  const auto untilStill = smoothSegmentBoundaries(grid.offsets, grid.corners, grid.positions, grid.start, options);
+  ASSERT_NE(untilStill, onePass) << "the case needs a second pass";
+  // A pass lowers E by at most all of it: tolerance 1 stops after the first; a tolerance below every pass's gain
+  // changes nothing.
+  options.cycleTolerance = 1.0;
+  EXPECT_EQ(smoothSegmentBoundaries(grid.offsets, grid.corners, grid.positions, grid.start, options), onePass);
+  options.cycleTolerance = 1e-12;
+  EXPECT_EQ(smoothSegmentBoundaries(grid.offsets, grid.corners, grid.positions, grid.start, options), untilStill);
+}
+
 TEST(SegmentBoundaries, OneLabelOrZeroAreaComesBackUnchanged)
 {
   const FoldedGrid plane(0.0);
@@ -278,6 +301,13 @@ TEST(SegmentBoundaries, RefusesBadInput)
     options.smoothness = smoothness;
     options.creaseAngle = angle;
     options.cycles = cycles;
+    EXPECT_THROW(
+      smoothSegmentBoundaries(plane.offsets, plane.corners, plane.positions, labels, options), std::invalid_argument);
+  }
+  for (const double tolerance : { -1e-3, double(NAN), double(INFINITY) })
+  {
+    BoundarySmoothingOptions options;
+    options.cycleTolerance = tolerance;
     EXPECT_THROW(
       smoothSegmentBoundaries(plane.offsets, plane.corners, plane.positions, labels, options), std::invalid_argument);
   }
