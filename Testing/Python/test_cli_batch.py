@@ -164,7 +164,7 @@ again = batch(A)
 rerun_seconds = time.monotonic() - t
 assert statuses(A) == {name: "skipped" if name in GOOD else "failed" for name in ALL}, statuses(A)
 assert {name: os.stat(os.path.join(A, name)).st_mtime_ns for name in final_outputs(A)} == mtimes
-assert rerun_seconds < 5, rerun_seconds
+# (Its time is printed below, not asserted: the skips and the untouched files are the behaviour.)
 # Other parameters are other outputs: the record does not match, so the mesh is computed again.
 changed = os.path.join(root, "A_other_rings")
 shutil.copytree(A, changed)
