@@ -39,6 +39,18 @@ struct CellCorners
 
   explicit CellCorners(vtkPolyData* input)
   {
+    // Sized once: grown by doubling, the 1M benchmark sphere's 6M corner ids cost page faults and copies.
+    std::size_t cellCount = 0, idCount = 0;
+    for (vtkCellArray* cells : { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
+    {
+      if (cells)
+      {
+        cellCount += static_cast<std::size_t>(cells->GetNumberOfCells());
+        idCount += static_cast<std::size_t>(cells->GetNumberOfConnectivityIds());
+      }
+    }
+    this->offsets.reserve(cellCount + 1);
+    this->connectivity.reserve(idCount);
     for (vtkCellArray* cells : { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
     {
       if (cells == input->GetPolys())
@@ -61,6 +73,9 @@ struct CellCorners
       }
     }
   }
+
+  /// True when every cell is a polygon: offsets and connectivity are then the polygon lists themselves.
+  bool polygonsOnly() const { return this->firstPolygon == 0 && this->polygons + 1 == this->offsets.size(); }
 
   /// The polygons alone, as offsets from 0 and their corners.
   void polygonLists(std::vector<std::int64_t>& polygonOffsets, std::vector<std::int64_t>& corners) const
@@ -159,7 +174,11 @@ void attachSegmentation(vtkPolyData* input, vtkPolyData* output, std::vector<std
 {
   const CellCorners cells(input);
   std::vector<std::int32_t> faceLabels = lps::majorityFaceLabels(cells.offsets, cells.connectivity, vertexLabel);
-  if (connector)
+  if (connector && cells.polygonsOnly())
+  {
+    faceLabels = connector(cells.offsets, cells.connectivity, faceLabels, vertexLabel);
+  }
+  else if (connector)
   {
     std::vector<std::int64_t> offsets, corners;
     cells.polygonLists(offsets, corners);

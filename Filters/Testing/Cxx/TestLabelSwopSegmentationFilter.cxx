@@ -4,6 +4,7 @@
 #include "ConnectedSegments.h"
 #include "lpsTestHelpers.h"
 
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -169,6 +170,63 @@ TEST(vtkLabelSwopSegmentation, EverySegmentIsOneEdgeConnectedPieceAndThePointsFo
       ASSERT_EQ(static_cast<std::int32_t>(points->GetTuple1(v)), vertexLabel[v]) << "point " << v;
     }
   }
+}
+
+TEST(vtkLabelSwopSegmentation, VertexAndLineCellsTakeTheirPointsMajorityAndLeaveThePolygonsAsTheyAre)
+{
+  vtkPolyData* cup = cupWithSignature();
+  const auto segment = [](vtkPolyData* input) {
+    auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+    segmentation->SetInputData(input);
+    segmentation->SetNumberOfSegments(4);
+    segmentation->Update();
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(segmentation->GetOutput());
+    return copy;
+  };
+  const auto polygonsOnly = segment(cup);
+  auto mixed = vtkSmartPointer<vtkPolyData>::New();
+  mixed->DeepCopy(cup);
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  for (vtkIdType v = 0; v < 10; ++v)
+  {
+    verts->InsertNextCell(1, &v);
+  }
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType line[3] = { 0, 500, 1000 };
+  lines->InsertNextCell(3, line);
+  mixed->SetVerts(verts);
+  mixed->SetLines(lines);
+  const auto withOthers = segment(mixed);
+  vtkDataArray* points = withOthers->GetPointData()->GetArray("SegmentId");
+  vtkDataArray* cells = withOthers->GetCellData()->GetArray("SegmentId");
+  vtkDataArray* polygonCells = polygonsOnly->GetCellData()->GetArray("SegmentId");
+  ASSERT_NE(points, nullptr);
+  ASSERT_NE(cells, nullptr);
+  ASSERT_EQ(cells->GetNumberOfTuples(), polygonCells->GetNumberOfTuples() + 11);
+  for (vtkIdType v = 0; v < withOthers->GetNumberOfPoints(); ++v)
+  {
+    ASSERT_EQ(points->GetTuple1(v), polygonsOnly->GetPointData()->GetArray("SegmentId")->GetTuple1(v)) << v;
+  }
+  for (vtkIdType f = 0; f < polygonCells->GetNumberOfTuples(); ++f) // cells: verts, lines, then the polygons
+  {
+    ASSERT_EQ(cells->GetTuple1(11 + f), polygonCells->GetTuple1(f)) << "polygon " << f;
+  }
+  for (vtkIdType v = 0; v < 10; ++v)
+  {
+    EXPECT_EQ(cells->GetTuple1(v), points->GetTuple1(v)) << "vertex cell " << v;
+  }
+  std::map<int, int> votes; // the line: its corners' majority, ties to the smallest label
+  for (const vtkIdType corner : line)
+  {
+    ++votes[static_cast<int>(points->GetTuple1(corner))];
+  }
+  int majority = votes.begin()->first;
+  for (const auto& [label, count] : votes)
+  {
+    majority = count > votes[majority] ? label : majority;
+  }
+  EXPECT_EQ(static_cast<int>(cells->GetTuple1(10)), majority);
 }
 
 TEST(vtkLabelSwopSegmentation, BoundarySmoothingBringsTheHandleCutCloserToTheHumanOne)
