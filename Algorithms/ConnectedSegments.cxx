@@ -462,9 +462,11 @@ int fillEmptySegments(const std::vector<std::int64_t>& offsets, const std::vecto
     }
   }
   const auto emptyLabel = [&] { return std::find(count.begin(), count.end(), 0) - count.begin(); };
+  const auto labelsWithFaces = [&] {
+    return static_cast<std::size_t>(std::count_if(count.begin(), count.end(), [](std::int64_t c) { return c > 0; }));
+  };
   const std::size_t target = std::min<std::size_t>(static_cast<std::size_t>(std::max(wanted, 0)), faces);
-  if (static_cast<std::size_t>(std::count_if(count.begin(), count.end(), [](std::int64_t c) { return c > 0; })) >=
-    target)
+  if (labelsWithFaces() >= target)
   {
     return 0; // the common case costs one count
   }
@@ -522,11 +524,9 @@ int fillEmptySegments(const std::vector<std::int64_t>& offsets, const std::vecto
     return farthest;
   };
   int filled = 0;
-  std::vector<std::int32_t> reached, reachedB, pieceMarks;
-  for (std::ptrdiff_t empty = emptyLabel(); empty < static_cast<std::ptrdiff_t>(count.size()) &&
-       static_cast<std::size_t>(std::count_if(count.begin(), count.end(), [](std::int64_t c) { return c > 0; })) <
-         target;
-       empty = emptyLabel())
+  std::vector<std::int32_t> reached, reachedB;
+  for (std::ptrdiff_t empty = emptyLabel();
+       empty < static_cast<std::ptrdiff_t>(count.size()) && labelsWithFaces() < target; empty = emptyLabel())
   {
     const auto largest =
       static_cast<std::int32_t>(std::max_element(count.begin(), count.end()) - count.begin()); // ties: the first
@@ -536,26 +536,21 @@ int fillEmptySegments(const std::vector<std::int64_t>& offsets, const std::vecto
     }
     // The label's largest edge-connected piece (ties: the one whose first face comes first): a small island of it
     // would give a sliver, or nothing to halve.
-    std::int32_t first = -1;
-    std::size_t firstSize = 0;
+    std::int32_t pieces = 0;
+    const std::vector<std::int32_t> pieceOf = labelPieces(sides, labelOfRank, pieces);
+    std::vector<std::int64_t> pieceSize(static_cast<std::size_t>(pieces), 0);
+    std::vector<std::int32_t> pieceFirst(static_cast<std::size_t>(pieces), -1);
     for (std::size_t r = 0; r < faces; ++r)
     {
-      if (labelOfRank[r] == largest && hops[r] < 0)
+      if (labelOfRank[r] == largest)
       {
-        spread(static_cast<std::int32_t>(r), hops, reached); // marks the piece; cleared below
-        if (reached.size() > firstSize)
-        {
-          first = static_cast<std::int32_t>(r);
-          firstSize = reached.size();
-        }
-        pieceMarks.insert(pieceMarks.end(), reached.begin(), reached.end());
+        const auto piece = static_cast<std::size_t>(pieceOf[r]);
+        ++pieceSize[piece];
+        pieceFirst[piece] = pieceFirst[piece] < 0 ? static_cast<std::int32_t>(r) : pieceFirst[piece];
       }
     }
-    for (const std::int32_t f : pieceMarks)
-    {
-      hops[f] = -1;
-    }
-    pieceMarks.clear();
+    const std::int32_t first =
+      pieceFirst[static_cast<std::size_t>(std::max_element(pieceSize.begin(), pieceSize.end()) - pieceSize.begin())];
     const std::int32_t a = spread(first, hops, reached);
     for (const std::int32_t f : reached)
     {

@@ -37,9 +37,9 @@ std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offse
 /// most faces (ties: the smaller) is halved by geometry. The halves: from the first face of the label's largest
 /// edge-connected piece, the farthest face a of it by edge-adjacent hops within the label; from a, the farthest b;
 /// the faces nearer b than a take the smallest empty label, the others (and the label's other pieces) keep theirs.
-/// Labels ≥ wanted (components beyond n) are not cut. Ties of
-/// "first" and "farthest" go by sorted corner ids, so any numbering of the faces or (with vertexId) of the vertices
-/// gives the same halves. Labels ≥ wanted are kept. Returns the number of labels filled (0: unchanged).
+/// Labels ≥ wanted (components beyond n) are not cut. Ties of "first" and "farthest" go by sorted corner ids, so any
+/// numbering of the faces or (with vertexId) of the vertices gives the same halves. Returns the number of labels
+/// filled (0: unchanged).
 /// Inputs as connectSegments; faceLabel is changed in place.
 int fillEmptySegments(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
   std::size_t vertexCount, std::vector<std::int32_t>& faceLabel, int wanted,
