@@ -7,9 +7,11 @@ add_library(LaplacianPyramidCore STATIC
   ChebyshevHeatLadder.cxx
   ChiSquareMatching.cxx
   CoarseHeatSpace.cxx
+  Communicator.cxx
   ConnectedSegments.cxx
   ContextSignature.cxx
   CotangentLaplacian.cxx
+  DistributedSurface.cxx
   FaultAhead.cxx
   GaussianOperator.cxx
   GeodesicBall.cxx

@@ -19,7 +19,7 @@ namespace adapters
 namespace
 {
 /// Per-process values summed in rank order: the same number on every process, whatever MPI's reduction order.
-std::vector<double> sumOverProcesses(const ProcessGroup& group, const std::vector<double>& mine)
+std::vector<double> sumOverProcesses(const Communicator& group, const std::vector<double>& mine)
 {
   const std::vector<double> all = group.allGather(mine);
   std::vector<double> total(mine.size(), 0.0);
@@ -63,7 +63,7 @@ std::array<double, 6> wholeMeshBox(const DistributedSurface& surface)
 CameraModel distributedCameraModel(
   const DistributedSurface& surface, double viewAngleDegrees, const Eigen::Vector3d& referenceUp)
 {
-  const ProcessGroup& group = surface.group();
+  const Communicator& group = surface.group();
   const Points positions = surface.positions();
   const Eigen::Index owned = static_cast<Eigen::Index>(surface.ownedCount());
   const std::array<double, 6> box = wholeMeshBox(surface);
@@ -204,7 +204,7 @@ std::vector<unsigned char> lostPixels(vtkMultiProcessController* controller, con
 
 void CoincidentCopies::build(const DistributedSurface& surface)
 {
-  const ProcessGroup& group = surface.group();
+  const Communicator& group = surface.group();
   this->Group = &group;
   const int size = group.size();
   const Points positions = surface.positions();
@@ -339,7 +339,7 @@ DistributedRayCast::DistributedRayCast(
   , Controller(controller)
   , Owned(surface.ownedCount())
 {
-  const ProcessGroup& group = surface.group();
+  const Communicator& group = surface.group();
   const Points positions = surface.positions();
   const std::vector<std::int64_t>& ids = surface.globalIds();
   std::vector<double> mine; // id, x, y, z of each owned vertex

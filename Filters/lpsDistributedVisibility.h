@@ -98,7 +98,7 @@ public:
   void combine(std::vector<unsigned char>& visible) const;
 
 private:
-  const ProcessGroup* Group = nullptr;
+  const Communicator* Group = nullptr;
   bool Any = false;                                  ///< some position is shared, on some process
   std::vector<std::vector<std::int32_t>> Shared;     ///< directory process → the owned vertices sent there
   std::vector<std::vector<std::int32_t>> PositionOf; ///< as directory: source process → position of each entry

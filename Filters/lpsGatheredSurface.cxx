@@ -11,13 +11,13 @@ namespace adapters
 
 bool GatheredSurface::gather(vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiProcessController* controller)
 {
-  if (!this->Surface.build(filter, piece, controller))
+  if (!readDistributedSurface(filter, piece, controller, this->Surface))
   {
     return false;
   }
   this->Surface.finishHalo(); // the piece's points owned elsewhere get their rows through the halo exchange
   const DistributedSurface& surface = this->Surface;
-  const ProcessGroup& group = surface.group();
+  const Communicator& group = surface.group();
   const std::size_t owned = surface.ownedCount();
   const std::vector<std::int64_t>& ids = surface.globalIds();
   const Points local = surface.positions();
@@ -95,7 +95,7 @@ bool GatheredSurface::gather(vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiP
 
 std::vector<double> GatheredSurface::gatherPiece(const double* pieceRows, int components) const
 {
-  const ProcessGroup& group = this->Surface.group();
+  const Communicator& group = this->Surface.group();
   const std::size_t width = static_cast<std::size_t>(components);
   const std::vector<std::int64_t>& pieceRow = this->Surface.ownedPieceRows();
   std::vector<std::vector<double>> out(static_cast<std::size_t>(group.size()));
@@ -125,7 +125,7 @@ std::vector<double> GatheredSurface::gatherPiece(const double* pieceRows, int co
 
 void GatheredSurface::scatterToPiece(const std::vector<double>& wholeRows, int components, double* pieceRows) const
 {
-  const ProcessGroup& group = this->Surface.group();
+  const Communicator& group = this->Surface.group();
   const std::size_t width = static_cast<std::size_t>(components);
   std::vector<std::vector<double>> out(static_cast<std::size_t>(group.size()));
   if (group.rank() == 0)
@@ -153,7 +153,7 @@ void GatheredSurface::scatterToPiece(const std::vector<double>& wholeRows, int c
 
 std::vector<double> GatheredSurface::fromRoot(const std::vector<double>& values) const
 {
-  const ProcessGroup& group = this->Surface.group();
+  const Communicator& group = this->Surface.group();
   std::vector<std::vector<double>> out(static_cast<std::size_t>(group.size()));
   if (group.rank() == 0)
   {

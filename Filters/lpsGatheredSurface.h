@@ -24,7 +24,7 @@ public:
   bool gather(vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiProcessController* controller);
 
   bool isRoot() const { return this->Surface.group().rank() == 0; }
-  const ProcessGroup& group() const { return this->Surface.group(); }
+  const Communicator& group() const { return this->Surface.group(); }
   const DistributedSurface& surface() const { return this->Surface; }
   /// On process 0: the whole mesh, vertex i the i-th smallest global id. Empty elsewhere.
   const Points& positions() const { return this->Positions; }

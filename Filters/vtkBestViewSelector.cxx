@@ -56,7 +56,7 @@ lps::ViewSearchOptions searchOptionsOf(vtkBestViewSelector* filter, const lps::C
 /// lps::heavyVertexSeeds on a mesh spread over processes: the heavy vertices are the whole mesh's; each process casts
 /// every ray against its own triangles (local holds those at its owned vertices, so every triangle is on some
 /// process) and a ray is blocked when it is blocked on any process, which is the serial test on the union.
-std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::adapters::DistributedSurface& surface,
+std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::DistributedSurface& surface,
   const lps::RayVisibility& rays, const lps::CameraModel& model, const std::vector<double>& ownedF,
   std::size_t heavyCount, std::size_t count, const lps::ParallelFor& parallel, vtkMultiProcessController* controller)
 {
@@ -179,9 +179,9 @@ void writeViewsOutput(vtkPolyData* viewsOut, const lps::CameraModel& model, cons
 }
 
 /// A distributed run's steps stop together: false on every process when one could not go on (collective).
-bool allCanGoOn(vtkAlgorithm* filter, const lps::adapters::ProcessGroup& group, bool ok)
+bool allCanGoOn(vtkAlgorithm* filter, const lps::Communicator& group, bool ok)
 {
-  return group.allOrReport(filter, ok, "could not run best-view selection");
+  return lps::adapters::allOrReport(filter, group, ok, "could not run best-view selection");
 }
 
 /// How a view search ended: Cancelled is an abort (the filter succeeds with an empty output), Failed is reported.
@@ -307,10 +307,10 @@ ViewSearchRun searchSerial(
 /// The search on a mesh spread over the processes (collective): every process evaluates the same views in the
 /// same order, each on its own triangles (local, those at its owned vertices), and U is summed over the processes.
 /// f: at the owned vertices; wholeVertices: of the whole mesh.
-ViewSearchRun searchDistributed(vtkBestViewSelector* filter, const lps::adapters::DistributedSurface& surface,
+ViewSearchRun searchDistributed(vtkBestViewSelector* filter, const lps::DistributedSurface& surface,
   const lps::adapters::TriangleMeshView& local, const std::vector<double>& f, int rule, std::int64_t wholeVertices)
 {
-  const lps::adapters::ProcessGroup& group = surface.group();
+  const lps::Communicator& group = surface.group();
   vtkMultiProcessController* controller = filter->GetController();
   const std::size_t owned = surface.ownedCount();
   return timedSearch(filter, [&](ViewSearchRun& run) {
@@ -422,7 +422,7 @@ ViewSearchRun searchDistributed(vtkBestViewSelector* filter, const lps::adapters
 
 /// The distributed outputs: port 0 on every process, where every point of the piece gets its owner's values
 /// (collective); port 1 on process 0 only. f: at the owned vertices.
-void writeDistributedOutputs(const lps::adapters::DistributedSurface& surface, vtkPolyData* input, vtkPolyData* output,
+void writeDistributedOutputs(const lps::DistributedSurface& surface, vtkPolyData* input, vtkPolyData* output,
   vtkPolyData* viewsOut, const ViewSearchRun& run, const std::vector<double>& f, int rule)
 {
   const std::size_t owned = surface.ownedCount();
@@ -676,9 +676,9 @@ bool vtkBestViewSelector::ComputePointFunction(
 }
 
 bool vtkBestViewSelector::ComputeOwnedPointFunction(vtkPolyData* input, vtkInformationVector** inputVector,
-  const lps::adapters::DistributedSurface& surface, std::vector<double>& f)
+  const lps::DistributedSurface& surface, std::vector<double>& f)
 {
-  const lps::adapters::ProcessGroup& group = surface.group();
+  const lps::Communicator& group = surface.group();
   // f at the owned vertices (local rows [0, owned)): read at their piece rows, or the rank sum of the whole mesh.
   // A process without points (D3 leaves some empty) has no arrays to read, and nothing to score.
   std::vector<double> pieceF, copy;
@@ -738,13 +738,13 @@ bool vtkBestViewSelector::ComputeOwnedPointFunction(vtkPolyData* input, vtkInfor
 int vtkBestViewSelector::RequestDistributed(
   vtkPolyData* input, vtkInformationVector** inputVector, vtkPolyData* output, vtkPolyData* viewsOut)
 {
-  lps::adapters::DistributedSurface surface;
-  if (!surface.build(this, input, this->Controller))
+  lps::DistributedSurface surface;
+  if (!lps::adapters::readDistributedSurface(this, input, this->Controller, surface))
   {
     return 0;
   }
   surface.finishHalo(); // no halo beyond the owned vertices' triangles: only completePiece's plan
-  const lps::adapters::ProcessGroup& group = surface.group();
+  const lps::Communicator& group = surface.group();
   std::vector<double> f;
   if (!this->ComputeOwnedPointFunction(input, inputVector, surface, f))
   {

@@ -75,10 +75,7 @@ class vtkMultiProcessController;
 
 namespace lps
 {
-namespace adapters
-{
 class DistributedSurface;
-}
 }
 
 class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkBestViewSelector : public vtkPolyDataAlgorithm
@@ -240,7 +237,7 @@ protected:
 
   /// f(v) at surface's owned vertices, all finite; false on every process when one process failed (collective).
   bool ComputeOwnedPointFunction(vtkPolyData* input, vtkInformationVector** inputVector,
-    const lps::adapters::DistributedSurface& surface, std::vector<double>& f);
+    const lps::DistributedSurface& surface, std::vector<double>& f);
 
   /// f at every point of input (Level, Array), or, for RankSum, f left empty and the LPS rows in signature
   /// (levels columns; `copy` holds them when LPS is not contiguous doubles). Reports and returns false on bad input.

@@ -37,8 +37,8 @@ namespace
 bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
   const double* values, int m, int nr, double* context, vtkIdType& ownedCount, vtkIdType& haloCount)
 {
-  lps::adapters::DistributedSurface surface;
-  if (!surface.build(filter, input, controller))
+  lps::DistributedSurface surface;
+  if (!lps::adapters::readDistributedSurface(filter, input, controller, surface))
   {
     return false;
   }
@@ -96,7 +96,7 @@ bool distributedRobustContext(vtkAlgorithm* filter, vtkMultiProcessController* c
   {
     return false;
   }
-  const lps::adapters::ProcessGroup& group = whole.group();
+  const lps::Communicator& group = whole.group();
   ownedCount = static_cast<vtkIdType>(whole.surface().ownedCount());
   haloCount = static_cast<vtkIdType>(whole.surface().vertexCount() - whole.surface().ownedCount());
   const std::vector<double> signature = whole.gatherPiece(values, m);
@@ -123,7 +123,7 @@ bool distributedRobustContext(vtkAlgorithm* filter, vtkMultiProcessController* c
       ok = false;
     }
   }
-  if (!group.allOrReport(filter, ok, "could not compute the robust context"))
+  if (!lps::adapters::allOrReport(filter, group, ok, "could not compute the robust context"))
   {
     return false;
   }
@@ -245,7 +245,8 @@ int vtkContextSignature::RequestData(
     usable = false;
   }
   if (distributed &&
-    !lps::adapters::ProcessGroup(this->Controller).allOrReport(this, usable, "has no usable signature array"))
+    !lps::adapters::allOrReport(
+      this, lps::adapters::ProcessGroup(this->Controller), usable, "has no usable signature array"))
   {
     return 0;
   }
@@ -284,7 +285,8 @@ int vtkContextSignature::RequestData(
     if (distributed)
     {
       // Collective: every process stops when one has negative values.
-      if (!lps::adapters::ProcessGroup(this->Controller).allOrReport(this, !negative, "has negative values") ||
+      if (!lps::adapters::allOrReport(
+            this, lps::adapters::ProcessGroup(this->Controller), !negative, "has negative values") ||
         !distributedRobustContext(this, this->Controller, input, values, m, robustOptions, this->RobustHoleCapPerimeter,
           floats->GetPointer(0), this->OwnedVertices, this->HaloVertices))
       {

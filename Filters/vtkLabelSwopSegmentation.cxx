@@ -212,7 +212,7 @@ void attachSegmentation(vtkPolyData* input, vtkPolyData* output, std::vector<std
 /// connectSegments on the whole distributed mesh (collective): every process sends its polygons (corners as global
 /// ids), their labels and its points to process 0, which joins the islands and answers each process with the new
 /// labels of its polygons and points. Ordered by ids, as the serial run is, so equal ids give the serial labels.
-std::vector<std::int32_t> connectDistributed(const lps::adapters::ProcessGroup& group, const LabelFinishing& finishing,
+std::vector<std::int32_t> connectDistributed(const lps::Communicator& group, const LabelFinishing& finishing,
   vtkPolyData* input, const std::vector<std::int64_t>& pointIds, const std::vector<std::int64_t>& offsets,
   const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
   std::vector<std::int32_t>& vertexLabel)
@@ -321,12 +321,12 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options,
   const LabelFinishing& finishing, int& segments)
 {
-  lps::adapters::DistributedSurface surface;
-  if (!surface.build(filter, input, controller))
+  lps::DistributedSurface surface;
+  if (!lps::adapters::readDistributedSurface(filter, input, controller, surface))
   {
     return false;
   }
-  const lps::adapters::ProcessGroup& group = surface.group();
+  const lps::Communicator& group = surface.group();
   const std::int64_t vertices = group.sum(static_cast<std::int64_t>(surface.ownedCount()));
   if (options.numberOfSegments > vertices)
   {
@@ -581,7 +581,8 @@ int vtkLabelSwopSegmentation::RequestData(
   std::vector<double> level;
   const bool usable = this->ReadSignatureLevel(input, inputVector, distributed, level);
   if (distributed &&
-    !lps::adapters::ProcessGroup(this->Controller).allOrReport(this, usable, "has no usable signature level"))
+    !lps::adapters::allOrReport(
+      this, lps::adapters::ProcessGroup(this->Controller), usable, "has no usable signature level"))
   {
     return 0;
   }

@@ -129,7 +129,7 @@ bool distributedRobustSignature(vtkAlgorithm* filter, vtkMultiProcessController*
   {
     return false;
   }
-  const lps::adapters::ProcessGroup& group = whole.group();
+  const lps::Communicator& group = whole.group();
   const int m = options.numberOfLevels;
   std::vector<double> rows, deltaRows;
   lps::RobustSignatureResult result;
@@ -158,7 +158,7 @@ bool distributedRobustSignature(vtkAlgorithm* filter, vtkMultiProcessController*
       ok = false;
     }
   }
-  if (!group.allOrReport(filter, ok, "could not compute the robust signature"))
+  if (!lps::adapters::allOrReport(filter, group, ok, "could not compute the robust signature"))
   {
     return false;
   }
@@ -190,12 +190,12 @@ bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* contr
   vtkPolyData* output, const lps::SignatureOptions& options, DistributedRun& run)
 {
   filter->UpdateProgress(0.0);
-  lps::adapters::DistributedSurface surface;
-  if (!surface.build(filter, input, controller))
+  lps::DistributedSurface surface;
+  if (!lps::adapters::readDistributedSurface(filter, input, controller, surface))
   {
     return false;
   }
-  const lps::adapters::ProcessGroup& group = surface.group();
+  const lps::Communicator& group = surface.group();
   // σ from the mean edge length of the whole mesh: each edge is counted by the owner of its lower-id end.
   lps::OwnedMeasures global =
     lps::ownedMeasures(surface.positions(), surface.triangles(), surface.globalIds(), surface.ownedCount());
