@@ -11,6 +11,7 @@ add_library(LaplacianPyramidCore STATIC
   ConnectedSegments.cxx
   ContextSignature.cxx
   CotangentLaplacian.cxx
+  DistributedSegmentation.cxx
   DistributedSurface.cxx
   FaultAhead.cxx
   GaussianOperator.cxx
@@ -31,6 +32,7 @@ add_library(LaplacianPyramidCore STATIC
   SeedViews.cxx
   SegFormat.cxx
   SegmentBoundaries.cxx
+  SegmentFinishing.cxx
   SegmentationMetrics.cxx
   SpectralSignatures.cxx
   ViewSphere.cxx

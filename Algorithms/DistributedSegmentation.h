@@ -7,12 +7,16 @@
 // Step 4 is global but small: the segment graph (one entry per exemplar and per common boundary) is gathered on one
 // process, merged there by mergeSegments, and the final label of each exemplar sent back. Ties (equal heights,
 // equal merge priorities) are broken by global vertex id, as the serial run breaks them by vertex index, so with
-// global ids equal to the serial indices the result is the serial one.
-// Implemented in LabelSwopSegmentation.cpp, beside the serial steps it shares.
+// global ids equal to the serial indices the result is the serial one. The label finishing (SegmentFinishing.h) runs
+// the same way on process 0, over the polygons gathered there.
+// segmentPiece and combineSegmentGraphs are implemented in LabelSwopSegmentation.cxx, beside the serial steps they
+// share; the steps over a Communicator in DistributedSegmentation.cxx.
 #pragma once
 
+#include "Communicator.h"
 #include "DistributedLaplacianPyramid.h"
 #include "LabelSwopSegmentation.h"
+#include "SegmentFinishing.h"
 
 namespace lps
 {
@@ -40,5 +44,26 @@ PieceSegmentation segmentPiece(const Points& positions, const Triangles& triangl
 /// The whole segment graph from every process's part (on the process that merges): segments numbered by
 /// ascending exemplar id, which are returned in keys.
 SegmentGraph combineSegmentGraphs(const std::vector<PieceSegmentation>& parts, std::vector<std::int64_t>& keys);
+
+/// Step 4 over the processes (collective): every process's part of the segment graph goes to process 0, which
+/// combines and merges them (mergeSegments); every process gets the final labels of its exemplars.
+/// Inputs:  piece    this process's segmentPiece result; options as for segmentPiece
+/// Output:  the final label of each owned vertex; segments  the number of segments, on every process
+std::vector<std::int32_t> mergeDistributedSegments(
+  const Communicator& group, const PieceSegmentation& piece, const SegmentationOptions& options, int& segments);
+
+/// finishSegmentLabels on the whole distributed mesh (collective): every process sends its polygons (corners as
+/// global ids), their labels and its points to process 0, which finishes the whole mesh (its vertices in ascending
+/// id order, each polygon once, ties broken by id) and answers each process with its polygons' and points' labels.
+/// Equal ids therefore give the serial labels.
+/// Inputs:  pointIds, positions  the global id and position of each point of this process's polygons
+///          offsets, corners     its polygons, corners indexing those points (a polygon may be on several processes)
+///          faceLabel            their labels; vertexLabel  one per point (replaced: the finished point labels)
+///          finishing            its progress callback is not called (processes other than 0 would wait)
+/// Output:  the polygons' finished labels; filled  the labels filled by geometry on process 0, 0 elsewhere
+std::vector<std::int32_t> finishDistributedSegments(const Communicator& group, const SegmentFinishing& finishing,
+  const std::vector<std::int64_t>& pointIds, const Points& positions, const std::vector<std::int64_t>& offsets,
+  const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
+  std::vector<std::int32_t>& vertexLabel, int& filled);
 
 } // namespace lps

@@ -1,9 +1,7 @@
 #include "vtkLabelSwopSegmentation.h"
 
-#include "ConnectedSegments.h"
 #include "DistributedSegmentation.h"
 #include "LabelSwopSegmentation.h"
-#include "SegmentBoundaries.h"
 #include "lpsDistributedSurface.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -24,7 +22,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <map>
 
 vtkStandardNewMacro(vtkLabelSwopSegmentation);
 vtkCxxSetObjectMacro(vtkLabelSwopSegmentation, Controller, vtkMultiProcessController);
@@ -96,66 +93,6 @@ using SegmentConnector = std::function<std::vector<std::int32_t>(const std::vect
   const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
   std::vector<std::int32_t>& vertexLabel)>;
 
-/// What happens to the face labels after the climb and merge: boundary smoothing (when reach > 0), then islands
-/// absorbed (when connect). Either one makes the point labels follow the faces.
-/// The steps after the merge, as the filter's ConnectSegments, BoundaryReach and BoundarySmoothness set them (the
-/// filter always sets all three: no defaults of its own here).
-struct LabelFinishing
-{
-  bool connect;
-  double reach; ///< 0: no boundary smoothing
-  double smoothness;
-  lps::ProgressCallback progress; ///< of the finishing: the smoothing, then the islands
-  int wanted = 0;                 ///< n: labels 0..n−1 left without a face are filled by geometry
-  int* filled = nullptr;          ///< where to count them (may be null)
-
-  bool any() const { return this->connect || this->reach > 0.0; }
-};
-
-/// The finishing steps on a whole mesh (serial, or process 0 of a distributed run); vertexId for tie-breaking.
-void finishLabels(const LabelFinishing& finishing, const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& corners, const lps::Points& positions, std::vector<std::int32_t>& faceLabel,
-  std::vector<std::int32_t>& vertexLabel, const std::vector<std::int64_t>& vertexId = {})
-{
-  // A segment of a few vertices between others can hold no face after the majority vote: n asked are n returned.
-  const auto fillEmpty = [&] {
-    const int filled = lps::fillEmptySegments(
-      offsets, corners, static_cast<std::size_t>(positions.rows()), faceLabel, finishing.wanted, vertexId);
-    if (finishing.filled)
-    {
-      *finishing.filled += filled;
-    }
-  };
-  fillEmpty();
-  if (finishing.reach > 0.0)
-  {
-    lps::BoundarySmoothingOptions smoothing;
-    smoothing.reach = finishing.reach;
-    smoothing.smoothness = finishing.smoothness;
-    // The 1M-vertex sphere, 6 segments: the smoothing 8.0 s, the islands 2.6-4 s after it.
-    lps::ProgressCallback smoothingProgress;
-    if (finishing.progress)
-    {
-      smoothingProgress = [&](double fraction) { return finishing.progress(0.65 * fraction); };
-    }
-    faceLabel = lps::smoothSegmentBoundaries(
-      offsets, corners, positions, faceLabel, smoothing, smoothingProgress, lps::adapters::smpParallelFor());
-    fillEmpty(); // the smoothing keeps every segment (its depth limit); checked again at the cost of one count
-  }
-  if (finishing.progress && !finishing.progress(finishing.reach > 0.0 ? 0.65 : 0.0))
-  {
-    throw lps::Cancelled();
-  }
-  if (finishing.connect)
-  {
-    lps::connectSegmentLabels(offsets, corners, positions, faceLabel, vertexLabel, vertexId);
-  }
-  else
-  {
-    vertexLabel = lps::majorityVertexLabels(offsets, corners, faceLabel, vertexLabel);
-  }
-}
-
 lps::Points pointPositions(vtkPolyData* input)
 {
   lps::Points positions(input->GetNumberOfPoints(), 3);
@@ -209,117 +146,11 @@ void attachSegmentation(vtkPolyData* input, vtkPolyData* output, std::vector<std
   output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("SegmentationSigma", &sigma, 1));
 }
 
-/// connectSegments on the whole distributed mesh (collective): every process sends its polygons (corners as global
-/// ids), their labels and its points to process 0, which joins the islands and answers each process with the new
-/// labels of its polygons and points. Ordered by ids, as the serial run is, so equal ids give the serial labels.
-std::vector<std::int32_t> connectDistributed(const lps::Communicator& group, const LabelFinishing& finishing,
-  vtkPolyData* input, const std::vector<std::int64_t>& pointIds, const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
-  std::vector<std::int32_t>& vertexLabel)
-{
-  const int size = group.size();
-  std::vector<std::vector<std::int64_t>> ids(size);
-  std::vector<std::vector<double>> values(size);
-  ids[0] = { static_cast<std::int64_t>(faceLabel.size()), static_cast<std::int64_t>(pointIds.size()) };
-  for (std::size_t f = 0; f < faceLabel.size(); ++f)
-  {
-    ids[0].push_back(offsets[f + 1] - offsets[f]);
-    for (std::int64_t k = offsets[f]; k < offsets[f + 1]; ++k)
-    {
-      ids[0].push_back(pointIds[corners[k]]);
-    }
-    ids[0].push_back(faceLabel[f]);
-  }
-  for (std::size_t k = 0; k < pointIds.size(); ++k)
-  {
-    ids[0].push_back(pointIds[k]);
-    ids[0].push_back(vertexLabel[k]);
-    double xyz[3];
-    input->GetPoint(static_cast<vtkIdType>(k), xyz);
-    values[0].insert(values[0].end(), xyz, xyz + 3);
-  }
-  const auto gatheredIds = group.allToAll(ids);
-  const auto gatheredValues = group.allToAll(values);
-  std::vector<std::vector<std::int64_t>> answers(size);
-  if (group.rank() == 0)
-  {
-    // The whole mesh: vertices in ascending id order, each polygon once.
-    std::vector<std::int64_t> allIds;
-    for (int r = 0; r < size; ++r)
-    {
-      const std::vector<std::int64_t>& in = gatheredIds[r];
-      const std::size_t points = static_cast<std::size_t>(in[1]), at = in.size() - 2 * points;
-      for (std::size_t k = 0; k < points; ++k)
-      {
-        allIds.push_back(in[at + 2 * k]);
-      }
-    }
-    std::sort(allIds.begin(), allIds.end());
-    allIds.erase(std::unique(allIds.begin(), allIds.end()), allIds.end());
-    const auto row = [&](
-                       std::int64_t id) { return std::lower_bound(allIds.begin(), allIds.end(), id) - allIds.begin(); };
-    lps::Points positions(static_cast<Eigen::Index>(allIds.size()), 3);
-    std::vector<std::int32_t> wholeVertexLabel(allIds.size(), 0);
-    std::vector<std::int64_t> wholeOffsets{ 0 }, wholeCorners;
-    std::vector<std::int32_t> wholeLabel;
-    std::map<std::vector<std::int64_t>, std::int64_t> faceOf; // sorted corner ids → polygon
-    std::vector<std::vector<std::int64_t>> facesOf(size), rowsOf(size);
-    for (int r = 0; r < size; ++r)
-    {
-      const std::vector<std::int64_t>& in = gatheredIds[r];
-      const std::size_t faces = static_cast<std::size_t>(in[0]), points = static_cast<std::size_t>(in[1]);
-      std::size_t at = 2;
-      for (std::size_t f = 0; f < faces; ++f)
-      {
-        const std::size_t count = static_cast<std::size_t>(in[at++]);
-        std::vector<std::int64_t> key(in.begin() + at, in.begin() + at + count);
-        std::sort(key.begin(), key.end());
-        const auto [it, inserted] = faceOf.emplace(key, static_cast<std::int64_t>(wholeLabel.size()));
-        if (inserted)
-        {
-          for (std::size_t k = 0; k < count; ++k)
-          {
-            wholeCorners.push_back(row(in[at + k]));
-          }
-          wholeOffsets.push_back(static_cast<std::int64_t>(wholeCorners.size()));
-          wholeLabel.push_back(static_cast<std::int32_t>(in[at + count]));
-        }
-        facesOf[r].push_back(it->second);
-        at += count + 1;
-      }
-      for (std::size_t k = 0; k < points; ++k, at += 2)
-      {
-        const auto v = row(in[at]);
-        rowsOf[r].push_back(v);
-        wholeVertexLabel[v] = static_cast<std::int32_t>(in[at + 1]);
-        positions.row(v) = Eigen::Map<const Eigen::RowVector3d>(gatheredValues[r].data() + 3 * k);
-      }
-    }
-    std::vector<std::int32_t>& connected = wholeLabel;
-    finishLabels(finishing, wholeOffsets, wholeCorners, positions, connected, wholeVertexLabel, allIds);
-    for (int r = 0; r < size; ++r)
-    {
-      for (const std::int64_t f : facesOf[r])
-      {
-        answers[r].push_back(connected[f]);
-      }
-      for (const std::int64_t v : rowsOf[r])
-      {
-        answers[r].push_back(wholeVertexLabel[v]);
-      }
-    }
-  }
-  const std::vector<std::int64_t> answer = group.allToAll(answers)[0];
-  std::vector<std::int32_t> polygonLabels(answer.begin(), answer.begin() + faceLabel.size());
-  std::copy(answer.begin() + faceLabel.size(), answer.end(), vertexLabel.begin());
-  return polygonLabels;
-}
-
 /// Steps 1–3 on each process's piece, step 4 on process 0 over the gathered segment graph (collective).
 /// level: M of the piece's points; sigma ≤ 0: the mesh's mean edge length. Returns false after reporting.
 bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
   vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options,
-  const LabelFinishing& finishing, int& segments)
+  const lps::SegmentFinishing& finishing, int& segments, int& filled)
 {
   lps::DistributedSurface surface;
   if (!lps::adapters::readDistributedSurface(filter, input, controller, surface))
@@ -370,69 +201,7 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   }
   filter->UpdateProgress(0.7);
 
-  // Step 4 on process 0: the parts of the segment graph in, each exemplar's final label out.
-  const int size = group.size();
-  std::vector<std::vector<std::int64_t>> ids(size);
-  std::vector<std::vector<double>> values(size);
-  ids[0].push_back(static_cast<std::int64_t>(piece.keys.size()));
-  ids[0].push_back(static_cast<std::int64_t>(piece.graph.edges.size()));
-  for (std::size_t k = 0; k < piece.keys.size(); ++k)
-  {
-    ids[0].push_back(piece.keys[k]);
-    ids[0].push_back(piece.graph.first[k]);
-    values[0].push_back(piece.graph.members[k]);
-    values[0].push_back(piece.graph.levelSum[k]);
-  }
-  for (const lps::SegmentEdge& edge : piece.graph.edges)
-  {
-    ids[0].push_back(edge.a);
-    ids[0].push_back(edge.b);
-    values[0].insert(values[0].end(), { edge.strength, edge.length, edge.concavity });
-  }
-  const auto gatheredIds = group.allToAll(ids);
-  const auto gatheredValues = group.allToAll(values);
-  std::vector<std::vector<std::int64_t>> answerIds(size);
-  if (group.rank() == 0)
-  {
-    std::vector<lps::PieceSegmentation> parts(size);
-    for (int r = 0; r < size; ++r)
-    {
-      const std::vector<std::int64_t>& in = gatheredIds[r];
-      const std::vector<double>& x = gatheredValues[r];
-      const std::size_t keys = static_cast<std::size_t>(in[0]), edges = static_cast<std::size_t>(in[1]);
-      for (std::size_t k = 0; k < keys; ++k)
-      {
-        parts[r].keys.push_back(in[2 + 2 * k]);
-        parts[r].graph.first.push_back(in[3 + 2 * k]);
-        parts[r].graph.members.push_back(x[2 * k]);
-        parts[r].graph.levelSum.push_back(x[2 * k + 1]);
-      }
-      for (std::size_t e = 0; e < edges; ++e)
-      {
-        parts[r].graph.edges.push_back(
-          { static_cast<std::int32_t>(in[2 + 2 * keys + 2 * e]), static_cast<std::int32_t>(in[3 + 2 * keys + 2 * e]),
-            x[2 * keys + 3 * e], x[2 * keys + 3 * e + 1], x[2 * keys + 3 * e + 2] });
-      }
-    }
-    std::vector<std::int64_t> keys;
-    const lps::SegmentGraph graph = lps::combineSegmentGraphs(parts, keys);
-    int merged = 0;
-    const std::vector<std::int32_t> final = lps::mergeSegments(graph, options, merged);
-    std::vector<std::int64_t> answer{ merged };
-    for (std::size_t k = 0; k < keys.size(); ++k)
-    {
-      answer.push_back(keys[k]);
-      answer.push_back(final[k]);
-    }
-    answerIds.assign(size, answer);
-  }
-  const std::vector<std::int64_t> answer = group.allToAll(answerIds)[0];
-  segments = static_cast<int>(answer[0]);
-  std::unordered_map<std::int64_t, std::int32_t> finalOf;
-  for (std::size_t i = 1; i + 1 < answer.size(); i += 2)
-  {
-    finalOf.emplace(answer[i], static_cast<std::int32_t>(answer[i + 1]));
-  }
+  const std::vector<std::int32_t> ownedLabels = lps::mergeDistributedSegments(group, piece, options, segments);
 
   // Every point of the piece: its owner's label, N and D.
   const vtkIdType points = input->GetNumberOfPoints();
@@ -440,7 +209,7 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   std::vector<double> labels(static_cast<std::size_t>(points)), variation(labels.size()), density(labels.size());
   for (std::size_t v = 0; v < owned; ++v)
   {
-    labels[rowOf[v]] = finalOf.at(piece.exemplar[v]);
+    labels[rowOf[v]] = ownedLabels[v];
     variation[rowOf[v]] = piece.variation[v];
     density[rowOf[v]] = piece.density[v];
   }
@@ -448,17 +217,18 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   surface.completePiece(variation.data(), 1);
   surface.completePiece(density.data(), 1);
   SegmentConnector connector;
-  if (finishing.any())
+  if (finishing.changesFaces())
   {
     std::vector<std::int64_t> pointIds(local.size());
     for (std::size_t k = 0; k < local.size(); ++k)
     {
       pointIds[k] = surface.globalIds()[local[k]];
     }
-    connector = [&group, &finishing, input, pointIds](const std::vector<std::int64_t>& offsets,
-                  const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
-                  std::vector<std::int32_t>& vertexLabel) {
-      return connectDistributed(group, finishing, input, pointIds, offsets, corners, faceLabel, vertexLabel);
+    connector = [&group, &finishing, &filled, pointIds, positions = pointPositions(input)](
+                  const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& corners,
+                  const std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel) {
+      return lps::finishDistributedSegments(
+        group, finishing, pointIds, positions, offsets, corners, faceLabel, vertexLabel, filled);
     };
   }
   attachSegmentation(input, output, std::vector<std::int32_t>(labels.begin(), labels.end()), variation.data(),
@@ -477,7 +247,7 @@ enum class RunEnd
 /// Steps 1–4 and the label finishing on the whole mesh (one process). sigma ≤ 0: the mesh's mean edge length.
 RunEnd serialSegmentation(vtkAlgorithm* filter, const lps::adapters::TriangleMeshView& mesh, vtkPolyData* input,
   vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options,
-  const LabelFinishing& finishing, int& segments)
+  const lps::SegmentFinishing& finishing, int& segments, int& filled)
 {
   lps::SegmentationResult result;
   try
@@ -517,12 +287,13 @@ RunEnd serialSegmentation(vtkAlgorithm* filter, const lps::adapters::TriangleMes
         << " asked were cut by geometry (the largest segment halved at its farthest points).");
   }
   SegmentConnector connector;
-  if (finishing.any())
+  if (finishing.changesFaces())
   {
-    connector = [&mesh, &finishing](const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& corners,
-                  const std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel) {
+    connector = [&mesh, &finishing, &filled](const std::vector<std::int64_t>& offsets,
+                  const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
+                  std::vector<std::int32_t>& vertexLabel) {
       std::vector<std::int32_t> finished(faceLabel);
-      finishLabels(finishing, offsets, corners, mesh.positions, finished, vertexLabel);
+      filled += lps::finishSegmentLabels(finishing, offsets, corners, mesh.positions, finished, vertexLabel);
       return finished;
     };
   }
@@ -596,8 +367,12 @@ int vtkLabelSwopSegmentation::RequestData(
   }
   lps::SegmentationOptions options = this->SegmentationOptionsOf(input);
   int filledByGeometry = 0;
-  LabelFinishing finishing{ this->ConnectSegments != 0, this->BoundaryReach, this->BoundarySmoothness, {},
-    this->NumberOfSegments, &filledByGeometry };
+  lps::SegmentFinishing finishing;
+  finishing.connect = this->ConnectSegments != 0;
+  finishing.reach = this->BoundaryReach;
+  finishing.smoothness = this->BoundarySmoothness;
+  finishing.wanted = this->NumberOfSegments;
+  finishing.parallelFor = lps::adapters::smpParallelFor();
   int segments = 0;
   if (distributed)
   {
@@ -606,7 +381,8 @@ int vtkLabelSwopSegmentation::RequestData(
       options.sigma = 0.0; // every process then uses the global mean edge length
     }
     // Abort requests are not honoured here: a process that stopped alone would leave the others waiting.
-    if (!distributedSegmentation(this, this->Controller, input, output, level, options, finishing, segments))
+    if (!distributedSegmentation(
+          this, this->Controller, input, output, level, options, finishing, segments, filledByGeometry))
     {
       return 0;
     }
@@ -614,7 +390,7 @@ int vtkLabelSwopSegmentation::RequestData(
   else
   {
     finishing.progress = lps::adapters::progressReporter(this, 0.2, 0.97);
-    switch (serialSegmentation(this, mesh, input, output, level, options, finishing, segments))
+    switch (serialSegmentation(this, mesh, input, output, level, options, finishing, segments, filledByGeometry))
     {
       case RunEnd::Done:
         break;
