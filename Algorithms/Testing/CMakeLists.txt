@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 add_executable(lpsCoreTests
   SyntheticMeshes.cxx
+  ThreadProcesses.cxx
   TestAlgebraicMultigrid.cxx
   TestBase64.cxx
   TestBlockedLdltSolve.cxx
@@ -12,6 +13,7 @@ add_executable(lpsCoreTests
   TestCotangentLaplacian.cxx
   TestFaultAhead.cxx
   TestDistributedLaplacianPyramid.cxx
+  TestDistributedSurface.cxx
   TestGaussianOperator.cxx
   TestGeodesicBall.cxx
   TestHandedness.cxx

@@ -6,13 +6,13 @@
 #include "GaussianOperator.h"
 
 #include "SyntheticMeshes.h"
+#include "ThreadProcesses.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <condition_variable>
 #include <mutex>
 #include <queue>
 #include <random>
@@ -22,33 +22,6 @@ namespace lps
 {
 namespace
 {
-
-class Barrier
-{
-public:
-  explicit Barrier(int parties)
-    : Parties(parties)
-  {
-  }
-  void wait()
-  {
-    std::unique_lock<std::mutex> lock(this->Mutex);
-    const int generation = this->Generation;
-    if (++this->Arrived == this->Parties)
-    {
-      this->Arrived = 0;
-      ++this->Generation;
-      this->Changed.notify_all();
-      return;
-    }
-    this->Changed.wait(lock, [&] { return generation != this->Generation; });
-  }
-
-private:
-  std::mutex Mutex;
-  std::condition_variable Changed;
-  int Parties, Arrived = 0, Generation = 0;
-};
 
 /// One process's piece: local vertex l is global vertex ids[l]; the first `owned` are its own.
 struct Piece
@@ -109,7 +82,7 @@ public:
   }
 
 private:
-  Barrier Sync;
+  test::Barrier Sync;
   std::size_t Vertices;
   std::mutex Mutex;
   std::vector<double> Table;
