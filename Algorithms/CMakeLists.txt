@@ -13,6 +13,7 @@ add_library(LaplacianPyramidCore STATIC
   CotangentLaplacian.cxx
   DistributedSegmentation.cxx
   DistributedSurface.cxx
+  DistributedVisibility.cxx
   FaultAhead.cxx
   GaussianOperator.cxx
   GeodesicBall.cxx

@@ -29,6 +29,12 @@ public:
   virtual std::int64_t sum(std::int64_t value) const;
   /// mine of process 0, then of process 1, ...: the same length from every process.
   virtual std::vector<double> allGather(const std::vector<double>& mine) const;
+  /// The same, with any length from each process.
+  virtual std::vector<double> allGatherVariable(const std::vector<double>& mine) const;
+  /// Element-wise minimum over the processes, in place (the same length on every process).
+  virtual void minimumInPlace(std::vector<float>& values) const;
+  /// Element-wise maximum over the processes, in place (the same length on every process).
+  virtual void maximumInPlace(std::vector<unsigned char>& values) const;
 };
 
 /// The one-process communicator: every collective returns this process's own values.

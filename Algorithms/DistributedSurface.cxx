@@ -9,25 +9,21 @@
 
 namespace lps
 {
-namespace
+std::array<std::int64_t, 3> positionKey(const Eigen::RowVector3d& position)
 {
-/// The bits of a coordinate, with −0 read as +0 (they compare equal).
-std::int64_t coordinateBits(double x)
-{
-  if (x == 0.0)
+  std::array<std::int64_t, 3> key;
+  for (int a = 0; a < 3; ++a)
   {
-    x = 0.0;
+    const double x = position[a] == 0.0 ? 0.0 : position[a];
+    std::memcpy(&key[a], &x, sizeof x);
   }
-  std::int64_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  return bits;
+  return key;
 }
 
 int directoryOf(const std::array<std::int64_t, 3>& key, int size)
 {
   return static_cast<int>(IdTripleHash()(key) % static_cast<std::uint64_t>(size));
 }
-} // namespace
 
 std::int32_t DistributedSurface::addVertex(std::int64_t id, int owner, const double* xyz)
 {
@@ -110,9 +106,7 @@ void DistributedSurface::build(std::shared_ptr<const Communicator> communicator,
   std::vector<std::vector<std::int64_t>> toDirectory(size);
   for (Eigen::Index k = 0; k < n; ++k)
   {
-    keys[k] = givenIds ? std::array<std::int64_t, 3>{ (*pieceIds)[k], 0, 0 }
-                       : std::array<std::int64_t, 3>{ coordinateBits(positions(k, 0)), coordinateBits(positions(k, 1)),
-                           coordinateBits(positions(k, 2)) };
+    keys[k] = givenIds ? std::array<std::int64_t, 3>{ (*pieceIds)[k], 0, 0 } : positionKey(positions.row(k));
     const int d = givenIds ? static_cast<int>((*pieceIds)[k] % size) : directoryOf(keys[k], size);
     toDirectory[d].insert(toDirectory[d].end(), keys[k].begin(), keys[k].end());
   }

@@ -37,6 +37,12 @@ struct IdTripleHash
   }
 };
 
+/// The key of a position: the bits of its coordinates, −0 read as +0 (they compare equal).
+std::array<std::int64_t, 3> positionKey(const Eigen::RowVector3d& position);
+
+/// The process that keeps the directory entry of a key (ids, positions) among `size` processes.
+int directoryOf(const std::array<std::int64_t, 3>& key, int size);
+
 class DistributedSurface
 {
 public:

@@ -45,6 +45,7 @@ public:
   bool occluded(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, std::int32_t skippedCorner) const;
 
   /// True when vertex is a corner of some triangle (a vertex of no triangle is never visible).
+  Eigen::Vector3d position(std::int32_t vertex) const { return this->Positions.row(vertex).transpose(); }
   bool onSurface(std::int32_t vertex) const { return this->OnSurface[static_cast<std::size_t>(vertex)] != 0; }
 
 private:

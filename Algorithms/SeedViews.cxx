@@ -50,15 +50,50 @@ std::vector<Eigen::Vector3d> seedsFromWeights(
   return seeds;
 }
 
-std::vector<std::int32_t> heaviestVertices(const std::vector<double>& f, std::size_t heavyCount)
+std::vector<std::int32_t> heaviestVertices(
+  const std::vector<double>& f, std::size_t heavyCount, const std::vector<std::int64_t>& ids)
 {
   std::vector<std::int32_t> heavy(f.size());
   std::iota(heavy.begin(), heavy.end(), 0);
   const std::size_t k = std::min(heavyCount, f.size());
+  const auto idOf = [&](std::int32_t v) { return ids.empty() ? std::int64_t{ v } : ids[static_cast<std::size_t>(v)]; };
   std::partial_sort(heavy.begin(), heavy.begin() + static_cast<std::ptrdiff_t>(k), heavy.end(),
-    [&](std::int32_t a, std::int32_t b) { return f[a] != f[b] ? f[a] > f[b] : a < b; });
+    [&](std::int32_t a, std::int32_t b) { return f[a] != f[b] ? f[a] > f[b] : idOf(a) < idOf(b); });
   heavy.resize(k);
   return heavy;
+}
+
+std::vector<unsigned char> blockedSeedRays(const RayVisibility& rays, const CameraModel& model,
+  const std::vector<Eigen::Vector3d>& dense, const std::vector<SeedTarget>& targets, const ParallelFor& parallel)
+{
+  std::vector<unsigned char> blocked(dense.size() * targets.size(), 0);
+  parallel(dense.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t d = begin; d < end; ++d)
+    {
+      const Eigen::Vector3d eye = model.position(dense[d]);
+      for (std::size_t t = 0; t < targets.size(); ++t)
+      {
+        const SeedTarget& target = targets[t];
+        blocked[d * targets.size() + t] =
+          target.offSurface || rays.occluded(eye, target.position, target.skippedCorner) ? 1 : 0;
+      }
+    }
+  });
+  return blocked;
+}
+
+std::vector<Eigen::Vector3d> seedsFromBlockedRays(const std::vector<Eigen::Vector3d>& dense,
+  const std::vector<SeedTarget>& targets, const std::vector<unsigned char>& blocked, std::size_t count)
+{
+  std::vector<double> partial(dense.size(), 0.0);
+  for (std::size_t d = 0; d < dense.size(); ++d)
+  {
+    for (std::size_t t = 0; t < targets.size(); ++t)
+    {
+      partial[d] += blocked[d * targets.size() + t] ? 0.0 : targets[t].value;
+    }
+  }
+  return seedsFromWeights(dense, partial, count);
 }
 
 std::vector<Eigen::Vector3d> heavyVertexSeeds(const RayVisibility& rays, const CameraModel& model,
@@ -68,20 +103,13 @@ std::vector<Eigen::Vector3d> heavyVertexSeeds(const RayVisibility& rays, const C
   {
     return {};
   }
-  const std::vector<std::int32_t> heavy = heaviestVertices(f, heavyCount);
+  std::vector<SeedTarget> targets;
+  for (const std::int32_t v : heaviestVertices(f, heavyCount))
+  {
+    targets.push_back({ f[static_cast<std::size_t>(v)], rays.position(v), v, !rays.onSurface(v) });
+  }
   const std::vector<Eigen::Vector3d> dense = icosahedronDirections(4);
-  std::vector<double> partial(dense.size(), 0.0);
-  parallel(dense.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t d = begin; d < end; ++d)
-    {
-      const Eigen::Vector3d eye = model.position(dense[d]);
-      for (const std::int32_t v : heavy)
-      {
-        partial[d] += rays.onSurface(v) && !rays.occluded(eye, v) ? f[static_cast<std::size_t>(v)] : 0.0;
-      }
-    }
-  });
-  return seedsFromWeights(dense, partial, count);
+  return seedsFromBlockedRays(dense, targets, blockedSeedRays(rays, model, dense, targets, parallel), count);
 }
 
 } // namespace lps

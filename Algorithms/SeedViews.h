@@ -30,11 +30,31 @@ std::size_t seedVertexCount(bool rayCastVisibility, std::int64_t vertices);
 std::vector<Eigen::Vector3d> seedsFromWeights(
   const std::vector<Eigen::Vector3d>& dense, const std::vector<double>& weights, std::size_t count);
 
-/// The `heavyCount` vertices of largest f (ties: the smaller id), largest first.
-std::vector<std::int32_t> heaviestVertices(const std::vector<double>& f, std::size_t heavyCount);
+/// The `heavyCount` vertices of largest f, largest first; ties: the smaller ids[v] (ids empty: the smaller index v).
+std::vector<std::int32_t> heaviestVertices(
+  const std::vector<double>& f, std::size_t heavyCount, const std::vector<std::int64_t>& ids = {});
+
+/// A vertex whose rays the seed stage casts.
+struct SeedTarget
+{
+  double value = 0.0; ///< its f
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  std::int32_t skippedCorner = -1; ///< the rays' vertex at it, whose triangles do not block its ray (−1: none)
+  bool offSurface = false;         ///< a corner of no triangle: never seen
+};
+
+/// blocked[d × targets + t]: whether target t is hidden (or off the surface) from the eye of dense direction d.
+std::vector<unsigned char> blockedSeedRays(const RayVisibility& rays, const CameraModel& model,
+  const std::vector<Eigen::Vector3d>& dense, const std::vector<SeedTarget>& targets,
+  const ParallelFor& parallel = serialFor);
+
+/// seedsFromWeights with weights[d] = Σ value of the targets not blocked from dense[d].
+std::vector<Eigen::Vector3d> seedsFromBlockedRays(const std::vector<Eigen::Vector3d>& dense,
+  const std::vector<SeedTarget>& targets, const std::vector<unsigned char>& blocked, std::size_t count);
 
 /// The seed views of a whole mesh: for each of the 2562 dense directions, Σ f over the heavy vertices that the exact
-/// ray cast sees from there, then seedsFromWeights.
+/// ray cast sees from there, then seedsFromWeights (blockedSeedRays, then seedsFromBlockedRays; a distributed run
+/// ORs the blocked rays over the processes between the two: distributedHeavyVertexSeeds).
 /// Inputs:  rays  the mesh's ray visibility; model  the camera model (eye position per direction); f  one value per
 ///          vertex; heavyCount  how many of the largest f take part; count  how many seeds (0: none)
 std::vector<Eigen::Vector3d> heavyVertexSeeds(const RayVisibility& rays, const CameraModel& model,

@@ -1,5 +1,7 @@
 #include "ViewSphere.h"
 
+#include "DistributedVisibility.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -266,33 +268,7 @@ CameraModel cameraModelOf(const Points& positions, double viewAngleDegrees, cons
 
 std::vector<double> rankSum(const double* values, std::size_t n, int m)
 {
-  if (m < 1)
-  {
-    throw std::invalid_argument("rank sum needs at least one column");
-  }
-  std::vector<double> sum(n, 0.0);
-  std::vector<std::size_t> order(n);
-  for (int i = 0; i < m; ++i)
-  {
-    const auto value = [&](std::size_t v) { return values[v * static_cast<std::size_t>(m) + i]; };
-    std::iota(order.begin(), order.end(), std::size_t{ 0 });
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return value(a) < value(b); });
-    for (std::size_t begin = 0; begin < n;)
-    {
-      std::size_t end = begin + 1;
-      while (end < n && value(order[end]) == value(order[begin]))
-      {
-        ++end;
-      }
-      const double mean = 0.5 * static_cast<double>(begin + end - 1); // ties: the mean of ranks begin..end-1
-      for (std::size_t k = begin; k < end; ++k)
-      {
-        sum[order[k]] += mean;
-      }
-      begin = end;
-    }
-  }
-  return sum;
+  return distributedRankSum(SingleProcess(), values, n, m);
 }
 
 ViewSearchResult searchBestView(

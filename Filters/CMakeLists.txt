@@ -16,7 +16,6 @@ vtk_module_add_module(LaplacianPyramid::Filters
   SOURCES
     lpsDistributedSurface.cxx
     lpsGatheredSurface.cxx
-    lpsDistributedVisibility.cxx
     lpsIdBufferRenderer.cxx
     lpsSharedOperators.cxx
     lpsVTKMeshConversion.cxx
@@ -24,7 +23,6 @@ vtk_module_add_module(LaplacianPyramid::Filters
   PRIVATE_HEADERS
     lpsDistributedSurface.h
     lpsGatheredSurface.h
-    lpsDistributedVisibility.h
     lpsIdBufferRenderer.h
     lpsSharedOperators.h
     lpsVTKMeshConversion.h

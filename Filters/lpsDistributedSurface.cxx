@@ -112,6 +112,48 @@ std::vector<double> ProcessGroup::allGather(const std::vector<double>& mine) con
   return all;
 }
 
+std::vector<double> ProcessGroup::allGatherVariable(const std::vector<double>& mine) const
+{
+  if (this->Size == 1)
+  {
+    return mine;
+  }
+  vtkIdType count = static_cast<vtkIdType>(mine.size());
+  std::vector<vtkIdType> counts(static_cast<std::size_t>(this->Size)), offsets(static_cast<std::size_t>(this->Size), 0);
+  this->Controller->AllGather(&count, counts.data(), 1);
+  for (int r = 1; r < this->Size; ++r)
+  {
+    offsets[r] = offsets[r - 1] + counts[r - 1];
+  }
+  std::vector<double> all(static_cast<std::size_t>(offsets.back() + counts.back()));
+  this->Controller->AllGatherV(mine.data(), all.data(), count, counts.data(), offsets.data());
+  return all;
+}
+
+void ProcessGroup::minimumInPlace(std::vector<float>& values) const
+{
+  if (this->Size == 1)
+  {
+    return;
+  }
+  std::vector<float> reduced(values.size());
+  this->Controller->AllReduce(
+    values.data(), reduced.data(), static_cast<vtkIdType>(values.size()), vtkCommunicator::MIN_OP);
+  values.swap(reduced);
+}
+
+void ProcessGroup::maximumInPlace(std::vector<unsigned char>& values) const
+{
+  if (this->Size == 1)
+  {
+    return;
+  }
+  std::vector<unsigned char> reduced(values.size());
+  this->Controller->AllReduce(
+    values.data(), reduced.data(), static_cast<vtkIdType>(values.size()), vtkCommunicator::MAX_OP);
+  values.swap(reduced);
+}
+
 template<typename T>
 std::vector<std::vector<T>> ProcessGroup::trade(const std::vector<std::vector<T>>& outgoing) const
 {

@@ -41,6 +41,9 @@ public:
   double sum(double value) const override;
   std::int64_t sum(std::int64_t value) const override;
   std::vector<double> allGather(const std::vector<double>& mine) const override;
+  std::vector<double> allGatherVariable(const std::vector<double>& mine) const override;
+  void minimumInPlace(std::vector<float>& values) const override;
+  void maximumInPlace(std::vector<unsigned char>& values) const override;
 
 private:
   template<typename T>

@@ -1,11 +1,11 @@
 #include "vtkBestViewSelector.h"
 
 #include "BoxUnion.h"
+#include "DistributedVisibility.h"
 #include "RayVisibility.h"
 #include "SeedViews.h"
 #include "ViewSphere.h"
 #include "lpsDistributedSurface.h"
-#include "lpsDistributedVisibility.h"
 #include "lpsIdBufferRenderer.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -51,57 +51,6 @@ lps::ViewSearchOptions searchOptionsOf(vtkBestViewSelector* filter, const lps::C
     options.above = model.referenceUp.normalized();
   }
   return options;
-}
-
-/// lps::heavyVertexSeeds on a mesh spread over processes: the heavy vertices are the whole mesh's; each process casts
-/// every ray against its own triangles (local holds those at its owned vertices, so every triangle is on some
-/// process) and a ray is blocked when it is blocked on any process, which is the serial test on the union.
-std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const lps::DistributedSurface& surface,
-  const lps::RayVisibility& rays, const lps::CameraModel& model, const std::vector<double>& ownedF,
-  std::size_t heavyCount, std::size_t count, const lps::ParallelFor& parallel, vtkMultiProcessController* controller)
-{
-  if (count == 0)
-  {
-    return {};
-  }
-  const std::vector<lps::adapters::HeavyVertex> heavy = lps::adapters::heaviestVertices(surface, ownedF, heavyCount);
-  std::unordered_map<std::int64_t, std::int32_t> localOf;
-  for (std::size_t v = 0; v < surface.vertexCount(); ++v)
-  {
-    localOf.emplace(surface.globalIds()[v], static_cast<std::int32_t>(v));
-  }
-  std::vector<std::int32_t> skipped(heavy.size(), -1);    // the ray's own vertex, whose triangles do not block it
-  std::vector<unsigned char> offSurface(heavy.size(), 0); // owned here and a corner of no triangle: never seen
-  for (std::size_t h = 0; h < heavy.size(); ++h)
-  {
-    const auto found = localOf.find(heavy[h].id);
-    skipped[h] = found == localOf.end() ? -1 : found->second;
-    // The owner holds all of a vertex's triangles, so it alone knows that there are none.
-    const bool ownedHere = skipped[h] >= 0 && static_cast<std::size_t>(skipped[h]) < surface.ownedCount();
-    offSurface[h] = ownedHere && !rays.onSurface(skipped[h]) ? 1 : 0;
-  }
-  const std::vector<Eigen::Vector3d> dense = lps::icosahedronDirections(4);
-  std::vector<unsigned char> blocked(dense.size() * heavy.size(), 0);
-  parallel(dense.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t d = begin; d < end; ++d)
-    {
-      const Eigen::Vector3d eye = model.position(dense[d]);
-      for (std::size_t h = 0; h < heavy.size(); ++h)
-      {
-        blocked[d * heavy.size() + h] = offSurface[h] || rays.occluded(eye, heavy[h].position, skipped[h]) ? 1 : 0;
-      }
-    }
-  });
-  lps::adapters::orOverProcesses(controller, blocked);
-  std::vector<double> partial(dense.size(), 0.0);
-  for (std::size_t d = 0; d < dense.size(); ++d)
-  {
-    for (std::size_t h = 0; h < heavy.size(); ++h)
-    {
-      partial[d] += blocked[d * heavy.size() + h] ? 0.0 : heavy[h].value;
-    }
-  }
-  return lps::seedsFromWeights(dense, partial, count);
 }
 
 /// VISIBILITY_AUTOMATIC ray-casts meshes up to this many vertices: there a view's ray cast costs at most about
@@ -311,47 +260,29 @@ ViewSearchRun searchDistributed(vtkBestViewSelector* filter, const lps::Distribu
   const lps::adapters::TriangleMeshView& local, const std::vector<double>& f, int rule, std::int64_t wholeVertices)
 {
   const lps::Communicator& group = surface.group();
-  vtkMultiProcessController* controller = filter->GetController();
   const std::size_t owned = surface.ownedCount();
   return timedSearch(filter, [&](ViewSearchRun& run) {
     lps::CameraModel& model = run.model;
     std::vector<unsigned char>& visible = run.visible;
-    model = lps::adapters::distributedCameraModel(surface, filter->GetViewAngle(), referenceUpOf(filter));
-    applyUpMode(filter, model, [&] {
-      // Every process's bottom support against the whole mesh's box, combined (collective).
-      const std::array<double, 6> box = lps::adapters::wholeMeshBox(surface);
-      const Eigen::Vector3d lo(box[0], box[1], box[2]), hi(box[3], box[4], box[5]);
-      const lps::Points positions = surface.positions();
-      const lps::BottomSupport mine =
-        lps::bottomSupport(positions.topRows(static_cast<Eigen::Index>(surface.ownedCount())), lo, hi);
-      const std::vector<double> all =
-        group.allGather(std::vector<double>(&mine.rectangle[0][0], &mine.rectangle[0][0] + 8));
-      lps::BottomSupport whole;
-      for (int r = 0; r < group.size(); ++r)
-      {
-        lps::BottomSupport theirs;
-        std::copy(all.begin() + 8 * r, all.begin() + 8 * (r + 1), &theirs.rectangle[0][0]);
-        whole = lps::combined(whole, theirs);
-      }
-      return lps::automaticUp(whole, lo, hi);
-    });
+    model = lps::distributedCameraModel(surface, filter->GetViewAngle(), referenceUpOf(filter));
+    applyUpMode(filter, model, [&] { return lps::distributedAutomaticUp(surface); });
     const bool seeded = !filter->GetExhaustive() && filter->GetNumberOfSeedViews() > 0;
     std::unique_ptr<lps::RayVisibility> rays; // over this process's triangles: the ray cast's and the seeds'
-    std::unique_ptr<lps::adapters::DistributedRayCast> rayCast;
+    std::unique_ptr<lps::DistributedRayCast> rayCast;
     if (rule == vtkBestViewSelector::VISIBILITY_RAY_CAST || seeded)
     {
       rays.reset(new lps::RayVisibility(local.positions, local.triangles));
     }
     if (rule == vtkBestViewSelector::VISIBILITY_RAY_CAST)
     {
-      rayCast.reset(new lps::adapters::DistributedRayCast(surface, *rays, controller));
+      rayCast.reset(new lps::DistributedRayCast(surface, *rays));
     }
     std::unique_ptr<lps::adapters::IdBufferRenderer> renderer;
     std::array<double, 6> bounds;
-    lps::adapters::CoincidentCopies copies;
+    lps::CoincidentCopies copies;
     if (rule == vtkBestViewSelector::VISIBILITY_ID_BUFFER)
     {
-      const std::array<double, 6> box = lps::adapters::wholeMeshBox(surface);
+      const std::array<double, 6> box = lps::wholeMeshBox(surface);
       renderer.reset(new lps::adapters::IdBufferRenderer(local, filter->GetImageSize(), box.data()));
       std::string why;
       const bool renders = renderer->canRender(why);
@@ -377,7 +308,7 @@ ViewSearchRun searchDistributed(vtkBestViewSelector* filter, const lps::Distribu
         return;
       }
       renderer->render(model, d, bounds.data());
-      renderer->clearPixels(lps::adapters::lostPixels(controller, renderer->depth()));
+      renderer->clearPixels(lps::lostPixels(group, renderer->depth()));
       renderer->markVisible(visible, owned, parallel);
       copies.combine(visible);
     };
@@ -388,28 +319,14 @@ ViewSearchRun searchDistributed(vtkBestViewSelector* filter, const lps::Distribu
       {
         u += visible[v] ? f[v] : 0.0;
       }
-      // One gather per view carries the partial sums and whether any process was asked to stop, so that all
-      // stop at the same view.
-      const std::vector<double> parts = group.allGather({ u, filter->GetAbortExecute() ? 1.0 : 0.0 });
-      double total = 0.0;
-      bool abort = false;
-      for (int r = 0; r < group.size(); ++r)
-      {
-        total += parts[2 * r];
-        abort = abort || parts[2 * r + 1] != 0.0;
-      }
-      if (abort)
-      {
-        throw lps::Cancelled();
-      }
-      return total;
+      return lps::sumViewScore(group, u, filter->GetAbortExecute());
     };
     lps::ViewSearchOptions options = searchOptionsOf(filter, model);
     if (seeded)
     {
-      options.seeds = distributedHeavyVertexSeeds(surface, *rays, model, f,
+      options.seeds = lps::distributedHeavyVertexSeeds(surface, *rays, model, f,
         lps::seedVertexCount(rule == vtkBestViewSelector::VISIBILITY_RAY_CAST, wholeVertices),
-        static_cast<std::size_t>(filter->GetNumberOfSeedViews()), parallel, controller);
+        static_cast<std::size_t>(filter->GetNumberOfSeedViews()), parallel);
     }
     run.result = lps::searchBestView(score, options, [filter](double fraction) {
       filter->UpdateProgress(0.05 + 0.9 * fraction);
@@ -718,7 +635,7 @@ bool vtkBestViewSelector::ComputeOwnedPointFunction(vtkPolyData* input, vtkInfor
     {
       std::copy_n(signature + pieceRowOf[v] * levels, levels, ownedRows.begin() + v * levels);
     }
-    f = lps::adapters::distributedRankSum(this->Controller, ownedRows.data(), owned, levels);
+    f = lps::distributedRankSum(surface.group(), ownedRows.data(), owned, levels);
   }
   else
   {

@@ -55,7 +55,7 @@
  * triangle where its depth is the smallest. Each process applies the visibility rule to its owned vertices and U
  * is summed over the processes; the camera model, the rank sum and the seed views' ray cast come from global
  * reductions, so every process evaluates the same views in the same order. The views, U and the best view are the
- * serial run's up to the summation order of U (where they can differ: Filters/lpsDistributedVisibility.h).
+ * serial run's up to the summation order of U (where they can differ: Algorithms/DistributedVisibility.h).
  * The ray cast runs distributed too, and Automatic decides on the whole mesh's vertex count, as the serial run
  * does: the vertex positions (not the triangles) are gathered on every process once; every process casts every
  * vertex's ray against its own triangles and a ray is blocked when it is blocked on some process (one all-reduce of

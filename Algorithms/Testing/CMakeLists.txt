@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 add_executable(lpsCoreTests
   SyntheticMeshes.cxx
   ThreadProcesses.cxx
+  TrianglePieces.cxx
   TestAlgebraicMultigrid.cxx
   TestBase64.cxx
   TestBlockedLdltSolve.cxx
@@ -14,6 +15,7 @@ add_executable(lpsCoreTests
   TestFaultAhead.cxx
   TestDistributedLaplacianPyramid.cxx
   TestDistributedSurface.cxx
+  TestDistributedVisibility.cxx
   TestGaussianOperator.cxx
   TestGeodesicBall.cxx
   TestHandedness.cxx

@@ -8,6 +8,7 @@
 
 #include "SyntheticMeshes.h"
 #include "ThreadProcesses.h"
+#include "TrianglePieces.h"
 
 #include <gtest/gtest.h>
 
@@ -24,73 +25,6 @@ namespace lps
 namespace
 {
 
-/// A partitioner's piece: its triangles, its own points (in a shuffled order), their global indices.
-struct TrianglePiece
-{
-  Points positions;
-  Triangles triangles;
-  std::vector<std::int64_t> ids;
-};
-
-/// The triangles cut into `count` pieces by the angle of their centroid around z.
-std::vector<TrianglePiece> cutByTriangles(const test::Mesh& mesh, int count, unsigned seed)
-{
-  std::vector<TrianglePiece> pieces(count);
-  std::mt19937 random(seed);
-  for (int r = 0; r < count; ++r)
-  {
-    std::vector<Eigen::Index> mine;
-    for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
-    {
-      Eigen::RowVector3d centroid = Eigen::RowVector3d::Zero();
-      for (int c = 0; c < 3; ++c)
-      {
-        centroid += mesh.positions.row(mesh.triangles(t, c)) / 3.0;
-      }
-      const double angle = std::atan2(centroid[1], centroid[0]) + M_PI;
-      if (std::min(count - 1, static_cast<int>(angle / (2.0 * M_PI) * count)) == r)
-      {
-        mine.push_back(t);
-      }
-    }
-    std::vector<std::int64_t> used;
-    for (const Eigen::Index t : mine)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        used.push_back(mesh.triangles(t, c));
-      }
-    }
-    std::sort(used.begin(), used.end());
-    used.erase(std::unique(used.begin(), used.end()), used.end());
-    std::shuffle(used.begin(), used.end(), random);
-    TrianglePiece& piece = pieces[r];
-    piece.ids = used;
-    piece.positions.resize(static_cast<Eigen::Index>(used.size()), 3);
-    std::vector<std::int32_t> local(static_cast<std::size_t>(mesh.positions.rows()), -1);
-    for (std::size_t k = 0; k < used.size(); ++k)
-    {
-      piece.positions.row(static_cast<Eigen::Index>(k)) = mesh.positions.row(used[k]);
-      local[used[k]] = static_cast<std::int32_t>(k);
-    }
-    piece.triangles.resize(static_cast<Eigen::Index>(mine.size()), 3);
-    for (std::size_t k = 0; k < mine.size(); ++k)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        piece.triangles(static_cast<Eigen::Index>(k), c) = local[mesh.triangles(mine[k], c)];
-      }
-    }
-  }
-  return pieces;
-}
-
-std::array<std::int64_t, 3> sortedCorners(std::array<std::int64_t, 3> corners)
-{
-  std::sort(corners.begin(), corners.end());
-  return corners;
-}
-
 /// What each process saw, by global vertex: the ids it owns, its triangles (as global corner ids), its halo.
 struct SurfaceView
 {
@@ -104,13 +38,13 @@ TEST(DistributedSurface, EveryVertexHasOneOwnerAndEveryProcessTheTrianglesAtItsV
 {
   const test::Mesh mesh = test::icosphere(3);
   const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
-  const std::vector<TrianglePiece> pieces = cutByTriangles(mesh, 3, 5);
+  const std::vector<test::TrianglePiece> pieces = test::cutByTriangles(mesh, 3, 5);
   for (const bool givenIds : { true, false })
   {
     test::ThreadProcesses processes(3);
     std::vector<SurfaceView> views(3);
     processes.run([&](const std::shared_ptr<const Communicator>& group) {
-      const TrianglePiece& piece = pieces[group->rank()];
+      const test::TrianglePiece& piece = pieces[group->rank()];
       DistributedSurface surface;
       surface.build(group, piece.positions, piece.triangles, givenIds ? &piece.ids : nullptr);
       SurfaceView& view = views[group->rank()];
@@ -121,7 +55,7 @@ TEST(DistributedSurface, EveryVertexHasOneOwnerAndEveryProcessTheTrianglesAtItsV
       for (Eigen::Index t = 0; t < triangles.rows(); ++t)
       {
         view.triangles.insert(
-          sortedCorners({ view.all[triangles(t, 0)], view.all[triangles(t, 1)], view.all[triangles(t, 2)] }));
+          test::sortedCorners({ view.all[triangles(t, 0)], view.all[triangles(t, 1)], view.all[triangles(t, 2)] }));
       }
       EXPECT_EQ(static_cast<Eigen::Index>(view.triangles.size()), triangles.rows()) << "a triangle twice";
     });
@@ -171,12 +105,12 @@ TEST(DistributedSurface, EveryVertexHasOneOwnerAndEveryProcessTheTrianglesAtItsV
           mesh.triangles(t, 2) };
         if (owned.count(corners[0]) || owned.count(corners[1]) || owned.count(corners[2]))
         {
-          expected.insert(sortedCorners(corners));
+          expected.insert(test::sortedCorners(corners));
         }
       }
       for (const auto& corners : views[r].triangles)
       {
-        got.insert(sortedCorners({ vertexOf.at(corners[0]), vertexOf.at(corners[1]), vertexOf.at(corners[2]) }));
+        got.insert(test::sortedCorners({ vertexOf.at(corners[0]), vertexOf.at(corners[1]), vertexOf.at(corners[2]) }));
       }
       EXPECT_EQ(got, expected) << "process " << r << ", givenIds " << givenIds;
     }
@@ -187,7 +121,7 @@ TEST(DistributedSurface, TheHaloHoldsTheBallAndTheRingsAndTheExchangeFillsItFrom
 {
   const test::Mesh mesh = test::icosphere(3);
   const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
-  const std::vector<TrianglePiece> pieces = cutByTriangles(mesh, 3, 9);
+  const std::vector<test::TrianglePiece> pieces = test::cutByTriangles(mesh, 3, 9);
   const double radius = 0.3;
   const auto valueOf = [&](std::int64_t v, int component) {
     return std::sin(3.0 * mesh.positions(v, 0) + component) + mesh.positions(v, 2);
@@ -196,7 +130,7 @@ TEST(DistributedSurface, TheHaloHoldsTheBallAndTheRingsAndTheExchangeFillsItFrom
   std::vector<std::string> problems;
   test::ThreadProcesses processes(3);
   processes.run([&](const std::shared_ptr<const Communicator>& group) {
-    const TrianglePiece& piece = pieces[group->rank()];
+    const test::TrianglePiece& piece = pieces[group->rank()];
     DistributedSurface surface;
     surface.build(group, piece.positions, piece.triangles, &piece.ids);
     surface.addSpatialHalo(radius);
@@ -225,7 +159,7 @@ TEST(DistributedSurface, TheHaloHoldsTheBallAndTheRingsAndTheExchangeFillsItFrom
     std::set<std::array<std::int64_t, 3>> local;
     for (Eigen::Index t = 0; t < triangles.rows(); ++t)
     {
-      local.insert(sortedCorners({ ids[triangles(t, 0)], ids[triangles(t, 1)], ids[triangles(t, 2)] }));
+      local.insert(test::sortedCorners({ ids[triangles(t, 0)], ids[triangles(t, 1)], ids[triangles(t, 2)] }));
     }
     std::set<std::int64_t> oneHop(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(owned));
     for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
@@ -246,7 +180,7 @@ TEST(DistributedSurface, TheHaloHoldsTheBallAndTheRingsAndTheExchangeFillsItFrom
     {
       const std::array<std::int64_t, 3> corners = { mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2) };
       if ((oneHop.count(corners[0]) || oneHop.count(corners[1]) || oneHop.count(corners[2])) &&
-        !local.count(sortedCorners(corners)))
+        !local.count(test::sortedCorners(corners)))
       {
         report("triangle " + std::to_string(t) + " at a vertex one hop away missing");
       }
@@ -326,15 +260,16 @@ TEST(DistributedSegmentation, TrianglePiecesGiveTheSerialLabelsAfterMergeSmoothi
   std::map<std::array<std::int64_t, 3>, std::int32_t> serialFaceOf;
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
   {
-    serialFaceOf[sortedCorners({ mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2) })] = serialFaces[t];
+    serialFaceOf[test::sortedCorners({ mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2) })] =
+      serialFaces[t];
   }
 
-  const std::vector<TrianglePiece> pieces = cutByTriangles(mesh, 3, 13);
+  const std::vector<test::TrianglePiece> pieces = test::cutByTriangles(mesh, 3, 13);
   std::mutex failures;
   std::vector<std::string> problems;
   test::ThreadProcesses processes(3);
   processes.run([&](const std::shared_ptr<const Communicator>& group) {
-    const TrianglePiece& piece = pieces[group->rank()];
+    const test::TrianglePiece& piece = pieces[group->rank()];
     const auto report = [&](const std::string& problem) {
       std::lock_guard<std::mutex> lock(failures);
       problems.push_back("process " + std::to_string(group->rank()) + ": " + problem);
@@ -387,7 +322,7 @@ TEST(DistributedSegmentation, TrianglePiecesGiveTheSerialLabelsAfterMergeSmoothi
       *group, finishing, piece.ids, piece.positions, pieceOffsets, pieceCorners, faceLabel, vertexLabel, filled);
     for (Eigen::Index t = 0; t < piece.triangles.rows(); ++t)
     {
-      const auto key = sortedCorners(
+      const auto key = test::sortedCorners(
         { piece.ids[piece.triangles(t, 0)], piece.ids[piece.triangles(t, 1)], piece.ids[piece.triangles(t, 2)] });
       if (finished[t] != serialFaceOf.at(key))
       {

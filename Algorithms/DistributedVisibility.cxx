@@ -1,20 +1,14 @@
-#include "lpsDistributedVisibility.h"
-
-#include <vtkCommunicator.h>
-#include <vtkMultiProcessController.h>
+#include "DistributedVisibility.h"
 
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <array>
-#include <cstring>
 #include <limits>
 #include <numeric>
 #include <unordered_map>
 
 namespace lps
-{
-namespace adapters
 {
 namespace
 {
@@ -111,89 +105,169 @@ CameraModel distributedCameraModel(
   return model;
 }
 
-std::vector<double> distributedRankSum(
-  vtkMultiProcessController* controller, const double* ownedValues, std::size_t owned, int m)
+Eigen::Vector3d distributedAutomaticUp(const DistributedSurface& surface)
+{
+  const Communicator& group = surface.group();
+  const std::array<double, 6> box = wholeMeshBox(surface);
+  const Eigen::Vector3d lo(box[0], box[1], box[2]), hi(box[3], box[4], box[5]);
+  const Points positions = surface.positions();
+  const BottomSupport mine = bottomSupport(positions.topRows(static_cast<Eigen::Index>(surface.ownedCount())), lo, hi);
+  const std::vector<double> all =
+    group.allGather(std::vector<double>(&mine.rectangle[0][0], &mine.rectangle[0][0] + 8));
+  BottomSupport whole;
+  for (int r = 0; r < group.size(); ++r)
+  {
+    BottomSupport theirs;
+    std::copy(all.begin() + 8 * r, all.begin() + 8 * (r + 1), &theirs.rectangle[0][0]);
+    whole = combined(whole, theirs);
+  }
+  return automaticUp(whole, lo, hi);
+}
+
+double sumViewScore(const Communicator& group, double ownedScore, bool stopAsked)
+{
+  const std::vector<double> parts = group.allGather({ ownedScore, stopAsked ? 1.0 : 0.0 });
+  double total = 0.0;
+  bool stop = false;
+  for (int r = 0; r < group.size(); ++r)
+  {
+    total += parts[2 * r];
+    stop = stop || parts[2 * r + 1] != 0.0;
+  }
+  if (stop)
+  {
+    throw Cancelled();
+  }
+  return total;
+}
+
+std::vector<double> distributedRankSum(const Communicator& group, const double* ownedValues, std::size_t owned, int m)
 {
   if (m < 1)
   {
     throw std::invalid_argument("rank sum needs at least one column");
   }
-  const int size = controller->GetNumberOfProcesses();
-  vtkIdType mine = static_cast<vtkIdType>(owned);
-  std::vector<vtkIdType> counts(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size), 0);
-  controller->AllGather(&mine, counts.data(), 1);
-  for (int r = 1; r < size; ++r)
-  {
-    offsets[r] = offsets[r - 1] + counts[r - 1];
-  }
-  std::vector<double> column(owned), all(static_cast<std::size_t>(offsets.back() + counts.back()));
-  std::vector<double> sum(owned, 0.0);
+  std::vector<double> sum(owned, 0.0), column(owned), all;
+  std::vector<std::pair<double, std::size_t>> mine(owned); // (value, owned vertex), sorted by value
   for (int i = 0; i < m; ++i)
   {
     for (std::size_t v = 0; v < owned; ++v)
     {
       column[v] = ownedValues[v * static_cast<std::size_t>(m) + i];
+      mine[v] = { column[v], v };
     }
-    controller->AllGatherV(column.data(), all.data(), mine, counts.data(), offsets.data());
-    std::sort(all.begin(), all.end());
-    for (std::size_t v = 0; v < owned; ++v)
+    std::sort(mine.begin(), mine.end());
+    if (group.size() == 1)
     {
-      // The serial sort's tie group of this value is [begin, end); its members share the mean of their ranks.
-      const auto group = std::equal_range(all.begin(), all.end(), column[v]);
-      const std::size_t begin = static_cast<std::size_t>(group.first - all.begin());
-      const std::size_t end = static_cast<std::size_t>(group.second - all.begin());
-      sum[v] += 0.5 * static_cast<double>(begin + end - 1);
+      for (std::size_t k = 0; k < owned; ++k)
+      {
+        column[k] = mine[k].first; // the whole column, sorted
+      }
+      all.swap(column);
     }
+    else
+    {
+      all = group.allGatherVariable(column);
+      std::sort(all.begin(), all.end());
+    }
+    // The serial sort's tie group of a value is [begin, end) of the sorted column; its members share the mean of
+    // their ranks. Both lists ascend, so one walk finds every group.
+    std::size_t begin = 0;
+    for (std::size_t k = 0; k < owned;)
+    {
+      const double value = mine[k].first;
+      while (all[begin] < value)
+      {
+        ++begin;
+      }
+      std::size_t end = begin;
+      while (end < all.size() && all[end] == value)
+      {
+        ++end;
+      }
+      const double mean = 0.5 * static_cast<double>(begin + end - 1);
+      for (; k < owned && mine[k].first == value; ++k)
+      {
+        sum[mine[k].second] += mean;
+      }
+      begin = end;
+    }
+    column.resize(owned);
   }
   return sum;
 }
 
-std::vector<HeavyVertex> heaviestVertices(
+std::vector<HeavyVertex> wholeMeshHeaviestVertices(
   const DistributedSurface& surface, const std::vector<double>& ownedF, std::size_t count)
 {
   const std::size_t owned = surface.ownedCount();
-  const std::vector<std::int64_t>& ids = surface.globalIds();
-  const auto heavier = [](const HeavyVertex& a, const HeavyVertex& b) {
-    return a.value != b.value ? a.value > b.value : a.id < b.id;
-  };
-  std::vector<HeavyVertex> mine(owned);
+  const std::vector<std::int64_t> ownedIds(surface.globalIds().begin(), surface.globalIds().begin() + owned);
   const Points positions = surface.positions();
-  for (std::size_t v = 0; v < owned; ++v)
-  {
-    mine[v] = { ownedF[v], ids[v], positions.row(static_cast<Eigen::Index>(v)).transpose() };
-  }
-  const std::size_t kept = std::min(count, owned);
-  std::partial_sort(mine.begin(), mine.begin() + static_cast<std::ptrdiff_t>(kept), mine.end(), heavier);
   // Every process sends `count` records (id −1: none), so that one fixed-size gather carries them.
   constexpr std::size_t Fields = 5;
   std::vector<double> packed(Fields * count, -1.0);
-  for (std::size_t i = 0; i < kept; ++i)
+  const std::vector<std::int32_t> mine = heaviestVertices(ownedF, count, ownedIds);
+  for (std::size_t i = 0; i < mine.size(); ++i)
   {
-    const HeavyVertex& h = mine[i];
-    const double record[Fields] = { h.value, static_cast<double>(h.id), h.position[0], h.position[1], h.position[2] };
+    const std::int32_t v = mine[i];
+    const double record[Fields] = { ownedF[v], static_cast<double>(ownedIds[v]), positions(v, 0), positions(v, 1),
+      positions(v, 2) };
     std::copy(record, record + Fields, packed.begin() + static_cast<std::ptrdiff_t>(Fields * i));
   }
   const std::vector<double> gathered = surface.group().allGather(packed);
   std::vector<HeavyVertex> candidates;
+  std::vector<double> values;
+  std::vector<std::int64_t> ids;
   for (std::size_t i = 0; i < gathered.size(); i += Fields)
   {
     if (gathered[i + 1] >= 0.0)
     {
       candidates.push_back({ gathered[i], static_cast<std::int64_t>(gathered[i + 1]),
         Eigen::Vector3d(gathered[i + 2], gathered[i + 3], gathered[i + 4]) });
+      values.push_back(candidates.back().value);
+      ids.push_back(candidates.back().id);
     }
   }
-  const std::size_t chosen = std::min(count, candidates.size());
-  std::partial_sort(
-    candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(chosen), candidates.end(), heavier);
-  candidates.resize(chosen);
-  return candidates;
+  std::vector<HeavyVertex> heaviest;
+  for (const std::int32_t c : heaviestVertices(values, count, ids))
+  {
+    heaviest.push_back(candidates[static_cast<std::size_t>(c)]);
+  }
+  return heaviest;
 }
 
-std::vector<unsigned char> lostPixels(vtkMultiProcessController* controller, const std::vector<float>& depth)
+std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const DistributedSurface& surface,
+  const RayVisibility& localRays, const CameraModel& model, const std::vector<double>& ownedF, std::size_t heavyCount,
+  std::size_t count, const ParallelFor& parallel)
 {
-  std::vector<float> nearest(depth.size());
-  controller->AllReduce(depth.data(), nearest.data(), static_cast<vtkIdType>(depth.size()), vtkCommunicator::MIN_OP);
+  if (count == 0)
+  {
+    return {};
+  }
+  std::unordered_map<std::int64_t, std::int32_t> localOf;
+  for (std::size_t v = 0; v < surface.vertexCount(); ++v)
+  {
+    localOf.emplace(surface.globalIds()[v], static_cast<std::int32_t>(v));
+  }
+  std::vector<SeedTarget> targets;
+  for (const HeavyVertex& heavy : wholeMeshHeaviestVertices(surface, ownedF, heavyCount))
+  {
+    const auto found = localOf.find(heavy.id);
+    const std::int32_t local = found == localOf.end() ? -1 : found->second;
+    // The owner holds all of a vertex's triangles, so it alone knows that there are none.
+    const bool ownedHere = local >= 0 && static_cast<std::size_t>(local) < surface.ownedCount();
+    targets.push_back({ heavy.value, heavy.position, local, ownedHere && !localRays.onSurface(local) });
+  }
+  const std::vector<Eigen::Vector3d> dense = icosahedronDirections(4);
+  std::vector<unsigned char> blocked = blockedSeedRays(localRays, model, dense, targets, parallel);
+  surface.group().maximumInPlace(blocked);
+  return seedsFromBlockedRays(dense, targets, blocked, count);
+}
+
+std::vector<unsigned char> lostPixels(const Communicator& group, const std::vector<float>& depth)
+{
+  std::vector<float> nearest = depth;
+  group.minimumInPlace(nearest);
   std::vector<unsigned char> lost(depth.size());
   for (std::size_t p = 0; p < depth.size(); ++p)
   {
@@ -208,21 +282,13 @@ void CoincidentCopies::build(const DistributedSurface& surface)
   this->Group = &group;
   const int size = group.size();
   const Points positions = surface.positions();
-  // The key of a position: the bits of its coordinates, −0 read as +0 (they compare equal, as in the serial rule).
-  const auto bitsOf = [](double x) {
-    x = x == 0.0 ? 0.0 : x;
-    std::int64_t bits;
-    std::memcpy(&bits, &x, sizeof bits);
-    return bits;
-  };
   std::vector<std::vector<std::int64_t>> keys(size);
   std::vector<std::vector<std::int32_t>> sent(size);
   for (std::size_t v = 0; v < surface.ownedCount(); ++v)
   {
     const Eigen::Index row = static_cast<Eigen::Index>(v);
-    const std::array<std::int64_t, 3> key = { bitsOf(positions(row, 0)), bitsOf(positions(row, 1)),
-      bitsOf(positions(row, 2)) };
-    const int directory = static_cast<int>(IdTripleHash()(key) % static_cast<std::uint64_t>(size));
+    const std::array<std::int64_t, 3> key = positionKey(positions.row(row));
+    const int directory = directoryOf(key, size);
     keys[directory].insert(keys[directory].end(), key.begin(), key.end());
     sent[directory].push_back(static_cast<std::int32_t>(v));
   }
@@ -326,17 +392,9 @@ void CoincidentCopies::combine(std::vector<unsigned char>& visible) const
   }
 }
 
-void orOverProcesses(vtkMultiProcessController* controller, std::vector<unsigned char>& mask)
-{
-  std::vector<unsigned char> any(mask.size());
-  controller->AllReduce(mask.data(), any.data(), static_cast<vtkIdType>(mask.size()), vtkCommunicator::MAX_OP);
-  mask.swap(any);
-}
-
-DistributedRayCast::DistributedRayCast(
-  const DistributedSurface& surface, const RayVisibility& localRays, vtkMultiProcessController* controller)
+DistributedRayCast::DistributedRayCast(const DistributedSurface& surface, const RayVisibility& localRays)
   : Rays(localRays)
-  , Controller(controller)
+  , Group(surface.group())
   , Owned(surface.ownedCount())
 {
   const Communicator& group = surface.group();
@@ -380,7 +438,7 @@ void DistributedRayCast::visibleFrom(
       blocked[i] = this->Rays.occluded(eye, this->Targets[i], this->SkippedCorner[i]) ? 1 : 0;
     }
   });
-  orOverProcesses(this->Controller, blocked);
+  this->Group.maximumInPlace(blocked);
   visible.assign(this->Owned, 0);
   for (std::size_t v = 0; v < this->Owned; ++v)
   {
@@ -389,5 +447,4 @@ void DistributedRayCast::visibleFrom(
   }
 }
 
-} // namespace adapters
 } // namespace lps

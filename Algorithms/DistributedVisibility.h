@@ -1,4 +1,4 @@
-// Best-view selection on a mesh spread over processes (over lpsDistributedSurface.h): the global reductions that
+// Best-view selection on a mesh spread over processes (over DistributedSurface.h): the global reductions that
 // make every process see the numbers the serial run computes on the whole mesh, so that all of them run the view
 // search in lock step. Everything here is collective: every process calls the same functions in the same order.
 //
@@ -33,9 +33,10 @@
 // visible vertices are the serial run's (with GlobalIds) and only the summation order of U differs.
 #pragma once
 
+#include "DistributedSurface.h"
 #include "RayVisibility.h"
+#include "SeedViews.h"
 #include "ViewSphere.h"
-#include "lpsDistributedSurface.h"
 
 #include <Eigen/Core>
 
@@ -43,11 +44,7 @@
 #include <cstdint>
 #include <vector>
 
-class vtkMultiProcessController;
-
 namespace lps
-{
-namespace adapters
 {
 
 /// The box of the whole mesh's vertices (lo x, y, z, hi x, y, z), from the owned vertices of every process.
@@ -60,11 +57,17 @@ std::array<double, 6> wholeMeshBox(const DistributedSurface& surface);
 CameraModel distributedCameraModel(
   const DistributedSurface& surface, double viewAngleDegrees, const Eigen::Vector3d& referenceUp);
 
+/// automaticUp of the whole mesh: every process's bottom support against the whole mesh's box, combined.
+Eigen::Vector3d distributedAutomaticUp(const DistributedSurface& surface);
+
+/// U summed over the processes in rank order (the same total on every process), and whether any process asked to
+/// stop, in one gather per view, so that all stop at the same view. Throws Cancelled on every process then.
+double sumViewScore(const Communicator& group, double ownedScore, bool stopAsked);
+
 /// rankSum (Eq. 9) over the vertices of all processes, for the owned ones: ownedValues is owned × m row-major.
 /// Gathers one column (one double per vertex of the mesh) at a time, so that ranks and ties are those of the
 /// serial sort; the sums come out bit for bit as the serial ones.
-std::vector<double> distributedRankSum(
-  vtkMultiProcessController* controller, const double* ownedValues, std::size_t owned, int m);
+std::vector<double> distributedRankSum(const Communicator& group, const double* ownedValues, std::size_t owned, int m);
 
 struct HeavyVertex
 {
@@ -73,15 +76,23 @@ struct HeavyVertex
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
 };
 
-/// The `count` largest f of the whole mesh (ties: the smaller global id first, as the serial run prefers the smaller
-/// vertex index), in that order, on every process. ownedF: f of the owned vertices (local rows [0, owned)).
-std::vector<HeavyVertex> heaviestVertices(
+/// heaviestVertices of the whole mesh: the `count` largest f (ties: the smaller global id first, as the serial run
+/// prefers the smaller vertex index), in that order, on every process. ownedF: f of the owned vertices (local rows
+/// [0, owned)).
+std::vector<HeavyVertex> wholeMeshHeaviestVertices(
   const DistributedSurface& surface, const std::vector<double>& ownedF, std::size_t count);
+
+/// heavyVertexSeeds on the whole mesh: the heavy vertices are the whole mesh's; each process casts every ray against
+/// its own triangles (localRays holds those at its owned vertices, so every triangle is on some process) and a ray
+/// is blocked when it is blocked on any process, which is the serial test on the union. Collective.
+std::vector<Eigen::Vector3d> distributedHeavyVertexSeeds(const DistributedSurface& surface,
+  const RayVisibility& localRays, const CameraModel& model, const std::vector<double>& ownedF, std::size_t heavyCount,
+  std::size_t count, const ParallelFor& parallel = serialFor);
 
 /// Sort-last compositing (an all-reduce MIN of the depth buffers): returns, per pixel, whether this process lost it
 /// (its depth there is not the smallest of the processes' depths). A pixel whose smallest depth two processes share
 /// (the same triangle held by both, or two triangles at one depth: see above) is kept by both.
-std::vector<unsigned char> lostPixels(vtkMultiProcessController* controller, const std::vector<float>& depth);
+std::vector<unsigned char> lostPixels(const Communicator& group, const std::vector<float>& depth);
 
 /// The owned vertices at exactly the position of a vertex owned by another process (patch seams: the bundled
 /// teapot's poles, with GlobalIds that keep the copies apart), and the exchange that lets them count as one, as
@@ -105,9 +116,6 @@ private:
   std::size_t Positions = 0;                         ///< as directory: the shared positions it holds
 };
 
-/// Element-wise OR of a byte mask over the processes.
-void orOverProcesses(vtkMultiProcessController* controller, std::vector<unsigned char>& mask);
-
 /// RayVisibility's rule on the whole mesh, for the owned vertices: the position of every vertex of the mesh is
 /// gathered on every process once (not the triangles); per view, each process casts all their rays against its own
 /// triangles (those at its owned vertices, so each triangle of the mesh is on some process), skipping the
@@ -116,20 +124,18 @@ class DistributedRayCast
 {
 public:
   /// localRays: the hierarchy over surface's triangles (positions() and triangles()); kept by reference. Collective.
-  DistributedRayCast(
-    const DistributedSurface& surface, const RayVisibility& localRays, vtkMultiProcessController* controller);
+  DistributedRayCast(const DistributedSurface& surface, const RayVisibility& localRays);
 
   /// visible[v] for the owned vertices v (local rows [0, owned)) seen from eye, by the serial rule. Collective.
   void visibleFrom(const Eigen::Vector3d& eye, std::vector<unsigned char>& visible, const ParallelFor& parallel) const;
 
 private:
   const RayVisibility& Rays;
-  vtkMultiProcessController* Controller;
+  const Communicator& Group;
   std::size_t Owned = 0;
   std::size_t FirstOwned = 0;              ///< this process's owned vertices among Targets
   std::vector<Eigen::Vector3d> Targets;    ///< every vertex of the mesh, process by process, in owned order
   std::vector<std::int32_t> SkippedCorner; ///< per target: its local vertex here (−1: not here)
 };
 
-} // namespace adapters
 } // namespace lps
