@@ -16,6 +16,7 @@ add_library(LaplacianPyramidCore STATIC
   DistributedVisibility.cxx
   FaultAhead.cxx
   GaussianOperator.cxx
+  GatheredSurface.cxx
   GeodesicBall.cxx
   HoleCaps.cxx
   Handedness.cxx

@@ -15,14 +15,12 @@ vtk_module_add_module(LaplacianPyramid::Filters
     vtkWaveKernelSignature
   SOURCES
     lpsDistributedSurface.cxx
-    lpsGatheredSurface.cxx
     lpsIdBufferRenderer.cxx
     lpsSharedOperators.cxx
     lpsVTKMeshConversion.cxx
     lpsVTKSelection.cxx
   PRIVATE_HEADERS
     lpsDistributedSurface.h
-    lpsGatheredSurface.h
     lpsIdBufferRenderer.h
     lpsSharedOperators.h
     lpsVTKMeshConversion.h

@@ -314,5 +314,17 @@ bool readDistributedSurface(
   return true;
 }
 
+bool readGatheredSurface(
+  vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiProcessController* controller, GatheredSurface& whole)
+{
+  DistributedSurface surface;
+  if (!readDistributedSurface(filter, piece, controller, surface))
+  {
+    return false;
+  }
+  whole.gather(std::move(surface));
+  return true;
+}
+
 } // namespace adapters
 } // namespace lps

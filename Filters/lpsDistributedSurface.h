@@ -7,6 +7,7 @@
 
 #include "Communicator.h"
 #include "DistributedSurface.h"
+#include "GatheredSurface.h"
 #include "lpsVTKMeshConversion.h"
 
 #include <vector>
@@ -96,6 +97,10 @@ SerialOnly serialOnly(vtkAlgorithm* filter, vtkPolyData* input, const char* what
 /// the process at fault reports why through filter's error event, the others that another process failed.
 bool readDistributedSurface(
   vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiProcessController* controller, DistributedSurface& surface);
+
+/// readDistributedSurface, then the piece gathered whole onto process 0 (GatheredSurface.h). Collective.
+bool readGatheredSurface(
+  vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiProcessController* controller, GatheredSurface& whole);
 
 } // namespace adapters
 } // namespace lps

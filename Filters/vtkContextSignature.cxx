@@ -2,9 +2,9 @@
 
 #include "ContextSignature.h"
 #include "FaultAhead.h"
+#include "GatheredSurface.h"
 #include "RobustSignature.h"
 #include "lpsDistributedSurface.h"
-#include "lpsGatheredSurface.h"
 #include "lpsSharedOperators.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -85,14 +85,14 @@ bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* control
   return true;
 }
 /// The robust context of a mesh spread over controller's processes (collective): the mesh and the signature
-/// gathered whole onto process 0 (lpsGatheredSurface.h), computed there as in a serial run, each process's rows
+/// gathered whole onto process 0 (GatheredSurface.h), computed there as in a serial run, each process's rows
 /// sent back into context (the piece's n × width values).
 bool distributedRobustContext(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
   const double* values, int m, const lps::RobustContextOptions& options, double capPerimeter, float* context,
   vtkIdType& ownedCount, vtkIdType& haloCount)
 {
-  lps::adapters::GatheredSurface whole;
-  if (!whole.gather(filter, input, controller))
+  lps::GatheredSurface whole;
+  if (!lps::adapters::readGatheredSurface(filter, input, controller, whole))
   {
     return false;
   }

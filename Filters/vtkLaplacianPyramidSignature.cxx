@@ -1,10 +1,10 @@
 #include "vtkLaplacianPyramidSignature.h"
 
 #include "DistributedLaplacianPyramid.h"
+#include "GatheredSurface.h"
 #include "LaplacianPyramidSignature.h"
 #include "RobustSignature.h"
 #include "lpsDistributedSurface.h"
-#include "lpsGatheredSurface.h"
 #include "lpsSharedOperators.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -119,13 +119,13 @@ struct DistributedRun
 };
 
 /// The robust signature of a mesh spread over controller's processes (collective): gathered whole onto process 0
-/// (lpsGatheredSurface.h), computed there as in a serial run, each process's rows sent back.
+/// (GatheredSurface.h), computed there as in a serial run, each process's rows sent back.
 bool distributedRobustSignature(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
   vtkPolyData* output, const lps::RobustSignatureOptions& options, double capPerimeter, DistributedRun& run)
 {
   filter->UpdateProgress(0.0);
-  lps::adapters::GatheredSurface whole;
-  if (!whole.gather(filter, input, controller))
+  lps::GatheredSurface whole;
+  if (!lps::adapters::readGatheredSurface(filter, input, controller, whole))
   {
     return false;
   }

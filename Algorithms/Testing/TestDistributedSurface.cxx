@@ -3,6 +3,7 @@
 // several pieces), against the whole mesh.
 #include "DistributedSegmentation.h"
 #include "DistributedSurface.h"
+#include "GatheredSurface.h"
 #include "LabelSwopSegmentation.h"
 #include "SegmentFinishing.h"
 
@@ -220,6 +221,95 @@ TEST(DistributedSurface, TheHaloHoldsTheBallAndTheRingsAndTheExchangeFillsItFrom
       {
         report("completed row of point " + std::to_string(piece.ids[k]) + " wrong");
       }
+    }
+  });
+  EXPECT_TRUE(problems.empty()) << problems.size() << " problems, the first: " << problems.front();
+}
+
+TEST(GatheredSurface, ProcessZeroHoldsTheWholeMeshAndTheRowsGoThereAndBack)
+{
+  const test::Mesh mesh = test::icosphere(2);
+  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
+  const std::vector<test::TrianglePiece> pieces = test::cutByTriangles(mesh, 3, 17);
+  std::set<std::array<std::int64_t, 3>> wholeTriangles;
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+  {
+    wholeTriangles.insert(test::sortedCorners({ mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2) }));
+  }
+  std::mutex failures;
+  std::vector<std::string> problems;
+  test::ThreadProcesses processes(3);
+  processes.run([&](const std::shared_ptr<const Communicator>& group) {
+    const test::TrianglePiece& piece = pieces[group->rank()];
+    const auto report = [&](const std::string& problem) {
+      std::lock_guard<std::mutex> lock(failures);
+      problems.push_back("process " + std::to_string(group->rank()) + ": " + problem);
+    };
+    DistributedSurface surface;
+    surface.build(group, piece.positions, piece.triangles, &piece.ids);
+    GatheredSurface whole;
+    whole.gather(std::move(surface));
+    // With ids 0..n−1, vertex i of the gathered mesh is mesh vertex i.
+    if (group->rank() == 0)
+    {
+      if (whole.positions() != mesh.positions)
+      {
+        report("gathered positions");
+      }
+      std::set<std::array<std::int64_t, 3>> gathered;
+      for (Eigen::Index t = 0; t < whole.triangles().rows(); ++t)
+      {
+        gathered.insert(
+          test::sortedCorners({ whole.triangles()(t, 0), whole.triangles()(t, 1), whole.triangles()(t, 2) }));
+      }
+      if (gathered != wholeTriangles || whole.triangles().rows() != mesh.triangles.rows())
+      {
+        report("gathered triangles");
+      }
+    }
+    else if (whole.positions().rows() != 0)
+    {
+      report("a mesh away from process 0");
+    }
+    // A piece array with this process's owned rows filled goes to process 0 in whole-mesh order.
+    std::vector<double> pieceRows(piece.ids.size() * 2, -1.0);
+    const std::vector<std::int64_t>& rowOf = whole.surface().ownedPieceRows();
+    for (std::size_t v = 0; v < rowOf.size(); ++v)
+    {
+      const std::int64_t id = whole.surface().globalIds()[v];
+      pieceRows[2 * rowOf[v]] = static_cast<double>(id);
+      pieceRows[2 * rowOf[v] + 1] = -static_cast<double>(id);
+    }
+    const std::vector<double> rows = whole.gatherPiece(pieceRows.data(), 2);
+    if (group->rank() == 0)
+    {
+      for (std::size_t v = 0; v < n; ++v)
+      {
+        if (rows[2 * v] != static_cast<double>(v) || rows[2 * v + 1] != -static_cast<double>(v))
+        {
+          report("gathered row " + std::to_string(v));
+        }
+      }
+    }
+    // And back: every point of every piece gets its row, a second copy included.
+    std::vector<double> wholeRows(group->rank() == 0 ? n : 0);
+    for (std::size_t v = 0; v < wholeRows.size(); ++v)
+    {
+      wholeRows[v] = 0.5 * static_cast<double>(v);
+    }
+    std::vector<double> back(piece.ids.size(), -1.0);
+    whole.scatterToPiece(wholeRows, 1, back.data());
+    for (std::size_t k = 0; k < back.size(); ++k)
+    {
+      if (back[k] != 0.5 * static_cast<double>(piece.ids[k]))
+      {
+        report("scattered row of point " + std::to_string(piece.ids[k]));
+      }
+    }
+    if (whole.fromRoot(group->rank() == 0 ? std::vector<double>{ 4.0, 2.0 } : std::vector<double>{}) !=
+      std::vector<double>({ 4.0, 2.0 }))
+    {
+      report("fromRoot");
     }
   });
   EXPECT_TRUE(problems.empty()) << problems.size() << " problems, the first: " << problems.front();

@@ -1,4 +1,4 @@
-#include "lpsGatheredSurface.h"
+#include "GatheredSurface.h"
 
 #include <algorithm>
 #include <numeric>
@@ -6,15 +6,10 @@
 
 namespace lps
 {
-namespace adapters
-{
 
-bool GatheredSurface::gather(vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiProcessController* controller)
+void GatheredSurface::gather(DistributedSurface built)
 {
-  if (!readDistributedSurface(filter, piece, controller, this->Surface))
-  {
-    return false;
-  }
+  this->Surface = std::move(built);
   this->Surface.finishHalo(); // the piece's points owned elsewhere get their rows through the halo exchange
   const DistributedSurface& surface = this->Surface;
   const Communicator& group = surface.group();
@@ -52,7 +47,7 @@ bool GatheredSurface::gather(vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiP
   const auto xyzIn = group.allToAll(xyzOut);
   if (group.rank() != 0)
   {
-    return true;
+    return;
   }
   std::vector<std::int64_t> all;
   for (const auto& from : idsIn)
@@ -90,7 +85,6 @@ bool GatheredSurface::gather(vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiP
     }
   }
   this->Corners = Eigen::Map<const Triangles>(corners.data(), static_cast<Eigen::Index>(corners.size() / 3), 3);
-  return true;
 }
 
 std::vector<double> GatheredSurface::gatherPiece(const double* pieceRows, int components) const
@@ -162,5 +156,4 @@ std::vector<double> GatheredSurface::fromRoot(const std::vector<double>& values)
   return group.allToAll(out)[0];
 }
 
-} // namespace adapters
 } // namespace lps

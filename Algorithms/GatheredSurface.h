@@ -6,22 +6,19 @@
 // running it on one process.
 #pragma once
 
-#include "lpsDistributedSurface.h"
+#include "DistributedSurface.h"
 
 #include <vector>
 
 namespace lps
 {
-namespace adapters
-{
 
 class GatheredSurface
 {
 public:
-  /// Collective: reads this process's piece (DistributedSurface::build) and gathers the owned vertices (positions,
-  /// ids) and the triangles, each once (from the owner of its lowest-id corner), onto process 0. Returns false on
-  /// every process when a piece cannot be used (the process at fault has reported why through filter).
-  bool gather(vtkAlgorithm* filter, vtkPolyData* piece, vtkMultiProcessController* controller);
+  /// Collective: takes a built surface (DistributedSurface::build, no halo added) and gathers the owned vertices
+  /// (positions, ids) and the triangles, each once (from the owner of its lowest-id corner), onto process 0.
+  void gather(DistributedSurface surface);
 
   bool isRoot() const { return this->Surface.group().rank() == 0; }
   const Communicator& group() const { return this->Surface.group(); }
@@ -48,5 +45,4 @@ private:
   std::vector<std::vector<std::int64_t>> RowsOf; // on process 0: process r's owned vertices' rows, in its order
 };
 
-} // namespace adapters
 } // namespace lps
