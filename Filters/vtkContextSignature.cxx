@@ -25,6 +25,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkContextSignature);
@@ -132,6 +134,260 @@ bool distributedRobustContext(vtkAlgorithm* filter, vtkMultiProcessController* c
   std::copy(piece.begin(), piece.end(), context);
   return true;
 }
+
+/// Every property, checked in either mode, so that a bad value never waits for the mode to change.
+bool parametersAreValid(vtkContextSignature* filter)
+{
+  const auto refuse = [filter](const std::string& message) {
+    vtkErrorWithObjectMacro(filter, << message);
+    return false;
+  };
+  const auto finite = [](double x) { return std::isfinite(x); };
+  if (filter->GetNumberOfRings() < 0)
+  {
+    return refuse(
+      "NumberOfRings is " + std::to_string(filter->GetNumberOfRings()) + "; set it to 0 or more (default 10).");
+  }
+  if (filter->GetRobustNumberOfScales() < 0)
+  {
+    return refuse("RobustNumberOfScales is " + std::to_string(filter->GetRobustNumberOfScales()) +
+      "; set it to 0 or more (default 10).");
+  }
+  std::ostringstream message;
+  const double diffusion = filter->GetRobustDiffusionFactor(), spacing = filter->GetRobustCoarseSpacing();
+  const double caps = filter->GetRobustHoleCapPerimeter(), handedness = filter->GetRobustHandednessWeight();
+  if (!(diffusion > 0.0) || !finite(diffusion))
+  {
+    message << "RobustDiffusionFactor is " << diffusion << "; set a finite fraction of the area > 0 (default 4e-3).";
+  }
+  else if (!(spacing >= 0.0) || !finite(spacing))
+  {
+    message << "RobustCoarseSpacing is " << spacing << "; set a fraction of √area >= 0 (default 0.015; 0 = exact).";
+  }
+  else if (!(caps >= 0.0) || !finite(caps))
+  {
+    message << "RobustHoleCapPerimeter is " << caps << "; set a finite fraction of √area >= 0 (default "
+            << lps::DefaultHoleCapPerimeter << "; 0 = no caps).";
+  }
+  else if (!(handedness >= 0.0) || !finite(handedness))
+  {
+    message << "RobustHandednessWeight is " << handedness << "; set a finite multiple >= 0 (default 1).";
+  }
+  return message.str().empty() || refuse(message.str());
+}
+
+/// The signature to average, as the filter reads it.
+struct SignatureInput
+{
+  const double* values = nullptr; ///< n × m; nullptr: unusable (reported)
+  int m = 0;
+  std::string name = "Signature";
+  bool usable() const { return this->values != nullptr; }
+};
+
+/// The selected point array (selected, or LPS when none is), checked before any output is allocated: present, finite,
+/// made in this filter's mode, and non-negative for the robust context. copy holds the values when the array is not
+/// contiguous doubles.
+SignatureInput readSignature(
+  vtkContextSignature* filter, vtkPolyData* input, vtkDataArray* selected, std::vector<double>& copy)
+{
+  SignatureInput in;
+  vtkDataArray* signature = selected;
+  if (!signature)
+  {
+    signature = input->GetPointData()->GetArray("LPS"); // no (or an empty) selection: the default
+  }
+  if (!signature)
+  {
+    vtkErrorWithObjectMacro(filter,
+      "The input has no point signature array to average (default LPS): apply Laplacian Pyramid "
+      "Signature (or HKS/WKS) first, or choose the array with SetInputArrayToProcess.");
+    return in;
+  }
+  if (!lps::adapters::isPointArrayOf(filter, signature, input))
+  {
+    return in;
+  }
+  const double* values = lps::adapters::contiguousDoubles(signature, copy);
+  const std::size_t count =
+    static_cast<std::size_t>(input->GetNumberOfPoints()) * static_cast<std::size_t>(signature->GetNumberOfComponents());
+  const std::string arrayName = signature->GetName() ? signature->GetName() : "";
+  // A NaN would spread to every vertex whose rings reach it.
+  if (!std::all_of(values, values + count, [](double v) { return std::isfinite(v); }))
+  {
+    vtkErrorWithObjectMacro(filter,
+      "The array '" << arrayName
+                    << "' has NaN or infinite values: recompute it on a mesh without "
+                       "NaN or Inf coordinates.");
+    return in;
+  }
+  // Which mode made the LPS is in the field data: a paper-mode context of the robust LPS (or the reverse) would
+  // average another descriptor than the one asked for.
+  const bool robust = filter->GetRobust();
+  const std::optional<double> robustRecord = lps::adapters::fieldRecord(input->GetFieldData(), "LPSRobust");
+  if (arrayName == "LPS" && robustRecord && (*robustRecord != 0.0) != robust)
+  {
+    vtkErrorWithObjectMacro(filter,
+      "The LPS array is the " << (robust ? "paper's" : "robust") << " signature (field data LPSRobust), but Robust is "
+                              << (robust ? "on" : "off")
+                              << ": set Robust to match it, or compute the signature again in the mode wanted.");
+    return in;
+  }
+  if (robust && std::any_of(values, values + count, [](double v) { return v < 0.0; }))
+  {
+    vtkErrorWithObjectMacro(filter,
+      "The array '" << arrayName
+                    << "' has negative values: the robust context averages "
+                       "non-negative signatures (robust LPS, HKS, WKS), as the χ² "
+                       "matcher needs.");
+    return in;
+  }
+  in.values = values;
+  in.m = signature->GetNumberOfComponents();
+  if (!arrayName.empty())
+  {
+    in.name = arrayName;
+  }
+  return in;
+}
+
+/// How a context run ended: Aborted on request (the filter succeeds with an empty output), Failed after reporting.
+enum class RunEnd
+{
+  Done,
+  Aborted,
+  Failed
+};
+
+struct ContextRun
+{
+  RunEnd end = RunEnd::Done;
+  vtkSmartPointer<vtkDataArray> context;
+  vtkIdType ownedVertices = 0, haloVertices = 0; ///< of a distributed run
+  bool reusedOperators = false;
+};
+
+lps::RobustContextOptions robustOptionsOf(vtkContextSignature* filter)
+{
+  lps::RobustContextOptions options;
+  options.numberOfScales = filter->GetRobustNumberOfScales();
+  options.diffusionFactor = filter->GetRobustDiffusionFactor();
+  options.bands = filter->GetRobustBands();
+  options.coarseSpacing = filter->GetRobustCoarseSpacing();
+  options.handedness = filter->GetRobustHandedness();
+  options.handednessWeight = filter->GetRobustHandednessWeight();
+  return options;
+}
+
+/// The robust context, single precision: its averages are accurate to about 1e-3 (the coarse space), far from a
+/// float's 6e-8, and the array is the run's largest (374 values per vertex): half the memory, file and time.
+ContextRun robustContext(vtkContextSignature* filter, vtkPolyData* input, const lps::adapters::TriangleMeshView& mesh,
+  bool distributed, const SignatureInput& signature, const std::string& name)
+{
+  ContextRun run;
+  const lps::RobustContextOptions options = robustOptionsOf(filter);
+  const vtkIdType n = input->GetNumberOfPoints();
+  vtkSmartPointer<vtkFloatArray> floats = lps::adapters::newLargeFloatArray(
+    name.c_str(), lps::robustContextValuesPerScale(signature.m, options) * (options.numberOfScales + 1), n);
+  run.context = floats;
+  const lps::FaultAhead ahead(floats->GetPointer(0),
+    static_cast<std::size_t>(floats->GetNumberOfValues()) * sizeof(float), vtkSMPTools::GetEstimatedNumberOfThreads());
+  if (distributed)
+  {
+    if (!distributedRobustContext(filter, filter->GetController(), input, signature.values, signature.m, options,
+          filter->GetRobustHoleCapPerimeter(), floats->GetPointer(0), run.ownedVertices, run.haloVertices))
+    {
+      run.end = RunEnd::Failed;
+    }
+    return run;
+  }
+  try
+  {
+    std::shared_ptr<const lps::RobustOperators> operators = lps::adapters::attachedRobustOperators(input);
+    if (operators && operators->holeCapPerimeter != filter->GetRobustHoleCapPerimeter())
+    {
+      operators.reset(); // the signature's capped other holes than this context would
+    }
+    run.reusedOperators = operators != nullptr;
+    if (!operators)
+    {
+      operators = std::make_shared<const lps::RobustOperators>(lps::buildRobustOperators(
+        mesh.positions, mesh.triangles, lps::adapters::smpParallelFor(), filter->GetRobustHoleCapPerimeter()));
+    }
+    filter->UpdateProgress(0.1);
+    lps::robustContextSignature(mesh.positions, mesh.triangles, *operators, signature.values, signature.m, options,
+      floats->GetPointer(0), lps::adapters::smpParallelFor(), lps::adapters::progressReporter(filter, 0.1));
+  }
+  catch (const lps::Cancelled&)
+  {
+    run.end = RunEnd::Aborted;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(filter, "Robust context signature failed: " << e.what());
+    run.end = RunEnd::Failed;
+  }
+  return run;
+}
+
+/// The paper's context: the signature averaged over each ring 0..nr.
+ContextRun ringContext(vtkContextSignature* filter, vtkPolyData* input, const lps::adapters::TriangleMeshView& mesh,
+  bool distributed, const SignatureInput& signature, const std::string& name)
+{
+  ContextRun run;
+  const int nr = filter->GetNumberOfRings(), m = signature.m;
+  const vtkIdType n = input->GetNumberOfPoints();
+  vtkSmartPointer<vtkDoubleArray> doubles = lps::adapters::newLargeDoubleArray(name.c_str(), m * (nr + 1), n);
+  run.context = doubles;
+  if (distributed)
+  {
+    if (!distributedContext(filter, filter->GetController(), input, signature.values, m, nr, doubles->GetPointer(0),
+          run.ownedVertices, run.haloVertices))
+    {
+      run.end = RunEnd::Failed;
+    }
+    return run;
+  }
+  try
+  {
+    const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
+    const lps::SparseRows rings = lps::buildOneRings(
+      mesh.triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles, parallel), parallel);
+    filter->UpdateProgress(0.1);
+    if (filter->GetAbortExecute())
+    {
+      run.end = RunEnd::Aborted;
+      return run;
+    }
+    lps::contextSignature(rings, &mesh.positions, signature.values, m, nr, doubles->GetPointer(0), parallel,
+      lps::adapters::progressReporter(filter, 0.1));
+  }
+  catch (const lps::Cancelled&)
+  {
+    run.end = RunEnd::Aborted;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(filter, "Context signature failed: " << e.what());
+    run.end = RunEnd::Failed;
+  }
+  return run;
+}
+
+/// The robust context's settings in the output's field data.
+void addRobustRecords(vtkContextSignature* filter, vtkFieldData* fieldData)
+{
+  const auto record = [fieldData](const char* name, double value) {
+    fieldData->AddArray(lps::adapters::newDoubleArray(name, &value, 1));
+  };
+  record("ContextRobust", 1.0);
+  record("ContextDiffusionTime", filter->GetRobustDiffusionFactor());
+  record("ContextBands", filter->GetRobustBands() ? 1.0 : 0.0);
+  record("ContextCoarseSpacing", filter->GetRobustCoarseSpacing());
+  record("ContextHandedness", filter->GetRobustHandedness() ? filter->GetRobustHandednessWeight() : 0.0);
+  // The number of scales, so that a consumer finds each scale's χ⁺ and χ⁻ (the matcher mirrors them).
+  record("ContextScales", filter->GetRobustNumberOfScales() + 1.0);
+}
 } // namespace
 
 vtkContextSignature::vtkContextSignature()
@@ -156,40 +412,8 @@ int vtkContextSignature::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
-  // Every property is checked in either mode, so that a bad value never waits for the mode to change.
-  if (this->NumberOfRings < 0)
+  if (!parametersAreValid(this))
   {
-    vtkErrorMacro("NumberOfRings is " << this->NumberOfRings << "; set it to 0 or more (default 10).");
-    return 0;
-  }
-  if (this->RobustNumberOfScales < 0)
-  {
-    vtkErrorMacro("RobustNumberOfScales is " << this->RobustNumberOfScales << "; set it to 0 or more (default 10).");
-    return 0;
-  }
-  if (!(this->RobustDiffusionFactor > 0.0) || !std::isfinite(this->RobustDiffusionFactor))
-  {
-    vtkErrorMacro("RobustDiffusionFactor is " << this->RobustDiffusionFactor
-                                              << "; set a finite fraction of the area > 0 (default 4e-3).");
-    return 0;
-  }
-  if (!(this->RobustCoarseSpacing >= 0.0) || !std::isfinite(this->RobustCoarseSpacing))
-  {
-    vtkErrorMacro("RobustCoarseSpacing is " << this->RobustCoarseSpacing
-                                            << "; set a fraction of √area >= 0 (default 0.015; 0 = exact).");
-    return 0;
-  }
-  if (!(this->RobustHoleCapPerimeter >= 0.0) || !std::isfinite(this->RobustHoleCapPerimeter))
-  {
-    vtkErrorMacro("RobustHoleCapPerimeter is " << this->RobustHoleCapPerimeter
-                                               << "; set a finite fraction of √area >= 0 (default "
-                                               << lps::DefaultHoleCapPerimeter << "; 0 = no caps).");
-    return 0;
-  }
-  if (!(this->RobustHandednessWeight >= 0.0) || !std::isfinite(this->RobustHandednessWeight))
-  {
-    vtkErrorMacro(
-      "RobustHandednessWeight is " << this->RobustHandednessWeight << "; set a finite multiple >= 0 (default 1).");
     return 0;
   }
   if (this->Robust && this->NumberOfRings != vtkNew<vtkContextSignature>()->NumberOfRings)
@@ -207,183 +431,36 @@ int vtkContextSignature::RequestData(
     return finishedWith;
   }
   const bool distributed = start == lps::adapters::SurfaceStart::Distributed;
-  vtkDataArray* signature = this->GetInputArrayToProcess(0, inputVector);
-  if (!signature)
-  {
-    signature = input->GetPointData()->GetArray("LPS"); // no (or an empty) selection: the default
-  }
   std::vector<double> copy;
-  const double* values = signature && lps::adapters::isPointArrayOf(this, signature, input)
-    ? lps::adapters::contiguousDoubles(signature, copy)
-    : nullptr;
-  const vtkIdType n = input->GetNumberOfPoints();
-  const int m = signature ? signature->GetNumberOfComponents() : 0;
-  bool usable = values != nullptr;
-  if (!signature)
-  {
-    vtkErrorMacro("The input has no point signature array to average (default LPS): apply Laplacian Pyramid "
-                  "Signature (or HKS/WKS) first, or choose the array with SetInputArrayToProcess.");
-  }
-  // A NaN would spread to every vertex whose rings reach it.
-  else if (values && !std::all_of(values, values + n * m, [](double v) { return std::isfinite(v); }))
-  {
-    vtkErrorMacro("The array '" << (signature->GetName() ? signature->GetName() : "")
-                                << "' has NaN or infinite values: recompute it on a mesh without NaN or Inf "
-                                   "coordinates.");
-    usable = false;
-  }
-  // Which mode made the LPS is in the field data: a paper-mode context of the robust LPS (or the reverse) would
-  // average another descriptor than the one asked for.
-  const std::optional<double> robustRecord = lps::adapters::fieldRecord(input->GetFieldData(), "LPSRobust");
-  if (usable && signature && signature->GetName() && std::string(signature->GetName()) == "LPS" && robustRecord &&
-    (*robustRecord != 0.0) != this->Robust)
-  {
-    vtkErrorMacro("The LPS array is the "
-      << (this->Robust ? "paper's" : "robust") << " signature (field data "
-      << "LPSRobust), but Robust is " << (this->Robust ? "on" : "off")
-      << ": set Robust to match it, or compute the signature again in the mode wanted.");
-    usable = false;
-  }
+  const SignatureInput signature = readSignature(this, input, this->GetInputArrayToProcess(0, inputVector), copy);
   if (distributed &&
     !lps::adapters::allOrReport(
-      this, lps::adapters::ProcessGroup(this->Controller), usable, "has no usable signature array"))
+      this, lps::adapters::ProcessGroup(this->Controller), signature.usable(), "has no usable signature array"))
   {
     return 0;
   }
-  if (!usable)
+  if (!signature.usable())
   {
     return 0;
   }
-
-  const std::string name = std::string("Context") + (signature->GetName() ? signature->GetName() : "Signature");
-  const int scales = this->Robust ? this->RobustNumberOfScales : this->NumberOfRings;
-  lps::RobustContextOptions robustOptions;
-  robustOptions.numberOfScales = this->RobustNumberOfScales;
-  robustOptions.diffusionFactor = this->RobustDiffusionFactor;
-  robustOptions.bands = this->RobustBands;
-  robustOptions.coarseSpacing = this->RobustCoarseSpacing;
-  robustOptions.handedness = this->RobustHandedness;
-  robustOptions.handednessWeight = this->RobustHandednessWeight;
-  // The robust context is single precision: its averages are accurate to about 1e-3 (the coarse space), far from
-  // a float's 6e-8, and the array is the run's largest (374 values per vertex): half the memory, file and time.
-  vtkSmartPointer<vtkDataArray> context;
-  if (this->Robust)
+  const std::string name = std::string("Context") + signature.name;
+  const ContextRun run = this->Robust ? robustContext(this, input, mesh, distributed, signature, name)
+                                      : ringContext(this, input, mesh, distributed, signature, name);
+  this->OwnedVertices = run.ownedVertices;
+  this->HaloVertices = run.haloVertices;
+  this->ReusedRobustOperators = run.reusedOperators;
+  if (run.end != RunEnd::Done)
   {
-    vtkSmartPointer<vtkFloatArray> floats = lps::adapters::newLargeFloatArray(
-      name.c_str(), lps::robustContextValuesPerScale(m, robustOptions) * (scales + 1), n);
-    context = floats;
-    const lps::FaultAhead ahead(floats->GetPointer(0),
-      static_cast<std::size_t>(floats->GetNumberOfValues()) * sizeof(float),
-      vtkSMPTools::GetEstimatedNumberOfThreads());
-    const bool negative = std::any_of(values, values + n * m, [](double v) { return v < 0.0; });
-    if (negative)
-    {
-      vtkErrorMacro("The array '" << signature->GetName()
-                                  << "' has negative values: the robust context averages "
-                                     "non-negative signatures (robust LPS, HKS, WKS), as the χ² matcher needs.");
-    }
-    if (distributed)
-    {
-      // Collective: every process stops when one has negative values.
-      if (!lps::adapters::allOrReport(
-            this, lps::adapters::ProcessGroup(this->Controller), !negative, "has negative values") ||
-        !distributedRobustContext(this, this->Controller, input, values, m, robustOptions, this->RobustHoleCapPerimeter,
-          floats->GetPointer(0), this->OwnedVertices, this->HaloVertices))
-      {
-        return 0;
-      }
-    }
-    else if (negative)
-    {
-      return 0;
-    }
-    else
-    {
-      try
-      {
-        std::shared_ptr<const lps::RobustOperators> operators = lps::adapters::attachedRobustOperators(input);
-        if (operators && operators->holeCapPerimeter != this->RobustHoleCapPerimeter)
-        {
-          operators.reset(); // the signature's capped other holes than this context would
-        }
-        this->ReusedRobustOperators = operators != nullptr;
-        if (!operators)
-        {
-          operators = std::make_shared<const lps::RobustOperators>(lps::buildRobustOperators(
-            mesh.positions, mesh.triangles, lps::adapters::smpParallelFor(), this->RobustHoleCapPerimeter));
-        }
-        this->UpdateProgress(0.1);
-        lps::robustContextSignature(mesh.positions, mesh.triangles, *operators, values, m, robustOptions,
-          floats->GetPointer(0), lps::adapters::smpParallelFor(), lps::adapters::progressReporter(this, 0.1));
-      }
-      catch (const lps::Cancelled&)
-      {
-        return 1;
-      }
-      catch (const std::exception& e)
-      {
-        vtkErrorMacro("Robust context signature failed: " << e.what());
-        return 0;
-      }
-    }
-  }
-  else if (distributed)
-  {
-    vtkSmartPointer<vtkDoubleArray> doubles = lps::adapters::newLargeDoubleArray(name.c_str(), m * (scales + 1), n);
-    context = doubles;
-    if (!distributedContext(this, this->Controller, input, values, m, this->NumberOfRings, doubles->GetPointer(0),
-          this->OwnedVertices, this->HaloVertices))
-    {
-      return 0;
-    }
-  }
-  else
-  {
-    vtkSmartPointer<vtkDoubleArray> doubles = lps::adapters::newLargeDoubleArray(name.c_str(), m * (scales + 1), n);
-    context = doubles;
-    try
-    {
-      const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
-      const lps::SparseRows rings = lps::buildOneRings(
-        mesh.triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles, parallel), parallel);
-      this->UpdateProgress(0.1);
-      if (this->GetAbortExecute())
-      {
-        return 1;
-      }
-      lps::contextSignature(rings, &mesh.positions, values, m, this->NumberOfRings, doubles->GetPointer(0), parallel,
-        lps::adapters::progressReporter(this, 0.1));
-    }
-    catch (const lps::Cancelled&)
-    {
-      return 1;
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro("Context signature failed: " << e.what());
-      return 0;
-    }
+    return run.end == RunEnd::Aborted ? 1 : 0;
   }
   output->ShallowCopy(input);
   // An input context's records (ContextRobust, ContextScales, ...) describe the array this output replaces.
   lps::adapters::removeFieldRecords(output->GetFieldData(), "Context");
-  output->GetPointData()->AddArray(context);
+  output->GetPointData()->AddArray(run.context);
   output->GetPointData()->SetActiveScalars(name.c_str()); // the matcher's default
   if (this->Robust)
   {
-    const double robust = 1.0;
-    output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextRobust", &robust, 1));
-    output->GetFieldData()->AddArray(
-      lps::adapters::newDoubleArray("ContextDiffusionTime", &this->RobustDiffusionFactor, 1));
-    const double bands = this->RobustBands ? 1.0 : 0.0;
-    output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextBands", &bands, 1));
-    output->GetFieldData()->AddArray(
-      lps::adapters::newDoubleArray("ContextCoarseSpacing", &this->RobustCoarseSpacing, 1));
-    const double handedness = this->RobustHandedness ? this->RobustHandednessWeight : 0.0;
-    output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextHandedness", &handedness, 1));
-    // The number of scales, so that a consumer finds each scale's χ⁺ and χ⁻ (the matcher mirrors them).
-    const double scales = this->RobustNumberOfScales + 1.0;
-    output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("ContextScales", &scales, 1));
+    addRobustRecords(this, output->GetFieldData());
   }
   return 1;
 }
