@@ -284,6 +284,65 @@ std::vector<std::int32_t> excludedVertices(const TargetGeometry& geometry, vtkId
   }
   return excluded;
 }
+/// Same mesh, robust context with handedness: the width of one scale (m signature values, then χ⁺ and χ⁻), so that
+/// the query can be the source's mirror image (χ⁺ and χ⁻ of each scale swapped), whose best match is its symmetric
+/// counterpart; 0 when the context has no handedness.
+std::size_t mirroredScaleWidth(vtkPolyData* target, std::size_t width)
+{
+  vtkFieldData* field = target->GetFieldData();
+  const double handedness = lps::adapters::fieldRecord(field, "ContextHandedness").value_or(0.0);
+  const double scales = lps::adapters::fieldRecord(field, "ContextScales").value_or(0.0);
+  if (handedness > 0.0 && scales >= 1.0)
+  {
+    const auto count = static_cast<std::size_t>(scales);
+    if (width % count == 0 && width / count >= 3)
+    {
+      return width / count;
+    }
+  }
+  return 0;
+}
+
+/// The χ² distance of every target vertex to each source point's signature (mirrored: see mirroredScaleWidth), and
+/// its best candidates, into arrays. False when aborted.
+bool matchEverySource(vtkSignatureMatcher* filter, vtkPolyData* target, const TargetGeometry& geometry,
+  const double* targetValues, const double* sourceValues, std::size_t width, std::size_t mirrored,
+  const std::vector<vtkIdType>& sources, MatchArrays& arrays)
+{
+  const std::size_t n = static_cast<std::size_t>(target->GetNumberOfPoints());
+  std::vector<double> distances(n), query(width);
+  const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
+  for (std::size_t s = 0; s < sources.size(); ++s)
+  {
+    const double* own = sourceValues + static_cast<std::size_t>(sources[s]) * width;
+    std::copy(own, own + width, query.begin());
+    for (std::size_t first = 0; mirrored > 0 && first < width; first += mirrored)
+    {
+      std::swap(query[first + mirrored - 2], query[first + mirrored - 1]);
+    }
+    lps::chiSquareDistances(targetValues, n, width, query.data(), distances.data(), parallel);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      arrays.distance->SetComponent(static_cast<vtkIdType>(i), static_cast<int>(s), distances[i]);
+    }
+    const std::vector<lps::Candidate> best = lps::selectCandidates(distances, geometry.mesh.positions,
+      filter->GetNumberOfCandidates(), geometry.mergeDistance, excludedVertices(geometry, sources[s]));
+    for (std::size_t r = 0; r < best.size(); ++r)
+    {
+      arrays.points->InsertNextPoint(target->GetPoint(best[r].pointId));
+      arrays.pointIds->InsertNextValue(best[r].pointId);
+      arrays.candidateDistances->InsertNextValue(best[r].distance);
+      arrays.ranks->InsertNextValue(static_cast<int>(r + 1));
+      arrays.sourceIds->InsertNextValue(sources[s]);
+    }
+    filter->UpdateProgress(static_cast<double>(s + 1) / sources.size());
+    if (filter->GetAbortExecute())
+    {
+      return false;
+    }
+  }
+  return true;
+}
 } // namespace
 
 int vtkSignatureMatcher::RequestData(
@@ -355,54 +414,10 @@ int vtkSignatureMatcher::RequestData(
   }
 
   MatchArrays arrays(n, sources.size());
-  std::vector<double> distances(n);
-  const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
-  // Same mesh, robust context with handedness: the query is the source's mirror image (χ⁺, χ⁻ of each scale
-  // swapped), whose best match is its symmetric counterpart.
-  std::size_t scaleWidth = 0;
-  if (sameMesh && this->MirrorHandedness)
+  const std::size_t mirrored = sameMesh && this->MirrorHandedness ? mirroredScaleWidth(target, width) : 0;
+  if (!matchEverySource(this, target, geometry, targetValues, sourceValues, width, mirrored, sources, arrays))
   {
-    vtkFieldData* field = target->GetFieldData();
-    const double handedness = lps::adapters::fieldRecord(field, "ContextHandedness").value_or(0.0);
-    const double scales = lps::adapters::fieldRecord(field, "ContextScales").value_or(0.0);
-    if (handedness > 0.0 && scales >= 1.0)
-    {
-      const auto count = static_cast<std::size_t>(scales);
-      if (width % count == 0 && width / count >= 3)
-      {
-        scaleWidth = width / count; // m signature values, then χ⁺ and χ⁻
-      }
-    }
-  }
-  std::vector<double> query(width);
-  for (std::size_t s = 0; s < sources.size(); ++s)
-  {
-    const double* own = sourceValues + static_cast<std::size_t>(sources[s]) * width;
-    std::copy(own, own + width, query.begin());
-    for (std::size_t first = 0; scaleWidth > 0 && first < width; first += scaleWidth)
-    {
-      std::swap(query[first + scaleWidth - 2], query[first + scaleWidth - 1]);
-    }
-    lps::chiSquareDistances(targetValues, n, width, query.data(), distances.data(), parallel);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      arrays.distance->SetComponent(static_cast<vtkIdType>(i), static_cast<int>(s), distances[i]);
-    }
-    const std::vector<lps::Candidate> best = lps::selectCandidates(distances, geometry.mesh.positions,
-      this->NumberOfCandidates, geometry.mergeDistance, excludedVertices(geometry, sources[s]));
-    for (std::size_t r = 0; r < best.size(); ++r)
-    {
-      arrays.points->InsertNextPoint(target->GetPoint(best[r].pointId));
-      arrays.pointIds->InsertNextValue(best[r].pointId);
-      arrays.candidateDistances->InsertNextValue(best[r].distance);
-      arrays.ranks->InsertNextValue(static_cast<int>(r + 1));
-      arrays.sourceIds->InsertNextValue(sources[s]);
-    }
-    this->UpdateProgress(static_cast<double>(s + 1) / sources.size());
-    if (this->GetAbortExecute())
-    {
-      return 1;
-    }
+    return 1; // aborted
   }
   arrays.attach(target, output, candidatesOut);
   return 1;
