@@ -31,6 +31,51 @@ void vtkSpectralSignatureFilter::ReleaseEigenpairCache()
   this->Cache.reset();
 }
 
+namespace
+{
+/// The output: the input with the signature (samplesPerPoint values per point, active), its samples (t or e) and
+/// the eigenvalues in the field data.
+void attachSignature(vtkPolyData* input, vtkPolyData* output, const char* name, int samplesPerPoint,
+  const std::vector<double>& values, const char* sampleName, const std::vector<double>& samples,
+  const Eigen::VectorXd& eigenvalues)
+{
+  output->ShallowCopy(input);
+  auto signature = vtkSmartPointer<vtkDoubleArray>::New();
+  signature->SetName(name);
+  signature->SetNumberOfComponents(samplesPerPoint);
+  signature->SetNumberOfTuples(input->GetNumberOfPoints());
+  std::copy(values.begin(), values.end(), signature->GetPointer(0));
+  output->GetPointData()->AddArray(signature);
+  output->GetPointData()->SetActiveScalars(name);
+  output->GetFieldData()->AddArray(
+    lps::adapters::newDoubleArray(sampleName, samples.data(), static_cast<vtkIdType>(samples.size())));
+  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray(
+    "LaplacianEigenvalues", eigenvalues.data(), static_cast<vtkIdType>(eigenvalues.size())));
+}
+} // namespace
+
+bool vtkSpectralSignatureFilter::RequireEigenpairs(vtkPolyData* input, const lps::adapters::TriangleMeshView& mesh)
+{
+  const lps::adapters::GeometryKey key(input);
+  this->ReusedEigenpairs =
+    this->Cache && this->Cache->key == key && this->Cache->numberOfEigenpairs == this->NumberOfEigenpairs;
+  this->EigenpairSeconds = 0.0;
+  if (!this->ReusedEigenpairs)
+  {
+    this->Cache.reset(); // K eigenvectors of n doubles: free the old ones before computing new ones
+    const auto start = std::chrono::steady_clock::now();
+    lps::Eigenpairs pairs = lps::smallestEigenpairs(
+      mesh.positions, mesh.triangles, this->NumberOfEigenpairs, lps::adapters::progressReporter(this, 0.0, 0.9));
+    if (this->GetAbortExecute())
+    {
+      return false;
+    }
+    this->EigenpairSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    this->Cache.reset(new EigenpairCache{ key, this->NumberOfEigenpairs, std::move(pairs) });
+  }
+  return true;
+}
+
 int vtkSpectralSignatureFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -78,22 +123,9 @@ int vtkSpectralSignatureFilter::RequestData(
   std::vector<double> values, samples;
   try
   {
-    const lps::adapters::GeometryKey key(input);
-    this->ReusedEigenpairs =
-      this->Cache && this->Cache->key == key && this->Cache->numberOfEigenpairs == this->NumberOfEigenpairs;
-    this->EigenpairSeconds = 0.0;
-    if (!this->ReusedEigenpairs)
+    if (!this->RequireEigenpairs(input, mesh))
     {
-      this->Cache.reset(); // K eigenvectors of n doubles: free the old ones before computing new ones
-      const auto start = std::chrono::steady_clock::now();
-      lps::Eigenpairs pairs = lps::smallestEigenpairs(
-        mesh.positions, mesh.triangles, this->NumberOfEigenpairs, lps::adapters::progressReporter(this, 0.0, 0.9));
-      if (this->GetAbortExecute())
-      {
-        return 1;
-      }
-      this->EigenpairSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      this->Cache.reset(new EigenpairCache{ key, this->NumberOfEigenpairs, std::move(pairs) });
+      return 1;
     }
     this->UpdateProgress(0.9);
     if (this->GetAbortExecute())
@@ -112,18 +144,8 @@ int vtkSpectralSignatureFilter::RequestData(
     return 0;
   }
 
-  output->ShallowCopy(input);
-  auto signature = vtkSmartPointer<vtkDoubleArray>::New();
-  signature->SetName(this->GetSignatureName());
-  signature->SetNumberOfComponents(this->NumberOfSamples);
-  signature->SetNumberOfTuples(input->GetNumberOfPoints());
-  std::copy(values.begin(), values.end(), signature->GetPointer(0));
-  output->GetPointData()->AddArray(signature);
-  output->GetPointData()->SetActiveScalars(this->GetSignatureName());
-  output->GetFieldData()->AddArray(
-    lps::adapters::newDoubleArray(this->GetSampleName(), samples.data(), static_cast<vtkIdType>(samples.size())));
-  output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("LaplacianEigenvalues",
-    this->Cache->pairs.values.data(), static_cast<vtkIdType>(this->Cache->pairs.values.size())));
+  attachSignature(input, output, this->GetSignatureName(), this->NumberOfSamples, values, this->GetSampleName(),
+    samples, this->Cache->pairs.values);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -23,6 +23,10 @@
 namespace lps
 {
 struct Eigenpairs;
+namespace adapters
+{
+struct TriangleMeshView;
+}
 }
 
 class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkSpectralSignatureFilter : public vtkPolyDataAlgorithm
@@ -72,6 +76,10 @@ protected:
 private:
   struct EigenpairCache;
   std::unique_ptr<EigenpairCache> Cache;
+
+  /// The K smallest eigenpairs of mesh in Cache, computed unless the cached ones are of this geometry and K.
+  /// Returns false when aborted; throws on failure.
+  bool RequireEigenpairs(vtkPolyData* input, const lps::adapters::TriangleMeshView& mesh);
 
   vtkSpectralSignatureFilter(const vtkSpectralSignatureFilter&) = delete;
   void operator=(const vtkSpectralSignatureFilter&) = delete;
