@@ -56,6 +56,40 @@ int vtkSignatureCurves::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
+namespace
+{
+/// The points whose curves are written: those of the selection input when it has one, else pointIds; each checked
+/// to be a point of input. False after reporting.
+bool curvePoints(vtkAlgorithm* filter, vtkDataSet* input, vtkInformationVector* selectionInput,
+  const std::vector<vtkIdType>& pointIds, std::vector<vtkIdType>& ids)
+{
+  ids = pointIds;
+  if (selectionInput->GetNumberOfInformationObjects() > 0)
+  {
+    ids.clear();
+    vtkSelection* selection = vtkSelection::GetData(selectionInput, 0);
+    if (!selection || !lps::adapters::selectedPointIds(selection, ids))
+    {
+      vtkErrorWithObjectMacro(filter,
+        "The selection must pick points by id (ParaView: Select Points On, or an ID selection of "
+        "points); cell or frustum selections are not supported.");
+      return false;
+    }
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  for (const vtkIdType id : ids)
+  {
+    if (id < 0 || id >= n)
+    {
+      vtkErrorWithObjectMacro(
+        filter, "Point " << id << " is out of range: the input has " << n << " points (ids 0.." << n - 1 << ").");
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
 int vtkSignatureCurves::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -82,26 +116,10 @@ int vtkSignatureCurves::RequestData(
     return 0;
   }
 
-  std::vector<vtkIdType> ids = this->PointIds;
-  if (inputVector[1]->GetNumberOfInformationObjects() > 0)
+  std::vector<vtkIdType> ids;
+  if (!curvePoints(this, input, inputVector[1], this->PointIds, ids))
   {
-    ids.clear();
-    vtkSelection* selection = vtkSelection::GetData(inputVector[1], 0);
-    if (!selection || !lps::adapters::selectedPointIds(selection, ids))
-    {
-      vtkErrorMacro("The selection must pick points by id (ParaView: Select Points On, or an ID selection of "
-                    "points); cell or frustum selections are not supported.");
-      return 0;
-    }
-  }
-  const vtkIdType n = input->GetNumberOfPoints();
-  for (const vtkIdType id : ids)
-  {
-    if (id < 0 || id >= n)
-    {
-      vtkErrorMacro("Point " << id << " is out of range: the input has " << n << " points (ids 0.." << n - 1 << ").");
-      return 0;
-    }
+    return 0;
   }
 
   // A robust LPS holds S_k+ and S_k- side by side: its level k is their sum, as its pictures and the best view read
