@@ -1,5 +1,7 @@
 #include "DistributedSurface.h"
 
+#include "DistributedLaplacianPyramid.h"
+
 #include "LargePageAllocator.h"
 
 #include <algorithm>
@@ -384,6 +386,27 @@ void DistributedSurface::completePiece(double* pieceRows, int components) const
                                         : halo.data() + (v - this->Owned) * components;
     std::copy_n(row, components, pieceRows + k * components);
   }
+}
+
+void DistributedSurface::toLocalRows(const double* pieceRows, int components, double* rows) const
+{
+  const std::size_t width = static_cast<std::size_t>(components);
+  for (std::size_t k = 0; k < this->PieceVertex.size(); ++k)
+  {
+    const std::size_t v = static_cast<std::size_t>(this->PieceVertex[k]);
+    if (v < this->Owned)
+    {
+      std::copy_n(pieceRows + k * width, width, rows + v * width);
+    }
+  }
+  this->exchange(rows, components);
+}
+
+double DistributedSurface::meanEdgeLength() const
+{
+  const OwnedMeasures own = ownedMeasures(this->positions(), this->triangles(), this->Ids, this->Owned);
+  return this->Group->sum(own.edgeLengthSum) /
+    std::max<double>(1.0, static_cast<double>(this->Group->sum(own.edgeCount)));
 }
 
 Points DistributedSurface::positions() const

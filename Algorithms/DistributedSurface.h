@@ -71,6 +71,13 @@ public:
   /// values: every other row (a vertex owned elsewhere, or a second copy of an owned one) gets its owner's.
   void completePiece(double* pieceRows, int components) const;
 
+  /// A per-point array of the piece given to build (pieceRows, n × components) as local rows (rows, vertexCount ×
+  /// components): the owned ones copied, the halo's from their owners (exchange).
+  void toLocalRows(const double* pieceRows, int components, double* rows) const;
+
+  /// The mean edge length of the whole mesh, each distinct edge counted once over all processes.
+  double meanEdgeLength() const;
+
   /// The piece's row of each owned vertex (its first point there): the filters write their results straight into
   /// the output array, which is 3DLPS- or Context-sized fresh memory, then call completePiece.
   const std::vector<std::int64_t>& ownedPieceRows() const { return this->OwnedPieceRow; }

@@ -51,15 +51,7 @@ bool distributedContext(vtkAlgorithm* filter, vtkMultiProcessController* control
   ownedCount = static_cast<vtkIdType>(owned);
   haloCount = static_cast<vtkIdType>(n - owned);
   lps::LargeVector<double> signature(n * m); // huge pages: fresh memory is the cost (LargePageAllocator.h)
-  const std::vector<std::int32_t>& local = surface.pieceVertices();
-  for (std::size_t k = 0; k < local.size(); ++k)
-  {
-    if (static_cast<std::size_t>(local[k]) < owned)
-    {
-      std::copy_n(values + k * m, m, signature.data() + static_cast<std::size_t>(local[k]) * m);
-    }
-  }
-  surface.exchange(signature.data(), m);
+  surface.toLocalRows(values, m, signature.data());
   const std::size_t width = static_cast<std::size_t>(m) * (nr + 1);
   try
   {

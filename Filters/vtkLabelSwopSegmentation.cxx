@@ -167,25 +167,16 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   }
   if (!(options.sigma > 0.0))
   {
-    const lps::OwnedMeasures own =
-      lps::ownedMeasures(surface.positions(), surface.triangles(), surface.globalIds(), surface.ownedCount());
-    options.sigma = group.sum(own.edgeLengthSum) / std::max<double>(1.0, static_cast<double>(group.sum(own.edgeCount)));
+    options.sigma = surface.meanEdgeLength();
   }
   surface.growRings(std::max(options.numberOfRings - 1, 0)); // the nr-balls of the owned vertices
   surface.finishHalo();
   filter->UpdateProgress(0.2);
 
-  const std::size_t n = surface.vertexCount(), owned = surface.ownedCount();
-  std::vector<double> localLevel(n);
+  const std::size_t owned = surface.ownedCount();
   const std::vector<std::int32_t>& local = surface.pieceVertices();
-  for (std::size_t k = 0; k < local.size(); ++k)
-  {
-    if (static_cast<std::size_t>(local[k]) < owned)
-    {
-      localLevel[local[k]] = level[k];
-    }
-  }
-  surface.exchange(localLevel.data(), 1);
+  std::vector<double> localLevel(surface.vertexCount());
+  surface.toLocalRows(level.data(), 1, localLevel.data());
   lps::PieceSegmentation piece;
   try
   {
@@ -313,6 +304,42 @@ RunEnd serialSegmentation(vtkAlgorithm* filter, const lps::adapters::TriangleMes
   }
   return RunEnd::Done;
 }
+/// What the user is told when the segments are not the n asked for, each holding faces.
+void warnAboutSegmentCounts(vtkLabelSwopSegmentation* filter, vtkPolyData* output, int segments, int filled)
+{
+  const int wanted = filter->GetNumberOfSegments();
+  if (segments > wanted)
+  {
+    vtkWarningWithObjectMacro(filter,
+      "The mesh has " << segments << " connected parts, more than the " << wanted
+                      << " segments asked for: each part keeps at least one segment.");
+  }
+  if (filled > 0)
+  {
+    vtkWarningWithObjectMacro(filter, << filled << " of the " << wanted
+                                      << " segments asked for were left without a face of their own by the merge (a "
+                                         "few vertices between segments): each was cut from the largest segment by "
+                                         "geometry instead.");
+  }
+  // Every segment asked for holds faces, or a warning says how many do.
+  if (vtkDataArray* faceLabels = output->GetCellData()->GetArray("SegmentId"))
+  {
+    std::vector<vtkIdType> faces;
+    for (vtkIdType f = 0; f < faceLabels->GetNumberOfTuples(); ++f)
+    {
+      const auto label = static_cast<std::size_t>(faceLabels->GetTuple1(f));
+      faces.resize(std::max(faces.size(), label + 1), 0);
+      ++faces[label];
+    }
+    const auto withFaces = std::count_if(faces.begin(), faces.end(), [](vtkIdType c) { return c > 0; });
+    if (withFaces < std::min<vtkIdType>(wanted, output->GetNumberOfPolys()))
+    {
+      vtkWarningWithObjectMacro(filter, << withFaces << " of the " << wanted
+                                        << " segments asked for hold faces: the others are too small to hold a face "
+                                           "of their own (a few vertices between segments).");
+    }
+  }
+}
 } // namespace
 
 vtkLabelSwopSegmentation::vtkLabelSwopSegmentation()
@@ -400,35 +427,7 @@ int vtkLabelSwopSegmentation::RequestData(
         return 0;
     }
   }
-  if (segments > this->NumberOfSegments)
-  {
-    vtkWarningMacro("The mesh has " << segments << " connected parts, more than the " << this->NumberOfSegments
-                                    << " segments asked for: each part keeps at least one segment.");
-  }
-  if (filledByGeometry > 0)
-  {
-    vtkWarningMacro(<< filledByGeometry << " of the " << this->NumberOfSegments
-                    << " segments asked for were left without a face of their own by the merge (a few vertices "
-                       "between segments): each was cut from the largest segment by geometry instead.");
-  }
-  // Every segment asked for holds faces, or a warning says how many do.
-  if (vtkDataArray* faceLabels = output->GetCellData()->GetArray("SegmentId"))
-  {
-    std::vector<vtkIdType> faces;
-    for (vtkIdType f = 0; f < faceLabels->GetNumberOfTuples(); ++f)
-    {
-      const auto label = static_cast<std::size_t>(faceLabels->GetTuple1(f));
-      faces.resize(std::max(faces.size(), label + 1), 0);
-      ++faces[label];
-    }
-    const auto withFaces = std::count_if(faces.begin(), faces.end(), [](vtkIdType c) { return c > 0; });
-    if (withFaces < std::min<vtkIdType>(this->NumberOfSegments, output->GetNumberOfPolys()))
-    {
-      vtkWarningMacro(<< withFaces << " of the " << this->NumberOfSegments
-                      << " segments asked for hold faces: the others are too small to hold a face of their own "
-                         "(a few vertices between segments).");
-    }
-  }
+  warnAboutSegmentCounts(this, output, segments, filledByGeometry);
   this->UpdateProgress(1.0);
   return 1;
 }

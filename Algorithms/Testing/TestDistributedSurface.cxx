@@ -5,6 +5,7 @@
 #include "DistributedSurface.h"
 #include "GatheredSurface.h"
 #include "LabelSwopSegmentation.h"
+#include "MeshTopology.h"
 #include "SegmentFinishing.h"
 
 #include "SyntheticMeshes.h"
@@ -124,6 +125,8 @@ TEST(DistributedSurface, TheHaloHoldsTheBallAndTheRingsAndTheExchangeFillsItFrom
   const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
   const std::vector<test::TrianglePiece> pieces = test::cutByTriangles(mesh, 3, 9);
   const double radius = 0.3;
+  const double wholeMeanEdge =
+    meanEdgeLength(mesh.positions, mesh.triangles, buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles));
   const auto valueOf = [&](std::int64_t v, int component) {
     return std::sin(3.0 * mesh.positions(v, 0) + component) + mesh.positions(v, 2);
   };
@@ -206,6 +209,25 @@ TEST(DistributedSurface, TheHaloHoldsTheBallAndTheRingsAndTheExchangeFillsItFrom
           report("exchanged row of vertex " + std::to_string(ids[l]) + " wrong");
         }
       }
+    }
+    // toLocalRows: the piece's points in, the local rows out (owned copied, halo exchanged).
+    std::vector<double> pieceValues(piece.ids.size());
+    for (std::size_t k = 0; k < piece.ids.size(); ++k)
+    {
+      pieceValues[k] = valueOf(piece.ids[k], 1);
+    }
+    std::vector<double> local(ids.size(), -1.0);
+    surface.toLocalRows(pieceValues.data(), 1, local.data());
+    for (std::size_t l = 0; l < ids.size(); ++l)
+    {
+      if (local[l] != valueOf(ids[l], 1))
+      {
+        report("local row of vertex " + std::to_string(ids[l]) + " wrong");
+      }
+    }
+    if (std::abs(surface.meanEdgeLength() - wholeMeanEdge) > 1e-12 * wholeMeanEdge)
+    {
+      report("mean edge length");
     }
     // completePiece: the piece's own point rows, filled where this process owns the point, completed elsewhere.
     std::vector<double> pieceRows(piece.ids.size(), -1.0);
