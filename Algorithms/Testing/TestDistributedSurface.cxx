@@ -216,11 +216,11 @@ TEST(DistributedSurface, TheHaloHoldsTheBallAndTheRingsAndTheExchangeFillsItFrom
     {
       pieceValues[k] = valueOf(piece.ids[k], 1);
     }
-    std::vector<double> local(ids.size(), -1.0);
-    surface.toLocalRows(pieceValues.data(), 1, local.data());
+    std::vector<double> localRows(ids.size(), -1.0);
+    surface.toLocalRows(pieceValues.data(), 1, localRows.data());
     for (std::size_t l = 0; l < ids.size(); ++l)
     {
-      if (local[l] != valueOf(ids[l], 1))
+      if (localRows[l] != valueOf(ids[l], 1))
       {
         report("local row of vertex " + std::to_string(ids[l]) + " wrong");
       }
