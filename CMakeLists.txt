@@ -41,8 +41,8 @@ endif ()
 add_subdirectory(Algorithms)
 
 vtk_module_scan(
-  MODULE_FILES        "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
-  REQUEST_MODULES     LaplacianPyramid::Filters
+  MODULE_FILES        "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module" "${CMAKE_CURRENT_SOURCE_DIR}/BestView/vtk.module"
+  REQUEST_MODULES     LaplacianPyramid::Filters LaplacianPyramid::BestView
   PROVIDES_MODULES    lps_modules
   ENABLE_TESTS        OFF)
 vtk_module_build(

@@ -1,7 +1,7 @@
-# The VTK module: thin vtkPolyDataAlgorithm adapters over Algorithms, and the OFF reader.
+# The VTK module of the analysis: thin vtkPolyDataAlgorithm adapters over Algorithms, and the mesh readers. No
+# display library: the best view, which renders, is the module in BestView/.
 vtk_module_add_module(LaplacianPyramid::Filters
   CLASSES
-    vtkBestViewSelector
     vtkContextSignature
     vtkExpatSafeXMLPolyDataReader
     vtkHeatKernelSignature
@@ -15,13 +15,11 @@ vtk_module_add_module(LaplacianPyramid::Filters
     vtkWaveKernelSignature
   SOURCES
     lpsDistributedSurface.cxx
-    lpsIdBufferRenderer.cxx
     lpsSharedOperators.cxx
     lpsVTKMeshConversion.cxx
     lpsVTKSelection.cxx
   PRIVATE_HEADERS
     lpsDistributedSurface.h
-    lpsIdBufferRenderer.h
     lpsSharedOperators.h
     lpsVTKMeshConversion.h
     lpsVTKSelection.h)

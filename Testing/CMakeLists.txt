@@ -1,5 +1,6 @@
 # The whole suite: core unit tests, VTK filter tests, Python, ParaView and image-regression tests.
 add_subdirectory("${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx" "${CMAKE_BINARY_DIR}/Filters/Testing/Cxx")
+add_subdirectory("${PROJECT_SOURCE_DIR}/BestView/Testing/Cxx" "${CMAKE_BINARY_DIR}/BestView/Testing/Cxx")
 
 set(lps_python_path "${CMAKE_BINARY_DIR}/${LPS_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
 set(lps_test_env
@@ -322,3 +323,10 @@ set_tests_properties(benchmark.smoke PROPERTIES
   PASS_REGULAR_EXPRESSION "3DLPS vs HKS speed-up on [0-9]+ vertices" TIMEOUT 300)
 # It renders best views when there is a display (make test runs under Xvfb): one X client at a time.
 set_tests_properties(benchmark.smoke PROPERTIES RESOURCE_LOCK x_display)
+
+# The analysis filters' library needs no display library (the best view, which renders, is a module of its own):
+# nothing of OpenGL, GLX or X11 among its dependencies, direct or not.
+add_test(NAME build.analysis_library_needs_no_display
+  COMMAND sh -c "ldd \"$1\" > \"$2\" && ! grep -E 'libGL|libOpenGL|libGLX|libEGL|libX11|RenderingOpenGL' \"$2\" && echo 'no display library'"
+          lps_ldd "$<TARGET_FILE:LaplacianPyramid::Filters>" "${CMAKE_BINARY_DIR}/Testing/Temporary/filters_ldd.txt")
+set_tests_properties(build.analysis_library_needs_no_display PROPERTIES PASS_REGULAR_EXPRESSION "no display library")

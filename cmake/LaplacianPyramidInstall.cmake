@@ -1,6 +1,7 @@
 # What `cmake --install` adds beyond the targets' own install rules, and the Debian package.
 #
-#   cmake --install build --prefix P   P/bin/lps, P/lib/libvtkLaplacianPyramidFilters.so*, P/include/LaplacianPyramid,
+#   cmake --install build --prefix P   P/bin/lps, P/lib/libvtkLaplacianPyramid{Filters,BestView}.so*,
+#                                      P/include/LaplacianPyramid,
 #                                      P/lib/cmake/LaplacianPyramid (find_package), P/lib/python3/dist-packages/lps,
 #                                      P/lib/paraview-5.11/plugins/{LaplacianPyramid/,LaplacianPyramid.plugins.xml}
 #   cd build && cpack -G DEB           laplacianpyramid_<version>-1_<arch>.deb, the same tree under /usr

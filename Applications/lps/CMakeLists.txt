@@ -17,7 +17,7 @@ add_executable(lps
   lpsSteps.cxx
   lpsVTPWriter.cxx)
 target_link_libraries(lps PRIVATE
-  LaplacianPyramid::Filters
+  LaplacianPyramid::Filters LaplacianPyramid::BestView
   LaplacianPyramid::Core # evaluate-segmentation calls the core metrics directly
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry VTK::IOImage
@@ -27,7 +27,7 @@ target_link_libraries(lps PRIVATE
 target_compile_definitions(lps PRIVATE LPS_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS lps MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingContextOpenGL2)
-# The installed lps finds libvtkLaplacianPyramidFilters relative to itself, under any prefix (the plugin and the
+# The installed lps finds libvtkLaplacianPyramid{Filters,BestView} relative to itself, under any prefix (the plugin and the
 # Python module get theirs from ParaView's and VTK's CMake functions; VTK's libraries are in the default path).
 file(RELATIVE_PATH lps_bin_to_lib "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(lps PROPERTIES INSTALL_RPATH "$ORIGIN/${lps_bin_to_lib}")

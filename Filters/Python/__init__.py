@@ -22,6 +22,18 @@ except ImportError as _error:
 
 from .vtkLaplacianPyramidFilters import *  # noqa: F401,F403,E402
 
+try:
+    # The best view renders: its module links OpenGL, which the analysis filters above do not need.
+    from .vtkLaplacianPyramidBestView import *  # noqa: F401,F403,E402
+except ImportError as _best_view_error:
+    _best_view_missing = str(_best_view_error)
+
+    def __getattr__(name):
+        if name == "vtkBestViewSelector":
+            raise ImportError("vtkBestViewSelector needs an OpenGL library, which this system lacks (%s); the "
+                              "other filters work without it" % _best_view_missing)
+        raise AttributeError("module 'lps' has no attribute %r" % name)
+
 def _several_mpi_processes():
     """Is this one of several MPI processes (mpiexec sets these)? Each rank then already takes a core."""
     for name in ("OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "MPI_LOCALNRANKS"):

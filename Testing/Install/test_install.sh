@@ -19,7 +19,8 @@ for f in bin/lps include/LaplacianPyramid/vtkLaplacianPyramidSignature.h include
     lib/python3/dist-packages/lps/__init__.py; do
   test -e "$P/$f" || { echo "missing: $P/$f"; exit 1; }
 done
-ls "$libdir"/libvtkLaplacianPyramidFilters.so* "$libdir"/libLaplacianPyramidCore.a > /dev/null
+ls "$libdir"/libvtkLaplacianPyramidFilters.so* "$libdir"/libvtkLaplacianPyramidBestView.so* \
+  "$libdir"/libLaplacianPyramidCore.a > /dev/null
 
 "$P/bin/lps" --version
 "$PYTHON" - "$P/lib/python3/dist-packages" <<'EOF'

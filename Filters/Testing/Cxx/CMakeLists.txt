@@ -19,13 +19,3 @@ target_compile_definitions(lpsFilterTests PRIVATE
   LPS_TEST_TEMP="${CMAKE_BINARY_DIR}/Testing/Temporary")
 include(GoogleTest)
 gtest_discover_tests(lpsFilterTests TEST_PREFIX "filters." DISCOVERY_TIMEOUT 60)
-
-# vtkBestViewSelector renders offscreen: its tests need the X display, one at a time with the other X tests.
-add_executable(lpsBestViewTests TestBestViewSelector.cxx TestBestViewBadInputs.cxx)
-target_link_libraries(lpsBestViewTests PRIVATE
-  LaplacianPyramid::Filters LaplacianPyramid::Core VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources
-  VTK::FiltersCore GTest::gtest_main)
-target_compile_definitions(lpsBestViewTests PRIVATE LPS_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data"
-  LPS_TEST_TEMP="${CMAKE_BINARY_DIR}/Testing/Temporary")
-gtest_discover_tests(lpsBestViewTests TEST_PREFIX "filters." DISCOVERY_TIMEOUT 60
-  PROPERTIES RESOURCE_LOCK x_display TIMEOUT 300)

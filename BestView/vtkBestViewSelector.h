@@ -66,7 +66,7 @@
 #ifndef vtkBestViewSelector_h
 #define vtkBestViewSelector_h
 
-#include "vtkLaplacianPyramidFiltersModule.h"
+#include "vtkLaplacianPyramidBestViewModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
 #include <vector>
@@ -78,7 +78,7 @@ namespace lps
 class DistributedSurface;
 }
 
-class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkBestViewSelector : public vtkPolyDataAlgorithm
+class VTKLAPLACIANPYRAMIDBESTVIEW_EXPORT vtkBestViewSelector : public vtkPolyDataAlgorithm
 {
 public:
   static vtkBestViewSelector* New();
