@@ -40,11 +40,17 @@ endif ()
 
 add_subdirectory(Algorithms)
 
+# The modules' tests (Filters/Testing, BestView/Testing) come with the modules, as VTK's do.
+if (BUILD_TESTING)
+  set(lps_module_tests ON)
+else ()
+  set(lps_module_tests OFF)
+endif ()
 vtk_module_scan(
   MODULE_FILES        "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module" "${CMAKE_CURRENT_SOURCE_DIR}/BestView/vtk.module"
   REQUEST_MODULES     LaplacianPyramid::Filters LaplacianPyramid::BestView
   PROVIDES_MODULES    lps_modules
-  ENABLE_TESTS        OFF)
+  ENABLE_TESTS        "${lps_module_tests}")
 vtk_module_build(
   MODULES             ${lps_modules}
   INSTALL_EXPORT      LaplacianPyramid

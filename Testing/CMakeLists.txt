@@ -1,6 +1,4 @@
 # The whole suite: core unit tests, VTK filter tests, Python, ParaView and image-regression tests.
-add_subdirectory("${PROJECT_SOURCE_DIR}/Filters/Testing/Cxx" "${CMAKE_BINARY_DIR}/Filters/Testing/Cxx")
-add_subdirectory("${PROJECT_SOURCE_DIR}/BestView/Testing/Cxx" "${CMAKE_BINARY_DIR}/BestView/Testing/Cxx")
 
 set(lps_python_path "${CMAKE_BINARY_DIR}/${LPS_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
 set(lps_test_env
