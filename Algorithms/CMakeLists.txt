@@ -35,6 +35,7 @@ add_library(LaplacianPyramidCore STATIC
   SegFormat.cxx
   SegmentBoundaries.cxx
   SegmentFinishing.cxx
+  SignatureCost.cxx
   SegmentationMetrics.cxx
   SpectralSignatures.cxx
   ViewSphere.cxx

@@ -65,12 +65,6 @@ void flushLevels(const LargeVector<double>& block, std::size_t n, int first, int
   });
 }
 
-/// σ as the options ask for it, given the input's mean edge length.
-double resolvedSigma(const SignatureOptions& options, double meanEdge)
-{
-  return options.sigma > 0.0 ? options.sigma : options.sigmaFactor * meanEdge;
-}
-
 /// The m levels over the n rows of positions, of which rows [0, owned) are computed and written to out (all n in
 /// a serial run). A distributed run passes its owned vertices first, a G with rows for those only, and exchange,
 /// which refreshes the halo rows [owned, n) from the processes owning them before each level reads them.
@@ -168,6 +162,11 @@ double secondsSince(Clock::time_point since)
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 } // namespace
+
+double resolvedSigma(const SignatureOptions& options, double meanEdge)
+{
+  return options.sigma > 0.0 ? options.sigma : options.sigmaFactor * meanEdge;
+}
 
 bool SignatureOperators::matches(std::size_t n, const SignatureOptions& options) const
 {

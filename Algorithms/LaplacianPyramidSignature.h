@@ -76,6 +76,9 @@ struct SignatureOutput
   const std::int64_t* rowOf = nullptr; ///< the row of vertex i in signature and delta (nullptr: row i)
 };
 
+/// σ as options ask for it: options.sigma when > 0, else options.sigmaFactor × the mesh's mean edge length.
+double resolvedSigma(const SignatureOptions& options, double meanEdge);
+
 /// What the pyramid needs of the input mesh and σ, whatever the levels, Laplacian weights and normalization.
 struct SignatureOperators
 {

@@ -4,6 +4,7 @@
 #include "GatheredSurface.h"
 #include "LaplacianPyramidSignature.h"
 #include "RobustSignature.h"
+#include "SignatureCost.h"
 #include "lpsDistributedSurface.h"
 #include "lpsSharedOperators.h"
 #include "lpsVTKMeshConversion.h"
@@ -203,7 +204,7 @@ bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* contr
   global.edgeCount = group.sum(global.edgeCount);
   global.area = group.sum(global.area);
   const double meanEdge = global.edgeCount > 0 ? global.edgeLengthSum / static_cast<double>(global.edgeCount) : 0.0;
-  const double sigma = options.sigma > 0.0 ? options.sigma : options.sigmaFactor * meanEdge;
+  const double sigma = lps::resolvedSigma(options, meanEdge);
   if (!(sigma > 0.0) || !std::isfinite(sigma) || options.gaussianWeights != lps::GaussianWeights::Fixed)
   {
     const char* why = options.gaussianWeights != lps::GaussianWeights::Fixed
@@ -394,6 +395,13 @@ bool vtkLaplacianPyramidSignature::CheckParameters(lps::SignatureOptions& option
 int vtkLaplacianPyramidSignature::ComputeSerial(const lps::adapters::TriangleMeshView& mesh, vtkPolyData* input,
   vtkPolyData* output, const lps::SignatureOptions& options)
 {
+  // Before G is built: a σ far above the mean edge, or many levels, can cost more memory or time than expected.
+  for (const std::string& warning :
+    lps::signatureCostWarnings(lps::estimateSignatureCost(mesh.positions, mesh.triangles, options),
+      static_cast<std::size_t>(input->GetNumberOfPoints()), options, lps::physicalMemoryBytes()))
+  {
+    vtkWarningMacro(<< warning << ".");
+  }
   // The core writes straight into the output arrays.
   const vtkIdType n = input->GetNumberOfPoints();
   const int m = this->NumberOfLevels;

@@ -4,7 +4,8 @@
  *
  * For k = 1..NumberOfLevels: C ← G·C (Gaussian smoothing over a Euclidean 3σ ball, G built once on the input);
  * δ_k = C − Σ w_ij C_j / Σ w_ij with cotangent weights on the current C; S_k = |δ_k|; C ← C − δ_k.
- * σ = SigmaFactor × the input's mean edge length, or Sigma when Sigma > 0.
+ * σ = SigmaFactor × the input's mean edge length, or Sigma when Sigma > 0. Before it builds G, the filter warns
+ * when G would need over half of the machine's memory or the levels over a minute (SignatureCost.h).
  *
  * Output: the input mesh with all its arrays, plus the point array "LPS" (NumberOfLevels components, double),
  * optionally "LPSDelta" (3 × NumberOfLevels components: δ_1x, δ_1y, δ_1z, δ_2x, ...), and the field data

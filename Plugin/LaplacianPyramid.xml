@@ -59,7 +59,7 @@
       <DoubleVectorProperty name="SigmaFactor" command="SetSigmaFactor" number_of_elements="1" default_values="1.0">
         <DoubleRangeDomain name="range" min="0.01" max="10"/>
         <Documentation>σ of the Gaussian = SigmaFactor × the mean edge length of the input. Larger values smooth
-          more per level and make the operator denser (cost grows with SigmaFactor³).</Documentation>
+          more per level and make the operator denser (cost grows with SigmaFactor³). Before it builds the Gaussian, the filter warns when the estimate says it would need over half of the machine's memory, or the levels over a minute.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Robust" value="0"/>
         </Hints>

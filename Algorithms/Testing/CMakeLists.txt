@@ -35,6 +35,7 @@ add_executable(lpsCoreTests
   TestSegFormat.cxx
   TestSegmentBoundaries.cxx
   TestSegmentationMetrics.cxx
+  TestSignatureCost.cxx
   TestSpectralSignatures.cxx
   TestViewSphere.cxx
   TestWorkerPool.cxx)

@@ -309,7 +309,6 @@ int runSignature(int argc, char** argv)
     return EXIT_FAILURE;
   }
   timer.stage("read");
-  lps::cli::warnAboutSignatureCost(mesh, filter);
   filter->SetInputData(mesh);
   if (!lps::cli::updateReportingErrors(filter))
   {

@@ -14,7 +14,6 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
-#include <vtkMath.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,126 +24,10 @@
 #include <iostream>
 #include <sstream>
 
-#include <unistd.h>
-
 namespace lps
 {
 namespace cli
 {
-
-namespace
-{
-/// Seconds per level per vertex at the default σ (one mean edge length), from lps signature --levels 100 --timing
-/// --threads 2 on this project's 2-core machine: armadillo (26,002 vertices) 2.20 s of levels, bunny00 (37,706)
-/// 2.81 s, homer (4,930) 0.28 s: 0.57–0.85 µs. A larger σ costs in proportion to the Gaussian's entries.
-constexpr double SecondsPerVertexLevel = 0.8e-6;
-/// Bytes of G per stored entry while it is built and kept (value, column, and the build's scratch).
-constexpr double BytesPerEntry = 24.0;
-
-std::string gibibytes(double bytes)
-{
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.1f GiB", bytes / (1024.0 * 1024.0 * 1024.0));
-  return text;
-}
-
-std::string duration(double seconds)
-{
-  char text[48];
-  if (seconds < 120.0)
-  {
-    std::snprintf(text, sizeof(text), "%.0f s", seconds);
-  }
-  else if (seconds < 7200.0)
-  {
-    std::snprintf(text, sizeof(text), "%.0f min", seconds / 60.0);
-  }
-  else
-  {
-    std::snprintf(text, sizeof(text), "%.1f h", seconds / 3600.0);
-  }
-  return text;
-}
-} // namespace
-
-void warnAboutSignatureCost(vtkPolyData* mesh, vtkLaplacianPyramidSignature* signature)
-{
-  if (signature->GetRobust())
-  {
-    return; // no Gaussian: the robust signature's cost grows with the vertex count alone
-  }
-  // Area and mean edge over the triangles' sides (inner edges counted twice: fine for an estimate).
-  double area = 0.0, edges = 0.0;
-  long long sides = 0;
-  const vtkIdType n = mesh->GetNumberOfPoints();
-  vtkCellArray* polys = mesh->GetPolys();
-  vtkIdType size = 0;
-  const vtkIdType* ids = nullptr;
-  auto iterator = vtk::TakeSmartPointer(polys->NewIterator());
-  for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
-  {
-    iterator->GetCurrentCell(size, ids);
-    if (size < 3)
-    {
-      continue;
-    }
-    double a[3], b[3], c[3];
-    mesh->GetPoint(ids[0], a);
-    for (vtkIdType k = 1; k + 1 < size; ++k)
-    {
-      mesh->GetPoint(ids[k], b);
-      mesh->GetPoint(ids[k + 1], c);
-      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      const double cross[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
-      area += 0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
-    }
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      mesh->GetPoint(ids[k], b);
-      mesh->GetPoint(ids[(k + 1) % size], c);
-      edges += std::sqrt(vtkMath::Distance2BetweenPoints(b, c));
-      ++sides;
-    }
-  }
-  if (!(area > 0.0) || sides == 0 || n == 0 || !std::isfinite(area) || !std::isfinite(edges))
-  {
-    return; // the filter reports such meshes itself
-  }
-  const double sigma = signature->GetSigma() > 0.0 ? signature->GetSigma()
-                                                   : signature->GetSigmaFactor() * edges / static_cast<double>(sides);
-  if (!(sigma > 0.0) || !std::isfinite(sigma))
-  {
-    return; // the filter refuses it with its own message
-  }
-  // The 3σ ball of a vertex holds about π(3σ)² / (area per vertex) vertices on a locally flat surface.
-  const double pi = std::acos(-1.0);
-  const double perVertex = std::min(static_cast<double>(n), 1.0 + pi * 9.0 * sigma * sigma * n / area);
-  const double entries = perVertex * static_cast<double>(n);
-  const double bytes = entries * BytesPerEntry;
-  const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
-  if (memory > 0.0 && bytes > 0.5 * memory)
-  {
-    std::cerr << "lps: warning: the Gaussian of sigma = " << sigma << " reaches about "
-              << static_cast<long long>(perVertex) << " vertices around each of the " << n << ": about "
-              << gibibytes(bytes) << " of memory, " << (bytes > memory ? "more than" : "over half of")
-              << " this machine's " << gibibytes(memory) << "; a smaller --sigma or --sigma-factor needs less\n";
-  }
-  const double meanEdge = edges / static_cast<double>(sides);
-  const double defaultPerVertex = 1.0 + pi * 9.0 * meanEdge * meanEdge * n / area;
-  const int levels = signature->GetNumberOfLevels();
-  double seconds =
-    levels * static_cast<double>(n) * SecondsPerVertexLevel * std::max(1.0, perVertex / defaultPerVertex);
-  if (signature->GetGaussianWeights() == vtkLaplacianPyramidSignature::GAUSSIAN_UPDATED)
-  {
-    seconds *= 10.0; // G is rebuilt at every level: about ten applications' worth each time
-  }
-  if (levels > 1000 || seconds > 60.0)
-  {
-    std::cerr << "lps: warning: " << levels << " levels on " << n << " vertices will take about " << duration(seconds)
-              << " (estimated; Ctrl-C stops it)\n";
-  }
-}
 
 std::string fileSize(const std::string& path)
 {
@@ -310,7 +193,6 @@ vtkSmartPointer<vtkPolyData> withSignature(
   {
     signature->SetNumberOfLevels(levels); // the paper's pyramid only: the robust scales are fixed
   }
-  warnAboutSignatureCost(input, signature);
   signature->SetInputData(input);
   if (!updateToNonEmptyOutput(signature, std::string("the signature of '") + name + "'"))
   {

@@ -21,15 +21,11 @@ namespace cli
 /// The mesh with the point array LPS: the mesh itself when it has one and no signature option asks for another
 /// (a pyramid option, or --robust / --paper asking for the other mode, computes it again with a note on stderr;
 /// without them the input's LPS serves, whichever mode made it), else the signature
-/// computed with the signature options (`levels` > 0 overrides --levels when that is not given). Warns first when the
-/// run would be very long or need more memory than the machine has (warnAboutSignatureCost). nullptr (message on stderr
-/// naming `name`) on failure.
+/// computed with the signature options (`levels` > 0 overrides --levels when that is not given). The signature
+/// filter warns first when the run would be very long or need more memory than the machine has. nullptr (message on
+/// stderr naming `name`) on failure.
 vtkSmartPointer<vtkPolyData> withSignature(
   vtkPolyData* mesh, const Arguments& args, const std::string& name, int levels = 0);
-
-/// Warns on stderr before a signature run that would take long (many levels, or an updated Gaussian) or whose
-/// Gaussian operator would not fit in memory, with the estimate.
-void warnAboutSignatureCost(vtkPolyData* mesh, vtkLaplacianPyramidSignature* signature);
 
 /// "lps: wrote PATH (SIZE; what)" on stderr, unless --quiet.
 void reportWritten(const std::string& path, const std::string& what);

@@ -8,6 +8,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
+#include <vtkNew.h>
 #include <vtkPlaneSource.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -386,4 +387,21 @@ TEST(vtkLaplacianPyramidSignature, AbortLeavesAnEmptyOutput)
   EXPECT_TRUE(probe.Aborted);
 }
 
+TEST(vtkLaplacianPyramidSignature, WarnsBeforeARunThatWillTakeLong)
+{
+  vtkSmartPointer<vtkPolyData> mesh = readBundled("cube.off");
+  vtkNew<vtkLaplacianPyramidSignature> filter;
+  filter->SetRobust(false);
+  filter->SetNumberOfLevels(1001); // past 1000 levels the estimate warns whatever the mesh
+  filter->SetInputData(mesh);
+  MessageCatcher messages(filter);
+  filter->Update();
+  EXPECT_TRUE(messages.Errors.empty());
+  EXPECT_TRUE(messages.warningContains(
+    "1001 levels on " + std::to_string(mesh->GetNumberOfPoints()) + " vertices will take about"));
+  filter->SetNumberOfLevels(30);
+  messages.Warnings.clear();
+  filter->Update();
+  EXPECT_TRUE(messages.Warnings.empty()) << messages.Warnings.front();
+}
 } // namespace
