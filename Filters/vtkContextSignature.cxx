@@ -137,13 +137,13 @@ bool parametersAreValid(vtkContextSignature* filter)
   const auto finite = [](double x) { return std::isfinite(x); };
   if (filter->GetNumberOfRings() < 0)
   {
-    return refuse(
-      "NumberOfRings is " + std::to_string(filter->GetNumberOfRings()) + "; set it to 0 or more (default 10).");
+    return refuse("NumberOfRings is " + std::to_string(filter->GetNumberOfRings()) + "; set it to 0 or more (default " +
+      std::to_string(vtkContextSignature::DefaultNumberOfRings) + ").");
   }
   if (filter->GetRobustNumberOfScales() < 0)
   {
     return refuse("RobustNumberOfScales is " + std::to_string(filter->GetRobustNumberOfScales()) +
-      "; set it to 0 or more (default 10).");
+      "; set it to 0 or more (default " + std::to_string(vtkContextSignature::DefaultRobustNumberOfScales) + ").");
   }
   std::ostringstream message;
   const double diffusion = filter->GetRobustDiffusionFactor(), spacing = filter->GetRobustCoarseSpacing();
@@ -408,7 +408,7 @@ int vtkContextSignature::RequestData(
   {
     return 0;
   }
-  if (this->Robust && this->NumberOfRings != vtkNew<vtkContextSignature>()->NumberOfRings)
+  if (this->Robust && this->NumberOfRings != DefaultNumberOfRings)
   {
     vtkWarningMacro("NumberOfRings sets the paper's hop rings, which the robust context (Robust, the default) does "
                     "not use: its scales are RobustNumberOfScales heat averages. Turn Robust off for the rings.");

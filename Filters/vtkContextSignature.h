@@ -41,7 +41,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// nr, the outermost ring (≥ 0, default 10).
+  /// nr, the outermost ring (≥ 0, default DefaultNumberOfRings = 10, the paper's).
+  static constexpr int DefaultNumberOfRings = 10;
   vtkSetMacro(NumberOfRings, int);
   vtkGetMacro(NumberOfRings, int);
   ///@}
@@ -54,7 +55,9 @@ public:
   ///@}
 
   ///@{
-  /// Robust mode: the number of averaging scales nr (≥ 0, default 10); the output gets m·(nr+1) components.
+  /// Robust mode: the number of averaging scales nr (≥ 0, default DefaultRobustNumberOfScales = 10); the output gets
+  /// m·(nr+1) components.
+  static constexpr int DefaultRobustNumberOfScales = 10;
   vtkSetMacro(RobustNumberOfScales, int);
   vtkGetMacro(RobustNumberOfScales, int);
   ///@}
@@ -126,9 +129,9 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int NumberOfRings = 10;
+  int NumberOfRings = DefaultNumberOfRings;
   bool Robust = true;
-  int RobustNumberOfScales = 10;
+  int RobustNumberOfScales = DefaultRobustNumberOfScales;
   double RobustDiffusionFactor = 4e-3;
   double RobustHoleCapPerimeter; // lps::DefaultHoleCapPerimeter, set in the constructor
   bool RobustBands = true;

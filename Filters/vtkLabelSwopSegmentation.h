@@ -77,7 +77,8 @@ public:
   ///@}
 
   ///@{
-  /// nr, the ring radius of the variation and density neighbourhoods (≥ 0, default 3).
+  /// nr, the ring radius of the variation and density neighbourhoods (≥ 0, default DefaultNumberOfRings = 3).
+  static constexpr int DefaultNumberOfRings = 3;
   vtkSetMacro(NumberOfRings, int);
   vtkGetMacro(NumberOfRings, int);
   ///@}
@@ -133,13 +134,17 @@ public:
   ///@{
   /// R in [0, 1], a fraction of √(surface area): after the merge, segment boundaries may move up to R to where they
   /// are short and follow concave creases (an alpha-expansion over the face labels, SegmentBoundaries.h); 0: off.
+  /// Default DefaultBoundaryReach, chosen on the Princeton benchmark (Documentation/segmentation.md).
+  static constexpr double DefaultBoundaryReach = 0.16;
   vtkSetMacro(BoundaryReach, double);
   vtkGetMacro(BoundaryReach, double);
   ///@}
 
   ///@{
   /// κ > 0: how much a boundary's length (cheaper along concave creases) costs against moving it away from where
-  /// the merge put it; a boundary moves up to about R √(2κ). Used when BoundaryReach > 0.
+  /// the merge put it; a boundary moves up to about R √(2κ). Used when BoundaryReach > 0 (default
+  /// DefaultBoundarySmoothness).
+  static constexpr double DefaultBoundarySmoothness = 2.0;
   vtkSetMacro(BoundarySmoothness, double);
   vtkGetMacro(BoundarySmoothness, double);
   ///@}
@@ -171,14 +176,14 @@ protected:
   int NumberOfSegments = 4;
   int Level = DefaultLevel;
   int RobustLevel = DefaultRobustLevel;
-  int NumberOfRings = 3;
+  int NumberOfRings = DefaultNumberOfRings;
   double Sigma = 0.0;
   int ExemplarMode = EXEMPLARS_AT_MINIMA;
   int MergeCriterion = MERGE_BY_SIGNATURE_WARD;
   double CreaseWeight = DefaultCreaseWeight;
   double ShortCutExponent = DefaultShortCutExponent;
-  double BoundaryReach = 0.16;
-  double BoundarySmoothness = 2.0;
+  double BoundaryReach = DefaultBoundaryReach;
+  double BoundarySmoothness = DefaultBoundarySmoothness;
   vtkTypeBool ConnectSegments = 1;
   vtkMultiProcessController* Controller = nullptr;
 

@@ -336,7 +336,8 @@ bool vtkLaplacianPyramidSignature::CheckParameters(lps::SignatureOptions& option
   options.keepDelta = this->OutputDeltaCoordinates;
   if (this->NumberOfLevels < 1)
   {
-    vtkErrorMacro("NumberOfLevels is " << this->NumberOfLevels << "; set it to 1 or more (default 30).");
+    vtkErrorMacro("NumberOfLevels is " << this->NumberOfLevels << "; set it to 1 or more (default "
+                                       << DefaultNumberOfLevels << ").");
     return false;
   }
   if (!(this->Sigma >= 0.0) || !std::isfinite(this->Sigma))
@@ -346,7 +347,8 @@ bool vtkLaplacianPyramidSignature::CheckParameters(lps::SignatureOptions& option
   }
   if (this->Sigma == 0.0 && (!(this->SigmaFactor > 0.0) || !std::isfinite(this->SigmaFactor)))
   {
-    vtkErrorMacro("SigmaFactor is " << this->SigmaFactor << "; set it > 0 (default 1), or set Sigma > 0.");
+    vtkErrorMacro("SigmaFactor is " << this->SigmaFactor << "; set it > 0 (default " << DefaultSigmaFactor
+                                    << "), or set Sigma > 0.");
     return false;
   }
   switch (this->GaussianWeights)

@@ -87,13 +87,15 @@ public:
   };
 
   ///@{
-  /// Number of pyramid levels m (≥ 1, default 30).
+  /// Number of pyramid levels m (≥ 1, default DefaultNumberOfLevels = 30).
+  static constexpr int DefaultNumberOfLevels = 30;
   vtkSetMacro(NumberOfLevels, int);
   vtkGetMacro(NumberOfLevels, int);
   ///@}
 
   ///@{
-  /// σ = SigmaFactor × mean edge length of the input (> 0, default 1), unless Sigma > 0.
+  /// σ = SigmaFactor × mean edge length of the input (> 0, default DefaultSigmaFactor = 1), unless Sigma > 0.
+  static constexpr double DefaultSigmaFactor = 1.0;
   vtkSetMacro(SigmaFactor, double);
   vtkGetMacro(SigmaFactor, double);
   ///@}
@@ -198,8 +200,8 @@ protected:
   /// The properties of the default (non-robust) mode as the core's options; false after reporting one out of range.
   bool CheckParameters(lps::SignatureOptions& options);
 
-  int NumberOfLevels = 30;
-  double SigmaFactor = 1.0;
+  int NumberOfLevels = DefaultNumberOfLevels;
+  double SigmaFactor = DefaultSigmaFactor;
   double Sigma = 0.0;
   int GaussianWeights = GAUSSIAN_FIXED;
   int LaplacianWeights = LAPLACIAN_UPDATED;

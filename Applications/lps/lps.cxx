@@ -13,7 +13,9 @@
 
 #include "LargePageAllocator.h"
 
+#include "vtkContextSignature.h"
 #include "vtkHeatKernelSignature.h"
+#include "vtkLabelSwopSegmentation.h"
 #include "vtkLaplacianPyramidSignature.h"
 #include "vtkSignatureMatcher.h"
 #include "vtkWaveKernelSignature.h"
@@ -75,8 +77,10 @@ const CommandSpec SignatureCommand = { "signature", "IN -o OUT.vtp [options]",
   "IN: .off .ply .obj .stl .vtk .vtp\n" };
 
 const std::vector<OptionSpec> RingsOption = { { "--rings", "NR",
-  "Context: average the signature over scales 0..NR, >= 0 (default 10): heat-average scales of the robust "
-  "signature, BFS hop rings of the paper's" } };
+  "Context: average the signature over scales 0..NR, >= 0 (default " +
+    lps::cli::shownDefault(vtkContextSignature::DefaultRobustNumberOfScales) +
+    "): heat-average scales of the robust signature, BFS hop rings of the paper's (default " +
+    lps::cli::shownDefault(vtkContextSignature::DefaultNumberOfRings) + ")" } };
 
 const CommandSpec ContextCommand = { "context", "IN -o OUT.vtp [options]",
   "Context 3DLPS: point array ContextLPS, the signature averaged over each BFS ring 0..nr (LPS computed first "
@@ -136,23 +140,31 @@ const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
   lps::cli::with(
     lps::cli::with(
       { MeshOutput, lps::cli::PrecisionOption, { "-n", "N", "the segments wanted, >= 1 (required)" },
-        { "--level", "H", "with the paper's signature (--paper): h, the level used, 1..levels (default 7)" },
+        { "--level", "H",
+          "with the paper's signature (--paper): h, the level used, 1..levels (default " +
+            lps::cli::shownDefault(vtkLabelSwopSegmentation::DefaultLevel) + ")" },
         { "--robust-level", "K",
-          "with the robust signature (the default): its level k used, S_k+ + S_k-, 1..16 (default 4, "
-          "cross-validated)" },
-        { "--rings", "NR", "ring radius of the variation and density, >= 0 (default 3)" },
+          "with the robust signature (the default): its level k used, S_k+ + S_k-, 1..16 (default " +
+            lps::cli::shownDefault(vtkLabelSwopSegmentation::DefaultRobustLevel) + ", cross-validated)" },
+        { "--rings", "NR",
+          "ring radius of the variation and density, >= 0 (default " +
+            lps::cli::shownDefault(vtkLabelSwopSegmentation::DefaultNumberOfRings) + ")" },
         { "--density-sigma", "S", "sigma of the density kernel, >= 0; 0 = the signature's sigma (default 0)" },
         { "--exemplars", "minima|maxima", "where segments start (default minima)" },
         { "--merge", "ward|boundary", "how segments merge down to N (default ward)" },
         { "--crease-weight", "C",
-          "adds C x the boundary's mean concave angle to the ward cost, >= 0; 0 = off (default 6, cross-validated)" },
+          "adds C x the boundary's mean concave angle to the ward cost, >= 0; 0 = off (default " +
+            lps::cli::shownDefault(vtkLabelSwopSegmentation::DefaultCreaseWeight) + ", cross-validated)" },
         { "--short-cut", "P",
           "the short-cut rule: the ward cost x (sqrt(smaller vertex count) / boundary length)^P, so that parts "
-          "joined by a narrow neck (legs, handles) merge last, >= 0; 0 = off (default 2, cross-validated)" },
+          "joined by a narrow neck (legs, handles) merge last, >= 0; 0 = off (default " +
+            lps::cli::shownDefault(vtkLabelSwopSegmentation::DefaultShortCutExponent) + ", cross-validated)" },
         { "--boundary-reach", "R",
-          "boundaries may move up to R x sqrt(area) to short, concave paths, 0..1; "
-          "0 = off (default 0.16)" },
-        { "--boundary-smoothness", "K", "cost of boundary length against moving it, > 0 (default 2)" },
+          "boundaries may move up to R x sqrt(area) to short, concave paths, 0..1; 0 = off (default " +
+            lps::cli::shownDefault(vtkLabelSwopSegmentation::DefaultBoundaryReach) + ")" },
+        { "--boundary-smoothness", "K",
+          "cost of boundary length against moving it, > 0 (default " +
+            lps::cli::shownDefault(vtkLabelSwopSegmentation::DefaultBoundarySmoothness) + ")" },
         { "--islands", "absorb|keep",
           "absorb: each segment one edge-connected piece of faces; keep: cells take "
           "their points' majority (default absorb)" },
@@ -397,7 +409,7 @@ int runContext(int argc, char** argv)
   }
   checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
   lps::cli::checkSignatureOptions(args);
-  if (args.integer("--rings", 10) < 0)
+  if (args.integer("--rings", vtkContextSignature::DefaultNumberOfRings) < 0)
   {
     throw UsageError("--rings expects >= 0, got " + *args.get("--rings"));
   }
@@ -560,7 +572,7 @@ int runMatch(int argc, char** argv)
   matcher->SetExclusionRadius(exclusionRadius);
   matcher->SetMirrorHandedness(args.choice("--handedness", { { "mirror", 1 }, { "own", 0 } }, 1) == 1);
   lps::cli::checkSignatureOptions(args);
-  const int rings = args.integer("--rings", 10);
+  const int rings = args.integer("--rings", vtkContextSignature::DefaultNumberOfRings);
   if (rings < 0)
   {
     throw UsageError("--rings expects >= 0, got " + std::to_string(rings));

@@ -11,6 +11,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -375,10 +376,22 @@ inline void setUpThreads(const Arguments& args)
   }
 }
 
+/// A default as --help shows it: "(default " + shownDefault(x) + ")", x the filter's own Default... constant, so
+/// that the help never restates a number the filter could change.
+inline std::string shownDefault(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
+
 /// The options of the 3DLPS, shared by every command that computes it.
 inline const std::vector<OptionSpec> SignatureOptionSpecs = {
-  { "--levels", "M", "pyramid levels m, >= 1 (default 30)" },
-  { "--sigma-factor", "F", "Gaussian sigma = F x mean edge length, > 0 (default 1.0)" },
+  { "--levels", "M",
+    "pyramid levels m, >= 1 (default " + shownDefault(vtkLaplacianPyramidSignature::DefaultNumberOfLevels) + ")" },
+  { "--sigma-factor", "F",
+    "Gaussian sigma = F x mean edge length, > 0 (default " +
+      shownDefault(vtkLaplacianPyramidSignature::DefaultSigmaFactor) + ")" },
   { "--sigma", "S", "absolute sigma in mesh units, > 0; overrides --sigma-factor (default: unset)" },
   { "--normalize", "none|edge|area", "divide S by the mean edge length or sqrt area (default none)" },
   { "--gaussian", "fixed|updated", "G built once, or rebuilt on each level's positions (default fixed)" },
@@ -428,8 +441,8 @@ inline std::vector<std::string> with(std::vector<std::string> a, const std::vect
 inline vtkSmartPointer<vtkLaplacianPyramidSignature> signatureFilter(const Arguments& args)
 {
   auto filter = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
-  filter->SetNumberOfLevels(args.integer("--levels", 30));
-  filter->SetSigmaFactor(args.number("--sigma-factor", 1.0));
+  filter->SetNumberOfLevels(args.integer("--levels", vtkLaplacianPyramidSignature::DefaultNumberOfLevels));
+  filter->SetSigmaFactor(args.number("--sigma-factor", vtkLaplacianPyramidSignature::DefaultSigmaFactor));
   filter->SetSigma(args.number("--sigma", 0.0));
   filter->SetScaleNormalization(args.choice("--normalize",
     { { "none", vtkLaplacianPyramidSignature::NORMALIZATION_NONE },

@@ -11,6 +11,7 @@
 // - each mesh is computed in a child process, so that a reader or filter that crashes (or the kernel killing it
 //   for memory) fails that mesh only: the child sends its summary row back through a pipe.
 #include "lpsBatchCommand.h"
+#include "vtkContextSignature.h"
 
 #include "lpsArguments.h"
 #include "lpsBatchFiles.h"
@@ -206,7 +207,8 @@ struct Pipeline
       args.integer(renamed, 0);
     }
     // Always explicit: withContext keeps a ContextLPS the input already has unless --rings is given.
-    this->contextOptions.options["--rings"] = std::to_string(args.integer("--rings", 10));
+    this->contextOptions.options["--rings"] =
+      std::to_string(args.integer("--rings", vtkContextSignature::DefaultNumberOfRings));
     if (robustAsked(args) && args.get("--segment-level"))
     {
       throw UsageError("--segment-level picks a level of the paper's signature: add --paper for it, or give "

@@ -224,11 +224,11 @@ vtkSmartPointer<vtkPolyData> withContext(
   context->SetRobust(hasRobustSignature(current));
   if (context->GetRobust())
   {
-    context->SetRobustNumberOfScales(args.integer("--rings", 10));
+    context->SetRobustNumberOfScales(args.integer("--rings", vtkContextSignature::DefaultRobustNumberOfScales));
   }
   else
   {
-    context->SetNumberOfRings(args.integer("--rings", 10));
+    context->SetNumberOfRings(args.integer("--rings", vtkContextSignature::DefaultNumberOfRings));
   }
   if (args.get("--hole-caps"))
   {
@@ -252,7 +252,7 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
   segmentation->SetNumberOfSegments(args.integer("-n", 2));
   segmentation->SetLevel(args.integer("--level", vtkLabelSwopSegmentation::DefaultLevel));
   segmentation->SetRobustLevel(args.integer("--robust-level", vtkLabelSwopSegmentation::DefaultRobustLevel));
-  segmentation->SetNumberOfRings(args.integer("--rings", 3));
+  segmentation->SetNumberOfRings(args.integer("--rings", vtkLabelSwopSegmentation::DefaultNumberOfRings));
   segmentation->SetSigma(args.number("--density-sigma", 0.0));
   segmentation->SetExemplarMode(args.choice("--exemplars",
     { { "minima", vtkLabelSwopSegmentation::EXEMPLARS_AT_MINIMA },
@@ -264,8 +264,9 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
     vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD));
   segmentation->SetCreaseWeight(args.number("--crease-weight", vtkLabelSwopSegmentation::DefaultCreaseWeight));
   segmentation->SetShortCutExponent(args.number("--short-cut", vtkLabelSwopSegmentation::DefaultShortCutExponent));
-  segmentation->SetBoundaryReach(args.number("--boundary-reach", 0.16));
-  segmentation->SetBoundarySmoothness(args.number("--boundary-smoothness", 2.0));
+  segmentation->SetBoundaryReach(args.number("--boundary-reach", vtkLabelSwopSegmentation::DefaultBoundaryReach));
+  segmentation->SetBoundarySmoothness(
+    args.number("--boundary-smoothness", vtkLabelSwopSegmentation::DefaultBoundarySmoothness));
   segmentation->SetConnectSegments(args.choice("--islands", { { "absorb", 1 }, { "keep", 0 } }, 1));
   // The ranges here, before any work; the filter checks them again for its other users.
   const auto positive = [&](const char* name, double value, bool zeroAllowed, const char* range) {
