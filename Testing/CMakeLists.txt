@@ -14,6 +14,11 @@ if (LPS_PYTHON_ENABLED)
   add_test(NAME python.lps_package_cli_and_reference
     COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_lps_python.py")
   set_tests_properties(python.lps_package_cli_and_reference PROPERTIES ENVIRONMENT "${lps_test_env}" TIMEOUT 600)
+  # The ParaView proxies' default_values against the filters' own defaults.
+  add_test(NAME python.plugin_defaults_are_the_filters
+    COMMAND "${LPS_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_defaults.py")
+  set_tests_properties(python.plugin_defaults_are_the_filters PROPERTIES
+    ENVIRONMENT "${lps_test_env}" PASS_REGULAR_EXPRESSION "plugin defaults ok" TIMEOUT 60)
 endif ()
 
 # import lps puts the filters on every core unless VTK_SMP_BACKEND_IN_USE chose; without vtkmodules, its error
