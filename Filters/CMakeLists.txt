@@ -7,6 +7,7 @@ vtk_module_add_module(LaplacianPyramid::Filters
     vtkHeatKernelSignature
     vtkLabelSwopSegmentation
     vtkLaplacianPyramidSignature
+    vtkLaplacianPyramidThreading
     vtkMeshFileReader
     vtkOFFMeshReader
     vtkSignatureCurves

@@ -2,11 +2,11 @@
 // segment for SegmentId. Both are defaults only: a user's own choice wins.
 #include "CategoricalPalette.h"
 
-#include <vtkSMPTools.h>
+#include "vtkLaplacianPyramidThreading.h"
+
 #include <vtkSMSettings.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 namespace
@@ -44,31 +44,11 @@ std::string segmentColourSettings()
     "\"ContextLPS\": { \"PVLookupTable\": { \"VectorMode\": 1, \"VectorComponent\": 0 } } } }";
 }
 
-/// Is this one of several MPI processes (mpiexec sets these)? Each rank then already takes a core.
-bool severalMpiProcesses()
-{
-  for (const char* name : { "OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "MPI_LOCALNRANKS" })
-  {
-    const char* value = std::getenv(name);
-    if (value && std::atoi(value) > 1)
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
 struct PluginDefaults
 {
   PluginDefaults()
   {
-    // ParaView's VTK starts on the Sequential backend: one core. VTK_SMP_BACKEND_IN_USE is VTK's own way to
-    // choose; when it is set, that choice stands.
-    // Under mpiexec with several ranks it stays as it is: one thread per rank, so ranks do not oversubscribe.
-    if (!std::getenv("VTK_SMP_BACKEND_IN_USE") && !severalMpiProcesses())
-    {
-      vtkSMPTools::SetBackend("STDThread");
-    }
+    vtkLaplacianPyramidThreading::UseEveryCoreByDefault(); // the project's one thread policy
     // Below the user's and the site's settings (priority 0 is the lowest), never saved into them.
     if (vtkSMSettings* settings = vtkSMSettings::GetInstance())
     {

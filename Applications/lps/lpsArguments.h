@@ -3,6 +3,7 @@
 #pragma once
 
 #include "vtkLaplacianPyramidSignature.h"
+#include "vtkLaplacianPyramidThreading.h"
 
 #include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
@@ -324,7 +325,9 @@ private:
 
 /// Options every command takes.
 inline const std::vector<OptionSpec> CommonOptionSpecs = {
-  { "--threads", "N", "worker threads, 0..1024; 0 = one per core (default 0)" },
+  { "--threads", "N",
+    "worker threads, 0..1024; 0 = one per core (default: one per core, unless VTK_SMP_BACKEND_IN_USE chooses a "
+    "backend or this is one of several MPI ranks)" },
   { "--quiet", "", "no progress and no 'wrote' line on stderr (errors and warnings still show)" },
   { "--help", "", "this help" },
 };
@@ -359,17 +362,26 @@ inline bool& singlePrecisionOutput()
   return single;
 }
 
-/// --threads, --quiet and --precision: STDThread with N threads (0, the default: one per core).
+/// --threads, --quiet and --precision: STDThread with N threads (0: one per core); without --threads, the
+/// project's thread policy (vtkLaplacianPyramidThreading: every core, unless VTK_SMP_BACKEND_IN_USE chose a backend
+/// or this is one of several MPI ranks).
 inline void setUpThreads(const Arguments& args)
 {
   singlePrecisionOutput() = args.choice("--precision", { { "single", 1 }, { "double", 0 } }, 1) == 1;
-  vtkSMPTools::SetBackend("STDThread");
   const int threads = args.integer("--threads", 0);
   if (threads < 0 || threads > 1024)
   {
-    throw UsageError("--threads expects 0..1024 (0 = one per core, the default), got " + std::to_string(threads));
+    throw UsageError("--threads expects 0..1024 (0 = one per core), got " + std::to_string(threads));
   }
-  vtkSMPTools::Initialize(threads);
+  if (args.get("--threads"))
+  {
+    vtkSMPTools::SetBackend("STDThread");
+    vtkSMPTools::Initialize(threads);
+  }
+  else if (vtkLaplacianPyramidThreading::UseEveryCoreByDefault())
+  {
+    vtkSMPTools::Initialize(0);
+  }
   if (args.flag("--quiet"))
   {
     progressShown() = false;

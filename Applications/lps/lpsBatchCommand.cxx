@@ -93,7 +93,7 @@ Options (the commands' own names and defaults; renamed where two steps share a n
               --up auto|x|y|z|-x|-y|-z|none  --viewpoints above|all
   --precision single|double   the signature arrays of STEM.vtp in single (default: half the file) or
               double precision
-  --threads N threads of each process (default: all cores; give several ranks on one machine fewer)
+  --threads N threads of each process (default: all cores, one under mpiexec with several ranks)
   --quiet     no progress bar and no line for a mesh that is ok or skipped (failures still show)
 
 Resuming: each file is written as .NAME.tmp-PID beside NAME and renamed once complete, so a killed run

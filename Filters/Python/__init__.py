@@ -6,7 +6,6 @@ On import the filters are set to use every core (VTK's STDThread backend) unless
 chooses a backend or this is one of several MPI ranks; vtkSMPTools.SetBackend("Sequential") afterwards opts
 out as well.
 """
-import os as _os
 import sys as _sys
 
 try:
@@ -14,7 +13,6 @@ try:
     # vtkExpatSafeXMLPolyDataReader.
     import vtkmodules.vtkCommonExecutionModel  # noqa: F401
     import vtkmodules.vtkIOXML  # noqa: F401
-    from vtkmodules.vtkCommonCore import vtkSMPTools as _vtkSMPTools
 except ImportError as _error:
     raise ImportError(
         "lps needs VTK's Python modules (vtkmodules), which this interpreter (%s) does not have: run it with "
@@ -34,17 +32,6 @@ except ImportError as _best_view_error:
                               "other filters work without it" % _best_view_missing)
         raise AttributeError("module 'lps' has no attribute %r" % name)
 
-def _several_mpi_processes():
-    """Is this one of several MPI processes (mpiexec sets these)? Each rank then already takes a core."""
-    for name in ("OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "MPI_LOCALNRANKS"):
-        try:
-            if int(_os.environ.get(name, "1")) > 1:
-                return True
-        except ValueError:
-            pass
-    return False
-
-
-if "VTK_SMP_BACKEND_IN_USE" not in _os.environ and not _several_mpi_processes():
-    # VTK starts on the Sequential backend: one core.
-    _vtkSMPTools.SetBackend("STDThread")
+# The project's one thread policy (vtkLaplacianPyramidThreading): every core, unless VTK_SMP_BACKEND_IN_USE chose a
+# backend or this is one of several MPI ranks.
+vtkLaplacianPyramidThreading.UseEveryCoreByDefault()  # noqa: F405

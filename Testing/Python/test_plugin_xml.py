@@ -42,7 +42,9 @@ ADVANCED = {
 NO_PROXY = {"vtkSpectralSignatureFilter",  # the common base of the HKS and WKS filters
             # ParaView has readers of its own for these formats; a second proxy for .ply and .stl would make it ask
             # which reader to use at every open. The class is for Python and the CLI.
-            "vtkMeshFileReader"}
+            "vtkMeshFileReader",
+            # not a filter: the thread policy the plugin applies when it loads
+            "vtkLaplacianPyramidThreading"}
 
 
 def text_of(documentation):
@@ -138,12 +140,14 @@ def main():
         classes.add(check_proxy(group, inherited(proxy, definitions, failures), failures))
         names.append((group, name))
 
-    # Every filter class of the module has a proxy.
-    cmake = open(os.path.join(ROOT, "Filters", "CMakeLists.txt")).read()
-    listed = set(re.findall(r"^\s+(vtk\w+)\s*$", cmake.split("SOURCES")[0], re.MULTILINE))
+    # Every filter class of the modules has a proxy.
+    listed = set()
+    for module in ("Filters", "BestView"):
+        cmake = open(os.path.join(ROOT, module, "CMakeLists.txt")).read()
+        listed |= set(re.findall(r"^\s+(vtk\w+)\s*$", cmake.split("SOURCES")[0], re.MULTILINE))
     missing = listed - classes - NO_PROXY
     if missing:
-        failures.append(f"classes of Filters/CMakeLists.txt without a proxy: {sorted(missing)}")
+        failures.append(f"classes of Filters/ and BestView/ without a proxy: {sorted(missing)}")
 
     help_dir = os.environ.get("LPS_PLUGIN_HELP")
     if help_dir and os.path.isdir(help_dir):

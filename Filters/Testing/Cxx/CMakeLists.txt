@@ -9,7 +9,8 @@ add_executable(lpsFilterTests
   TestSignatureCurves.cxx
   TestSignatureMatcher.cxx
   TestRobustSignatureFilters.cxx
-  TestSpectralSignatureFilters.cxx)
+  TestSpectralSignatureFilters.cxx
+  TestThreading.cxx)
 target_link_libraries(lpsFilterTests PRIVATE
   LaplacianPyramid::Filters LaplacianPyramid::Core VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources
   VTK::FiltersCore
