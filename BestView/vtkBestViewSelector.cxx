@@ -485,26 +485,20 @@ int vtkBestViewSelector::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
-  const lps::adapters::Distribution distribution = lps::adapters::distributionOf(this->Controller, input);
-  if (distribution == lps::adapters::Distribution::Idle)
-  {
-    output->ShallowCopy(input);
-    return 1;
-  }
   if (!this->CheckParameters())
   {
     return 0;
   }
-  if (distribution == lps::adapters::Distribution::Distributed)
-  {
-    return this->RequestDistributed(input, inputVector, output, viewsOut);
-  }
-
   lps::adapters::TriangleMeshView mesh;
-  const lps::adapters::SurfaceInput surface = lps::adapters::readSurface(this, input, "best-view selection", mesh);
-  if (surface != lps::adapters::SurfaceInput::Ready)
+  int finishedWith = 0;
+  switch (lps::adapters::startSurface(this, this->Controller, input, output, "best-view selection", mesh, finishedWith))
   {
-    return lps::adapters::requestResultOf(surface);
+    case lps::adapters::SurfaceStart::Finished:
+      return finishedWith;
+    case lps::adapters::SurfaceStart::Distributed:
+      return this->RequestDistributed(input, inputVector, output, viewsOut);
+    case lps::adapters::SurfaceStart::Serial:
+      break;
   }
   const int rule = ResolveVisibility(this->Visibility, mesh.positions.rows());
   if (rule == VISIBILITY_ID_BUFFER && mesh.triangles.rows() > lps::adapters::MaximumTriangles)

@@ -217,8 +217,11 @@ Distribution distributionOf(vtkMultiProcessController* controller, vtkPolyData* 
   return holds || holding == 0 ? Distribution::Serial : Distribution::Idle;
 }
 
-SurfaceStart startSurface(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
-  vtkPolyData* output, const char* result, TriangleMeshView& mesh, int& finishedWith)
+namespace
+{
+/// The distribution part of startSurface: Finished (idle, or refused), Serial or Distributed; nothing read.
+SurfaceStart startByDistribution(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
+  vtkPolyData* output, int& finishedWith, const char* notDistributed)
 {
   switch (distributionOf(controller, input))
   {
@@ -227,9 +230,31 @@ SurfaceStart startSurface(vtkAlgorithm* filter, vtkMultiProcessController* contr
       finishedWith = 1;
       return SurfaceStart::Finished;
     case Distribution::Distributed:
-      return SurfaceStart::Distributed;
+      if (!notDistributed)
+      {
+        return SurfaceStart::Distributed;
+      }
+      vtkErrorWithObjectMacro(filter, << filter->GetClassName() << " does not run on a mesh spread over "
+                                      << controller->GetNumberOfProcesses() << " processes: " << notDistributed
+                                      << ". Apply it to the mesh before it is partitioned (D3), or in a serial "
+                                         "pvpython; the 3DLPS, Context, segmentation and best-view filters do run "
+                                         "distributed.");
+      finishedWith = 0;
+      return SurfaceStart::Finished;
     case Distribution::Serial:
       break;
+  }
+  return SurfaceStart::Serial;
+}
+} // namespace
+
+SurfaceStart startSurface(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
+  vtkPolyData* output, const char* result, TriangleMeshView& mesh, int& finishedWith, const char* notDistributed)
+{
+  const SurfaceStart start = startByDistribution(filter, controller, input, output, finishedWith, notDistributed);
+  if (start != SurfaceStart::Serial)
+  {
+    return start;
   }
   const SurfaceInput surface = readSurface(filter, input, result, mesh);
   if (surface != SurfaceInput::Ready)
@@ -240,23 +265,10 @@ SurfaceStart startSurface(vtkAlgorithm* filter, vtkMultiProcessController* contr
   return SurfaceStart::Serial;
 }
 
-SerialOnly serialOnly(vtkAlgorithm* filter, vtkPolyData* input, const char* what, const char* why)
+SurfaceStart startPointSet(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
+  vtkPolyData* output, int& finishedWith, const char* notDistributed)
 {
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  switch (distributionOf(controller, input))
-  {
-    case Distribution::Serial:
-      return SerialOnly::Proceed;
-    case Distribution::Idle:
-      return SerialOnly::PassThrough;
-    case Distribution::Distributed:
-      break;
-  }
-  vtkErrorWithObjectMacro(filter, << what << " does not run on a mesh spread over "
-                                  << controller->GetNumberOfProcesses() << " processes: " << why
-                                  << ". Apply it to the mesh before it is partitioned (D3), or in a serial "
-                                     "pvpython; the 3DLPS and Context filters do run distributed.");
-  return SerialOnly::Refused;
+  return startByDistribution(filter, controller, input, output, finishedWith, notDistributed);
 }
 
 bool readDistributedSurface(
@@ -276,9 +288,10 @@ bool readDistributedSurface(
     problem = std::string("cannot read the input piece: ") + e.what();
   }
   const vtkIdType n = piece->GetNumberOfPoints();
-  if (problem.empty() && !mesh.positions.allFinite())
+  const NonFinitePoints bad = nonFinitePoints(mesh.positions);
+  if (problem.empty() && bad.count > 0)
   {
-    problem = "the piece has NaN or infinite point coordinates; remove or fix those points first";
+    problem = nonFiniteMessage(bad) + " of its piece; remove or fix those points first";
   }
   vtkDataArray* idArray = piece->GetPointData()->GetGlobalIds();
   std::vector<std::int64_t> pieceIds;

@@ -68,10 +68,12 @@ enum class Distribution
 };
 Distribution distributionOf(vtkMultiProcessController* controller, vtkPolyData* input);
 
-/// How a surface filter that can run distributed goes on after its parameter checks (collective): Finished when
-/// this process is Idle (its empty input passed on, finishedWith 1) or its serial input is empty or unreadable
-/// (readSurface's warning or error, finishedWith 1 or 0); Serial with mesh read; Distributed with the piece left to
-/// DistributedSurface::build, which reads it on every process together.
+/// How every surface filter starts, after its parameter checks (collective): Finished when this process is Idle
+/// (its empty input passed on, finishedWith 1), its serial input is empty or unreadable (readSurface's warning or
+/// error, finishedWith 1 or 0), or the mesh is spread over several processes and the filter does not run
+/// distributed (notDistributed: why not, reported with what to do; finishedWith 0); Serial with mesh read;
+/// Distributed with the piece left to readDistributedSurface, which reads it on every process together.
+/// The filters without a Controller of their own pass vtkMultiProcessController::GetGlobalController().
 enum class SurfaceStart
 {
   Finished,
@@ -79,18 +81,13 @@ enum class SurfaceStart
   Distributed
 };
 SurfaceStart startSurface(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
-  vtkPolyData* output, const char* result, TriangleMeshView& mesh, int& finishedWith);
+  vtkPolyData* output, const char* result, TriangleMeshView& mesh, int& finishedWith,
+  const char* notDistributed = nullptr);
 
-/// For the filters that run on one process only, under the global controller: Proceed (serial), PassThrough
-/// (another process holds the whole mesh: the caller passes its empty input on), or Refused (the mesh is spread
-/// over several processes; reported through filter's error event with `why` and what to do). Collective.
-enum class SerialOnly
-{
-  Proceed,
-  PassThrough,
-  Refused
-};
-SerialOnly serialOnly(vtkAlgorithm* filter, vtkPolyData* input, const char* what, const char* why);
+/// startSurface for a filter that needs its input's points only (the matcher: a point set with a signature is
+/// enough): Finished or Serial, nothing read; the filter reads what it needs itself.
+SurfaceStart startPointSet(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
+  vtkPolyData* output, int& finishedWith, const char* notDistributed);
 
 /// Reads this process's piece (its triangles, finite positions, the GlobalIds point array when it has one) and
 /// builds surface over controller. Returns false on every process when the piece of any process cannot be used;

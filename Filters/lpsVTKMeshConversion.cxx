@@ -160,6 +160,25 @@ TriangleMeshView toTriangleMesh(vtkPolyData* input)
   return mesh;
 }
 
+NonFinitePoints nonFinitePoints(const Points& positions)
+{
+  NonFinitePoints bad;
+  for (Eigen::Index i = 0; i < positions.rows(); ++i)
+  {
+    if (!positions.row(i).allFinite())
+    {
+      bad.first = bad.count++ == 0 ? i : bad.first;
+    }
+  }
+  return bad;
+}
+
+std::string nonFiniteMessage(const NonFinitePoints& bad)
+{
+  return "The mesh has NaN or infinite point coordinates at point " + std::to_string(bad.first) + " (" +
+    std::to_string(bad.count) + (bad.count == 1 ? " point" : " points") + " in all)";
+}
+
 SurfaceInput readSurface(vtkAlgorithm* filter, vtkPolyData* input, const char* result, TriangleMeshView& mesh)
 {
   if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
@@ -190,21 +209,11 @@ SurfaceInput readSurface(vtkAlgorithm* filter, vtkPolyData* input, const char* r
     return SurfaceInput::Empty;
   }
   // One NaN or Inf position poisons σ, G, the bounding box or the mass matrix: refused for every filter alike.
-  const Eigen::Index rows = mesh.positions.rows();
-  Eigen::Index bad = 0, first = -1;
-  for (Eigen::Index i = 0; i < rows; ++i)
+  const NonFinitePoints bad = nonFinitePoints(mesh.positions);
+  if (bad.count > 0)
   {
-    if (!mesh.positions.row(i).allFinite())
-    {
-      first = bad++ == 0 ? i : first;
-    }
-  }
-  if (bad > 0)
-  {
-    vtkErrorWithObjectMacro(filter,
-      "The mesh has NaN or infinite point coordinates at point "
-        << first << " (" << bad << (bad == 1 ? " point" : " points") << " in all); " << result
-        << " needs finite positions: remove or fix those points first.");
+    vtkErrorWithObjectMacro(filter, << nonFiniteMessage(bad) << "; " << result
+                                    << " needs finite positions: remove or fix those points first.");
     return SurfaceInput::Invalid;
   }
   return SurfaceInput::Ready;

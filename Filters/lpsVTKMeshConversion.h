@@ -35,6 +35,18 @@ struct TriangleMeshView
 /// Converts; throws std::invalid_argument when the mesh cannot be represented (e.g. more than 2^31-1 points).
 TriangleMeshView toTriangleMesh(vtkPolyData* input);
 
+/// Where a mesh's positions are not finite: the first such point (−1: none) and how many there are.
+struct NonFinitePoints
+{
+  Eigen::Index first = -1;
+  Eigen::Index count = 0;
+};
+NonFinitePoints nonFinitePoints(const Points& positions);
+
+/// "The mesh has NaN or infinite point coordinates at point F (N points in all)": the error text of both the serial
+/// and the distributed reading.
+std::string nonFiniteMessage(const NonFinitePoints& bad);
+
 enum class SurfaceInput
 {
   Ready,  ///< mesh holds the triangles

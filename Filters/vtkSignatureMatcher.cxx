@@ -16,6 +16,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
+#include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
@@ -182,10 +183,11 @@ bool targetGeometry(vtkSignatureMatcher* self, vtkPolyData* target, bool sameMes
   }
   const lps::adapters::TriangleMeshView& mesh = geometry.mesh;
   // A NaN position makes the mean edge length, hence the merge distance, NaN: merging would silently stop.
-  if (!mesh.positions.allFinite())
+  const lps::adapters::NonFinitePoints bad = lps::adapters::nonFinitePoints(mesh.positions);
+  if (bad.count > 0)
   {
     vtkErrorWithObjectMacro(
-      self, "The target mesh has NaN or infinite point coordinates; remove or fix those points first.");
+      self, << lps::adapters::nonFiniteMessage(bad) << " (the target); remove or fix those points first.");
     return false;
   }
   const lps::MeshTopology topology =
@@ -360,21 +362,16 @@ int vtkSignatureMatcher::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
-  switch (lps::adapters::serialOnly(this, target, "χ² matching",
-    "it ranks every vertex against the query and keeps the best candidates of the whole mesh (not "
-    "implemented across processes)"))
-  {
-    case lps::adapters::SerialOnly::Proceed:
-      break;
-    case lps::adapters::SerialOnly::PassThrough:
-      output->ShallowCopy(target);
-      return 1;
-    case lps::adapters::SerialOnly::Refused:
-      return 0;
-  }
   if (!this->CheckParameters())
   {
     return 0;
+  }
+  int finishedWith = 0;
+  if (lps::adapters::startPointSet(this, vtkMultiProcessController::GetGlobalController(), target, output, finishedWith,
+        "χ² matching ranks every vertex against the query and keeps the best candidates of the whole mesh (not "
+        "implemented across processes)") != lps::adapters::SurfaceStart::Serial)
+  {
+    return finishedWith;
   }
   if (target->GetNumberOfPoints() == 0)
   {

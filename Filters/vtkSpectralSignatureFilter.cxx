@@ -8,6 +8,7 @@
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkMultiProcessController.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
@@ -86,17 +87,6 @@ int vtkSpectralSignatureFilter::RequestData(
     vtkErrorMacro("Input or output is not a vtkPolyData.");
     return 0;
   }
-  switch (lps::adapters::serialOnly(this, input, this->GetClassName(),
-    "the Laplace–Beltrami eigenpairs are global (a distributed eigensolver is not implemented)"))
-  {
-    case lps::adapters::SerialOnly::Proceed:
-      break;
-    case lps::adapters::SerialOnly::PassThrough:
-      output->ShallowCopy(input);
-      return 1;
-    case lps::adapters::SerialOnly::Refused:
-      return 0;
-  }
   if (this->NumberOfEigenpairs < 2)
   {
     vtkErrorMacro("NumberOfEigenpairs is " << this->NumberOfEigenpairs << "; set it to 2 or more (default 100).");
@@ -108,10 +98,13 @@ int vtkSpectralSignatureFilter::RequestData(
     return 0;
   }
   lps::adapters::TriangleMeshView mesh;
-  const lps::adapters::SurfaceInput surface = lps::adapters::readSurface(this, input, "a spectral signature", mesh);
-  if (surface != lps::adapters::SurfaceInput::Ready)
+  int finishedWith = 0;
+  if (lps::adapters::startSurface(this, vtkMultiProcessController::GetGlobalController(), input, output,
+        "a spectral signature", mesh, finishedWith,
+        "the Laplace–Beltrami eigenpairs are global (a distributed eigensolver is not implemented)") !=
+    lps::adapters::SurfaceStart::Serial)
   {
-    return lps::adapters::requestResultOf(surface);
+    return finishedWith;
   }
   if (this->NumberOfEigenpairs >= input->GetNumberOfPoints())
   {
