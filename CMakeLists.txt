@@ -26,7 +26,7 @@ endif ()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(lps_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMisc ParallelCore
-  IOXML IOLegacy IOPLY IOGeometry FiltersCore FiltersSources
+  IOCore IOXML IOLegacy IOPLY IOGeometry FiltersCore FiltersSources
   IOImage RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
   ChartsCore ViewsContext2D RenderingContextOpenGL2)
 if (LPS_WITH_PARAVIEW)

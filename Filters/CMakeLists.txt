@@ -4,6 +4,7 @@ vtk_module_add_module(LaplacianPyramid::Filters
   CLASSES
     vtkContextSignature
     vtkExpatSafeXMLPolyDataReader
+    vtkFastXMLPolyDataWriter
     vtkHeatKernelSignature
     vtkLabelSwopSegmentation
     vtkLaplacianPyramidSignature
@@ -19,9 +20,11 @@ vtk_module_add_module(LaplacianPyramid::Filters
     lpsSharedOperators.cxx
     lpsVTKMeshConversion.cxx
     lpsVTKSelection.cxx
+    lpsVTPWriter.cxx
   PRIVATE_HEADERS
     lpsDistributedSurface.h
     lpsSharedOperators.h
     lpsVTKMeshConversion.h
-    lpsVTKSelection.h)
+    lpsVTKSelection.h
+    lpsVTPWriter.h)
 vtk_module_link(LaplacianPyramid::Filters PRIVATE LaplacianPyramid::Core ${CMAKE_DL_LIBS})

@@ -14,8 +14,7 @@ add_executable(lps
   lpsProgress.cxx
   lpsRankBarrier.cxx
   lpsRender.cxx
-  lpsSteps.cxx
-  lpsVTPWriter.cxx)
+  lpsSteps.cxx)
 target_link_libraries(lps PRIVATE
   LaplacianPyramid::Filters LaplacianPyramid::BestView
   LaplacianPyramid::Core # evaluate-segmentation calls the core metrics directly

@@ -4,7 +4,7 @@
 #include "lpsMessages.h"
 #include "lpsOutputPaths.h"
 #include "lpsProgress.h"
-#include "lpsVTPWriter.h"
+#include "vtkFastXMLPolyDataWriter.h"
 
 #include "vtkMeshFileReader.h"
 
@@ -22,13 +22,11 @@
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLWriter.h>
 #include <vtkWriter.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <iostream>
-#include <set>
 
 namespace lps
 {
@@ -147,9 +145,7 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
 
 bool writtenInSinglePrecision(const char* arrayName)
 {
-  static const std::set<std::string> descriptors = { "LPS", "LPSDelta", "ContextLPS", "HKS", "WKS", "ContextHKS",
-    "ContextWKS" };
-  return arrayName && descriptors.count(arrayName) > 0;
+  return vtkFastXMLPolyDataWriter::IsDescriptorArray(arrayName);
 }
 
 namespace
@@ -199,28 +195,23 @@ bool writePolyData(vtkPolyData* mesh, const std::string& path, const std::string
     return writeMeshByExtension(
       extension == ".vtk" ? withSinglePrecisionDescriptors(mesh).GetPointer() : mesh, path, extension);
   }
-  std::string error;
-  switch (writeVTPFast(mesh, path, error, narrowed))
-  {
-    case FastWrite::Written:
-      return true;
-    case FastWrite::Failed:
-      std::cerr << "lps: error: cannot write '" << path << "': " << error << "\n";
-      return false;
-    case FastWrite::Unsupported:
-      break; // e.g. a string array: VTK's own writer below
-  }
-  auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  auto writer = vtkSmartPointer<vtkFastXMLPolyDataWriter>::New();
   writer->SetFileName(path.c_str());
-  writer->SetInputData(withSinglePrecisionDescriptors(mesh));
-  // Inline binary data (base64), LZ4-compressed: ParaView 5.11 (VTK 9.2) reads no appended data, raw or base64,
-  // under Debian 12's current libexpat; zlib took 14.6 s for a 1M-vertex, 30-level signature where LZ4 takes 2.7 s
-  // (file 332 vs 389 MB).
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToLZ4();
+  writer->SetInputData(mesh);
+  writer->SetSinglePrecisionDescriptors(singlePrecisionOutput());
+  // The writer's error ("Cannot write 'PATH': why.") in the CLI's words.
+  std::string why;
+  auto catcher = vtkSmartPointer<vtkCallbackCommand>::New();
+  catcher->SetClientData(&why);
+  catcher->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+    const std::string message = shortMessage(static_cast<const char*>(callData));
+    const std::size_t colon = message.find("': ");
+    *static_cast<std::string*>(clientData) = colon == std::string::npos ? message : message.substr(colon + 3);
+  });
+  writer->AddObserver(vtkCommand::ErrorEvent, catcher);
   if (!writer->Write() || writer->GetErrorCode() != 0)
   {
-    std::cerr << "lps: error: cannot write '" << path << "'\n";
+    std::cerr << "lps: error: cannot write '" << path << "'" << (why.empty() ? "" : ": " + why) << "\n";
     return false;
   }
   return true;

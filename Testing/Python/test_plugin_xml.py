@@ -44,7 +44,9 @@ NO_PROXY = {"vtkSpectralSignatureFilter",  # the common base of the HKS and WKS 
             # which reader to use at every open. The class is for Python and the CLI.
             "vtkMeshFileReader",
             # not a filter: the thread policy the plugin applies when it loads
-            "vtkLaplacianPyramidThreading"}
+            "vtkLaplacianPyramidThreading",
+            # ParaView's File > Save Data has its own .vtp writer; the fast one is for Python and the CLI
+            "vtkFastXMLPolyDataWriter"}
 
 
 def text_of(documentation):

@@ -10,10 +10,11 @@ add_executable(lpsFilterTests
   TestSignatureMatcher.cxx
   TestRobustSignatureFilters.cxx
   TestSpectralSignatureFilters.cxx
-  TestThreading.cxx)
+  TestThreading.cxx
+  TestFastXMLPolyDataWriter.cxx)
 target_link_libraries(lpsFilterTests PRIVATE
   LaplacianPyramid::Filters LaplacianPyramid::Core VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources
-  VTK::FiltersCore
+  VTK::FiltersCore VTK::IOXML
   GTest::gtest_main)
 target_compile_definitions(lpsFilterTests PRIVATE
   LPS_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data"

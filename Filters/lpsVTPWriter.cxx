@@ -27,17 +27,106 @@
 #include <utility>
 #include <vector>
 
+#if defined(__linux__)
+#define LPS_LINUX_FILES 1 // direct I/O, the replace-by-rename rule's ownership and xattr checks
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/xattr.h>
 #include <unistd.h>
+#else
+#define LPS_LINUX_FILES 0
+#endif
 
 namespace lps
 {
-namespace cli
+namespace adapters
 {
 namespace
 {
+
+/// Where the file's bytes go: a Linux descriptor, which can bypass the page cache, or a C stream (any platform).
+class ByteSink
+{
+public:
+  virtual ~ByteSink() = default;
+  /// As POSIX write: the bytes written (> 0), or −1 with errno set.
+  virtual long long writeSome(const char* data, std::size_t count) = 0;
+  /// Turns direct I/O on or off; false when refused (a C stream has none).
+  virtual bool setDirect(bool on) { return !on; }
+  /// Whether direct I/O may help: a regular file, on Linux.
+  virtual bool regularFile() const { return false; }
+  /// Closes; false with errno set when that failed (a C stream's buffered bytes reach the file here).
+  virtual bool close() = 0;
+};
+
+/// A C stream: the portable path.
+class StreamSink final : public ByteSink
+{
+public:
+  explicit StreamSink(std::FILE* file)
+    : File(file)
+  {
+  }
+  ~StreamSink() override
+  {
+    if (this->File)
+    {
+      std::fclose(this->File);
+    }
+  }
+  long long writeSome(const char* data, std::size_t count) override
+  {
+    const std::size_t written = std::fwrite(data, 1, count, this->File);
+    if (written == 0)
+    {
+      errno = errno ? errno : EIO;
+      return -1;
+    }
+    return static_cast<long long>(written);
+  }
+  bool close() override
+  {
+    std::FILE* file = std::exchange(this->File, nullptr);
+    return std::fclose(file) == 0;
+  }
+
+private:
+  std::FILE* File;
+};
+
+#if LPS_LINUX_FILES
+/// A Linux descriptor, with O_DIRECT on request.
+class DescriptorSink final : public ByteSink
+{
+public:
+  explicit DescriptorSink(int fd)
+    : File(fd)
+  {
+  }
+  ~DescriptorSink() override
+  {
+    if (this->File >= 0)
+    {
+      ::close(this->File);
+    }
+  }
+  long long writeSome(const char* data, std::size_t count) override { return ::write(this->File, data, count); }
+  bool setDirect(bool on) override
+  {
+    const int flags = ::fcntl(this->File, F_GETFL);
+    return flags >= 0 && ::fcntl(this->File, F_SETFL, on ? (flags | O_DIRECT) : (flags & ~O_DIRECT)) == 0;
+  }
+  bool regularFile() const override
+  {
+    struct stat info;
+    return ::fstat(this->File, &info) == 0 && S_ISREG(info.st_mode);
+  }
+  bool close() override { return ::close(std::exchange(this->File, -1)) == 0; }
+
+private:
+  int File;
+};
+#endif
 
 const char* xmlTypeName(int vtkType)
 {
@@ -125,10 +214,9 @@ enum class DirectWrites
   Always ///< every whole buffer (the last, partial one goes through the cache)
 };
 
-DirectWrites directWrites(int fd, std::uint64_t totalBytes)
+DirectWrites directWrites(const ByteSink& sink, std::uint64_t totalBytes)
 {
-  struct stat info;
-  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
+  if (!sink.regularFile())
   {
     return DirectWrites::Never;
   }
@@ -152,8 +240,8 @@ DirectWrites directWrites(int fd, std::uint64_t totalBytes)
 class Base64File
 {
 public:
-  Base64File(int fd, DirectWrites direct)
-    : File(fd)
+  Base64File(ByteSink& sink, DirectWrites direct)
+    : Sink(sink)
     , Direct(direct)
   {
   }
@@ -246,7 +334,7 @@ private:
   using Storage = std::unique_ptr<char, decltype(&std::free)>;
   static Storage allocate()
   {
-    Storage storage(static_cast<char*>(std::aligned_alloc(Alignment, BufferBytes)), &std::free);
+    Storage storage(static_cast<char*>(std::aligned_alloc(Alignment, BufferBytes)), &std::free); // C++17
     if (!storage)
     {
       throw std::bad_alloc();
@@ -323,8 +411,7 @@ private:
     {
       return true;
     }
-    const int flags = ::fcntl(this->File, F_GETFL);
-    if (flags < 0 || ::fcntl(this->File, F_SETFL, on ? (flags | O_DIRECT) : (flags & ~O_DIRECT)) != 0)
+    if (!this->Sink.setDirect(on))
     {
       return false;
     }
@@ -347,7 +434,7 @@ private:
     std::size_t left = used;
     while (left > 0)
     {
-      const ssize_t written = ::write(this->File, data, left);
+      const long long written = this->Sink.writeSome(data, left);
       if (written < 0 && errno == EINTR)
       {
         continue;
@@ -391,7 +478,7 @@ private:
     return true;
   }
 
-  const int File;
+  ByteSink& Sink;
   DirectWrites Direct;
   bool DirectOn = false;
   int Trials = 0;
@@ -415,8 +502,10 @@ private:
 class OutputFile
 {
 public:
-  explicit OutputFile(std::string path)
+  /// portable: a C stream on the path, written in place (the path every platform has).
+  OutputFile(std::string path, bool portable)
     : Path(std::move(path))
+    , Portable(portable || !LPS_LINUX_FILES)
   {
   }
   ~OutputFile()
@@ -429,9 +518,15 @@ public:
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
 
-  /// The descriptor to write to, or −1 (errno says why).
-  int open()
+  /// The sink to write to, or nullptr (errno says why).
+  std::unique_ptr<ByteSink> open()
   {
+    if (this->Portable)
+    {
+      std::FILE* file = std::fopen(this->Path.c_str(), "wb");
+      return file ? std::unique_ptr<ByteSink>(new StreamSink(file)) : nullptr;
+    }
+#if LPS_LINUX_FILES
     if (this->replaceable())
     {
       std::string name = this->Path + ".lps-XXXXXX";
@@ -441,16 +536,20 @@ public:
         if (::fchmod(fd, this->Mode) == 0)
         {
           this->Temporary = name;
-          return fd;
+          return std::unique_ptr<ByteSink>(new DescriptorSink(fd));
         }
         ::close(fd);
         std::remove(name.c_str());
       }
     }
-    return ::open(this->Path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    const int fd = ::open(this->Path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    return fd >= 0 ? std::unique_ptr<ByteSink>(new DescriptorSink(fd)) : nullptr;
+#else
+    return nullptr;
+#endif
   }
 
-  /// Puts a temporary file in place (after the stream was closed); false with error set when that failed.
+  /// Puts a temporary file in place (after the sink was closed); false with error set when that failed.
   bool commit(std::string& error)
   {
     if (this->Temporary.empty())
@@ -475,6 +574,7 @@ public:
   }
 
 private:
+#if LPS_LINUX_FILES
   bool replaceable()
   {
     struct stat existing;
@@ -492,10 +592,12 @@ private:
     this->Mode = existing.st_mode & 0777;
     return true;
   }
+  mode_t Mode = 0;
+#endif
 
   std::string Path;
+  bool Portable;
   std::string Temporary;
-  mode_t Mode = 0;
 };
 
 /// One inline DataArray: the XML before its data (the element's start tag, and whatever precedes it), then its block.
@@ -583,7 +685,8 @@ bool describeAttributes(vtkDataSetAttributes* attributes, const char* element, s
 }
 } // namespace
 
-FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& error, const SinglePrecision& single)
+FastWrite writeVTPFast(
+  vtkPolyData* mesh, const std::string& path, std::string& error, const SinglePrecision& single, bool portable)
 {
   const std::uint16_t probe = 1;
   if (*reinterpret_cast<const unsigned char*>(&probe) != 1)
@@ -643,19 +746,9 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
   }
   xml << "    </Piece>\n  </PolyData>\n</VTKFile>\n";
 
-  OutputFile output(path);
-  struct Descriptor
-  {
-    int fd;
-    ~Descriptor()
-    {
-      if (fd >= 0)
-      {
-        ::close(fd);
-      }
-    }
-  } file{ output.open() };
-  if (file.fd < 0)
+  OutputFile output(path, portable);
+  std::unique_ptr<ByteSink> file = output.open();
+  if (!file)
   {
     error = std::string("cannot open for writing: ") + std::strerror(errno);
     return FastWrite::Failed;
@@ -666,7 +759,7 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
   {
     totalBytes += entry.textBefore.size();
   }
-  Base64File encoder(file.fd, directWrites(file.fd, totalBytes));
+  Base64File encoder(*file, directWrites(*file, totalBytes));
   for (const ArrayEntry& entry : entries)
   {
     encoder.raw(entry.textBefore.data(), entry.textBefore.size());
@@ -674,7 +767,8 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
   }
   encoder.raw(tail.data(), tail.size());
   bool ok = encoder.finish();
-  ok = ::close(std::exchange(file.fd, -1)) == 0 && ok;
+  errno = 0;
+  ok = file->close() && ok;
   if (!ok)
   {
     error = std::string("write failed: ") + (encoder.error().empty() ? std::strerror(errno) : encoder.error());
@@ -687,5 +781,5 @@ FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& 
   return FastWrite::Written;
 }
 
-} // namespace cli
+} // namespace adapters
 } // namespace lps
