@@ -5,6 +5,14 @@
 // augmentations (orphans are re-adopted, not regrown), which on the band graphs of a mesh is many times faster than
 // rebuilding a level graph per phase. The side it reports is the set of nodes reachable from the source in the
 // final residual graph: the minimal minimum cut, unique whatever order the edges were added in.
+//
+// Kept beside Boost.Graph's boykov_kolmogorov_max_flow because it is faster on this project's graphs. Measured on
+// every graph the boundary smoothing solves (recorded from the default `lps segment` runs; graph building, solve and
+// reading the side, one thread, best of 11 over 3–5 runs), this class against Boost with a compressed-sparse-row
+// graph: cow 1.36 / 1.38 ms, PSB 307 33.8 / 37.9 ms, armadillo 38.2 / 44.0 ms, bunny00 86.2 / 93.4 ms; Boost's
+// adjacency_list form took 1.8–2.1× as long. Boost was faster only on the 1M-vertex benchmark sphere (133.8 /
+// 83.2 ms, under 1% of that run's 6.7 s). Both gave the same flow (to 1e-14) and the same source side on all 329
+// graphs, and the same labels through the whole smoothing.
 #pragma once
 
 #include <cstdint>

@@ -5,6 +5,13 @@
 // that time. A pool's threads wait between loops instead. A loop is cut into the same chunks as that backend cuts it
 // (n / (4 × threads) indices each, at least one), handed out in order to whichever thread is free, the calling
 // thread included, so that a body's results do not depend on which runner ran it.
+//
+// Measured against oneTBB 2021.8 (task_arena + parallel_for, 2 threads): on 300 sparse products of a 100k-vertex
+// mesh (0.35–0.57 ms each) TBB took 55–71 ms where this pool took 67–92 ms (best of 9, three runs); on 30 products
+// of 1M rows they tie (72–75 against 74–79 ms). The pool is kept because `lps batch` runs its meshes in children
+// made by fork(), where this pool starts threads of its own (sharedWorkerPool) and TBB is not supported, and
+// because TBB's idle workers spin between loops (1.9–2.0 cores busy against 1.4–1.5 here), which takes a core
+// from the other processes of a shared machine. TBB's chunks also differ from VTK's, which this pool copies.
 #pragma once
 
 #include "Types.h"
