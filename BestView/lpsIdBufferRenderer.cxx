@@ -31,46 +31,13 @@ namespace lps
 namespace adapters
 {
 
-IdBufferRenderer::IdBufferRenderer(const TriangleMeshView& mesh, int size, const double* wholeMeshBox)
-  : Mesh(mesh)
-  , Size(size)
-  , Renderer(vtkSmartPointer<vtkRenderer>::New())
-  , Window(vtkSmartPointer<vtkRenderWindow>::New())
-  , Pixels(vtkSmartPointer<vtkUnsignedCharArray>::New())
+namespace
 {
-  // Vertices at exactly the same position (patch seams: the bundled teapot's lid has a pole of 16 copies, one
-  // triangle each) count as one; otherwise only the copy whose triangle wins the tie at the pole's pixel is seen.
-  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
-  std::vector<std::int32_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  const auto less = [&](std::int32_t a, std::int32_t b) {
-    for (int k = 0; k < 3; ++k)
-    {
-      if (mesh.positions(a, k) != mesh.positions(b, k))
-      {
-        return mesh.positions(a, k) < mesh.positions(b, k);
-      }
-    }
-    return a < b;
-  };
-  std::sort(order.begin(), order.end(), less);
-  this->Canonical.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const bool same = i > 0 && mesh.positions.row(order[i]) == mesh.positions.row(order[i - 1]);
-    this->Canonical[static_cast<std::size_t>(order[i])] =
-      same ? this->Canonical[static_cast<std::size_t>(order[i - 1])] : order[i];
-  }
-  this->Corners.resize(3 * static_cast<std::size_t>(mesh.triangles.rows()));
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      this->Corners[3 * static_cast<std::size_t>(t) + k] =
-        this->Canonical[static_cast<std::size_t>(mesh.triangles(t, k))];
-    }
-  }
-
+/// The triangles with cell colours that encode their ids + 1 (0, the background, is no triangle) in 24 bits, and
+/// the whole mesh's box corners as two extra points (so that VTK's shift and scale of the float coordinates fit
+/// the whole mesh, as in a serial run).
+vtkSmartPointer<vtkPolyData> idColouredMesh(const TriangleMeshView& mesh, const double* wholeMeshBox)
+{
   auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(mesh.positions.rows() + (wholeMeshBox ? 2 : 0));
@@ -112,6 +79,51 @@ IdBufferRenderer::IdBufferRenderer(const TriangleMeshView& mesh, int size, const
   poly->SetPolys(polys);
   poly->GetCellData()->SetScalars(colours);
 
+  return poly;
+}
+} // namespace
+
+IdBufferRenderer::IdBufferRenderer(const TriangleMeshView& mesh, int size, const double* wholeMeshBox)
+  : Mesh(mesh)
+  , Size(size)
+  , Renderer(vtkSmartPointer<vtkRenderer>::New())
+  , Window(vtkSmartPointer<vtkRenderWindow>::New())
+  , Pixels(vtkSmartPointer<vtkUnsignedCharArray>::New())
+{
+  // Vertices at exactly the same position (patch seams: the bundled teapot's lid has a pole of 16 copies, one
+  // triangle each) count as one; otherwise only the copy whose triangle wins the tie at the pole's pixel is seen.
+  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
+  std::vector<std::int32_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  const auto less = [&](std::int32_t a, std::int32_t b) {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (mesh.positions(a, k) != mesh.positions(b, k))
+      {
+        return mesh.positions(a, k) < mesh.positions(b, k);
+      }
+    }
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  this->Canonical.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const bool same = i > 0 && mesh.positions.row(order[i]) == mesh.positions.row(order[i - 1]);
+    this->Canonical[static_cast<std::size_t>(order[i])] =
+      same ? this->Canonical[static_cast<std::size_t>(order[i - 1])] : order[i];
+  }
+  this->Corners.resize(3 * static_cast<std::size_t>(mesh.triangles.rows()));
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Corners[3 * static_cast<std::size_t>(t) + k] =
+        this->Canonical[static_cast<std::size_t>(mesh.triangles(t, k))];
+    }
+  }
+
+  vtkSmartPointer<vtkPolyData> poly = idColouredMesh(mesh, wholeMeshBox);
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(poly);
   mapper->ScalarVisibilityOn();

@@ -388,6 +388,30 @@ int vtkBestViewSelector::ResolveVisibility(int visibility, vtkIdType vertices)
   return vertices <= AutomaticRayCastVertices ? VISIBILITY_RAY_CAST : VISIBILITY_ID_BUFFER;
 }
 
+namespace
+{
+/// The LPS levels, n × columns: the robust LPS (its mode in the field data) holds S_k⁺, S_k⁻ per level, and level
+/// k's value is their sum, |h_k|, as the segmentation reads it; copy holds the values when they are not the
+/// array's own.
+const double* levelValues(vtkPolyData* input, vtkDataArray* lpsArray, std::vector<double>& copy, int& columns)
+{
+  columns = lpsArray->GetNumberOfComponents();
+  const double* values = lps::adapters::contiguousDoubles(lpsArray, copy);
+  if (lps::adapters::fieldRecord(input->GetFieldData(), "LPSRobust").value_or(0.0) != 0.0 && columns % 2 == 0)
+  {
+    std::vector<double> magnitudes(static_cast<std::size_t>(input->GetNumberOfPoints()) * (columns / 2));
+    for (std::size_t i = 0; i < magnitudes.size(); ++i)
+    {
+      magnitudes[i] = values[2 * i] + values[2 * i + 1];
+    }
+    copy.swap(magnitudes);
+    values = copy.data();
+    columns /= 2;
+  }
+  return values;
+}
+} // namespace
+
 bool vtkBestViewSelector::ReadPointFunction(vtkPolyData* input, vtkInformationVector** inputVector,
   std::vector<double>& f, std::vector<double>& copy, const double*& signature, int& levels)
 {
@@ -436,21 +460,8 @@ bool vtkBestViewSelector::ReadPointFunction(vtkPolyData* input, vtkInformationVe
                                        << " points; recompute the signature on this mesh.");
     return false;
   }
-  int columns = lpsArray->GetNumberOfComponents();
-  const double* values = lps::adapters::contiguousDoubles(lpsArray, copy);
-  // The robust LPS (its mode in the field data) holds S_k⁺, S_k⁻ per level: level k's value is their sum, |h_k|,
-  // as the segmentation reads it.
-  if (lps::adapters::fieldRecord(input->GetFieldData(), "LPSRobust").value_or(0.0) != 0.0 && columns % 2 == 0)
-  {
-    std::vector<double> magnitudes(static_cast<std::size_t>(n) * (columns / 2));
-    for (std::size_t i = 0; i < magnitudes.size(); ++i)
-    {
-      magnitudes[i] = values[2 * i] + values[2 * i + 1];
-    }
-    copy.swap(magnitudes);
-    values = copy.data();
-    columns /= 2;
-  }
+  int columns = 0;
+  const double* values = levelValues(input, lpsArray, copy, columns);
   if (this->ViewFunction == VIEW_FUNCTION_LEVEL)
   {
     if (this->Level < 1 || this->Level > columns)
