@@ -6,14 +6,20 @@ add_executable(lps
   lpsBatchFiles.cxx
   lpsBestViewCommand.cxx
   lpsChildProcess.cxx
+  lpsContextCommand.cxx
   lpsCurveCommand.cxx
   lpsEvaluateSegmentationCommand.cxx
+  lpsMatchCommand.cxx
   lpsMeshIO.cxx
   lpsMessages.cxx
   lpsOutputPaths.cxx
   lpsProgress.cxx
   lpsRankBarrier.cxx
   lpsRender.cxx
+  lpsRenderCommand.cxx
+  lpsSegmentCommand.cxx
+  lpsSignatureCommand.cxx
+  lpsSpectralCommands.cxx
   lpsSteps.cxx)
 target_link_libraries(lps PRIVATE
   LaplacianPyramid::Filters LaplacianPyramid::BestView
