@@ -55,23 +55,23 @@ const CommandSpec MatchCommand = { "match", "TARGET --point ID -o OUT.vtp [optio
     with(SignatureOptionSpecs, CommonOptionSpecs)),
   "" };
 
-} // namespace
-
-int runMatch(int argc, char** argv)
+/// The matcher as the options set it (point, -k, --merge-factor, --exclude-radius, --include-source,
+/// --handedness), each checked with the output paths, the signature options and --rings; the point's range is
+/// checked against the source mesh once read.
+vtkSmartPointer<vtkSignatureMatcher> matcherFromArguments(const Arguments& args)
 {
-  const Arguments args(argc, argv, 2, MatchCommand);
-  if (args.positional.size() != 1 || !args.get("--output") || !args.get("--point"))
-  {
-    throw UsageError("match needs one target mesh, --point ID and -o OUT.vtp");
-  }
   checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
   if (const auto csv = args.get("--candidates"))
   {
     checkOutputPath(*csv, "--candidates", {});
   }
-  // Every option before any work: the matcher's own, then --point against the source mesh as read.
+  checkSignatureOptions(args);
+  const int rings = args.integer("--rings", vtkContextSignature::DefaultNumberOfRings);
+  if (rings < 0)
+  {
+    throw UsageError("--rings expects >= 0, got " + std::to_string(rings));
+  }
   auto matcher = vtkSmartPointer<vtkSignatureMatcher>::New();
-  const int point = args.integer("--point", 0);
   const int wanted = args.integer("-k", 3);
   if (wanted < 1)
   {
@@ -83,18 +83,45 @@ int runMatch(int argc, char** argv)
   {
     throw UsageError(std::string(mergeFactor >= 0.0 ? "--exclude-radius" : "--merge-factor") + " expects >= 0");
   }
-  matcher->SetSourcePointId(point);
+  matcher->SetSourcePointId(args.integer("--point", 0));
   matcher->SetNumberOfCandidates(wanted);
   matcher->SetMergeDistanceFactor(mergeFactor);
   matcher->SetIncludeSource(args.flag("--include-source"));
   matcher->SetExclusionRadius(exclusionRadius);
   matcher->SetMirrorHandedness(args.choice("--handedness", { { "mirror", 1 }, { "own", 0 } }, 1) == 1);
-  checkSignatureOptions(args);
-  const int rings = args.integer("--rings", vtkContextSignature::DefaultNumberOfRings);
-  if (rings < 0)
+  return matcher;
+}
+
+/// The candidates as CSV: rank, point id, χ² distance and position.
+std::string candidateTable(vtkPolyData* candidates)
+{
+  std::ostringstream table;
+  table << "rank,point_id,chi_square,x,y,z\n";
+  for (vtkIdType i = 0; i < candidates->GetNumberOfPoints(); ++i)
   {
-    throw UsageError("--rings expects >= 0, got " + std::to_string(rings));
+    double p[3];
+    candidates->GetPoint(i, p);
+    table << candidates->GetPointData()->GetArray("Rank")->GetTuple1(i) << ","
+          << static_cast<long long>(candidates->GetPointData()->GetArray("PointId")->GetTuple1(i)) << ","
+          << std::setprecision(10) << candidates->GetPointData()->GetArray("ChiSquareDistance")->GetTuple1(i) << ","
+          << p[0] << "," << p[1] << "," << p[2] << "\n";
   }
+  return table.str();
+}
+} // namespace
+
+int runMatch(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, MatchCommand);
+  if (args.positional.size() != 1 || !args.get("--output") || !args.get("--point"))
+  {
+    throw UsageError("match needs one target mesh, --point ID and -o OUT.vtp");
+  }
+  // Every option before any work: the matcher's own, then --point against the source mesh as read.
+  vtkSmartPointer<vtkSignatureMatcher> matcher = matcherFromArguments(args);
+  const int point = matcher->GetSourcePointId();
+  const int wanted = matcher->GetNumberOfCandidates();
+  const double mergeFactor = matcher->GetMergeDistanceFactor();
   setUpThreads(args);
   vtkSmartPointer<vtkPolyData> target = readMesh(args.positional[0]);
   if (!target)
@@ -140,30 +167,19 @@ int runMatch(int argc, char** argv)
     return EXIT_FAILURE;
   }
   reportWritten(outputPath, meshContents(matcher->GetOutput(0), outputPath));
-  vtkPolyData* candidates = matcher->GetOutput(1);
-  std::ostringstream table;
-  table << "rank,point_id,chi_square,x,y,z\n";
-  for (vtkIdType i = 0; i < candidates->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    candidates->GetPoint(i, p);
-    table << candidates->GetPointData()->GetArray("Rank")->GetTuple1(i) << ","
-          << static_cast<long long>(candidates->GetPointData()->GetArray("PointId")->GetTuple1(i)) << ","
-          << std::setprecision(10) << candidates->GetPointData()->GetArray("ChiSquareDistance")->GetTuple1(i) << ","
-          << p[0] << "," << p[1] << "," << p[2] << "\n";
-  }
-  std::cout << table.str();
+  const std::string table = candidateTable(matcher->GetOutput(1));
+  std::cout << table;
   if (const auto csv = args.get("--candidates"))
   {
     std::ofstream out(*csv);
-    out << table.str();
+    out << table;
     out.close(); // written out before its size is reported (and a failed flush is an error)
     if (!out)
     {
       std::cerr << "lps: error: cannot write '" << *csv << "'\n";
       return EXIT_FAILURE;
     }
-    reportWritten(*csv, std::to_string(candidates->GetNumberOfPoints()) + " candidates");
+    reportWritten(*csv, std::to_string(matcher->GetOutput(1)->GetNumberOfPoints()) + " candidates");
   }
   return EXIT_SUCCESS;
 }

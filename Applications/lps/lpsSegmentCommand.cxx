@@ -14,6 +14,7 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -67,6 +68,58 @@ const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
     CommonOptionSpecs),
   "--levels defaults to h here: levels above h do not enter the segmentation.\n" };
 
+/// -o, --seg and --png: where each goes, checked before any work.
+void checkOutputPaths(const Arguments& args)
+{
+  checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
+  if (const auto seg = args.get("--seg"))
+  {
+    checkOutputPath(*seg, "--seg", {});
+  }
+  if (const auto png = args.get("--png"))
+  {
+    checkOutputPath(*png, "--png", { ".png" });
+  }
+}
+
+/// The segmented mesh (-o) and, with --seg, the segment of each face; false after an error on stderr.
+bool writeSegmentation(vtkPolyData* output, const Arguments& args)
+{
+  const std::string outputPath = *args.get("--output");
+  if (!writePolyData(output, outputPath))
+  {
+    return false;
+  }
+  reportWritten(outputPath, meshContents(output, outputPath));
+  if (const auto segPath = args.get("--seg"))
+  {
+    if (!writeSegmentFile(output, *segPath))
+    {
+      return false;
+    }
+    reportWritten(*segPath, "the segment of each of the " + std::to_string(output->GetNumberOfPolys()) + " faces");
+  }
+  return true;
+}
+
+/// "segments N (faces per segment: ...)" on stdout; returns N.
+std::size_t printSegmentSizes(vtkDataArray* faceLabels)
+{
+  std::vector<long long> faces;
+  for (vtkIdType f = 0; f < faceLabels->GetNumberOfTuples(); ++f)
+  {
+    const auto label = static_cast<std::size_t>(faceLabels->GetTuple1(f));
+    faces.resize(std::max(faces.size(), label + 1), 0);
+    ++faces[label];
+  }
+  std::cout << "segments " << faces.size() << " (faces per segment:";
+  for (const long long count : faces)
+  {
+    std::cout << " " << count;
+  }
+  std::cout << ")\n";
+  return faces.size();
+}
 } // namespace
 
 /// lps segment: label-swop segmentation; the .seg file lists one segment id per face, in the file's face order.
@@ -77,15 +130,7 @@ int runSegment(int argc, char** argv)
   {
     throw UsageError("segment needs one input mesh, -n SEGMENTS and -o OUT.vtp");
   }
-  checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
-  if (const auto seg = args.get("--seg"))
-  {
-    checkOutputPath(*seg, "--seg", {});
-  }
-  if (const auto png = args.get("--png"))
-  {
-    checkOutputPath(*png, "--png", { ".png" });
-  }
+  checkOutputPaths(args);
   vtkSmartPointer<vtkLabelSwopSegmentation> segmentation = segmentationFilter(args);
   checkSignatureOptions(args);
   if (args.get("--level") && args.flag("--robust"))
@@ -133,42 +178,19 @@ int runSegment(int argc, char** argv)
   }
   timer.stage("segmentation");
   vtkPolyData* output = segmentation->GetOutput();
-  vtkDataArray* faceLabels = output->GetCellData()->GetArray("SegmentId");
-  const std::string outputPath = *args.get("--output");
-  if (!writePolyData(output, outputPath))
+  if (!writeSegmentation(output, args))
   {
     return EXIT_FAILURE;
   }
-  reportWritten(outputPath, meshContents(output, outputPath));
-  if (const auto segPath = args.get("--seg"))
-  {
-    if (!writeSegmentFile(output, *segPath))
-    {
-      return EXIT_FAILURE;
-    }
-    reportWritten(*segPath, "the segment of each of the " + std::to_string(output->GetNumberOfPolys()) + " faces");
-  }
   timer.stage("write");
-  std::vector<long long> faces;
-  for (vtkIdType f = 0; f < faceLabels->GetNumberOfTuples(); ++f)
-  {
-    const auto label = static_cast<std::size_t>(faceLabels->GetTuple1(f));
-    faces.resize(std::max(faces.size(), label + 1), 0);
-    ++faces[label];
-  }
-  std::cout << "segments " << faces.size() << " (faces per segment:";
-  for (const long long count : faces)
-  {
-    std::cout << " " << count;
-  }
-  std::cout << ")\n";
+  const std::size_t segments = printSegmentSizes(output->GetCellData()->GetArray("SegmentId"));
   if (const auto png = args.get("--png"))
   {
     if (!renderCellCategories(output, "SegmentId", 800, 600, *png))
     {
       return EXIT_FAILURE;
     }
-    reportWritten(*png, std::to_string(faces.size()) + " segments");
+    reportWritten(*png, std::to_string(segments) + " segments");
     timer.stage("render");
   }
   timer.total();
