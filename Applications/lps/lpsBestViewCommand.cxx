@@ -6,6 +6,8 @@
 // one, runs vtkBestViewSelector and renders its best view, coloured by f, with the filter's camera.
 #include "lpsBestViewCommand.h"
 
+#include "lpsCommandOptions.h"
+
 #include "lpsArguments.h"
 #include "lpsMeshIO.h"
 #include "lpsOutputPaths.h"
@@ -181,13 +183,11 @@ const CommandSpec BestViewCommand = { "bestview", "IN -o OUT.png [options]",
     CommonOptionSpecs),
   "" };
 
-int runBestView(int argc, char** argv)
+namespace
 {
-  const Arguments args(argc, argv, 2, BestViewCommand);
-  if (args.positional.size() != 1 || !args.get("--output"))
-  {
-    throw UsageError("bestview needs one input mesh and -o OUT.png");
-  }
+/// -o, --json, --vtp and --views-vtp, checked before any work.
+void checkBestViewOutputPaths(const Arguments& args)
+{
   checkOutputPath(*args.get("--output"), "-o", { ".png" });
   if (const auto json = args.get("--json"))
   {
@@ -200,6 +200,57 @@ int runBestView(int argc, char** argv)
       checkOutputPath(*path, option, MeshOutputExtensions);
     }
   }
+}
+
+/// The camera, U and the search's pace on stdout.
+void printBestView(vtkBestViewSelector* selector)
+{
+  vtkFieldData* field = selector->GetOutput(0)->GetFieldData();
+  const int views = selector->GetViewsEvaluated();
+  const double seconds = selector->GetSearchSeconds();
+  std::cout << std::setprecision(10) << "best view: {" << bestViewCamera(selector) << "}, view angle "
+            << field->GetArray("BestViewAngle")->GetTuple1(0) << " deg\n"
+            << "U = " << field->GetArray("BestViewScore")->GetTuple1(0) << " (" << views << " views in "
+            << std::setprecision(3) << seconds << " s, " << views / std::max(seconds, 1e-9) << " views/s)\n"
+            << std::flush;
+}
+
+/// --json, --vtp and --views-vtp; false after an error on stderr.
+bool writeBestViewFiles(vtkBestViewSelector* selector, const Arguments& args)
+{
+  const auto json = args.get("--json");
+  if (json && !writeTextFile(*json, bestViewJson(selector), "the best view's camera and U"))
+  {
+    return false;
+  }
+  if (const auto vtp = args.get("--vtp"))
+  {
+    if (!writePolyData(selector->GetOutput(0), *vtp))
+    {
+      return false;
+    }
+    reportWritten(*vtp, meshContents(selector->GetOutput(0), *vtp));
+  }
+  if (const auto vtp = args.get("--views-vtp"))
+  {
+    if (!writePolyData(selector->GetOutput(1), *vtp))
+    {
+      return false;
+    }
+    reportWritten(*vtp, std::to_string(selector->GetOutput(1)->GetNumberOfPoints()) + " scored views");
+  }
+  return true;
+}
+} // namespace
+
+int runBestView(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, BestViewCommand);
+  if (args.positional.size() != 1 || !args.get("--output"))
+  {
+    throw UsageError("bestview needs one input mesh and -o OUT.png");
+  }
+  checkBestViewOutputPaths(args);
   vtkSmartPointer<vtkBestViewSelector> selector = bestViewSelector(args);
   checkSignatureOptions(args);
   requireDisplay("bestview");
@@ -232,42 +283,11 @@ int runBestView(int argc, char** argv)
   }
   timer.stage("render");
 
-  vtkFieldData* field = selector->GetOutput(0)->GetFieldData();
-  const int views = selector->GetViewsEvaluated();
-  const double seconds = selector->GetSearchSeconds();
-  std::cout << std::setprecision(10) << "best view: {" << bestViewCamera(selector) << "}, view angle "
-            << field->GetArray("BestViewAngle")->GetTuple1(0) << " deg\n"
-            << "U = " << field->GetArray("BestViewScore")->GetTuple1(0) << " (" << views << " views in "
-            << std::setprecision(3) << seconds << " s, " << views / std::max(seconds, 1e-9) << " views/s)\n"
-            << std::flush;
+  printBestView(selector);
   reportWritten(*args.get("--output"), "the best view, coloured by f");
-  if (const auto json = args.get("--json"))
+  if (!writeBestViewFiles(selector, args))
   {
-    std::ofstream out(*json);
-    out << bestViewJson(selector);
-    out.close(); // written out before its size is reported (and a failed flush is an error)
-    if (!out)
-    {
-      std::cerr << "lps: error: cannot write '" << *json << "'\n";
-      return EXIT_FAILURE;
-    }
-    reportWritten(*json, "the best view's camera and U");
-  }
-  if (const auto vtp = args.get("--vtp"))
-  {
-    if (!writePolyData(selector->GetOutput(0), *vtp))
-    {
-      return EXIT_FAILURE;
-    }
-    reportWritten(*vtp, meshContents(selector->GetOutput(0), *vtp));
-  }
-  if (const auto vtp = args.get("--views-vtp"))
-  {
-    if (!writePolyData(selector->GetOutput(1), *vtp))
-    {
-      return EXIT_FAILURE;
-    }
-    reportWritten(*vtp, std::to_string(selector->GetOutput(1)->GetNumberOfPoints()) + " scored views");
+    return EXIT_FAILURE;
   }
   timer.total();
   return EXIT_SUCCESS;

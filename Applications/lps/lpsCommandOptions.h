@@ -2,9 +2,13 @@
 #pragma once
 
 #include "lpsArguments.h"
+#include "lpsSteps.h"
 
 #include "vtkContextSignature.h"
 
+#include <cstdio>
+#include <fstream>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -36,6 +40,36 @@ inline double clipPercent(const Arguments& args)
     throw UsageError("--clip expects a percentile in 0..49 (0 = full range; default 2)");
   }
   return clip;
+}
+
+/// --size WxH, each in lowest..highest; width and height keep their defaults when it is not given.
+inline void pictureSize(const Arguments& args, int lowest, int highest, int& width, int& height)
+{
+  if (const auto size = args.get("--size"))
+  {
+    char rest = 0;
+    if (std::sscanf(size->c_str(), "%dx%d%c", &width, &height, &rest) != 2 || width < lowest || height < lowest ||
+      width > highest || height > highest)
+    {
+      throw UsageError("--size expects WxH between " + std::to_string(lowest) + " and " + std::to_string(highest) +
+        ", got '" + *size + "'");
+    }
+  }
+}
+
+/// Writes text to path and reports it as `what`; false after an error on stderr.
+inline bool writeTextFile(const std::string& path, const std::string& text, const std::string& what)
+{
+  std::ofstream out(path);
+  out << text;
+  out.close(); // written out before its size is reported (and a failed flush is an error)
+  if (!out)
+  {
+    std::cerr << "lps: error: cannot write '" << path << "'\n";
+    return false;
+  }
+  reportWritten(path, what);
+  return true;
 }
 
 } // namespace cli

@@ -6,6 +6,7 @@
 #include "lpsCurveCommand.h"
 
 #include "lpsArguments.h"
+#include "lpsCommandOptions.h"
 #include "lpsMeshIO.h"
 #include "lpsOutputPaths.h"
 #include "lpsRender.h"
@@ -119,18 +120,11 @@ bool plotCurves(vtkTable* table, const std::string& arrayName, const std::string
   }
   return writeWindowPNG(view->GetRenderWindow(), pngPath);
 }
-} // namespace
-
-int runCurve(int argc, char** argv)
+/// The ids of the --point options, each an integer >= 0 (their range is checked on the mesh once read).
+std::vector<long long> pointIds(const std::vector<std::string>& texts)
 {
-  const Arguments args(argc, argv, 2, CurveCommand);
-  const std::vector<std::string> pointTexts = args.all("--point");
-  if (args.positional.size() != 1 || pointTexts.empty())
-  {
-    throw UsageError("curve needs one mesh and at least one --point ID");
-  }
   std::vector<long long> points;
-  for (const std::string& text : pointTexts)
+  for (const std::string& text : texts)
   {
     Arguments one;
     one.options["--point"] = text;
@@ -141,20 +135,37 @@ int runCurve(int argc, char** argv)
     }
     points.push_back(id);
   }
+  return points;
+}
+/// Each id a point of the mesh.
+void checkPointsOf(vtkPolyData* mesh, const std::vector<long long>& points)
+{
+  for (const long long id : points)
+  {
+    if (id >= mesh->GetNumberOfPoints())
+    {
+      throw UsageError("--point expects a point of the mesh, 0.." + std::to_string(mesh->GetNumberOfPoints() - 1) +
+        ", got " + std::to_string(id));
+    }
+  }
+}
+} // namespace
+
+int runCurve(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, CurveCommand);
+  const std::vector<std::string> pointTexts = args.all("--point");
+  if (args.positional.size() != 1 || pointTexts.empty())
+  {
+    throw UsageError("curve needs one mesh and at least one --point ID");
+  }
+  const std::vector<long long> points = pointIds(pointTexts);
   if (const auto csv = args.get("--output"))
   {
     checkOutputPath(*csv, "-o", { ".csv" });
   }
   int width = 800, height = 500;
-  if (const auto size = args.get("--size"))
-  {
-    char rest = 0;
-    if (std::sscanf(size->c_str(), "%dx%d%c", &width, &height, &rest) != 2 || width < 200 || height < 200 ||
-      width > 8192 || height > 8192)
-    {
-      throw UsageError("--size expects WxH between 200 and 8192, got '" + *size + "'");
-    }
-  }
+  pictureSize(args, 200, 8192, width, height);
   if (const auto png = args.get("--png"))
   {
     checkOutputPath(*png, "--png", { ".png" });
@@ -169,14 +180,7 @@ int runCurve(int argc, char** argv)
   {
     return EXIT_FAILURE;
   }
-  for (const long long id : points)
-  {
-    if (id >= mesh->GetNumberOfPoints())
-    {
-      throw UsageError("--point expects a point of the mesh, 0.." + std::to_string(mesh->GetNumberOfPoints() - 1) +
-        ", got " + std::to_string(id));
-    }
-  }
+  checkPointsOf(mesh, points);
   if (arrayName == "LPS" && !(mesh = withSignature(mesh, args, args.positional[0])))
   {
     return EXIT_FAILURE;
@@ -202,19 +206,13 @@ int runCurve(int argc, char** argv)
   vtkTable* table = curves->GetOutput();
   const std::string csv = csvOf(table);
   std::cout << csv << std::flush;
-  if (const auto path = args.get("--output"))
-  {
-    std::ofstream out(*path);
-    out << csv;
-    out.close();
-    if (!out)
-    {
-      std::cerr << "lps: error: cannot write '" << *path << "'\n";
-      return EXIT_FAILURE;
-    }
-    reportWritten(*path,
+  const auto path = args.get("--output");
+  if (path &&
+    !writeTextFile(*path, csv,
       std::to_string(table->GetNumberOfRows()) + " levels of " + std::to_string(table->GetNumberOfColumns() - 1) +
-        " points");
+        " points"))
+  {
+    return EXIT_FAILURE;
   }
   if (const auto png = args.get("--png"))
   {

@@ -169,17 +169,10 @@ int runMatch(int argc, char** argv)
   reportWritten(outputPath, meshContents(matcher->GetOutput(0), outputPath));
   const std::string table = candidateTable(matcher->GetOutput(1));
   std::cout << table;
-  if (const auto csv = args.get("--candidates"))
+  const auto csv = args.get("--candidates");
+  if (csv && !writeTextFile(*csv, table, std::to_string(matcher->GetOutput(1)->GetNumberOfPoints()) + " candidates"))
   {
-    std::ofstream out(*csv);
-    out << table;
-    out.close(); // written out before its size is reported (and a failed flush is an error)
-    if (!out)
-    {
-      std::cerr << "lps: error: cannot write '" << *csv << "'\n";
-      return EXIT_FAILURE;
-    }
-    reportWritten(*csv, std::to_string(matcher->GetOutput(1)->GetNumberOfPoints()) + " candidates");
+    return EXIT_FAILURE;
   }
   return EXIT_SUCCESS;
 }

@@ -53,15 +53,7 @@ int runRender(int argc, char** argv)
   render.arrayName = args.get("--array").value_or("LPS");
   render.component = args.integer("--level", 1) - 1;
   render.clipPercent = clipPercent(args);
-  if (const auto size = args.get("--size"))
-  {
-    char rest = 0;
-    if (std::sscanf(size->c_str(), "%dx%d%c", &render.width, &render.height, &rest) != 2 || render.width < 16 ||
-      render.height < 16 || render.width > 8192 || render.height > 8192)
-    {
-      throw UsageError("--size expects WxH between 16 and 8192, got '" + *size + "'");
-    }
-  }
+  pictureSize(args, 16, 8192, render.width, render.height);
   requireDisplay("render");
   setUpThreads(args);
   vtkSmartPointer<vtkPolyData> mesh = readMesh(args.positional[0]);
