@@ -4,6 +4,8 @@
 // lps::evaluateSegmentation (Algorithms/SegmentationMetrics.h) and prints the means over the truths.
 #include "lpsEvaluateSegmentationCommand.h"
 
+#include "lpsArguments.h"
+
 #include "lpsCsv.h"
 #include "lpsMeshIO.h"
 #include "lpsOutputPaths.h"
@@ -37,27 +39,19 @@ namespace lps
 namespace cli
 {
 
-const char* const EvaluateSegmentationUsage =
-  "usage: lps evaluate-segmentation MESH PRED.seg|--baseline one|faces TRUTH.seg [TRUTH2.seg ...] [options]\n"
-  "\n"
-  "Scores a segmentation (one segment id per face, in MESH's face order) against one or more human ones with\n"
-  "the Princeton Segmentation Benchmark's measures (cut discrepancy, Hamming, 1 - Rand index, GCE, LCE) and\n"
-  "prints their means over the truths.\n"
-  "\n"
-  "options:\n"
-  "  --baseline one|faces  score a baseline instead of PRED.seg: every face in one segment, or each face its\n"
-  "                        own segment\n"
-  "  --csv                 one CSV row instead of the named lines\n"
-  "  --csv-header          the CSV header line, then the row (implies --csv)\n"
-  "  --help                this help\n";
-
 namespace
 {
 
-struct UsageError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
+const CommandSpec EvaluateSegmentationCommand = { "evaluate-segmentation",
+  "MESH PRED.seg|--baseline one|faces TRUTH.seg [TRUTH2.seg ...] [options]",
+  "Scores a segmentation (one segment id per face, in MESH's face order) against one or more human ones with the "
+  "Princeton Segmentation Benchmark's measures (cut discrepancy, Hamming, 1 - Rand index, GCE, LCE) and prints "
+  "their means over the truths.",
+  { { "--baseline", "one|faces",
+      "score a baseline instead of PRED.seg: every face in one segment, or each face its own segment" },
+    { "--csv", "", "one CSV row instead of the named lines" },
+    { "--csv-header", "", "the CSV header line, then the row (implies --csv)" }, { "--help", "", "this help" } },
+  "" };
 
 struct TriangleMesh
 {
@@ -182,52 +176,74 @@ std::string number(double value)
   return buffer;
 }
 
-int evaluate(int argc, char** argv)
+/// The segmentation to score: PRED.seg, or the baseline asked for; name says which.
+std::vector<std::int32_t> predictionOf(
+  const std::string& baseline, const std::string& predictionPath, const SegmentationMesh& prepared, std::string& name)
 {
-  for (int i = 2; i < argc; ++i)
+  std::vector<std::int32_t> prediction;
+  if (baseline == "one")
   {
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h")
-    {
-      std::cout << EvaluateSegmentationUsage;
-      return EXIT_SUCCESS;
-    }
+    prediction.assign(prepared.faceCount, 0);
+    name = "baseline:one";
   }
-  std::vector<std::string> positional;
-  std::string baseline;
-  bool csv = false;
-  bool csvHeader = false;
-  for (int i = 2; i < argc; ++i)
+  else if (baseline == "faces")
   {
-    const std::string arg = argv[i];
-    if (arg == "--csv")
-    {
-      csv = true;
-    }
-    else if (arg == "--csv-header")
-    {
-      csv = csvHeader = true;
-    }
-    else if (arg == "--baseline")
-    {
-      if (i + 1 >= argc)
-      {
-        throw UsageError("--baseline needs a value (one|faces)");
-      }
-      baseline = argv[++i];
-      if (baseline != "one" && baseline != "faces")
-      {
-        throw UsageError("--baseline expects one|faces, got '" + baseline + "'");
-      }
-    }
-    else if (arg.size() > 1 && arg[0] == '-')
-    {
-      throw UsageError("unknown option " + arg);
-    }
-    else
-    {
-      positional.push_back(arg);
-    }
+    prediction.resize(prepared.faceCount);
+    std::iota(prediction.begin(), prediction.end(), 0);
+    name = "baseline:faces";
   }
+  else
+  {
+    name = predictionPath;
+    prediction = readSegFile(predictionPath, static_cast<std::int64_t>(prepared.faceCount));
+  }
+  return prediction;
+}
+
+/// The scores on stdout: a line each, or one CSV row (after its header with csvHeader).
+void printScores(const SegmentationScores& s, bool csv, bool csvHeader, const std::string& meshPath,
+  const std::string& predictionName, std::size_t truths)
+{
+  const std::vector<std::pair<const char*, double>> rows{ { "cut_discrepancy", s.cutDiscrepancy },
+    { "hamming", s.hamming }, { "hamming_rm", s.hammingRm }, { "hamming_rf", s.hammingRf },
+    { "rand_index_error", s.randIndexError }, { "global_consistency_error", s.globalConsistencyError },
+    { "local_consistency_error", s.localConsistencyError } };
+  if (!csv)
+  {
+    for (const auto& [name, value] : rows)
+    {
+      std::cout << name << ' ' << number(value) << '\n';
+    }
+    return;
+  }
+  if (csvHeader)
+  {
+    std::cout << "mesh,prediction,truths";
+    for (const auto& [name, value] : rows)
+    {
+      std::cout << ',' << name;
+    }
+    std::cout << '\n';
+  }
+  std::cout << csvField(meshPath) << ',' << csvField(predictionName) << ',' << truths;
+  for (const auto& [name, value] : rows)
+  {
+    std::cout << ',' << number(value);
+  }
+  std::cout << '\n';
+}
+} // namespace
+
+int runEvaluateSegmentation(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, EvaluateSegmentationCommand);
+  const std::string baseline = args.get("--baseline").value_or("");
+  if (args.get("--baseline") && baseline != "one" && baseline != "faces")
+  {
+    throw UsageError("--baseline expects one|faces, got '" + baseline + "'");
+  }
+  const bool csvHeader = args.flag("--csv-header"), csv = csvHeader || args.flag("--csv");
+  const std::vector<std::string>& positional = args.positional;
   const std::size_t needed = baseline.empty() ? 3 : 2;
   if (positional.size() < needed)
   {
@@ -238,87 +254,21 @@ int evaluate(int argc, char** argv)
   const std::string& meshPath = positional[0];
   const TriangleMesh mesh = lowerExtension(meshPath) == ".off" ? readOff(meshPath) : readOtherMesh(meshPath);
   const SegmentationMesh prepared = prepareSegmentationMesh(mesh.positions, mesh.triangles);
-  const std::int64_t faceCount = static_cast<std::int64_t>(prepared.faceCount);
-
-  std::vector<std::int32_t> prediction;
   std::string predictionName;
-  if (baseline == "one")
-  {
-    prediction.assign(prepared.faceCount, 0);
-    predictionName = "baseline:one";
-  }
-  else if (baseline == "faces")
-  {
-    prediction.resize(prepared.faceCount);
-    std::iota(prediction.begin(), prediction.end(), 0);
-    predictionName = "baseline:faces";
-  }
-  else
-  {
-    predictionName = positional[1];
-    prediction = readSegFile(predictionName, faceCount);
-  }
+  const std::vector<std::int32_t> prediction =
+    predictionOf(baseline, baseline.empty() ? positional[1] : std::string(), prepared, predictionName);
   std::vector<std::vector<std::int32_t>> truths;
   for (std::size_t k = needed - 1; k < positional.size(); ++k)
   {
-    truths.push_back(readSegFile(positional[k], faceCount));
+    truths.push_back(readSegFile(positional[k], static_cast<std::int64_t>(prepared.faceCount)));
   }
-  const SegmentationScores s = evaluateSegmentation(prepared, prediction, truths);
-
-  const std::vector<std::pair<const char*, double>> rows{ { "cut_discrepancy", s.cutDiscrepancy },
-    { "hamming", s.hamming }, { "hamming_rm", s.hammingRm }, { "hamming_rf", s.hammingRf },
-    { "rand_index_error", s.randIndexError }, { "global_consistency_error", s.globalConsistencyError },
-    { "local_consistency_error", s.localConsistencyError } };
-  if (csv)
-  {
-    if (csvHeader)
-    {
-      std::cout << "mesh,prediction,truths";
-      for (const auto& [name, value] : rows)
-      {
-        std::cout << ',' << name;
-      }
-      std::cout << '\n';
-    }
-    std::cout << csvField(meshPath) << ',' << csvField(predictionName) << ',' << truths.size();
-    for (const auto& [name, value] : rows)
-    {
-      std::cout << ',' << number(value);
-    }
-    std::cout << '\n';
-  }
-  else
-  {
-    for (const auto& [name, value] : rows)
-    {
-      std::cout << name << ' ' << number(value) << '\n';
-    }
-  }
-  if (std::isnan(s.cutDiscrepancy))
+  const SegmentationScores scores = evaluateSegmentation(prepared, prediction, truths);
+  printScores(scores, csv, csvHeader, meshPath, predictionName, truths.size());
+  if (std::isnan(scores.cutDiscrepancy))
   {
     std::cerr << "lps: note: cut_discrepancy is undefined (nan): the prediction or every truth has no cut\n";
   }
   return std::cout.good() ? EXIT_SUCCESS : EXIT_FAILURE;
-}
-
-} // namespace
-
-int runEvaluateSegmentation(int argc, char** argv)
-{
-  try
-  {
-    return evaluate(argc, argv);
-  }
-  catch (const UsageError& e)
-  {
-    std::cerr << "lps: error: " << e.what() << " (lps evaluate-segmentation --help shows its options)\n";
-    return 2;
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "lps: error: " << e.what() << "\n";
-    return EXIT_FAILURE;
-  }
 }
 
 } // namespace cli

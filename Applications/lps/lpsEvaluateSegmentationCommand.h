@@ -7,12 +7,9 @@ namespace lps
 namespace cli
 {
 
-/// argv[1] is "evaluate-segmentation"; returns the process exit code (0 ok, 1 failure, 2 usage error), messages
-/// on stderr, scores on stdout.
+/// argv[1] is "evaluate-segmentation"; returns the process exit code (0 ok, 1 failure), messages on stderr, scores
+/// on stdout; throws UsageError (lpsArguments.h) on bad arguments and HelpRequested on --help, as every command.
 int runEvaluateSegmentation(int argc, char** argv);
-
-/// The command's usage lines, for lps --help.
-extern const char* const EvaluateSegmentationUsage;
 
 } // namespace cli
 } // namespace lps
