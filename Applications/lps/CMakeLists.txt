@@ -4,6 +4,8 @@ add_executable(lps
   lps.cxx
   lpsBatchCommand.cxx
   lpsBatchFiles.cxx
+  lpsBatchPipeline.cxx
+  lpsBatchReport.cxx
   lpsBestViewCommand.cxx
   lpsChildProcess.cxx
   lpsContextCommand.cxx

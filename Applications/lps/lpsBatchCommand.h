@@ -7,9 +7,6 @@ namespace lps
 namespace cli
 {
 
-/// The text of `lps batch --help`.
-extern const char* const BatchUsage;
-
 /// argv[1] is "batch"; returns the process exit code (0 when every mesh is done or skipped, 1 when one failed);
 /// throws UsageError (lpsArguments.h) on bad arguments.
 int runBatch(int argc, char** argv);
