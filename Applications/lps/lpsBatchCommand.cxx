@@ -338,6 +338,40 @@ private:
     return true;
   }
 
+  /// The mesh's outputs under temporary names, put in place together, then the .done record last: only then do
+  /// the outputs count as done.
+  bool writeOutputs(const MeshFile& mesh, vtkPolyData* current, PendingFiles& files,
+    const std::vector<std::string>& outputs, const std::string& key, Row& row)
+  {
+    const Pipeline& pipeline = this->Filters;
+    if (!writePolyData(current, files.add(mesh.stem + ".vtp"), ".vtp") ||
+      (pipeline.steps.segment && !writeSegmentFile(current, files.add(mesh.stem + ".seg"))) ||
+      (pipeline.steps.bestView &&
+        !writeTextFile(files.add(mesh.stem + "_bestview.json"), bestViewJson(pipeline.bestView))))
+    {
+      return false;
+    }
+    std::string error;
+    if (!files.commit(error))
+    {
+      std::cerr << "lps: error: " << error << "\n";
+      return false;
+    }
+    long long bytes = 0;
+    for (const std::string& name : outputs)
+    {
+      std::error_code ec;
+      bytes += static_cast<long long>(fs::file_size(this->Output / name, ec));
+    }
+    row.outputBytes = bytes;
+    if (!writeTextFileAtomically(this->Records, mesh.stem + ".done",
+          key + "points " + std::to_string(*row.points) + "\ntriangles " + std::to_string(*row.triangles) + "\n"))
+    {
+      return false;
+    }
+    return true;
+  }
+
   /// The steps on one mesh; false on the first failure (the reason is on std::cerr).
   bool compute(const MeshFile& mesh, BatchProgress& progress, const std::vector<std::string>& outputs,
     const std::string& key, Row& row)
@@ -407,29 +441,7 @@ private:
     }
 
     progress.stage(mesh.name, "write");
-    if (!writePolyData(current, files.add(mesh.stem + ".vtp"), ".vtp") ||
-      (pipeline.steps.segment && !writeSegmentFile(current, files.add(mesh.stem + ".seg"))) ||
-      (pipeline.steps.bestView &&
-        !writeTextFile(files.add(mesh.stem + "_bestview.json"), bestViewJson(pipeline.bestView))))
-    {
-      return false;
-    }
-    std::string error;
-    if (!files.commit(error))
-    {
-      std::cerr << "lps: error: " << error << "\n";
-      return false;
-    }
-    long long bytes = 0;
-    for (const std::string& name : outputs)
-    {
-      std::error_code ec;
-      bytes += static_cast<long long>(fs::file_size(this->Output / name, ec));
-    }
-    row.outputBytes = bytes;
-    // Last: only now do the outputs count as done.
-    if (!writeTextFileAtomically(this->Records, mesh.stem + ".done",
-          key + "points " + std::to_string(*row.points) + "\ntriangles " + std::to_string(*row.triangles) + "\n"))
+    if (!this->writeOutputs(mesh, current, files, outputs, key, row))
     {
       return false;
     }
@@ -459,17 +471,54 @@ std::vector<std::string> valuedSignatureOptions()
   }
   return valued;
 }
-} // namespace
-
-int runBatch(int argc, char** argv)
+/// --help or -h anywhere after the command: it wins over everything else, as for the other commands.
+bool helpAsked(int argc, char** argv)
 {
   for (int i = 2; i < argc; ++i)
   {
     if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h")
     {
-      std::cout << BatchUsage;
-      return EXIT_SUCCESS;
+      return true;
     }
+  }
+  return false;
+}
+
+/// INPUT_DIR a folder, OUTPUT_DIR another one (the outputs are meshes too).
+void checkFolders(const fs::path& input, const fs::path& output)
+{
+  std::error_code ec;
+  if (!fs::is_directory(input, ec))
+  {
+    throw UsageError("'" + input.string() + "' " + (fs::exists(input, ec) ? "is not a directory" : "does not exist"));
+  }
+  if (fs::exists(output, ec) && fs::equivalent(input, output, ec))
+  {
+    throw UsageError("OUTPUT_DIR must differ from INPUT_DIR (the outputs are meshes too)");
+  }
+}
+
+/// This rank's meshes: i % ranks == rank, in name order.
+std::vector<const MeshFile*> meshesOf(const Rank& rank, const std::vector<MeshFile>& meshes)
+{
+  std::vector<const MeshFile*> mine;
+  for (std::size_t i = 0; i < meshes.size(); ++i)
+  {
+    if (static_cast<int>(i % rank.count) == rank.index)
+    {
+      mine.push_back(&meshes[i]);
+    }
+  }
+  return mine;
+}
+} // namespace
+
+int runBatch(int argc, char** argv)
+{
+  if (helpAsked(argc, argv))
+  {
+    std::cout << BatchUsage;
+    return EXIT_SUCCESS;
   }
   const Arguments args(argc, argv, 2,
     with({ "--output", "--steps", "--rings", "-n", "--segments", "--segment-level", "--segment-rings",
@@ -484,15 +533,8 @@ int runBatch(int argc, char** argv)
   }
   const fs::path input = args.positional[0];
   const fs::path output = *args.get("--output");
+  checkFolders(input, output);
   std::error_code ec;
-  if (!fs::is_directory(input, ec))
-  {
-    throw UsageError("'" + input.string() + "' " + (fs::exists(input, ec) ? "is not a directory" : "does not exist"));
-  }
-  if (fs::exists(output, ec) && fs::equivalent(input, output, ec))
-  {
-    throw UsageError("OUTPUT_DIR must differ from INPUT_DIR (the outputs are meshes too)");
-  }
   const Steps steps = parseSteps(args.get("--steps").value_or("signature,context"));
   // The best view reads one level of the paper's signature (as lps bestview): with that step, the paper's mode.
   robustByDefault() = !steps.bestView;
@@ -516,14 +558,7 @@ int runBatch(int argc, char** argv)
   std::multimap<std::string, fs::path> left = leftTemporaries(output);
   left.merge(leftTemporaries(output / RecordFolder));
 
-  std::vector<const MeshFile*> mine;
-  for (std::size_t i = 0; i < meshes.size(); ++i)
-  {
-    if (static_cast<int>(i % rank.count) == rank.index)
-    {
-      mine.push_back(&meshes[i]);
-    }
-  }
+  const std::vector<const MeshFile*> mine = meshesOf(rank, meshes);
   BatchProgress progress(terminal, static_cast<int>(mine.size()), rank, args.flag("--quiet"));
   Batch batch(output, pipeline);
   const auto start = Clock::now();
@@ -550,12 +585,11 @@ int runBatch(int argc, char** argv)
   }
   const bool summaryWritten = batch.writeSummary(meshes);
   std::cout << "batch: " << counts["ok"] << " ok, " << counts["skipped"] << " skipped, " << counts["failed"]
-            << " failed of " << mine.size() << " meshes";
-  if (rank.count > 1)
-  {
-    std::cout << " (rank " << rank.index << " of " << rank.count << ", " << meshes.size() << " meshes in all)";
-  }
-  std::cout << " in " << std::fixed << std::setprecision(1) << secondsSince(start) << " s; summary "
+            << " failed of " << mine.size() << " meshes"
+            << (rank.count > 1 ? " (rank " + std::to_string(rank.index) + " of " + std::to_string(rank.count) + ", " +
+                     std::to_string(meshes.size()) + " meshes in all)"
+                               : std::string())
+            << " in " << std::fixed << std::setprecision(1) << secondsSince(start) << " s; summary "
             << (output / "summary.csv").string() << "\n";
   return counts["failed"] == 0 && summaryWritten ? EXIT_SUCCESS : EXIT_FAILURE;
 }
