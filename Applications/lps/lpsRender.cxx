@@ -139,69 +139,56 @@ void requireDisplay(const std::string& what)
   XCloseDisplay(display);
 }
 
-bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::string& pngPath)
+namespace
 {
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
+/// The robust LPS (field data LPSRobust) holds S_k⁺, S_k⁻ per level: a copy of the mesh whose LPS is level k's
+/// sum, |h_k|, as the segmentation and the best view read it.
+vtkSmartPointer<vtkPolyData> withLevelMagnitudes(vtkPolyData* mesh, vtkDataArray* array)
+{
+  const int levels = array->GetNumberOfComponents() / 2;
+  vtkNew<vtkDoubleArray> magnitudes;
+  magnitudes->SetName("LPS");
+  magnitudes->SetNumberOfComponents(levels);
+  magnitudes->SetNumberOfTuples(array->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
   {
-    // This VTK renders offscreen through GLX, which still needs an X server.
-    std::cerr << "lps: error: rendering needs an X display; run the command under `xvfb-run -a`\n";
-    return false;
-  }
-  vtkDataArray* array = mesh->GetPointData()->GetArray(options.arrayName.c_str());
-  if (!array)
-  {
-    std::cerr << "lps: error: the mesh has no point array '" << options.arrayName << "'\n";
-    return false;
-  }
-  // The robust LPS (field data LPSRobust) holds S_k⁺, S_k⁻ per level: level k is drawn as their sum, |h_k|, as the
-  // segmentation and the best view read it.
-  vtkNew<vtkPolyData> withMagnitudes;
-  if (options.arrayName == "LPS" && hasRobustSignature(mesh) && array->GetNumberOfComponents() % 2 == 0)
-  {
-    const int levels = array->GetNumberOfComponents() / 2;
-    vtkNew<vtkDoubleArray> magnitudes;
-    magnitudes->SetName("LPS");
-    magnitudes->SetNumberOfComponents(levels);
-    magnitudes->SetNumberOfTuples(array->GetNumberOfTuples());
-    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    for (int k = 0; k < levels; ++k)
     {
-      for (int k = 0; k < levels; ++k)
-      {
-        magnitudes->SetTypedComponent(i, k, array->GetComponent(i, 2 * k) + array->GetComponent(i, 2 * k + 1));
-      }
+      magnitudes->SetTypedComponent(i, k, array->GetComponent(i, 2 * k) + array->GetComponent(i, 2 * k + 1));
     }
-    withMagnitudes->ShallowCopy(mesh);
-    withMagnitudes->GetPointData()->RemoveArray("LPS");
-    withMagnitudes->GetPointData()->AddArray(magnitudes);
-    mesh = withMagnitudes;
-    array = magnitudes;
   }
-  if (options.component < 0 || options.component >= array->GetNumberOfComponents())
-  {
-    std::cerr << "lps: error: component " << options.component + 1 << " requested, but '" << options.arrayName
-              << "' has " << array->GetNumberOfComponents() << "\n";
-    return false;
-  }
-  std::vector<long long> categories;
-  if (isCategorical(array, categories) && !categories.empty())
-  {
-    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetScalarModeToUsePointFieldData();
-    mapper->SelectColorArray(options.arrayName.c_str());
-    mapper->SetColorModeToMapScalars();
-    mapper->ScalarVisibilityOn();
-    auto lut = categoricalLookup(categories);
-    mapper->SetLookupTable(lut);
-    mapper->UseLookupTableScalarRangeOn();
-    auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
-    bar->SetLookupTable(lut);
-    bar->SetTitle((options.title.empty() ? options.arrayName : options.title).c_str());
-    bar->DrawAnnotationsOn();
-    bar->SetAnnotationLeaderPadding(4);
-    styleBar(bar);
-    return renderToPNG(mapper, mesh, bar, options.width, options.height, pngPath, options);
-  }
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(mesh);
+  copy->GetPointData()->RemoveArray("LPS");
+  copy->GetPointData()->AddArray(magnitudes);
+  return copy;
+}
+
+/// A label array: one colour of the project's palette per value, the values as the legend.
+bool renderCategoricalMap(
+  vtkPolyData* mesh, const std::vector<long long>& categories, const RenderOptions& options, const std::string& pngPath)
+{
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray(options.arrayName.c_str());
+  mapper->SetColorModeToMapScalars();
+  mapper->ScalarVisibilityOn();
+  auto lut = categoricalLookup(categories);
+  mapper->SetLookupTable(lut);
+  mapper->UseLookupTableScalarRangeOn();
+  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+  bar->SetLookupTable(lut);
+  bar->SetTitle((options.title.empty() ? options.arrayName : options.title).c_str());
+  bar->DrawAnnotationsOn();
+  bar->SetAnnotationLeaderPadding(4);
+  styleBar(bar);
+  return renderToPNG(mapper, mesh, bar, options.width, options.height, pngPath, options);
+}
+
+/// A continuous array's component in viridis, over the clipped range, its title saying so.
+bool renderContinuousMap(
+  vtkPolyData* mesh, vtkDataArray* array, const RenderOptions& options, const std::string& pngPath)
+{
   std::vector<double> values(static_cast<std::size_t>(array->GetNumberOfTuples()));
   for (std::size_t i = 0; i < values.size(); ++i)
   {
@@ -264,6 +251,42 @@ bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::
   styleBar(bar);
   return renderToPNG(mapper, mesh, bar, options.width, options.height, pngPath, options);
 }
+} // namespace
+
+bool renderColorMap(vtkPolyData* mesh, const RenderOptions& options, const std::string& pngPath)
+{
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    // This VTK renders offscreen through GLX, which still needs an X server.
+    std::cerr << "lps: error: rendering needs an X display; run the command under `xvfb-run -a`\n";
+    return false;
+  }
+  vtkDataArray* array = mesh->GetPointData()->GetArray(options.arrayName.c_str());
+  if (!array)
+  {
+    std::cerr << "lps: error: the mesh has no point array '" << options.arrayName << "'\n";
+    return false;
+  }
+  vtkSmartPointer<vtkPolyData> shown = mesh;
+  if (options.arrayName == "LPS" && hasRobustSignature(mesh) && array->GetNumberOfComponents() % 2 == 0)
+  {
+    shown = withLevelMagnitudes(mesh, array);
+    array = shown->GetPointData()->GetArray("LPS");
+  }
+  if (options.component < 0 || options.component >= array->GetNumberOfComponents())
+  {
+    std::cerr << "lps: error: component " << options.component + 1 << " requested, but '" << options.arrayName
+              << "' has " << array->GetNumberOfComponents() << "\n";
+    return false;
+  }
+  std::vector<long long> categories;
+  if (isCategorical(array, categories) && !categories.empty())
+  {
+    return renderCategoricalMap(shown, categories, options, pngPath);
+  }
+  return renderContinuousMap(shown, array, options, pngPath);
+}
 
 bool renderCellCategories(
   vtkPolyData* mesh, const std::string& cellArrayName, int width, int height, const std::string& pngPath)
@@ -320,12 +343,12 @@ double barStripFraction(int width)
 /// Places the camera on the view along −back (up as close to `up` as the view allows) at the distance where every
 /// point of the mesh lies inside the view angle with a 4% margin on each side, its projection centred:
 /// ResetCamera's bounding sphere leaves elongated meshes small, and a zoom on top of it crops them.
-void fitCamera(vtkCamera* camera, vtkPolyData* mesh, double aspect, const double backIn[3], const double upIn[3])
+/// The camera's frame: back (towards the camera), up orthogonal to it, right = up x back.
+void cameraFrame(const double backIn[3], const double upIn[3], double back[3], double up[3], double right[3])
 {
-  // The camera's frame: back (towards the camera), up orthogonal to it, right = up x back.
-  double back[3] = { backIn[0], backIn[1], backIn[2] };
+  std::copy(backIn, backIn + 3, back);
   vtkMath::Normalize(back);
-  double up[3] = { upIn[0], upIn[1], upIn[2] };
+  std::copy(upIn, upIn + 3, up);
   const double along = vtkMath::Dot(up, back);
   for (int k = 0; k < 3; ++k)
   {
@@ -335,8 +358,38 @@ void fitCamera(vtkCamera* camera, vtkPolyData* mesh, double aspect, const double
   {
     vtkMath::Perpendiculars(back, up, nullptr, 0.0);
   }
-  double right[3];
   vtkMath::Cross(up, back, right);
+}
+
+/// The middle of the points' projected extents seen from distance (frame: x, y, z per point in the camera's
+/// frame), as focal-point shifts; false when no point is in front of the camera.
+bool projectionCentre(const std::vector<double>& frame, double distance, double& shiftX, double& shiftY)
+{
+  double loX = 1e300, hiX = -1e300, loY = 1e300, hiY = -1e300;
+  for (std::size_t i = 0; 3 * i < frame.size(); ++i)
+  {
+    const double depth = distance - frame[3 * i + 2];
+    if (depth > 0.0)
+    {
+      loX = std::min(loX, frame[3 * i] / depth);
+      hiX = std::max(hiX, frame[3 * i] / depth);
+      loY = std::min(loY, frame[3 * i + 1] / depth);
+      hiY = std::max(hiY, frame[3 * i + 1] / depth);
+    }
+  }
+  if (!(loX <= hiX && loY <= hiY))
+  {
+    return false;
+  }
+  shiftX = 0.5 * (loX + hiX) * distance;
+  shiftY = 0.5 * (loY + hiY) * distance;
+  return true;
+}
+
+void fitCamera(vtkCamera* camera, vtkPolyData* mesh, double aspect, const double backIn[3], const double upIn[3])
+{
+  double back[3], up[3], right[3];
+  cameraFrame(backIn, upIn, back, up, right);
   double bounds[6];
   mesh->GetBounds(bounds);
   double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]) };
@@ -369,27 +422,10 @@ void fitCamera(vtkCamera* camera, vtkPolyData* mesh, double aspect, const double
     return distance;
   };
   double distance = distanceFor();
-  if (distance > 0.0)
+  // Centre the projection: shift the focal point by the middle of the projected extents, then fit again.
+  if (distance > 0.0 && projectionCentre(frame, distance, shiftX, shiftY))
   {
-    // Centre the projection: shift the focal point by the middle of the projected extents, then fit again.
-    double loX = 1e300, hiX = -1e300, loY = 1e300, hiY = -1e300;
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const double depth = distance - frame[3 * i + 2];
-      if (depth > 0.0)
-      {
-        loX = std::min(loX, frame[3 * i] / depth);
-        hiX = std::max(hiX, frame[3 * i] / depth);
-        loY = std::min(loY, frame[3 * i + 1] / depth);
-        hiY = std::max(hiY, frame[3 * i + 1] / depth);
-      }
-    }
-    if (loX <= hiX && loY <= hiY)
-    {
-      shiftX = 0.5 * (loX + hiX) * distance;
-      shiftY = 0.5 * (loY + hiY) * distance;
-      distance = distanceFor();
-    }
+    distance = distanceFor();
   }
   if (!(distance > 0.0))
   {
