@@ -26,6 +26,5 @@ vtk_module_add_module(LaplacianPyramid::Filters
     lpsSharedOperators.h
     lpsVTKMeshConversion.h
     lpsVTKSelection.h
-    lpsVTPOutput.h
     lpsVTPWriter.h)
 vtk_module_link(LaplacianPyramid::Filters PRIVATE LaplacianPyramid::Core ${CMAKE_DL_LIBS})

@@ -11,7 +11,7 @@
 #include <vtkPolyData.h>
 #include <vtkType.h>
 
-#include "lpsVTPOutput.h"
+#include "Base64FileOutput.h"
 
 #include <sstream>
 #include <string>
@@ -23,7 +23,7 @@ namespace adapters
 {
 namespace
 {
-using namespace vtp;
+using namespace lps::base64file;
 
 const char* xmlTypeName(int vtkType)
 {

@@ -5,6 +5,7 @@ add_executable(lpsCoreTests
   TrianglePieces.cxx
   TestAlgebraicMultigrid.cxx
   TestBase64.cxx
+  TestBase64FileOutput.cxx
   TestBlockedLdltSolve.cxx
   TestBoxUnion.cxx
   TestChebyshevHeatLadder.cxx
@@ -42,6 +43,6 @@ add_executable(lpsCoreTests
 find_package(Threads REQUIRED)
 target_link_libraries(lpsCoreTests PRIVATE LaplacianPyramid::Core GTest::gtest_main Threads::Threads)
 target_compile_definitions(lpsCoreTests PRIVATE LPS_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions"
-  LPS_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
+  LPS_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data" LPS_TEST_TEMP="${CMAKE_BINARY_DIR}/Testing/Temporary")
 include(GoogleTest)
 gtest_discover_tests(lpsCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

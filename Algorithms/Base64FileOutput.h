@@ -1,6 +1,7 @@
-// The output layer of the fast .vtp writer (lpsVTPWriter.cxx): where the bytes go (a Linux descriptor with direct
-// I/O, or a C stream anywhere), the base64 encoder that fills 4 MiB buffers while a writer thread empties them, and
-// the file that a failed write leaves whole. Private to the writer: included by lpsVTPWriter.cxx alone.
+// Writing a large base64-encoded file fast: where the bytes go (a Linux descriptor with direct I/O, or a C stream
+// anywhere), the encoder that fills 4 MiB buffers while a writer thread empties them, and the file that a failed
+// write leaves whole. The output layer of the fast .vtp writer (Filters/lpsVTPWriter.cxx, the only includer: the
+// definitions are inline here).
 #pragma once
 
 #include "Base64.h"
@@ -33,9 +34,7 @@
 
 namespace lps
 {
-namespace adapters
-{
-namespace vtp
+namespace base64file
 {
 
 /// Where the file's bytes go: a Linux descriptor, which can bypass the page cache, or a C stream (any platform).
@@ -529,6 +528,5 @@ private:
 };
 
 /// One inline DataArray: the XML before its data (the element's start tag, and whatever precedes it), then its block.
-} // namespace vtp
-} // namespace adapters
+} // namespace base64file
 } // namespace lps
