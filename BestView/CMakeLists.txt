@@ -5,6 +5,8 @@ vtk_module_add_module(LaplacianPyramid::BestView
     vtkBestViewSelector
   SOURCES
     lpsIdBufferRenderer.cxx
+    lpsViewSearch.cxx
   PRIVATE_HEADERS
-    lpsIdBufferRenderer.h)
+    lpsIdBufferRenderer.h
+    lpsViewSearch.h)
 vtk_module_link(LaplacianPyramid::BestView PRIVATE LaplacianPyramid::Core)
