@@ -5,6 +5,7 @@
 #include "GatheredSurface.h"
 #include "RobustSignature.h"
 #include "lpsDistributedSurface.h"
+#include "lpsGeometryCache.h"
 #include "lpsSharedOperators.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -256,7 +257,7 @@ struct ContextRun
   RunEnd end = RunEnd::Done;
   vtkSmartPointer<vtkDataArray> context;
   vtkIdType ownedVertices = 0, haloVertices = 0; ///< of a distributed run
-  bool reusedOperators = false;
+  bool reusedOperators = false;                  ///< the robust operators, or the rings
 };
 
 lps::RobustContextOptions robustOptionsOf(vtkContextSignature* filter)
@@ -324,7 +325,8 @@ ContextRun robustContext(vtkContextSignature* filter, vtkPolyData* input, const 
 
 /// The paper's context: the signature averaged over each ring 0..nr.
 ContextRun ringContext(vtkContextSignature* filter, vtkPolyData* input, const lps::adapters::TriangleMeshView& mesh,
-  bool distributed, const SignatureInput& signature, const std::string& name)
+  bool distributed, const SignatureInput& signature, const std::string& name,
+  lps::adapters::GeometryCache<lps::SparseRows>& ringCache)
 {
   ContextRun run;
   const int nr = filter->GetNumberOfRings(), m = signature.m;
@@ -343,8 +345,13 @@ ContextRun ringContext(vtkContextSignature* filter, vtkPolyData* input, const lp
   try
   {
     const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
-    const lps::SparseRows rings = lps::buildOneRings(
-      mesh.triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles, parallel), parallel);
+    const lps::SparseRows& rings = ringCache.require(
+      input, [](const lps::SparseRows&) { return true; },
+      [&] {
+        return lps::buildOneRings(
+          mesh.triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles, parallel), parallel);
+      });
+    run.reusedOperators = ringCache.reused();
     filter->UpdateProgress(0.1);
     if (filter->GetAbortExecute())
     {
@@ -382,8 +389,13 @@ void addRobustRecords(vtkContextSignature* filter, vtkFieldData* fieldData)
 }
 } // namespace
 
+struct vtkContextSignature::RingCache : lps::adapters::GeometryCache<lps::SparseRows>
+{
+};
+
 vtkContextSignature::vtkContextSignature()
   : RobustHoleCapPerimeter(lps::DefaultHoleCapPerimeter)
+  , Rings(new RingCache)
 {
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "LPS");
   this->SetController(vtkMultiProcessController::GetGlobalController());
@@ -414,6 +426,7 @@ int vtkContextSignature::RequestData(
                     "not use: its scales are RobustNumberOfScales heat averages. Turn Robust off for the rings.");
   }
   this->ReusedRobustOperators = false;
+  this->ReusedRings = false;
   lps::adapters::TriangleMeshView mesh;
   int finishedWith = 0;
   const lps::adapters::SurfaceStart start =
@@ -437,10 +450,11 @@ int vtkContextSignature::RequestData(
   }
   const std::string name = std::string("Context") + signature.name;
   const ContextRun run = this->Robust ? robustContext(this, input, mesh, distributed, signature, name)
-                                      : ringContext(this, input, mesh, distributed, signature, name);
+                                      : ringContext(this, input, mesh, distributed, signature, name, *this->Rings);
   this->OwnedVertices = run.ownedVertices;
   this->HaloVertices = run.haloVertices;
-  this->ReusedRobustOperators = run.reusedOperators;
+  this->ReusedRobustOperators = this->Robust && run.reusedOperators;
+  this->ReusedRings = !this->Robust && run.reusedOperators;
   if (run.end != RunEnd::Done)
   {
     return run.end == RunEnd::Aborted ? 1 : 0;

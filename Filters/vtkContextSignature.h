@@ -31,6 +31,8 @@
 #include "vtkLaplacianPyramidFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for the ring cache
+
 class vtkMultiProcessController;
 
 class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkContextSignature : public vtkPolyDataAlgorithm
@@ -117,6 +119,9 @@ public:
   /// Did the last robust run use the L and M attached to its input by a robust vtkLaplacianPyramidSignature?
   vtkGetMacro(ReusedRobustOperators, bool);
 
+  /// Whether the last run of the paper's context reused the one-rings of the run before (the same geometry).
+  vtkGetMacro(ReusedRings, bool);
+
   ///@{
   /// Of the last distributed run on this process: the vertices it owns, and the halo copies it fetched.
   vtkGetMacro(OwnedVertices, vtkIdType);
@@ -142,8 +147,12 @@ protected:
   vtkIdType OwnedVertices = 0;
   vtkIdType HaloVertices = 0;
   bool ReusedRobustOperators = false;
+  bool ReusedRings = false;
 
 private:
+  struct RingCache;
+  std::unique_ptr<RingCache> Rings;
+
   vtkContextSignature(const vtkContextSignature&) = delete;
   void operator=(const vtkContextSignature&) = delete;
 };

@@ -6,6 +6,7 @@
 #include "RobustSignature.h"
 #include "SignatureCost.h"
 #include "lpsDistributedSurface.h"
+#include "lpsGeometryCache.h"
 #include "lpsSharedOperators.h"
 #include "lpsVTKMeshConversion.h"
 
@@ -27,18 +28,16 @@
 vtkStandardNewMacro(vtkLaplacianPyramidSignature);
 vtkCxxSetObjectMacro(vtkLaplacianPyramidSignature, Controller, vtkMultiProcessController);
 
-/// The operators of the last run and the geometry they were built on; σ and the Gaussian mode are checked by
+/// The operators of the last run, kept for the geometry they were built on; σ and the Gaussian mode are checked by
 /// lps::SignatureOperators::matches.
-struct vtkLaplacianPyramidSignature::OperatorCache
+struct vtkLaplacianPyramidSignature::OperatorCache : lps::adapters::GeometryCache<lps::SignatureOperators>
 {
-  lps::adapters::GeometryKey key;
-  lps::SignatureOperators operators;
 };
 
+/// The robust operators, shared with the output (lpsSharedOperators.h).
 struct vtkLaplacianPyramidSignature::RobustOperatorCache
+  : lps::adapters::GeometryCache<std::shared_ptr<const lps::RobustOperators>>
 {
-  lps::adapters::GeometryKey key;
-  std::shared_ptr<const lps::RobustOperators> operators; // shared with the output (lpsSharedOperators.h)
 };
 
 namespace
@@ -260,6 +259,8 @@ vtkLaplacianPyramidSignature::vtkLaplacianPyramidSignature()
   : RobustHoleCapPerimeter(lps::DefaultHoleCapPerimeter)
 {
   this->SetController(vtkMultiProcessController::GetGlobalController());
+  this->Cache.reset(new OperatorCache);
+  this->RobustCache.reset(new RobustOperatorCache);
 }
 
 vtkLaplacianPyramidSignature::~vtkLaplacianPyramidSignature()
@@ -269,8 +270,8 @@ vtkLaplacianPyramidSignature::~vtkLaplacianPyramidSignature()
 
 void vtkLaplacianPyramidSignature::ReleaseOperatorCache()
 {
-  this->Cache.reset();
-  this->RobustCache.reset();
+  this->Cache->release();
+  this->RobustCache->release();
 }
 
 int vtkLaplacianPyramidSignature::RequestData(
@@ -415,26 +416,26 @@ int vtkLaplacianPyramidSignature::ComputeSerial(const lps::adapters::TriangleMes
   try
   {
     const lps::ParallelFor parallel = lps::adapters::smpParallelFor();
-    const lps::adapters::GeometryKey key(input);
     const std::size_t count = static_cast<std::size_t>(n);
-    this->ReusedOperators = this->Cache && this->Cache->key == key && this->Cache->operators.matches(count, options);
+    const lps::SignatureOperators& operators = this->Cache->require(
+      input, [&](const lps::SignatureOperators& kept) { return kept.matches(count, options); },
+      [&] {
+        this->UpdateProgress(0.0);
+        if (this->GetAbortExecute())
+        {
+          throw lps::Cancelled();
+        }
+        return lps::buildSignatureOperators(mesh.positions, mesh.triangles, options, parallel);
+      });
+    this->ReusedOperators = this->Cache->reused();
     // Building G costs about as much as a few levels: 10% of the progress when it is built.
     double levelsProgress = 0.0;
     if (!this->ReusedOperators)
     {
-      this->Cache.reset(); // G can be large: free the old one before building the new one
-      this->UpdateProgress(0.0);
-      if (this->GetAbortExecute())
-      {
-        return 1;
-      }
-      auto cache = std::unique_ptr<OperatorCache>(
-        new OperatorCache{ key, lps::buildSignatureOperators(mesh.positions, mesh.triangles, options, parallel) });
-      buildSeconds = cache->operators.seconds;
-      this->Cache = std::move(cache);
+      buildSeconds = operators.seconds;
       levelsProgress = options.gaussianWeights == lps::GaussianWeights::Fixed ? 0.1 : 0.0;
     }
-    result = lps::computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, this->Cache->operators, options,
+    result = lps::computeLaplacianPyramidSignature(mesh.positions, mesh.triangles, operators, options,
       lps::SignatureOutput{ signature->GetPointer(0), delta ? delta->GetPointer(0) : nullptr }, parallel,
       lps::adapters::progressReporter(this, levelsProgress));
   }
@@ -467,18 +468,21 @@ int vtkLaplacianPyramidSignature::ComputeRobust(
   try
   {
     this->UpdateProgress(0.0);
-    this->ReusedOperators = this->RobustCache && this->RobustCache->key == key &&
-      this->RobustCache->operators->holeCapPerimeter == this->RobustHoleCapPerimeter;
+    const auto start = std::chrono::steady_clock::now();
+    const lps::RobustOperators& operators = *this->RobustCache->require(
+      input,
+      [&](const std::shared_ptr<const lps::RobustOperators>& kept) {
+        return kept->holeCapPerimeter == this->RobustHoleCapPerimeter;
+      },
+      [&] {
+        return std::make_shared<const lps::RobustOperators>(lps::buildRobustOperators(
+          mesh.positions, mesh.triangles, lps::adapters::smpParallelFor(), this->RobustHoleCapPerimeter));
+      });
+    this->ReusedOperators = this->RobustCache->reused();
     if (!this->ReusedOperators)
     {
-      this->RobustCache.reset();
-      const auto start = std::chrono::steady_clock::now();
-      auto operators = std::make_shared<const lps::RobustOperators>(lps::buildRobustOperators(
-        mesh.positions, mesh.triangles, lps::adapters::smpParallelFor(), this->RobustHoleCapPerimeter));
       buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      this->RobustCache.reset(new RobustOperatorCache{ key, std::move(operators) });
     }
-    const lps::RobustOperators& operators = *this->RobustCache->operators;
     lps::RobustSignatureOptions options;
     options.numberOfLevels = m;
     options.diffusionFactor = this->RobustDiffusionFactor;
@@ -499,8 +503,8 @@ int vtkLaplacianPyramidSignature::ComputeRobust(
   this->OperatorBuildSeconds = buildSeconds;
   this->LevelsSeconds = result.seconds;
   attachRobustSignature(input, output, signature, delta, result, this->RobustDiffusionFactor,
-    this->RobustCache->operators->caps.capCount(), this->RobustHoleCapPerimeter);
-  lps::adapters::attachRobustOperators(output, this->RobustCache->operators, key);
+    (*this->RobustCache->value())->caps.capCount(), this->RobustHoleCapPerimeter);
+  lps::adapters::attachRobustOperators(output, *this->RobustCache->value(), key);
   return 1;
 }
 

@@ -2,6 +2,7 @@
 
 #include "LaplaceBeltrami.h"
 #include "lpsDistributedSurface.h"
+#include "lpsGeometryCache.h"
 #include "lpsVTKMeshConversion.h"
 
 #include <vtkDoubleArray.h>
@@ -16,20 +17,27 @@
 #include <chrono>
 
 /// The eigenpairs of the last run and what they were computed from.
-struct vtkSpectralSignatureFilter::EigenpairCache
+/// The K smallest eigenpairs, kept for the geometry they were computed on.
+struct KeptEigenpairs
 {
-  lps::adapters::GeometryKey key;
   int numberOfEigenpairs;
   lps::Eigenpairs pairs;
 };
 
-vtkSpectralSignatureFilter::vtkSpectralSignatureFilter() = default;
+struct vtkSpectralSignatureFilter::EigenpairCache : lps::adapters::GeometryCache<KeptEigenpairs>
+{
+};
+
+vtkSpectralSignatureFilter::vtkSpectralSignatureFilter()
+  : Cache(new EigenpairCache)
+{
+}
 
 vtkSpectralSignatureFilter::~vtkSpectralSignatureFilter() = default;
 
 void vtkSpectralSignatureFilter::ReleaseEigenpairCache()
 {
-  this->Cache.reset();
+  this->Cache->release();
 }
 
 namespace
@@ -55,26 +63,24 @@ void attachSignature(vtkPolyData* input, vtkPolyData* output, const char* name, 
 }
 } // namespace
 
-bool vtkSpectralSignatureFilter::RequireEigenpairs(vtkPolyData* input, const lps::adapters::TriangleMeshView& mesh)
+void vtkSpectralSignatureFilter::RequireEigenpairs(vtkPolyData* input, const lps::adapters::TriangleMeshView& mesh)
 {
-  const lps::adapters::GeometryKey key(input);
-  this->ReusedEigenpairs =
-    this->Cache && this->Cache->key == key && this->Cache->numberOfEigenpairs == this->NumberOfEigenpairs;
-  this->EigenpairSeconds = 0.0;
-  if (!this->ReusedEigenpairs)
-  {
-    this->Cache.reset(); // K eigenvectors of n doubles: free the old ones before computing new ones
-    const auto start = std::chrono::steady_clock::now();
-    lps::Eigenpairs pairs = lps::smallestEigenpairs(
-      mesh.positions, mesh.triangles, this->NumberOfEigenpairs, lps::adapters::progressReporter(this, 0.0, 0.9));
-    if (this->GetAbortExecute())
-    {
-      return false;
-    }
-    this->EigenpairSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    this->Cache.reset(new EigenpairCache{ key, this->NumberOfEigenpairs, std::move(pairs) });
-  }
-  return true;
+  const auto start = std::chrono::steady_clock::now();
+  this->Cache->require(
+    input, [&](const KeptEigenpairs& kept) { return kept.numberOfEigenpairs == this->NumberOfEigenpairs; },
+    [&] {
+      KeptEigenpairs kept{ this->NumberOfEigenpairs,
+        lps::smallestEigenpairs(
+          mesh.positions, mesh.triangles, this->NumberOfEigenpairs, lps::adapters::progressReporter(this, 0.0, 0.9)) };
+      if (this->GetAbortExecute())
+      {
+        throw lps::Cancelled(); // nothing kept
+      }
+      return kept;
+    });
+  this->ReusedEigenpairs = this->Cache->reused();
+  this->EigenpairSeconds =
+    this->ReusedEigenpairs ? 0.0 : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 int vtkSpectralSignatureFilter::RequestData(
@@ -116,16 +122,13 @@ int vtkSpectralSignatureFilter::RequestData(
   std::vector<double> values, samples;
   try
   {
-    if (!this->RequireEigenpairs(input, mesh))
-    {
-      return 1;
-    }
+    this->RequireEigenpairs(input, mesh);
     this->UpdateProgress(0.9);
     if (this->GetAbortExecute())
     {
       return 1;
     }
-    values = this->ComputeSignature(this->Cache->pairs, samples);
+    values = this->ComputeSignature(this->Cache->value()->pairs, samples);
   }
   catch (const lps::Cancelled&)
   {
@@ -138,7 +141,7 @@ int vtkSpectralSignatureFilter::RequestData(
   }
 
   attachSignature(input, output, this->GetSignatureName(), this->NumberOfSamples, values, this->GetSampleName(),
-    samples, this->Cache->pairs.values);
+    samples, this->Cache->value()->pairs.values);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -78,8 +78,8 @@ private:
   std::unique_ptr<EigenpairCache> Cache;
 
   /// The K smallest eigenpairs of mesh in Cache, computed unless the cached ones are of this geometry and K.
-  /// Returns false when aborted; throws on failure.
-  bool RequireEigenpairs(vtkPolyData* input, const lps::adapters::TriangleMeshView& mesh);
+  /// Throws lps::Cancelled when aborted, std::exception on failure.
+  void RequireEigenpairs(vtkPolyData* input, const lps::adapters::TriangleMeshView& mesh);
 
   vtkSpectralSignatureFilter(const vtkSpectralSignatureFilter&) = delete;
   void operator=(const vtkSpectralSignatureFilter&) = delete;

@@ -12,6 +12,7 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
@@ -198,4 +199,43 @@ TEST(FilterPipeline, ChangingAPropertyReExecutesAndAnUnchangedOneDoesNot)
   }
 }
 
+} // namespace
+
+namespace
+{
+TEST(FilterPipeline, TheContextKeepsItsRingsForTheSameGeometryAndRebuildsThemForANewOne)
+{
+  vtkSmartPointer<vtkPolyData> mesh = readBundled("sphere.off");
+  auto signature = vtkSmartPointer<vtkLaplacianPyramidSignature>::New();
+  signature->RobustOff();
+  signature->SetNumberOfLevels(4);
+  signature->SetInputData(mesh);
+  auto context = vtkSmartPointer<vtkContextSignature>::New();
+  context->RobustOff();
+  context->SetInputConnection(signature->GetOutputPort());
+  context->Update();
+  EXPECT_FALSE(context->GetReusedRings());
+  auto first = vtkSmartPointer<vtkPolyData>::New();
+  first->DeepCopy(context->GetOutput());
+
+  context->SetNumberOfRings(3); // new rings asked for, the same mesh: its one-rings serve again
+  context->Update();
+  EXPECT_TRUE(context->GetReusedRings());
+  context->SetNumberOfRings(10);
+  context->Update();
+  EXPECT_TRUE(context->GetReusedRings());
+  vtkDataArray* a = first->GetPointData()->GetArray("ContextLPS");
+  vtkDataArray* b = context->GetOutput()->GetPointData()->GetArray("ContextLPS");
+  ASSERT_EQ(a->GetNumberOfValues(), b->GetNumberOfValues());
+  for (vtkIdType k = 0; k < a->GetNumberOfValues(); ++k)
+  {
+    ASSERT_EQ(a->GetComponent(k / a->GetNumberOfComponents(), static_cast<int>(k % a->GetNumberOfComponents())),
+      b->GetComponent(k / b->GetNumberOfComponents(), static_cast<int>(k % b->GetNumberOfComponents())))
+      << "value " << k;
+  }
+
+  mesh->GetPoints()->Modified(); // a new geometry (as an upstream filter that moved the points would give)
+  context->Update();
+  EXPECT_FALSE(context->GetReusedRings());
+}
 } // namespace
