@@ -1,6 +1,7 @@
 #include "DistributedSurface.h"
 
 #include "DistributedLaplacianPyramid.h"
+#include "MessageReader.h"
 
 #include "LargePageAllocator.h"
 
@@ -80,13 +81,17 @@ void DistributedSurface::shareTriangles(const std::vector<std::vector<std::array
     {
       continue;
     }
-    for (std::size_t t = 0; 6 * t < receivedIds[r].size(); ++t)
+    // Each triangle: (id, owner) and a position per corner.
+    MessageReader<std::int64_t> ids(receivedIds[r]);
+    MessageReader<double> xyz(receivedXyz[r]);
+    while (!ids.done())
     {
       std::array<std::int32_t, 3> corners;
       for (int c = 0; c < 3; ++c)
       {
-        corners[c] = this->addVertex(receivedIds[r][6 * t + 2 * c], static_cast<int>(receivedIds[r][6 * t + 2 * c + 1]),
-          &receivedXyz[r][9 * t + 3 * c]);
+        const std::int64_t id = ids.next();
+        const int owner = static_cast<int>(ids.next());
+        corners[c] = this->addVertex(id, owner, xyz.take(3));
       }
       this->addTriangle(corners);
     }

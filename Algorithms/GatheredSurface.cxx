@@ -1,5 +1,7 @@
 #include "GatheredSurface.h"
 
+#include "MessageReader.h"
+
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -52,7 +54,10 @@ void GatheredSurface::gather(DistributedSurface built)
   std::vector<std::int64_t> all;
   for (const auto& from : idsIn)
   {
-    all.insert(all.end(), from.begin() + 1, from.begin() + 1 + from[0]);
+    MessageReader<std::int64_t> in(from);
+    const std::size_t count = in.nextSize();
+    const std::int64_t* owned = in.take(count);
+    all.insert(all.end(), owned, owned + count);
   }
   std::sort(all.begin(), all.end());
   const auto rowOf = [&](std::int64_t id) {
@@ -68,20 +73,22 @@ void GatheredSurface::gather(DistributedSurface built)
   std::vector<std::int32_t> corners;
   for (std::size_t r = 0; r < idsIn.size(); ++r)
   {
-    const std::vector<std::int64_t>& from = idsIn[r];
-    const std::int64_t count = from[0];
-    for (std::int64_t k = 0; k < count; ++k)
+    MessageReader<std::int64_t> in(idsIn[r]);
+    MessageReader<double> xyz(xyzIn[r]);
+    const std::size_t count = in.nextSize();
+    for (std::size_t k = 0; k < count; ++k)
     {
-      const std::int64_t row = rowOf(from[static_cast<std::size_t>(1 + k)]);
+      const std::int64_t row = rowOf(in.next());
       this->RowsOf[r].push_back(row);
+      const double* position = xyz.take(3);
       for (int a = 0; a < 3; ++a)
       {
-        this->Positions(row, a) = xyzIn[r][static_cast<std::size_t>(3 * k + a)];
+        this->Positions(row, a) = position[a];
       }
     }
-    for (std::size_t i = static_cast<std::size_t>(1 + count); i < from.size(); ++i)
+    while (!in.done())
     {
-      corners.push_back(static_cast<std::int32_t>(rowOf(from[i])));
+      corners.push_back(static_cast<std::int32_t>(rowOf(in.next())));
     }
   }
   this->Corners = Eigen::Map<const Triangles>(corners.data(), static_cast<Eigen::Index>(corners.size() / 3), 3);

@@ -26,6 +26,7 @@ add_executable(lpsCoreTests
   TestLaplacianPyramidSignature.cxx
   TestMeshFileCheck.cxx
   TestMeshTopology.cxx
+  TestMessageReader.cxx
   TestMinimumCut.cxx
   TestOffFormat.cxx
   TestPolygonTriangulation.cxx
