@@ -1,5 +1,10 @@
 #include "lpsVTPWriter.h"
 
+#include "vtkFastXMLPolyDataWriter.h"
+
+#include <vtkFloatArray.h>
+#include <vtkSmartPointer.h>
+
 #include "Base64.h"
 
 #include <vtkCellArray.h>
@@ -282,6 +287,36 @@ FastWrite writeVTPFast(
     return FastWrite::Failed;
   }
   return FastWrite::Written;
+}
+
+vtkSmartPointer<vtkPolyData> withFloatDescriptors(vtkPolyData* mesh)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(mesh);
+  for (vtkDataSetAttributes* attributes : { static_cast<vtkDataSetAttributes*>(copy->GetPointData()),
+         static_cast<vtkDataSetAttributes*>(copy->GetCellData()) })
+  {
+    for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
+    {
+      vtkDataArray* array = attributes->GetArray(i);
+      if (!array || array->GetDataType() != VTK_DOUBLE ||
+        !vtkFastXMLPolyDataWriter::IsDescriptorArray(array->GetName()))
+      {
+        continue;
+      }
+      auto floats = vtkSmartPointer<vtkFloatArray>::New();
+      floats->DeepCopy(array); // converts the values
+      const bool scalars = attributes->GetScalars() == array;
+      attributes->RemoveArray(i);
+      attributes->AddArray(floats);
+      if (scalars)
+      {
+        attributes->SetActiveScalars(floats->GetName());
+      }
+      --i; // AddArray appended it at the end; the next array moved into i
+    }
+  }
+  return copy;
 }
 
 } // namespace adapters

@@ -14,6 +14,8 @@
 // vtkXMLPolyDataWriter where this writer declines, overwrite in place).
 #pragma once
 
+#include <vtkSmartPointer.h>
+
 #include <functional>
 #include <string>
 
@@ -34,6 +36,10 @@ enum class FastWrite
 
 /// Which double-precision point and cell arrays are written as Float32 (none when empty).
 using SinglePrecision = std::function<bool(vtkDataArray*)>;
+
+/// The mesh with its double descriptor arrays (vtkFastXMLPolyDataWriter::IsDescriptorArray) as float copies, for
+/// the writers that cannot narrow as they write (vtkXMLPolyDataWriter, the legacy .vtk writer).
+vtkSmartPointer<vtkPolyData> withFloatDescriptors(vtkPolyData* mesh);
 
 /// portable: a C stream written in place, no direct I/O (what every platform has; the only path off Linux).
 FastWrite writeVTPFast(vtkPolyData* mesh, const std::string& path, std::string& error,

@@ -18,41 +18,6 @@
 
 vtkStandardNewMacro(vtkFastXMLPolyDataWriter);
 
-namespace
-{
-/// The input with its double descriptor arrays as float copies, for vtkXMLPolyDataWriter, which cannot narrow as it
-/// writes.
-vtkSmartPointer<vtkPolyData> withFloatDescriptors(vtkPolyData* mesh)
-{
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->ShallowCopy(mesh);
-  for (vtkDataSetAttributes* attributes : { static_cast<vtkDataSetAttributes*>(copy->GetPointData()),
-         static_cast<vtkDataSetAttributes*>(copy->GetCellData()) })
-  {
-    for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
-    {
-      vtkDataArray* array = attributes->GetArray(i);
-      if (!array || array->GetDataType() != VTK_DOUBLE ||
-        !vtkFastXMLPolyDataWriter::IsDescriptorArray(array->GetName()))
-      {
-        continue;
-      }
-      auto floats = vtkSmartPointer<vtkFloatArray>::New();
-      floats->DeepCopy(array); // converts the values
-      const bool scalars = attributes->GetScalars() == array;
-      attributes->RemoveArray(i);
-      attributes->AddArray(floats);
-      if (scalars)
-      {
-        attributes->SetActiveScalars(floats->GetName());
-      }
-      --i; // AddArray appended it at the end; the next array moved into i
-    }
-  }
-  return copy;
-}
-} // namespace
-
 vtkFastXMLPolyDataWriter::vtkFastXMLPolyDataWriter() = default;
 
 vtkFastXMLPolyDataWriter::~vtkFastXMLPolyDataWriter()
@@ -115,7 +80,7 @@ void vtkFastXMLPolyDataWriter::WriteData()
   this->UsedVTKWriter = true;
   auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   writer->SetFileName(this->FileName);
-  writer->SetInputData(single ? withFloatDescriptors(mesh).GetPointer() : mesh);
+  writer->SetInputData(single ? lps::adapters::withFloatDescriptors(mesh).GetPointer() : mesh);
   // Inline binary data (base64), LZ4-compressed: the appended modes cannot be read under Debian 12's current
   // libexpat; zlib took 14.6 s for a 1M-vertex, 30-level signature where LZ4 takes 2.7 s.
   writer->SetDataModeToBinary();

@@ -257,12 +257,11 @@ int runBestView(int argc, char** argv)
   setUpThreads(args);
 
   StageTimer timer(args.flag("--timing"));
-  vtkSmartPointer<vtkPolyData> mesh = readMesh(args.positional[0]);
+  vtkSmartPointer<vtkPolyData> mesh = readInput(args, timer);
   if (!mesh)
   {
     return EXIT_FAILURE;
   }
-  timer.stage("read");
   if (selector->GetViewFunction() != vtkBestViewSelector::VIEW_FUNCTION_ARRAY && !mesh->GetPointData()->GetArray("LPS"))
   {
     if (!(mesh = withSignature(mesh, args, args.positional[0])))

@@ -2,6 +2,8 @@
 #pragma once
 
 #include "lpsArguments.h"
+#include "lpsMeshIO.h"
+#include "lpsOutputPaths.h"
 #include "lpsSteps.h"
 
 #include "vtkContextSignature.h"
@@ -40,6 +42,40 @@ inline double clipPercent(const Arguments& args)
     throw UsageError("--clip expects a percentile in 0..49 (0 = full range; default 2)");
   }
   return clip;
+}
+
+/// One positional input and -o: "NAME needs one input mesh and -o OUT" otherwise, and -o's extension checked.
+inline void requireInputAndOutput(
+  const Arguments& args, const std::string& command, const std::vector<std::string>& extensions)
+{
+  if (args.positional.size() != 1 || !args.get("--output"))
+  {
+    throw UsageError(command + " needs one input mesh and -o OUT" + (extensions.size() == 1 ? extensions[0] : ".vtp"));
+  }
+  checkOutputPath(*args.get("--output"), "-o", extensions);
+}
+
+/// The input mesh (the one positional argument), its read timed; nullptr after an error on stderr.
+inline vtkSmartPointer<vtkPolyData> readInput(const Arguments& args, StageTimer& timer)
+{
+  vtkSmartPointer<vtkPolyData> mesh = readMesh(args.positional[0]);
+  if (mesh)
+  {
+    timer.stage("read");
+  }
+  return mesh;
+}
+
+/// A result mesh to -o, reported; false after an error on stderr.
+inline bool writeOutputMesh(vtkPolyData* mesh, const Arguments& args)
+{
+  const std::string path = *args.get("--output");
+  if (!writePolyData(mesh, path))
+  {
+    return false;
+  }
+  reportWritten(path, meshContents(mesh, path));
+  return true;
 }
 
 /// --size WxH, each in lowest..highest; width and height keep their defaults when it is not given.

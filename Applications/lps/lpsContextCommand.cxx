@@ -41,11 +41,7 @@ const CommandSpec ContextCommand = { "context", "IN -o OUT.vtp [options]",
 int runContext(int argc, char** argv)
 {
   const Arguments args(argc, argv, 2, ContextCommand);
-  if (args.positional.size() != 1 || !args.get("--output"))
-  {
-    throw UsageError("context needs one input mesh and -o OUT.vtp");
-  }
-  checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
+  requireInputAndOutput(args, "context", MeshOutputExtensions);
   checkSignatureOptions(args);
   if (args.integer("--rings", vtkContextSignature::DefaultNumberOfRings) < 0)
   {
@@ -53,19 +49,16 @@ int runContext(int argc, char** argv)
   }
   setUpThreads(args);
   StageTimer timer(args.flag("--timing"));
-  vtkSmartPointer<vtkPolyData> mesh = readMesh(args.positional[0]);
+  vtkSmartPointer<vtkPolyData> mesh = readInput(args, timer);
   if (!mesh)
   {
     return EXIT_FAILURE;
   }
-  timer.stage("read");
   vtkSmartPointer<vtkPolyData> result = withContext(mesh, args, args.positional[0], &timer);
-  const std::string outputPath = *args.get("--output");
-  if (!result || !writePolyData(result, outputPath))
+  if (!result || !writeOutputMesh(result, args))
   {
     return EXIT_FAILURE;
   }
-  reportWritten(outputPath, meshContents(result, outputPath));
   timer.stage("write");
   timer.total();
   return EXIT_SUCCESS;

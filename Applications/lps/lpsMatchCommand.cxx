@@ -161,12 +161,10 @@ int runMatch(int argc, char** argv)
               << "within --merge-factor " << mergeFactor << " x the mean edge of a better candidate (or were "
               << "excluded); a smaller --merge-factor keeps more\n";
   }
-  const std::string outputPath = *args.get("--output");
-  if (!writePolyData(matcher->GetOutput(0), outputPath))
+  if (!writeOutputMesh(matcher->GetOutput(0), args))
   {
     return EXIT_FAILURE;
   }
-  reportWritten(outputPath, meshContents(matcher->GetOutput(0), outputPath));
   const std::string table = candidateTable(matcher->GetOutput(1));
   std::cout << table;
   const auto csv = args.get("--candidates");

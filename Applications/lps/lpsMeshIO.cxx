@@ -4,6 +4,7 @@
 #include "lpsMessages.h"
 #include "lpsOutputPaths.h"
 #include "lpsProgress.h"
+#include "lpsVTPWriter.h"
 #include "vtkFastXMLPolyDataWriter.h"
 
 #include "vtkMeshFileReader.h"
@@ -148,52 +149,14 @@ bool writtenInSinglePrecision(const char* arrayName)
   return vtkFastXMLPolyDataWriter::IsDescriptorArray(arrayName);
 }
 
-namespace
-{
-bool narrowed(vtkDataArray* array)
-{
-  return singlePrecisionOutput() && array && array->GetDataType() == VTK_DOUBLE &&
-    writtenInSinglePrecision(array->GetName());
-}
-
-/// The mesh with its descriptor arrays as float copies (for the writers that cannot narrow as they go).
-vtkSmartPointer<vtkPolyData> withSinglePrecisionDescriptors(vtkPolyData* mesh)
-{
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->ShallowCopy(mesh);
-  for (vtkDataSetAttributes* attributes : { static_cast<vtkDataSetAttributes*>(copy->GetPointData()),
-         static_cast<vtkDataSetAttributes*>(copy->GetCellData()) })
-  {
-    for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
-    {
-      vtkDataArray* array = attributes->GetArray(i);
-      if (!narrowed(array))
-      {
-        continue;
-      }
-      auto floats = vtkSmartPointer<vtkFloatArray>::New();
-      floats->DeepCopy(array); // converts the values
-      const bool scalars = attributes->GetScalars() == array;
-      attributes->RemoveArray(i);
-      attributes->AddArray(floats);
-      if (scalars)
-      {
-        attributes->SetActiveScalars(floats->GetName());
-      }
-      --i; // AddArray appended it at the end; the next array moved into i
-    }
-  }
-  return copy;
-}
-} // namespace
-
 bool writePolyData(vtkPolyData* mesh, const std::string& path, const std::string& format)
 {
   const std::string extension = format.empty() ? lowerExtension(path) : format;
   if (extension != ".vtp")
   {
     return writeMeshByExtension(
-      extension == ".vtk" ? withSinglePrecisionDescriptors(mesh).GetPointer() : mesh, path, extension);
+      extension == ".vtk" && singlePrecisionOutput() ? lps::adapters::withFloatDescriptors(mesh).GetPointer() : mesh,
+      path, extension);
   }
   auto writer = vtkSmartPointer<vtkFastXMLPolyDataWriter>::New();
   writer->SetFileName(path.c_str());

@@ -44,11 +44,7 @@ const CommandSpec RenderCommand = { "render", "IN -o OUT.png [options]",
 int runRender(int argc, char** argv)
 {
   const Arguments args(argc, argv, 2, RenderCommand);
-  if (args.positional.size() != 1 || !args.get("--output"))
-  {
-    throw UsageError("render needs one input mesh and -o OUT.png");
-  }
-  checkOutputPath(*args.get("--output"), "-o", { ".png" });
+  requireInputAndOutput(args, "render", { ".png" });
   RenderOptions render;
   render.arrayName = args.get("--array").value_or("LPS");
   render.component = args.integer("--level", 1) - 1;

@@ -85,12 +85,10 @@ void checkOutputPaths(const Arguments& args)
 /// The segmented mesh (-o) and, with --seg, the segment of each face; false after an error on stderr.
 bool writeSegmentation(vtkPolyData* output, const Arguments& args)
 {
-  const std::string outputPath = *args.get("--output");
-  if (!writePolyData(output, outputPath))
+  if (!writeOutputMesh(output, args))
   {
     return false;
   }
-  reportWritten(outputPath, meshContents(output, outputPath));
   if (const auto segPath = args.get("--seg"))
   {
     if (!writeSegmentFile(output, *segPath))
@@ -144,12 +142,11 @@ int runSegment(int argc, char** argv)
   setUpThreads(args);
 
   StageTimer timer(args.flag("--timing"));
-  vtkSmartPointer<vtkPolyData> mesh = readMesh(args.positional[0]);
+  vtkSmartPointer<vtkPolyData> mesh = readInput(args, timer);
   if (!mesh)
   {
     return EXIT_FAILURE;
   }
-  timer.stage("read");
   // Which signature will be segmented is known before it is computed: the input's, unless an option asks for
   // another (as withSignature decides), else the one asked for.
   if (args.get("--level") && robustSignatureFor(mesh, args))

@@ -44,11 +44,7 @@ const CommandSpec SignatureCommand = { "signature", "IN -o OUT.vtp [options]",
 int runSignature(int argc, char** argv)
 {
   const Arguments args(argc, argv, 2, SignatureCommand);
-  if (args.positional.size() != 1 || !args.get("--output"))
-  {
-    throw UsageError("signature needs one input mesh and -o OUT.vtp");
-  }
-  checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
+  requireInputAndOutput(args, "signature", MeshOutputExtensions);
   if (const auto png = args.get("--png"))
   {
     checkOutputPath(*png, "--png", { ".png" });
@@ -70,12 +66,11 @@ int runSignature(int argc, char** argv)
   setUpThreads(args);
 
   StageTimer timer(args.flag("--timing"));
-  vtkSmartPointer<vtkPolyData> mesh = readMesh(args.positional[0]);
+  vtkSmartPointer<vtkPolyData> mesh = readInput(args, timer);
   if (!mesh)
   {
     return EXIT_FAILURE;
   }
-  timer.stage("read");
   filter->SetInputData(mesh);
   if (!updateReportingErrors(filter))
   {
@@ -90,12 +85,10 @@ int runSignature(int argc, char** argv)
     std::cerr << "lps: error: '" << args.positional[0] << "' gave no signature (no triangles?)\n";
     return EXIT_FAILURE;
   }
-  const std::string outputPath = *args.get("--output");
-  if (!writePolyData(output, outputPath))
+  if (!writeOutputMesh(output, args))
   {
     return EXIT_FAILURE;
   }
-  reportWritten(outputPath, meshContents(output, outputPath));
   timer.stage("write");
   if (const auto png = args.get("--png"))
   {

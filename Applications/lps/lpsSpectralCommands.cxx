@@ -56,11 +56,7 @@ int runSpectralCommand(int argc, char** argv, const CommandSpec& command, vtkSpe
   const char* samplesOption, const char* arrayName)
 {
   const Arguments args(argc, argv, 2, command);
-  if (args.positional.size() != 1 || !args.get("--output"))
-  {
-    throw UsageError(command.name + " needs one input mesh and -o OUT.vtp");
-  }
-  checkOutputPath(*args.get("--output"), "-o", MeshOutputExtensions);
+  requireInputAndOutput(args, command.name, MeshOutputExtensions);
   filter->SetNumberOfEigenpairs(args.integer("--eigenpairs", 100));
   filter->SetNumberOfSamples(args.integer(samplesOption, 100));
   if (filter->GetNumberOfEigenpairs() < 2 || filter->GetNumberOfSamples() < 1)
@@ -70,24 +66,21 @@ int runSpectralCommand(int argc, char** argv, const CommandSpec& command, vtkSpe
   }
   setUpThreads(args);
   StageTimer timer(args.flag("--timing"));
-  vtkSmartPointer<vtkPolyData> mesh = readMesh(args.positional[0]);
+  vtkSmartPointer<vtkPolyData> mesh = readInput(args, timer);
   if (!mesh)
   {
     return EXIT_FAILURE;
   }
-  timer.stage("read");
   filter->SetInputData(mesh);
   if (!updateToNonEmptyOutput(filter, command.name + " of '" + args.positional[0] + "'"))
   {
     return EXIT_FAILURE;
   }
   timer.stage(command.name.c_str());
-  const std::string outputPath = *args.get("--output");
-  if (!writePolyData(filter->GetOutput(), outputPath))
+  if (!writeOutputMesh(filter->GetOutput(), args))
   {
     return EXIT_FAILURE;
   }
-  reportWritten(outputPath, meshContents(filter->GetOutput(), outputPath));
   timer.stage("write");
   timer.total();
   return EXIT_SUCCESS;
