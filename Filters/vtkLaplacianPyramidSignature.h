@@ -36,7 +36,7 @@
  * Field data: "LPSRobust" (1; absent in the default mode), "LPSDiffusionTimes" (t_k / A per level), "LPSSigma" (√(2t),
  * the width of the Gaussian one step smooths like, mesh units), "LPSScale" (√A) and "LPSHoleCaps" (caps, their longest
  * rim). A mesh spread over several processes is gathered whole onto process 0, computed there as in a serial run,
- * and each process gets its rows back (lpsGatheredSurface.h): the serial values, at one process's cost.
+ * and each process gets its rows back (Algorithms/GatheredSurface.h): the serial values, at one process's cost.
  * Documentation/robustness.md has the measurements that chose the defaults.
  * L and M are kept between runs as G is (while the points and cells stay the same), and the output carries them
  * (about 100 bytes per vertex) for a robust vtkContextSignature fed this output, which then does not build them again.
