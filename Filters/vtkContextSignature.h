@@ -20,10 +20,10 @@
  * The output array keeps its name, m·(RobustNumberOfScales+1) components, scale-major; field data "ContextRobust"
  * (1), "ContextDiffusionTime" (s / area) and "ContextBands" (1 or 0). NumberOfRings does not apply (set away from its
  * default, a warning says so). Distributed, the mesh and the signature are gathered onto process 0 and computed
- * there (Algorithms/GatheredSurface.h). Pair it with the robust signature (vtkLaplacianPyramidSignature::Robust): a signature
- * whose field data says the other mode is refused with an error. Documentation/robustness.md
- * measures the pair. Fed the robust signature's output directly, it uses the L and M that filter built (they travel
- * with its output while its points and cells are unchanged) instead of building them again.
+ * there (Algorithms/GatheredSurface.h). Pair it with the robust signature (vtkLaplacianPyramidSignature::Robust): a
+ * signature whose field data says the other mode is refused with an error. Documentation/robustness.md measures the
+ * pair. Fed the robust signature's output directly, it uses the L and M that filter built (they travel with its output
+ * while its points and cells are unchanged) instead of building them again.
  */
 #ifndef vtkContextSignature_h
 #define vtkContextSignature_h

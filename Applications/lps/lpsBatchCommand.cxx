@@ -459,31 +459,6 @@ private:
 namespace
 {
 /// The signature options that take a value (all but the --robust and --paper flags).
-std::vector<std::string> valuedSignatureOptions()
-{
-  std::vector<std::string> valued;
-  for (const OptionSpec& option : SignatureOptionSpecs)
-  {
-    if (!option.value.empty())
-    {
-      valued.push_back(option.name);
-    }
-  }
-  return valued;
-}
-/// --help or -h anywhere after the command: it wins over everything else, as for the other commands.
-bool helpAsked(int argc, char** argv)
-{
-  for (int i = 2; i < argc; ++i)
-  {
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h")
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
 /// INPUT_DIR a folder, OUTPUT_DIR another one (the outputs are meshes too).
 void checkFolders(const fs::path& input, const fs::path& output)
 {
@@ -515,18 +490,7 @@ std::vector<const MeshFile*> meshesOf(const Rank& rank, const std::vector<MeshFi
 
 int runBatch(int argc, char** argv)
 {
-  if (helpAsked(argc, argv))
-  {
-    std::cout << BatchUsage;
-    return EXIT_SUCCESS;
-  }
-  const Arguments args(argc, argv, 2,
-    with({ "--output", "--steps", "--rings", "-n", "--segments", "--segment-level", "--segment-rings",
-           "--density-sigma", "--exemplars", "--merge", "--robust-level", "--crease-weight", "--short-cut",
-           "--boundary-reach", "--boundary-smoothness", "--islands", "--function", "--view-level", "--views", "--size",
-           "--view-angle", "--tolerance", "--visibility", "--up", "--viewpoints", "--threads", "--precision" },
-      valuedSignatureOptions()),
-    { "--exhaustive", "--robust", "--paper", "--quiet" });
+  const Arguments args(argc, argv, 2, batchCommand());
   if (args.positional.size() != 1 || !args.get("--output"))
   {
     throw UsageError("batch needs one input folder and -o OUTPUT_DIR");

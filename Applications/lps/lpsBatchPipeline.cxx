@@ -1,6 +1,7 @@
 #include "lpsBatchPipeline.h"
 
 #include "lpsBestViewCommand.h"
+#include "lpsCommands.h"
 #include "lpsSteps.h"
 
 #include "vtkContextSignature.h"
@@ -13,10 +14,13 @@ namespace lps
 namespace cli
 {
 
-const char* const BatchUsage = R"usage(usage: lps batch INPUT_DIR -o OUTPUT_DIR [--steps signature,context] [options]
-
-Runs the steps on every mesh of INPUT_DIR (.off .ply .obj .stl .vtk .vtp; not in subfolders; in name order)
-and writes into OUTPUT_DIR (created when missing), named after each file's stem:
+namespace
+{
+/// The prose of lps batch --help around its options.
+const char* const BatchSummary =
+  "Runs the steps on every mesh of INPUT_DIR (.off .ply .obj .stl .vtk .vtp; not in subfolders; in name order) and "
+  "writes into OUTPUT_DIR (created when missing), named after each file's stem.";
+const char* const BatchNotes = R"notes(Outputs:
   STEM.vtp                  the mesh with every array the steps add (LPS, ContextLPS, SegmentId, ...)
   STEM.seg                  segment step: the segment of each face, in the file's face order
   STEM_bestview.png, .json  bestview step: the best view coloured by f; its camera and U
@@ -30,23 +34,9 @@ Steps (--steps, comma-separated; they run in this order; default signature,conte
   segment     label-swop segmentation, cell array SegmentId and the .seg file, as lps segment
   bestview    best-view selection, as lps bestview (renders: needs an X display, e.g. xvfb-run -a)
 
-Options (the commands' own names and defaults; renamed where two steps share a name):
-  signature   --levels 30  --sigma-factor 1.0  --sigma S  --normalize none|edge|area
-              --gaussian fixed|updated  --laplacian updated|fixed (these with --paper)
-              --robust (the default without the bestview step) | --paper (the default with it)
-  context     --rings 10
-  segment     -n N | --segments N (required with this step)  --segment-level 7 (segment's --level)
-              --robust-level 4
-              --segment-rings 3 (segment's --rings)  --density-sigma S  --exemplars minima|maxima
-              --merge ward|boundary  --crease-weight 6  --short-cut 2  --boundary-reach 0.16
-              --boundary-smoothness 2  --islands absorb|keep
-  bestview    --function level|ranksum  --view-level 1 (bestview's --level)  --views 42  --size 512
-              --view-angle 30  --tolerance 0.5  --exhaustive  --visibility auto|id-buffer|ray-cast
-              --up auto|x|y|z|-x|-y|-z|none  --viewpoints above|all
-  --precision single|double   the signature arrays of STEM.vtp in single (default: half the file) or
-              double precision
-  --threads N threads of each process (default: all cores, one under mpiexec with several ranks)
-  --quiet     no progress bar and no line for a mesh that is ok or skipped (failures still show)
+Options come from the steps' own commands, with their ranges and defaults; renamed where two steps share a
+name (--segment-level, --segment-rings, --view-level). The signature is the robust one unless the bestview step
+is chosen (it reads a level of the paper's) or --paper is given.
 
 Resuming: each file is written as .NAME.tmp-PID beside NAME and renamed once complete, so a killed run
 leaves no truncated file under a final name; the next run removes such temporaries. A finished mesh gets
@@ -69,7 +59,69 @@ as failed, with the step it was in, and the others go on.
 
 Progress on stderr: a bar with an ETA on a terminal, else one line per mesh. Exit 0 when every mesh is
 ok or skipped, 1 when a mesh failed (the others are still computed), 2 for bad arguments.
-)usage";
+)notes";
+
+/// A step's options under the batch's names, from the step's own option table (its value and help), prefixed by
+/// the step.
+void addStepOptions(std::vector<OptionSpec>& options, const char* step, const CommandSpec& command,
+  const std::vector<StepOption>& renames)
+{
+  for (const StepOption& rename : renames)
+  {
+    for (const OptionSpec& option : command.options)
+    {
+      if (option.name == rename.stepName)
+      {
+        const bool renamed = rename.batchName != rename.stepName;
+        std::string help = option.help;
+        const std::size_t required = help.find("(required)");
+        if (required != std::string::npos)
+        {
+          help.replace(required, 10, "(required with this step)");
+        }
+        options.push_back({ rename.batchName, option.value,
+          std::string(step) + ": " + help +
+            (renamed ? " (" + std::string(step) + "'s " + rename.stepName + ")" : "") });
+      }
+    }
+  }
+}
+} // namespace
+
+const std::vector<StepOption> ContextStepOptions = { { "--rings", "--rings" } };
+const std::vector<StepOption> SegmentStepOptions = { { "-n", "-n" }, { "--segments", "-n" },
+  { "--segment-level", "--level" }, { "--robust-level", "--robust-level" }, { "--segment-rings", "--rings" },
+  { "--density-sigma", "--density-sigma" }, { "--exemplars", "--exemplars" }, { "--merge", "--merge" },
+  { "--crease-weight", "--crease-weight" }, { "--short-cut", "--short-cut" },
+  { "--boundary-reach", "--boundary-reach" }, { "--boundary-smoothness", "--boundary-smoothness" },
+  { "--islands", "--islands" } };
+const std::vector<StepOption> BestViewStepOptions = { { "--function", "--function" }, { "--view-level", "--level" },
+  { "--views", "--views" }, { "--size", "--size" }, { "--view-angle", "--view-angle" },
+  { "--tolerance", "--tolerance" }, { "--exhaustive", "--exhaustive" }, { "--visibility", "--visibility" },
+  { "--up", "--up" }, { "--viewpoints", "--viewpoints" } };
+
+const CommandSpec& batchCommand()
+{
+  static const CommandSpec command = [] {
+    std::vector<OptionSpec> options = { { "--output", "OUTPUT_DIR",
+                                          "the output folder (required; created when missing)" },
+      { "--steps", "LIST",
+        "comma-separated, run in this order: signature (always: the others use it), context, segment, bestview "
+        "(renders: needs an X display) (default signature,context)" } };
+    for (const OptionSpec& option : SignatureOptionSpecs)
+    {
+      options.push_back({ option.name, option.value, "signature: " + option.help });
+    }
+    addStepOptions(options, "context", contextCommand(), ContextStepOptions);
+    addStepOptions(options, "segment", segmentCommand(), SegmentStepOptions);
+    addStepOptions(options, "bestview", bestViewCommand(), BestViewStepOptions);
+    options.push_back(PrecisionOption);
+    options.insert(options.end(), CommonOptionSpecs.begin(), CommonOptionSpecs.end());
+    return CommandSpec{ "batch", "INPUT_DIR -o OUTPUT_DIR [--steps signature,context] [options]", BatchSummary, options,
+      BatchNotes };
+  }();
+  return command;
+}
 
 Steps parseSteps(const std::string& list)
 {
@@ -107,14 +159,14 @@ Steps parseSteps(const std::string& list)
 namespace
 {
 /// The options of one step under the names its own command reads: {batch name, step name} pairs.
-Arguments stepOptions(const Arguments& batch, const std::vector<std::pair<std::string, std::string>>& names)
+Arguments stepOptions(const Arguments& batch, const std::vector<StepOption>& names)
 {
   Arguments step;
-  for (const auto& [batchName, stepName] : names)
+  for (const StepOption& name : names)
   {
-    if (const auto value = batch.get(batchName))
+    if (const auto value = batch.get(name.batchName))
     {
-      step.options[stepName] = *value;
+      step.options[name.stepName] = *value;
     }
   }
   return step;
@@ -143,17 +195,9 @@ Pipeline::Pipeline(const Arguments& args, const Steps& chosen)
   {
     throw UsageError("the segment step needs -n SEGMENTS");
   }
-  this->segmentation = segmentationFilter(stepOptions(args,
-    { { "-n", "-n" }, { "--segments", "-n" }, { "--segment-level", "--level" }, { "--robust-level", "--robust-level" },
-      { "--segment-rings", "--rings" }, { "--density-sigma", "--density-sigma" }, { "--exemplars", "--exemplars" },
-      { "--merge", "--merge" }, { "--crease-weight", "--crease-weight" }, { "--short-cut", "--short-cut" },
-      { "--boundary-reach", "--boundary-reach" }, { "--boundary-smoothness", "--boundary-smoothness" },
-      { "--islands", "--islands" } }));
+  this->segmentation = segmentationFilter(stepOptions(args, SegmentStepOptions));
   args.choice("--function", { { "level", 0 }, { "ranksum", 1 } }, 0); // batch has no --array
-  this->bestView = bestViewSelector(stepOptions(args,
-    { { "--function", "--function" }, { "--view-level", "--level" }, { "--views", "--views" }, { "--size", "--size" },
-      { "--view-angle", "--view-angle" }, { "--tolerance", "--tolerance" }, { "--exhaustive", "--exhaustive" },
-      { "--visibility", "--visibility" }, { "--up", "--up" }, { "--viewpoints", "--viewpoints" } }));
+  this->bestView = bestViewSelector(stepOptions(args, BestViewStepOptions));
 }
 
 std::string Pipeline::description() const

@@ -18,8 +18,16 @@ namespace lps
 namespace cli
 {
 
-/// lps batch --help.
-extern const char* const BatchUsage;
+/// A step's option as lps batch reads it (batchName) and as the step's own command does (stepName).
+struct StepOption
+{
+  std::string batchName, stepName;
+};
+extern const std::vector<StepOption> ContextStepOptions, SegmentStepOptions, BestViewStepOptions;
+
+/// lps batch's option table: its own options and each step's, from the step's command table under the batch's
+/// names; the parser and --help read it.
+const CommandSpec& batchCommand();
 
 /// The steps --steps lists (signature always runs).
 struct Steps

@@ -243,6 +243,11 @@ bool writeBestViewFiles(vtkBestViewSelector* selector, const Arguments& args)
 }
 } // namespace
 
+const CommandSpec& bestViewCommand()
+{
+  return BestViewCommand;
+}
+
 int runBestView(int argc, char** argv)
 {
   const Arguments args(argc, argv, 2, BestViewCommand);

@@ -15,6 +15,9 @@ namespace lps
 namespace cli
 {
 
+/// Its option table (lps batch takes the bestview step's options from it).
+const CommandSpec& bestViewCommand();
+
 /// argv[1] is "bestview"; returns the process exit code (0 ok, 1 failure); throws UsageError (lpsArguments.h) on
 /// bad arguments. Prints the camera and U on stdout.
 int runBestView(int argc, char** argv);

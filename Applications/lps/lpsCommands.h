@@ -8,6 +8,11 @@ namespace lps
 namespace cli
 {
 
+/// The option tables of the commands lps batch runs as steps (it takes their options from them).
+struct CommandSpec;
+const CommandSpec& contextCommand();
+const CommandSpec& segmentCommand();
+
 int runSignature(int argc, char** argv);
 int runContext(int argc, char** argv);
 int runMatch(int argc, char** argv);

@@ -38,6 +38,11 @@ const CommandSpec ContextCommand = { "context", "IN -o OUT.vtp [options]",
 
 } // namespace
 
+const CommandSpec& contextCommand()
+{
+  return ContextCommand;
+}
+
 int runContext(int argc, char** argv)
 {
   const Arguments args(argc, argv, 2, ContextCommand);

@@ -120,6 +120,11 @@ std::size_t printSegmentSizes(vtkDataArray* faceLabels)
 }
 } // namespace
 
+const CommandSpec& segmentCommand()
+{
+  return SegmentCommand;
+}
+
 /// lps segment: label-swop segmentation; the .seg file lists one segment id per face, in the file's face order.
 int runSegment(int argc, char** argv)
 {
