@@ -4,6 +4,7 @@
 #include "GeodesicBall.h"
 #include "MeshTopology.h"
 #include "lpsDistributedSurface.h"
+#include "lpsGeometryCache.h"
 #include "lpsVTKMeshConversion.h"
 #include "lpsVTKSelection.h"
 
@@ -32,13 +33,6 @@
 #include <tuple>
 
 vtkStandardNewMacro(vtkSignatureMatcher);
-
-vtkSignatureMatcher::vtkSignatureMatcher()
-{
-  this->SetNumberOfInputPorts(3);
-  this->SetNumberOfOutputPorts(2);
-  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "ContextLPS");
-}
 
 void vtkSignatureMatcher::AddSourcePointId(vtkIdType id)
 {
@@ -170,39 +164,64 @@ struct TargetGeometry
   lps::SparseRows oneRings;
 };
 
-bool targetGeometry(vtkSignatureMatcher* self, vtkPolyData* target, bool sameMesh, TargetGeometry& geometry)
+/// What the matcher keeps of a target mesh between runs on the same geometry.
+struct MeshGeometry
 {
-  try
-  {
-    geometry.mesh = lps::adapters::toTriangleMesh(target);
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorWithObjectMacro(self, "Cannot read the target mesh: " << e.what());
-    return false;
-  }
-  const lps::adapters::TriangleMeshView& mesh = geometry.mesh;
+  lps::adapters::TriangleMeshView mesh;
+  double meanEdge = 0.0;
+  double area = 0.0;
+  lps::SparseRows oneRings;
+};
+
+/// The target as a triangle mesh with its mean edge, area and one-rings; throws on a mesh it cannot read.
+MeshGeometry measureTarget(vtkPolyData* target)
+{
+  MeshGeometry measured;
+  measured.mesh = lps::adapters::toTriangleMesh(target);
+  const lps::adapters::TriangleMeshView& mesh = measured.mesh;
   // A NaN position makes the mean edge length, hence the merge distance, NaN: merging would silently stop.
   const lps::adapters::NonFinitePoints bad = lps::adapters::nonFinitePoints(mesh.positions);
   if (bad.count > 0)
   {
-    vtkErrorWithObjectMacro(
-      self, << lps::adapters::nonFiniteMessage(bad) << " (the target); remove or fix those points first.");
+    throw std::invalid_argument(
+      lps::adapters::nonFiniteMessage(bad) + " (the target); remove or fix those points first");
+  }
+  if (mesh.triangles.rows() > 0)
+  {
+    const lps::MeshTopology topology =
+      lps::buildMeshTopology(static_cast<std::size_t>(mesh.positions.rows()), mesh.triangles);
+    measured.meanEdge = lps::meanEdgeLength(mesh.positions, mesh.triangles, topology);
+    measured.area = lps::surfaceArea(mesh.positions, mesh.triangles);
+    measured.oneRings = lps::buildOneRings(mesh.triangles, topology);
+  }
+  return measured;
+}
+
+bool targetGeometry(vtkSignatureMatcher* self, vtkPolyData* target, bool sameMesh, TargetGeometry& geometry,
+  lps::adapters::GeometryCache<MeshGeometry>& cache)
+{
+  const MeshGeometry* measured = nullptr;
+  try
+  {
+    measured = &cache.require(
+      target, [](const MeshGeometry&) { return true; }, [&] { return measureTarget(target); });
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(self, "Cannot use the target mesh: " << e.what() << ".");
     return false;
   }
-  const lps::MeshTopology topology =
-    lps::buildMeshTopology(static_cast<std::size_t>(mesh.positions.rows()), mesh.triangles);
-  const double edge = mesh.triangles.rows() > 0 ? lps::meanEdgeLength(mesh.positions, mesh.triangles, topology) : 0.0;
-  geometry.mergeDistance = self->GetMergeDistanceFactor() * edge;
+  geometry.mesh = measured->mesh;
+  geometry.mergeDistance = self->GetMergeDistanceFactor() * measured->meanEdge;
   // On its own mesh the source's neighbours look most like it; leave out its geodesic ball so that the candidates
   // are other places (the mirror point of a symmetric shape). The radius scales with the shape, not the sampling.
   geometry.excludeSource = sameMesh && !self->GetIncludeSource();
-  geometry.exclusionDistance = geometry.excludeSource && mesh.triangles.rows() > 0
-    ? self->GetExclusionRadius() * std::sqrt(lps::surfaceArea(mesh.positions, mesh.triangles))
+  geometry.exclusionDistance = geometry.excludeSource && geometry.mesh.triangles.rows() > 0
+    ? self->GetExclusionRadius() * std::sqrt(measured->area)
     : 0.0;
   if (geometry.exclusionDistance > 0.0)
   {
-    geometry.oneRings = lps::buildOneRings(mesh.triangles, topology);
+    geometry.oneRings = measured->oneRings;
   }
   return true;
 }
@@ -347,6 +366,20 @@ bool matchEverySource(vtkSignatureMatcher* filter, vtkPolyData* target, const Ta
 }
 } // namespace
 
+struct vtkSignatureMatcher::GeometryCache : lps::adapters::GeometryCache<MeshGeometry>
+{
+};
+
+vtkSignatureMatcher::vtkSignatureMatcher()
+  : Cache(new GeometryCache)
+{
+  this->SetNumberOfInputPorts(3);
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "ContextLPS");
+}
+
+vtkSignatureMatcher::~vtkSignatureMatcher() = default;
+
 int vtkSignatureMatcher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -395,7 +428,9 @@ int vtkSignatureMatcher::RequestData(
       return 0;
   }
   TargetGeometry geometry;
-  if (!targetGeometry(this, target, sameMesh, geometry))
+  const bool measured = targetGeometry(this, target, sameMesh, geometry, *this->Cache);
+  this->ReusedGeometry = measured && this->Cache->reused();
+  if (!measured)
   {
     return 0;
   }

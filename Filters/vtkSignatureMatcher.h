@@ -25,6 +25,7 @@
 #include "vtkLaplacianPyramidFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory>
 #include <vector>
 
 class VTKLAPLACIANPYRAMIDFILTERS_EXPORT vtkSignatureMatcher : public vtkPolyDataAlgorithm
@@ -102,9 +103,13 @@ public:
   vtkBooleanMacro(MirrorHandedness, bool);
   ///@}
 
+  /// Whether the last run reused the target's mesh, mean edge, area and one-rings of the run before (the same
+  /// geometry: another query, candidate count or radius costs no rebuild).
+  vtkGetMacro(ReusedGeometry, bool);
+
 protected:
   vtkSignatureMatcher();
-  ~vtkSignatureMatcher() override = default;
+  ~vtkSignatureMatcher() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -118,8 +123,12 @@ protected:
   bool IncludeSource = false;
   double ExclusionRadius = DefaultExclusionRadius;
   bool MirrorHandedness = true;
+  bool ReusedGeometry = false;
 
 private:
+  struct GeometryCache;
+  std::unique_ptr<GeometryCache> Cache;
+
   vtkSignatureMatcher(const vtkSignatureMatcher&) = delete;
   void operator=(const vtkSignatureMatcher&) = delete;
 };

@@ -392,3 +392,30 @@ TEST(vtkSignatureMatcher, RejectsABadExclusionRadius)
 }
 
 } // namespace
+
+namespace
+{
+TEST(vtkSignatureMatcher, KeepsTheTargetsGeometryForAnotherQueryAndGivesTheSameCandidates)
+{
+  std::vector<vtkIdType> tips;
+  vtkPolyData* body = bodyWithContext(tips);
+  auto matcher = vtkSmartPointer<vtkSignatureMatcher>::New();
+  matcher->SetInputData(body);
+  matcher->SetSourcePointId(tips[0]);
+  matcher->Update();
+  EXPECT_FALSE(matcher->GetReusedGeometry());
+  matcher->SetSourcePointId(tips[1]);
+  matcher->SetExclusionRadius(0.1); // another radius: the same geometry serves
+  matcher->Update();
+  EXPECT_TRUE(matcher->GetReusedGeometry());
+  const vtkIdType kept =
+    static_cast<vtkIdType>(matcher->GetOutput(1)->GetPointData()->GetArray("PointId")->GetTuple1(0));
+  auto fresh = vtkSmartPointer<vtkSignatureMatcher>::New();
+  fresh->SetInputData(body);
+  fresh->SetSourcePointId(tips[1]);
+  fresh->SetExclusionRadius(0.1);
+  fresh->Update();
+  EXPECT_FALSE(fresh->GetReusedGeometry());
+  EXPECT_EQ(kept, static_cast<vtkIdType>(fresh->GetOutput(1)->GetPointData()->GetArray("PointId")->GetTuple1(0)));
+}
+} // namespace
