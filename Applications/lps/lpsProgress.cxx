@@ -135,6 +135,12 @@ void ProgressDisplay::show(double fraction)
   }
 }
 
+std::string progressBar(double fraction, int width)
+{
+  const int filled = std::max(0, std::min(width, static_cast<int>(fraction * width)));
+  return "[" + std::string(filled, '#') + std::string(width - filled, '.') + "]";
+}
+
 void ProgressDisplay::draw(double fraction, double seconds)
 {
   this->Shown = true;
@@ -147,10 +153,8 @@ void ProgressDisplay::draw(double fraction, double seconds)
   }
   if (this->Terminal)
   {
-    constexpr int Width = 30;
-    const int filled = static_cast<int>(fraction * Width);
-    std::cerr << "\rlps: " << this->Label << " [" << std::string(filled, '#') << std::string(Width - filled, '.')
-              << "] " << percent << "% " << clock(seconds) << eta << "      ";
+    std::cerr << "\rlps: " << this->Label << " " << progressBar(fraction, 30) << " " << percent << "% "
+              << clock(seconds) << eta << "      ";
   }
   else
   {

@@ -25,6 +25,9 @@ namespace lps
 namespace cli
 {
 
+/// The bar both progress displays draw: "[####......]", filled by fraction in 0..1 of width.
+std::string progressBar(double fraction, int width);
+
 /// While alive, shows the algorithm's progress under `label` on stderr (unless progressShown() is off).
 class ProgressDisplay
 {
@@ -88,10 +91,9 @@ public:
     {
       return;
     }
-    const int width = 24;
-    const int filled = this->Meshes > 0 ? width * this->Finished / this->Meshes : width;
     std::ostringstream bar;
-    bar << "lps: batch: " << this->Prefix << "[" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
+    bar << "lps: batch: " << this->Prefix
+        << progressBar(this->Meshes > 0 ? static_cast<double>(this->Finished) / this->Meshes : 1.0, 24) << " "
         << this->Finished << "/" << this->Meshes << " ETA " << this->eta() << "  " << file << ": " << stage;
     std::string line = bar.str();
     line.resize(std::min(line.size(), this->columns() - 1));
