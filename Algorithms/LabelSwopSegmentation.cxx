@@ -461,8 +461,25 @@ int splitByGeometry(const SparseRows& ring, int wanted, std::vector<std::int32_t
 }
 } // namespace
 
+SegmentationOperators buildSegmentationOperators(
+  std::size_t vertexCount, const Triangles& triangles, const ParallelFor& parallelFor)
+{
+  SegmentationOperators operators;
+  operators.topology = buildMeshTopology(vertexCount, triangles, parallelFor);
+  operators.oneRings = buildOneRings(triangles, operators.topology, parallelFor);
+  return operators;
+}
+
 SegmentationResult labelSwopSegmentation(const Points& positions, const Triangles& triangles,
   const std::vector<double>& level, const SegmentationOptions& options, const ParallelFor& parallelFor)
+{
+  return labelSwopSegmentation(positions, triangles, level, options,
+    buildSegmentationOperators(static_cast<std::size_t>(positions.rows()), triangles, parallelFor), parallelFor);
+}
+
+SegmentationResult labelSwopSegmentation(const Points& positions, const Triangles& triangles,
+  const std::vector<double>& level, const SegmentationOptions& options, const SegmentationOperators& operators,
+  const ParallelFor& parallelFor)
 {
   const std::size_t n = static_cast<std::size_t>(positions.rows());
   if (level.size() != n)
@@ -486,8 +503,12 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
   {
     throw std::invalid_argument("the short-cut exponent must be a finite number ≥ 0");
   }
-  const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
-  const SparseRows ring = buildOneRings(triangles, topology, parallelFor);
+  if (operators.oneRings.rows() != n)
+  {
+    throw std::invalid_argument("the segmentation's operators were built for another mesh");
+  }
+  const MeshTopology& topology = operators.topology;
+  const SparseRows& ring = operators.oneRings;
 
   // Steps 1 and 2: local variation N and density D over each vertex's nr-ball.
   SegmentationResult result;

@@ -99,11 +99,26 @@ double concaveDihedralAngle(
 /// The serial segmentation calls it, and a distributed one on the graph gathered from the processes.
 std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const SegmentationOptions& options, int& segments);
 
+/// What the segmentation needs of the mesh whatever the level and options: its topology (the crease angles) and
+/// one-rings (the nr-balls, the climb, the boundaries). Built once, reused for other levels, n or rings.
+struct SegmentationOperators
+{
+  MeshTopology topology;
+  SparseRows oneRings;
+};
+SegmentationOperators buildSegmentationOperators(
+  std::size_t vertexCount, const Triangles& triangles, const ParallelFor& parallelFor = serialFor);
+
 /// Segments a triangle mesh from one level of its signature.
 /// Inputs:  positions n×3; triangles; level: M(v) for every vertex; options
 /// Throws std::invalid_argument on bad options or sizes.
 SegmentationResult labelSwopSegmentation(const Points& positions, const Triangles& triangles,
   const std::vector<double>& level, const SegmentationOptions& options, const ParallelFor& parallelFor = serialFor);
+
+/// The same with operators built earlier on this mesh (buildSegmentationOperators).
+SegmentationResult labelSwopSegmentation(const Points& positions, const Triangles& triangles,
+  const std::vector<double>& level, const SegmentationOptions& options, const SegmentationOperators& operators,
+  const ParallelFor& parallelFor = serialFor);
 
 /// Face labels: the majority label of each polygon's corners, ties to the smallest label.
 /// Inputs:  offsets/connectivity as PolygonTriangulation.h, vertex labels. Output: one label per polygon.

@@ -3,6 +3,7 @@
 #include "DistributedSegmentation.h"
 #include "LabelSwopSegmentation.h"
 #include "lpsDistributedSurface.h"
+#include "lpsGeometryCache.h"
 #include "lpsVTKMeshConversion.h"
 
 #include <vtkCellArray.h>
@@ -238,15 +239,21 @@ enum class RunEnd
 /// Steps 1–4 and the label finishing on the whole mesh (one process). sigma ≤ 0: the mesh's mean edge length.
 RunEnd serialSegmentation(vtkAlgorithm* filter, const lps::adapters::TriangleMeshView& mesh, vtkPolyData* input,
   vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options,
-  const lps::SegmentFinishing& finishing, int& segments, int& filled)
+  const lps::SegmentFinishing& finishing, int& segments, int& filled,
+  lps::adapters::GeometryCache<lps::SegmentationOperators>& cache)
 {
   lps::SegmentationResult result;
   try
   {
+    const lps::SegmentationOperators& operators = cache.require(
+      input, [](const lps::SegmentationOperators&) { return true; },
+      [&] {
+        return lps::buildSegmentationOperators(
+          static_cast<std::size_t>(input->GetNumberOfPoints()), mesh.triangles, lps::adapters::smpParallelFor());
+      });
     if (!(options.sigma > 0.0))
     {
-      options.sigma = lps::meanEdgeLength(mesh.positions, mesh.triangles,
-        lps::buildMeshTopology(static_cast<std::size_t>(input->GetNumberOfPoints()), mesh.triangles));
+      options.sigma = lps::meanEdgeLength(mesh.positions, mesh.triangles, operators.topology);
     }
     filter->UpdateProgress(0.1);
     if (filter->GetAbortExecute())
@@ -254,8 +261,8 @@ RunEnd serialSegmentation(vtkAlgorithm* filter, const lps::adapters::TriangleMes
       return RunEnd::Aborted;
     }
     // The core takes no progress callback: the abort is checked before and after it.
-    result =
-      lps::labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, lps::adapters::smpParallelFor());
+    result = lps::labelSwopSegmentation(
+      mesh.positions, mesh.triangles, level, options, operators, lps::adapters::smpParallelFor());
     if (filter->GetAbortExecute())
     {
       return RunEnd::Aborted;
@@ -342,7 +349,12 @@ void warnAboutSegmentCounts(vtkLabelSwopSegmentation* filter, vtkPolyData* outpu
 }
 } // namespace
 
+struct vtkLabelSwopSegmentation::OperatorCache : lps::adapters::GeometryCache<lps::SegmentationOperators>
+{
+};
+
 vtkLabelSwopSegmentation::vtkLabelSwopSegmentation()
+  : Cache(new OperatorCache)
 {
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "LPS");
   this->SetController(vtkMultiProcessController::GetGlobalController());
@@ -394,6 +406,7 @@ int vtkLabelSwopSegmentation::RequestData(
   }
   lps::SegmentationOptions options = this->SegmentationOptionsOf(input);
   int filledByGeometry = 0;
+  this->ReusedOperators = false;
   lps::SegmentFinishing finishing;
   finishing.connect = this->ConnectSegments != 0;
   finishing.reach = this->BoundaryReach;
@@ -417,7 +430,10 @@ int vtkLabelSwopSegmentation::RequestData(
   else
   {
     finishing.progress = lps::adapters::progressReporter(this, 0.2, 0.97);
-    switch (serialSegmentation(this, mesh, input, output, level, options, finishing, segments, filledByGeometry))
+    const RunEnd end = serialSegmentation(
+      this, mesh, input, output, level, options, finishing, segments, filledByGeometry, *this->Cache);
+    this->ReusedOperators = this->Cache->reused();
+    switch (end)
     {
       case RunEnd::Done:
         break;

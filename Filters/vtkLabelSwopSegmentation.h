@@ -20,6 +20,7 @@
 #include "vtkLaplacianPyramidFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory>
 #include <vector>
 
 class vtkMultiProcessController;
@@ -157,6 +158,10 @@ public:
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
+  /// Whether the last serial run reused the mesh's topology and one-rings of the run before (the same geometry:
+  /// another n, level or rings costs no rebuild).
+  vtkGetMacro(ReusedOperators, bool);
+
 protected:
   vtkLabelSwopSegmentation();
   ~vtkLabelSwopSegmentation() override;
@@ -186,8 +191,12 @@ protected:
   double BoundarySmoothness = DefaultBoundarySmoothness;
   vtkTypeBool ConnectSegments = 1;
   vtkMultiProcessController* Controller = nullptr;
+  bool ReusedOperators = false;
 
 private:
+  struct OperatorCache;
+  std::unique_ptr<OperatorCache> Cache;
+
   vtkLabelSwopSegmentation(const vtkLabelSwopSegmentation&) = delete;
   void operator=(const vtkLabelSwopSegmentation&) = delete;
 };

@@ -416,3 +416,33 @@ TEST(vtkLabelSwopSegmentation, BadInputsAndParametersFailWithAClearMessage)
 }
 
 } // namespace
+
+namespace
+{
+TEST(vtkLabelSwopSegmentation, KeepsTheMeshsOperatorsForAnotherNAndGivesTheFreshRunsLabels)
+{
+  vtkPolyData* cup = cupWithSignature();
+  auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+  segmentation->SetInputData(cup);
+  segmentation->SetNumberOfSegments(2);
+  segmentation->Update();
+  EXPECT_FALSE(segmentation->GetReusedOperators());
+  segmentation->SetNumberOfSegments(4);
+  segmentation->SetNumberOfRings(2);
+  segmentation->Update();
+  EXPECT_TRUE(segmentation->GetReusedOperators());
+  auto fresh = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+  fresh->SetInputData(cup);
+  fresh->SetNumberOfSegments(4);
+  fresh->SetNumberOfRings(2);
+  fresh->Update();
+  EXPECT_FALSE(fresh->GetReusedOperators());
+  vtkDataArray* kept = segmentation->GetOutput()->GetCellData()->GetArray("SegmentId");
+  vtkDataArray* built = fresh->GetOutput()->GetCellData()->GetArray("SegmentId");
+  ASSERT_EQ(kept->GetNumberOfTuples(), built->GetNumberOfTuples());
+  for (vtkIdType f = 0; f < kept->GetNumberOfTuples(); ++f)
+  {
+    ASSERT_EQ(kept->GetTuple1(f), built->GetTuple1(f)) << "face " << f;
+  }
+}
+} // namespace
