@@ -111,21 +111,25 @@ void attachSegmentation(vtkPolyData* input, vtkPolyData* output, std::vector<std
   const double* variation, const double* density, double sigma, const SegmentConnector& connector)
 {
   const CellCorners cells(input);
-  std::vector<std::int32_t> faceLabels = lps::majorityFaceLabels(cells.offsets, cells.connectivity, vertexLabel);
+  std::vector<std::int32_t> faceLabels;
   if (connector && cells.polygonsOnly())
   {
-    faceLabels = connector(cells.offsets, cells.connectivity, faceLabels, vertexLabel);
+    faceLabels = connector(cells.offsets, cells.connectivity,
+      lps::majorityFaceLabels(cells.offsets, cells.connectivity, vertexLabel), vertexLabel);
   }
   else if (connector)
   {
+    // The polygons first; the other cells then take the majority of their points' finished labels.
     std::vector<std::int64_t> offsets, corners;
     cells.polygonLists(offsets, corners);
-    const std::vector<std::int32_t> polygonLabels = connector(offsets, corners,
-      std::vector<std::int32_t>(
-        faceLabels.begin() + cells.firstPolygon, faceLabels.begin() + cells.firstPolygon + cells.polygons),
-      vertexLabel);
-    faceLabels = lps::majorityFaceLabels(cells.offsets, cells.connectivity, vertexLabel); // verts, lines, strips
+    const std::vector<std::int32_t> polygonLabels =
+      connector(offsets, corners, lps::majorityFaceLabels(offsets, corners, vertexLabel), vertexLabel);
+    faceLabels = lps::majorityFaceLabels(cells.offsets, cells.connectivity, vertexLabel);
     std::copy(polygonLabels.begin(), polygonLabels.end(), faceLabels.begin() + cells.firstPolygon);
+  }
+  else
+  {
+    faceLabels = lps::majorityFaceLabels(cells.offsets, cells.connectivity, vertexLabel);
   }
   const vtkIdType n = input->GetNumberOfPoints();
   output->ShallowCopy(input);
