@@ -233,18 +233,20 @@ bool vtkBestViewSelector::CheckParameters()
 {
   if (this->ImageSize < 16 || this->ImageSize > 4096)
   {
-    vtkErrorMacro("ImageSize is " << this->ImageSize << "; set it to 16..4096 pixels (default 512).");
+    vtkErrorMacro(
+      "ImageSize is " << this->ImageSize << "; set it to 16..4096 pixels (default " << DefaultImageSize << ").");
     return false;
   }
   if (!(this->ViewAngle > 0.0 && this->ViewAngle < 180.0))
   {
-    vtkErrorMacro("ViewAngle is " << this->ViewAngle << "; set it in (0, 180) degrees (default 30).");
+    vtkErrorMacro(
+      "ViewAngle is " << this->ViewAngle << "; set it in (0, 180) degrees (default " << DefaultViewAngle << ").");
     return false;
   }
   if (this->NumberOfCandidateViews < 1 || this->NumberOfCandidateViews > 100000)
   {
-    vtkErrorMacro(
-      "NumberOfCandidateViews is " << this->NumberOfCandidateViews << "; set it to 1..100000 (default 42).");
+    vtkErrorMacro("NumberOfCandidateViews is " << this->NumberOfCandidateViews << "; set it to 1..100000 (default "
+                                               << DefaultNumberOfCandidateViews << ").");
     return false;
   }
   if (this->NumberOfSeedViews < 0 || this->NumberOfSeedViews > 20)
@@ -254,7 +256,8 @@ bool vtkBestViewSelector::CheckParameters()
   }
   if (!(this->SearchTolerance > 0.0 && this->SearchTolerance <= 90.0))
   {
-    vtkErrorMacro("SearchTolerance is " << this->SearchTolerance << "; set it in (0, 90] degrees (default 0.5).");
+    vtkErrorMacro("SearchTolerance is " << this->SearchTolerance << "; set it in (0, 90] degrees (default "
+                                        << DefaultSearchTolerance << ").");
     return false;
   }
   return true;

@@ -119,6 +119,7 @@ public:
 
   ///@{
   /// The evenly spread starting views, 1..100000 (default 42).
+  static constexpr int DefaultNumberOfCandidateViews = 42;
   vtkSetMacro(NumberOfCandidateViews, int);
   vtkGetMacro(NumberOfCandidateViews, int);
   ///@}
@@ -143,12 +144,14 @@ public:
 
   ///@{
   /// The side of the square offscreen image, in pixels, 16..4096 (default 512).
+  static constexpr int DefaultImageSize = 512;
   vtkSetMacro(ImageSize, int);
   vtkGetMacro(ImageSize, int);
   ///@}
 
   ///@{
   /// θ, the camera's view angle in degrees, in (0, 180) (default 30, VTK's default).
+  static constexpr double DefaultViewAngle = 30.0;
   vtkSetMacro(ViewAngle, double);
   vtkGetMacro(ViewAngle, double);
   ///@}
@@ -156,6 +159,7 @@ public:
   ///@{
   /// The refinement stops when its step (an angle on the sphere of views) is under this many degrees, > 0
   /// (default 0.5).
+  static constexpr double DefaultSearchTolerance = 0.5;
   vtkSetMacro(SearchTolerance, double);
   vtkGetMacro(SearchTolerance, double);
   ///@}
@@ -247,12 +251,12 @@ protected:
   int ViewFunction = VIEW_FUNCTION_LEVEL;
   int Level = 1;
   int ArrayComponent = 0;
-  int NumberOfCandidateViews = 42;
+  int NumberOfCandidateViews = DefaultNumberOfCandidateViews;
   int NumberOfSeedViews = 5;
   bool Exhaustive = false;
-  int ImageSize = 512;
-  double ViewAngle = 30.0;
-  double SearchTolerance = 0.5;
+  int ImageSize = DefaultImageSize;
+  double ViewAngle = DefaultViewAngle;
+  double SearchTolerance = DefaultSearchTolerance;
   double ReferenceUp[3] = { 0.0, 1.0, 0.0 };
   int UpMode = UP_AUTOMATIC;
   bool ViewsFromAbove = true;

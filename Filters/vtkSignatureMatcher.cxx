@@ -459,12 +459,14 @@ bool vtkSignatureMatcher::CheckParameters()
 {
   if (this->NumberOfCandidates < 1)
   {
-    vtkErrorMacro("NumberOfCandidates is " << this->NumberOfCandidates << "; set it to 1 or more (default 3).");
+    vtkErrorMacro("NumberOfCandidates is " << this->NumberOfCandidates << "; set it to 1 or more (default "
+                                           << DefaultNumberOfCandidates << ").");
     return false;
   }
   if (!(this->MergeDistanceFactor >= 0.0) || !std::isfinite(this->MergeDistanceFactor))
   {
-    vtkErrorMacro("MergeDistanceFactor is " << this->MergeDistanceFactor << "; set it to 0 or more (default 10).");
+    vtkErrorMacro("MergeDistanceFactor is " << this->MergeDistanceFactor << "; set it to 0 or more (default "
+                                            << DefaultMergeDistanceFactor << ").");
     return false;
   }
   if (!(this->ExclusionRadius >= 0.0) || !std::isfinite(this->ExclusionRadius))

@@ -57,12 +57,14 @@ public:
 
   ///@{
   /// k, candidates per source point (≥ 1, default 3).
+  static constexpr int DefaultNumberOfCandidates = 3;
   vtkSetMacro(NumberOfCandidates, int);
   vtkGetMacro(NumberOfCandidates, int);
   ///@}
 
   ///@{
   /// ε = MergeDistanceFactor × mean edge length of the target (≥ 0, default 10).
+  static constexpr double DefaultMergeDistanceFactor = 10.0;
   vtkSetMacro(MergeDistanceFactor, double);
   vtkGetMacro(MergeDistanceFactor, double);
   ///@}
@@ -118,8 +120,8 @@ protected:
 
   vtkIdType SourcePointId = 0;
   std::vector<vtkIdType> SourcePointIds;
-  int NumberOfCandidates = 3;
-  double MergeDistanceFactor = 10.0;
+  int NumberOfCandidates = DefaultNumberOfCandidates;
+  double MergeDistanceFactor = DefaultMergeDistanceFactor;
   bool IncludeSource = false;
   double ExclusionRadius = DefaultExclusionRadius;
   bool MirrorHandedness = true;

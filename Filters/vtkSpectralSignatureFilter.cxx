@@ -95,12 +95,14 @@ int vtkSpectralSignatureFilter::RequestData(
   }
   if (this->NumberOfEigenpairs < 2)
   {
-    vtkErrorMacro("NumberOfEigenpairs is " << this->NumberOfEigenpairs << "; set it to 2 or more (default 100).");
+    vtkErrorMacro("NumberOfEigenpairs is " << this->NumberOfEigenpairs << "; set it to 2 or more (default "
+                                           << DefaultNumberOfEigenpairs << ").");
     return 0;
   }
   if (this->NumberOfSamples < 1)
   {
-    vtkErrorMacro("NumberOfSamples is " << this->NumberOfSamples << "; set it to 1 or more (default 100).");
+    vtkErrorMacro("NumberOfSamples is " << this->NumberOfSamples << "; set it to 1 or more (default "
+                                        << DefaultNumberOfSamples << ").");
     return 0;
   }
   lps::adapters::TriangleMeshView mesh;

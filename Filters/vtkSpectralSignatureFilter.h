@@ -37,12 +37,14 @@ public:
 
   ///@{
   /// K, the number of smallest eigenpairs used (default 100; at least 2 and fewer than the vertex count).
+  static constexpr int DefaultNumberOfEigenpairs = 100;
   vtkSetMacro(NumberOfEigenpairs, int);
   vtkGetMacro(NumberOfEigenpairs, int);
   ///@}
 
   ///@{
   /// Number of samples (times for HKS, energies for WKS): the output array's components (default 100).
+  static constexpr int DefaultNumberOfSamples = 100;
   vtkSetMacro(NumberOfSamples, int);
   vtkGetMacro(NumberOfSamples, int);
   ///@}
@@ -68,8 +70,8 @@ protected:
   virtual const char* GetSignatureName() const = 0; ///< point array name, e.g. "HKS"
   virtual const char* GetSampleName() const = 0;    ///< field data name of the samples, e.g. "HKSTimes"
 
-  int NumberOfEigenpairs = 100;
-  int NumberOfSamples = 100;
+  int NumberOfEigenpairs = DefaultNumberOfEigenpairs;
+  int NumberOfSamples = DefaultNumberOfSamples;
   bool ReusedEigenpairs = false;
   double EigenpairSeconds = 0.0;
 

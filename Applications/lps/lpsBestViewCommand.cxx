@@ -58,11 +58,11 @@ vtkSmartPointer<vtkBestViewSelector> bestViewSelector(const Arguments& args)
   selector->SetViewFunction(function);
   selector->SetLevel(args.integer("--level", 1));
   selector->SetArrayComponent(args.integer("--component", 0));
-  selector->SetNumberOfCandidateViews(args.integer("--views", 42));
+  selector->SetNumberOfCandidateViews(args.integer("--views", vtkBestViewSelector::DefaultNumberOfCandidateViews));
   selector->SetExhaustive(args.flag("--exhaustive"));
-  selector->SetImageSize(args.integer("--size", 512));
-  selector->SetViewAngle(args.number("--view-angle", 30.0));
-  selector->SetSearchTolerance(args.number("--tolerance", 0.5));
+  selector->SetImageSize(args.integer("--size", vtkBestViewSelector::DefaultImageSize));
+  selector->SetViewAngle(args.number("--view-angle", vtkBestViewSelector::DefaultViewAngle));
+  selector->SetSearchTolerance(args.number("--tolerance", vtkBestViewSelector::DefaultSearchTolerance));
   selector->SetVisibility(args.choice("--visibility",
     { { "auto", vtkBestViewSelector::VISIBILITY_AUTOMATIC }, { "id-buffer", vtkBestViewSelector::VISIBILITY_ID_BUFFER },
       { "ray-cast", vtkBestViewSelector::VISIBILITY_RAY_CAST } },
@@ -162,11 +162,19 @@ const CommandSpec BestViewCommand = { "bestview", "IN -o OUT.png [options]",
            { "--level", "H", "the LPS level of --function level, 1..levels (default 1)" },
            { "--array", "NAME", "the point array of --function array" },
            { "--component", "C", "its 0-based component (default 0)" },
-           { "--views", "N", "evenly spread starting views, 1..100000 (default 42)" },
+           { "--views", "N",
+             "evenly spread starting views, 1..100000 (default " +
+               shownDefault(vtkBestViewSelector::DefaultNumberOfCandidateViews) + ")" },
            { "--exhaustive", "", "score 2562 evenly spread views, no refinement (the reference; slower)" },
-           { "--size", "PX", "side of the offscreen image views are scored on, 16..4096 (default 512)" },
-           { "--view-angle", "DEG", "the camera's view angle in degrees, in (0, 180) (default 30)" },
-           { "--tolerance", "DEG", "the search stops refining below this angle, > 0 (default 0.5)" },
+           { "--size", "PX",
+             "side of the offscreen image views are scored on, 16..4096 (default " +
+               shownDefault(vtkBestViewSelector::DefaultImageSize) + ")" },
+           { "--view-angle", "DEG",
+             "the camera's view angle in degrees, in (0, 180) (default " +
+               shownDefault(vtkBestViewSelector::DefaultViewAngle) + ")" },
+           { "--tolerance", "DEG",
+             "the search stops refining below this angle, > 0 (default " +
+               shownDefault(vtkBestViewSelector::DefaultSearchTolerance) + ")" },
            { "--visibility", "auto|id-buffer|ray-cast",
              "which vertices a view sees: exact ray cast, or an offscreen ID buffer; auto = the ray cast up to "
              "1,000 vertices, the ID buffer above (default auto)" },

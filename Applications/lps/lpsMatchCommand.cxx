@@ -37,8 +37,11 @@ const CommandSpec MatchCommand = { "match", "TARGET --point ID -o OUT.vtp [optio
     with(
       { MeshOutput, PrecisionOption, { "--point", "ID", "the source point, 0..points-1 of the source mesh (required)" },
         { "--source", "SOURCE", "the mesh the source point is on (default: TARGET itself)" },
-        { "-k", "K", "candidates kept, >= 1 (default 3)" },
-        { "--merge-factor", "F", "candidates closer than F x mean edge length merge into one, >= 0 (default 10)" },
+        { "-k", "K",
+          "candidates kept, >= 1 (default " + shownDefault(vtkSignatureMatcher::DefaultNumberOfCandidates) + ")" },
+        { "--merge-factor", "F",
+          "candidates closer than F x mean edge length merge into one, >= 0 (default " +
+            shownDefault(vtkSignatureMatcher::DefaultMergeDistanceFactor) + ")" },
         { "--exclude-radius", "R",
           "on the same mesh, skip the vertices within R x sqrt(area) of the source along edges, so "
           "that the first candidate is a symmetric point, not a neighbour; >= 0, 0 = the source "
@@ -72,12 +75,12 @@ vtkSmartPointer<vtkSignatureMatcher> matcherFromArguments(const Arguments& args)
     throw UsageError("--rings expects >= 0, got " + std::to_string(rings));
   }
   auto matcher = vtkSmartPointer<vtkSignatureMatcher>::New();
-  const int wanted = args.integer("-k", 3);
+  const int wanted = args.integer("-k", vtkSignatureMatcher::DefaultNumberOfCandidates);
   if (wanted < 1)
   {
     throw UsageError("-k expects at least 1 candidate, got " + std::to_string(wanted));
   }
-  const double mergeFactor = args.number("--merge-factor", 10.0);
+  const double mergeFactor = args.number("--merge-factor", vtkSignatureMatcher::DefaultMergeDistanceFactor);
   const double exclusionRadius = args.number("--exclude-radius", vtkSignatureMatcher::DefaultExclusionRadius);
   if (!(mergeFactor >= 0.0) || !(exclusionRadius >= 0.0))
   {

@@ -33,18 +33,28 @@ namespace
 const std::vector<OptionSpec> SpectralOptions = {
   MeshOutput,
   PrecisionOption,
-  { "--eigenpairs", "K", "the K smallest Laplace-Beltrami eigenpairs used, 2..points-1 (default 100)" },
+  { "--eigenpairs", "K",
+    "the K smallest Laplace-Beltrami eigenpairs used, 2..points-1 (default " +
+      shownDefault(vtkSpectralSignatureFilter::DefaultNumberOfEigenpairs) + ")" },
   TimingOption,
 };
 
 const CommandSpec HksCommand = { "hks", "IN -o OUT.vtp [options]",
   "The heat kernel signature (the spectral baseline): point array HKS.",
-  with(with(SpectralOptions, { { "--times", "T", "diffusion times sampled, >= 1 (default 100)" } }), CommonOptionSpecs),
+  with(with(SpectralOptions,
+         { { "--times", "T",
+           "diffusion times sampled, >= 1 (default " +
+             shownDefault(vtkSpectralSignatureFilter::DefaultNumberOfSamples) + ")" } }),
+    CommonOptionSpecs),
   "" };
 
 const CommandSpec WksCommand = { "wks", "IN -o OUT.vtp [options]",
   "The wave kernel signature (the spectral baseline): point array WKS.",
-  with(with(SpectralOptions, { { "--energies", "E", "energies sampled, >= 1 (default 100)" } }), CommonOptionSpecs),
+  with(with(SpectralOptions,
+         { { "--energies", "E",
+           "energies sampled, >= 1 (default " + shownDefault(vtkSpectralSignatureFilter::DefaultNumberOfSamples) +
+             ")" } }),
+    CommonOptionSpecs),
   "" };
 
 } // namespace
@@ -57,8 +67,8 @@ int runSpectralCommand(int argc, char** argv, const CommandSpec& command, vtkSpe
 {
   const Arguments args(argc, argv, 2, command);
   requireInputAndOutput(args, command.name, MeshOutputExtensions);
-  filter->SetNumberOfEigenpairs(args.integer("--eigenpairs", 100));
-  filter->SetNumberOfSamples(args.integer(samplesOption, 100));
+  filter->SetNumberOfEigenpairs(args.integer("--eigenpairs", vtkSpectralSignatureFilter::DefaultNumberOfEigenpairs));
+  filter->SetNumberOfSamples(args.integer(samplesOption, vtkSpectralSignatureFilter::DefaultNumberOfSamples));
   if (filter->GetNumberOfEigenpairs() < 2 || filter->GetNumberOfSamples() < 1)
   {
     throw UsageError(filter->GetNumberOfEigenpairs() < 2 ? std::string("--eigenpairs expects at least 2")
