@@ -202,14 +202,15 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
   auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
   if (options.levels >= segmentation->GetLevel())
   {
-    segmentation->SetInputData(filter->GetOutput());
-    segmentation->SetNumberOfSegments(8);
     double bestSegmentation = 1e300;
     for (int r = 0; r < options.repeat; ++r)
     {
-      segmentation->Modified();
+      // A new filter each run: it keeps the mesh's topology and one-rings, and the figure is a whole run.
+      auto run = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+      run->SetInputData(filter->GetOutput());
+      run->SetNumberOfSegments(8);
       const Clock::time_point start = Clock::now();
-      segmentation->Update();
+      run->Update();
       bestSegmentation = std::min(bestSegmentation, since(start));
     }
     const double faces = static_cast<double>(mesh->GetNumberOfCells());
