@@ -153,28 +153,28 @@ Sources sourcePoints(vtkSignatureMatcher* self, vtkInformationVector* selectionI
   return Sources::Ok;
 }
 
-/// The target mesh's geometry the candidate selection needs: positions, the merge distance (MergeDistanceFactor ×
-/// mean edge length) and, on the source's own mesh, the exclusion ball's radius and the one-rings to grow it.
-struct TargetGeometry
-{
-  lps::adapters::TriangleMeshView mesh;
-  double mergeDistance = 0.0;
-  bool excludeSource = false;
-  double exclusionDistance = 0.0;
-  lps::SparseRows oneRings;
-};
-
 /// What the matcher keeps of a target mesh between runs on the same geometry.
 struct MeshGeometry
 {
   lps::adapters::TriangleMeshView mesh;
   double meanEdge = 0.0;
   double area = 0.0;
-  lps::SparseRows oneRings;
+  lps::SparseRows oneRings; ///< built only for a run that excludes a geodesic ball
 };
 
-/// The target as a triangle mesh with its mean edge, area and one-rings; throws on a mesh it cannot read.
-MeshGeometry measureTarget(vtkPolyData* target)
+/// The target mesh's geometry the candidate selection needs: the kept mesh (positions, one-rings), the merge
+/// distance (MergeDistanceFactor × mean edge length) and, on the source's own mesh, the exclusion ball's radius.
+struct TargetGeometry
+{
+  const MeshGeometry* measured = nullptr; ///< in the filter's cache, for this run
+  double mergeDistance = 0.0;
+  bool excludeSource = false;
+  double exclusionDistance = 0.0;
+};
+
+/// The target as a triangle mesh with its mean edge, area and (withRings) one-rings; throws on a mesh it cannot
+/// read.
+MeshGeometry measureTarget(vtkPolyData* target, bool withRings)
 {
   MeshGeometry measured;
   measured.mesh = lps::adapters::toTriangleMesh(target);
@@ -192,7 +192,10 @@ MeshGeometry measureTarget(vtkPolyData* target)
       lps::buildMeshTopology(static_cast<std::size_t>(mesh.positions.rows()), mesh.triangles);
     measured.meanEdge = lps::meanEdgeLength(mesh.positions, mesh.triangles, topology);
     measured.area = lps::surfaceArea(mesh.positions, mesh.triangles);
-    measured.oneRings = lps::buildOneRings(mesh.triangles, topology);
+    if (withRings)
+    {
+      measured.oneRings = lps::buildOneRings(mesh.triangles, topology);
+    }
   }
   return measured;
 }
@@ -200,29 +203,25 @@ MeshGeometry measureTarget(vtkPolyData* target)
 bool targetGeometry(vtkSignatureMatcher* self, vtkPolyData* target, bool sameMesh, TargetGeometry& geometry,
   lps::adapters::GeometryCache<MeshGeometry>& cache)
 {
-  const MeshGeometry* measured = nullptr;
+  // On its own mesh the source's neighbours look most like it; leave out its geodesic ball so that the candidates
+  // are other places (the mirror point of a symmetric shape). The radius scales with the shape, not the sampling.
+  geometry.excludeSource = sameMesh && !self->GetIncludeSource();
+  const bool withRings = geometry.excludeSource && self->GetExclusionRadius() > 0.0;
   try
   {
-    measured = &cache.require(
-      target, [](const MeshGeometry&) { return true; }, [&] { return measureTarget(target); });
+    geometry.measured = &cache.require(
+      target, [&](const MeshGeometry& kept) { return !withRings || kept.oneRings.rows() > 0; },
+      [&] { return measureTarget(target, withRings); });
   }
   catch (const std::exception& e)
   {
     vtkErrorWithObjectMacro(self, "Cannot use the target mesh: " << e.what() << ".");
     return false;
   }
-  geometry.mesh = measured->mesh;
-  geometry.mergeDistance = self->GetMergeDistanceFactor() * measured->meanEdge;
-  // On its own mesh the source's neighbours look most like it; leave out its geodesic ball so that the candidates
-  // are other places (the mirror point of a symmetric shape). The radius scales with the shape, not the sampling.
-  geometry.excludeSource = sameMesh && !self->GetIncludeSource();
-  geometry.exclusionDistance = geometry.excludeSource && geometry.mesh.triangles.rows() > 0
-    ? self->GetExclusionRadius() * std::sqrt(measured->area)
+  geometry.mergeDistance = self->GetMergeDistanceFactor() * geometry.measured->meanEdge;
+  geometry.exclusionDistance = withRings && geometry.measured->mesh.triangles.rows() > 0
+    ? self->GetExclusionRadius() * std::sqrt(geometry.measured->area)
     : 0.0;
-  if (geometry.exclusionDistance > 0.0)
-  {
-    geometry.oneRings = measured->oneRings;
-  }
   return true;
 }
 
@@ -293,8 +292,8 @@ std::vector<std::int32_t> excludedVertices(const TargetGeometry& geometry, vtkId
   std::vector<std::int32_t> excluded;
   if (geometry.exclusionDistance > 0.0)
   {
-    for (const lps::BallVertex& b : lps::geodesicBall(
-           geometry.mesh.positions, geometry.oneRings, static_cast<std::size_t>(s), geometry.exclusionDistance))
+    for (const lps::BallVertex& b : lps::geodesicBall(geometry.measured->mesh.positions, geometry.measured->oneRings,
+           static_cast<std::size_t>(s), geometry.exclusionDistance))
     {
       excluded.push_back(b.vertex);
     }
@@ -346,7 +345,7 @@ bool matchEverySource(vtkSignatureMatcher* filter, vtkPolyData* target, const Ta
     {
       arrays.distance->SetComponent(static_cast<vtkIdType>(i), static_cast<int>(s), distances[i]);
     }
-    const std::vector<lps::Candidate> best = lps::selectCandidates(distances, geometry.mesh.positions,
+    const std::vector<lps::Candidate> best = lps::selectCandidates(distances, geometry.measured->mesh.positions,
       filter->GetNumberOfCandidates(), geometry.mergeDistance, excludedVertices(geometry, sources[s]));
     for (std::size_t r = 0; r < best.size(); ++r)
     {
