@@ -52,8 +52,7 @@ void forEachSidePair(const LargeVector<Side>& sides, const Visit& visit)
   }
 }
 
-void checkPolygons(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  std::size_t vertexCount, std::size_t labels)
+void checkPolygons(IdSpan offsets, IdSpan connectivity, std::size_t vertexCount, std::size_t labels)
 {
   const std::size_t faces = offsets.empty() ? 0 : offsets.size() - 1;
   if (labels != faces ||
@@ -100,8 +99,8 @@ LargeVector<std::int64_t> denseIdRanks(const std::vector<std::int64_t>& id)
 
 /// The sides of every polygon, sorted so that the sides of one edge are consecutive, in an order fixed by the ids:
 /// by (lo, hi, face), bucketed by lo's id (linear), then each bucket, one vertex's few edges, sorted.
-LargeVector<Side> polygonSides(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  const LargeVector<std::int32_t>& rankOf, const std::vector<std::int64_t>& id)
+LargeVector<Side> polygonSides(
+  IdSpan offsets, IdSpan connectivity, const LargeVector<std::int32_t>& rankOf, const std::vector<std::int64_t>& id)
 {
   const LargeVector<std::int64_t> bucketOf = denseIdRanks(id);
   const auto forEachSide = [&](const auto& visit) {
@@ -131,8 +130,7 @@ LargeVector<Side> polygonSides(const std::vector<std::int64_t>& offsets, const s
 }
 
 /// rankOf[f]: the position of polygon f when the polygons are sorted by their sorted corner ids.
-LargeVector<std::int32_t> keyRanks(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity, const std::vector<std::int64_t>& id)
+LargeVector<std::int32_t> keyRanks(IdSpan offsets, IdSpan connectivity, const std::vector<std::int64_t>& id)
 {
   const std::size_t faces = offsets.empty() ? 0 : offsets.size() - 1;
   LargeVector<std::int64_t> key(connectivity.size()); // polygon f's sorted corner ids at offsets[f]..offsets[f+1]
@@ -189,8 +187,8 @@ std::vector<std::int32_t> labelPieces(
 /// True when the faces of every label form one edge-connected piece (faces joined across a shared side, as
 /// labelPieces joins them), found through each vertex's polygons: linear, no sort, and far less memory than the
 /// sorted sides, for the common case where there is nothing to absorb.
-bool everyLabelConnected(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel)
+bool everyLabelConnected(
+  IdSpan offsets, IdSpan connectivity, std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel)
 {
   const std::size_t faces = faceLabel.size();
   std::vector<std::int64_t> start(vertexCount + 1, 0);
@@ -280,9 +278,8 @@ std::vector<std::int64_t> rowIds(std::size_t vertexCount)
 
 } // namespace
 
-std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity, const Points& positions, const std::vector<std::int32_t>& faceLabel,
-  const std::vector<std::int64_t>& vertexId)
+std::vector<std::int32_t> connectSegments(IdSpan offsets, IdSpan connectivity, const Points& positions,
+  const std::vector<std::int32_t>& faceLabel, const std::vector<std::int64_t>& vertexId)
 {
   const std::size_t n = static_cast<std::size_t>(positions.rows());
   checkPolygons(offsets, connectivity, n, faceLabel.size());
@@ -440,8 +437,8 @@ std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offse
   return result;
 }
 
-int fillEmptySegments(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  std::size_t vertexCount, std::vector<std::int32_t>& faceLabel, int wanted, const std::vector<std::int64_t>& vertexId)
+int fillEmptySegments(IdSpan offsets, IdSpan connectivity, std::size_t vertexCount,
+  std::vector<std::int32_t>& faceLabel, int wanted, const std::vector<std::int64_t>& vertexId)
 {
   checkPolygons(offsets, connectivity, vertexCount, faceLabel.size());
   if (!vertexId.empty() && vertexId.size() != vertexCount)
@@ -587,8 +584,8 @@ int fillEmptySegments(const std::vector<std::int64_t>& offsets, const std::vecto
   return filled;
 }
 
-std::size_t countSegmentIslands(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel)
+std::size_t countSegmentIslands(
+  IdSpan offsets, IdSpan connectivity, std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel)
 {
   checkPolygons(offsets, connectivity, vertexCount, faceLabel.size());
   const std::vector<std::int64_t> id = rowIds(vertexCount);
@@ -606,9 +603,8 @@ std::size_t countSegmentIslands(const std::vector<std::int64_t>& offsets, const 
   return static_cast<std::size_t>(pieces) - static_cast<std::size_t>(distinct);
 }
 
-std::vector<std::int32_t> majorityVertexLabels(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity, const std::vector<std::int32_t>& faceLabel,
-  std::vector<std::int32_t> vertexLabel)
+std::vector<std::int32_t> majorityVertexLabels(IdSpan offsets, IdSpan connectivity,
+  const std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t> vertexLabel)
 {
   checkPolygons(offsets, connectivity, vertexLabel.size(), faceLabel.size());
   // (vertex, label of one of its polygons), sorted, bucketed by vertex.
@@ -648,8 +644,8 @@ std::vector<std::int32_t> majorityVertexLabels(const std::vector<std::int64_t>& 
   return vertexLabel;
 }
 
-void connectSegmentLabels(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  const Points& positions, std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel,
+void connectSegmentLabels(IdSpan offsets, IdSpan connectivity, const Points& positions,
+  std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel,
   const std::vector<std::int64_t>& vertexId)
 {
   if (vertexLabel.size() != static_cast<std::size_t>(positions.rows()) ||

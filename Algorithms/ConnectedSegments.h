@@ -29,9 +29,8 @@ namespace lps
 /// Output:  the new face labels; labels keep their numbers, a new label (for a piece without neighbours) is the
 ///          largest label + 1, + 2, ...
 /// Throws std::invalid_argument on mismatched sizes, a negative label or a corner outside positions.
-std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity, const Points& positions, const std::vector<std::int32_t>& faceLabel,
-  const std::vector<std::int64_t>& vertexId = {});
+std::vector<std::int32_t> connectSegments(IdSpan offsets, IdSpan connectivity, const Points& positions,
+  const std::vector<std::int32_t>& faceLabel, const std::vector<std::int64_t>& vertexId = {});
 
 /// Gives every label 0..wanted−1 faces, as far as there are faces: while one of them holds none, the label with the
 /// most faces (ties: the smaller) is halved by geometry. The halves: from the first face of the label's largest
@@ -41,27 +40,25 @@ std::vector<std::int32_t> connectSegments(const std::vector<std::int64_t>& offse
 /// numbering of the faces or (with vertexId) of the vertices gives the same halves. Returns the number of labels
 /// filled (0: unchanged).
 /// Inputs as connectSegments; faceLabel is changed in place.
-int fillEmptySegments(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  std::size_t vertexCount, std::vector<std::int32_t>& faceLabel, int wanted,
-  const std::vector<std::int64_t>& vertexId = {});
+int fillEmptySegments(IdSpan offsets, IdSpan connectivity, std::size_t vertexCount,
+  std::vector<std::int32_t>& faceLabel, int wanted, const std::vector<std::int64_t>& vertexId = {});
 
 /// The number of (label, piece) pairs beyond one per label: 0 exactly when every label's faces are edge-connected.
 /// Inputs as connectSegments.
-std::size_t countSegmentIslands(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel);
+std::size_t countSegmentIslands(
+  IdSpan offsets, IdSpan connectivity, std::size_t vertexCount, const std::vector<std::int32_t>& faceLabel);
 
 /// Vertex labels from face labels: the label most of a vertex's polygons carry, ties to the smaller label; a vertex
 /// on no polygon keeps its entry of vertexLabel (which sets the count of vertices).
-std::vector<std::int32_t> majorityVertexLabels(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity, const std::vector<std::int32_t>& faceLabel,
-  std::vector<std::int32_t> vertexLabel);
+std::vector<std::int32_t> majorityVertexLabels(IdSpan offsets, IdSpan connectivity,
+  const std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t> vertexLabel);
 
 /// What the segmentation filter does after taking face labels from vertex labels: connectSegments, then the vertex
 /// labels from the new face labels (majorityVertexLabels), then both renumbered 0.. by decreasing vertex count
 /// (ties: the label whose smallest vertex id is smaller), as the segmentation numbers its labels.
 /// Inputs as connectSegments; vertexLabel  one label ≥ 0 per vertex. Outputs: faceLabel and vertexLabel, replaced.
-void connectSegmentLabels(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  const Points& positions, std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel,
+void connectSegmentLabels(IdSpan offsets, IdSpan connectivity, const Points& positions,
+  std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel,
   const std::vector<std::int64_t>& vertexId = {});
 
 } // namespace lps

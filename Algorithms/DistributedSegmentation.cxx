@@ -164,9 +164,8 @@ struct GatheredPolygons
 } // namespace
 
 std::vector<std::int32_t> finishDistributedSegments(const Communicator& group, const SegmentFinishing& finishing,
-  const std::vector<std::int64_t>& pointIds, const Points& positions, const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
-  std::vector<std::int32_t>& vertexLabel, int& filled)
+  const std::vector<std::int64_t>& pointIds, const Points& positions, IdSpan offsets, IdSpan corners,
+  const std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel, int& filled)
 {
   // To process 0: the polygon and point counts, each polygon (corner count, corner ids, label), each point (id,
   // label); the points' positions beside them.

@@ -62,8 +62,7 @@ std::vector<std::int32_t> mergeDistributedSegments(
 ///          finishing            its progress callback is not called (processes other than 0 would wait)
 /// Output:  the polygons' finished labels; filled  the labels filled by geometry on process 0, 0 elsewhere
 std::vector<std::int32_t> finishDistributedSegments(const Communicator& group, const SegmentFinishing& finishing,
-  const std::vector<std::int64_t>& pointIds, const Points& positions, const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
-  std::vector<std::int32_t>& vertexLabel, int& filled);
+  const std::vector<std::int64_t>& pointIds, const Points& positions, IdSpan offsets, IdSpan corners,
+  const std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel, int& filled);
 
 } // namespace lps

@@ -638,8 +638,8 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
   return result;
 }
 
-std::vector<std::int32_t> majorityFaceLabels(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity, const std::vector<std::int32_t>& vertexLabel)
+std::vector<std::int32_t> majorityFaceLabels(
+  IdSpan offsets, IdSpan connectivity, const std::vector<std::int32_t>& vertexLabel)
 {
   const std::size_t faces = offsets.empty() ? 0 : offsets.size() - 1;
   std::vector<std::int32_t> labels(faces);

@@ -122,7 +122,7 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
 
 /// Face labels: the majority label of each polygon's corners, ties to the smallest label.
 /// Inputs:  offsets/connectivity as PolygonTriangulation.h, vertex labels. Output: one label per polygon.
-std::vector<std::int32_t> majorityFaceLabels(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity, const std::vector<std::int32_t>& vertexLabel);
+std::vector<std::int32_t> majorityFaceLabels(
+  IdSpan offsets, IdSpan connectivity, const std::vector<std::int32_t>& vertexLabel);
 
 } // namespace lps

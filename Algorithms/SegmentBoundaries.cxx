@@ -34,8 +34,7 @@ struct FaceGeometry
   LargeVector<Eigen::Vector3d> centroid, normal; // unit normal (zero for a degenerate polygon)
 };
 
-FaceGeometry faceGeometry(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  const Points& positions, const ParallelFor& parallelFor)
+FaceGeometry faceGeometry(IdSpan offsets, IdSpan connectivity, const Points& positions, const ParallelFor& parallelFor)
 {
   const std::size_t faces = offsets.size() - 1;
   FaceGeometry g;
@@ -76,8 +75,8 @@ double concaveAngle(const FaceGeometry& g, std::size_t f, std::size_t h)
   return std::atan2(nf.cross(nh).norm(), nf.dot(nh));
 }
 
-DualGraph dualGraph(const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& connectivity,
-  const Points& positions, const FaceGeometry& geometry, double creaseAngle, const ParallelFor& parallelFor)
+DualGraph dualGraph(IdSpan offsets, IdSpan connectivity, const Points& positions, const FaceGeometry& geometry,
+  double creaseAngle, const ParallelFor& parallelFor)
 {
   struct Side
   {
@@ -608,9 +607,9 @@ LargeVector<std::uint64_t> labelDependencies(
 
 } // namespace
 
-std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity, const Points& positions, const std::vector<std::int32_t>& faceLabel,
-  const BoundarySmoothingOptions& options, const ProgressCallback& progress, const ParallelFor& parallelFor)
+std::vector<std::int32_t> smoothSegmentBoundaries(IdSpan offsets, IdSpan connectivity, const Points& positions,
+  const std::vector<std::int32_t>& faceLabel, const BoundarySmoothingOptions& options, const ProgressCallback& progress,
+  const ParallelFor& parallelFor)
 {
   const auto report = [&](double fraction) {
     if (progress && !progress(fraction))

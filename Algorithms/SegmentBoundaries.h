@@ -57,9 +57,8 @@ struct BoundarySmoothingOptions
 /// within one face of each other, and the cuts of a move's connected pieces run concurrently; the labels do not
 /// depend on it (the moves are the serial ones, applied in label order; a move's pieces share no pair term).
 /// Throws std::invalid_argument on mismatched sizes, a negative label, a corner outside positions or bad options.
-std::vector<std::int32_t> smoothSegmentBoundaries(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& connectivity, const Points& positions, const std::vector<std::int32_t>& faceLabel,
-  const BoundarySmoothingOptions& options = {}, const ProgressCallback& progress = {},
-  const ParallelFor& parallelFor = serialFor);
+std::vector<std::int32_t> smoothSegmentBoundaries(IdSpan offsets, IdSpan connectivity, const Points& positions,
+  const std::vector<std::int32_t>& faceLabel, const BoundarySmoothingOptions& options = {},
+  const ProgressCallback& progress = {}, const ParallelFor& parallelFor = serialFor);
 
 } // namespace lps

@@ -6,9 +6,9 @@
 namespace lps
 {
 
-int finishSegmentLabels(const SegmentFinishing& finishing, const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& corners, const Points& positions, std::vector<std::int32_t>& faceLabel,
-  std::vector<std::int32_t>& vertexLabel, const std::vector<std::int64_t>& vertexId)
+int finishSegmentLabels(const SegmentFinishing& finishing, IdSpan offsets, IdSpan corners, const Points& positions,
+  std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel,
+  const std::vector<std::int64_t>& vertexId)
 {
   // A segment of a few vertices between others can hold no face after the majority vote: n asked are n returned.
   const auto fillEmpty = [&] {

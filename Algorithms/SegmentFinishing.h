@@ -34,8 +34,8 @@ struct SegmentFinishing
 ///          vertexId          ids breaking ties in place of vertex indices (empty: the indices), so that any
 ///                            numbering of the same mesh gives the same labels
 /// Output:  the number of labels filled by geometry. Throws Cancelled when progress asks to stop.
-int finishSegmentLabels(const SegmentFinishing& finishing, const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& corners, const Points& positions, std::vector<std::int32_t>& faceLabel,
-  std::vector<std::int32_t>& vertexLabel, const std::vector<std::int64_t>& vertexId = {});
+int finishSegmentLabels(const SegmentFinishing& finishing, IdSpan offsets, IdSpan corners, const Points& positions,
+  std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel,
+  const std::vector<std::int64_t>& vertexId = {});
 
 } // namespace lps

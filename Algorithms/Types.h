@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "IdSpan.h"
 #include "LargePageAllocator.h"
 
 #include <cstdint>

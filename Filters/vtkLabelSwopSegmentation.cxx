@@ -29,14 +29,30 @@ vtkCxxSetObjectMacro(vtkLabelSwopSegmentation, Controller, vtkMultiProcessContro
 
 namespace
 {
-/// Every cell's corners in vtkPolyData's cell order (verts, lines, polys, strips), and where its polygons lie.
+/// Every cell's corners in vtkPolyData's cell order (verts, lines, polys, strips), and where its polygons lie. A
+/// mesh of polygons alone in 64-bit cell storage (VTK's default) is read in place; other meshes are copied.
 struct CellCorners
 {
-  std::vector<std::int64_t> offsets{ 0 }, connectivity;
+  lps::IdSpan offsets, connectivity;
   std::size_t firstPolygon = 0, polygons = 0;
 
   explicit CellCorners(vtkPolyData* input)
   {
+    vtkCellArray* polys = input->GetPolys();
+    const bool onlyPolygons =
+      input->GetNumberOfVerts() == 0 && input->GetNumberOfLines() == 0 && input->GetNumberOfStrips() == 0;
+    if (onlyPolygons && polys && polys->IsStorage64Bit())
+    {
+      static_assert(sizeof(vtkTypeInt64) == sizeof(std::int64_t), "VTK's 64-bit ids are int64");
+      vtkTypeInt64Array* offsetArray = polys->GetOffsetsArray64();
+      vtkTypeInt64Array* cornerArray = polys->GetConnectivityArray64();
+      this->offsets = lps::IdSpan(reinterpret_cast<const std::int64_t*>(offsetArray->GetPointer(0)),
+        static_cast<std::size_t>(offsetArray->GetNumberOfValues()));
+      this->connectivity = lps::IdSpan(reinterpret_cast<const std::int64_t*>(cornerArray->GetPointer(0)),
+        static_cast<std::size_t>(cornerArray->GetNumberOfValues()));
+      this->polygons = static_cast<std::size_t>(polys->GetNumberOfCells());
+      return;
+    }
     // Sized once: grown by doubling, the 1M benchmark sphere's 6M corner ids cost page faults and copies.
     std::size_t cellCount = 0, idCount = 0;
     for (vtkCellArray* cells : { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
@@ -47,13 +63,14 @@ struct CellCorners
         idCount += static_cast<std::size_t>(cells->GetNumberOfConnectivityIds());
       }
     }
-    this->offsets.reserve(cellCount + 1);
-    this->connectivity.reserve(idCount);
+    this->ownOffsets.reserve(cellCount + 1);
+    this->ownOffsets.push_back(0);
+    this->ownConnectivity.reserve(idCount);
     for (vtkCellArray* cells : { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
     {
       if (cells == input->GetPolys())
       {
-        this->firstPolygon = this->offsets.size() - 1;
+        this->firstPolygon = this->ownOffsets.size() - 1;
         this->polygons = cells ? static_cast<std::size_t>(cells->GetNumberOfCells()) : 0;
       }
       if (!cells)
@@ -66,11 +83,15 @@ struct CellCorners
         vtkIdType size;
         const vtkIdType* ids;
         it->GetCurrentCell(size, ids);
-        this->connectivity.insert(this->connectivity.end(), ids, ids + size);
-        this->offsets.push_back(static_cast<std::int64_t>(this->connectivity.size()));
+        this->ownConnectivity.insert(this->ownConnectivity.end(), ids, ids + size);
+        this->ownOffsets.push_back(static_cast<std::int64_t>(this->ownConnectivity.size()));
       }
     }
+    this->offsets = this->ownOffsets;
+    this->connectivity = this->ownConnectivity;
   }
+  CellCorners(const CellCorners&) = delete; // the spans may point into the owned vectors
+  CellCorners& operator=(const CellCorners&) = delete;
 
   /// True when every cell is a polygon: offsets and connectivity are then the polygon lists themselves.
   bool polygonsOnly() const { return this->firstPolygon == 0 && this->polygons + 1 == this->offsets.size(); }
@@ -87,12 +108,14 @@ struct CellCorners
     }
     corners.assign(this->connectivity.begin() + begin, this->connectivity.begin() + begin + polygonOffsets.back());
   }
+
+private:
+  std::vector<std::int64_t> ownOffsets, ownConnectivity; // the copy of a mixed or 32-bit mesh
 };
 
 /// The face labels of the polygons made edge-connected per label (serial: connectSegments on the whole mesh).
-using SegmentConnector = std::function<std::vector<std::int32_t>(const std::vector<std::int64_t>& offsets,
-  const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
-  std::vector<std::int32_t>& vertexLabel)>;
+using SegmentConnector = std::function<std::vector<std::int32_t>(lps::IdSpan offsets, lps::IdSpan corners,
+  const std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel)>;
 
 lps::Points pointPositions(vtkPolyData* input)
 {
@@ -220,9 +243,9 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
     {
       pointIds[k] = surface.globalIds()[local[k]];
     }
-    connector = [&group, &finishing, &filled, pointIds, positions = pointPositions(input)](
-                  const std::vector<std::int64_t>& offsets, const std::vector<std::int64_t>& corners,
-                  const std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel) {
+    connector = [&group, &finishing, &filled, pointIds, positions = pointPositions(input)](lps::IdSpan offsets,
+                  lps::IdSpan corners, const std::vector<std::int32_t>& faceLabel,
+                  std::vector<std::int32_t>& vertexLabel) {
       return lps::finishDistributedSegments(
         group, finishing, pointIds, positions, offsets, corners, faceLabel, vertexLabel, filled);
     };
@@ -291,9 +314,8 @@ RunEnd serialSegmentation(vtkAlgorithm* filter, const lps::adapters::TriangleMes
   SegmentConnector connector;
   if (finishing.changesFaces())
   {
-    connector = [&mesh, &finishing, &filled](const std::vector<std::int64_t>& offsets,
-                  const std::vector<std::int64_t>& corners, const std::vector<std::int32_t>& faceLabel,
-                  std::vector<std::int32_t>& vertexLabel) {
+    connector = [&mesh, &finishing, &filled](lps::IdSpan offsets, lps::IdSpan corners,
+                  const std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel) {
       std::vector<std::int32_t> finished(faceLabel);
       filled += lps::finishSegmentLabels(finishing, offsets, corners, mesh.positions, finished, vertexLabel);
       return finished;

@@ -224,13 +224,14 @@ TEST_F(ConnectedSegmentsOnAGrid, EmptyLabelsAreFilledByHalvingTheLargestSegment)
   EXPECT_GT(std::count(island.begin(), island.end(), 1), 40);
   EXPECT_EQ(std::count(island.begin(), island.end(), 0) + std::count(island.begin(), island.end(), 1), 2 + 2 * 9 * 12);
   // More labels wanted than faces: as many as there are faces; bad input throws.
+  const std::vector<std::int64_t> pairOffsets{ 0, 3, 6 }, pairCorners{ 0, 1, 2, 1, 3, 2 };
   std::vector<std::int32_t> two{ 0, 0 };
-  EXPECT_EQ(fillEmptySegments({ 0, 3, 6 }, { 0, 1, 2, 1, 3, 2 }, 4, two, 5), 1);
+  EXPECT_EQ(fillEmptySegments(pairOffsets, pairCorners, 4, two, 5), 1);
   EXPECT_EQ(two, (std::vector<std::int32_t>{ 1, 0 })) << "b, the face farthest from a, takes the new label";
   std::vector<std::int32_t> negative{ -1, 0 };
-  EXPECT_THROW(fillEmptySegments({ 0, 3, 6 }, { 0, 1, 2, 1, 3, 2 }, 4, negative, 2), std::invalid_argument);
+  EXPECT_THROW(fillEmptySegments(pairOffsets, pairCorners, 4, negative, 2), std::invalid_argument);
   std::vector<std::int32_t> short_{ 0 };
-  EXPECT_THROW(fillEmptySegments({ 0, 3, 6 }, { 0, 1, 2, 1, 3, 2 }, 4, short_, 2), std::invalid_argument);
+  EXPECT_THROW(fillEmptySegments(pairOffsets, pairCorners, 4, short_, 2), std::invalid_argument);
 }
 
 TEST(ConnectedSegments, AComponentWithoutNeighboursTakesANewLabel)
@@ -262,8 +263,10 @@ TEST(ConnectedSegments, BadInputsThrow)
   const std::vector<std::int64_t> offsets{ 0, 3 }, corners{ 0, 1, 2 };
   EXPECT_THROW(connectSegments(offsets, corners, positions, {}), std::invalid_argument) << "labels ≠ faces";
   EXPECT_THROW(connectSegments(offsets, corners, positions, { -1 }), std::invalid_argument) << "negative label";
-  EXPECT_THROW(connectSegments(offsets, { 0, 1, 3 }, positions, { 0 }), std::invalid_argument) << "corner 3";
-  EXPECT_THROW(connectSegments({ 0, 4 }, corners, positions, { 0 }), std::invalid_argument) << "offsets";
+  EXPECT_THROW(connectSegments(offsets, std::vector<std::int64_t>{ 0, 1, 3 }, positions, { 0 }), std::invalid_argument)
+    << "corner 3";
+  EXPECT_THROW(connectSegments(std::vector<std::int64_t>{ 0, 4 }, corners, positions, { 0 }), std::invalid_argument)
+    << "offsets";
   EXPECT_THROW(connectSegments(offsets, corners, positions, { 0 }, { 0, 1 }), std::invalid_argument) << "ids";
   std::vector<std::int32_t> faceLabel{ 0 }, vertexLabel{ 0, 0 };
   EXPECT_THROW(connectSegmentLabels(offsets, corners, positions, faceLabel, vertexLabel), std::invalid_argument);

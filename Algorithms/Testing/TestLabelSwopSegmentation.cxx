@@ -302,7 +302,8 @@ TEST(LabelSwopSegmentation, TheVariationIsTheLargestDifferenceOverTheNrBall)
 TEST(LabelSwopSegmentation, FaceLabelsTakeTheMajorityAndTiesTheSmallerLabel)
 {
   const std::vector<std::int32_t> vertex = { 0, 1, 1, 2, 3 };
-  const std::vector<std::int32_t> faces = majorityFaceLabels({ 0, 3, 6, 10 }, { 0, 1, 2, 0, 3, 4, 0, 3, 1, 2 }, vertex);
+  const std::vector<std::int64_t> offsets{ 0, 3, 6, 10 }, corners{ 0, 1, 2, 0, 3, 4, 0, 3, 1, 2 };
+  const std::vector<std::int32_t> faces = majorityFaceLabels(offsets, corners, vertex);
   EXPECT_EQ(faces, (std::vector<std::int32_t>{ 1, 0, 1 })); // {0,1,1} → 1; {0,2,3} tie → 0; {0,2,1,1} → 1
 }
 

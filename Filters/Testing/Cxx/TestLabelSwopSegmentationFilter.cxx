@@ -309,6 +309,39 @@ TEST(vtkLabelSwopSegmentation, ThreadedAndSequentialRunsAgreeExactly)
   EXPECT_EQ(runs[0], runs[1]);
 }
 
+TEST(vtkLabelSwopSegmentation, CellStorageOf32Or64BitsGivesTheSameLabels)
+{
+  // 64-bit polygon storage (VTK's default) is read in place, 32-bit storage copied: the labels must agree.
+  vtkPolyData* cup = cupWithSignature();
+  ASSERT_TRUE(cup->GetPolys()->IsStorage64Bit());
+  auto narrow = vtkSmartPointer<vtkPolyData>::New();
+  narrow->DeepCopy(cup);
+  ASSERT_TRUE(narrow->GetPolys()->ConvertTo32BitStorage());
+  std::vector<std::vector<int>> runs;
+  for (vtkPolyData* mesh : { cup, narrow.Get() })
+  {
+    auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
+    segmentation->SetInputData(mesh);
+    segmentation->SetNumberOfSegments(3);
+    segmentation->Update();
+    vtkDataArray* cells = segmentation->GetOutput()->GetCellData()->GetArray("SegmentId");
+    vtkDataArray* points = segmentation->GetOutput()->GetPointData()->GetArray("SegmentId");
+    ASSERT_NE(cells, nullptr);
+    ASSERT_NE(points, nullptr);
+    runs.emplace_back();
+    for (vtkDataArray* labels : { cells, points })
+    {
+      for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
+      {
+        runs.back().push_back(static_cast<int>(labels->GetTuple1(i)));
+      }
+    }
+  }
+  EXPECT_EQ(runs[0], runs[1]);
+  EXPECT_EQ(std::set<int>(runs[0].begin(), runs[0].end()).size(), 3u);
+  EXPECT_FALSE(narrow->GetPolys()->IsStorage64Bit()) << "the input is never modified";
+}
+
 TEST(vtkLabelSwopSegmentation, BadInputsAndParametersFailWithAClearMessage)
 {
   vtkPolyData* cup = cupWithSignature();
