@@ -407,11 +407,19 @@ void DistributedSurface::toLocalRows(const double* pieceRows, int components, do
   this->exchange(rows, components);
 }
 
+OwnedMeasures DistributedSurface::globalMeasures() const
+{
+  OwnedMeasures global = ownedMeasures(this->positions(), this->triangles(), this->Ids, this->Owned);
+  global.edgeLengthSum = this->Group->sum(global.edgeLengthSum);
+  global.edgeCount = this->Group->sum(global.edgeCount);
+  global.area = this->Group->sum(global.area);
+  return global;
+}
+
 double DistributedSurface::meanEdgeLength() const
 {
-  const OwnedMeasures own = ownedMeasures(this->positions(), this->triangles(), this->Ids, this->Owned);
-  return this->Group->sum(own.edgeLengthSum) /
-    std::max<double>(1.0, static_cast<double>(this->Group->sum(own.edgeCount)));
+  const OwnedMeasures global = this->globalMeasures();
+  return global.edgeLengthSum / std::max<double>(1.0, static_cast<double>(global.edgeCount));
 }
 
 Points DistributedSurface::positions() const

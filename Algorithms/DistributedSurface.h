@@ -13,6 +13,7 @@
 #pragma once
 
 #include "Communicator.h"
+#include "DistributedLaplacianPyramid.h"
 #include "Types.h"
 
 #include <array>
@@ -75,7 +76,10 @@ public:
   /// components): the owned ones copied, the halo's from their owners (exchange).
   void toLocalRows(const double* pieceRows, int components, double* rows) const;
 
-  /// The mean edge length of the whole mesh, each distinct edge counted once over all processes.
+  /// The whole mesh's distinct-edge sums and area (ownedMeasures summed over the processes; collective).
+  OwnedMeasures globalMeasures() const;
+
+  /// The mean edge length of the whole mesh, each distinct edge counted once over all processes (collective).
   double meanEdgeLength() const;
 
   /// The piece's row of each owned vertex (its first point there): the filters write their results straight into

@@ -257,7 +257,8 @@ struct ContextRun
   RunEnd end = RunEnd::Done;
   vtkSmartPointer<vtkDataArray> context;
   vtkIdType ownedVertices = 0, haloVertices = 0; ///< of a distributed run
-  bool reusedOperators = false;                  ///< the robust operators, or the rings
+  bool reusedRobustOperators = false;            ///< the robust mode took the signature's operators
+  bool reusedRings = false;                      ///< the paper's mode kept its one-rings from the last run
 };
 
 lps::RobustContextOptions robustOptionsOf(vtkContextSignature* filter)
@@ -301,7 +302,7 @@ ContextRun robustContext(vtkContextSignature* filter, vtkPolyData* input, const 
     {
       operators.reset(); // the signature's capped other holes than this context would
     }
-    run.reusedOperators = operators != nullptr;
+    run.reusedRobustOperators = operators != nullptr;
     if (!operators)
     {
       operators = std::make_shared<const lps::RobustOperators>(lps::buildRobustOperators(
@@ -351,7 +352,7 @@ ContextRun ringContext(vtkContextSignature* filter, vtkPolyData* input, const lp
         return lps::buildOneRings(
           mesh.triangles, lps::buildMeshTopology(static_cast<std::size_t>(n), mesh.triangles, parallel), parallel);
       });
-    run.reusedOperators = ringCache.reused();
+    run.reusedRings = ringCache.reused();
     filter->UpdateProgress(0.1);
     if (filter->GetAbortExecute())
     {
@@ -453,8 +454,8 @@ int vtkContextSignature::RequestData(
                                       : ringContext(this, input, mesh, distributed, signature, name, *this->Rings);
   this->OwnedVertices = run.ownedVertices;
   this->HaloVertices = run.haloVertices;
-  this->ReusedRobustOperators = this->Robust && run.reusedOperators;
-  this->ReusedRings = !this->Robust && run.reusedOperators;
+  this->ReusedRobustOperators = run.reusedRobustOperators;
+  this->ReusedRings = run.reusedRings;
   if (run.end != RunEnd::Done)
   {
     return run.end == RunEnd::Aborted ? 1 : 0;

@@ -195,13 +195,8 @@ bool distributedSignature(vtkAlgorithm* filter, vtkMultiProcessController* contr
   {
     return false;
   }
-  const lps::Communicator& group = surface.group();
   // σ from the mean edge length of the whole mesh: each edge is counted by the owner of its lower-id end.
-  lps::OwnedMeasures global =
-    lps::ownedMeasures(surface.positions(), surface.triangles(), surface.globalIds(), surface.ownedCount());
-  global.edgeLengthSum = group.sum(global.edgeLengthSum);
-  global.edgeCount = group.sum(global.edgeCount);
-  global.area = group.sum(global.area);
+  const lps::OwnedMeasures global = surface.globalMeasures();
   const double meanEdge = global.edgeCount > 0 ? global.edgeLengthSum / static_cast<double>(global.edgeCount) : 0.0;
   const double sigma = lps::resolvedSigma(options, meanEdge);
   if (!(sigma > 0.0) || !std::isfinite(sigma) || options.gaussianWeights != lps::GaussianWeights::Fixed)

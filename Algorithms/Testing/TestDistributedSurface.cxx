@@ -119,6 +119,47 @@ TEST(DistributedSurface, EveryVertexHasOneOwnerAndEveryProcessTheTrianglesAtItsV
   }
 }
 
+TEST(DistributedSurface, GlobalMeasuresCountEveryDistinctEdgeAndTriangleOnce)
+{
+  const test::Mesh mesh = test::icosphere(3);
+  std::set<std::pair<std::int32_t, std::int32_t>> edges;
+  double area = 0.0;
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t a = mesh.triangles(t, k), b = mesh.triangles(t, (k + 1) % 3);
+      edges.insert({ std::min(a, b), std::max(a, b) });
+    }
+    const Eigen::Vector3d p0 = mesh.positions.row(mesh.triangles(t, 0)), p1 = mesh.positions.row(mesh.triangles(t, 1)),
+                          p2 = mesh.positions.row(mesh.triangles(t, 2));
+    area += 0.5 * (p1 - p0).cross(p2 - p0).norm();
+  }
+  double lengthSum = 0.0;
+  for (const auto& [a, b] : edges)
+  {
+    lengthSum += (mesh.positions.row(a) - mesh.positions.row(b)).norm();
+  }
+  const std::vector<test::TrianglePiece> pieces = test::cutByTriangles(mesh, 3, 7);
+  test::ThreadProcesses processes(3);
+  std::vector<OwnedMeasures> seen(3);
+  std::vector<double> means(3);
+  processes.run([&](const std::shared_ptr<const Communicator>& group) {
+    const test::TrianglePiece& piece = pieces[group->rank()];
+    DistributedSurface surface;
+    surface.build(group, piece.positions, piece.triangles, &piece.ids);
+    seen[group->rank()] = surface.globalMeasures();
+    means[group->rank()] = surface.meanEdgeLength();
+  });
+  for (int r = 0; r < 3; ++r)
+  {
+    EXPECT_EQ(seen[r].edgeCount, static_cast<std::int64_t>(edges.size())) << "process " << r;
+    EXPECT_NEAR(seen[r].edgeLengthSum, lengthSum, 1e-12 * lengthSum) << "process " << r;
+    EXPECT_NEAR(seen[r].area, area, 1e-12 * area) << "process " << r;
+    EXPECT_NEAR(means[r], lengthSum / static_cast<double>(edges.size()), 1e-12) << "process " << r;
+  }
+}
+
 TEST(DistributedSurface, TheHaloHoldsTheBallAndTheRingsAndTheExchangeFillsItFromTheOwners)
 {
   const test::Mesh mesh = test::icosphere(3);
