@@ -12,13 +12,18 @@ namespace lps
 {
 namespace
 {
-/// Seconds per level per vertex at the default σ (one mean edge length), from lps signature --levels 100 --timing
-/// --threads 2 on this project's 2-core machine: armadillo (26,002 vertices) 2.20 s of levels, bunny00 (37,706)
-/// 2.81 s, homer (4,930) 0.28 s: 0.57–0.85 µs. A larger σ costs in proportion to the Gaussian's entries.
-constexpr double SecondsPerVertexLevel = 0.8e-6;
+/// Seconds per level per vertex: a part for the Laplacian split and one for applying G, in proportion to G's entries
+/// (its 3σ ball against the ball at σ = one mean edge). From `lps signature armadillo.off --paper --levels 100
+/// --timing --threads 2` on this project's 2-core machine, levels only: 0.313 / 0.506 / 0.906 s at σ factor
+/// 1 / 2 / 3 (balls 1 / 4 / 9 times as large), 0.120 / 0.194 / 0.348 µs per vertex and level; bunny00 (37,706
+/// vertices) 0.118 µs, homer (4,930) 0.097 µs. Finer meshes cost less per vertex (the 1M-vertex benchmark sphere:
+/// 0.040 µs), so the estimate errs long there.
+constexpr double SecondsPerVertexLevel = 0.092e-6;
+constexpr double SecondsPerVertexLevelAndBall = 0.029e-6;
 /// Bytes of G per stored entry while it is built and kept (value, column, and the build's scratch).
 constexpr double BytesPerEntry = 24.0;
-/// G rebuilt at every level (GaussianWeights::Updated) costs about ten applications each time.
+/// G rebuilt at every level (GaussianWeights::Updated) costs about ten applications each time (armadillo, 30
+/// levels: 0.918 s against 0.091 s).
 constexpr double UpdatedGaussianFactor = 10.0;
 
 std::string gibibytes(double bytes)
@@ -74,8 +79,8 @@ SignatureCostEstimate estimateSignatureCost(
   const auto ball = [&](double radius) { return 1.0 + pi * 9.0 * radius * radius * n / area; };
   estimate.ballVertices = std::min(n, ball(estimate.sigma));
   estimate.gaussianBytes = estimate.ballVertices * n * BytesPerEntry;
-  estimate.seconds = options.numberOfLevels * n * SecondsPerVertexLevel *
-    std::max(1.0, estimate.ballVertices / ball(meanEdge)) *
+  estimate.seconds = options.numberOfLevels * n *
+    (SecondsPerVertexLevel + SecondsPerVertexLevelAndBall * std::max(1.0, estimate.ballVertices / ball(meanEdge))) *
     (options.gaussianWeights == GaussianWeights::Updated ? UpdatedGaussianFactor : 1.0);
   estimate.valid = true;
   return estimate;

@@ -26,7 +26,9 @@ TEST(SignatureCost, TheBallGrowsWithSigmaSquaredAndTheWarningsFollowTheEstimate)
   options.sigmaFactor = 3.0;
   const SignatureCostEstimate wide = estimateSignatureCost(grid.positions, grid.triangles, options);
   EXPECT_NEAR(wide.ballVertices - 1.0, 9.0 * (unit.ballVertices - 1.0), 1e-9);
+  // Applying G is only part of a level: 9 times the ball costs more, but less than 9 times the time.
   EXPECT_GT(wide.seconds, unit.seconds);
+  EXPECT_LT(wide.seconds, 9.0 * unit.seconds);
   options.sigma = 10.0; // an absolute σ wins over the factor; the ball cannot hold more than the mesh
   EXPECT_EQ(estimateSignatureCost(grid.positions, grid.triangles, options).ballVertices, n);
 

@@ -12,6 +12,8 @@
 #include "ContextSignature.h"
 #include "GeneratedMeshes.h"
 #include "MeshTopology.h"
+#include "SignatureCost.h"
+#include "lpsVTKMeshConversion.h"
 
 #include "vtkBestViewSelector.h"
 #include "vtkContextSignature.h"
@@ -196,7 +198,12 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
   std::printf("  3DLPS %d levels, polydata in to arrays out: %.3f s (best of %d; first run %.3f s)\n", options.levels,
     best, options.repeat, first);
   std::printf("  3DLPS operator build (topology + G): %.3f s\n", bestOperator);
-  std::printf("  3DLPS levels: %.3f s, %.1f ms per level\n", bestLevels, 1e3 * bestLevels / options.levels);
+  lps::SignatureOptions estimated;
+  estimated.numberOfLevels = options.levels;
+  const lps::adapters::TriangleMeshView triangles = lps::adapters::toTriangleMesh(mesh);
+  std::printf("  3DLPS levels: %.3f s, %.1f ms per level (the filter's estimate before it starts: %.3f s)\n",
+    bestLevels, 1e3 * bestLevels / options.levels,
+    lps::estimateSignatureCost(triangles.positions, triangles.triangles, estimated).seconds);
   std::printf("  3DLPS per vertex: %.3f us\n", 1e6 * best / static_cast<double>(n));
   std::printf("  peak RSS after 3DLPS (the mesh, its polydata and the filter): %.0f MB\n", peakRssMegabytes());
   auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
