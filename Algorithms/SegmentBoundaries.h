@@ -12,8 +12,9 @@
 //             than half their own segment's depth (the largest distance from one of its faces to another
 //             segment), so that no segment vanishes
 //   R         the reach, a fraction of √(total area): how far a boundary may move; at most 32 mean edge lengths,
-//             so that the cost stays linear in the faces on fine meshes (the cap binds above about 90k
-//             faces: on the 57 Princeton benchmark models, at most 54,874 faces, it never does)
+//             so that the cuts' cost per band face stops growing on fine meshes (the cap binds above about 90k
+//             faces: on the 57 Princeton benchmark models, at most 54,874 faces, it never does; the solver's
+//             time per node on the benchmark spheres: 0.34 µs at 200k faces, 1.04 at 2M, 0.98 at 6M)
 //   ℓ_fg, θ_fg the length of the edge faces f and g share and its concave dihedral angle (0 where convex, flat,
 //             at a border, non-manifold or inconsistently oriented)
 //   κ, θ0     how much a boundary's length costs against moving it, and the angle that makes an edge e times cheaper
