@@ -11,8 +11,9 @@
 namespace lps
 {
 
-MinimumCut::MinimumCut(std::int32_t nodes)
+MinimumCut::MinimumCut(std::int32_t nodes, Method method)
   : Nodes(nodes)
+  , Algorithm(method)
 {
   if (nodes < 0)
   {
@@ -237,6 +238,119 @@ void MinimumCut::adopt(std::int32_t p)
   }
 }
 
+void MinimumCut::pushRelabel()
+{
+  const std::int32_t n = this->Nodes;
+  const std::size_t nodes = static_cast<std::size_t>(n), arcs = this->To.size();
+  // Distance labels to the nodes with sink capacity (1 for those, n: none reachable), exact after each global
+  // relabelling and lower bounds in between; an arc is admissible when it has residual capacity and runs one label
+  // down. `current` is each node's next arc to try.
+  std::vector<std::int32_t> label(nodes), current(nodes), order;
+  order.reserve(nodes);
+  const auto relabelAll = [&] {
+    std::fill(label.begin(), label.end(), n);
+    order.clear();
+    for (std::int32_t v = 0; v < n; ++v)
+    {
+      if (-this->Terminal[v] > this->Tolerance)
+      {
+        label[v] = 1;
+        order.push_back(v);
+      }
+    }
+    for (std::size_t at = 0; at < order.size(); ++at)
+    {
+      const std::int32_t u = order[at];
+      for (std::int32_t arc = this->Head[u]; arc >= 0; arc = this->Next[arc])
+      {
+        const std::int32_t w = this->To[arc];
+        if (label[w] == n && this->Capacity[arc ^ 1] > this->Tolerance)
+        {
+          label[w] = label[u] + 1;
+          order.push_back(w);
+        }
+      }
+    }
+    for (std::size_t v = 0; v < nodes; ++v)
+    {
+      current[v] = this->Head[v];
+    }
+  };
+  relabelAll();
+  std::vector<std::int32_t> active;
+  std::vector<char> queued(nodes, 0);
+  for (std::int32_t v = 0; v < n; ++v)
+  {
+    if (this->Terminal[v] > this->Tolerance && label[v] < n)
+    {
+      queued[v] = 1;
+      active.push_back(v);
+    }
+  }
+  // Relabel all again after (nodes + arcs) / 24 single relabels: on the benchmark spheres' cuts, after / 12 or / 6
+  // the 100k sphere's took 0.040–0.047 s against 0.037–0.039 s, and / 48 was no faster at either size. The work
+  // bound only guards against a graph on which push-relabel stalls: the search trees finish from wherever it stops.
+  const std::size_t relabelsBetween = std::max<std::size_t>(1, (nodes + arcs) / 24),
+                    workBound = this->WorkBound == static_cast<std::size_t>(-1) ? 64 * (nodes + arcs) : this->WorkBound;
+  std::size_t relabels = 0, work = 0;
+  for (std::size_t front = 0; front < active.size() && work < workBound; ++front)
+  {
+    const std::int32_t v = active[front];
+    queued[v] = 0;
+    while (this->Terminal[v] > this->Tolerance && label[v] < n && work < workBound)
+    {
+      const std::int32_t arc = current[v];
+      if (arc < 0)
+      {
+        // No admissible arc left: one above the lowest neighbour reached along a residual arc.
+        std::int32_t lowest = n;
+        for (std::int32_t a = this->Head[v]; a >= 0; a = this->Next[a], ++work)
+        {
+          if (this->Capacity[a] > this->Tolerance)
+          {
+            lowest = std::min(lowest, label[this->To[a]] + 1);
+          }
+        }
+        label[v] = lowest;
+        current[v] = this->Head[v];
+        ++relabels;
+        continue;
+      }
+      ++work;
+      const std::int32_t w = this->To[arc];
+      if (!(this->Capacity[arc] > this->Tolerance) || label[v] != label[w] + 1)
+      {
+        current[v] = this->Next[arc];
+        continue;
+      }
+      const double pushed = std::min(this->Terminal[v], this->Capacity[arc]);
+      this->Capacity[arc] -= pushed;
+      this->Capacity[arc ^ 1] += pushed;
+      this->Terminal[v] -= pushed;
+      if (this->Terminal[w] < 0.0)
+      {
+        this->Flow += std::min(pushed, -this->Terminal[w]); // it reaches the sink there
+      }
+      this->Terminal[w] += pushed;
+      if (this->Terminal[w] > this->Tolerance && !queued[w] && label[w] < n)
+      {
+        queued[w] = 1;
+        active.push_back(w);
+      }
+    }
+    if (relabels >= relabelsBetween)
+    {
+      relabels = 0;
+      relabelAll();
+    }
+    if (front > (1u << 16) && front * 2 > active.size())
+    {
+      active.erase(active.begin(), active.begin() + static_cast<std::ptrdiff_t>(front) + 1);
+      front = static_cast<std::size_t>(-1); // the next ++front reads active[0]
+    }
+  }
+}
+
 double MinimumCut::solve()
 {
   const std::size_t nodes = static_cast<std::size_t>(this->Nodes);
@@ -255,6 +369,10 @@ double MinimumCut::solve()
     largest = std::max(largest, std::abs(this->Terminal[v]));
   }
   this->Tolerance = 1e-12 * largest;
+  if (this->Algorithm == Method::PushRelabelFirst)
+  {
+    this->pushRelabel();
+  }
   this->Tree.assign(nodes, Free);
   this->Parent.assign(nodes, NoParent);
   this->Active.assign(nodes, 0);
