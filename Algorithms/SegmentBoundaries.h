@@ -13,8 +13,9 @@
 //             segment), so that no segment vanishes
 //   R         the reach, a fraction of √(total area): how far a boundary may move; at most 32 mean edge lengths,
 //             so that the cuts' cost per band face stops growing on fine meshes (the cap binds above about 90k
-//             faces: on the 57 Princeton benchmark models, at most 54,874 faces, it never does; the solver's
-//             time per node on the benchmark spheres: 0.34 µs at 200k faces, 1.04 at 2M, 0.98 at 6M)
+//             faces: on the 57 Princeton benchmark models, at most 54,874 faces, it never does; `lps segment
+//             -n 8 --paper` on the benchmark spheres, segmentation only: 0.074–0.080 s per 100k faces at 200k
+//             faces, 0.068–0.069 at 2M, 0.063–0.073 at 6M)
 //   ℓ_fg, θ_fg the length of the edge faces f and g share and its concave dihedral angle (0 where convex, flat,
 //             at a border, non-manifold or inconsistently oriented)
 //   κ, θ0     how much a boundary's length costs against moving it, and the angle that makes an edge e times cheaper
