@@ -209,7 +209,7 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
   auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();
   if (options.levels >= segmentation->GetLevel())
   {
-    double bestSegmentation = 1e300;
+    double bestSegmentation = 1e300, firstSegmentation = 0.0;
     for (int r = 0; r < options.repeat; ++r)
     {
       // A new filter each run: it keeps the mesh's topology and one-rings, and the figure is a whole run.
@@ -218,15 +218,17 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
       run->SetNumberOfSegments(8);
       const Clock::time_point start = Clock::now();
       run->Update();
-      bestSegmentation = std::min(bestSegmentation, since(start));
+      const double seconds = since(start);
+      firstSegmentation = r == 0 ? seconds : firstSegmentation;
+      bestSegmentation = std::min(bestSegmentation, seconds);
     }
     const double faces = static_cast<double>(mesh->GetNumberOfCells());
     // h and nr as the filter runs them (its defaults), so the line says what was timed.
     std::printf("  label-swop segmentation (n = 8, h = %d, nr = %d, the filter's default boundary smoothing) on the "
                 "signature: %.3f s (best of %d), "
-                "%.3f s per 100k faces\n",
+                "%.3f s per 100k faces; first run %.3f s, %.3f s per 100k faces\n",
       segmentation->GetLevel(), segmentation->GetNumberOfRings(), bestSegmentation, options.repeat,
-      bestSegmentation * 1e5 / faces);
+      bestSegmentation * 1e5 / faces, firstSegmentation, firstSegmentation * 1e5 / faces);
   }
   // Best-view selection (f = level 1, the default search, 512² ID buffer): it renders, so it needs a display.
   const char* display = std::getenv("DISPLAY");
