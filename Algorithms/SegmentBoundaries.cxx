@@ -78,9 +78,11 @@ double concaveAngle(const FaceGeometry& g, std::size_t f, std::size_t h)
 DualGraph dualGraph(IdSpan offsets, IdSpan connectivity, const Points& positions, const FaceGeometry& geometry,
   double creaseAngle, const ParallelFor& parallelFor)
 {
+  // 16 bytes a side (the vertex ids fit 32 bits: smoothSegmentBoundaries checks): the 2M-face benchmark sphere's 6M
+  // sides take 96 MB instead of 144 MB, fresh memory on every run.
   struct Side
   {
-    std::int64_t lo, hi;
+    std::int32_t lo, hi;
     std::int32_t face;
     bool forward; // lo → hi in the face's corner order
   };
@@ -93,7 +95,8 @@ DualGraph dualGraph(IdSpan offsets, IdSpan connectivity, const Points& positions
       const std::int64_t begin = offsets[f], end = offsets[f + 1];
       for (std::int64_t k = begin; k < end; ++k)
       {
-        const std::int64_t a = connectivity[k], b = connectivity[k + 1 < end ? k + 1 : begin];
+        const auto a = static_cast<std::int32_t>(connectivity[k]),
+                   b = static_cast<std::int32_t>(connectivity[k + 1 < end ? k + 1 : begin]);
         if (a != b)
         {
           visit(Side{ std::min(a, b), std::max(a, b), static_cast<std::int32_t>(f), a < b });
@@ -112,6 +115,7 @@ DualGraph dualGraph(IdSpan offsets, IdSpan connectivity, const Points& positions
   // The edges: runs of sides with one (lo, hi). Each edge's length and links computed over the runner, the links
   // then laid out in edge order and the lengths summed in it (the mean edge length is the serial sum).
   LargeVector<std::size_t> edgeStart;
+  edgeStart.reserve(sides.size() / 2 + 2); // a closed manifold has half as many edges as sides
   for (std::size_t i = 0; i < sides.size(); ++i)
   {
     if (i == 0 || sides[i].lo != sides[i - 1].lo || sides[i].hi != sides[i - 1].hi)
@@ -626,6 +630,11 @@ std::vector<std::int32_t> smoothSegmentBoundaries(IdSpan offsets, IdSpan connect
                                 "(all finite but the cap), cycles ≥ 1 and a finite cycle tolerance ≥ 0");
   }
   const std::size_t faces = offsets.empty() ? 0 : offsets.size() - 1;
+  if (positions.rows() > std::numeric_limits<std::int32_t>::max() ||
+    faces > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+  {
+    throw std::invalid_argument("boundary smoothing takes at most 2^31 - 1 vertices and polygons");
+  }
   if (faceLabel.size() != faces ||
     (!offsets.empty() && (offsets.front() != 0 || offsets.back() != static_cast<std::int64_t>(connectivity.size()))))
   {

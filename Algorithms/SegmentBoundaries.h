@@ -58,7 +58,8 @@ struct BoundarySmoothingOptions
 /// parallelFor: the candidates of each label, the expansion moves of consecutive labels whose faces are not
 /// within one face of each other, and the cuts of a move's connected pieces run concurrently; the labels do not
 /// depend on it (the moves are the serial ones, applied in label order; a move's pieces share no pair term).
-/// Throws std::invalid_argument on mismatched sizes, a negative label, a corner outside positions or bad options.
+/// Throws std::invalid_argument on mismatched sizes, a negative label, a corner outside positions, bad options or
+/// over 2^31 - 1 vertices or polygons.
 std::vector<std::int32_t> smoothSegmentBoundaries(IdSpan offsets, IdSpan connectivity, const Points& positions,
   const std::vector<std::int32_t>& faceLabel, const BoundarySmoothingOptions& options = {},
   const ProgressCallback& progress = {}, const ParallelFor& parallelFor = serialFor);
