@@ -280,6 +280,7 @@ int vtkLaplacianPyramidSignature::RequestData(
     return 0;
   }
   lps::adapters::detachRobustOperators(output); // those of an earlier run; a robust run attaches its own
+  this->EstimatedLevelsSeconds = 0.0;
 
   lps::SignatureOptions options;
   // Every property is checked in either mode, so that a bad value never waits for the mode to change.
@@ -394,9 +395,10 @@ int vtkLaplacianPyramidSignature::ComputeSerial(const lps::adapters::TriangleMes
   vtkPolyData* output, const lps::SignatureOptions& options)
 {
   // Before G is built: a σ far above the mean edge, or many levels, can cost more memory or time than expected.
-  for (const std::string& warning :
-    lps::signatureCostWarnings(lps::estimateSignatureCost(mesh.positions, mesh.triangles, options),
-      static_cast<std::size_t>(input->GetNumberOfPoints()), options, lps::physicalMemoryBytes()))
+  const lps::SignatureCostEstimate estimate = lps::estimateSignatureCost(mesh.positions, mesh.triangles, options);
+  this->EstimatedLevelsSeconds = estimate.valid ? estimate.seconds : 0.0;
+  for (const std::string& warning : lps::signatureCostWarnings(
+         estimate, static_cast<std::size_t>(input->GetNumberOfPoints()), options, lps::physicalMemoryBytes()))
   {
     vtkWarningMacro(<< warning << ".");
   }

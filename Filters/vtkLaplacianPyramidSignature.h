@@ -171,6 +171,10 @@ public:
   vtkGetMacro(LevelsSeconds, double);
   ///@}
 
+  /// The levels' time the last serial run of the paper's pyramid estimated before it started (SignatureCost.h, the
+  /// estimate its warnings use; seconds, 0 for other runs).
+  vtkGetMacro(EstimatedLevelsSeconds, double);
+
   /// Did the last run reuse the operators of an earlier run (G; in robust mode L and M)? OperatorBuildSeconds then
   /// counts only the fixed cotangents, if any.
   vtkGetMacro(ReusedOperators, bool);
@@ -213,6 +217,7 @@ protected:
   double RobustHoleCapPerimeter; // lps::DefaultHoleCapPerimeter, set in the constructor
   double OperatorBuildSeconds = 0.0;
   double LevelsSeconds = 0.0;
+  double EstimatedLevelsSeconds = 0.0;
   bool ReusedOperators = false;
   vtkMultiProcessController* Controller = nullptr;
   vtkIdType OwnedVertices = 0;

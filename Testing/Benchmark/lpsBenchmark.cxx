@@ -12,8 +12,6 @@
 #include "ContextSignature.h"
 #include "GeneratedMeshes.h"
 #include "MeshTopology.h"
-#include "SignatureCost.h"
-#include "lpsVTKMeshConversion.h"
 
 #include "vtkBestViewSelector.h"
 #include "vtkContextSignature.h"
@@ -179,7 +177,7 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
   filter->RobustOff(); // the paper's 3DLPS of `levels` levels; the robust mode is timed below
   filter->SetNumberOfLevels(options.levels);
   filter->SetInputData(mesh);
-  double best = 1e300, bestOperator = 0.0, bestLevels = 0.0, first = 0.0;
+  double best = 1e300, bestOperator = 0.0, bestLevels = 0.0, estimatedLevels = 0.0, first = 0.0;
   for (int r = 0; r < options.repeat; ++r)
   {
     filter->ReleaseOperatorCache(); // every run builds G: the figure is the whole filter, not a cache hit
@@ -193,17 +191,14 @@ Figures benchmark(const std::string& name, vtkPolyData* mesh, const Options& opt
       best = total;
       bestOperator = filter->GetOperatorBuildSeconds();
       bestLevels = filter->GetLevelsSeconds();
+      estimatedLevels = filter->GetEstimatedLevelsSeconds();
     }
   }
   std::printf("  3DLPS %d levels, polydata in to arrays out: %.3f s (best of %d; first run %.3f s)\n", options.levels,
     best, options.repeat, first);
   std::printf("  3DLPS operator build (topology + G): %.3f s\n", bestOperator);
-  lps::SignatureOptions estimated;
-  estimated.numberOfLevels = options.levels;
-  const lps::adapters::TriangleMeshView triangles = lps::adapters::toTriangleMesh(mesh);
   std::printf("  3DLPS levels: %.3f s, %.1f ms per level (the filter's estimate before it starts: %.3f s)\n",
-    bestLevels, 1e3 * bestLevels / options.levels,
-    lps::estimateSignatureCost(triangles.positions, triangles.triangles, estimated).seconds);
+    bestLevels, 1e3 * bestLevels / options.levels, estimatedLevels);
   std::printf("  3DLPS per vertex: %.3f us\n", 1e6 * best / static_cast<double>(n));
   std::printf("  peak RSS after 3DLPS (the mesh, its polydata and the filter): %.0f MB\n", peakRssMegabytes());
   auto segmentation = vtkSmartPointer<vtkLabelSwopSegmentation>::New();

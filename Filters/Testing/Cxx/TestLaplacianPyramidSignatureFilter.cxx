@@ -399,9 +399,16 @@ TEST(vtkLaplacianPyramidSignature, WarnsBeforeARunThatWillTakeLong)
   EXPECT_TRUE(messages.Errors.empty());
   EXPECT_TRUE(messages.warningContains(
     "1001 levels on " + std::to_string(mesh->GetNumberOfPoints()) + " vertices will take about"));
+  const double estimated1001 = filter->GetEstimatedLevelsSeconds();
   filter->SetNumberOfLevels(30);
   messages.Warnings.clear();
   filter->Update();
   EXPECT_TRUE(messages.Warnings.empty()) << messages.Warnings.front();
+  // The estimate the warning used is kept: in proportion to the levels; none for a robust run.
+  EXPECT_GT(filter->GetEstimatedLevelsSeconds(), 0.0);
+  EXPECT_NEAR(estimated1001, filter->GetEstimatedLevelsSeconds() * 1001.0 / 30.0, 1e-12 * estimated1001);
+  filter->SetRobust(true);
+  filter->Update();
+  EXPECT_EQ(filter->GetEstimatedLevelsSeconds(), 0.0);
 }
 } // namespace
