@@ -14,6 +14,7 @@ add_library(LaplacianPyramidCore STATIC
   DistributedSegmentation.cxx
   DistributedSurface.cxx
   DistributedVisibility.cxx
+  FaceDualGraph.cxx
   FaultAhead.cxx
   GaussianOperator.cxx
   GatheredSurface.cxx

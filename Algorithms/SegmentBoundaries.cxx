@@ -1,7 +1,9 @@
 #include "SegmentBoundaries.h"
 
-#include "BucketSort.h"
+#include "FaceDualGraph.h"
+
 #include "MinimumCut.h"
+#include "ScratchPool.h"
 
 #include <algorithm>
 #include <cassert>
@@ -17,188 +19,6 @@ namespace lps
 {
 namespace
 {
-
-/// The faces' dual graph in compressed rows: for each face its edge-neighbours, the centroid distance to each and
-/// the cost of a boundary across their common edge.
-struct DualGraph
-{
-  LargeVector<std::int64_t> start; // faces + 1
-  LargeVector<std::int32_t> neighbour;
-  LargeVector<double> distance, cut;
-  double meanEdgeLength = 0.0; ///< over the mesh's distinct edges
-};
-
-struct FaceGeometry
-{
-  LargeVector<double> area;
-  LargeVector<Eigen::Vector3d> centroid, normal; // unit normal (zero for a degenerate polygon)
-};
-
-FaceGeometry faceGeometry(IdSpan offsets, IdSpan connectivity, const Points& positions, const ParallelFor& parallelFor)
-{
-  const std::size_t faces = offsets.size() - 1;
-  FaceGeometry g;
-  g.area.resize(faces);
-  g.centroid.resize(faces);
-  g.normal.resize(faces);
-  parallelFor(faces, [&](std::size_t first, std::size_t last) {
-    for (std::size_t f = first; f < last; ++f)
-    {
-      const std::int64_t begin = offsets[f], end = offsets[f + 1];
-      Eigen::Vector3d c = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
-      for (std::int64_t k = begin; k < end; ++k)
-      {
-        const Eigen::Vector3d p = positions.row(connectivity[k]).transpose();
-        const Eigen::Vector3d q = positions.row(connectivity[k + 1 < end ? k + 1 : begin]).transpose();
-        c += p;
-        n += p.cross(q); // Newell's normal: twice the vector area
-      }
-      const double length = n.norm();
-      g.area[f] = 0.5 * length;
-      g.centroid[f] = end > begin ? Eigen::Vector3d(c / double(end - begin)) : c;
-      g.normal[f] = length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
-    }
-  });
-  return g;
-}
-
-/// Concave dihedral angle between faces f and g that share the edge a → b in f (and b → a in g when consistently
-/// oriented): the angle between their normals where g rises on f's outer side, else 0.
-double concaveAngle(const FaceGeometry& g, std::size_t f, std::size_t h)
-{
-  const Eigen::Vector3d& nf = g.normal[f];
-  const Eigen::Vector3d& nh = g.normal[h];
-  if (nf.isZero() || nh.isZero() || nf.dot(g.centroid[h] - g.centroid[f]) <= 0.0)
-  {
-    return 0.0;
-  }
-  return std::atan2(nf.cross(nh).norm(), nf.dot(nh));
-}
-
-DualGraph dualGraph(IdSpan offsets, IdSpan connectivity, const Points& positions, const FaceGeometry& geometry,
-  double creaseAngle, const ParallelFor& parallelFor)
-{
-  // 16 bytes a side (the vertex ids fit 32 bits: smoothSegmentBoundaries checks): the 2M-face benchmark sphere's 6M
-  // sides take 96 MB instead of 144 MB, fresh memory on every run.
-  struct Side
-  {
-    std::int32_t lo, hi;
-    std::int32_t face;
-    bool forward; // lo → hi in the face's corner order
-  };
-  // The sides ordered by (lo, hi, face), bucketed by lo: the same order as one global sort at a fraction of its
-  // cost.
-  const std::size_t faces = offsets.size() - 1;
-  const auto forEachSide = [&](const auto& visit) {
-    for (std::size_t f = 0; f < faces; ++f)
-    {
-      const std::int64_t begin = offsets[f], end = offsets[f + 1];
-      for (std::int64_t k = begin; k < end; ++k)
-      {
-        const auto a = static_cast<std::int32_t>(connectivity[k]),
-                   b = static_cast<std::int32_t>(connectivity[k + 1 < end ? k + 1 : begin]);
-        if (a != b)
-        {
-          visit(Side{ std::min(a, b), std::max(a, b), static_cast<std::int32_t>(f), a < b });
-        }
-      }
-    }
-  };
-  const LargeVector<Side> sides = bucketSorted<Side>(
-    static_cast<std::size_t>(positions.rows()), forEachSide, [](const Side& side) { return side.lo; },
-    [](const Side& x, const Side& y) { return x.hi != y.hi ? x.hi < y.hi : x.face < y.face; }, parallelFor);
-  struct Link
-  {
-    std::int32_t f, g;
-    double cut;
-  };
-  // The edges: runs of sides with one (lo, hi). Each edge's length and links computed over the runner, the links
-  // then laid out in edge order and the lengths summed in it (the mean edge length is the serial sum).
-  LargeVector<std::size_t> edgeStart;
-  edgeStart.reserve(sides.size() / 2 + 2); // a closed manifold has half as many edges as sides
-  for (std::size_t i = 0; i < sides.size(); ++i)
-  {
-    if (i == 0 || sides[i].lo != sides[i - 1].lo || sides[i].hi != sides[i - 1].hi)
-    {
-      edgeStart.push_back(i);
-    }
-  }
-  const std::size_t edges = edgeStart.size();
-  edgeStart.push_back(sides.size());
-  LargeVector<double> edgeLength(edges);
-  LargeVector<std::size_t> linkStart(edges + 1, 0);
-  const auto edgeLinks = [&](std::size_t edge, Link* out) {
-    const std::size_t i = edgeStart[edge], j = edgeStart[edge + 1];
-    std::size_t count = 0;
-    const bool manifold = j - i == 2 && sides[i].forward != sides[i + 1].forward && sides[i].face != sides[i + 1].face;
-    for (std::size_t p = i; p < j; ++p)
-    {
-      for (std::size_t q = p + 1; q < j; ++q)
-      {
-        if (sides[p].face == sides[q].face)
-        {
-          continue;
-        }
-        if (out)
-        {
-          const double angle = manifold ? concaveAngle(geometry, sides[p].face, sides[q].face) : 0.0;
-          out[count] = { sides[p].face, sides[q].face, edgeLength[edge] * std::exp(-angle / creaseAngle) };
-        }
-        ++count;
-      }
-    }
-    return count;
-  };
-  parallelFor(edges, [&](std::size_t first, std::size_t last) {
-    for (std::size_t edge = first; edge < last; ++edge)
-    {
-      const Side& side = sides[edgeStart[edge]];
-      edgeLength[edge] = (positions.row(side.lo) - positions.row(side.hi)).norm();
-      linkStart[edge + 1] = edgeLinks(edge, nullptr);
-    }
-  });
-  double edgeLengthSum = 0.0;
-  for (std::size_t edge = 0; edge < edges; ++edge)
-  {
-    edgeLengthSum += edgeLength[edge];
-    linkStart[edge + 1] += linkStart[edge];
-  }
-  LargeVector<Link> links(linkStart.back());
-  parallelFor(edges, [&](std::size_t first, std::size_t last) {
-    for (std::size_t edge = first; edge < last; ++edge)
-    {
-      edgeLinks(edge, links.data() + linkStart[edge]);
-    }
-  });
-  DualGraph graph;
-  graph.meanEdgeLength = edges > 0 ? edgeLengthSum / static_cast<double>(edges) : 0.0;
-  graph.start.assign(faces + 1, 0);
-  for (const Link& link : links)
-  {
-    ++graph.start[link.f + 1];
-    ++graph.start[link.g + 1];
-  }
-  for (std::size_t f = 0; f < faces; ++f)
-  {
-    graph.start[f + 1] += graph.start[f];
-  }
-  graph.neighbour.resize(2 * links.size());
-  graph.distance.resize(2 * links.size());
-  graph.cut.resize(2 * links.size());
-  LargeVector<std::int64_t> at(graph.start.begin(), graph.start.end() - 1);
-  for (const Link& link : links)
-  {
-    const double d = (geometry.centroid[link.f] - geometry.centroid[link.g]).norm();
-    for (const auto& [from, to] : { std::pair{ link.f, link.g }, std::pair{ link.g, link.f } })
-    {
-      const std::int64_t k = at[from]++;
-      graph.neighbour[k] = to;
-      graph.distance[k] = d;
-      graph.cut[k] = link.cut;
-    }
-  }
-  return graph;
-}
 
 /// How deep each segment is: the largest distance from one of its faces to the nearest face of another segment
 /// (Dijkstra inside the segment from its faces next to another one; infinite for a segment alone on its component).
@@ -296,8 +116,10 @@ CandidateTable candidateLabels(const DualGraph& graph, const FaceGeometry& geome
     members[label[f]].push_back(static_cast<std::int32_t>(f));
   }
   LargeVector<LargeVector<std::pair<std::int32_t, double>>> found(static_cast<std::size_t>(labels));
+  // One distance array per chunk running at once (each search puts back infinity where it wrote).
+  ScratchPool<double> distances(faces, std::numeric_limits<double>::infinity());
   parallelFor(static_cast<std::size_t>(labels), [&](std::size_t first, std::size_t last) {
-    LargeVector<double> distance(faces, std::numeric_limits<double>::infinity());
+    auto distance = distances.acquire();
     LargeVector<std::int32_t> touched;
     using Item = std::pair<double, std::int32_t>;
     for (std::size_t labelIndex = first; labelIndex < last; ++labelIndex)
@@ -703,7 +525,7 @@ std::vector<std::int32_t> smoothSegmentBoundaries(IdSpan offsets, IdSpan connect
   // An expansion can only come out differently from its last run after a face near its faces changed: a label is
   // expanded again only when a later move changed a face whose neighbourhood could take or held it.
   LargeVector<char> pending(static_cast<std::size_t>(labels), 1);
-  LargeVector<std::int32_t> node(faces, -1); // expand's scratch for waves of one label
+  ScratchPool<std::int32_t> nodes(faces, -1); // expand's scratch, all -1 between expansions
   for (int cycle = 0; cycle < options.cycles; ++cycle)
   {
     bool lowered = false;
@@ -735,15 +557,16 @@ std::vector<std::int32_t> smoothSegmentBoundaries(IdSpan offsets, IdSpan connect
       LargeVector<LargeVector<std::int32_t>> switched(wave.size());
       if (wave.size() == 1)
       {
-        switched[0] = expand(graph, candidates, input, label, reachable[alpha], alpha, lambda, node, parallelFor);
+        auto node = nodes.acquire();
+        switched[0] = expand(graph, candidates, input, label, reachable[alpha], alpha, lambda, *node, parallelFor);
       }
       else
       {
         parallelFor(wave.size(), [&](std::size_t begin, std::size_t end) {
-          LargeVector<std::int32_t> chunkNode(faces, -1);
+          auto node = nodes.acquire();
           for (std::size_t w = begin; w < end; ++w)
           {
-            switched[w] = expand(graph, candidates, input, label, reachable[wave[w]], wave[w], lambda, chunkNode);
+            switched[w] = expand(graph, candidates, input, label, reachable[wave[w]], wave[w], lambda, *node);
           }
         });
       }

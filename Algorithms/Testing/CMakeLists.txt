@@ -13,6 +13,7 @@ add_executable(lpsCoreTests
   TestConnectedSegments.cxx
   TestContextSignature.cxx
   TestCotangentLaplacian.cxx
+  TestFaceDualGraph.cxx
   TestFaultAhead.cxx
   TestDistributedLaplacianPyramid.cxx
   TestDistributedSurface.cxx
@@ -36,6 +37,7 @@ add_executable(lpsCoreTests
   TestSeedViews.cxx
   TestSegFormat.cxx
   TestSegmentBoundaries.cxx
+  TestScratchPool.cxx
   TestSegmentationMetrics.cxx
   TestSignatureCost.cxx
   TestSpectralSignatures.cxx
