@@ -210,8 +210,8 @@ TEST(FaceDualGraph, CreaseWeightOnlyWhereTwoFacesMeetConsistently)
 TEST(FaceDualGraph, APolygonOfManyCornersLinksToEachFaceAroundIt)
 {
   // A cone: a fan of 100k triangles around an apex, capped by one polygon of 100k corners (facing down, against the
-  // fan). Every fan triangle shares one side with the cap. Rows are looked up shorter in longer, so the apex's 100k
-  // polygons cost no more than a vertex's six (linear merging took 11 s here).
+  // fan). Every fan triangle shares one side with the cap. Also a guard against work quadratic in a polygon's corners
+  // or a vertex's polygons (a construction that merged the two ends' polygon lists took 11 s here).
   constexpr std::int64_t K = 100000;
   PolygonMesh mesh;
   mesh.positions.resize(K + 1, 3);
