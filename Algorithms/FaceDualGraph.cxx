@@ -1,7 +1,5 @@
 #include "FaceDualGraph.h"
 
-#include "BucketSort.h"
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -51,17 +49,19 @@ double concaveAngle(const FaceGeometry& g, std::size_t f, std::size_t h)
 DualGraph dualGraph(IdSpan offsets, IdSpan connectivity, const Points& positions, const FaceGeometry& geometry,
   double creaseAngle, const ParallelFor& parallelFor)
 {
-  // 16 bytes a side (the vertex ids fit 32 bits: smoothSegmentBoundaries checks): the 2M-face benchmark sphere's 6M
-  // sides take 96 MB instead of 144 MB, fresh memory on every run.
+  // The sides in one row per lower vertex (a counting sort), each row ordered by (higher vertex, face): an edge is a
+  // run of one higher vertex in a row. 8 bytes a side, the lower vertex given by the row: at 2M faces the 6M sides
+  // take 48 MB, and the edges keep one cut each (a non-manifold edge's pairs all cost its length), fresh memory on
+  // every run that the per-side and per-link tables this replaces (some 250 MB) made about twice as large.
   struct Side
   {
-    std::int32_t lo, hi;
-    std::int32_t face;
-    bool forward; // lo → hi in the face's corner order
+    std::int32_t hi;
+    std::uint32_t faceAndForward; // face << 1 | (lo → hi in the face's corner order); faces < 2^31
+    std::int32_t face() const { return static_cast<std::int32_t>(this->faceAndForward >> 1); }
+    bool forward() const { return (this->faceAndForward & 1u) != 0; }
   };
-  // The sides ordered by (lo, hi, face), bucketed by lo: the same order as one global sort at a fraction of its
-  // cost.
   const std::size_t faces = offsets.size() - 1;
+  const auto vertices = static_cast<std::size_t>(positions.rows());
   const auto forEachSide = [&](const auto& visit) {
     for (std::size_t f = 0; f < faces; ++f)
     {
@@ -72,104 +72,122 @@ DualGraph dualGraph(IdSpan offsets, IdSpan connectivity, const Points& positions
                    b = static_cast<std::int32_t>(connectivity[k + 1 < end ? k + 1 : begin]);
         if (a != b)
         {
-          visit(Side{ std::min(a, b), std::max(a, b), static_cast<std::int32_t>(f), a < b });
+          visit(static_cast<std::size_t>(std::min(a, b)),
+            Side{ std::max(a, b), static_cast<std::uint32_t>(f) << 1 | static_cast<std::uint32_t>(a < b) });
         }
       }
     }
   };
-  const LargeVector<Side> sides = bucketSorted<Side>(
-    static_cast<std::size_t>(positions.rows()), forEachSide, [](const Side& side) { return side.lo; },
-    [](const Side& x, const Side& y) { return x.hi != y.hi ? x.hi < y.hi : x.face < y.face; }, parallelFor);
-  struct Link
+  LargeVector<std::int64_t> row(vertices + 1, 0);
+  forEachSide([&](std::size_t lo, const Side&) { ++row[lo + 1]; });
+  std::partial_sum(row.begin(), row.end(), row.begin());
+  LargeVector<Side> sides(static_cast<std::size_t>(row.back()));
   {
-    std::int32_t f, g;
-    double cut;
-  };
-  // The edges: runs of sides with one (lo, hi). Each edge's length and links computed over the runner, the links
-  // then laid out in edge order and the lengths summed in it (the mean edge length is the serial sum).
-  LargeVector<std::size_t> edgeStart;
-  edgeStart.reserve(sides.size() / 2 + 2); // a closed manifold has half as many edges as sides
-  for (std::size_t i = 0; i < sides.size(); ++i)
-  {
-    if (i == 0 || sides[i].lo != sides[i - 1].lo || sides[i].hi != sides[i - 1].hi)
-    {
-      edgeStart.push_back(i);
-    }
+    LargeVector<std::int64_t> at(row.begin(), row.end() - 1);
+    forEachSide([&](std::size_t lo, const Side& side) { sides[static_cast<std::size_t>(at[lo]++)] = side; });
   }
-  const std::size_t edges = edgeStart.size();
-  edgeStart.push_back(sides.size());
-  LargeVector<double> edgeLength(edges);
-  LargeVector<std::size_t> linkStart(edges + 1, 0);
-  const auto edgeLinks = [&](std::size_t edge, Link* out) {
-    const std::size_t i = edgeStart[edge], j = edgeStart[edge + 1];
-    std::size_t count = 0;
-    const bool manifold = j - i == 2 && sides[i].forward != sides[i + 1].forward && sides[i].face != sides[i + 1].face;
-    for (std::size_t p = i; p < j; ++p)
+  // Each row sorted, and its edges counted: edgeBefore[v] = the edges of the rows before v's.
+  LargeVector<std::int64_t> edgeBefore(vertices + 1, 0);
+  parallelFor(vertices, [&](std::size_t first, std::size_t last) {
+    for (std::size_t v = first; v < last; ++v)
     {
-      for (std::size_t q = p + 1; q < j; ++q)
+      const auto begin = sides.begin() + row[v], end = sides.begin() + row[v + 1];
+      std::sort(
+        begin, end, [](const Side& x, const Side& y) { return x.hi != y.hi ? x.hi < y.hi : x.face() < y.face(); });
+      std::int64_t runs = 0;
+      for (auto s = begin; s != end; ++s)
       {
-        if (sides[p].face == sides[q].face)
-        {
-          continue;
-        }
-        if (out)
-        {
-          const double angle = manifold ? concaveAngle(geometry, sides[p].face, sides[q].face) : 0.0;
-          out[count] = { sides[p].face, sides[q].face, edgeLength[edge] * std::exp(-angle / creaseAngle) };
-        }
-        ++count;
+        runs += s == begin || s->hi != (s - 1)->hi;
       }
+      edgeBefore[v + 1] = runs;
     }
-    return count;
+  });
+  std::partial_sum(edgeBefore.begin(), edgeBefore.end(), edgeBefore.begin());
+  const auto edges = static_cast<std::size_t>(edgeBefore.back());
+  // Visits the edges of row v in order: visit(edge index, first side, one past its last side).
+  const auto forEachEdgeOf = [&](std::size_t v, const auto& visit) {
+    auto edge = static_cast<std::size_t>(edgeBefore[v]);
+    for (auto i = static_cast<std::size_t>(row[v]); i < static_cast<std::size_t>(row[v + 1]);)
+    {
+      std::size_t j = i + 1;
+      while (j < static_cast<std::size_t>(row[v + 1]) && sides[j].hi == sides[i].hi)
+      {
+        ++j;
+      }
+      visit(edge++, i, j);
+      i = j;
+    }
   };
-  parallelFor(edges, [&](std::size_t first, std::size_t last) {
-    for (std::size_t edge = first; edge < last; ++edge)
+  LargeVector<double> edgeCut(edges);
+  parallelFor(vertices, [&](std::size_t first, std::size_t last) {
+    for (std::size_t v = first; v < last; ++v)
     {
-      const Side& side = sides[edgeStart[edge]];
-      edgeLength[edge] = (positions.row(side.lo) - positions.row(side.hi)).norm();
-      linkStart[edge + 1] = edgeLinks(edge, nullptr);
+      forEachEdgeOf(v, [&](std::size_t edge, std::size_t i, std::size_t) {
+        edgeCut[edge] = (positions.row(static_cast<Eigen::Index>(v)) - positions.row(sides[i].hi)).norm();
+      });
     }
   });
-  double edgeLengthSum = 0.0;
-  for (std::size_t edge = 0; edge < edges; ++edge)
+  double edgeLengthSum = 0.0; // in edge order: the serial sum
+  for (const double length : edgeCut)
   {
-    edgeLengthSum += edgeLength[edge];
-    linkStart[edge + 1] += linkStart[edge];
+    edgeLengthSum += length;
   }
-  LargeVector<Link> links(linkStart.back());
-  parallelFor(edges, [&](std::size_t first, std::size_t last) {
-    for (std::size_t edge = first; edge < last; ++edge)
+  // A crease makes the cut cheaper only where the edge has exactly two sides, of two faces, in opposite directions.
+  parallelFor(vertices, [&](std::size_t first, std::size_t last) {
+    for (std::size_t v = first; v < last; ++v)
     {
-      edgeLinks(edge, links.data() + linkStart[edge]);
+      forEachEdgeOf(v, [&](std::size_t edge, std::size_t i, std::size_t j) {
+        if (j - i == 2 && sides[i].forward() != sides[i + 1].forward() && sides[i].face() != sides[i + 1].face())
+        {
+          const double angle = concaveAngle(
+            geometry, static_cast<std::size_t>(sides[i].face()), static_cast<std::size_t>(sides[i + 1].face()));
+          edgeCut[edge] *= std::exp(-angle / creaseAngle);
+        }
+      });
     }
   });
+  // The links: every pair of an edge's sides from two faces, in (edge, pair) order.
+  const auto forEachLink = [&](const auto& visit) {
+    for (std::size_t v = 0; v < vertices; ++v)
+    {
+      forEachEdgeOf(v, [&](std::size_t edge, std::size_t i, std::size_t j) {
+        for (std::size_t p = i; p < j; ++p)
+        {
+          for (std::size_t q = p + 1; q < j; ++q)
+          {
+            if (sides[p].face() != sides[q].face())
+            {
+              visit(sides[p].face(), sides[q].face(), edgeCut[edge]);
+            }
+          }
+        }
+      });
+    }
+  };
   DualGraph graph;
   graph.meanEdgeLength = edges > 0 ? edgeLengthSum / static_cast<double>(edges) : 0.0;
   graph.start.assign(faces + 1, 0);
-  for (const Link& link : links)
-  {
-    ++graph.start[link.f + 1];
-    ++graph.start[link.g + 1];
-  }
-  for (std::size_t f = 0; f < faces; ++f)
-  {
-    graph.start[f + 1] += graph.start[f];
-  }
-  graph.neighbour.resize(2 * links.size());
-  graph.distance.resize(2 * links.size());
-  graph.cut.resize(2 * links.size());
+  forEachLink([&](std::int32_t f, std::int32_t g, double) {
+    ++graph.start[static_cast<std::size_t>(f) + 1];
+    ++graph.start[static_cast<std::size_t>(g) + 1];
+  });
+  std::partial_sum(graph.start.begin(), graph.start.end(), graph.start.begin());
+  const auto entries = static_cast<std::size_t>(graph.start.back());
+  graph.neighbour.resize(entries);
+  graph.distance.resize(entries);
+  graph.cut.resize(entries);
   LargeVector<std::int64_t> at(graph.start.begin(), graph.start.end() - 1);
-  for (const Link& link : links)
-  {
-    const double d = (geometry.centroid[link.f] - geometry.centroid[link.g]).norm();
-    for (const auto& [from, to] : { std::pair{ link.f, link.g }, std::pair{ link.g, link.f } })
+  forEachLink([&](std::int32_t f, std::int32_t g, double cut) {
+    const double d =
+      (geometry.centroid[static_cast<std::size_t>(f)] - geometry.centroid[static_cast<std::size_t>(g)]).norm();
+    for (const auto& [from, to] : { std::pair{ f, g }, std::pair{ g, f } })
     {
-      const std::int64_t k = at[from]++;
+      const auto k = static_cast<std::size_t>(at[static_cast<std::size_t>(from)]++);
       graph.neighbour[k] = to;
       graph.distance[k] = d;
-      graph.cut[k] = link.cut;
+      graph.cut[k] = cut;
     }
-  }
+  });
   return graph;
 }
 
