@@ -50,9 +50,9 @@ DualGraph dualGraph(IdSpan offsets, IdSpan connectivity, const Points& positions
   double creaseAngle, const ParallelFor& parallelFor)
 {
   // The sides in one row per lower vertex (a counting sort), each row ordered by (higher vertex, face): an edge is a
-  // run of one higher vertex in a row. 8 bytes a side, the lower vertex given by the row: at 2M faces the 6M sides
-  // take 48 MB, and the edges keep one cut each (a non-manifold edge's pairs all cost its length), fresh memory on
-  // every run that the per-side and per-link tables this replaces (some 250 MB) made about twice as large.
+  // run of one higher vertex in a row. 8 bytes a side (the row gives the lower vertex) and one cut per edge (a
+  // non-manifold edge's pairs all cost its length): on large meshes this step's cost is mostly its fresh memory
+  // (Documentation/speed.md).
   struct Side
   {
     std::int32_t hi;

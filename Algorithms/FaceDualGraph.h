@@ -43,8 +43,8 @@ double concaveAngle(const FaceGeometry& geometry, std::size_t f, std::size_t h);
 /// belong to two different polygons, one link per pair of sides (a non-manifold edge links each pair of its
 /// polygons). cut = edge length × exp(−θ / creaseAngle), θ = concaveAngle(min face, max face) where the edge has
 /// exactly two sides, of two polygons, in opposite directions, else θ = 0. Each face's links are in (edge's lower
-/// vertex, higher vertex, other face) order. Vertex ids must fit 32 bits. The result does not depend on the number of
-/// threads.
+/// vertex, higher vertex, other face) order. Vertex ids must fit 32 bits and there must be fewer than 2^31
+/// polygons (smoothSegmentBoundaries checks both). The result does not depend on the number of threads.
 DualGraph dualGraph(IdSpan offsets, IdSpan connectivity, const Points& positions, const FaceGeometry& geometry,
   double creaseAngle, const ParallelFor& parallelFor);
 
