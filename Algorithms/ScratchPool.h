@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstddef>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -18,8 +19,8 @@ namespace lps
 /// A pool of arrays of `length` values, each all `clean` whenever it is in the pool. Thread-safe.
 ///
 /// Inputs: the arrays' length and clean value. A holder writes what it needs and must put back `clean` in every
-/// value it wrote before the lease ends (checked by assert in builds with asserts on). After an exception a holder
-/// may leave its array dirty: the pool is meant to live inside one computation that the exception ends.
+/// value it wrote before the lease ends (checked by assert in builds with asserts on). A lease that ends while an
+/// exception unwinds the stack frees its array instead: it may be dirty.
 template<typename T>
 class ScratchPool
 {
@@ -39,6 +40,7 @@ public:
     Lease(ScratchPool& pool, std::unique_ptr<LargeVector<T>> array)
       : Pool(&pool)
       , Array(std::move(array))
+      , Unwinding(std::uncaught_exceptions())
     {
     }
     Lease(Lease&&) noexcept = default;
@@ -46,7 +48,7 @@ public:
     Lease(const Lease&) = delete;
     ~Lease()
     {
-      if (this->Array)
+      if (this->Array && std::uncaught_exceptions() <= this->Unwinding)
       {
         this->Pool->giveBack(std::move(this->Array));
       }
@@ -57,6 +59,7 @@ public:
   private:
     ScratchPool* Pool;
     std::unique_ptr<LargeVector<T>> Array;
+    int Unwinding; // exceptions in flight when the lease began
   };
 
   /// A clean array: one given back earlier, or a new one.

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <stdexcept>
 
 namespace lps
 {
@@ -30,6 +31,23 @@ TEST(ScratchPool, LendsCleanArraysAndReusesThoseGivenBack)
     EXPECT_NE(&*first, &*second);
   }
   EXPECT_EQ(pool.created(), 2u);
+}
+
+TEST(ScratchPool, ALeaseEndedByAnExceptionDoesNotGiveBackItsArray)
+{
+  ScratchPool<int> pool(100, 0);
+  try
+  {
+    auto array = pool.acquire();
+    array[7] = 3; // dirty, as a search cut short leaves it
+    throw std::runtime_error("cut short");
+  }
+  catch (const std::runtime_error&)
+  {
+  }
+  auto array = pool.acquire();
+  EXPECT_EQ(pool.created(), 2u);
+  EXPECT_EQ(array[7], 0);
 }
 
 TEST(ScratchPool, ALoopOfManyChunksAllocatesOneArrayPerThreadAtMost)
