@@ -1,6 +1,6 @@
 // Sorting many items whose keys start with a small integer (a vertex): a counting sort into one bucket per value,
 // then each bucket, a handful of items, sorted on its own. Linear in the items where one global sort costs
-// n log n and scatters over the whole array; used for a mesh's sides and corners (SegmentBoundaries.cxx,
+// n log n and scatters over the whole array; used for a mesh's sides and corners (HoleCaps.cxx,
 // ConnectedSegments.cxx).
 #pragma once
 

@@ -1,7 +1,6 @@
 #include "SegmentBoundaries.h"
 
 #include "FaceDualGraph.h"
-
 #include "MinimumCut.h"
 #include "ScratchPool.h"
 
