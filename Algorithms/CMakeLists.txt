@@ -25,6 +25,7 @@ add_library(LaplacianPyramidCore STATIC
   LabelSwopSegmentation.cxx
   LaplaceBeltrami.cxx
   LaplacianPyramidSignature.cxx
+  LimbRegions.cxx
   MeshFileCheck.cxx
   MeshTopology.cxx
   MinimumCut.cxx

@@ -78,10 +78,10 @@ std::vector<std::int32_t> mergeDistributedSegments(
     const std::int64_t key = answer.next();
     finalOf.emplace(key, static_cast<std::int32_t>(answer.next()));
   }
-  std::vector<std::int32_t> labels(piece.exemplar.size());
+  std::vector<std::int32_t> labels(piece.keyOf.size());
   for (std::size_t v = 0; v < labels.size(); ++v)
   {
-    labels[v] = finalOf.at(piece.exemplar[v]);
+    labels[v] = finalOf.at(piece.keyOf[v]);
   }
   return labels;
 }

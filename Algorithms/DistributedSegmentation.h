@@ -28,21 +28,23 @@ using AllProcesses = std::function<bool(bool)>;
 struct PieceSegmentation
 {
   std::vector<double> variation, density; ///< N and D, n rows (the halo's from their owners)
-  std::vector<std::int64_t> exemplar;     ///< the global id of each owned vertex's exemplar
-  std::vector<std::int64_t> keys;         ///< the exemplars graph's segments stand for
+  std::vector<std::int64_t> keyOf;        ///< each owned vertex's segmentKey (its exemplar's global id, its region)
+  std::vector<std::int64_t> keys;         ///< the keys of the graph's segments
   SegmentGraph graph;                     ///< this piece's part of the segment graph (indices into keys)
 };
 
 /// Steps 1–3 on a piece.
 /// Inputs:  positions, triangles, owned  the piece as above; level  M for its n vertices (halo rows filled)
 ///          globalIds  n ids; options, exchange, all  as above
+///          vertexRegion  empty, or the region of each of the n vertices (halo rows filled), as labelSwopSegmentation's
 /// Throws std::invalid_argument on bad options or sizes (the same on every process).
 PieceSegmentation segmentPiece(const Points& positions, const Triangles& triangles, const std::vector<double>& level,
   const std::vector<std::int64_t>& globalIds, std::size_t owned, const SegmentationOptions& options,
-  const HaloExchange& exchange, const AllProcesses& all, const ParallelFor& parallelFor = serialFor);
+  const HaloExchange& exchange, const AllProcesses& all, const ParallelFor& parallelFor = serialFor,
+  const std::vector<std::int32_t>& vertexRegion = {});
 
 /// The whole segment graph from every process's part (on the process that merges): segments numbered by
-/// ascending exemplar id, which are returned in keys.
+/// ascending key, which are returned in keys (with regions, the graph's basin and region from them).
 SegmentGraph combineSegmentGraphs(const std::vector<PieceSegmentation>& parts, std::vector<std::int64_t>& keys);
 
 /// Step 4 over the processes (collective): every process's part of the segment graph goes to process 0, which

@@ -272,13 +272,19 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
     }
     return -cost;
   };
+  std::vector<std::int32_t> region(graph.region.size() == n ? graph.region : std::vector<std::int32_t>(n, -1));
   struct Entry
   {
+    bool crossesRegions; // such merges come after all others
     double priority;
     std::int32_t a, b;
     std::uint32_t versionA, versionB;
     bool operator<(const Entry& other) const // ties: smaller ids first
     {
+      if (this->crossesRegions != other.crossesRegions)
+      {
+        return this->crossesRegions;
+      }
       if (this->priority != other.priority)
       {
         return this->priority < other.priority;
@@ -288,27 +294,11 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
   };
   std::vector<std::uint32_t> version(n, 0);
   std::priority_queue<Entry> queue;
-  for (std::size_t a = 0; a < n; ++a)
-  {
-    for (const auto& [b, boundary] : adjacency[a])
-    {
-      if (static_cast<std::int32_t>(a) < b)
-      {
-        queue.push({ priority(static_cast<std::int32_t>(a), b, boundary), static_cast<std::int32_t>(a), b, 0, 0 });
-      }
-    }
-  }
   UnionFind sets(n);
-  while (count > options.numberOfSegments && !queue.empty())
-  {
-    const Entry top = queue.top();
-    queue.pop();
-    if (version[top.a] != top.versionA || version[top.b] != top.versionB)
-    {
-      continue; // stale: one side has merged since
-    }
+  // Joins a and b into the segment returned, of region joinedRegion.
+  const auto join = [&](std::int32_t a, std::int32_t b, std::int32_t joinedRegion) {
     // Keep the segment with the larger neighbour table; fold the other into it.
-    std::int32_t keep = top.a, gone = top.b;
+    std::int32_t keep = a, gone = b;
     if (adjacency[keep].size() < adjacency[gone].size())
     {
       std::swap(keep, gone);
@@ -316,6 +306,7 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
     sets.parent[gone] = keep;
     members[keep] += members[gone];
     levelSum[keep] += levelSum[gone];
+    region[keep] = joinedRegion;
     adjacency[keep].erase(gone);
     for (const auto& [k, boundary] : adjacency[gone])
     {
@@ -335,12 +326,75 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
     adjacency[gone].clear();
     ++version[keep];
     ++version[gone];
+    --count;
+    return keep;
+  };
+  // A basin's parts below the share of it join its largest part (graph.basin orders the parts of one basin).
+  if (graph.basin.size() == n)
+  {
+    std::vector<std::int32_t> byBasin(n);
+    std::iota(byBasin.begin(), byBasin.end(), 0);
+    std::stable_sort(
+      byBasin.begin(), byBasin.end(), [&](std::int32_t x, std::int32_t y) { return graph.basin[x] < graph.basin[y]; });
+    for (std::size_t begin = 0; begin < n;)
+    {
+      std::size_t end = begin + 1;
+      while (end < n && graph.basin[byBasin[end]] == graph.basin[byBasin[begin]])
+      {
+        ++end;
+      }
+      if (end - begin > 1)
+      {
+        double total = 0.0;
+        std::int32_t largest = byBasin[begin];
+        for (std::size_t k = begin; k < end; ++k)
+        {
+          total += graph.members[byBasin[k]];
+          if (graph.members[byBasin[k]] > graph.members[largest])
+          {
+            largest = byBasin[k];
+          }
+        }
+        std::int32_t into = largest;
+        for (std::size_t k = begin; k < end; ++k)
+        {
+          if (byBasin[k] != largest && graph.members[byBasin[k]] < options.regionShare * total)
+          {
+            into = join(into, byBasin[k], region[into]);
+          }
+        }
+      }
+      begin = end;
+    }
+  }
+  const auto push = [&](std::int32_t a, std::int32_t b, const Boundary& boundary) {
+    const std::int32_t lo = std::min(a, b), hi = std::max(a, b);
+    queue.push({ region[lo] != region[hi], priority(lo, hi, boundary), lo, hi, version[lo], version[hi] });
+  };
+  for (std::size_t a = 0; a < n; ++a)
+  {
+    for (const auto& [b, boundary] : adjacency[a])
+    {
+      if (static_cast<std::int32_t>(a) < b)
+      {
+        push(static_cast<std::int32_t>(a), b, boundary);
+      }
+    }
+  }
+  while (count > options.numberOfSegments && !queue.empty())
+  {
+    const Entry top = queue.top();
+    queue.pop();
+    if (version[top.a] != top.versionA || version[top.b] != top.versionB)
+    {
+      continue; // stale: one side has merged since
+    }
+    const std::int32_t ra = region[top.a], rb = region[top.b];
+    const std::int32_t keep = join(top.a, top.b, ra < 0 ? rb : rb < 0 ? ra : members[top.b] > members[top.a] ? rb : ra);
     for (const auto& [k, boundary] : adjacency[keep])
     {
-      const std::int32_t lo = std::min(keep, k), hi = std::max(keep, k);
-      queue.push({ priority(lo, hi, boundary), lo, hi, version[lo], version[hi] });
+      push(keep, k, boundary);
     }
-    --count;
   }
 
   // Labels 0..count−1 by decreasing size (ties: the segment whose first vertex comes first).
@@ -479,9 +533,21 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
 
 SegmentationResult labelSwopSegmentation(const Points& positions, const Triangles& triangles,
   const std::vector<double>& level, const SegmentationOptions& options, const SegmentationOperators& operators,
-  const ParallelFor& parallelFor)
+  const ParallelFor& parallelFor, const std::vector<std::int32_t>& vertexRegion)
 {
   const std::size_t n = static_cast<std::size_t>(positions.rows());
+  if (!vertexRegion.empty() &&
+    (vertexRegion.size() != n || std::any_of(vertexRegion.begin(), vertexRegion.end(), [](std::int32_t r) {
+      return r < -1 || r >= kMaximumRegions;
+    })))
+  {
+    throw std::invalid_argument(
+      "the vertex regions need one value in [-1, " + std::to_string(kMaximumRegions) + ") per vertex");
+  }
+  if (!(options.regionShare > 0.0 && options.regionShare <= 1.0))
+  {
+    throw std::invalid_argument("the region share must be in (0, 1]");
+  }
   if (level.size() != n)
   {
     throw std::invalid_argument(
@@ -589,29 +655,61 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
     }
   }
 
-  // Step 4 on the segment graph: segments numbered in the order of their exemplars' ids.
+  // Step 4 on the segment graph: segments numbered in the order of their exemplars' ids; with regions, in the order
+  // of their keys (exemplar, then region), as a distributed run numbers them.
   SegmentGraph graph;
   std::vector<std::int32_t> segmentOf(n, -1);
+  int exemplars = 0;
   for (std::size_t v = 0; v < n; ++v)
   {
     if (label[v] == static_cast<std::int32_t>(v))
     {
-      segmentOf[v] = static_cast<std::int32_t>(graph.members.size());
-      graph.members.push_back(0.0);
-      graph.levelSum.push_back(0.0);
-      graph.first.push_back(std::numeric_limits<std::int64_t>::max());
+      segmentOf[v] = exemplars++;
     }
   }
+  const bool regions = std::any_of(vertexRegion.begin(), vertexRegion.end(), [](std::int32_t r) { return r >= 0; });
+  std::vector<std::int32_t> nodeOf(n);
+  if (regions)
+  {
+    std::vector<std::int64_t> key(n);
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      key[v] = segmentKey(label[v], vertexRegion[v]);
+    }
+    std::vector<std::int64_t> keys(key);
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      nodeOf[v] = static_cast<std::int32_t>(std::lower_bound(keys.begin(), keys.end(), key[v]) - keys.begin());
+    }
+    for (const std::int64_t k : keys)
+    {
+      graph.basin.push_back(k / kRegionKeyStride);
+      graph.region.push_back(static_cast<std::int32_t>(k % kRegionKeyStride) - 1);
+    }
+  }
+  else
+  {
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      nodeOf[v] = segmentOf[label[v]];
+    }
+  }
+  const std::size_t nodes = regions ? graph.basin.size() : static_cast<std::size_t>(exemplars);
+  graph.members.assign(nodes, 0.0);
+  graph.levelSum.assign(nodes, 0.0);
+  graph.first.assign(nodes, std::numeric_limits<std::int64_t>::max());
   for (std::size_t v = 0; v < n; ++v)
   {
-    const std::int32_t a = segmentOf[label[v]];
+    const std::int32_t a = nodeOf[v];
     graph.members[a] += 1.0;
     graph.levelSum[a] += level[v];
     graph.first[a] = std::min<std::int64_t>(graph.first[a], static_cast<std::int64_t>(v));
     for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
     {
       const std::int32_t w = ring.column[e];
-      const std::int32_t b = segmentOf[label[w]];
+      const std::int32_t b = nodeOf[w];
       // Each crossing edge from both ends, as a distributed run sees it (an edge between pieces from each owner).
       if (a != b)
       {
@@ -623,12 +721,12 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
       }
     }
   }
-  result.exemplars = static_cast<int>(graph.members.size());
+  result.exemplars = exemplars;
   const std::vector<std::int32_t> final = mergeSegments(graph, options, result.segments);
   result.vertexLabel.resize(n);
   for (std::size_t v = 0; v < n; ++v)
   {
-    result.vertexLabel[v] = final[segmentOf[label[v]]];
+    result.vertexLabel[v] = final[nodeOf[v]];
   }
   if (result.segments < options.numberOfSegments)
   {
@@ -668,13 +766,22 @@ std::vector<std::int32_t> majorityFaceLabels(
 
 PieceSegmentation segmentPiece(const Points& positions, const Triangles& triangles, const std::vector<double>& level,
   const std::vector<std::int64_t>& globalIds, std::size_t owned, const SegmentationOptions& options,
-  const HaloExchange& exchange, const AllProcesses& all, const ParallelFor& parallelFor)
+  const HaloExchange& exchange, const AllProcesses& all, const ParallelFor& parallelFor,
+  const std::vector<std::int32_t>& vertexRegion)
 {
   const std::size_t n = static_cast<std::size_t>(positions.rows());
-  if (level.size() != n || globalIds.size() != n || owned > n)
+  if (level.size() != n || globalIds.size() != n || owned > n || (!vertexRegion.empty() && vertexRegion.size() != n))
   {
-    throw std::invalid_argument("the piece's signature level, ids and owned count do not match its vertices");
+    throw std::invalid_argument("the piece's signature level, ids, regions and owned count do not match its vertices");
   }
+  if (std::any_of(
+        vertexRegion.begin(), vertexRegion.end(), [](std::int32_t r) { return r < -1 || r >= kMaximumRegions; }) ||
+    !(options.regionShare > 0.0 && options.regionShare <= 1.0))
+  {
+    throw std::invalid_argument("the vertex regions need values in [-1, " + std::to_string(kMaximumRegions) +
+      ") and the region share a value in (0, 1]");
+  }
+  const auto regionOf = [&](std::size_t v) { return vertexRegion.empty() ? -1 : vertexRegion[v]; };
   if (options.numberOfSegments < 1 || options.numberOfRings < 0 || !(options.sigma > 0.0) ||
     !std::isfinite(options.sigma) || !(options.creaseWeight >= 0.0) || !std::isfinite(options.creaseWeight) ||
     !(options.shortCutExponent >= 0.0) || !std::isfinite(options.shortCutExponent))
@@ -765,20 +872,22 @@ PieceSegmentation segmentPiece(const Points& positions, const Triangles& triangl
     }
     return inserted.first->second;
   };
-  piece.exemplar.resize(owned);
+  piece.keyOf.resize(owned);
   for (std::size_t v = 0; v < owned; ++v)
   {
-    piece.exemplar[v] = static_cast<std::int64_t>(label[v]);
-    const std::int32_t a = segment(piece.exemplar[v]);
+    piece.keyOf[v] = segmentKey(static_cast<std::int64_t>(label[v]), regionOf(v));
+    const std::int32_t a = segment(piece.keyOf[v]);
     piece.graph.members[a] += 1.0;
     piece.graph.levelSum[a] += level[v];
     piece.graph.first[a] = std::min(piece.graph.first[a], globalIds[v]);
     for (std::int64_t e = ring.rowStart[v]; e < ring.rowStart[v + 1]; ++e)
     {
       const std::int32_t w = ring.column[e];
-      if (label[w] != label[v])
+      const std::int64_t keyOfW =
+        segmentKey(static_cast<std::int64_t>(label[w]), regionOf(static_cast<std::size_t>(w)));
+      if (keyOfW != piece.keyOf[v])
       {
-        const std::int32_t b = segment(static_cast<std::int64_t>(label[w]));
+        const std::int32_t b = segment(keyOfW);
         const double length = (positions.row(v) - positions.row(w)).norm();
         const double concavity = options.creaseWeight > 0.0
           ? length * concaveDihedralAngle(positions, triangles, topology, static_cast<std::int32_t>(v), w)
@@ -807,6 +916,14 @@ SegmentGraph combineSegmentGraphs(const std::vector<PieceSegmentation>& parts, s
   const auto index = [&](std::int64_t key) {
     return static_cast<std::int32_t>(std::lower_bound(keys.begin(), keys.end(), key) - keys.begin());
   };
+  if (std::any_of(keys.begin(), keys.end(), [](std::int64_t key) { return key % kRegionKeyStride != 0; }))
+  {
+    for (const std::int64_t key : keys)
+    {
+      graph.basin.push_back(key / kRegionKeyStride);
+      graph.region.push_back(static_cast<std::int32_t>(key % kRegionKeyStride) - 1);
+    }
+  }
   for (const PieceSegmentation& part : parts)
   {
     std::vector<std::int32_t> global(part.keys.size());

@@ -56,6 +56,10 @@ struct SegmentationOptions
   /// length of the mesh edges crossing the common boundary, so that a part joined by a narrow neck (a leg, a
   /// handle) merges later than patches that share a long boundary. 0: Ward's cost alone.
   double shortCutExponent = 0.0;
+  /// In (0, 1]: with vertex regions (the limbs of LimbRegions.h), the part of a climb basin that lies in another
+  /// region than the basin's largest part becomes a segment of its own when it holds at least this share of the
+  /// basin's vertices (smaller parts stay with the largest). Merges across regions come after all others.
+  double regionShare = 0.15;
 };
 
 struct SegmentationResult
@@ -81,13 +85,24 @@ struct SegmentEdge
 };
 
 /// The segments after the climb, numbered in the order of their exemplars' ids (merge ties go to lower numbers).
+/// With vertex regions each segment is one region's part of a climb basin; without, a whole basin (region −1).
 struct SegmentGraph
 {
-  std::vector<double> members;     ///< vertex count of each segment
-  std::vector<double> levelSum;    ///< Σ M over it
-  std::vector<std::int64_t> first; ///< its smallest vertex id
-  std::vector<SegmentEdge> edges;  ///< repeats allowed: the least strength counts
+  std::vector<double> members;      ///< vertex count of each segment
+  std::vector<double> levelSum;     ///< Σ M over it
+  std::vector<std::int64_t> first;  ///< its smallest vertex id
+  std::vector<SegmentEdge> edges;   ///< repeats allowed: the least strength counts
+  std::vector<std::int64_t> basin;  ///< its exemplar's id; empty (with region) when there are no regions
+  std::vector<std::int32_t> region; ///< its region, −1 for none
 };
+
+/// A segment's key, (exemplar, region) in one ordered number: its exemplar's id · kRegionKeyStride + region + 1.
+constexpr std::int64_t kRegionKeyStride = 64;
+constexpr int kMaximumRegions = static_cast<int>(kRegionKeyStride) - 1;
+inline std::int64_t segmentKey(std::int64_t exemplar, std::int32_t region)
+{
+  return exemplar * kRegionKeyStride + region + 1;
+}
 
 /// The concave dihedral angle (radians, 0 where convex or flat) at the mesh edge (v, w) between its two triangles,
 /// 0 at a border or non-manifold edge. The same whichever end is v, for any rotation of the triangles' corners.
@@ -97,6 +112,9 @@ double concaveDihedralAngle(
 /// Step 4 alone: merges the graph's segments down to options.numberOfSegments (or its components) and numbers the
 /// result 0.. by decreasing size, ties by first vertex. Returns each input segment's final label; segments = count.
 /// The serial segmentation calls it, and a distributed one on the graph gathered from the processes.
+/// With regions, first each basin's parts below options.regionShare of it join its largest part (ties: the lower
+/// segment); then merges between segments of different regions wait until no other pair is left (a joined pair
+/// takes the region of its larger side, −1 giving way to any region).
 std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const SegmentationOptions& options, int& segments);
 
 /// What the segmentation needs of the mesh whatever the level and options: its topology (the crease angles) and
@@ -116,9 +134,10 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
   const std::vector<double>& level, const SegmentationOptions& options, const ParallelFor& parallelFor = serialFor);
 
 /// The same with operators built earlier on this mesh (buildSegmentationOperators).
+/// vertexRegion: empty, or each vertex's region in [−1, kMaximumRegions) (−1: none), e.g. limbRegions'.
 SegmentationResult labelSwopSegmentation(const Points& positions, const Triangles& triangles,
   const std::vector<double>& level, const SegmentationOptions& options, const SegmentationOperators& operators,
-  const ParallelFor& parallelFor = serialFor);
+  const ParallelFor& parallelFor = serialFor, const std::vector<std::int32_t>& vertexRegion = {});
 
 /// Face labels: the majority label of each polygon's corners, ties to the smallest label.
 /// Inputs:  offsets/connectivity as PolygonTriangulation.h, vertex labels. Output: one label per polygon.

@@ -1,7 +1,9 @@
 #include "vtkLabelSwopSegmentation.h"
 
 #include "DistributedSegmentation.h"
+#include "GatheredSurface.h"
 #include "LabelSwopSegmentation.h"
+#include "LimbRegions.h"
 #include "lpsDistributedSurface.h"
 #include "lpsGeometryCache.h"
 #include "lpsVTKMeshConversion.h"
@@ -174,12 +176,59 @@ void attachSegmentation(vtkPolyData* input, vtkPolyData* output, std::vector<std
   output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("SegmentationSigma", &sigma, 1));
 }
 
+/// The limbs of a mesh spread over controller's processes (collective): found on the mesh gathered onto process 0
+/// (GatheredSurface.h) as in a serial run; limbOfPoint gets each point of the piece its owner's limb.
+bool distributedLimbRegions(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
+  const lps::LimbOptions& options, std::vector<double>& limbOfPoint)
+{
+  lps::GatheredSurface whole;
+  if (!lps::adapters::readGatheredSurface(filter, input, controller, whole))
+  {
+    return false;
+  }
+  std::vector<double> rows;
+  bool ok = true;
+  if (whole.isRoot())
+  {
+    try
+    {
+      const std::vector<std::int32_t> limbs = lps::limbRegions(whole.positions(), whole.triangles(), options);
+      rows.assign(limbs.begin(), limbs.end());
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorWithObjectMacro(filter, "Finding the limbs failed: " << e.what());
+      ok = false;
+    }
+  }
+  if (!lps::adapters::allOrReport(filter, whole.group(), ok, "could not find the limbs"))
+  {
+    return false;
+  }
+  limbOfPoint.assign(static_cast<std::size_t>(input->GetNumberOfPoints()), -1.0);
+  whole.scatterToPiece(rows, 1, limbOfPoint.data());
+  return true;
+}
+
+/// The options of the limbs kept apart: up to maximumLimbs, never more than n − 1.
+lps::LimbOptions limbOptions(int maximumLimbs, int numberOfSegments)
+{
+  lps::LimbOptions options;
+  options.maximumLimbs = std::max(0, std::min(maximumLimbs, numberOfSegments - 1));
+  return options;
+}
+
 /// Steps 1–3 on each process's piece, step 4 on process 0 over the gathered segment graph (collective).
 /// level: M of the piece's points; sigma ≤ 0: the mesh's mean edge length. Returns false after reporting.
 bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
   vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options,
-  const lps::SegmentFinishing& finishing, int& segments, int& filled)
+  const lps::LimbOptions& limbs, const lps::SegmentFinishing& finishing, int& segments, int& filled)
 {
+  std::vector<double> limbOfPoint;
+  if (limbs.maximumLimbs > 0 && !distributedLimbRegions(filter, controller, input, limbs, limbOfPoint))
+  {
+    return false;
+  }
   lps::DistributedSurface surface;
   if (!lps::adapters::readDistributedSurface(filter, input, controller, surface))
   {
@@ -205,13 +254,20 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   const std::vector<std::int32_t>& local = surface.pieceVertices();
   std::vector<double> localLevel(surface.vertexCount());
   surface.toLocalRows(level.data(), 1, localLevel.data());
+  std::vector<std::int32_t> localLimb;
+  if (limbs.maximumLimbs > 0) // collective: on every process, an empty piece's too
+  {
+    std::vector<double> rows(surface.vertexCount());
+    surface.toLocalRows(limbOfPoint.data(), 1, rows.data());
+    localLimb.assign(rows.begin(), rows.end());
+  }
   lps::PieceSegmentation piece;
   try
   {
     piece = lps::segmentPiece(
       surface.positions(), surface.triangles(), localLevel, surface.globalIds(), owned, options,
       [&surface](double* rows, int components) { surface.exchange(rows, components); },
-      [&group](bool mine) { return group.all(mine); }, lps::adapters::smpParallelFor());
+      [&group](bool mine) { return group.all(mine); }, lps::adapters::smpParallelFor(), localLimb);
   }
   catch (const std::exception& e)
   {
@@ -266,7 +322,7 @@ enum class RunEnd
 /// Steps 1–4 and the label finishing on the whole mesh (one process). sigma ≤ 0: the mesh's mean edge length.
 RunEnd serialSegmentation(vtkAlgorithm* filter, const lps::adapters::TriangleMeshView& mesh, vtkPolyData* input,
   vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options,
-  const lps::SegmentFinishing& finishing, int& segments, int& filled,
+  const lps::LimbOptions& limbs, const lps::SegmentFinishing& finishing, int& segments, int& filled,
   lps::adapters::GeometryCache<lps::SegmentationOperators>& cache)
 {
   lps::SegmentationResult result;
@@ -288,8 +344,10 @@ RunEnd serialSegmentation(vtkAlgorithm* filter, const lps::adapters::TriangleMes
       return RunEnd::Aborted;
     }
     // The core takes no progress callback: the abort is checked before and after it.
+    const std::vector<std::int32_t> limbOf =
+      limbs.maximumLimbs > 0 ? lps::limbRegions(mesh.positions, mesh.triangles, limbs) : std::vector<std::int32_t>();
     result = lps::labelSwopSegmentation(
-      mesh.positions, mesh.triangles, level, options, operators, lps::adapters::smpParallelFor());
+      mesh.positions, mesh.triangles, level, options, operators, lps::adapters::smpParallelFor(), limbOf);
     if (filter->GetAbortExecute())
     {
       return RunEnd::Aborted;
@@ -440,6 +498,8 @@ int vtkLabelSwopSegmentation::RequestData(
   finishing.wanted = this->NumberOfSegments;
   finishing.parallelFor = lps::adapters::smpParallelFor();
   int segments = 0;
+  const lps::LimbOptions limbs =
+    limbOptions(this->MergeCriterion == MERGE_BY_SIGNATURE_WARD ? this->MaximumLimbs : 0, this->NumberOfSegments);
   if (distributed)
   {
     if (!lps::adapters::ProcessGroup(this->Controller).all(options.sigma > 0.0))
@@ -448,7 +508,7 @@ int vtkLabelSwopSegmentation::RequestData(
     }
     // Abort requests are not honoured here: a process that stopped alone would leave the others waiting.
     if (!distributedSegmentation(
-          this, this->Controller, input, output, level, options, finishing, segments, filledByGeometry))
+          this, this->Controller, input, output, level, options, limbs, finishing, segments, filledByGeometry))
     {
       return 0;
     }
@@ -457,7 +517,7 @@ int vtkLabelSwopSegmentation::RequestData(
   {
     finishing.progress = lps::adapters::progressReporter(this, 0.2, 0.97);
     const RunEnd end = serialSegmentation(
-      this, mesh, input, output, level, options, finishing, segments, filledByGeometry, *this->Cache);
+      this, mesh, input, output, level, options, limbs, finishing, segments, filledByGeometry, *this->Cache);
     this->ReusedOperators = this->Cache->reused();
     switch (end)
     {
@@ -501,6 +561,12 @@ bool vtkLabelSwopSegmentation::CheckParameters()
   {
     vtkErrorMacro("ShortCutExponent is " << this->ShortCutExponent
                                          << "; use a finite ShortCutExponent >= 0 (0: the plain Ward cost).");
+    return false;
+  }
+  if (this->MaximumLimbs < 0 || this->MaximumLimbs > lps::kMaximumRegions)
+  {
+    vtkErrorMacro("MaximumLimbs is " << this->MaximumLimbs << "; use 0 to " << lps::kMaximumRegions
+                                     << " limbs (0: no limbs kept apart).");
     return false;
   }
   if (!(this->BoundaryReach >= 0.0) || !(this->BoundaryReach <= 1.0) || !(this->BoundarySmoothness > 0.0) ||
@@ -598,6 +664,7 @@ void vtkLabelSwopSegmentation::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "CreaseWeight: " << this->CreaseWeight << "\n";
   os << indent << "ShortCutExponent: " << this->ShortCutExponent << "\n";
+  os << indent << "MaximumLimbs: " << this->MaximumLimbs << "\n";
   os << indent << "BoundaryReach: " << this->BoundaryReach << "\n";
   os << indent << "BoundarySmoothness: " << this->BoundarySmoothness << "\n";
   os << indent << "ConnectSegments: " << this->ConnectSegments << "\n";

@@ -123,6 +123,17 @@ public:
   ///@}
 
   ///@{
+  /// k ≥ 0: up to k limbs (legs, tails, fingers, handles: each protrusion from its tip to where its cross-section
+  /// widens into the body, found by the shape's geodesic distances, Algorithms/LimbRegions.h), and never more than
+  /// NumberOfSegments − 1, are kept apart by the merge: merges across a limb's root come after all others, so a
+  /// smooth leg whose signature matches the body's still comes off at its root. 0: the signature and creases alone.
+  /// Default DefaultMaximumLimbs, chosen by cross-validation. Ignored by MERGE_BY_BOUNDARY_DENSITY.
+  static constexpr int DefaultMaximumLimbs = 6;
+  vtkSetMacro(MaximumLimbs, int);
+  vtkGetMacro(MaximumLimbs, int);
+  ///@}
+
+  ///@{
   /// On (default): every segment is one edge-connected piece of faces. The cell labels of each segment's smaller
   /// pieces (islands) join the neighbouring segment they share the longest boundary with, and the point labels
   /// follow the cells (the majority of each point's polygons). Off: the cells take the majority of their points'
@@ -187,6 +198,7 @@ protected:
   int MergeCriterion = MERGE_BY_SIGNATURE_WARD;
   double CreaseWeight = DefaultCreaseWeight;
   double ShortCutExponent = DefaultShortCutExponent;
+  int MaximumLimbs = DefaultMaximumLimbs;
   double BoundaryReach = DefaultBoundaryReach;
   double BoundarySmoothness = DefaultBoundarySmoothness;
   vtkTypeBool ConnectSegments = 1;

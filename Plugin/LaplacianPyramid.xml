@@ -393,6 +393,10 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>p, at least 0 (default 2, chosen by cross-validation): the short-cut rule. The Ward cost of a merge is multiplied by (square root of the smaller segment's vertex count / length of the common boundary) to the power p, so that a part joined to the rest by a narrow neck (a leg, an arm, a handle) merges after patches that share a long boundary. 0: the plain Ward cost. Ignored by Boundary Density.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumLimbs" command="SetMaximumLimbs" number_of_elements="1" default_values="6">
+        <IntRangeDomain name="range" min="0" max="63"/>
+        <Documentation>k from 0 to 63 (default 6, chosen by cross-validation): up to k limbs (legs, tails, fingers, handles: each protrusion from its tip to where its cross-section widens into the body, found by the shape's geodesic distances), never more than Number Of Segments minus 1, are kept apart by the merge, so that a smooth leg whose signature matches the body's still comes off at its root. 0: the signature and creases alone. Ignored by Boundary Density.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="BoundaryReach" command="SetBoundaryReach" number_of_elements="1" default_values="0.16">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>R, a fraction of the square root of the surface area: after the merge, segment boundaries may move up to R to where they are short and follow concave creases (a graph-cut smoothing of the cell labels; no segment vanishes). 0: the boundaries stay where the merge put them.</Documentation>
@@ -411,6 +415,7 @@
         <Property name="Level"/>
         <Property name="NumberOfRings"/>
         <Property name="ShortCutExponent"/>
+        <Property name="MaximumLimbs"/>
         <Property name="BoundaryReach"/>
         <Property name="BoundarySmoothness"/>
         <Property name="ConnectSegments"/>

@@ -25,6 +25,7 @@ add_executable(lpsCoreTests
   TestLabelSwopSegmentation.cxx
   TestLargeBuffer.cxx
   TestLaplacianPyramidSignature.cxx
+  TestLimbRegions.cxx
   TestMeshFileCheck.cxx
   TestMeshTopology.cxx
   TestMessageReader.cxx

@@ -418,63 +418,89 @@ TEST(DistributedSegmentation, ThreePiecesGiveTheSerialSegmentation)
     level[v] = std::sin(5.0 * p[0]) * std::cos(3.0 * p[1]) + 0.5 * std::sin(7.0 * p[2] + 1.0) + noise(random);
   }
   const std::vector<int> owner = ownersByAngle(mesh, 3);
-  for (const MergeCriterion merge : { MergeCriterion::SignatureWard, MergeCriterion::BoundaryDensity })
+  // Two regions (caps around +z and +x, as limbs would be) for the runs with regions.
+  std::vector<std::int32_t> capRegions(n, -1);
+  for (std::size_t v = 0; v < n; ++v)
   {
-    for (const ExemplarMode mode : { ExemplarMode::Minima, ExemplarMode::Maxima })
+    const Eigen::RowVector3d p = mesh.positions.row(static_cast<Eigen::Index>(v));
+    capRegions[v] = p[2] > 0.6 ? 0 : p[0] > 0.7 ? 1 : -1;
+  }
+  const SegmentationOperators operators = buildSegmentationOperators(n, mesh.triangles);
+  for (const bool withRegions : { false, true })
+  {
+    const std::vector<std::int32_t> regions = withRegions ? capRegions : std::vector<std::int32_t>();
+    for (const MergeCriterion merge : { MergeCriterion::SignatureWard, MergeCriterion::BoundaryDensity })
     {
-      SegmentationOptions options;
-      options.numberOfSegments = 4;
-      options.numberOfRings = 2;
-      options.sigma = 0.2;
-      options.merge = merge;
-      options.mode = mode;
-      const SegmentationResult serial = labelSwopSegmentation(mesh.positions, mesh.triangles, level, options);
-      ASSERT_GT(serial.exemplars, 8);
+      for (const ExemplarMode mode : { ExemplarMode::Minima, ExemplarMode::Maxima })
+      {
+        SegmentationOptions options;
+        options.numberOfSegments = 4;
+        options.numberOfRings = 2;
+        options.sigma = 0.2;
+        options.merge = merge;
+        options.mode = mode;
+        const SegmentationResult serial =
+          labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, operators, serialFor, regions);
+        ASSERT_GT(serial.exemplars, 8);
 
-      std::vector<Piece> pieces;
-      for (int r = 0; r < 3; ++r)
-      {
-        pieces.push_back(makeRingPiece(mesh, owner, r, options.numberOfRings));
-      }
-      SharedMemoryProcesses processes(3, n);
-      std::vector<PieceSegmentation> parts(3);
-      std::vector<std::thread> threads;
-      for (int r = 0; r < 3; ++r)
-      {
-        threads.emplace_back([&, r] {
-          const Piece& piece = pieces[r];
-          const HaloExchange exchange = processes.exchangeFor(piece);
-          const AllProcesses all = [&processes](bool mine) { return processes.all(mine); };
-          std::vector<double> pieceLevel(piece.ids.size());
-          for (std::size_t l = 0; l < piece.ids.size(); ++l)
-          {
-            pieceLevel[l] = level[piece.ids[l]];
-          }
-          parts[r] =
-            segmentPiece(piece.positions, piece.triangles, pieceLevel, piece.ids, piece.owned, options, exchange, all);
-        });
-      }
-      for (std::thread& thread : threads)
-      {
-        thread.join();
-      }
-      std::vector<std::int64_t> keys;
-      const SegmentGraph graph = combineSegmentGraphs(parts, keys);
-      EXPECT_EQ(static_cast<int>(keys.size()), serial.exemplars);
-      int segments = 0;
-      const std::vector<std::int32_t> final = mergeSegments(graph, options, segments);
-      EXPECT_EQ(segments, serial.segments);
-      for (int r = 0; r < 3; ++r)
-      {
-        for (std::size_t l = 0; l < pieces[r].owned; ++l)
+        std::vector<Piece> pieces;
+        for (int r = 0; r < 3; ++r)
         {
-          const std::int64_t v = pieces[r].ids[l];
-          const auto key = std::lower_bound(keys.begin(), keys.end(), parts[r].exemplar[l]) - keys.begin();
-          ASSERT_NEAR(parts[r].variation[l], serial.variation[v], 1e-12 * std::abs(serial.variation[v]) + 1e-300)
-            << "vertex " << v;
-          ASSERT_NEAR(parts[r].density[l], serial.density[v], 1e-12 * std::abs(serial.density[v]) + 1e-300)
-            << "vertex " << v;
-          ASSERT_EQ(final[key], serial.vertexLabel[v]) << "vertex " << v;
+          pieces.push_back(makeRingPiece(mesh, owner, r, options.numberOfRings));
+        }
+        SharedMemoryProcesses processes(3, n);
+        std::vector<PieceSegmentation> parts(3);
+        std::vector<std::thread> threads;
+        for (int r = 0; r < 3; ++r)
+        {
+          threads.emplace_back([&, r] {
+            const Piece& piece = pieces[r];
+            const HaloExchange exchange = processes.exchangeFor(piece);
+            const AllProcesses all = [&processes](bool mine) { return processes.all(mine); };
+            std::vector<double> pieceLevel(piece.ids.size());
+            std::vector<std::int32_t> pieceRegion(regions.empty() ? 0 : piece.ids.size());
+            for (std::size_t l = 0; l < piece.ids.size(); ++l)
+            {
+              pieceLevel[l] = level[piece.ids[l]];
+              if (!regions.empty())
+              {
+                pieceRegion[l] = regions[piece.ids[l]];
+              }
+            }
+            parts[r] = segmentPiece(piece.positions, piece.triangles, pieceLevel, piece.ids, piece.owned, options,
+              exchange, all, serialFor, pieceRegion);
+          });
+        }
+        for (std::thread& thread : threads)
+        {
+          thread.join();
+        }
+        std::vector<std::int64_t> keys;
+        const SegmentGraph graph = combineSegmentGraphs(parts, keys);
+        if (withRegions)
+        {
+          EXPECT_GT(static_cast<int>(keys.size()), serial.exemplars); // basins split by the regions
+          EXPECT_EQ(graph.region.size(), keys.size());
+        }
+        else
+        {
+          EXPECT_EQ(static_cast<int>(keys.size()), serial.exemplars);
+        }
+        int segments = 0;
+        const std::vector<std::int32_t> final = mergeSegments(graph, options, segments);
+        EXPECT_EQ(segments, serial.segments);
+        for (int r = 0; r < 3; ++r)
+        {
+          for (std::size_t l = 0; l < pieces[r].owned; ++l)
+          {
+            const std::int64_t v = pieces[r].ids[l];
+            const auto key = std::lower_bound(keys.begin(), keys.end(), parts[r].keyOf[l]) - keys.begin();
+            ASSERT_NEAR(parts[r].variation[l], serial.variation[v], 1e-12 * std::abs(serial.variation[v]) + 1e-300)
+              << "vertex " << v;
+            ASSERT_NEAR(parts[r].density[l], serial.density[v], 1e-12 * std::abs(serial.density[v]) + 1e-300)
+              << "vertex " << v;
+            ASSERT_EQ(final[key], serial.vertexLabel[v]) << "vertex " << v;
+          }
         }
       }
     }

@@ -221,6 +221,129 @@ TEST(LabelSwopSegmentation, TheShortCutRuleMergesANarrowNeckLast)
   EXPECT_EQ(label[0], label[2]);
 }
 
+TEST(LabelSwopSegmentation, MergesAcrossRegionsComeLast)
+{
+  // Four segments in a ring 0–1–2–3–0, means 0, 0.1, 5, 5.1. Ward joins 0+1 and 2+3. With regions {0: −1, 1: 7,
+  // 2: −1, 3: 7} those pairs cross regions: 0+2 and 1+3 join first, whatever their cost.
+  SegmentGraph graph;
+  graph.members = { 100.0, 100.0, 100.0, 100.0 };
+  graph.levelSum = { 0.0, 10.0, 500.0, 510.0 };
+  graph.first = { 0, 100, 200, 300 };
+  graph.edges = { { 0, 1, 0.0, 1.0, 0.0 }, { 1, 2, 0.0, 1.0, 0.0 }, { 2, 3, 0.0, 1.0, 0.0 }, { 0, 3, 0.0, 1.0, 0.0 },
+    { 0, 2, 0.0, 1.0, 0.0 }, { 1, 3, 0.0, 1.0, 0.0 } };
+  SegmentationOptions options;
+  options.numberOfSegments = 2;
+  int segments = 0;
+  std::vector<std::int32_t> label = mergeSegments(graph, options, segments);
+  ASSERT_EQ(segments, 2);
+  EXPECT_EQ(label[0], label[1]);
+  EXPECT_EQ(label[2], label[3]);
+  graph.basin = { 0, 100, 200, 300 };
+  graph.region = { -1, 7, -1, 7 };
+  label = mergeSegments(graph, options, segments);
+  ASSERT_EQ(segments, 2);
+  EXPECT_EQ(label[0], label[2]);
+  EXPECT_EQ(label[1], label[3]);
+  EXPECT_NE(label[0], label[1]);
+  // Down to one segment, the cross-region merge happens: regions order the merges, they never stop them.
+  options.numberOfSegments = 1;
+  label = mergeSegments(graph, options, segments);
+  EXPECT_EQ(segments, 1);
+}
+
+TEST(LabelSwopSegmentation, ABasinsSmallPartsStayWithItsLargestPart)
+{
+  // Basin 10: a body part (segment 0, 100 vertices, region −1) and a sliver in region 0 (segment 1, 5 vertices,
+  // below the share 0.15 of 105). Basin 20: segment 2, region 0, with segment 0's mean. Basin 30: segment 3, region
+  // −1, mean far away. The sliver joins segment 0 and the pair stays in region −1: so 0+1 merges with 3 (same
+  // region) before 2 (another region), although Ward prefers 2.
+  SegmentGraph graph;
+  graph.members = { 100.0, 5.0, 50.0, 80.0 };
+  graph.levelSum = { 0.0, 0.0, 0.0, 800.0 };
+  graph.first = { 0, 100, 105, 155 };
+  graph.edges = { { 0, 1, 0.0, 1.0, 0.0 }, { 1, 2, 0.0, 1.0, 0.0 }, { 0, 3, 0.0, 1.0, 0.0 }, { 2, 3, 0.0, 1.0, 0.0 } };
+  graph.basin = { 10, 10, 20, 30 };
+  graph.region = { -1, 0, 0, -1 };
+  SegmentationOptions options;
+  options.numberOfSegments = 2;
+  int segments = 0;
+  std::vector<std::int32_t> label = mergeSegments(graph, options, segments);
+  ASSERT_EQ(segments, 2);
+  EXPECT_EQ(label[0], label[1]);
+  EXPECT_EQ(label[0], label[3]);
+  EXPECT_NE(label[0], label[2]);
+  // With a share below the sliver's (5 / 105 = 0.048), the sliver is a segment of region 0 and joins segment 2
+  // first (same region, equal means), before 0 and 3 (same region, far means).
+  options.regionShare = 0.04;
+  options.numberOfSegments = 3;
+  label = mergeSegments(graph, options, segments);
+  ASSERT_EQ(segments, 3);
+  EXPECT_EQ(label[1], label[2]);
+  EXPECT_NE(label[0], label[3]);
+  EXPECT_NE(label[0], label[1]);
+}
+
+TEST(LabelSwopSegmentation, RegionsKeepALimbApartOnAMesh)
+{
+  // The dumbbell's two bulbs with a constant signature but for noise: without regions the merge follows the
+  // noise; with the right bulb as a region, n = 2 gives exactly the bulb (up to the climb basins that straddle it,
+  // which go with their larger part).
+  const test::Mesh mesh = dumbbell();
+  const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
+  std::vector<double> level(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    level[v] = std::sin(17.0 * mesh.positions(static_cast<Eigen::Index>(v), 1)) *
+      std::cos(13.0 * mesh.positions(static_cast<Eigen::Index>(v), 2));
+  }
+  std::vector<std::int32_t> region(n, -1);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    if (mesh.positions(static_cast<Eigen::Index>(v), 0) > 0.0)
+    {
+      region[v] = 0;
+    }
+  }
+  SegmentationOptions options;
+  options.numberOfSegments = 2;
+  options.sigma = 0.1;
+  const SegmentationOperators operators = buildSegmentationOperators(n, mesh.triangles);
+  const SegmentationResult result =
+    labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, operators, serialFor, region);
+  ASSERT_EQ(result.segments, 2);
+  std::size_t agree = 0;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    agree += (result.vertexLabel[v] == result.vertexLabel[0]) == (region[v] == region[0]);
+  }
+  EXPECT_GT(static_cast<double>(agree), 0.9 * static_cast<double>(n));
+  const SegmentationResult plain = labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, operators);
+  std::size_t plainAgree = 0;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    plainAgree += (plain.vertexLabel[v] == plain.vertexLabel[0]) == (region[v] == region[0]);
+  }
+  EXPECT_LT(static_cast<double>(plainAgree), 0.8 * static_cast<double>(n)) << plainAgree << " of " << n;
+  // Bad regions: wrong size, out of range; a bad share.
+  EXPECT_THROW(labelSwopSegmentation(
+                 mesh.positions, mesh.triangles, level, options, operators, serialFor, std::vector<std::int32_t>(3, 0)),
+    std::invalid_argument);
+  for (const std::int32_t bad : { -2, kMaximumRegions })
+  {
+    std::vector<std::int32_t> wrong(region);
+    wrong[5] = bad;
+    EXPECT_THROW(labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, operators, serialFor, wrong),
+      std::invalid_argument);
+  }
+  for (const double share : { 0.0, 1.5, std::nan("") })
+  {
+    SegmentationOptions badShare = options;
+    badShare.regionShare = share;
+    EXPECT_THROW(labelSwopSegmentation(mesh.positions, mesh.triangles, level, badShare, operators, serialFor, region),
+      std::invalid_argument);
+  }
+}
+
 TEST(LabelSwopSegmentation, DensityIsTheKernelSumOfTheVariation)
 {
   const test::Mesh mesh = test::icosphere(2);

@@ -53,6 +53,11 @@ const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
                 "the short-cut rule: the ward cost x (sqrt(smaller vertex count) / boundary length)^P, so that parts "
                 "joined by a narrow neck (legs, handles) merge last, >= 0; 0 = off (default " +
                   shownDefault(vtkLabelSwopSegmentation::DefaultShortCutExponent) + ", cross-validated)" },
+              { "--limbs", "K",
+                "up to K limbs (legs, tails, fingers, handles: each protrusion up to where it widens into the body, "
+                "found by geodesic distances) are kept apart by the ward merge, never more than N - 1, 0..63; 0 = "
+                "off (default " +
+                  shownDefault(vtkLabelSwopSegmentation::DefaultMaximumLimbs) + ", cross-validated)" },
               { "--boundary-reach", "R",
                 "boundaries may move up to R x sqrt(area) to short, concave paths, 0..1; 0 = off (default " +
                   shownDefault(vtkLabelSwopSegmentation::DefaultBoundaryReach) + ")" },

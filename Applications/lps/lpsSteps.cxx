@@ -264,6 +264,7 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
     vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD));
   segmentation->SetCreaseWeight(args.number("--crease-weight", vtkLabelSwopSegmentation::DefaultCreaseWeight));
   segmentation->SetShortCutExponent(args.number("--short-cut", vtkLabelSwopSegmentation::DefaultShortCutExponent));
+  segmentation->SetMaximumLimbs(args.integer("--limbs", vtkLabelSwopSegmentation::DefaultMaximumLimbs));
   segmentation->SetBoundaryReach(args.number("--boundary-reach", vtkLabelSwopSegmentation::DefaultBoundaryReach));
   segmentation->SetBoundarySmoothness(
     args.number("--boundary-smoothness", vtkLabelSwopSegmentation::DefaultBoundarySmoothness));
@@ -291,6 +292,10 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
   if (segmentation->GetNumberOfRings() < 0)
   {
     throw UsageError("--rings expects >= 0, got " + std::to_string(segmentation->GetNumberOfRings()));
+  }
+  if (segmentation->GetMaximumLimbs() < 0 || segmentation->GetMaximumLimbs() > 63)
+  {
+    throw UsageError("--limbs expects 0..63 (0 = off), got " + std::to_string(segmentation->GetMaximumLimbs()));
   }
   positive("--density-sigma", segmentation->GetSigma(), true, ">= 0 (0: the signature's sigma)");
   positive("--crease-weight", segmentation->GetCreaseWeight(), true, ">= 0");

@@ -189,6 +189,8 @@ options = [
                                 "-o", out_vtp], 2),
     ("segment --short-cut nan", ["segment", sphere_vtp, "-n", "2", "--level", "2", "--short-cut", "nan",
                                  "-o", out_vtp], 2),
+    ("segment --limbs -1", ["segment", sphere_vtp, "-n", "2", "--level", "2", "--limbs", "-1", "-o", out_vtp], 2),
+    ("segment --limbs 64", ["segment", sphere_vtp, "-n", "2", "--level", "2", "--limbs", "64", "-o", out_vtp], 2),
     ("hks --eigenpairs 1", ["hks", sphere, "-o", out_vtp, "--eigenpairs", "1"], None),
     ("hks --eigenpairs 162 of 162", ["hks", sphere, "-o", out_vtp, "--eigenpairs", "162"], None),
     ("hks --times 0", ["hks", sphere, "-o", out_vtp, "--eigenpairs", "6", "--times", "0"], None),

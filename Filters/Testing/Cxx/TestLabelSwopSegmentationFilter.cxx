@@ -394,6 +394,15 @@ TEST(vtkLabelSwopSegmentation, BadInputsAndParametersFailWithAClearMessage)
     }
     (segmentation.Get()->*set)(fallback);
   }
+  EXPECT_EQ(segmentation->GetMaximumLimbs(), vtkLabelSwopSegmentation::DefaultMaximumLimbs);
+  for (const int limbs : { -1, 64 })
+  {
+    segmentation->SetMaximumLimbs(limbs);
+    segmentation->Update();
+    EXPECT_TRUE(messages.errorContains("MaximumLimbs is " + std::to_string(limbs))) << limbs;
+    EXPECT_EQ(segmentation->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  segmentation->SetMaximumLimbs(vtkLabelSwopSegmentation::DefaultMaximumLimbs);
   for (const double reach : { -0.1, 1.5, std::nan("") })
   {
     segmentation->SetBoundaryReach(reach);

@@ -1,0 +1,478 @@
+#include "LimbRegions.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace lps
+{
+namespace
+{
+constexpr double kUnreached = std::numeric_limits<double>::infinity();
+constexpr int kLevels = 98; // interior levels of 100 evenly spaced ones from 0 to max d
+
+/// The mesh's edges as weighted rows (both directions, sorted, no repeats, no self-loops).
+struct EdgeGraph
+{
+  std::vector<std::int64_t> rowStart;
+  std::vector<std::int32_t> column;
+  std::vector<double> length;
+};
+
+EdgeGraph buildEdgeGraph(const Points& positions, const Triangles& triangles)
+{
+  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  std::vector<std::pair<std::int32_t, std::int32_t>> sides;
+  sides.reserve(static_cast<std::size_t>(triangles.rows()) * 6);
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t a = triangles(f, k), b = triangles(f, (k + 1) % 3);
+      if (a != b)
+      {
+        sides.emplace_back(a, b);
+        sides.emplace_back(b, a);
+      }
+    }
+  }
+  std::sort(sides.begin(), sides.end());
+  sides.erase(std::unique(sides.begin(), sides.end()), sides.end());
+  EdgeGraph graph;
+  graph.rowStart.assign(n + 1, 0);
+  graph.column.resize(sides.size());
+  graph.length.resize(sides.size());
+  for (std::size_t e = 0; e < sides.size(); ++e)
+  {
+    ++graph.rowStart[static_cast<std::size_t>(sides[e].first) + 1];
+    graph.column[e] = sides[e].second;
+    graph.length[e] = (positions.row(sides[e].first) - positions.row(sides[e].second)).norm();
+  }
+  std::partial_sum(graph.rowStart.begin(), graph.rowStart.end(), graph.rowStart.begin());
+  return graph;
+}
+
+/// Dijkstra over edge lengths from one source, within its component. distance must be kUnreached everywhere on
+/// entry except where reached is listed; on return reached lists exactly the vertices with finite distance.
+void shortestPaths(
+  const EdgeGraph& graph, std::int32_t source, std::vector<double>& distance, std::vector<std::int32_t>& reached)
+{
+  for (const std::int32_t v : reached)
+  {
+    distance[v] = kUnreached;
+  }
+  reached.clear();
+  using Item = std::pair<double, std::int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  distance[source] = 0.0;
+  reached.push_back(source);
+  queue.emplace(0.0, source);
+  while (!queue.empty())
+  {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > distance[v])
+    {
+      continue;
+    }
+    for (std::int64_t e = graph.rowStart[v]; e < graph.rowStart[v + 1]; ++e)
+    {
+      const std::int32_t w = graph.column[e];
+      const double through = d + graph.length[e];
+      if (through < distance[w])
+      {
+        if (distance[w] == kUnreached)
+        {
+          reached.push_back(w);
+        }
+        distance[w] = through;
+        queue.emplace(through, w);
+      }
+    }
+  }
+}
+
+/// The farthest of the listed vertices by key, ties to the smallest id.
+std::int32_t farthest(const std::vector<std::int32_t>& vertices, const std::vector<double>& key)
+{
+  std::int32_t best = vertices.front();
+  for (const std::int32_t v : vertices)
+  {
+    if (key[v] > key[best] || (key[v] == key[best] && v < best))
+    {
+      best = v;
+    }
+  }
+  return best;
+}
+
+struct Tip
+{
+  double persistence;
+  std::int32_t vertex;
+};
+
+/// The maxima of f over the component whose first meeting with a branch at least persistence · range high comes at
+/// least that far below them (the join tree swept from the top, ties by id).
+void persistentTips(const EdgeGraph& graph, const std::vector<std::int32_t>& component, const std::vector<double>& f,
+  double persistence, std::vector<std::int32_t>& parent, std::vector<std::int32_t>& top, std::vector<Tip>& tips)
+{
+  std::vector<std::int32_t> order(component);
+  std::sort(
+    order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) { return f[a] != f[b] ? f[a] > f[b] : a < b; });
+  const double range = f[order.front()] - f[order.back()];
+  if (!(range > 0.0))
+  {
+    return;
+  }
+  const double least = persistence * range;
+  const auto find = [&](std::int32_t x) {
+    while (parent[x] != x)
+    {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  std::unordered_map<std::int32_t, double> firstSaddle; // tip -> f at its first significant meeting
+  std::vector<std::int32_t> roots;
+  for (const std::int32_t v : order)
+  {
+    roots.clear();
+    for (std::int64_t e = graph.rowStart[v]; e < graph.rowStart[v + 1]; ++e)
+    {
+      const std::int32_t w = graph.column[e];
+      if (parent[w] >= 0)
+      {
+        roots.push_back(find(w));
+      }
+    }
+    std::sort(roots.begin(), roots.end());
+    roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+    parent[v] = v;
+    if (roots.empty())
+    {
+      top[v] = v;
+      continue;
+    }
+    std::sort(roots.begin(), roots.end(),
+      [&](std::int32_t a, std::int32_t b) { return f[top[a]] != f[top[b]] ? f[top[a]] > f[top[b]] : top[a] < top[b]; });
+    const std::int32_t highest = roots.front();
+    for (std::size_t k = 1; k < roots.size(); ++k)
+    {
+      if (f[top[roots[k]]] - f[v] >= least)
+      {
+        firstSaddle.emplace(top[roots[k]], f[v]);
+        firstSaddle.emplace(top[highest], f[v]);
+      }
+      parent[roots[k]] = highest;
+    }
+    parent[v] = highest;
+  }
+  for (const auto& [vertex, saddle] : firstSaddle)
+  {
+    tips.push_back({ (f[vertex] - saddle) / range, vertex });
+  }
+}
+
+/// L(t_i) for the 98 levels t_i = i · maxDistance / 99 over the triangles whose corners all have finite distance.
+std::array<double, kLevels> isolineLengths(const Points& positions, const Triangles& triangles,
+  const std::vector<double>& distance, const std::vector<std::int32_t>& faces, double maxDistance)
+{
+  std::array<double, kLevels> length{};
+  const double step = maxDistance / (kLevels + 1);
+  for (const std::int32_t f : faces)
+  {
+    std::array<std::int32_t, 3> c{ triangles(f, 0), triangles(f, 1), triangles(f, 2) };
+    std::sort(c.begin(), c.end(), [&](std::int32_t a, std::int32_t b) { return distance[a] < distance[b]; });
+    const double d0 = distance[c[0]], d1 = distance[c[1]], d2 = distance[c[2]];
+    if (!(d2 > d0))
+    {
+      continue;
+    }
+    const Eigen::RowVector3d p0 = positions.row(c[0]), p1 = positions.row(c[1]), p2 = positions.row(c[2]);
+    const int first = std::max(1, static_cast<int>(std::floor(d0 / step)));
+    const int last = std::min(kLevels, static_cast<int>(std::ceil(d2 / step)));
+    for (int i = first; i <= last; ++i)
+    {
+      const double t = i * step;
+      if (!(t > d0 && t < d2))
+      {
+        continue;
+      }
+      const Eigen::RowVector3d across = p0 + (t - d0) / (d2 - d0) * (p2 - p0);
+      const Eigen::RowVector3d side = t < d1 ? Eigen::RowVector3d(p0 + (t - d0) / (d1 - d0) * (p1 - p0))
+                                             : Eigen::RowVector3d(p1 + (t - d1) / (d2 - d1) * (p2 - p1));
+      length[i - 1] += (side - across).norm();
+    }
+  }
+  return length;
+}
+
+/// The root level's index j ≥ 1 (0-based over the levels), or −1 when the cross-section never widens enough.
+int rootLevel(const std::array<double, kLevels>& length, double growth)
+{
+  int i = 1;
+  while (i < kLevels - 1 && length[i + 1] >= length[i])
+  {
+    ++i;
+  }
+  double least = length[i];
+  for (int j = i; j < kLevels; ++j)
+  {
+    least = std::min(least, length[j]);
+    if (length[j] > growth * least)
+    {
+      return j;
+    }
+  }
+  return -1;
+}
+
+std::vector<std::int32_t> analyse(const Points& positions, const Triangles& triangles, const LimbOptions& options)
+{
+  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  std::vector<std::int32_t> limb(n, -1);
+  if (n == 0 || options.maximumLimbs == 0)
+  {
+    return limb;
+  }
+  const EdgeGraph graph = buildEdgeGraph(positions, triangles);
+  std::vector<double> area(n, 0.0);
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    const Eigen::RowVector3d a = positions.row(triangles(f, 0)), b = positions.row(triangles(f, 1)),
+                             c = positions.row(triangles(f, 2));
+    const double third = (b - a).cross(c - a).norm() / 6.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      area[triangles(f, k)] += third;
+    }
+  }
+  // Components, each vertex's and each triangle's.
+  std::vector<std::int32_t> componentOf(n, -1);
+  std::vector<std::vector<std::int32_t>> components;
+  for (std::size_t s = 0; s < n; ++s)
+  {
+    if (componentOf[s] >= 0)
+    {
+      continue;
+    }
+    const auto id = static_cast<std::int32_t>(components.size());
+    components.emplace_back(1, static_cast<std::int32_t>(s));
+    componentOf[s] = id;
+    for (std::size_t k = 0; k < components.back().size(); ++k)
+    {
+      const std::int32_t v = components.back()[k];
+      for (std::int64_t e = graph.rowStart[v]; e < graph.rowStart[v + 1]; ++e)
+      {
+        if (componentOf[graph.column[e]] < 0)
+        {
+          componentOf[graph.column[e]] = id;
+          components.back().push_back(graph.column[e]);
+        }
+      }
+    }
+  }
+  std::vector<std::vector<std::int32_t>> facesOf(components.size());
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    facesOf[componentOf[triangles(f, 0)]].push_back(static_cast<std::int32_t>(f));
+  }
+
+  // The persistent tips of every component's AGD.
+  std::vector<double> distance(n, kUnreached), nearest(n, kUnreached), agd(n, 0.0);
+  std::vector<std::int32_t> reached, parent(n, -1), top(n, -1);
+  std::vector<Tip> tips;
+  for (const std::vector<std::int32_t>& component : components)
+  {
+    if (component.size() < 3)
+    {
+      continue;
+    }
+    shortestPaths(graph, component.front(), distance, reached);
+    std::int32_t source = farthest(component, distance);
+    const int sources = static_cast<int>(std::min<std::size_t>(options.sources, component.size()));
+    for (int k = 0; k < sources; ++k)
+    {
+      shortestPaths(graph, source, distance, reached);
+      for (const std::int32_t v : component)
+      {
+        agd[v] += distance[v] / sources;
+        nearest[v] = std::min(nearest[v], distance[v]);
+      }
+      source = farthest(component, nearest);
+    }
+    persistentTips(graph, component, agd, options.persistence, parent, top, tips);
+  }
+  std::sort(tips.begin(), tips.end(), [](const Tip& a, const Tip& b) {
+    return a.persistence != b.persistence ? a.persistence > b.persistence : a.vertex < b.vertex;
+  });
+  if (tips.size() > static_cast<std::size_t>(2 * options.maximumLimbs))
+  {
+    tips.resize(static_cast<std::size_t>(2 * options.maximumLimbs));
+  }
+
+  // Each tip's limb, up to where its cross-section widens.
+  std::int32_t found = 0;
+  for (const Tip& tip : tips)
+  {
+    if (found >= options.maximumLimbs)
+    {
+      break;
+    }
+    if (limb[tip.vertex] >= 0)
+    {
+      continue;
+    }
+    shortestPaths(graph, tip.vertex, distance, reached);
+    double maxDistance = 0.0;
+    for (const std::int32_t v : reached)
+    {
+      maxDistance = std::max(maxDistance, distance[v]);
+    }
+    if (!(maxDistance > 0.0))
+    {
+      continue;
+    }
+    const auto length = isolineLengths(positions, triangles, distance, facesOf[componentOf[tip.vertex]], maxDistance);
+    const int root = rootLevel(length, options.rootGrowth);
+    if (root < 1)
+    {
+      continue;
+    }
+    const double reach = root * maxDistance / (kLevels + 1); // t_{j−1}: the levels are t_i = i · step, i from 1
+    double limbArea = 0.0;
+    for (const std::int32_t v : reached)
+    {
+      if (distance[v] <= reach && limb[v] < 0)
+      {
+        limbArea += area[v];
+      }
+    }
+    if (!(limbArea > 0.0) || reach / std::sqrt(limbArea) < options.elongation)
+    {
+      continue;
+    }
+    for (const std::int32_t v : reached)
+    {
+      if (distance[v] <= reach && limb[v] < 0)
+      {
+        limb[v] = found;
+      }
+    }
+    ++found;
+  }
+  return limb;
+}
+
+/// The vertices clustered on a voxel grid fine enough for at most `clusters` occupied cells (each vertex's cluster
+/// in cluster), the clusters' mean positions and the triangles between three distinct clusters, once each.
+void clusterOnGrid(const Points& positions, const Triangles& triangles, std::size_t clusters,
+  std::vector<std::int32_t>& cluster, Points& coarsePositions, Triangles& coarseTriangles)
+{
+  const std::size_t n = static_cast<std::size_t>(positions.rows());
+  double totalArea = 0.0;
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    const Eigen::RowVector3d a = positions.row(triangles(f, 0));
+    totalArea += 0.5 * (positions.row(triangles(f, 1)) - a).cross(positions.row(triangles(f, 2)) - a).norm();
+  }
+  const Eigen::RowVector3d low = positions.colwise().minCoeff();
+  const Eigen::RowVector3d extent = positions.colwise().maxCoeff() - low;
+  double cell = std::sqrt(std::max(totalArea, 1e-300) / static_cast<double>(clusters));
+  cell = std::max(cell, extent.maxCoeff() * 1e-6);
+  std::unordered_map<std::int64_t, std::int32_t> cellIndex;
+  cluster.assign(n, -1);
+  for (int attempt = 0; attempt < 64; ++attempt)
+  {
+    cellIndex.clear();
+    bool fits = true;
+    for (std::size_t v = 0; v < n && fits; ++v)
+    {
+      const Eigen::Array3d q = ((positions.row(v) - low) / cell).array().floor();
+      const std::int64_t key = (static_cast<std::int64_t>(q(0)) * 2097152 + static_cast<std::int64_t>(q(1))) * 2097152 +
+        static_cast<std::int64_t>(q(2));
+      const auto [it, inserted] = cellIndex.emplace(key, static_cast<std::int32_t>(cellIndex.size()));
+      cluster[v] = it->second;
+      fits = cellIndex.size() <= clusters;
+    }
+    if (fits)
+    {
+      break;
+    }
+    cell *= 1.25;
+  }
+  const std::size_t m = cellIndex.size();
+  coarsePositions = Points::Zero(static_cast<Eigen::Index>(m), 3);
+  std::vector<double> count(m, 0.0);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    coarsePositions.row(cluster[v]) += positions.row(v);
+    count[cluster[v]] += 1.0;
+  }
+  for (std::size_t c = 0; c < m; ++c)
+  {
+    coarsePositions.row(static_cast<Eigen::Index>(c)) /= count[c];
+  }
+  std::vector<std::array<std::int32_t, 3>> kept;
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    std::array<std::int32_t, 3> c{ cluster[triangles(f, 0)], cluster[triangles(f, 1)], cluster[triangles(f, 2)] };
+    if (c[0] != c[1] && c[1] != c[2] && c[0] != c[2])
+    {
+      std::sort(c.begin(), c.end());
+      kept.push_back(c);
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+  coarseTriangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  for (std::size_t f = 0; f < kept.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      coarseTriangles(static_cast<Eigen::Index>(f), k) = kept[f][k];
+    }
+  }
+}
+} // namespace
+
+std::vector<std::int32_t> limbRegions(const Points& positions, const Triangles& triangles, const LimbOptions& options)
+{
+  if (options.sources < 1 || !(options.persistence > 0.0 && options.persistence <= 1.0) ||
+    !(options.rootGrowth > 1.0) || !std::isfinite(options.rootGrowth) || !(options.elongation >= 0.0) ||
+    !std::isfinite(options.elongation) || options.maximumLimbs < 0 || options.coarseVertices < 100)
+  {
+    throw std::invalid_argument("the limb regions need ≥ 1 sources, a persistence in (0, 1], a finite root growth "
+                                "> 1, a finite elongation ≥ 0, ≥ 0 limbs and a coarse size ≥ 100 vertices");
+  }
+  const Eigen::Index n = positions.rows();
+  if (triangles.size() > 0 && (triangles.minCoeff() < 0 || triangles.maxCoeff() >= n))
+  {
+    throw std::invalid_argument("a triangle corner is not a vertex of the " + std::to_string(n) + " given");
+  }
+  if (static_cast<std::size_t>(n) <= options.coarseVertices)
+  {
+    return analyse(positions, triangles, options);
+  }
+  std::vector<std::int32_t> cluster;
+  Points coarsePositions;
+  Triangles coarseTriangles;
+  clusterOnGrid(positions, triangles, options.coarseVertices, cluster, coarsePositions, coarseTriangles);
+  const std::vector<std::int32_t> coarse = analyse(coarsePositions, coarseTriangles, options);
+  std::vector<std::int32_t> limb(static_cast<std::size_t>(n));
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    limb[static_cast<std::size_t>(v)] = coarse[cluster[static_cast<std::size_t>(v)]];
+  }
+  return limb;
+}
+
+} // namespace lps
