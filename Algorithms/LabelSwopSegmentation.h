@@ -17,6 +17,9 @@
 //                     cross their common boundary, so that parts meeting at concave creases (the minima rule)
 //                     merge last even when their signatures agree
 //
+// With vertex regions (the limbs of LimbRegions.h), each climb basin is split by region before the merge (parts
+// below SegmentationOptions::regionShare of the basin stay with its largest part) and merges across regions come
+// after all others.
 // height = D in ExemplarMode::Maxima (the literal reading) and −D in ExemplarMode::Minima (its mirror: exemplars at
 // local minima of D, i.e. part interiors, and the pair whose boundary's strongest vertex is weakest merges first).
 // Why Ward exists: on the Princeton benchmark neither BoundaryDensity reading separates parts whose boundary D is
