@@ -1,5 +1,8 @@
 #include "LimbRegions.h"
 
+#include "GeodesicBall.h"
+#include "MeshTopology.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,84 +20,21 @@ namespace
 constexpr double kUnreached = std::numeric_limits<double>::infinity();
 constexpr int kLevels = 98; // interior levels of 100 evenly spaced ones from 0 to max d
 
-/// The mesh's edges as weighted rows (both directions, sorted, no repeats, no self-loops).
-struct EdgeGraph
-{
-  std::vector<std::int64_t> rowStart;
-  std::vector<std::int32_t> column;
-  std::vector<double> length;
-};
-
-EdgeGraph buildEdgeGraph(const Points& positions, const Triangles& triangles)
-{
-  const std::size_t n = static_cast<std::size_t>(positions.rows());
-  std::vector<std::pair<std::int32_t, std::int32_t>> sides;
-  sides.reserve(static_cast<std::size_t>(triangles.rows()) * 6);
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const std::int32_t a = triangles(f, k), b = triangles(f, (k + 1) % 3);
-      if (a != b)
-      {
-        sides.emplace_back(a, b);
-        sides.emplace_back(b, a);
-      }
-    }
-  }
-  std::sort(sides.begin(), sides.end());
-  sides.erase(std::unique(sides.begin(), sides.end()), sides.end());
-  EdgeGraph graph;
-  graph.rowStart.assign(n + 1, 0);
-  graph.column.resize(sides.size());
-  graph.length.resize(sides.size());
-  for (std::size_t e = 0; e < sides.size(); ++e)
-  {
-    ++graph.rowStart[static_cast<std::size_t>(sides[e].first) + 1];
-    graph.column[e] = sides[e].second;
-    graph.length[e] = (positions.row(sides[e].first) - positions.row(sides[e].second)).norm();
-  }
-  std::partial_sum(graph.rowStart.begin(), graph.rowStart.end(), graph.rowStart.begin());
-  return graph;
-}
-
-/// Dijkstra over edge lengths from one source, within its component. distance must be kUnreached everywhere on
-/// entry except where reached is listed; on return reached lists exactly the vertices with finite distance.
+/// Edge-path distances from source over its component (GeodesicBalls: Dijkstra over the one-rings). distance must
+/// be kUnreached everywhere on entry except where reached is listed; on return reached lists exactly the vertices
+/// with finite distance.
 void shortestPaths(
-  const EdgeGraph& graph, std::int32_t source, std::vector<double>& distance, std::vector<std::int32_t>& reached)
+  GeodesicBalls& balls, std::int32_t source, std::vector<double>& distance, std::vector<std::int32_t>& reached)
 {
   for (const std::int32_t v : reached)
   {
     distance[v] = kUnreached;
   }
   reached.clear();
-  using Item = std::pair<double, std::int32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  distance[source] = 0.0;
-  reached.push_back(source);
-  queue.emplace(0.0, source);
-  while (!queue.empty())
+  for (const BallVertex& b : balls.ball(static_cast<std::size_t>(source), kUnreached))
   {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (d > distance[v])
-    {
-      continue;
-    }
-    for (std::int64_t e = graph.rowStart[v]; e < graph.rowStart[v + 1]; ++e)
-    {
-      const std::int32_t w = graph.column[e];
-      const double through = d + graph.length[e];
-      if (through < distance[w])
-      {
-        if (distance[w] == kUnreached)
-        {
-          reached.push_back(w);
-        }
-        distance[w] = through;
-        queue.emplace(through, w);
-      }
-    }
+    distance[b.vertex] = b.distance;
+    reached.push_back(b.vertex);
   }
 }
 
@@ -120,7 +60,7 @@ struct Tip
 
 /// The maxima of f over the component whose first meeting with a branch at least persistence · range high comes at
 /// least that far below them (the join tree swept from the top, ties by id).
-void persistentTips(const EdgeGraph& graph, const std::vector<std::int32_t>& component, const std::vector<double>& f,
+void persistentTips(const SparseRows& graph, const std::vector<std::int32_t>& component, const std::vector<double>& f,
   double persistence, std::vector<std::int32_t>& parent, std::vector<std::int32_t>& top, std::vector<Tip>& tips)
 {
   std::vector<std::int32_t> order(component);
@@ -243,7 +183,9 @@ std::vector<std::int32_t> analyse(const Points& positions, const Triangles& tria
   {
     return limb;
   }
-  const EdgeGraph graph = buildEdgeGraph(positions, triangles);
+  const MeshTopology topology = buildMeshTopology(n, triangles);
+  const SparseRows graph = buildOneRings(triangles, topology);
+  GeodesicBalls balls(positions, graph);
   std::vector<double> area(n, 0.0);
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
   {
@@ -296,12 +238,12 @@ std::vector<std::int32_t> analyse(const Points& positions, const Triangles& tria
     {
       continue;
     }
-    shortestPaths(graph, component.front(), distance, reached);
+    shortestPaths(balls, component.front(), distance, reached);
     std::int32_t source = farthest(component, distance);
     const int sources = static_cast<int>(std::min<std::size_t>(options.sources, component.size()));
     for (int k = 0; k < sources; ++k)
     {
-      shortestPaths(graph, source, distance, reached);
+      shortestPaths(balls, source, distance, reached);
       for (const std::int32_t v : component)
       {
         agd[v] += distance[v] / sources;
@@ -331,7 +273,7 @@ std::vector<std::int32_t> analyse(const Points& positions, const Triangles& tria
     {
       continue;
     }
-    shortestPaths(graph, tip.vertex, distance, reached);
+    shortestPaths(balls, tip.vertex, distance, reached);
     double maxDistance = 0.0;
     for (const std::int32_t v : reached)
     {
