@@ -355,13 +355,30 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
             largest = byBasin[k];
           }
         }
-        std::int32_t into = largest;
+        // Each small part joins the largest of the basin's kept parts (its largest, and those of at least the
+        // share) that it touches, else the largest part; it takes that part's region.
+        const auto small = [&](std::int32_t part) {
+          return part != largest && graph.members[part] < options.regionShare * total;
+        };
         for (std::size_t k = begin; k < end; ++k)
         {
-          if (byBasin[k] != largest && graph.members[byBasin[k]] < options.regionShare * total)
+          const std::int32_t part = byBasin[k];
+          if (!small(part))
           {
-            into = join(into, byBasin[k], region[into]);
+            continue;
           }
+          std::int32_t target = -1;
+          for (std::size_t j = begin; j < end; ++j)
+          {
+            const std::int32_t kept = byBasin[j];
+            if (!small(kept) && adjacency[part].count(sets.find(kept)) != 0 &&
+              (target < 0 || graph.members[kept] > graph.members[target]))
+            {
+              target = kept;
+            }
+          }
+          const std::int32_t into = sets.find(target >= 0 ? target : largest);
+          join(into, part, region[into]);
         }
       }
       begin = end;
@@ -774,9 +791,10 @@ PieceSegmentation segmentPiece(const Points& positions, const Triangles& triangl
   {
     throw std::invalid_argument("the piece's signature level, ids, regions and owned count do not match its vertices");
   }
-  if (std::any_of(
-        vertexRegion.begin(), vertexRegion.end(), [](std::int32_t r) { return r < -1 || r >= kMaximumRegions; }) ||
-    !(options.regionShare > 0.0 && options.regionShare <= 1.0))
+  // The regions differ between processes: every process learns whether any has one out of range (collective).
+  const bool regionsInRange = std::none_of(
+    vertexRegion.begin(), vertexRegion.end(), [](std::int32_t r) { return r < -1 || r >= kMaximumRegions; });
+  if (!all(regionsInRange) || !(options.regionShare > 0.0 && options.regionShare <= 1.0))
   {
     throw std::invalid_argument("the vertex regions need values in [-1, " + std::to_string(kMaximumRegions) +
       ") and the region share a value in (0, 1]");

@@ -58,8 +58,9 @@ struct Tip
   std::int32_t vertex;
 };
 
-/// The maxima of f over the component whose first meeting with a branch at least persistence · range high comes at
-/// least that far below them (the join tree swept from the top, ties by id).
+/// The maxima of f over the component whose persistence (the drop from the maximum to the saddle where its branch
+/// of the join tree meets a higher one; the component's highest point: the whole range) is at least persistence ·
+/// range, each with that drop over the range (the join tree swept from the top, ties by id).
 void persistentTips(const SparseRows& graph, const std::vector<std::int32_t>& component, const std::vector<double>& f,
   double persistence, std::vector<std::int32_t>& parent, std::vector<std::int32_t>& top, std::vector<Tip>& tips)
 {
@@ -80,7 +81,7 @@ void persistentTips(const SparseRows& graph, const std::vector<std::int32_t>& co
     }
     return x;
   };
-  std::unordered_map<std::int32_t, double> firstSaddle; // tip -> f at its first significant meeting
+  tips.push_back({ 1.0, order.front() });
   std::vector<std::int32_t> roots;
   for (const std::int32_t v : order)
   {
@@ -106,18 +107,14 @@ void persistentTips(const SparseRows& graph, const std::vector<std::int32_t>& co
     const std::int32_t highest = roots.front();
     for (std::size_t k = 1; k < roots.size(); ++k)
     {
-      if (f[top[roots[k]]] - f[v] >= least)
+      const double drop = f[top[roots[k]]] - f[v]; // the lower branch ends here
+      if (drop >= least)
       {
-        firstSaddle.emplace(top[roots[k]], f[v]);
-        firstSaddle.emplace(top[highest], f[v]);
+        tips.push_back({ drop / range, top[roots[k]] });
       }
       parent[roots[k]] = highest;
     }
     parent[v] = highest;
-  }
-  for (const auto& [vertex, saddle] : firstSaddle)
-  {
-    tips.push_back({ (f[vertex] - saddle) / range, vertex });
   }
 }
 
@@ -256,9 +253,10 @@ std::vector<std::int32_t> analyse(const Points& positions, const Triangles& tria
   std::sort(tips.begin(), tips.end(), [](const Tip& a, const Tip& b) {
     return a.persistence != b.persistence ? a.persistence > b.persistence : a.vertex < b.vertex;
   });
-  if (tips.size() > static_cast<std::size_t>(2 * options.maximumLimbs))
+  const std::size_t tried = 2 * static_cast<std::size_t>(options.maximumLimbs);
+  if (tips.size() > tried)
   {
-    tips.resize(static_cast<std::size_t>(2 * options.maximumLimbs));
+    tips.resize(tried);
   }
 
   // Each tip's limb, up to where its cross-section widens.
@@ -399,6 +397,47 @@ std::vector<std::int32_t> limbRegions(const Points& positions, const Triangles& 
   if (triangles.size() > 0 && (triangles.minCoeff() < 0 || triangles.maxCoeff() >= n))
   {
     throw std::invalid_argument("a triangle corner is not a vertex of the " + std::to_string(n) + " given");
+  }
+  // Points no triangle uses (a clipped mesh's, a line cell's) take no part: they would count towards the coarse size
+  // and the grid, and a piece of a distributed mesh may hold other such points than the whole.
+  std::vector<std::int32_t> used(static_cast<std::size_t>(n), -1);
+  std::int32_t usedCount = 0;
+  for (Eigen::Index k = 0; k < triangles.size(); ++k)
+  {
+    std::int32_t& slot = used[static_cast<std::size_t>(triangles.data()[k])];
+    if (slot < 0)
+    {
+      slot = 0;
+      ++usedCount;
+    }
+  }
+  if (usedCount < n)
+  {
+    Points compactPositions(usedCount, 3);
+    std::int32_t next = 0;
+    for (Eigen::Index v = 0; v < n; ++v)
+    {
+      if (used[static_cast<std::size_t>(v)] >= 0)
+      {
+        used[static_cast<std::size_t>(v)] = next;
+        compactPositions.row(next++) = positions.row(v);
+      }
+    }
+    Triangles compactTriangles(triangles.rows(), 3);
+    for (Eigen::Index k = 0; k < triangles.size(); ++k)
+    {
+      compactTriangles.data()[k] = used[static_cast<std::size_t>(triangles.data()[k])];
+    }
+    const std::vector<std::int32_t> compact = limbRegions(compactPositions, compactTriangles, options);
+    std::vector<std::int32_t> limb(static_cast<std::size_t>(n), -1);
+    for (Eigen::Index v = 0; v < n; ++v)
+    {
+      if (used[static_cast<std::size_t>(v)] >= 0)
+      {
+        limb[static_cast<std::size_t>(v)] = compact[static_cast<std::size_t>(used[static_cast<std::size_t>(v)])];
+      }
+    }
+    return limb;
   }
   if (static_cast<std::size_t>(n) <= options.coarseVertices)
   {

@@ -3,18 +3,21 @@
 // detail changes (a hoof, a knee) but not where a smooth leg joins a smooth body; the shape's geodesic distances do.
 //
 //   f(v)  = mean edge-path distance from v to K farthest-point sources        (average geodesic distance, AGD)
-//   tips  = maxima of f whose persistence in the join tree of f (the drop in f to the first saddle where they meet
-//           a branch at least as significant) is ≥ persistence · (max f − min f); most persistent first
+//   tips  = maxima of f whose persistence in the join tree of f (the drop in f to the saddle where the maximum's
+//           branch meets a higher one; the highest point: the whole range) is ≥ persistence · (max f − min f); most
+//           persistent first
 //   L(t)  = length of the isoline {d = t} of the edge-path distance d from a tip, at 98 evenly spaced levels
 //           t_i = i · max d / 99 (d linear over each triangle)
-//   root  = past the tip's cap (the first level after which L stops growing), the first level t_j where L(t_j) >
+//   root  = past the tip's cap (from t_2, the first level after which L stops growing), the first level t_j where
+//   L(t_j) >
 //           rootGrowth · min over the levels since the cap: where the cross-section starts to widen into the body
 //   limb  = the vertices with d ≤ t_{j−1} not yet in another limb, kept when t_{j−1} / √(its area) ≥ elongation
 //           (a cap of a round body has 1/√π ≈ 0.56; legs, fingers and tentacles 1.0–1.6 on the benchmark models)
 //
-// Each connected component is analysed on its own. Above coarseVertices vertices the analysis runs on a copy
-// clustered on a voxel grid (at most coarseVertices clusters, each the mean of its vertices), and each vertex takes
-// its cluster's limb: the cost is then bounded whatever the mesh size.
+// Each connected component is analysed on its own; points no triangle uses are left out (limb −1). Above
+// coarseVertices used vertices the analysis runs on a copy clustered on a voxel grid (at most coarseVertices
+// clusters, each the mean of its vertices; clustering can join parts closer than a cell), and each vertex takes its
+// cluster's limb: the cost is then bounded whatever the mesh size.
 #pragma once
 
 #include "Types.h"

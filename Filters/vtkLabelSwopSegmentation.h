@@ -127,7 +127,8 @@ public:
   /// widens into the body, found by the shape's geodesic distances, Algorithms/LimbRegions.h), and never more than
   /// NumberOfSegments − 1, are kept apart by the merge: merges across a limb's root come after all others, so a
   /// smooth leg whose signature matches the body's still comes off at its root. 0: the signature and creases alone.
-  /// Default DefaultMaximumLimbs, chosen by cross-validation. Ignored by MERGE_BY_BOUNDARY_DENSITY.
+  /// Default DefaultMaximumLimbs, chosen by cross-validation. Ignored by MERGE_BY_BOUNDARY_DENSITY. A distributed run
+  /// gathers the whole mesh on process 0 to find the limbs (as the robust Context does); 0 avoids that.
   static constexpr int DefaultMaximumLimbs = 6;
   vtkSetMacro(MaximumLimbs, int);
   vtkGetMacro(MaximumLimbs, int);

@@ -283,6 +283,27 @@ TEST(LabelSwopSegmentation, ABasinsSmallPartsStayWithItsLargestPart)
   EXPECT_NE(label[0], label[1]);
 }
 
+TEST(LabelSwopSegmentation, ASmallPartJoinsAPartItTouches)
+{
+  // One basin in three parts: 60 vertices in region −1, 30 in region 0, 10 in region 1 (below the share 0.15 of
+  // 100) touching only the region-0 part. The sliver joins the part it touches, not the basin's largest part, and
+  // takes its region: with n = 2 the segments are {0} and {1, 2}.
+  SegmentGraph graph;
+  graph.members = { 60.0, 30.0, 10.0 };
+  graph.levelSum = { 0.0, 30.0, 10.0 };
+  graph.first = { 0, 60, 90 };
+  graph.edges = { { 0, 1, 0.0, 1.0, 0.0 }, { 1, 2, 0.0, 1.0, 0.0 } };
+  graph.basin = { 5, 5, 5 };
+  graph.region = { -1, 0, 1 };
+  SegmentationOptions options;
+  options.numberOfSegments = 2;
+  int segments = 0;
+  const std::vector<std::int32_t> label = mergeSegments(graph, options, segments);
+  ASSERT_EQ(segments, 2);
+  EXPECT_EQ(label[1], label[2]);
+  EXPECT_NE(label[0], label[1]);
+}
+
 TEST(LabelSwopSegmentation, RegionsKeepALimbApartOnAMesh)
 {
   // The dumbbell's two bulbs with a constant signature but for noise: without regions the merge follows the

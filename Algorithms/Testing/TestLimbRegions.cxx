@@ -119,6 +119,24 @@ TEST(LimbRegions, SameLimbsAtAnyScaleAndOnEachComponent)
   EXPECT_EQ(std::count(off.begin(), off.end(), -1), both.positions.rows());
 }
 
+TEST(LimbRegions, PointsNoTriangleUsesAreLeftOut)
+{
+  // 30,000 unused points far away would push the club past the coarse size and stretch the grid: they are left out.
+  const test::Mesh mesh = club();
+  const Eigen::Index n = mesh.positions.rows();
+  Points withUnused(n + 30000, 3);
+  withUnused.topRows(n) = mesh.positions;
+  for (Eigen::Index k = 0; k < 30000; ++k)
+  {
+    withUnused.row(n + k) = Eigen::RowVector3d(100.0 + 0.01 * static_cast<double>(k), 50.0, -20.0);
+  }
+  const std::vector<std::int32_t> alone = limbRegions(mesh.positions, mesh.triangles, LimbOptions());
+  const std::vector<std::int32_t> limb = limbRegions(withUnused, mesh.triangles, LimbOptions());
+  ASSERT_EQ(limb.size(), static_cast<std::size_t>(n + 30000));
+  EXPECT_TRUE(std::equal(alone.begin(), alone.end(), limb.begin()));
+  EXPECT_EQ(std::count(limb.begin() + n, limb.end(), -1), 30000);
+}
+
 TEST(LimbRegions, ALargeMeshIsAnalysedOnAClusteredCopy)
 {
   const test::Mesh mesh = club(); // about 7k vertices; clustered to at most 600

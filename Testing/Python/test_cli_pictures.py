@@ -38,11 +38,12 @@ def mesh_columns(pixels, width_fraction=1.0):
 
 # Categories: a 4-segment wolf rendered by SegmentId shows the first four palette colours (by chromaticity, which
 # the lighting keeps) and no pixel of the continuous map's yellow end. Level 10 without the merge's part cues (the
-# short-cut rule, the crease weight) gives broad patches, three of them seen from +Z (with them, paws and ears).
+# short-cut rule, the crease weight, the limbs) gives broad patches, three of them seen from +Z (with them, paws,
+# legs and ears).
 segments = os.path.join(temp, "wolf_segments.vtp")
 segment_png = os.path.join(temp, "wolf_segments.png")
 run("segment", os.path.join(data, "wolf0.off"), "--paper", "-n", "4", "--level", "10", "--short-cut", "0",
-    "--crease-weight", "0", "-o", segments, "--png", segment_png, "--quiet")
+    "--crease-weight", "0", "--limbs", "0", "-o", segments, "--png", segment_png, "--quiet")
 render_png = os.path.join(temp, "wolf_segment_ids.png")
 run("render", segments, "--array", "SegmentId", "-o", render_png, "--quiet")
 pixels = image(render_png)
