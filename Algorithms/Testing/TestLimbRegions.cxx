@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -243,6 +244,9 @@ TEST(LimbRegions, RefusesBadOptionsAndCorners)
   o = LimbOptions();
   o.coarseVertices = 10;
   refuses(o);
+  o = LimbOptions();
+  o.maximumLimbs = std::numeric_limits<int>::max(); // no overflow in the number of tips tried
+  EXPECT_EQ(limbRegions(mesh.positions, mesh.triangles, o).size(), static_cast<std::size_t>(mesh.positions.rows()));
   Triangles bad = mesh.triangles;
   bad(0, 0) = static_cast<std::int32_t>(mesh.positions.rows());
   EXPECT_THROW(limbRegions(mesh.positions, bad, LimbOptions()), std::invalid_argument);
