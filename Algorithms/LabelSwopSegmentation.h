@@ -61,7 +61,8 @@ struct SegmentationOptions
   double shortCutExponent = 0.0;
   /// In (0, 1]: with vertex regions (the limbs of LimbRegions.h), the part of a climb basin that lies in another
   /// region than the basin's largest part becomes a segment of its own when it holds at least this share of the
-  /// basin's vertices (smaller parts stay with the largest). Merges across regions come after all others.
+  /// basin's vertices (a smaller part joins the largest kept part it touches, else the basin's largest part). Merges
+  /// across regions come after all others.
   double regionShare = 0.15;
 };
 
@@ -115,9 +116,11 @@ double concaveDihedralAngle(
 /// Step 4 alone: merges the graph's segments down to options.numberOfSegments (or its components) and numbers the
 /// result 0.. by decreasing size, ties by first vertex. Returns each input segment's final label; segments = count.
 /// The serial segmentation calls it, and a distributed one on the graph gathered from the processes.
-/// With regions, first each basin's parts below options.regionShare of it join its largest part (ties: the lower
-/// segment); then merges between segments of different regions wait until no other pair is left (a joined pair
-/// takes the region of its larger side, −1 giving way to any region).
+/// With regions, first each basin's parts below options.regionShare of it join the largest part they touch among
+/// the basin's kept ones (its largest and those of at least the share), else its largest part (ties: the lower
+/// segment), taking that part's region; then merges between
+/// segments of different regions wait until no other pair is left (a merged pair takes the region of its larger
+/// side, −1 giving way to any region).
 std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const SegmentationOptions& options, int& segments);
 
 /// What the segmentation needs of the mesh whatever the level and options: its topology (the crease angles) and
