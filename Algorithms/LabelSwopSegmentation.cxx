@@ -131,6 +131,18 @@ struct Boundary
   }
 };
 
+/// Each segment's basin (exemplar id) and region from its key (segmentKey), keys in segment order.
+void setBasinsAndRegions(const std::vector<std::int64_t>& keys, SegmentGraph& graph)
+{
+  graph.basin.clear();
+  graph.region.clear();
+  for (const std::int64_t key : keys)
+  {
+    graph.basin.push_back(key / kRegionKeyStride);
+    graph.region.push_back(static_cast<std::int32_t>(key % kRegionKeyStride) - 1);
+  }
+}
+
 struct UnionFind
 {
   std::vector<std::int32_t> parent;
@@ -700,11 +712,7 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
     {
       nodeOf[v] = static_cast<std::int32_t>(std::lower_bound(keys.begin(), keys.end(), key[v]) - keys.begin());
     }
-    for (const std::int64_t k : keys)
-    {
-      graph.basin.push_back(k / kRegionKeyStride);
-      graph.region.push_back(static_cast<std::int32_t>(k % kRegionKeyStride) - 1);
-    }
+    setBasinsAndRegions(keys, graph);
   }
   else
   {
@@ -936,11 +944,7 @@ SegmentGraph combineSegmentGraphs(const std::vector<PieceSegmentation>& parts, s
   };
   if (std::any_of(keys.begin(), keys.end(), [](std::int64_t key) { return key % kRegionKeyStride != 0; }))
   {
-    for (const std::int64_t key : keys)
-    {
-      graph.basin.push_back(key / kRegionKeyStride);
-      graph.region.push_back(static_cast<std::int32_t>(key % kRegionKeyStride) - 1);
-    }
+    setBasinsAndRegions(keys, graph);
   }
   for (const PieceSegmentation& part : parts)
   {

@@ -1,14 +1,13 @@
 #include "LimbRegions.h"
 
 #include "GeodesicBall.h"
+#include "LaplaceBeltrami.h"
 #include "MeshTopology.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numeric>
-#include <queue>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -183,17 +182,7 @@ std::vector<std::int32_t> analyse(const Points& positions, const Triangles& tria
   const MeshTopology topology = buildMeshTopology(n, triangles);
   const SparseRows graph = buildOneRings(triangles, topology);
   GeodesicBalls balls(positions, graph);
-  std::vector<double> area(n, 0.0);
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
-  {
-    const Eigen::RowVector3d a = positions.row(triangles(f, 0)), b = positions.row(triangles(f, 1)),
-                             c = positions.row(triangles(f, 2));
-    const double third = (b - a).cross(c - a).norm() / 6.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      area[triangles(f, k)] += third;
-    }
-  }
+  const Eigen::VectorXd area = lumpedMass(positions, triangles); // a third of each triangle per corner
   // Components, each vertex's and each triangle's.
   std::vector<std::int32_t> componentOf(n, -1);
   std::vector<std::vector<std::int32_t>> components;
@@ -318,12 +307,7 @@ void clusterOnGrid(const Points& positions, const Triangles& triangles, std::siz
   std::vector<std::int32_t>& cluster, Points& coarsePositions, Triangles& coarseTriangles)
 {
   const std::size_t n = static_cast<std::size_t>(positions.rows());
-  double totalArea = 0.0;
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
-  {
-    const Eigen::RowVector3d a = positions.row(triangles(f, 0));
-    totalArea += 0.5 * (positions.row(triangles(f, 1)) - a).cross(positions.row(triangles(f, 2)) - a).norm();
-  }
+  const double totalArea = surfaceArea(positions, triangles);
   const Eigen::RowVector3d low = positions.colwise().minCoeff();
   const Eigen::RowVector3d extent = positions.colwise().maxCoeff() - low;
   double cell = std::sqrt(std::max(totalArea, 1e-300) / static_cast<double>(clusters));

@@ -176,16 +176,13 @@ void attachSegmentation(vtkPolyData* input, vtkPolyData* output, std::vector<std
   output->GetFieldData()->AddArray(lps::adapters::newDoubleArray("SegmentationSigma", &sigma, 1));
 }
 
-/// The limbs of a mesh spread over controller's processes (collective): found on the mesh gathered onto process 0
-/// (GatheredSurface.h) as in a serial run; limbOfPoint gets each point of the piece its owner's limb.
-bool distributedLimbRegions(vtkAlgorithm* filter, vtkMultiProcessController* controller, vtkPolyData* input,
+/// The limbs of a mesh spread over processes (collective; surface built, no halo yet): found on the mesh gathered
+/// onto process 0 (GatheredSurface.h) as in a serial run; limbOfPoint gets each point of the piece its owner's limb.
+bool distributedLimbRegions(vtkAlgorithm* filter, const lps::DistributedSurface& surface, vtkPolyData* input,
   const lps::LimbOptions& options, std::vector<double>& limbOfPoint)
 {
   lps::GatheredSurface whole;
-  if (!lps::adapters::readGatheredSurface(filter, input, controller, whole))
-  {
-    return false;
-  }
+  whole.gather(surface); // a copy: the segmentation grows its own halo on surface afterwards
   std::vector<double> rows;
   bool ok = true;
   if (whole.isRoot())
@@ -224,13 +221,13 @@ bool distributedSegmentation(vtkAlgorithm* filter, vtkMultiProcessController* co
   vtkPolyData* output, const std::vector<double>& level, lps::SegmentationOptions options,
   const lps::LimbOptions& limbs, const lps::SegmentFinishing& finishing, int& segments, int& filled)
 {
-  std::vector<double> limbOfPoint;
-  if (limbs.maximumLimbs > 0 && !distributedLimbRegions(filter, controller, input, limbs, limbOfPoint))
+  lps::DistributedSurface surface;
+  if (!lps::adapters::readDistributedSurface(filter, input, controller, surface))
   {
     return false;
   }
-  lps::DistributedSurface surface;
-  if (!lps::adapters::readDistributedSurface(filter, input, controller, surface))
+  std::vector<double> limbOfPoint;
+  if (limbs.maximumLimbs > 0 && !distributedLimbRegions(filter, surface, input, limbs, limbOfPoint))
   {
     return false;
   }
