@@ -4,6 +4,8 @@
 #include "LaplaceBeltrami.h"
 #include "MeshTopology.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -117,11 +119,23 @@ void persistentTips(const SparseRows& graph, const std::vector<std::int32_t>& co
   }
 }
 
-/// L(t_i) for the 98 levels t_i = i · maxDistance / 99 over the triangles whose corners all have finite distance.
-std::array<double, kLevels> isolineLengths(const Points& positions, const Triangles& triangles,
-  const std::vector<double>& distance, const std::vector<std::int32_t>& faces, double maxDistance)
+/// The isolines {d = t_i} at the 98 levels t_i = i · maxDistance / 99: each one's length L and flatness, the rms of
+/// n · a over its segments (n the unit normal of the segment's triangle, a the normal of the isoline's best-fit plane):
+/// 0 for a loop around a tube, 1 for a loop lying on a plate.
+struct IsolineProfile
 {
-  std::array<double, kLevels> length{};
+  std::array<double, kLevels> length{}, flatness{};
+};
+
+/// The profile over the triangles whose corners all have finite distance.
+IsolineProfile isolineProfile(const Points& positions, const Triangles& triangles, const std::vector<double>& distance,
+  const std::vector<std::int32_t>& faces, double maxDistance)
+{
+  IsolineProfile profile;
+  // Per level, over the segments weighted by length: Σ w m and Σ w m mᵀ of the midpoints m, Σ w n nᵀ of the normals.
+  std::vector<Eigen::Vector3d> sumMidpoint(kLevels, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Matrix3d> sumMidpointOuter(kLevels, Eigen::Matrix3d::Zero());
+  std::vector<Eigen::Matrix3d> sumNormalOuter(kLevels, Eigen::Matrix3d::Zero());
   const double step = maxDistance / (kLevels + 1);
   for (const std::int32_t f : faces)
   {
@@ -132,7 +146,12 @@ std::array<double, kLevels> isolineLengths(const Points& positions, const Triang
     {
       continue;
     }
-    const Eigen::RowVector3d p0 = positions.row(c[0]), p1 = positions.row(c[1]), p2 = positions.row(c[2]);
+    const Eigen::Vector3d p0 = positions.row(c[0]).transpose(), p1 = positions.row(c[1]).transpose(),
+                          p2 = positions.row(c[2]).transpose();
+    Eigen::Vector3d normal = (p1 - p0).cross(p2 - p0);
+    const double normalLength = normal.norm();
+    normal = normalLength > 0.0 ? Eigen::Vector3d(normal / normalLength) : Eigen::Vector3d::Zero();
+    const Eigen::Matrix3d normalOuter = normal * normal.transpose();
     const int first = std::max(1, static_cast<int>(std::floor(d0 / step)));
     const int last = std::min(kLevels, static_cast<int>(std::ceil(d2 / step)));
     for (int i = first; i <= last; ++i)
@@ -142,33 +161,66 @@ std::array<double, kLevels> isolineLengths(const Points& positions, const Triang
       {
         continue;
       }
-      const Eigen::RowVector3d across = p0 + (t - d0) / (d2 - d0) * (p2 - p0);
-      const Eigen::RowVector3d side = t < d1 ? Eigen::RowVector3d(p0 + (t - d0) / (d1 - d0) * (p1 - p0))
-                                             : Eigen::RowVector3d(p1 + (t - d1) / (d2 - d1) * (p2 - p1));
-      length[i - 1] += (side - across).norm();
+      const Eigen::Vector3d across = p0 + (t - d0) / (d2 - d0) * (p2 - p0);
+      const Eigen::Vector3d side = t < d1 ? Eigen::Vector3d(p0 + (t - d0) / (d1 - d0) * (p1 - p0))
+                                          : Eigen::Vector3d(p1 + (t - d1) / (d2 - d1) * (p2 - p1));
+      const double w = (side - across).norm();
+      const Eigen::Vector3d midpoint = 0.5 * (side + across);
+      profile.length[i - 1] += w;
+      sumMidpoint[i - 1] += w * midpoint;
+      sumMidpointOuter[i - 1] += w * midpoint * midpoint.transpose();
+      sumNormalOuter[i - 1] += w * normalOuter;
     }
   }
-  return length;
+  for (int i = 0; i < kLevels; ++i)
+  {
+    const double w = profile.length[i];
+    if (!(w > 0.0))
+    {
+      continue;
+    }
+    const Eigen::Vector3d mean = sumMidpoint[i] / w;
+    const Eigen::Matrix3d spread = sumMidpointOuter[i] / w - mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(spread);
+    const Eigen::Vector3d planeNormal = solver.eigenvectors().col(0); // the least-spread direction
+    profile.flatness[i] = std::sqrt(std::max(0.0, planeNormal.dot(sumNormalOuter[i] * planeNormal) / w));
+  }
+  return profile;
 }
 
 /// The root level's index j ≥ 1 (0-based over the levels), or −1 when the cross-section never widens enough.
-int rootLevel(const std::array<double, kLevels>& length, double growth)
+int rootLevel(const IsolineProfile& profile, const LimbOptions& options)
 {
+  const std::array<double, kLevels>& length = profile.length;
   int i = 1;
   while (i < kLevels - 1 && length[i + 1] >= length[i])
   {
     ++i;
   }
   double least = length[i];
-  for (int j = i; j < kLevels; ++j)
+  int j = i;
+  for (; j < kLevels; ++j)
   {
     least = std::min(least, length[j]);
-    if (length[j] > growth * least)
+    if (length[j] > options.rootGrowth * least)
     {
-      return j;
+      break;
     }
   }
-  return -1;
+  if (j == kLevels)
+  {
+    return -1;
+  }
+  // A limb that widens gradually (a hind leg into its thigh) goes on up while its cross-section keeps widening,
+  // stays narrow beside the widest one beyond and wraps around the shape; a chair's leg stops at the seat, where the
+  // isoline lies flat on the plate.
+  const double widest = *std::max_element(length.begin() + j, length.end());
+  while (j + 1 < kLevels && length[j + 1] > length[j] && length[j] < options.extensionShare * widest &&
+    profile.flatness[j + 1] < options.plateFlatness)
+  {
+    ++j;
+  }
+  return j;
 }
 
 std::vector<std::int32_t> analyse(const Points& positions, const Triangles& triangles, const LimbOptions& options)
@@ -270,8 +322,9 @@ std::vector<std::int32_t> analyse(const Points& positions, const Triangles& tria
     {
       continue;
     }
-    const auto length = isolineLengths(positions, triangles, distance, facesOf[componentOf[tip.vertex]], maxDistance);
-    const int root = rootLevel(length, options.rootGrowth);
+    const IsolineProfile profile =
+      isolineProfile(positions, triangles, distance, facesOf[componentOf[tip.vertex]], maxDistance);
+    const int root = rootLevel(profile, options);
     if (root < 1)
     {
       continue;
@@ -372,10 +425,13 @@ std::vector<std::int32_t> limbRegions(const Points& positions, const Triangles& 
 {
   if (options.sources < 1 || !(options.persistence > 0.0 && options.persistence <= 1.0) ||
     !(options.rootGrowth > 1.0) || !std::isfinite(options.rootGrowth) || !(options.elongation >= 0.0) ||
-    !std::isfinite(options.elongation) || options.maximumLimbs < 0 || options.coarseVertices < 100)
+    !std::isfinite(options.elongation) || !(options.extensionShare >= 0.0 && options.extensionShare <= 1.0) ||
+    !(options.plateFlatness >= 0.0 && options.plateFlatness <= 1.0) || options.maximumLimbs < 0 ||
+    options.coarseVertices < 100)
   {
     throw std::invalid_argument("the limb regions need ≥ 1 sources, a persistence in (0, 1], a finite root growth "
-                                "> 1, a finite elongation ≥ 0, ≥ 0 limbs and a coarse size ≥ 100 vertices");
+                                "> 1, a finite elongation ≥ 0, an extension share and a plate flatness in [0, 1], "
+                                "≥ 0 limbs and a coarse size ≥ 100 vertices");
   }
   const Eigen::Index n = positions.rows();
   if (triangles.size() > 0 && (triangles.minCoeff() < 0 || triangles.maxCoeff() >= n))

@@ -9,8 +9,13 @@
 //   L(t)  = length of the isoline {d = t} of the edge-path distance d from a tip, at 98 evenly spaced levels
 //           t_i = i · max d / 99 (d linear over each triangle)
 //   root  = past the tip's cap (from t_2, the first level after which L stops growing), the first level t_j where
-//   L(t_j) >
-//           rootGrowth · min over the levels since the cap: where the cross-section starts to widen into the body
+//           L(t_j) > rootGrowth · min over the levels since the cap: where the cross-section starts to widen into
+//           the body; then on up one level at a time while L(t_{j+1}) > L(t_j), L(t_j) < extensionShare · max over
+//           t ≥ t_j of L(t), and flat(t_{j+1}) < plateFlatness, with
+//   flat(t) = the rms over the isoline's segments of n · a (n the unit normal of the segment's triangle, a the normal
+//           of the isoline's best-fit plane): 0 for a loop around a tube, 1 for a loop on a plate. So a limb that
+//           widens gradually (a hind leg into its thigh) goes on up while its isoline wraps around the shape, and a
+//           chair's leg stops where its isoline lies flat on the seat
 //   limb  = the vertices with d ≤ t_{j−1} not yet in another limb, kept when t_{j−1} / √(its area) ≥ elongation
 //           (a cap of a round body has 1/√π ≈ 0.56; legs, fingers and tentacles 1.0–1.6 on the benchmark models)
 //
@@ -31,6 +36,8 @@ struct LimbOptions
   double persistence = 0.1;           ///< in (0, 1]: a tip's least persistence, as a fraction of f's range
   double rootGrowth = 4.0;            ///< > 1: how much the cross-section widens at the root
   double elongation = 1.0;            ///< ≥ 0: the least root distance over √area of a limb
+  double extensionShare = 0.4;        ///< in [0, 1]: past the root, L stays below this share of the widest (0: off)
+  double plateFlatness = 0.55;        ///< in [0, 1]: past the root, the isoline's flatness stays below this
   int maximumLimbs = 6;               ///< ≥ 0; the 2 · maximumLimbs most persistent tips are tried
   std::size_t coarseVertices = 20000; ///< ≥ 100: the largest mesh analysed as it is
 };

@@ -44,6 +44,63 @@ test::Mesh club()
   return test::surfaceOfRevolution(radius, 0.0, 5.0, 0.05);
 }
 
+/// A round body of radius 1.2 on [0, 2.4], a neck out to a cone that narrows from radius 0.7 at x = 2.7 to 0.06 at
+/// x = 5.4, and a tube of radius 0.06 on to a round tip at x = 6.2: a limb that widens gradually, as a hind leg does.
+test::Mesh taperedLimb()
+{
+  const auto radius = [](double x) {
+    if (x < 1.2)
+    {
+      return std::sqrt(std::max(0.0, 1.44 - (1.2 - x) * (1.2 - x)));
+    }
+    if (x < 2.4)
+    {
+      return 1.2;
+    }
+    if (x < 2.7)
+    {
+      const double s = (x - 2.4) / 0.3; // smooth step from 1.2 to 0.7
+      return 1.2 - 0.5 * s * s * (3.0 - 2.0 * s);
+    }
+    if (x < 5.4)
+    {
+      return 0.7 - 0.64 * (x - 2.7) / 2.7;
+    }
+    if (x < 6.14)
+    {
+      return 0.06;
+    }
+    return std::sqrt(std::max(0.0, 0.0036 - (x - 6.14) * (x - 6.14)));
+  };
+  return test::surfaceOfRevolution(radius, 0.0, 6.2, 0.06);
+}
+
+/// A tube of radius 0.2 from a round tip at x = 0 to x = 3, standing on the underside of a plate of radius 4 and
+/// thickness 0.3 (x from 3 to 3.3): a chair's leg under its seat.
+test::Mesh tubeUnderAPlate()
+{
+  const auto radius = [](double x) {
+    if (x < 0.2)
+    {
+      return std::sqrt(std::max(0.0, 0.04 - (0.2 - x) * (0.2 - x)));
+    }
+    if (x < 3.0)
+    {
+      return 0.2;
+    }
+    if (x < 3.01)
+    {
+      return 0.2 + 3.8 * (x - 3.0) / 0.01; // the plate's flat underside
+    }
+    if (x < 3.29)
+    {
+      return 4.0;
+    }
+    return std::max(0.0, 4.0 * (3.3 - x) / 0.01); // its flat top
+  };
+  return test::surfaceOfRevolution(radius, 0.0, 3.3, 0.12);
+}
+
 test::Mesh twoMeshes(const test::Mesh& a, const test::Mesh& b, const Eigen::RowVector3d& shift)
 {
   test::Mesh both;
@@ -77,6 +134,62 @@ TEST(LimbRegions, TheClubsTubeIsALimbUpToItsNeck)
       EXPECT_EQ(limb[v], -1) << "body vertex at x = " << x;
     }
   }
+}
+
+TEST(LimbRegions, AGraduallyWideningLimbGoesOnUpWhileItsIsolineWrapsAroundIt)
+{
+  // The cross-section is 4× its narrowest at radius 0.24 (x ≈ 4.64); it goes on widening up to 0.4 of the body's
+  // (radius 0.48, x ≈ 3.6) around a cone, so the limb reaches about x = 3.6, and without the extension only 4.64.
+  const test::Mesh mesh = taperedLimb();
+  LimbOptions rootOnly;
+  rootOnly.extensionShare = 0.0;
+  const std::vector<std::int32_t> limb = limbRegions(mesh.positions, mesh.triangles, LimbOptions());
+  const std::vector<std::int32_t> shorter = limbRegions(mesh.positions, mesh.triangles, rootOnly);
+  ASSERT_EQ(limbCount(limb), 1);
+  ASSERT_EQ(limbCount(shorter), 1);
+  double lowest = HUGE_VAL, lowestShorter = HUGE_VAL;
+  for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v)
+  {
+    const double x = mesh.positions(v, 0);
+    if (x >= 5.0)
+    {
+      EXPECT_EQ(limb[v], 0) << "tube vertex at x = " << x;
+    }
+    if (x <= 3.2)
+    {
+      EXPECT_EQ(limb[v], -1) << "vertex at x = " << x;
+    }
+    lowest = limb[v] == 0 ? std::min(lowest, x) : lowest;
+    lowestShorter = shorter[v] == 0 ? std::min(lowestShorter, x) : lowestShorter;
+  }
+  EXPECT_NEAR(lowest, 3.6, 0.25);
+  EXPECT_NEAR(lowestShorter, 4.64, 0.25);
+}
+
+TEST(LimbRegions, ALegStopsWhereItsIsolineLiesFlatOnAPlate)
+{
+  // Past the tube's root the isoline is a circle on the plate's flat underside: the limb stops there. Without the
+  // flatness check it would go on over the plate while the circle stays below 0.4 of the widest isoline.
+  const test::Mesh mesh = tubeUnderAPlate();
+  LimbOptions noFlatness;
+  noFlatness.plateFlatness = 1.0; // the isoline never counts as flat
+  const std::vector<std::int32_t> limb = limbRegions(mesh.positions, mesh.triangles, LimbOptions());
+  const std::vector<std::int32_t> spread = limbRegions(mesh.positions, mesh.triangles, noFlatness);
+  const auto tubeLimb = limb[0]; // vertex 0 is the tube's tip
+  ASSERT_GE(tubeLimb, 0);
+  double widest = 0.0, widestSpread = 0.0;
+  for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v)
+  {
+    const double r = mesh.positions.row(v).tail<2>().norm();
+    if (mesh.positions(v, 0) <= 2.5)
+    {
+      EXPECT_EQ(limb[v], tubeLimb) << "tube vertex at x = " << mesh.positions(v, 0);
+    }
+    widest = limb[v] == tubeLimb ? std::max(widest, r) : widest;
+    widestSpread = spread[v] == spread[0] ? std::max(widestSpread, r) : widestSpread;
+  }
+  EXPECT_LT(widest, 1.0);       // the root: 4× the tube, radius 0.8 on the plate
+  EXPECT_GT(widestSpread, 1.3); // 0.4 of the rim: radius 1.6
 }
 
 TEST(LimbRegions, RoundShapesHaveNone)
@@ -237,6 +350,20 @@ TEST(LimbRegions, RefusesBadOptionsAndCorners)
   refuses(o);
   o = LimbOptions();
   o.elongation = -1.0;
+  refuses(o);
+  o = LimbOptions();
+  o.extensionShare = -0.1;
+  refuses(o);
+  o.extensionShare = 1.5;
+  refuses(o);
+  o.extensionShare = std::nan("");
+  refuses(o);
+  o = LimbOptions();
+  o.plateFlatness = -0.1;
+  refuses(o);
+  o.plateFlatness = 1.5;
+  refuses(o);
+  o.plateFlatness = std::nan("");
   refuses(o);
   o = LimbOptions();
   o.maximumLimbs = -1;
