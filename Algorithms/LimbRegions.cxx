@@ -127,9 +127,10 @@ struct IsolineProfile
   std::array<double, kLevels> length{}, flatness{};
 };
 
-/// The profile over the triangles whose corners all have finite distance.
+/// The profile over the triangles whose corners all have finite distance; origin a point near them (the tip), so that
+/// the midpoints' spread does not cancel on a mesh far from 0.
 IsolineProfile isolineProfile(const Points& positions, const Triangles& triangles, const std::vector<double>& distance,
-  const std::vector<std::int32_t>& faces, double maxDistance)
+  const std::vector<std::int32_t>& faces, double maxDistance, const Eigen::Vector3d& origin)
 {
   IsolineProfile profile;
   // Per level, over the segments weighted by length: Σ w m and Σ w m mᵀ of the midpoints m, Σ w n nᵀ of the normals.
@@ -146,8 +147,8 @@ IsolineProfile isolineProfile(const Points& positions, const Triangles& triangle
     {
       continue;
     }
-    const Eigen::Vector3d p0 = positions.row(c[0]).transpose(), p1 = positions.row(c[1]).transpose(),
-                          p2 = positions.row(c[2]).transpose();
+    const Eigen::Vector3d p0 = positions.row(c[0]).transpose() - origin, p1 = positions.row(c[1]).transpose() - origin,
+                          p2 = positions.row(c[2]).transpose() - origin;
     Eigen::Vector3d normal = (p1 - p0).cross(p2 - p0);
     const double normalLength = normal.norm();
     normal = normalLength > 0.0 ? Eigen::Vector3d(normal / normalLength) : Eigen::Vector3d::Zero();
@@ -322,8 +323,8 @@ std::vector<std::int32_t> analyse(const Points& positions, const Triangles& tria
     {
       continue;
     }
-    const IsolineProfile profile =
-      isolineProfile(positions, triangles, distance, facesOf[componentOf[tip.vertex]], maxDistance);
+    const IsolineProfile profile = isolineProfile(positions, triangles, distance, facesOf[componentOf[tip.vertex]],
+      maxDistance, positions.row(tip.vertex).transpose());
     const int root = rootLevel(profile, options);
     if (root < 1)
     {

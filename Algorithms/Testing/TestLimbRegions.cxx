@@ -164,6 +164,16 @@ TEST(LimbRegions, AGraduallyWideningLimbGoesOnUpWhileItsIsolineWrapsAroundIt)
   }
   EXPECT_NEAR(lowest, 3.6, 0.25);
   EXPECT_NEAR(lowestShorter, 4.64, 0.25);
+
+  // Far from the origin (coordinates about 10⁸) the isolines' flatness does not cancel: the same reach.
+  const Points far = mesh.positions.rowwise() + Eigen::RowVector3d(1.0e8, -2.0e8, 3.0e8);
+  const std::vector<std::int32_t> farLimb = limbRegions(far, mesh.triangles, LimbOptions());
+  double lowestFar = HUGE_VAL;
+  for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v)
+  {
+    lowestFar = farLimb[v] == 0 ? std::min(lowestFar, mesh.positions(v, 0)) : lowestFar;
+  }
+  EXPECT_NEAR(lowestFar, lowest, 0.1);
 }
 
 TEST(LimbRegions, ALegStopsWhereItsIsolineLiesFlatOnAPlate)
