@@ -655,32 +655,42 @@ void connectSegmentLabels(IdSpan offsets, IdSpan connectivity, const Points& pos
   }
   faceLabel = connectSegments(offsets, connectivity, positions, faceLabel, vertexId);
   vertexLabel = majorityVertexLabels(offsets, connectivity, faceLabel, vertexLabel);
-  const std::int32_t labels =
-    std::max(vertexLabel.empty() ? 0 : *std::max_element(vertexLabel.begin(), vertexLabel.end()) + 1,
-      faceLabel.empty() ? 0 : *std::max_element(faceLabel.begin(), faceLabel.end()) + 1);
-  std::vector<std::int64_t> count(labels, 0), first(labels, std::numeric_limits<std::int64_t>::max());
-  for (std::size_t v = 0; v < vertexLabel.size(); ++v)
+  // Renumbering changes which label is the smaller at a tied vertex: vote again with the new numbers, until the
+  // numbers are in order (a pass or two; bounded, and the last vote always follows the last numbering).
+  for (int pass = 0; pass < 8; ++pass)
   {
-    ++count[vertexLabel[v]];
-    first[vertexLabel[v]] =
-      std::min(first[vertexLabel[v]], vertexId.empty() ? static_cast<std::int64_t>(v) : vertexId[v]);
-  }
-  std::vector<std::int32_t> order(labels);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-    [&](std::int32_t x, std::int32_t y) { return count[x] != count[y] ? count[x] > count[y] : first[x] < first[y]; });
-  std::vector<std::int32_t> number(labels);
-  for (std::int32_t k = 0; k < labels; ++k)
-  {
-    number[order[k]] = k;
-  }
-  for (std::int32_t& label : faceLabel)
-  {
-    label = number[label];
-  }
-  for (std::int32_t& label : vertexLabel)
-  {
-    label = number[label];
+    const std::int32_t labels =
+      std::max(vertexLabel.empty() ? 0 : *std::max_element(vertexLabel.begin(), vertexLabel.end()) + 1,
+        faceLabel.empty() ? 0 : *std::max_element(faceLabel.begin(), faceLabel.end()) + 1);
+    std::vector<std::int64_t> count(labels, 0), first(labels, std::numeric_limits<std::int64_t>::max());
+    for (std::size_t v = 0; v < vertexLabel.size(); ++v)
+    {
+      ++count[vertexLabel[v]];
+      first[vertexLabel[v]] =
+        std::min(first[vertexLabel[v]], vertexId.empty() ? static_cast<std::int64_t>(v) : vertexId[v]);
+    }
+    std::vector<std::int32_t> order(labels);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(),
+      [&](std::int32_t x, std::int32_t y) { return count[x] != count[y] ? count[x] > count[y] : first[x] < first[y]; });
+    if (std::is_sorted(order.begin(), order.end()))
+    {
+      break;
+    }
+    std::vector<std::int32_t> number(labels);
+    for (std::int32_t k = 0; k < labels; ++k)
+    {
+      number[order[k]] = k;
+    }
+    for (std::int32_t& label : faceLabel)
+    {
+      label = number[label];
+    }
+    for (std::int32_t& label : vertexLabel)
+    {
+      label = number[label];
+    }
+    vertexLabel = majorityVertexLabels(offsets, connectivity, faceLabel, vertexLabel);
   }
 }
 

@@ -55,7 +55,9 @@ std::vector<std::int32_t> majorityVertexLabels(IdSpan offsets, IdSpan connectivi
 
 /// What the segmentation filter does after taking face labels from vertex labels: connectSegments, then the vertex
 /// labels from the new face labels (majorityVertexLabels), then both renumbered 0.. by decreasing vertex count
-/// (ties: the label whose smallest vertex id is smaller), as the segmentation numbers its labels.
+/// (ties: the label whose smallest vertex id is smaller), as the segmentation numbers its labels. The vertex labels
+/// are voted again after a renumbering (a tied vertex takes the smaller of the new numbers), so that they are the
+/// majority of the output's face labels; at most 8 such passes.
 /// Inputs as connectSegments; vertexLabel  one label ≥ 0 per vertex. Outputs: faceLabel and vertexLabel, replaced.
 void connectSegmentLabels(IdSpan offsets, IdSpan connectivity, const Points& positions,
   std::vector<std::int32_t>& faceLabel, std::vector<std::int32_t>& vertexLabel,

@@ -260,6 +260,26 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
     }
     meanVariance = meanVariance > 0.0 ? meanVariance / total : 1.0;
   }
+  // θ̂, the graph's concave angle per unit length, summed in sorted order: a distributed graph lists the same
+  // crossing edges in another order and must give the same merges.
+  double meanConcavity = 0.0;
+  if (ward && options.creaseFactor > 0.0)
+  {
+    std::vector<std::pair<double, double>> concavityAndLength;
+    concavityAndLength.reserve(graph.edges.size());
+    for (const SegmentEdge& edge : graph.edges)
+    {
+      concavityAndLength.emplace_back(edge.concavity, edge.length);
+    }
+    std::sort(concavityAndLength.begin(), concavityAndLength.end());
+    double concavity = 0.0, length = 0.0;
+    for (const auto& [c, l] : concavityAndLength)
+    {
+      concavity += c;
+      length += l;
+    }
+    meanConcavity = concavity > 0.0 && length > 0.0 ? concavity / length : 0.0;
+  }
   // The queue is a max-heap on priority: the boundary strength, or minus the Ward cost.
   const auto priority = [&](std::int32_t a, std::int32_t b, const Boundary& boundary) {
     if (!ward)
@@ -273,6 +293,11 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
     {
       const double angle = boundary.length > 0.0 ? boundary.concavity / boundary.length : 0.0;
       cost = harmonic * (difference * difference / meanVariance + options.creaseWeight * angle);
+    }
+    if (meanConcavity > 0.0)
+    {
+      const double angle = boundary.length > 0.0 ? boundary.concavity / boundary.length : 0.0;
+      cost *= (1.0 + options.creaseFactor * angle / meanConcavity) / (1.0 + options.creaseFactor);
     }
     if (options.shortCutExponent > 0.0 && cost > 0.0)
     {
@@ -594,6 +619,10 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
   {
     throw std::invalid_argument("the crease weight must be a finite number ≥ 0");
   }
+  if (!(options.creaseFactor >= 0.0) || !std::isfinite(options.creaseFactor))
+  {
+    throw std::invalid_argument("the crease factor must be a finite number ≥ 0");
+  }
   if (!(options.shortCutExponent >= 0.0) || !std::isfinite(options.shortCutExponent))
   {
     throw std::invalid_argument("the short-cut exponent must be a finite number ≥ 0");
@@ -739,7 +768,7 @@ SegmentationResult labelSwopSegmentation(const Points& positions, const Triangle
       if (a != b)
       {
         const double length = (positions.row(v) - positions.row(w)).norm();
-        const double concavity = options.creaseWeight > 0.0
+        const double concavity = options.creaseWeight > 0.0 || options.creaseFactor > 0.0
           ? length * concaveDihedralAngle(positions, triangles, topology, static_cast<std::int32_t>(v), w)
           : 0.0;
         graph.edges.push_back({ std::min(a, b), std::max(a, b), std::min(height[v], height[w]), length, concavity });
@@ -810,10 +839,11 @@ PieceSegmentation segmentPiece(const Points& positions, const Triangles& triangl
   const auto regionOf = [&](std::size_t v) { return vertexRegion.empty() ? -1 : vertexRegion[v]; };
   if (options.numberOfSegments < 1 || options.numberOfRings < 0 || !(options.sigma > 0.0) ||
     !std::isfinite(options.sigma) || !(options.creaseWeight >= 0.0) || !std::isfinite(options.creaseWeight) ||
-    !(options.shortCutExponent >= 0.0) || !std::isfinite(options.shortCutExponent))
+    !(options.creaseFactor >= 0.0) || !std::isfinite(options.creaseFactor) || !(options.shortCutExponent >= 0.0) ||
+    !std::isfinite(options.shortCutExponent))
   {
     throw std::invalid_argument("the segmentation needs n ≥ 1 segments, nr ≥ 0 rings, a finite σ > 0, a finite "
-                                "crease weight ≥ 0 and a finite short-cut exponent ≥ 0");
+                                "crease weight ≥ 0, a finite crease factor ≥ 0 and a finite short-cut exponent ≥ 0");
   }
   const MeshTopology topology = buildMeshTopology(n, triangles, parallelFor);
   const SparseRows ring = buildOneRings(triangles, topology, parallelFor);
@@ -915,7 +945,7 @@ PieceSegmentation segmentPiece(const Points& positions, const Triangles& triangl
       {
         const std::int32_t b = segment(keyOfW);
         const double length = (positions.row(v) - positions.row(w)).norm();
-        const double concavity = options.creaseWeight > 0.0
+        const double concavity = options.creaseWeight > 0.0 || options.creaseFactor > 0.0
           ? length * concaveDihedralAngle(positions, triangles, topology, static_cast<std::int32_t>(v), w)
           : 0.0;
         piece.graph.edges.push_back(

@@ -55,6 +55,10 @@ struct SegmentationOptions
   ExemplarMode mode = ExemplarMode::Minima;
   MergeCriterion merge = MergeCriterion::SignatureWard;
   double creaseWeight = 0.0; ///< c ≥ 0: how much a concave common boundary raises the Ward cost (0: not at all)
+  /// w ≥ 0: Ward's cost (with the crease and short-cut terms) × (1 + w θ_ab / θ̂) / (1 + w), θ_ab the common
+  /// boundary's concave dihedral angle per unit length and θ̂ the same over all the graph's boundaries, so that a
+  /// boundary along a crease costs more in proportion, however much the signatures differ. 0: not at all.
+  double creaseFactor = 0.0;
   /// p ≥ 0, the short-cut rule: Ward's cost × (√min(n_a, n_b) / ℓ_ab)^p, n the vertex counts and ℓ_ab the total
   /// length of the mesh edges crossing the common boundary, so that a part joined by a narrow neck (a leg, a
   /// handle) merges later than patches that share a long boundary. 0: Ward's cost alone.

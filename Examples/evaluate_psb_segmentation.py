@@ -35,14 +35,17 @@ CATEGORIES = ["Human", "Cup", "Glasses", "Airplane", "Ant", "Chair", "Octopus", 
 # The option sets compared (and cross-validated among): the paper's signature's default first (the options name no
 # mode: segment() adds --paper), then `lps segment`'s default, the robust signature, and both without the limbs
 # (and with fewer); the boundary smoothing off,
-# shorter and longer; the other levels and ring radii; the crease weight and the short-cut rule in the merge
+# shorter and longer; the other levels and ring radii; the crease weight, the crease factor and the short-cut rule
+# in the merge
 # (off, weaker and stronger); islands kept; the other readings (maxima+boundary is the paper's). Every set but no-smoothing keeps the default's boundary smoothing.
 READINGS = {
-    "default": "--level 7 --rings 3 --exemplars minima --merge ward --crease-weight 6 --short-cut 2 --limbs 6 "
+    "default": "--level 7 --rings 3 --exemplars minima --merge ward --crease-weight 6 --crease-factor 0.1 --short-cut 2 "
+               "--limbs 6 "
                "--boundary-reach 0.16 "
                "--boundary-smoothness 2",
     "robust": "--robust",
     "robust-limbs0": "--robust --limbs 0",
+    "robust-factor0": "--robust --crease-factor 0",
     "limbs0": "--limbs 0",
     "limbs3": "--limbs 3",
     "no-smoothing": "--boundary-reach 0",
@@ -58,6 +61,7 @@ READINGS = {
     "crease0": "--crease-weight 0",
     "crease3": "--crease-weight 3",
     "crease12": "--crease-weight 12",
+    "factor0": "--crease-factor 0",
     "short-cut0": "--short-cut 0",
     "short-cut1": "--short-cut 1",
     "short-cut3": "--short-cut 3",

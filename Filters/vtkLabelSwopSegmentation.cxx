@@ -554,6 +554,11 @@ bool vtkLabelSwopSegmentation::CheckParameters()
     vtkErrorMacro("CreaseWeight is " << this->CreaseWeight << "; use a finite CreaseWeight >= 0.");
     return false;
   }
+  if (!(this->CreaseFactor >= 0.0) || !std::isfinite(this->CreaseFactor))
+  {
+    vtkErrorMacro("CreaseFactor is " << this->CreaseFactor << "; use a finite CreaseFactor >= 0 (0: no factor).");
+    return false;
+  }
   if (!(this->ShortCutExponent >= 0.0) || !std::isfinite(this->ShortCutExponent))
   {
     vtkErrorMacro("ShortCutExponent is " << this->ShortCutExponent
@@ -630,6 +635,7 @@ lps::SegmentationOptions vtkLabelSwopSegmentation::SegmentationOptionsOf(vtkPoly
   options.numberOfRings = this->NumberOfRings;
   options.mode = this->ExemplarMode == EXEMPLARS_AT_MINIMA ? lps::ExemplarMode::Minima : lps::ExemplarMode::Maxima;
   options.creaseWeight = this->CreaseWeight;
+  options.creaseFactor = this->CreaseFactor;
   options.shortCutExponent = this->ShortCutExponent;
   options.merge = this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? lps::MergeCriterion::BoundaryDensity
                                                                     : lps::MergeCriterion::SignatureWard;
@@ -660,6 +666,7 @@ void vtkLabelSwopSegmentation::PrintSelf(ostream& os, vtkIndent indent)
      << "MergeCriterion: " << (this->MergeCriterion == MERGE_BY_BOUNDARY_DENSITY ? "BoundaryDensity" : "SignatureWard")
      << "\n";
   os << indent << "CreaseWeight: " << this->CreaseWeight << "\n";
+  os << indent << "CreaseFactor: " << this->CreaseFactor << "\n";
   os << indent << "ShortCutExponent: " << this->ShortCutExponent << "\n";
   os << indent << "MaximumLimbs: " << this->MaximumLimbs << "\n";
   os << indent << "BoundaryReach: " << this->BoundaryReach << "\n";

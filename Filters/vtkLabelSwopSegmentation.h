@@ -73,6 +73,8 @@ public:
   static constexpr double DefaultShortCutExponent = 2.0;
   /// The crease weight c (CreaseWeight), chosen with the short-cut exponent by the same cross-validation.
   static constexpr double DefaultCreaseWeight = 6.0;
+  /// The crease factor w (CreaseFactor), chosen by leave-one-category-out cross-validation with the other defaults.
+  static constexpr double DefaultCreaseFactor = 0.1;
   vtkSetMacro(RobustLevel, int);
   vtkGetMacro(RobustLevel, int);
   ///@}
@@ -110,6 +112,16 @@ public:
   /// Default DefaultCreaseWeight, chosen by cross-validation. Ignored by MERGE_BY_BOUNDARY_DENSITY.
   vtkSetMacro(CreaseWeight, double);
   vtkGetMacro(CreaseWeight, double);
+  ///@}
+
+  ///@{
+  /// w ≥ 0: the Ward cost (with the crease and short-cut terms) is multiplied by (1 + w θ̄ / θ̂) / (1 + w), θ̄ the
+  /// mean concave dihedral angle over the mesh edges that cross the common boundary and θ̂ the same over every
+  /// boundary between the climb's segments, so that a boundary along a crease costs more in proportion however much
+  /// the signatures differ (a box on a cylinder comes off at their crease, not at a disc on a flat face).
+  /// 0: no factor. Default DefaultCreaseFactor, chosen by cross-validation. Ignored by MERGE_BY_BOUNDARY_DENSITY.
+  vtkSetMacro(CreaseFactor, double);
+  vtkGetMacro(CreaseFactor, double);
   ///@}
 
   ///@{
@@ -198,6 +210,7 @@ protected:
   int ExemplarMode = EXEMPLARS_AT_MINIMA;
   int MergeCriterion = MERGE_BY_SIGNATURE_WARD;
   double CreaseWeight = DefaultCreaseWeight;
+  double CreaseFactor = DefaultCreaseFactor;
   double ShortCutExponent = DefaultShortCutExponent;
   int MaximumLimbs = DefaultMaximumLimbs;
   double BoundaryReach = DefaultBoundaryReach;

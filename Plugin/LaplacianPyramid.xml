@@ -389,6 +389,10 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>c, at least 0: the Ward cost of a merge grows by c times the mean concave dihedral angle (radians) of the common boundary, so that parts meeting at concave creases merge last. Default 6, chosen by cross-validation with the short-cut exponent; 0: the plain Ward cost. Ignored by Boundary Density.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="CreaseFactor" command="SetCreaseFactor" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>w, at least 0 (default 0.1, chosen by cross-validation): the Ward cost of a merge, with the crease and short-cut terms, is multiplied by (1 + w times the common boundary's mean concave dihedral angle over the mean of all boundaries between segments) / (1 + w), so that a boundary along a crease costs more in proportion however much the signatures differ: a box on a cylinder comes off at their crease rather than a disc on a flat face. 0: no factor. Ignored by Boundary Density.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="ShortCutExponent" command="SetShortCutExponent" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>p, at least 0 (default 2, chosen by cross-validation): the short-cut rule. The Ward cost of a merge is multiplied by (square root of the smaller segment's vertex count / length of the common boundary) to the power p, so that a part joined to the rest by a narrow neck (a leg, an arm, a handle) merges after patches that share a long boundary. 0: the plain Ward cost. Ignored by Boundary Density.</Documentation>
@@ -424,6 +428,7 @@
         <Property name="ExemplarMode"/>
         <Property name="MergeCriterion"/>
         <Property name="CreaseWeight"/>
+        <Property name="CreaseFactor"/>
         <Property name="Sigma"/>
         <Property name="SelectInputArray"/>
       </PropertyGroup>

@@ -256,6 +256,36 @@ TEST(ConnectedSegments, VertexLabelsFollowTheMajorityOfTheirPolygons)
   EXPECT_EQ(labels, (std::vector<std::int32_t>{ 1, 1, 1, 0, 0, 7 })) << "ties (vertices 3 and 4) to the smaller";
 }
 
+TEST(ConnectedSegments, RenumberedVertexLabelsStillFollowTheirPolygons)
+{
+  // A 6 × 2 grid: faces left of x = 2 labelled 0 (the smaller part), the rest 1. The renumbering by size swaps the
+  // two; the vertices on x = 2, tied between both sides, must then take the smaller new number (the larger part).
+  const test::Mesh grid = test::planarGrid(6);
+  std::vector<std::int64_t> offsets{ 0 }, corners;
+  std::vector<std::int32_t> faceLabel;
+  for (Eigen::Index f = 0; f < grid.triangles.rows(); ++f)
+  {
+    double x = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      corners.push_back(grid.triangles(f, k));
+      x += grid.positions(grid.triangles(f, k), 0) / 3.0;
+    }
+    offsets.push_back(static_cast<std::int64_t>(corners.size()));
+    faceLabel.push_back(x < 2.0 ? 0 : 1);
+  }
+  std::vector<std::int32_t> vertexLabel(static_cast<std::size_t>(grid.positions.rows()), 0);
+  connectSegmentLabels(offsets, corners, grid.positions, faceLabel, vertexLabel);
+  EXPECT_EQ(vertexLabel, majorityVertexLabels(offsets, corners, faceLabel, vertexLabel));
+  const auto larger = std::count(vertexLabel.begin(), vertexLabel.end(), 0);
+  EXPECT_GT(larger, std::count(vertexLabel.begin(), vertexLabel.end(), 1));
+  for (Eigen::Index v = 0; v < grid.positions.rows(); ++v)
+  {
+    const double x = grid.positions(v, 0);
+    EXPECT_EQ(vertexLabel[v], x < 1.5 ? 1 : x > 2.5 ? 0 : vertexLabel[v]) << "vertex at x = " << x;
+  }
+}
+
 TEST(ConnectedSegments, BadInputsThrow)
 {
   Points positions(3, 3);

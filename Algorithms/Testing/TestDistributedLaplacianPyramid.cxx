@@ -406,7 +406,13 @@ TEST(DistributedContext, OwnedRowsOfAPieceWithTheirRingsMatchTheWholeMesh)
 
 TEST(DistributedSegmentation, ThreePiecesGiveTheSerialSegmentation)
 {
-  const test::Mesh mesh = test::icosphere(3);
+  // A bumpy sphere, so that the merge's crease terms see concave edges.
+  test::Mesh mesh = test::icosphere(3);
+  for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v)
+  {
+    const Eigen::RowVector3d p = mesh.positions.row(v);
+    mesh.positions.row(v) *= 1.0 + 0.08 * std::sin(4.0 * p[0] + 1.0) * std::cos(5.0 * p[1]) * std::sin(3.0 * p[2]);
+  }
   const std::size_t n = static_cast<std::size_t>(mesh.positions.rows());
   std::vector<double> level(n);
   std::mt19937 random(7);
@@ -439,6 +445,8 @@ TEST(DistributedSegmentation, ThreePiecesGiveTheSerialSegmentation)
         options.sigma = 0.2;
         options.merge = merge;
         options.mode = mode;
+        options.creaseWeight = withRegions ? 6.0 : 0.0; // the crease terms, as the filter's defaults have them
+        options.creaseFactor = withRegions ? 0.1 : 0.0;
         const SegmentationResult serial =
           labelSwopSegmentation(mesh.positions, mesh.triangles, level, options, operators, serialFor, regions);
         ASSERT_GT(serial.exemplars, 8);

@@ -221,6 +221,39 @@ TEST(LabelSwopSegmentation, TheShortCutRuleMergesANarrowNeckLast)
   EXPECT_EQ(label[0], label[2]);
 }
 
+TEST(LabelSwopSegmentation, TheCreaseFactorMakesACreaseCostMoreInProportion)
+{
+  // Three segments in a row 0–1–2 of 100 vertices each, means 0, 0.3, 0.4: Ward joins 1+2 (cost 0.5 against 4.5).
+  // Their boundary (length 1) is a crease and the 0–1 boundary (length 9) flat: the crease's angle is 10× the
+  // graph's mean, so with factor w its cost is × (1 + 10 w) / (1 + w) and the flat one's × 1 / (1 + w). Above
+  // w = 0.8 the crease's cost, 0.5 (1 + 10 w), exceeds the flat one's 4.5: 0+1 joins first.
+  SegmentGraph graph;
+  graph.members = { 100.0, 100.0, 100.0 };
+  graph.levelSum = { 0.0, 30.0, 40.0 };
+  graph.first = { 0, 100, 200 };
+  graph.edges = { { 0, 1, 0.0, 9.0, 0.0 }, { 1, 2, 0.0, 1.0, 0.8 } };
+  SegmentationOptions options;
+  options.numberOfSegments = 2;
+  int segments = 0;
+  for (const double factor : { 0.0, 0.1, 0.7 })
+  {
+    options.creaseFactor = factor;
+    const std::vector<std::int32_t> label = mergeSegments(graph, options, segments);
+    ASSERT_EQ(segments, 2);
+    EXPECT_EQ(label[1], label[2]) << factor;
+    EXPECT_NE(label[0], label[1]) << factor;
+  }
+  options.creaseFactor = 0.9;
+  std::vector<std::int32_t> label = mergeSegments(graph, options, segments);
+  EXPECT_EQ(label[0], label[1]);
+  EXPECT_NE(label[1], label[2]);
+  // Without a concave edge anywhere there is nothing to weigh: the plain Ward order, whatever the factor.
+  graph.edges[1].concavity = 0.0;
+  label = mergeSegments(graph, options, segments);
+  EXPECT_EQ(label[1], label[2]);
+  EXPECT_NE(label[0], label[1]);
+}
+
 TEST(LabelSwopSegmentation, MergesAcrossRegionsComeLast)
 {
   // Four segments in a ring 0–1–2–3–0, means 0, 0.1, 5, 5.1. Ward joins 0+1 and 2+3. With regions {0: −1, 1: 7,
@@ -467,6 +500,12 @@ TEST(LabelSwopSegmentation, RejectsBadOptions)
   for (const double exponent : { -1.0, std::nan(""), std::numeric_limits<double>::infinity() })
   {
     options.shortCutExponent = exponent;
+    EXPECT_THROW(labelSwopSegmentation(mesh.positions, mesh.triangles, level, options), std::invalid_argument);
+  }
+  options.shortCutExponent = 0.0;
+  for (const double factor : { -1.0, std::nan(""), std::numeric_limits<double>::infinity() })
+  {
+    options.creaseFactor = factor;
     EXPECT_THROW(labelSwopSegmentation(mesh.positions, mesh.triangles, level, options), std::invalid_argument);
   }
 }

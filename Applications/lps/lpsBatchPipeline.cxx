@@ -92,9 +92,9 @@ const std::vector<StepOption> ContextStepOptions = { { "--rings", "--rings" } };
 const std::vector<StepOption> SegmentStepOptions = { { "-n", "-n" }, { "--segments", "-n" },
   { "--segment-level", "--level" }, { "--robust-level", "--robust-level" }, { "--segment-rings", "--rings" },
   { "--density-sigma", "--density-sigma" }, { "--exemplars", "--exemplars" }, { "--merge", "--merge" },
-  { "--crease-weight", "--crease-weight" }, { "--short-cut", "--short-cut" }, { "--limbs", "--limbs" },
-  { "--boundary-reach", "--boundary-reach" }, { "--boundary-smoothness", "--boundary-smoothness" },
-  { "--islands", "--islands" } };
+  { "--crease-weight", "--crease-weight" }, { "--crease-factor", "--crease-factor" }, { "--short-cut", "--short-cut" },
+  { "--limbs", "--limbs" }, { "--boundary-reach", "--boundary-reach" },
+  { "--boundary-smoothness", "--boundary-smoothness" }, { "--islands", "--islands" } };
 const std::vector<StepOption> BestViewStepOptions = { { "--function", "--function" }, { "--view-level", "--level" },
   { "--views", "--views" }, { "--size", "--size" }, { "--view-angle", "--view-angle" },
   { "--tolerance", "--tolerance" }, { "--exhaustive", "--exhaustive" }, { "--visibility", "--visibility" },
@@ -220,9 +220,9 @@ std::string Pipeline::description() const
         << " robust-level=" << g->GetRobustLevel() << " rings=" << g->GetNumberOfRings()
         << " density-sigma=" << g->GetSigma() << " exemplars=" << g->GetExemplarMode()
         << " merge=" << g->GetMergeCriterion() << " crease-weight=" << g->GetCreaseWeight()
-        << " short-cut=" << g->GetShortCutExponent() << " limbs=" << g->GetMaximumLimbs()
-        << " boundary-reach=" << g->GetBoundaryReach() << " boundary-smoothness=" << g->GetBoundarySmoothness()
-        << " islands=" << g->GetConnectSegments() << ")";
+        << " crease-factor=" << g->GetCreaseFactor() << " short-cut=" << g->GetShortCutExponent()
+        << " limbs=" << g->GetMaximumLimbs() << " boundary-reach=" << g->GetBoundaryReach()
+        << " boundary-smoothness=" << g->GetBoundarySmoothness() << " islands=" << g->GetConnectSegments() << ")";
   }
   if (this->steps.bestView)
   {

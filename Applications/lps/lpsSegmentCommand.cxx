@@ -49,6 +49,10 @@ const CommandSpec SegmentCommand = { "segment", "IN -n N -o OUT.vtp [options]",
               { "--crease-weight", "C",
                 "adds C x the boundary's mean concave angle to the ward cost, >= 0; 0 = off (default " +
                   shownDefault(vtkLabelSwopSegmentation::DefaultCreaseWeight) + ", cross-validated)" },
+              { "--crease-factor", "W",
+                "multiplies the ward cost by (1 + W x the boundary's mean concave angle / the mean over all "
+                "boundaries) / (1 + W), so that creases count in proportion, >= 0; 0 = off (default " +
+                  shownDefault(vtkLabelSwopSegmentation::DefaultCreaseFactor) + ", cross-validated)" },
               { "--short-cut", "P",
                 "the short-cut rule: the ward cost x (sqrt(smaller vertex count) / boundary length)^P, so that parts "
                 "joined by a narrow neck (legs, handles) merge last, >= 0; 0 = off (default " +

@@ -263,6 +263,7 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
       { "boundary", vtkLabelSwopSegmentation::MERGE_BY_BOUNDARY_DENSITY } },
     vtkLabelSwopSegmentation::MERGE_BY_SIGNATURE_WARD));
   segmentation->SetCreaseWeight(args.number("--crease-weight", vtkLabelSwopSegmentation::DefaultCreaseWeight));
+  segmentation->SetCreaseFactor(args.number("--crease-factor", vtkLabelSwopSegmentation::DefaultCreaseFactor));
   segmentation->SetShortCutExponent(args.number("--short-cut", vtkLabelSwopSegmentation::DefaultShortCutExponent));
   segmentation->SetMaximumLimbs(args.integer("--limbs", vtkLabelSwopSegmentation::DefaultMaximumLimbs));
   segmentation->SetBoundaryReach(args.number("--boundary-reach", vtkLabelSwopSegmentation::DefaultBoundaryReach));
@@ -299,6 +300,7 @@ vtkSmartPointer<vtkLabelSwopSegmentation> segmentationFilter(const Arguments& ar
   }
   positive("--density-sigma", segmentation->GetSigma(), true, ">= 0 (0: the signature's sigma)");
   positive("--crease-weight", segmentation->GetCreaseWeight(), true, ">= 0");
+  positive("--crease-factor", segmentation->GetCreaseFactor(), true, ">= 0 (0: off)");
   positive("--short-cut", segmentation->GetShortCutExponent(), true, ">= 0 (0: off)");
   positive("--boundary-smoothness", segmentation->GetBoundarySmoothness(), false, "> 0");
   const double reach = segmentation->GetBoundaryReach();

@@ -171,7 +171,7 @@ shutil.copytree(A, changed)
 batch(changed, "--segment-rings", "2")
 assert {n for n, s in statuses(changed).items() if s == "ok"} == set(GOOD), statuses(changed)
 # Every option of the segment command is a batch option, and each is in the record: a change recomputes.
-for option, value in (("--crease-weight", "0.5"), ("--short-cut", "1"), ("--limbs", "2"), ("--boundary-reach", "0.1"),
+for option, value in (("--crease-weight", "0.5"), ("--crease-factor", "0.3"), ("--short-cut", "1"), ("--limbs", "2"), ("--boundary-reach", "0.1"),
                       ("--boundary-smoothness", "3"),
                       ("--islands", "keep"), ("--precision", "double")):
     batch(changed, "--segment-rings", "2", option, value)
@@ -316,7 +316,7 @@ for bad, message in (([], "needs one input folder"),
 assert not os.path.exists(os.path.join(root, "X"))
 usage = subprocess.run([lps, "batch", "--help"], capture_output=True, text=True)
 documented = ("--steps", "summary.csv", "OMPI_COMM_WORLD_RANK", ".lps-batch", "ranks.lock", "--segments", "--size",
-              "--crease-weight", "--short-cut", "--limbs", "--boundary-reach", "--islands", "--up", "--viewpoints",
+              "--crease-weight", "--crease-factor", "--short-cut", "--limbs", "--boundary-reach", "--islands", "--up", "--viewpoints",
               "--precision")
 assert usage.returncode == 0 and all(word in usage.stdout for word in documented), usage
 

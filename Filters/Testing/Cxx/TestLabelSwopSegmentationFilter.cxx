@@ -376,10 +376,11 @@ TEST(vtkLabelSwopSegmentation, BadInputsAndParametersFailWithAClearMessage)
   segmentation->Update();
   EXPECT_TRUE(messages.errorContains("Sigma is nan"));
   segmentation->SetSigma(0.0);
-  // The merge's two weights: each refuses a negative, NaN or infinite value by name, then takes its default again.
+  // The merge's three weights: each refuses a negative, NaN or infinite value by name, then takes its default again.
   using Setter = void (vtkLabelSwopSegmentation::*)(double);
   const std::tuple<const char*, Setter, double> weights[] = {
     { "CreaseWeight", &vtkLabelSwopSegmentation::SetCreaseWeight, vtkLabelSwopSegmentation::DefaultCreaseWeight },
+    { "CreaseFactor", &vtkLabelSwopSegmentation::SetCreaseFactor, vtkLabelSwopSegmentation::DefaultCreaseFactor },
     { "ShortCutExponent", &vtkLabelSwopSegmentation::SetShortCutExponent,
       vtkLabelSwopSegmentation::DefaultShortCutExponent },
   };
