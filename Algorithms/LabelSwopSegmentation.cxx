@@ -260,25 +260,34 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
     }
     meanVariance = meanVariance > 0.0 ? meanVariance / total : 1.0;
   }
-  // θ̂, the graph's concave angle per unit length, summed in sorted order: a distributed graph lists the same
-  // crossing edges in another order and must give the same merges.
+  // θ̂, the graph's concave angle per unit length. A distributed graph lists the same crossing edges in another
+  // order and must give the same merges, so each sum is exact in fixed point (terms scaled so that the total fits
+  // 2^52, then rounded): the same for any order, and within ~1e-8 of the true mean.
   double meanConcavity = 0.0;
-  if (ward && options.creaseFactor > 0.0)
+  if (ward && options.creaseFactor > 0.0 && !graph.edges.empty())
   {
-    std::vector<std::pair<double, double>> concavityAndLength;
-    concavityAndLength.reserve(graph.edges.size());
+    double largestConcavity = 0.0, longest = 0.0;
     for (const SegmentEdge& edge : graph.edges)
     {
-      concavityAndLength.emplace_back(edge.concavity, edge.length);
+      largestConcavity = std::max(largestConcavity, edge.concavity);
+      longest = std::max(longest, edge.length);
     }
-    std::sort(concavityAndLength.begin(), concavityAndLength.end());
-    double concavity = 0.0, length = 0.0;
-    for (const auto& [c, l] : concavityAndLength)
+    if (largestConcavity > 0.0 && longest > 0.0)
     {
-      concavity += c;
-      length += l;
+      const double terms = static_cast<double>(graph.edges.size());
+      const double concavityScale = std::ldexp(1.0, 52) / (largestConcavity * terms);
+      const double lengthScale = std::ldexp(1.0, 52) / (longest * terms);
+      std::int64_t concavity = 0, length = 0;
+      for (const SegmentEdge& edge : graph.edges)
+      {
+        concavity += std::llround(edge.concavity * concavityScale);
+        length += std::llround(edge.length * lengthScale);
+      }
+      if (concavity > 0 && length > 0)
+      {
+        meanConcavity = (static_cast<double>(concavity) / concavityScale) / (static_cast<double>(length) / lengthScale);
+      }
     }
-    meanConcavity = concavity > 0.0 && length > 0.0 ? concavity / length : 0.0;
   }
   // The queue is a max-heap on priority: the boundary strength, or minus the Ward cost.
   const auto priority = [&](std::int32_t a, std::int32_t b, const Boundary& boundary) {
