@@ -272,11 +272,12 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
       largestConcavity = std::max(largestConcavity, edge.concavity);
       longest = std::max(longest, edge.length);
     }
-    if (largestConcavity > 0.0 && longest > 0.0)
+    const double terms = static_cast<double>(graph.edges.size());
+    const double concavityScale = std::ldexp(1.0, 52) / (largestConcavity * terms);
+    const double lengthScale = std::ldexp(1.0, 52) / (longest * terms);
+    if (largestConcavity > 0.0 && longest > 0.0 && std::isfinite(largestConcavity) && std::isfinite(longest) &&
+      std::isfinite(concavityScale) && std::isfinite(lengthScale)) // else (a mesh near 1e-290 in size) no factor
     {
-      const double terms = static_cast<double>(graph.edges.size());
-      const double concavityScale = std::ldexp(1.0, 52) / (largestConcavity * terms);
-      const double lengthScale = std::ldexp(1.0, 52) / (longest * terms);
       std::int64_t concavity = 0, length = 0;
       for (const SegmentEdge& edge : graph.edges)
       {

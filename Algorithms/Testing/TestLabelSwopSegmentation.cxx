@@ -252,6 +252,11 @@ TEST(LabelSwopSegmentation, TheCreaseFactorMakesACreaseCostMoreInProportion)
   label = mergeSegments(graph, options, segments);
   EXPECT_EQ(label[1], label[2]);
   EXPECT_NE(label[0], label[1]);
+  // Lengths and angles too small for the fixed-point sum (a mesh near 1e-300 in size): no factor, no overflow.
+  graph.edges = { { 0, 1, 0.0, 9.0e-300, 0.0 }, { 1, 2, 0.0, 1.0e-300, 8.0e-301 } };
+  label = mergeSegments(graph, options, segments);
+  EXPECT_EQ(label[1], label[2]);
+  EXPECT_NE(label[0], label[1]);
 }
 
 TEST(LabelSwopSegmentation, MergesAcrossRegionsComeLast)
