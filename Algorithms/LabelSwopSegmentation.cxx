@@ -298,15 +298,14 @@ std::vector<std::int32_t> mergeSegments(const SegmentGraph& graph, const Segment
     }
     const double difference = levelSum[a] / members[a] - levelSum[b] / members[b];
     const double harmonic = members[a] * members[b] / (members[a] + members[b]);
+    const double angle = boundary.length > 0.0 ? boundary.concavity / boundary.length : 0.0; // θ̄_ab
     double cost = harmonic * difference * difference;
     if (options.creaseWeight > 0.0)
     {
-      const double angle = boundary.length > 0.0 ? boundary.concavity / boundary.length : 0.0;
       cost = harmonic * (difference * difference / meanVariance + options.creaseWeight * angle);
     }
     if (meanConcavity > 0.0)
     {
-      const double angle = boundary.length > 0.0 ? boundary.concavity / boundary.length : 0.0;
       cost *= (1.0 + options.creaseFactor * angle / meanConcavity) / (1.0 + options.creaseFactor);
     }
     if (options.shortCutExponent > 0.0 && cost > 0.0)
